@@ -1,0 +1,204 @@
+"""Python side of `make bench`: what one environment step costs, against the bare FMI loop and a numpy model.
+
+Printed side by side (all on one core of this machine, 0.1 s of simulated time per step):
+- the Gymnasium environment's `step` (FMU rk4, h = 0.01, plus observation and reward),
+- the bare set/step/get loop on the same FMU, with FMPy's list API and with our preallocated raw ctypes calls,
+- `fmi2Reset` + initialization (a new random episode), against a new instance,
+- the straightforward numpy LAUV model (matrices built each step, Euler h = 0.1), as the authors' environment
+  steps it,
+- optionally SB3 PPO with the paper's settings (10 environments in a DummyVecEnv, 1 torch thread).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from .envs import CrossTrackEnv, PathFollowingEnv
+from .fmu import FmuInstance, load_model
+from .reference_model import LauvEuler
+
+
+def _rate(fn, n: int, repeat: int = 3) -> float:
+    """Best of `repeat` runs of fn(n), in calls per second."""
+    best = float("inf")
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn(n)
+        best = min(best, time.perf_counter() - t)
+    return n / best
+
+
+def env_rate(cls, n: int, fmu) -> float:
+    env = cls(fmu=fmu, path="random", n_waypoints=12, max_steps=100_000)
+    env.reset(seed=1)
+    action = env.action_space.sample() * 0 + np.float32(0.1)
+    if cls is PathFollowingEnv:
+        action[0] = 0.6
+
+    def run(k):
+        for _ in range(k):
+            _, _, terminated, truncated, _ = env.step(action)
+            if terminated or truncated:
+                env.reset()
+
+    rate = _rate(run, n)
+    env.close()
+    return rate
+
+
+def raw_loop_rate(n: int, fmu) -> float:
+    model = load_model(fmu)
+    inst = FmuInstance(model, ["n", "delta_r", "delta_s"], model.names("obs_e2e"), ["path_complete"])
+    inst.reset({"autopilot.surge": False, "autopilot.rudder": False, "autopilot.elevator": False})
+    inst.inputs[:] = (0.6, 0.01, 0.0)
+
+    def run(k):
+        for _ in range(k):
+            inst.step(0.1)
+
+    rate = _rate(run, n)
+    inst.close()
+    return rate
+
+
+def fmpy_list_rate(n: int, fmu) -> float:
+    from fmpy.fmi2 import FMU2Slave
+
+    model = load_model(fmu)
+    md = model.description
+    slave = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=model.unzipdir,
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="bench",
+    )
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.setBoolean([model.vr(f"autopilot.{a}") for a in ("surge", "rudder", "elevator")], [False] * 3)
+    slave.exitInitializationMode()
+    vin = [model.vr(v) for v in ("n", "delta_r", "delta_s")]
+    vout = [model.vr(v) for v in model.names("obs_e2e")]
+    vbool = [model.vr("path_complete")]
+    state = {"t": 0.0}
+
+    def run(k):
+        t = state["t"]
+        for _ in range(k):
+            slave.setReal(vin, [0.6, 0.01, 0.0])
+            slave.doStep(t, 0.1)
+            t += 0.1
+            slave.getReal(vout)
+            slave.getBoolean(vbool)
+        state["t"] = t
+
+    rate = _rate(run, n)
+    slave.terminate()
+    slave.freeInstance()
+    return rate
+
+
+def reset_costs(n: int, fmu) -> tuple[float, float]:
+    """Seconds per new random episode (fmi2Reset + initialization) and per new instance."""
+    model = load_model(fmu)
+    inst = FmuInstance(model, ["n", "delta_r", "delta_s"], model.names("obs_e2e"), ["path_complete"])
+    rng = np.random.default_rng(0)
+    seeds = rng.integers(0, 2**31 - 1, size=n)
+    starts = rng.uniform(-3, 3, size=(n, 3))
+
+    def run(k):
+        for i in range(k):
+            inst.reset(
+                {
+                    "waypoints": "",
+                    "path_seed": int(seeds[i]),
+                    "start.x": starts[i, 0],
+                    "start.y": starts[i, 1],
+                    "start.z": starts[i, 2],
+                    "autopilot.surge": False,
+                }
+            )
+
+    reset = 1.0 / _rate(run, n)
+    inst.close()
+
+    def new_instances(k):
+        for _ in range(k):
+            FmuInstance(model, [], model.names("obs_e2e"), ["path_complete"]).close()
+
+    instance = 1.0 / _rate(new_instances, max(n // 50, 20))
+    return reset, instance
+
+
+def numpy_rate(n: int) -> float:
+    lauv = LauvEuler()
+    lauv.state[6] = 1.0
+
+    def run(k):
+        for _ in range(k):
+            lauv.step(0.6, 0.1, -0.05)
+
+    return _rate(run, n)
+
+
+def ppo_rate(fmu, rollouts: int = 2) -> float:
+    """Environment steps per second absorbed by SB3 PPO with the paper's preset (CrossTrack)."""
+    import torch
+
+    from .config import load_preset
+    from .train import build_model, make_vec_env
+
+    torch.set_num_threads(1)
+    preset = load_preset("paper")
+    venv = make_vec_env("CrossTrack", preset["n_envs"], 0, dict(preset["env"], fmu=fmu))
+    model = build_model("CrossTrack", preset, venv, 0)
+    steps = rollouts * preset["n_envs"] * preset["ppo"]["n_steps"]
+    t = time.perf_counter()
+    model.learn(total_timesteps=steps)
+    rate = model.num_timesteps / (time.perf_counter() - t)
+    venv.close()
+    return rate
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(
+        prog="python -m auv_fmu_gym.bench", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    p.add_argument("--fmu", help="the FMU (default: $AUV_FMU or target/fmu/auv_fmu.fmu)")
+    p.add_argument("--steps", type=int, default=20_000)
+    p.add_argument("--ppo", action="store_true", help="also measure PPO training throughput (about a minute)")
+    args = p.parse_args(argv)
+    n = args.steps
+
+    raw = raw_loop_rate(n, args.fmu)
+    fmpy_list = fmpy_list_rate(n, args.fmu)
+    e2e = env_rate(PathFollowingEnv, n, args.fmu)
+    ct = env_rate(CrossTrackEnv, n, args.fmu)
+    reference = numpy_rate(max(n // 10, 500))
+    reset, instance = reset_costs(max(n // 10, 500), args.fmu)
+
+    rows = [
+        ("bare FMI loop, raw ctypes, preallocated (ours)", raw),
+        ("bare FMI loop, FMPy list API", fmpy_list),
+        ("PathFollowing-v0 env.step", e2e),
+        ("CrossTrack-v0 env.step", ct),
+        ("numpy LAUV model, Euler h=0.1 (authors' way)", reference),
+    ]
+    if args.ppo:
+        rows.append(("SB3 PPO, paper preset, 10 envs (DummyVecEnv)", ppo_rate(args.fmu)))
+    print(f"\nPython side, {n} steps of 0.1 s simulated time each (best of 3)")
+    print(f"{'':48s} {'steps/s':>10s} {'us/step':>9s} {'vs numpy model':>15s} {'vs raw loop':>12s}")
+    for name, rate in rows:
+        print(f"{name:48s} {rate:10.0f} {1e6 / rate:9.2f} {rate / reference:14.1f}x {rate / raw:11.2f}x")
+    print(f"{'new episode: fmi2Reset + initialization':48s} {'':10s} {reset * 1e6:9.2f}")
+    print(
+        f"{'new episode: new instance (instantiate + free)':48s} {'':10s} {instance * 1e6:9.2f}"
+        f"   ({instance / reset:.0f}x the reset)"
+    )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,196 @@
+"""Export a trained SB3 PPO policy to a versioned JSON file for the Rust policy runtime, and evaluate it in numpy.
+
+The file holds everything needed to act without Python: the FMU variables to read (names from the model
+description), the observation normalization (SB3's `VecNormalize`: float64, `(obs - mean) / sqrt(var + eps)`,
+clipped to +-clip), the dense layers with their activations, and the action post-processing (PPO's deterministic
+action is the Gaussian mean, clipped to the action bounds, then scaled to the FMU's input units).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+FORMAT = "auv-fmu-policy"
+FORMAT_VERSION = 1
+FIN_MAX = math.pi / 6
+
+# What each agent reads and drives, and the autopilots it expects to be running.
+AGENTS: dict[str, dict[str, Any]] = {
+    "PathFollowing": {
+        "observation": "obs_e2e",
+        "actions": [("n", 1.0, "1"), ("delta_r", FIN_MAX, "rad"), ("delta_s", FIN_MAX, "rad")],
+        "autopilots": {"autopilot.surge": False, "autopilot.rudder": False, "autopilot.elevator": False},
+    },
+    "CrossTrack": {
+        "observation": "obs_ct",
+        "actions": [("delta_r", FIN_MAX, "rad")],
+        "autopilots": {"autopilot.surge": True, "autopilot.rudder": False, "autopilot.elevator": True},
+    },
+    "VerticalTrack": {
+        "observation": "obs_vt",
+        "actions": [("delta_s", FIN_MAX, "rad")],
+        "autopilots": {"autopilot.surge": True, "autopilot.rudder": True, "autopilot.elevator": False},
+    },
+}
+
+ACTIVATIONS = {"Tanh": "tanh", "ReLU": "relu", "Identity": "identity", "ELU": "elu", "LeakyReLU": "leaky_relu"}
+
+
+def _layers_of(sequential, final) -> list[dict[str, Any]]:
+    """Dense layers of an SB3 MLP (Linear, activation, ...) followed by the final Linear action head."""
+    import torch.nn as nn
+
+    layers: list[dict[str, Any]] = []
+    for module in sequential:
+        if isinstance(module, nn.Linear):
+            layers.append(
+                {
+                    "weights": module.weight.detach().double().numpy().tolist(),
+                    "bias": module.bias.detach().double().numpy().tolist(),
+                    "activation": "identity",
+                }
+            )
+        else:
+            name = ACTIVATIONS.get(type(module).__name__)
+            if name is None or not layers:
+                raise ValueError(f"cannot export policy layer {type(module).__name__}")
+            layers[-1]["activation"] = name
+    layers.append(
+        {
+            "weights": final.weight.detach().double().numpy().tolist(),
+            "bias": final.bias.detach().double().numpy().tolist(),
+            "activation": "identity",
+        }
+    )
+    return layers
+
+
+def export_policy(
+    model, agent: str, model_description, vec_normalize=None, metadata: dict[str, Any] | None = None
+) -> dict[str, Any]:
+    """The JSON document for a PPO `model` of `agent`; `vec_normalize` is the training VecNormalize, if any."""
+    import torch.nn as nn
+
+    if agent not in AGENTS:
+        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(AGENTS)}")
+    spec = AGENTS[agent]
+    policy = model.policy
+    extractor = getattr(policy, "pi_features_extractor", policy.features_extractor)
+    if not isinstance(getattr(extractor, "flatten", None), nn.Flatten) or policy.squash_output:
+        raise ValueError("only an MlpPolicy with a flat observation and no squashing can be exported")
+
+    variables = {v.name: v for v in model_description.modelVariables}
+    obs_names = sorted(
+        (n for n in variables if n.startswith(spec["observation"] + "[")),
+        key=lambda n: int(n[len(spec["observation"]) + 1 : -1]),
+    )
+    n_obs = policy.observation_space.shape[0]
+    if len(obs_names) != n_obs:
+        raise ValueError(f"the FMU has {len(obs_names)} {spec['observation']} variables, the policy {n_obs} inputs")
+
+    normalization = None
+    if vec_normalize is not None and vec_normalize.norm_obs:
+        rms = vec_normalize.obs_rms
+        normalization = {
+            "mean": np.asarray(rms.mean, np.float64).tolist(),
+            "var": np.asarray(rms.var, np.float64).tolist(),
+            "epsilon": float(vec_normalize.epsilon),
+            "clip": float(vec_normalize.clip_obs),
+            "formula": "clip((obs - mean) / sqrt(var + epsilon), -clip, clip), in float64",
+        }
+
+    space = policy.action_space
+    return {
+        "format": FORMAT,
+        "version": FORMAT_VERSION,
+        "agent": agent,
+        "fmu": {
+            "modelName": model_description.modelName,
+            "guid": model_description.guid,
+            "fmiVersion": model_description.fmiVersion,
+        },
+        "observation": {
+            "variables": obs_names,
+            "descriptions": [variables[n].description for n in obs_names],
+            "normalization": normalization,
+        },
+        "layers": _layers_of(policy.mlp_extractor.policy_net, policy.action_net),
+        "action": {
+            "variables": [name for name, _, _ in spec["actions"]],
+            "low": np.asarray(space.low, np.float64).tolist(),
+            "high": np.asarray(space.high, np.float64).tolist(),
+            "scale": [scale for _, scale, _ in spec["actions"]],
+            "units": [unit for _, _, unit in spec["actions"]],
+            "formula": "input = clip(network(obs), low, high) * scale (network: the Gaussian mean)",
+        },
+        "autopilots": spec["autopilots"],
+        "metadata": metadata or {},
+    }
+
+
+def save(document: dict[str, Any], path: str | Path) -> None:
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text(json.dumps(document, indent=1) + "\n")
+
+
+_ACT = {
+    "tanh": np.tanh,
+    "relu": lambda x: np.maximum(x, 0.0),
+    "identity": lambda x: x,
+    "elu": lambda x: np.where(x > 0, x, np.expm1(x)),
+    "leaky_relu": lambda x: np.where(x > 0, x, 0.01 * x),
+}
+
+
+class NumpyPolicy:
+    """An exported policy evaluated in float64 numpy, as the Rust runtime does."""
+
+    def __init__(self, document: dict[str, Any]):
+        if document.get("format") != FORMAT:
+            raise ValueError(f"not an {FORMAT} file (format {document.get('format')!r})")
+        if document.get("version") != FORMAT_VERSION:
+            raise ValueError(f"unsupported {FORMAT} version {document.get('version')!r}, expected {FORMAT_VERSION}")
+        self.document = document
+        self.agent = document["agent"]
+        self.observation_variables = document["observation"]["variables"]
+        norm = document["observation"]["normalization"]
+        self.norm = (
+            None
+            if norm is None
+            else (np.array(norm["mean"]), np.sqrt(np.array(norm["var"]) + norm["epsilon"]), norm["clip"])
+        )
+        self.layers = []
+        for layer in document["layers"]:
+            if layer["activation"] not in _ACT:
+                raise ValueError(f"unknown activation {layer['activation']!r}")
+            self.layers.append((np.array(layer["weights"]), np.array(layer["bias"]), _ACT[layer["activation"]]))
+        action = document["action"]
+        self.action_variables = action["variables"]
+        self.low, self.high, self.scale = np.array(action["low"]), np.array(action["high"]), np.array(action["scale"])
+
+    @classmethod
+    def load(cls, path: str | Path) -> NumpyPolicy:
+        try:
+            document = json.loads(Path(path).read_text())
+        except json.JSONDecodeError as err:
+            raise ValueError(f"{path}: not valid JSON ({err})") from None
+        return cls(document)
+
+    def action(self, obs: np.ndarray) -> np.ndarray:
+        """The clipped normalized action (as SB3's deterministic predict) for one or a batch of observations."""
+        x = np.asarray(obs, np.float64)
+        if self.norm is not None:
+            mean, std, clip = self.norm
+            x = np.clip((x - mean) / std, -clip, clip)
+        for weights, bias, act in self.layers:
+            x = act(x @ weights.T + bias)
+        return np.clip(x, self.low, self.high)
+
+    def inputs(self, obs: np.ndarray) -> np.ndarray:
+        """The FMU inputs (`action_variables`, in their units) for an observation."""
+        return self.action(obs) * self.scale

@@ -1,0 +1,132 @@
+"""The paper's figures as PNG: 3D path and trajectory, velocities, normalized controls, normalized errors,
+and the episode reward against time steps of a training run."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .evaluate import FIN_MAX, Trajectory
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(fig, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    _pyplot().close(fig)
+    return path
+
+
+def trajectory_figures(trs: list[Trajectory], out: str | Path, stem: str) -> list[Path]:
+    """Four figures for runs of one condition; several controllers are drawn over each other."""
+    plt = _pyplot()
+    out = Path(out)
+    files = []
+    wp = np.array(trs[0].path)
+
+    fig = plt.figure(figsize=(8, 6))
+    ax = fig.add_subplot(projection="3d")
+    ax.plot(wp[:, 0], wp[:, 1], wp[:, 2], "k--o", label="path", markersize=4)
+    for tr in trs:
+        ax.plot(tr["x"], tr["y"], tr["z"], label=tr.label)
+    ax.set_xlabel("north x [m]")
+    ax.set_ylabel("east y [m]")
+    ax.set_zlabel("down z [m]")
+    ax.invert_zaxis()
+    ax.legend()
+    ax.set_title(f"Path and trajectory ({trs[0].condition})")
+    files.append(_save(fig, out / f"{stem}_3d.png"))
+
+    def panels(rows, title, filename, ylabel):
+        fig, axes = plt.subplots(len(rows), 1, figsize=(9, 2.0 * len(rows)), sharex=True)
+        for ax, (label, signal, reference) in zip(axes, rows, strict=True):
+            for tr in trs:
+                ax.plot(tr.time, signal(tr), label=tr.label, linewidth=1)
+            if reference is not None:
+                ax.axhline(reference, color="k", linestyle="--", linewidth=0.8, label="desired")
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+        axes[0].legend(loc="upper right", fontsize=8)
+        axes[0].set_title(f"{title} ({trs[0].condition})")
+        axes[-1].set_xlabel("time [s]")
+        fig.supylabel(ylabel)
+        files.append(_save(fig, out / f"{stem}_{filename}.png"))
+
+    panels(
+        [
+            ("u_r [m/s]", lambda t: t["u_r"], trs[0].u_d),
+            ("v_r [m/s]", lambda t: t["v_r"], None),
+            ("w_r [m/s]", lambda t: t["w_r"], None),
+        ],
+        "Velocities relative to the water",
+        "velocities",
+        "",
+    )
+    panels(
+        [
+            ("n", lambda t: t["n_cmd"], None),
+            ("delta_r / 30 deg", lambda t: t["delta_r_cmd"] / FIN_MAX, None),
+            ("delta_s / 30 deg", lambda t: t["delta_s_cmd"] / FIN_MAX, None),
+        ],
+        "Normalized control inputs",
+        "controls",
+        "",
+    )
+    panels(
+        [
+            ("u~ / 2", lambda t: (t.u_d - t["u_r"]) / 2, None),
+            ("chi~ / pi", lambda t: _ssa(t["chi_d"] - t["chi"]) / math.pi, None),
+            ("upsilon~ / pi", lambda t: _ssa(t["upsilon_d"] - t["upsilon"]) / math.pi, None),
+            ("e / 25 m", lambda t: t["e"] / 25, None),
+            ("h / 25 m", lambda t: t["h"] / 25, None),
+        ],
+        "Normalized errors",
+        "errors",
+        "",
+    )
+    return files
+
+
+def _ssa(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def reward_figure(run: str | Path, out: str | Path) -> Path:
+    """Episode reward against time steps from a training folder's monitor.csv (all environments together)."""
+    plt = _pyplot()
+    run = Path(run)
+    monitor = run / "monitor.csv"
+    if not monitor.is_file():
+        raise FileNotFoundError(f"no monitor.csv in {run}")
+    with open(monitor) as f:
+        f.readline()  # the JSON header line of SB3's monitor files
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise ValueError(f"{monitor} holds no finished episode")
+    lengths = np.array([float(r["l"]) for r in rows])
+    rewards = np.array([float(r["r"]) for r in rows])
+    steps = np.cumsum(lengths)
+    fig, ax = plt.subplots(figsize=(9, 4))
+    ax.plot(steps, rewards, ".", alpha=0.3, markersize=3, label="episode")
+    window = max(1, len(rewards) // 50)
+    if len(rewards) >= window:
+        smooth = np.convolve(rewards, np.ones(window) / window, mode="valid")
+        ax.plot(steps[window - 1 :], smooth, label=f"mean of {window}")
+    ax.set_xlabel("time steps")
+    ax.set_ylabel("episode reward")
+    ax.set_title(f"Episode reward during training: {run.name}")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    return _save(fig, Path(out) / f"{run.name}_reward.png")

@@ -1,0 +1,56 @@
+"""The paper's reward functions (MODEL.md section 8), on the FMU's normalized observations and the clamped action.
+
+Each function takes the observation vector in the paper's order (as `obs_e2e`, `obs_ct` or `obs_vt` give it) and
+the clamped, normalized action, and returns the reward as a Python float.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+# End-to-end: r = sum(alpha_i |obs_i|) over phi, theta, psi, p, q, r, u~, chi~, upsilon~, e, h.
+E2E_ALPHA = (-5e-3, 0.0, 0.0, -5e-3, -5e-4, -5e-4, -5e-3, -2.5e-3, -2.5e-3, -5e-3, -5e-3)
+
+# Indices (0-based) into the 16 PID-assisted observations.
+CT_CHI_ERR, CT_UPSILON_ERR, CT_E, CT_H = 10, 11, 12, 13
+
+# Cross-track (Gaussian) and vertical-track (quadratic) weights: course/elevation error, track error, fin.
+CT_WEIGHTS = (-0.02, -0.05, -0.01)
+VT_WEIGHTS = (-0.02, -0.05, -0.01)
+GAUSSIAN_WIDTH = 5.0
+
+
+def end_to_end(obs: Sequence[float]) -> float:
+    """Reward of the end-to-end agent for the observation after the step."""
+    a = E2E_ALPHA
+    return (
+        a[0] * abs(obs[0])
+        + a[3] * abs(obs[3])
+        + a[4] * abs(obs[4])
+        + a[5] * abs(obs[5])
+        + a[6] * abs(obs[6])
+        + a[7] * abs(obs[7])
+        + a[8] * abs(obs[8])
+        + a[9] * abs(obs[9])
+        + a[10] * abs(obs[10])
+    )
+
+
+def cross_track(obs: Sequence[float], rudder: float) -> float:
+    """Gaussian reward of the cross-track agent: course error, cross-track error, rudder command (all normalized)."""
+    k = GAUSSIAN_WIDTH
+    w1, w2, w3 = CT_WEIGHTS
+    chi, e = obs[CT_CHI_ERR], obs[CT_E]
+    return (
+        w1 * (1.0 - math.exp(-k * chi * chi))
+        + w2 * (1.0 - math.exp(-k * e * e))
+        + w3 * (1.0 - math.exp(-k * rudder * rudder))
+    )
+
+
+def vertical_track(obs: Sequence[float], elevator: float) -> float:
+    """Quadratic reward of the vertical-track agent: elevation error, vertical-track error, elevator command."""
+    w1, w2, w3 = VT_WEIGHTS
+    ups, h = obs[CT_UPSILON_ERR], obs[CT_H]
+    return w1 * ups * ups + w2 * h * h + w3 * elevator * elevator

@@ -1,0 +1,69 @@
+"""The FMPy driver: names from the model description, reset without a new instance, errors with context, and the
+FMU's Euler step against the golden trajectory of the authors' model."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from auv_fmu_gym.fmu import FmuError, FmuInstance
+from auv_fmu_gym.reference_model import LauvEuler
+
+GOLDEN = Path(__file__).resolve().parents[3] / "shared" / "spec" / "golden"
+
+
+def test_observation_names_in_index_order(model):
+    assert model.names("obs_e2e") == [f"obs_e2e[{i}]" for i in range(1, 12)]
+    assert model.names("obs_ct") == [f"obs_ct[{i}]" for i in range(1, 17)]
+    assert model.enum_value("current.model", "constant") != model.enum_value("current.model", "input_only")
+
+
+def test_reset_reuses_the_instance_and_recovers_from_a_bad_path(model):
+    inst = FmuInstance(model, ["n"], ["x", "e"], ["path_complete"])
+    inst.reset({"waypoints": "", "path_seed": 1})
+    handle = inst._c
+    first = inst.get(["path"])[0]
+    with pytest.raises(FmuError, match="fmi2ExitInitializationMode"):
+        inst.reset({"waypoints": "0,0,0; 0,0,0"})
+    inst.reset({"waypoints": "", "path_seed": 1})
+    assert inst._c == handle
+    assert inst.get(["path"])[0] == first
+    inst.close()
+
+
+def test_fmu_euler_matches_the_golden_fin_lag_trajectory(model):
+    golden = json.loads((GOLDEN / "fin_lag_trajectory.json").read_text())
+    state = ["x", "y", "z", "phi", "theta", "psi", "u_r", "v_r", "w_r", "p", "q", "r"]
+    inst = FmuInstance(model, ["n", "delta_r", "delta_s"], state, [])
+    inst.reset(
+        {
+            "integrator": "euler",
+            "internal_step": 0.1,
+            "autopilot.surge": False,
+            "autopilot.rudder": False,
+            "autopilot.elevator": False,
+            "start.u_r": 1.0,
+            "start.align_to_path": False,
+        }
+    )
+    reference = LauvEuler()
+    reference.state[6] = 1.0
+    for step in golden["steps"]:
+        n, rudder, elevator = step["command"]
+        inst.inputs[:] = (n, rudder * math.pi / 6, elevator * math.pi / 6)
+        inst.step(0.1)
+        np.testing.assert_allclose(inst.outputs, step["state"], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(reference.step(n, rudder, elevator), step["state"], rtol=0, atol=1e-12)
+    inst.close()
+
+
+def test_reference_model_reproduces_golden_dynamics():
+    from auv_fmu_gym import reference_model as rm
+
+    golden = json.loads((GOLDEN / "dynamics.json").read_text())
+    np.testing.assert_allclose(np.linalg.inv(rm.mass_matrix()), golden["M_inv"], atol=1e-12)
+    for case in golden["cases"]:
+        f = rm.state_dot(np.array(case["state"]), np.array(case["tau_in"]), np.array(case["nu_c"]))
+        np.testing.assert_allclose(f, case["state_dot"], rtol=0, atol=1e-12)

@@ -1,0 +1,186 @@
+"""A short PPO run through the CLI, the export round trip (numpy == SB3 predict), evaluation and the CLI's errors."""
+
+import json
+
+import numpy as np
+import pytest
+from stable_baselines3.common.vec_env import VecNormalize
+
+from auv_fmu_gym.cli import main
+from auv_fmu_gym.export import NumpyPolicy, export_policy
+from auv_fmu_gym.train import build_model, load_run, make_vec_env
+
+TINY = """
+version = 1
+[tiny]
+description = "smoke test"
+n_envs = 2
+eval_freq = 256
+eval_episodes = 1
+[tiny.timesteps]
+PathFollowing = 512
+CrossTrack = 512
+VerticalTrack = 512
+[tiny.ppo]
+learning_rate = 3e-4
+n_steps = 128
+batch_size = 64
+n_epochs = 2
+gamma = 0.99
+[tiny.policy]
+pi = [16, 16]
+vf = [16, 16]
+activation = "tanh"
+log_std_init = -0.5
+[tiny.normalize]
+obs = true
+reward = true
+[tiny.env]
+path = "random"
+current = "training"
+n_waypoints = 3
+max_steps = 200
+"""
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory, fmu_path):
+    """A short PPO run of the cross-track agent through `auv-fmu-gym train`."""
+    folder = tmp_path_factory.mktemp("run")
+    config = folder / "tiny.toml"
+    config.write_text(TINY)
+    code = main(
+        [
+            "--fmu",
+            fmu_path,
+            "train",
+            "ct",
+            "--preset",
+            "tiny",
+            "--config",
+            str(config),
+            "--out",
+            str(folder / "ct"),
+            "--no-progress",
+        ]
+    )
+    assert code == 0
+    return folder / "ct"
+
+
+def test_train_writes_models_logs_and_statistics(trained):
+    for name in (
+        "best_model.zip",
+        "best_vecnormalize.pkl",
+        "final_model.zip",
+        "final_vecnormalize.pkl",
+        "monitor.csv",
+        "progress.csv",
+        "evaluations.npz",
+        "run.json",
+    ):
+        assert (trained / name).is_file(), name
+    assert list(trained.glob("events.out.tfevents.*"))
+    run = json.loads((trained / "run.json").read_text())
+    assert run["timesteps"] >= 512 and run["agent"] == "CrossTrack" and run["fps"] > 0
+
+
+def _random_observations(n, dim, rng):
+    # in the observation box, plus some outside it to exercise the normalization's clipping
+    return np.concatenate([rng.uniform(-1, 1, (n, dim)), rng.normal(0, 5, (n // 4, dim))]).astype(np.float32)
+
+
+def test_export_round_trip_matches_sb3_predict(trained, tmp_path, fmu_path, model):
+    out = tmp_path / "ct.json"
+    assert main(["--fmu", fmu_path, "export", str(trained), str(out)]) == 0
+    policy = NumpyPolicy.load(out)
+    document = json.loads(out.read_text())
+    assert document["observation"]["variables"] == model.names("obs_ct")
+    assert document["action"]["variables"] == ["delta_r"]
+    assert document["observation"]["normalization"] is not None
+    sb3, vec_normalize = load_run(trained, "best")
+    obs = _random_observations(2000, 16, np.random.default_rng(0))
+    expected, _ = sb3.predict(vec_normalize.normalize_obs(obs), deterministic=True)
+    np.testing.assert_allclose(policy.action(obs), expected, rtol=0, atol=1e-6)
+    assert np.abs(expected).max() > 0  # not a degenerate all-zero policy
+
+
+def test_export_round_trip_end_to_end_without_normalization(fmu_path, model):
+    preset = {
+        "ppo": {"n_steps": 32, "batch_size": 32, "n_epochs": 1},
+        "policy": {"pi": [64, 64], "vf": [64, 64], "activation": "tanh", "log_std_init": 0.0},
+    }
+    venv = make_vec_env("PathFollowing", 1, 0, {"fmu": fmu_path, "max_steps": 100})
+    sb3 = build_model("PathFollowing", preset, venv, 0)
+    sb3.learn(64)
+    policy = NumpyPolicy(export_policy(sb3, "PathFollowing", model.description))
+    obs = _random_observations(2000, 11, np.random.default_rng(1))
+    expected, _ = sb3.predict(obs, deterministic=True)
+    got = policy.action(obs)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6)
+    assert got[:, 0].min() >= 0.0 and got[:, 1:].min() >= -1.0 and got.max() <= 1.0
+    assert policy.inputs(obs[:1])[0, 1] == pytest.approx(got[0, 1] * np.pi / 6)
+    venv.close()
+
+
+def test_vec_normalize_of_export_is_float64_with_clip(trained):
+    _, vec_normalize = load_run(trained, "best")
+    assert isinstance(vec_normalize, VecNormalize)
+    assert vec_normalize.clip_obs == 10.0 and vec_normalize.epsilon == 1e-8
+
+
+def test_eval_and_plot_through_the_cli(trained, tmp_path, fmu_path):
+    table = tmp_path / "eval.json"
+    code = main(
+        [
+            "--fmu",
+            fmu_path,
+            "eval",
+            "--pid",
+            "--ct",
+            str(trained),
+            "--conditions",
+            "calm",
+            "--json",
+            str(table),
+            "--markdown",
+            str(tmp_path / "eval.md"),
+        ]
+    )
+    assert code == 0
+    rows = json.loads(table.read_text())["results"]
+    assert [r["controller"] for r in rows] == ["PID", "CT agent + PI surge"]
+    pid = rows[0]
+    assert pid["complete"] and pid["rms_e"] < 1.0 and pid["rms_h"] < 1.0
+    assert "| PID | calm |" in (tmp_path / "eval.md").read_text()
+    code = main(
+        [
+            "--fmu",
+            fmu_path,
+            "plot",
+            "--pid",
+            "--conditions",
+            "calm",
+            "--run",
+            str(trained),
+            "--out",
+            str(tmp_path / "fig"),
+        ]
+    )
+    assert code == 0
+    names = sorted(p.name for p in (tmp_path / "fig").glob("*.png"))
+    assert names == ["calm_3d.png", "calm_controls.png", "calm_errors.png", "calm_velocities.png", "ct_reward.png"]
+
+
+def test_cli_errors_are_one_line_and_nonzero(capsys, fmu_path, tmp_path):
+    assert main(["--fmu", fmu_path, "train", "ct", "--preset", "nope"]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("auv-fmu-gym train: error:") and "no preset 'nope'" in err and "\n" not in err
+    assert main(["--fmu", fmu_path, "eval"]) == 1
+    assert "nothing to run" in capsys.readouterr().err
+    assert main(["--fmu", str(tmp_path / "missing.fmu"), "eval", "--pid"]) == 1
+    assert "FMU not found" in capsys.readouterr().err
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"format": "something else"}')
+    assert main(["--fmu", fmu_path, "eval", "--ct", str(bad)]) == 1
+    assert "not an auv-fmu-policy file" in capsys.readouterr().err
