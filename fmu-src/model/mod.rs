@@ -1,0 +1,20 @@
+//! The vehicle, guidance, current and autopilots: plain Rust that knows nothing of FMI.
+
+pub mod actuators;
+pub mod autopilot;
+pub mod coriolis;
+pub mod current;
+pub mod damping;
+pub mod dynamics;
+pub mod gnc;
+pub mod guidance;
+pub mod integrator;
+pub mod lauv;
+pub mod mass;
+pub mod observation;
+pub mod path;
+pub mod restoring;
+pub mod simulator;
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,336 @@
+//! The whole model of one FMU instance in plain Rust: vehicle, integrator, guidance, current and autopilots on
+//! their 0.1 s clock. The FMI layer only moves numbers in and out of it.
+
+use super::actuators::Commands;
+use super::autopilot::{AutopilotSettings, Autopilots, TICK};
+use super::current::{Current, CurrentConfig};
+use super::dynamics::{ground_velocity, Lauv, State};
+use super::guidance::Guidance;
+use super::integrator::{partition, Integrator, Plant};
+use super::observation::{ObservationInputs, Observations};
+use super::path::{Path, PathError};
+use nalgebra::{Vector2, Vector3};
+use std::fmt;
+
+/// Where the path comes from.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum PathSource {
+    /// `"x,y,z; x,y,z; ..."`.
+    Waypoints(String),
+    /// The seeded training generator.
+    Random { seed: u64, n_waypoints: usize },
+}
+
+/// Everything fixed for a run.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Config {
+    pub integrator: Integrator,
+    pub internal_step: f64,
+    pub path: PathSource,
+    /// Initial `[x, y, z, phi, theta, psi, u_r, v_r, w_r, p, q, r]`.
+    pub start: [f64; 12],
+    /// Replace the initial theta and psi by the first segment's elevation and azimuth.
+    pub align_to_path: bool,
+    pub fin_time_constant: f64,
+    pub current: CurrentConfig,
+    pub stop_at_path_end: bool,
+    pub tunables: Tunables,
+}
+
+/// What may change between steps.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Tunables {
+    pub lookahead: f64,
+    pub autopilot: AutopilotSettings,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            integrator: Integrator::Rk4,
+            internal_step: 0.01,
+            path: PathSource::Waypoints(super::path::TEST_PATH.into()),
+            start: [0.0; 12],
+            align_to_path: true,
+            fin_time_constant: 0.2,
+            current: CurrentConfig::default(),
+            stop_at_path_end: false,
+            tunables: Tunables {
+                lookahead: 3.0,
+                autopilot: AutopilotSettings::default(),
+            },
+        }
+    }
+}
+
+/// Why a configuration cannot run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConfigError(pub String);
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl From<PathError> for ConfigError {
+    fn from(e: PathError) -> Self {
+        ConfigError(format!("waypoints: {e}"))
+    }
+}
+
+impl Config {
+    fn validate(&self) -> Result<(), ConfigError> {
+        let positive = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(ConfigError(format!("{name} must be positive and finite, got {v}")))
+            }
+        };
+        positive("internal_step", self.internal_step)?;
+        positive("lookahead", self.tunables.lookahead)?;
+        if !(self.fin_time_constant.is_finite() && self.fin_time_constant >= 0.0) {
+            return Err(ConfigError(format!(
+                "fin_time_constant must be >= 0, got {}",
+                self.fin_time_constant
+            )));
+        }
+        if let Some(i) = self.start.iter().position(|v| !v.is_finite()) {
+            return Err(ConfigError(format!("start state component {} is not finite", i + 1)));
+        }
+        let c = &self.current;
+        if !(c.v_min <= c.v_max) {
+            return Err(ConfigError(format!(
+                "current.V_min ({}) must not exceed current.V_max ({})",
+                c.v_min, c.v_max
+            )));
+        }
+        if let PathSource::Random { n_waypoints, .. } = self.path {
+            if n_waypoints < 2 {
+                return Err(ConfigError(format!(
+                    "n_waypoints must be at least 2, got {n_waypoints}"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The path this configuration flies.
+    pub fn build_path(&self) -> Result<Path, ConfigError> {
+        Ok(match &self.path {
+            PathSource::Waypoints(text) => Path::parse(text)?,
+            PathSource::Random { seed, n_waypoints } => Path::random(*seed, *n_waypoints),
+        })
+    }
+}
+
+/// Inputs held over a communication step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    pub commands: Commands,
+    pub current: Vector3<f64>,
+}
+
+/// How a step ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepEnd {
+    /// The whole communication step was taken.
+    Complete,
+    /// `stop_at_path_end`: the path completed at this time, inside the step.
+    PathEnd { time: f64 },
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Simulator {
+    #[serde(skip)]
+    lauv: Lauv,
+    config: Config,
+    path: Path,
+    plant: Plant,
+    time: f64,
+    start_time: f64,
+    /// Controller ticks taken; tick k is due at `start_time + k TICK`.
+    ticks: u64,
+    autopilots: Autopilots,
+    current: Current,
+    applied: Commands,
+    current_total: Vector3<f64>,
+    guidance: Guidance,
+    path_complete: bool,
+}
+
+impl Simulator {
+    pub fn new(config: Config, start_time: f64, inputs: &Inputs) -> Result<Simulator, ConfigError> {
+        config.validate()?;
+        let path = config.build_path()?;
+        let mut x = State::from_column_slice(&config.start);
+        if config.align_to_path {
+            x[4] = path.elevation(0);
+            x[5] = path.azimuth(0);
+        }
+        let mut sim = Simulator {
+            lauv: Lauv::default(),
+            current: Current::new(config.current),
+            config,
+            path,
+            plant: Plant {
+                x,
+                fins: Vector2::zeros(),
+            },
+            time: start_time,
+            start_time,
+            ticks: 0,
+            autopilots: Autopilots::default(),
+            applied: Commands::default(),
+            current_total: Vector3::zeros(),
+            guidance: Guidance::default(),
+            path_complete: false,
+        };
+        sim.refresh(inputs);
+        sim.update_guidance();
+        Ok(sim)
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn set_tunables(&mut self, tunables: Tunables) {
+        self.config.tunables = tunables;
+    }
+
+    fn tick_time(&self, k: u64) -> f64 {
+        self.start_time + k as f64 * TICK
+    }
+
+    /// The commands and current in effect from now on.
+    fn refresh(&mut self, inputs: &Inputs) {
+        self.applied = self
+            .autopilots
+            .select(&self.config.tunables.autopilot, &inputs.commands);
+        self.current_total = inputs.current + self.current.velocity();
+    }
+
+    fn update_guidance(&mut self) {
+        let x = &self.plant.x;
+        let p = Vector3::new(x[0], x[1], x[2]);
+        let p_dot = ground_velocity(x, &self.current_total);
+        self.guidance = Guidance::evaluate(
+            &self.path,
+            &p,
+            x[4],
+            x[5],
+            &p_dot,
+            self.config.tunables.lookahead,
+        );
+        if !self.path_complete && self.guidance.at_end(&self.path, &p) {
+            self.path_complete = true;
+        }
+    }
+
+    fn tick(&mut self, inputs: &Inputs) {
+        let settings = self.config.tunables.autopilot;
+        self.autopilots
+            .tick(&settings, self.plant.x[6], &self.guidance);
+        if self.ticks > 0 {
+            self.current.tick(TICK);
+        }
+        self.ticks += 1;
+        self.refresh(inputs);
+    }
+
+    /// One internal step; true when it completed the path and the run is to stop there.
+    fn internal_step(&mut self, h: f64) -> bool {
+        let was_complete = self.path_complete;
+        self.plant.step(
+            &self.lauv,
+            self.config.integrator,
+            &self.applied,
+            &self.current_total,
+            h,
+            self.config.fin_time_constant,
+        );
+        self.update_guidance();
+        self.config.stop_at_path_end && self.path_complete && !was_complete
+    }
+
+    /// Advances by the communication step `h` (> 0) with inputs held. Internal steps restart at every
+    /// controller tick, so the result does not depend on how a master cuts its steps at the ticks.
+    pub fn step(&mut self, h: f64, inputs: &Inputs) -> StepEnd {
+        let t_end = self.time + h;
+        let tol = 1e-9 * t_end.abs().max(1.0);
+        self.refresh(inputs);
+        loop {
+            if self.tick_time(self.ticks) <= self.time + tol {
+                self.tick(inputs);
+            }
+            let next_tick = self.tick_time(self.ticks);
+            let segment_end = if next_tick < t_end - tol {
+                next_tick
+            } else {
+                t_end
+            };
+            let start = self.time;
+            let cut = partition(segment_end - start, self.config.internal_step);
+            for i in 0..cut.count {
+                let stop = self.internal_step(cut.step);
+                self.time = start + (i + 1) as f64 * cut.step;
+                if stop {
+                    return StepEnd::PathEnd { time: self.time };
+                }
+            }
+            if cut.partial > 0.0 && self.internal_step(cut.partial) {
+                self.time = segment_end;
+                return StepEnd::PathEnd { time: self.time };
+            }
+            self.time = segment_end;
+            if segment_end == t_end {
+                return StepEnd::Complete;
+            }
+        }
+    }
+
+    pub fn outputs(&self) -> Outputs {
+        let x = self.plant.x;
+        let observations = Observations::new(&ObservationInputs {
+            x: &x,
+            guidance: &self.guidance,
+            u_d: self.config.tunables.autopilot.u_d,
+            n: self.applied.n,
+            rudder: self.plant.fins[0],
+            elevator: self.plant.fins[1],
+        });
+        Outputs {
+            state: x.into(),
+            rudder: self.plant.fins[0],
+            elevator: self.plant.fins[1],
+            applied: self.applied,
+            current_total: self.current_total.into(),
+            guidance: self.guidance,
+            path_complete: self.path_complete,
+            observations,
+        }
+    }
+}
+
+/// Every output of the model at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outputs {
+    pub state: [f64; 12],
+    pub rudder: f64,
+    pub elevator: f64,
+    pub applied: Commands,
+    pub current_total: [f64; 3],
+    pub guidance: Guidance,
+    pub path_complete: bool,
+    pub observations: Observations,
+}
