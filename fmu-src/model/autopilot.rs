@@ -134,7 +134,11 @@ impl Autopilots {
     /// The commands in effect: the autopilot's for the actuators it drives, the inputs for the others.
     pub fn select(&self, settings: &AutopilotSettings, inputs: &Commands) -> Commands {
         Commands {
-            n: if settings.surge { self.output.n } else { inputs.n },
+            n: if settings.surge {
+                self.output.n
+            } else {
+                inputs.n
+            },
             rudder: if settings.rudder {
                 self.output.rudder
             } else {
@@ -205,10 +209,7 @@ mod tests {
         ap.tick(&s, 1.0, &g);
         assert!(ap.output.rudder < 0.0 && ap.output.elevator < 0.0 && ap.output.n > 0.0);
         // Switched off: the inputs pass through, clamped.
-        let off = AutopilotSettings {
-            rudder: false,
-            ..s
-        };
+        let off = AutopilotSettings { rudder: false, ..s };
         let c = ap.select(
             &off,
             &Commands {

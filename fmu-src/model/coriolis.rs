@@ -5,7 +5,12 @@ use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 /// Rigid-body Coriolis matrix at the CO:
 /// `C_RB = [[m S(w), -m S(w) S(r_G)], [m S(r_G) S(w), -S(I_b w)]]`, `w = (p, q, r)`.
-pub fn rigid_body(m: f64, r_g: &Vector3<f64>, i_b: &Matrix3<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
+pub fn rigid_body(
+    m: f64,
+    r_g: &Vector3<f64>,
+    i_b: &Matrix3<f64>,
+    nu: &Vector6<f64>,
+) -> Matrix6<f64> {
     let w = nu.fixed_rows::<3>(3).into_owned();
     let sw = smtrx(&w);
     let sr = smtrx(r_g);
@@ -13,7 +18,8 @@ pub fn rigid_body(m: f64, r_g: &Vector3<f64>, i_b: &Matrix3<f64>, nu: &Vector6<f
     c.fixed_view_mut::<3, 3>(0, 0).copy_from(&(sw * m));
     c.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-(sw * sr) * m));
     c.fixed_view_mut::<3, 3>(3, 0).copy_from(&(sr * sw * m));
-    c.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-smtrx(&(i_b * w))));
+    c.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&(-smtrx(&(i_b * w))));
     c
 }
 

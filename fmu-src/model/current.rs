@@ -55,7 +55,11 @@ pub struct Current {
 
 /// Unit NED direction `[c(alpha)c(beta), s(beta), s(alpha)c(beta)]`.
 pub fn direction(alpha: f64, beta: f64) -> Vector3<f64> {
-    Vector3::new(alpha.cos() * beta.cos(), beta.sin(), alpha.sin() * beta.cos())
+    Vector3::new(
+        alpha.cos() * beta.cos(),
+        beta.sin(),
+        alpha.sin() * beta.cos(),
+    )
 }
 
 impl Current {
@@ -126,9 +130,15 @@ mod tests {
             ..CurrentConfig::default()
         });
         let v = c.velocity();
-        assert!((v - Vector3::new(0.459279, 0.375, 0.459279)).norm() < 1e-6, "{v}");
+        assert!(
+            (v - Vector3::new(0.459279, 0.375, 0.459279)).norm() < 1e-6,
+            "{v}"
+        );
         assert!((v.norm() - 0.75).abs() < 1e-12);
-        assert_eq!(Current::new(CurrentConfig::default()).velocity(), Vector3::zeros());
+        assert_eq!(
+            Current::new(CurrentConfig::default()).velocity(),
+            Vector3::zeros()
+        );
     }
 
     #[test]

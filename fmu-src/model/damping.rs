@@ -31,7 +31,9 @@ const QUADRATIC_SCALE: [usize; 10] = [0, 1, 5, 2, 4, 3, 2, 4, 1, 5];
 
 impl Damping {
     pub fn new(p: &LauvParams) -> Self {
-        let lin = [p.x_u, p.y_v, p.y_r, p.z_w, p.z_q, p.k_p, p.m_w, p.m_q, p.n_v, p.n_r];
+        let lin = [
+            p.x_u, p.y_v, p.y_r, p.z_w, p.z_q, p.k_p, p.m_w, p.m_q, p.n_v, p.n_r,
+        ];
         let mut linear = Matrix6::zeros();
         for (k, &(i, j)) in PATTERN.iter().enumerate() {
             linear[(i, j)] = -lin[k];

@@ -35,7 +35,9 @@ impl Lauv {
     pub fn new(params: LauvParams) -> Self {
         let m = mass::rigid_body(&params) + mass::added(&params);
         Lauv {
-            m_inv: m.try_inverse().expect("the mass matrix is positive definite"),
+            m_inv: m
+                .try_inverse()
+                .expect("the mass matrix is positive definite"),
             r_g: Vector3::new(0.0, 0.0, params.z_g),
             i_b: mass::inertia_at_co(&params),
             added: params.added_mass(),

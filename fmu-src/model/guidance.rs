@@ -83,17 +83,29 @@ mod tests {
     fn errors_have_the_serret_frenet_signs() {
         let north = Path::parse("0,0,0; 100,0,0").unwrap();
         // East of a northbound path: positive cross-track error; the LOS steers back west (chi_d < 0).
-        let g = eval(&north, Vector3::new(10.0, 2.0, 0.0), Vector3::new(1.0, 0.0, 0.0));
+        let g = eval(
+            &north,
+            Vector3::new(10.0, 2.0, 0.0),
+            Vector3::new(1.0, 0.0, 0.0),
+        );
         assert!((g.e - 2.0).abs() < 1e-12 && g.h.abs() < 1e-12);
         assert!((g.chi_d - (-2.0f64).atan2(3.0)).abs() < 1e-12);
         assert!((g.s - 10.0).abs() < 1e-12);
         // Below the path (z > 0): positive vertical error; the LOS climbs (upsilon_d > 0).
-        let g = eval(&north, Vector3::new(10.0, 0.0, 4.0), Vector3::new(1.0, 0.0, 0.0));
+        let g = eval(
+            &north,
+            Vector3::new(10.0, 0.0, 4.0),
+            Vector3::new(1.0, 0.0, 0.0),
+        );
         assert!((g.h - 4.0).abs() < 1e-12 && g.upsilon_d > 0.0);
         assert!((g.upsilon_d - 4.0f64.atan2(3.0)).abs() < 1e-12);
         // A path heading east: a vehicle north of it is to its left, negative e.
         let east = Path::parse("0,0,0; 0,100,0").unwrap();
-        let g = eval(&east, Vector3::new(3.0, 10.0, 0.0), Vector3::new(0.0, 1.0, 0.0));
+        let g = eval(
+            &east,
+            Vector3::new(3.0, 10.0, 0.0),
+            Vector3::new(0.0, 1.0, 0.0),
+        );
         assert!((g.e + 3.0).abs() < 1e-12);
         assert!((g.chi - FRAC_PI_2).abs() < 1e-12);
     }
@@ -102,7 +114,11 @@ mod tests {
     fn climbing_path_gives_positive_elevation() {
         let up = Path::parse("0,0,0; 10,0,-10").unwrap();
         assert!((up.elevation(0) - std::f64::consts::FRAC_PI_4).abs() < 1e-12);
-        let g = eval(&up, Vector3::new(5.0, 0.0, -5.0), Vector3::new(1.0, 0.0, -1.0));
+        let g = eval(
+            &up,
+            Vector3::new(5.0, 0.0, -5.0),
+            Vector3::new(1.0, 0.0, -1.0),
+        );
         assert!(g.e.abs() < 1e-12 && g.h.abs() < 1e-12);
         assert!((g.upsilon - std::f64::consts::FRAC_PI_4).abs() < 1e-12);
     }
@@ -113,7 +129,14 @@ mod tests {
         let g = Guidance::evaluate(&p, &Vector3::zeros(), 0.2, -0.7, &Vector3::zeros(), 3.0);
         assert_eq!((g.chi, g.upsilon), (-0.7, 0.2));
         // Moving straight down: course from psi, elevation from the velocity.
-        let g = Guidance::evaluate(&p, &Vector3::zeros(), 0.2, -0.7, &Vector3::new(0.0, 0.0, 1.0), 3.0);
+        let g = Guidance::evaluate(
+            &p,
+            &Vector3::zeros(),
+            0.2,
+            -0.7,
+            &Vector3::new(0.0, 0.0, 1.0),
+            3.0,
+        );
         assert_eq!(g.chi, -0.7);
         assert!((g.upsilon + FRAC_PI_2).abs() < 1e-12);
     }

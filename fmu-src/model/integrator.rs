@@ -40,7 +40,14 @@ impl Plant {
         }
     }
 
-    fn euler(&mut self, lauv: &Lauv, cmd: &Commands, current_ned: &Vector3<f64>, h: f64, t_fin: f64) {
+    fn euler(
+        &mut self,
+        lauv: &Lauv,
+        cmd: &Commands,
+        current_ned: &Vector3<f64>,
+        h: f64,
+        t_fin: f64,
+    ) {
         self.fins[0] = filter_fin(self.fins[0], cmd.rudder, h, t_fin);
         self.fins[1] = filter_fin(self.fins[1], cmd.elevator, h, t_fin);
         let nu_c = current_in_body(&self.x, current_ned);

@@ -121,7 +121,14 @@ impl LauvParams {
         let kp = e.powi(4) * (beta0 - alpha0)
             / ((2.0 - e * e) * (2.0 * e * e - (2.0 - e * e) * (beta0 - alpha0)));
         let iy = self.inertia()[1];
-        [-self.m * k1, -self.m * k2, -self.m * k2, 0.0, -kp * iy, -kp * iy]
+        [
+            -self.m * k1,
+            -self.m * k2,
+            -self.m * k2,
+            0.0,
+            -kp * iy,
+            -kp * iy,
+        ]
     }
 
     /// Body lift `(Y_uvb, Z_uwb, M_uwb, N_uvb)`.

@@ -50,8 +50,15 @@ mod tests {
         let m_inv = (m_rb + added(&p)).try_inverse().unwrap();
         let expected = [0.052600, 0.029952, 0.029280, 24.183021, 0.547041, 0.547070];
         for (i, want) in expected.iter().enumerate() {
-            assert!((m_inv[(i, i)] - want).abs() < 1e-6, "M^-1[{i},{i}] = {}", m_inv[(i, i)]);
+            assert!(
+                (m_inv[(i, i)] - want).abs() < 1e-6,
+                "M^-1[{i},{i}] = {}",
+                m_inv[(i, i)]
+            );
         }
-        assert!((m_rb - m_rb.transpose()).norm() < 1e-15, "M_RB is symmetric");
+        assert!(
+            (m_rb - m_rb.transpose()).norm() < 1e-15,
+            "M_RB is symmetric"
+        );
     }
 }

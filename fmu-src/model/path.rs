@@ -9,8 +9,10 @@ use std::fmt;
 /// The authors' test path, 157.85 m.
 pub const TEST_PATH: &str = "0,0,0; 50,15,5; 80,5,-5; 120,10,0; 150,0,0";
 
-/// Straight segments between waypoints, with their lengths and angles precomputed.
+/// Straight segments between waypoints, with their lengths and angles precomputed. It is saved as its
+/// waypoints alone and rebuilt (and so checked) on loading.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "Vec<Vector3<f64>>", into = "Vec<Vector3<f64>>")]
 pub struct Path {
     waypoints: Vec<Vector3<f64>>,
     lengths: Vec<f64>,
@@ -28,6 +30,20 @@ pub struct PathError(pub String);
 impl fmt::Display for PathError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.0)
+    }
+}
+
+impl TryFrom<Vec<Vector3<f64>>> for Path {
+    type Error = PathError;
+
+    fn try_from(waypoints: Vec<Vector3<f64>>) -> Result<Self, Self::Error> {
+        Path::new(waypoints)
+    }
+}
+
+impl From<Path> for Vec<Vector3<f64>> {
+    fn from(path: Path) -> Self {
+        path.waypoints
     }
 }
 
@@ -50,7 +66,10 @@ impl Path {
                 waypoints.len()
             )));
         }
-        if let Some(i) = waypoints.iter().position(|w| !w.iter().all(|c| c.is_finite())) {
+        if let Some(i) = waypoints
+            .iter()
+            .position(|w| !w.iter().all(|c| c.is_finite()))
+        {
             return Err(PathError(format!("waypoint {} is not finite", i + 1)));
         }
         let mut path = Path {
@@ -107,11 +126,7 @@ impl Path {
             let mut p = [0.0; 3];
             for (k, c) in coords.iter().enumerate() {
                 p[k] = c.parse::<f64>().map_err(|_| {
-                    PathError(format!(
-                        "waypoint {}: {:?} is not a number",
-                        i + 1,
-                        c
-                    ))
+                    PathError(format!("waypoint {}: {:?} is not a number", i + 1, c))
                 })?;
             }
             points.push(Vector3::new(p[0], p[1], p[2]));
@@ -130,9 +145,8 @@ impl Path {
             let az: f64 = angle.sample(&mut rng);
             let el: f64 = angle.sample(&mut rng);
             let last = *points.last().expect("not empty");
-            points.push(
-                last + Vector3::new(az.cos() * el.cos(), az.sin() * el.cos(), -el.sin()) * d,
-            );
+            points
+                .push(last + Vector3::new(az.cos() * el.cos(), az.sin() * el.cos(), -el.sin()) * d);
         }
         Path::new(points).expect("generated segments are 50 m or longer")
     }
@@ -214,7 +228,10 @@ mod tests {
             ("0,0,0", "at least 2 waypoints"),
             ("0,0,0; 1,2", "waypoint 2 (\"1,2\") has 2 coordinates"),
             ("0,0,0; 1,x,3", "waypoint 2: \"x\" is not a number"),
-            ("0,0,0; 0,0,0", "segment 1 (waypoints 1 and 2) has zero length"),
+            (
+                "0,0,0; 0,0,0",
+                "segment 1 (waypoints 1 and 2) has zero length",
+            ),
             ("0,0,0; nan,1,1", "waypoint 2 is not finite"),
             ("0,0,0;; 1,1,1", "waypoint 2 is empty"),
             ("0,0,0; 1e300,0,0", "segment 1 is too long"),

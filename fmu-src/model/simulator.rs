@@ -85,7 +85,9 @@ impl Config {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(ConfigError(format!("{name} must be positive and finite, got {v}")))
+                Err(ConfigError(format!(
+                    "{name} must be positive and finite, got {v}"
+                )))
             }
         };
         positive("internal_step", self.internal_step)?;
@@ -97,7 +99,10 @@ impl Config {
             )));
         }
         if let Some(i) = self.start.iter().position(|v| !v.is_finite()) {
-            return Err(ConfigError(format!("start state component {} is not finite", i + 1)));
+            return Err(ConfigError(format!(
+                "start state component {} is not finite",
+                i + 1
+            )));
         }
         let c = &self.current;
         if !(c.v_min <= c.v_max) {

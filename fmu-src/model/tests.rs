@@ -25,7 +25,11 @@ fn vec_of(v: &Value) -> Vec<f64> {
 fn assert_close(got: &[f64], want: &[f64], tol: f64, what: &str) {
     assert_eq!(got.len(), want.len(), "{what}: length");
     for (i, (g, w)) in got.iter().zip(want).enumerate() {
-        assert!((g - w).abs() <= tol, "{what}[{i}]: got {g}, want {w} (diff {:e})", g - w);
+        assert!(
+            (g - w).abs() <= tol,
+            "{what}[{i}]: got {g}, want {w} (diff {:e})",
+            g - w
+        );
     }
 }
 
@@ -40,7 +44,12 @@ fn golden_state_derivatives_and_euler_steps() {
         let tau = Vector3::from_column_slice(&vec_of(&case["tau_in"]));
         let nu_c = Vector6::from_column_slice(&vec_of(&case["nu_c"]));
         let dx = lauv.derivative(&x, &tau, &nu_c);
-        assert_close(dx.as_slice(), &vec_of(&case["state_dot"]), 1e-9, &format!("case {k} state_dot"));
+        assert_close(
+            dx.as_slice(),
+            &vec_of(&case["state_dot"]),
+            1e-9,
+            &format!("case {k} state_dot"),
+        );
 
         // The same step through the Euler integrator: thrust as a command, fins with no lag, and the
         // body-frame current given as the NED current that maps onto it.
@@ -55,7 +64,12 @@ fn golden_state_derivatives_and_euler_steps() {
             elevator: tau[2],
         };
         plant.step(&lauv, Integrator::Euler, &cmd, &v_ned, 0.1, 0.0);
-        assert_close(plant.x.as_slice(), &vec_of(&case["euler_next"]), 1e-9, &format!("case {k} euler_next"));
+        assert_close(
+            plant.x.as_slice(),
+            &vec_of(&case["euler_next"]),
+            1e-9,
+            &format!("case {k} euler_next"),
+        );
     }
 }
 
@@ -85,20 +99,40 @@ fn fin_lag_command(k: usize) -> Commands {
 #[test]
 fn golden_fin_lag_trajectory_through_the_simulator() {
     let g = golden("fin_lag_trajectory.json");
-    let mut sim = Simulator::new(fin_lag_config(Integrator::Euler, 0.1), 0.0, &Inputs::default()).unwrap();
+    let mut sim = Simulator::new(
+        fin_lag_config(Integrator::Euler, 0.1),
+        0.0,
+        &Inputs::default(),
+    )
+    .unwrap();
     for step in g["steps"].as_array().unwrap() {
         let k = step["step"].as_u64().unwrap() as usize;
         let want_cmd = vec_of(&step["command"]);
         let cmd = fin_lag_command(k);
-        assert_close(&[cmd.n, cmd.rudder / FIN_MAX, cmd.elevator / FIN_MAX], &want_cmd, 1e-12, "command");
+        assert_close(
+            &[cmd.n, cmd.rudder / FIN_MAX, cmd.elevator / FIN_MAX],
+            &want_cmd,
+            1e-12,
+            "command",
+        );
         let inputs = Inputs {
             commands: cmd,
             current: Vector3::zeros(),
         };
         assert_eq!(sim.step(0.1, &inputs), StepEnd::Complete);
         let out = sim.outputs();
-        assert_close(&[out.rudder, out.elevator], &vec_of(&step["fins_rad"]), 1e-9, &format!("step {k} fins"));
-        assert_close(&out.state, &vec_of(&step["state"]), 1e-9, &format!("step {k} state"));
+        assert_close(
+            &[out.rudder, out.elevator],
+            &vec_of(&step["fins_rad"]),
+            1e-9,
+            &format!("step {k} fins"),
+        );
+        assert_close(
+            &out.state,
+            &vec_of(&step["state"]),
+            1e-9,
+            &format!("step {k} state"),
+        );
     }
 }
 
@@ -118,7 +152,13 @@ fn run(integrator: Integrator, h: f64, seconds: f64, cmd: Commands, x0: State) -
 
 #[test]
 fn at_rest_with_no_input_it_rises_slowly() {
-    let p = run(Integrator::Rk4, 0.01, 20.0, Commands::default(), State::zeros());
+    let p = run(
+        Integrator::Rk4,
+        0.01,
+        20.0,
+        Commands::default(),
+        State::zeros(),
+    );
     assert!(p.x[2] < -0.01 && p.x[2] > -1.0, "z after 20 s: {}", p.x[2]);
     assert!(p.x[8] < 0.0 && p.x[8] > -0.1, "w_r: {}", p.x[8]);
     // Heave couples into pitch (M_w w against z_G W sin(theta)), and the pitched net buoyancy
@@ -139,7 +179,16 @@ fn full_thrust_settles_near_1_96_metres_per_second() {
     // About 9 N holds 1.5 m/s.
     let mut x0 = State::zeros();
     x0[6] = 1.5;
-    let p = run(Integrator::Rk4, 0.01, 20.0, Commands { n: 9.0 / 14.0, ..Commands::default() }, x0);
+    let p = run(
+        Integrator::Rk4,
+        0.01,
+        20.0,
+        Commands {
+            n: 9.0 / 14.0,
+            ..Commands::default()
+        },
+        x0,
+    );
     assert!((p.x[6] - 1.5).abs() < 0.01, "u_r = {}", p.x[6]);
 }
 
@@ -153,14 +202,24 @@ fn positive_rudder_turns_to_port_and_positive_elevator_pitches_down() {
         elevator: 0.0,
     };
     let p = run(Integrator::Rk4, 0.01, 2.0, rudder, x0);
-    assert!(p.x[11] < 0.0 && p.x[5] < 0.0, "r = {}, psi = {}", p.x[11], p.x[5]);
+    assert!(
+        p.x[11] < 0.0 && p.x[5] < 0.0,
+        "r = {}, psi = {}",
+        p.x[11],
+        p.x[5]
+    );
     let elevator = Commands {
         n: 9.0 / 14.0,
         rudder: 0.0,
         elevator: 0.2,
     };
     let p = run(Integrator::Rk4, 0.01, 2.0, elevator, x0);
-    assert!(p.x[10] < 0.0 && p.x[4] < 0.0, "q = {}, theta = {}", p.x[10], p.x[4]);
+    assert!(
+        p.x[10] < 0.0 && p.x[4] < 0.0,
+        "q = {}, theta = {}",
+        p.x[10],
+        p.x[4]
+    );
     assert!(p.x[2] > 0.0, "pitching down dives: z = {}", p.x[2]);
 }
 
@@ -179,7 +238,10 @@ fn rk4_converges_at_fourth_order() {
     let err = |h: f64| (run(Integrator::Rk4, h, 5.0, cmd, x0).x - reference.x).norm();
     let (e1, e2, e3) = (err(0.04), err(0.02), err(0.01));
     let (r1, r2) = (e1 / e2, e2 / e3);
-    assert!((12.0..20.0).contains(&r1) && (12.0..20.0).contains(&r2), "error ratios {r1} {r2} ({e1:e} {e2:e} {e3:e})");
+    assert!(
+        (12.0..20.0).contains(&r1) && (12.0..20.0).contains(&r2),
+        "error ratios {r1} {r2} ({e1:e} {e2:e} {e3:e})"
+    );
     // Euler, for contrast, is first order.
     let ee = |h: f64| (run(Integrator::Euler, h, 5.0, cmd, x0).x - reference.x).norm();
     let r = ee(0.02) / ee(0.01);
@@ -217,10 +279,14 @@ fn autopilots_fly_the_test_path() {
         assert!(e < 0.5 && hh < 0.5, "{integrator:?}: RMS e {e}, h {hh}");
         assert!((1000..1150).contains(&n), "{integrator:?}: {n} steps");
     }
-    let test_current = super::current::direction(std::f64::consts::FRAC_PI_4, std::f64::consts::PI / 6.0) * 0.75;
+    let test_current =
+        super::current::direction(std::f64::consts::FRAC_PI_4, std::f64::consts::PI / 6.0) * 0.75;
     let (e, hh, n) = fly_test_path(Integrator::Rk4, 0.01, test_current);
     eprintln!("Rk4 with the test current: RMS e {e:.3} m, RMS h {hh:.3} m, {n} steps");
-    assert!(e < 1.5 && hh < 1.0 && n < 2000, "with current: RMS e {e}, h {hh}, {n} steps");
+    assert!(
+        e < 1.5 && hh < 1.0 && n < 2000,
+        "with current: RMS e {e}, h {hh}, {n} steps"
+    );
 }
 
 #[test]
@@ -241,7 +307,12 @@ fn results_do_not_depend_on_the_masters_step_size() {
     for other in [&b, &c] {
         let (sa, so) = (a.outputs().state, other.outputs().state);
         for i in 0..12 {
-            assert!((sa[i] - so[i]).abs() < 1e-9, "state {i}: {} vs {}", sa[i], so[i]);
+            assert!(
+                (sa[i] - so[i]).abs() < 1e-9,
+                "state {i}: {} vs {}",
+                sa[i],
+                so[i]
+            );
         }
     }
 }

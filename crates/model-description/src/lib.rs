@@ -358,7 +358,9 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
                 seen_root = true;
                 md.fmi_version = attrs.text("fmiVersion");
                 md.model_name = attrs.text("modelName");
-                md.guid = attrs.required("guid", "fmiModelDescription", pos)?.to_owned();
+                md.guid = attrs
+                    .required("guid", "fmiModelDescription", pos)?
+                    .to_owned();
                 md.description = attrs.text("description");
                 md.version = attrs.text("version");
             }
@@ -443,12 +445,13 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
                         message: format!("variable {name}: unknown variability {c:?}"),
                     })?,
                 };
-                let value_reference = attrs.number("valueReference", pos)?.ok_or_else(|| {
-                    ParseError {
-                        position: pos,
-                        message: format!("variable {name} lacks a valueReference"),
-                    }
-                })?;
+                let value_reference =
+                    attrs
+                        .number("valueReference", pos)?
+                        .ok_or_else(|| ParseError {
+                            position: pos,
+                            message: format!("variable {name} lacks a valueReference"),
+                        })?;
                 current_var = Some(ScalarVariable {
                     name,
                     value_reference,
@@ -515,8 +518,8 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
 
 /// Reads and parses a `modelDescription.xml` file.
 pub fn read(path: &std::path::Path) -> Result<ModelDescription, String> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     parse(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
@@ -543,7 +546,11 @@ mod tests {
         let md = parse(SMALL).unwrap();
         assert_eq!(md.guid, "{g}");
         assert_eq!(md.model_identifier(), Some("mid"));
-        assert!(md.co_simulation.as_ref().unwrap().flag("canGetAndSetFMUstate"));
+        assert!(md
+            .co_simulation
+            .as_ref()
+            .unwrap()
+            .flag("canGetAndSetFMUstate"));
         assert_eq!(md.units.len(), 2);
         assert_eq!(md.units[0].base_units.len(), 2);
         assert_eq!(md.simple_types[0].items[1].value, 2);

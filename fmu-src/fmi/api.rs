@@ -1,0 +1,641 @@
+//! The FMI 2.0 C API: thin `extern "C"` adapters over [`Instance`]. Each checks its pointers, checks the call
+//! against the state machine, catches any panic, and turns a refusal into `fmi2Error` with a log line.
+
+#![allow(non_snake_case)]
+#![allow(clippy::missing_safety_doc)]
+
+use super::instance::{allowed, Instance, Outcome};
+use super::logging::{Category, Logger};
+use super::state::{self, SavedState, STATE_TAG};
+use super::types::*;
+use super::variables::{GUID, LOG_CATEGORIES};
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+/// Marks a live instance; cleared when it is freed, so that a stale pointer is refused rather than used.
+const INSTANCE_TAG: u64 = 0x4155_565F_464D_5532;
+
+struct Component {
+    tag: u64,
+    instance: Instance,
+}
+
+/// The instance behind `c`, if `c` is one of ours and alive.
+unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
+    if c.is_null() {
+        return None;
+    }
+    let comp = &mut *(c as *mut Component);
+    (comp.tag == INSTANCE_TAG).then_some(comp)
+}
+
+/// Runs `body` for a checked instance in an allowed state; any refusal or panic becomes `fmi2Error`.
+unsafe fn guarded(
+    c: fmi2Component,
+    function: &str,
+    states: u8,
+    body: impl FnOnce(&mut Instance) -> Outcome,
+) -> fmi2Status {
+    let Some(comp) = component(c) else {
+        return fmi2Status::Error;
+    };
+    let inst = &mut comp.instance;
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        inst.check_state(states)?;
+        body(inst)
+    }));
+    match result {
+        Ok(Ok(status)) => status,
+        Ok(Err(reason)) => {
+            inst.refuse(function, &reason);
+            fmi2Status::Error
+        }
+        Err(_) => {
+            inst.refuse(
+                function,
+                "internal error (a panic was caught); please report it",
+            );
+            fmi2Status::Error
+        }
+    }
+}
+
+/// The `n` elements behind `p`, or a refusal for a NULL array (allowed only when `n` is 0).
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(format!("{what} is NULL"))
+    } else {
+        Ok(std::slice::from_raw_parts(p, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        Err(format!("{what} is NULL"))
+    } else {
+        Ok(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+unsafe fn text(p: fmi2String, what: &str) -> Result<String, String> {
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    CStr::from_ptr(p)
+        .to_str()
+        .map(str::to_owned)
+        .map_err(|_| format!("{what} is not valid UTF-8"))
+}
+
+// ---- inquiry ------------------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+// ---- life cycle ---------------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: std::os::raw::c_int,
+    fmu_guid: fmi2String,
+    _fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        let (callback, environment) = if functions.is_null() {
+            (None, ptr::null_mut())
+        } else {
+            ((*functions).logger, (*functions).component_environment)
+        };
+        let name = if instance_name.is_null() {
+            String::new()
+        } else {
+            CStr::from_ptr(instance_name).to_string_lossy().into_owned()
+        };
+        let logger = Logger::new(callback, environment, &name, logging_on != FMI2_FALSE);
+        let refuse = |reason: String| {
+            logger.log(
+                fmi2Status::Error,
+                Category::Error,
+                &format!("fmi2Instantiate: {reason}"),
+            );
+            ptr::null_mut()
+        };
+        if instance_name.is_null() || name.is_empty() {
+            return refuse("the instance name is NULL or empty".into());
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            return refuse(format!(
+                "this FMU supports co-simulation only (fmi2CoSimulation = {FMI2_CO_SIMULATION}), got fmuType {fmu_type}"
+            ));
+        }
+        match text(fmu_guid, "the GUID") {
+            Ok(g) if g == GUID => {}
+            Ok(g) => return refuse(format!("GUID {g} does not match this FMU's {GUID}")),
+            Err(e) => return refuse(e),
+        }
+        let comp = Box::new(Component {
+            tag: INSTANCE_TAG,
+            instance: Instance::new(&name, logger),
+        });
+        comp.instance.log_event(&format!("instantiated '{name}'"));
+        Box::into_raw(comp) as fmi2Component
+    }));
+    made.unwrap_or(ptr::null_mut())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if let Some(comp) = component(c) {
+        comp.tag = 0;
+        let boxed = Box::from_raw(comp as *mut Component);
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    guarded(c, "fmi2SetDebugLogging", allowed::ANY, |inst| {
+        let on = logging_on != FMI2_FALSE;
+        let names = slice(categories, n_categories, "the categories array")?;
+        if names.is_empty() {
+            inst.logger.set_all(on);
+            return Ok(fmi2Status::OK);
+        }
+        let mut unknown = Vec::new();
+        for p in names {
+            let name = text(*p, "a category name")?;
+            if !inst.logger.set(&name, on) {
+                unknown.push(name);
+            }
+        }
+        if unknown.is_empty() {
+            Ok(fmi2Status::OK)
+        } else {
+            inst.warn(&format!(
+                "fmi2SetDebugLogging: unknown log categories {unknown:?} ignored; the categories are {LOG_CATEGORIES:?}"
+            ));
+            Ok(fmi2Status::Warning)
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2SetupExperiment", allowed::INSTANTIATED, |inst| {
+        inst.setup_experiment(
+            start_time,
+            (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+        )
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    guarded(
+        c,
+        "fmi2EnterInitializationMode",
+        allowed::INSTANTIATED,
+        |inst| inst.enter_initialization_mode(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    guarded(
+        c,
+        "fmi2ExitInitializationMode",
+        allowed::INITIALIZATION,
+        |inst| inst.exit_initialization_mode(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    guarded(c, "fmi2Terminate", allowed::TERMINATE, |inst| {
+        inst.terminate()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    guarded(c, "fmi2Reset", allowed::ANY, |inst| inst.reset())
+}
+
+// ---- values -------------------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2GetReal", allowed::GET, |inst| {
+        let vrs = slice(vr, nvr, "the value reference array")?;
+        let out = slice_mut(value, nvr, "the value array")?;
+        inst.get_real(vrs, out)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    guarded(c, "fmi2GetInteger", allowed::GET, |inst| {
+        let vrs = slice(vr, nvr, "the value reference array")?;
+        let out = slice_mut(value, nvr, "the value array")?;
+        inst.get_integer(vrs, out)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, "fmi2GetBoolean", allowed::GET, |inst| {
+        let vrs = slice(vr, nvr, "the value reference array")?;
+        let out = slice_mut(value, nvr, "the value array")?;
+        let mut values = vec![false; nvr];
+        let status = inst.get_boolean(vrs, &mut values)?;
+        for (o, v) in out.iter_mut().zip(values) {
+            *o = if v { FMI2_TRUE } else { FMI2_FALSE };
+        }
+        Ok(status)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    guarded(c, "fmi2GetString", allowed::GET, |inst| {
+        let vrs = slice(vr, nvr, "the value reference array")?;
+        let out = slice_mut(value, nvr, "the value array")?;
+        let strings = inst.get_string(vrs)?;
+        for (o, s) in out.iter_mut().zip(strings) {
+            *o = s.as_ptr();
+        }
+        Ok(fmi2Status::OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2SetReal", allowed::SET, |inst| {
+        let vrs = slice(vr, nvr, "the value reference array")?;
+        inst.set_real(vrs, slice(value, nvr, "the value array")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    guarded(c, "fmi2SetInteger", allowed::SET, |inst| {
+        let vrs = slice(vr, nvr, "the value reference array")?;
+        inst.set_integer(vrs, slice(value, nvr, "the value array")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, "fmi2SetBoolean", allowed::SET, |inst| {
+        let vrs = slice(vr, nvr, "the value reference array")?;
+        let values: Vec<bool> = slice(value, nvr, "the value array")?
+            .iter()
+            .map(|b| *b != FMI2_FALSE)
+            .collect();
+        inst.set_boolean(vrs, &values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    guarded(c, "fmi2SetString", allowed::SET, |inst| {
+        let vrs = slice(vr, nvr, "the value reference array")?;
+        let values = slice(value, nvr, "the value array")?
+            .iter()
+            .enumerate()
+            .map(|(i, p)| text(*p, &format!("string {}", i + 1)))
+            .collect::<Result<Vec<_>, _>>()?;
+        inst.set_string(vrs, &values)
+    })
+}
+
+// ---- saved states -------------------------------------------------------------------------------------------
+
+unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, String> {
+    if state.is_null() {
+        return Err("the FMU state is NULL".into());
+    }
+    let s = &mut *(state as *mut SavedState);
+    if s.tag != STATE_TAG {
+        return Err("not an FMU state of this FMU (or already freed)".into());
+    }
+    Ok(s)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    guarded(c, "fmi2GetFMUstate", allowed::ANY, |inst| {
+        if state.is_null() {
+            return Err("the FMU state pointer is NULL".into());
+        }
+        let snapshot = inst.snapshot();
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(SavedState {
+                tag: STATE_TAG,
+                snapshot,
+            })) as fmi2FMUstate;
+        } else {
+            saved(*state)?.snapshot = snapshot;
+        }
+        Ok(fmi2Status::OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    guarded(c, "fmi2SetFMUstate", allowed::ANY, |inst| {
+        let s = saved(state)?;
+        inst.restore(&s.snapshot);
+        Ok(fmi2Status::OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guarded(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
+        if state.is_null() || (*state).is_null() {
+            return Ok(fmi2Status::OK);
+        }
+        let s = saved(*state)?;
+        s.tag = 0;
+        drop(Box::from_raw(s as *mut SavedState));
+        *state = ptr::null_mut();
+        Ok(fmi2Status::OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    guarded(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
+        if size.is_null() {
+            return Err("the size pointer is NULL".into());
+        }
+        *size = state::serialize(&saved(state)?.snapshot)?.len();
+        Ok(fmi2Status::OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    guarded(c, "fmi2SerializeFMUstate", allowed::ANY, |_| {
+        let data = state::serialize(&saved(state)?.snapshot)?;
+        if size != data.len() {
+            return Err(format!(
+                "the buffer holds {size} bytes; the state needs exactly {} (fmi2SerializedFMUstateSize)",
+                data.len()
+            ));
+        }
+        let out = slice_mut(bytes as *mut u8, size, "the byte buffer")?;
+        out.copy_from_slice(&data);
+        Ok(fmi2Status::OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guarded(c, "fmi2DeSerializeFMUstate", allowed::ANY, |_| {
+        if state.is_null() {
+            return Err("the FMU state pointer is NULL".into());
+        }
+        let data = slice(bytes as *const u8, size, "the byte buffer")?;
+        let snapshot = state::deserialize(data)?;
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(SavedState {
+                tag: STATE_TAG,
+                snapshot,
+            })) as fmi2FMUstate;
+        } else {
+            saved(*state)?.snapshot = snapshot;
+        }
+        Ok(fmi2Status::OK)
+    })
+}
+
+// ---- not offered (the model description says so) --------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _unknown: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _known: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2GetDirectionalDerivative", allowed::ANY, |_| {
+        Err("directional derivatives are not provided (providesDirectionalDerivative=false)".into())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2SetRealInputDerivatives", allowed::ANY, |_| {
+        Err("input derivatives are not supported (canInterpolateInputs=false)".into())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2GetRealOutputDerivatives", allowed::ANY, |_| {
+        Err("output derivatives are not provided (maxOutputDerivativeOrder=0)".into())
+    })
+}
+
+// ---- co-simulation ------------------------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, "fmi2DoStep", allowed::STEP_COMPLETE, |inst| {
+        inst.do_step(current_communication_point, communication_step_size)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    guarded(c, "fmi2CancelStep", allowed::NONE, |_| {
+        Err("no asynchronous step is in progress".into())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    kind: std::os::raw::c_int,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    guarded(c, "fmi2GetStatus", allowed::STATUS, |_| {
+        let _ = value;
+        Err(format!(
+            "status kind {kind} is not provided: steps are never pending"
+        ))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: std::os::raw::c_int,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, "fmi2GetRealStatus", allowed::STATUS, |inst| {
+        if value.is_null() {
+            return Err("the value pointer is NULL".into());
+        }
+        if kind != FMI2_LAST_SUCCESSFUL_TIME {
+            return Err(format!("only fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME}) is a Real status, got {kind}"));
+        }
+        *value = inst.time();
+        Ok(fmi2Status::OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    kind: std::os::raw::c_int,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    guarded(c, "fmi2GetIntegerStatus", allowed::STATUS, |_| {
+        Err(format!("there is no Integer status (kind {kind})"))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: std::os::raw::c_int,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, "fmi2GetBooleanStatus", allowed::STATUS, |inst| {
+        if value.is_null() {
+            return Err("the value pointer is NULL".into());
+        }
+        if kind != FMI2_TERMINATED {
+            return Err(format!(
+                "only fmi2Terminated ({FMI2_TERMINATED}) is a Boolean status, got {kind}"
+            ));
+        }
+        *value = if inst.terminated() {
+            FMI2_TRUE
+        } else {
+            FMI2_FALSE
+        };
+        Ok(fmi2Status::OK)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    kind: std::os::raw::c_int,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    guarded(c, "fmi2GetStringStatus", allowed::STATUS, |_| {
+        Err(format!(
+            "there is no String status (kind {kind}): steps are never pending"
+        ))
+    })
+}

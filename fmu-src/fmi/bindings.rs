@@ -1,0 +1,185 @@
+//! The one place that names variables: model configuration from the parameter values, inputs, and the
+//! outputs written back. Everything else in the FMI layer is generic over the generated table.
+
+use super::variables::{boolean, enums, integer, real, string, Values};
+use crate::model::actuators::Commands;
+use crate::model::autopilot::{AutopilotSettings, Gains};
+use crate::model::current::{CurrentConfig, CurrentKind};
+use crate::model::integrator::Integrator;
+use crate::model::simulator::{Config, ConfigError, Inputs, PathSource, Simulator, Tunables};
+use nalgebra::Vector3;
+
+const START: [usize; 12] = [
+    real::START_X,
+    real::START_Y,
+    real::START_Z,
+    real::START_PHI,
+    real::START_THETA,
+    real::START_PSI,
+    real::START_U_R,
+    real::START_V_R,
+    real::START_W_R,
+    real::START_P,
+    real::START_Q,
+    real::START_R,
+];
+
+const STATE: [usize; 12] = [
+    real::X,
+    real::Y,
+    real::Z,
+    real::PHI,
+    real::THETA,
+    real::PSI,
+    real::U_R,
+    real::V_R,
+    real::W_R,
+    real::P,
+    real::Q,
+    real::R,
+];
+
+/// Integers seed the generators bit for bit, so a negative seed is as good as any other.
+fn seed(v: i32) -> u64 {
+    u64::from(v as u32)
+}
+
+pub fn config(v: &Values) -> Result<Config, ConfigError> {
+    let integrator = match v.integer[integer::INTEGRATOR] {
+        enums::INTEGRATOR_RK4 => Integrator::Rk4,
+        enums::INTEGRATOR_EULER => Integrator::Euler,
+        other => {
+            return Err(ConfigError(format!(
+                "integrator: no such enumeration item {other}"
+            )))
+        }
+    };
+    let kind = match v.integer[integer::CURRENT_MODEL] {
+        enums::CURRENTMODEL_INPUT_ONLY => CurrentKind::InputOnly,
+        enums::CURRENTMODEL_GAUSS_MARKOV => CurrentKind::GaussMarkov,
+        enums::CURRENTMODEL_CONSTANT => CurrentKind::Constant,
+        other => {
+            return Err(ConfigError(format!(
+                "current.model: no such enumeration item {other}"
+            )))
+        }
+    };
+    let waypoints = &v.string[string::WAYPOINTS];
+    let path = if waypoints.trim().is_empty() {
+        let n = v.integer[integer::N_WAYPOINTS];
+        PathSource::Random {
+            seed: seed(v.integer[integer::PATH_SEED]),
+            n_waypoints: usize::try_from(n)
+                .map_err(|_| ConfigError(format!("n_waypoints must be at least 2, got {n}")))?,
+        }
+    } else {
+        PathSource::Waypoints(waypoints.clone())
+    };
+    Ok(Config {
+        integrator,
+        internal_step: v.real[real::INTERNAL_STEP],
+        path,
+        start: START.map(|i| v.real[i]),
+        align_to_path: v.boolean[boolean::START_ALIGN_TO_PATH],
+        fin_time_constant: v.real[real::FIN_TIME_CONSTANT],
+        current: CurrentConfig {
+            kind,
+            seed: seed(v.integer[integer::CURRENT_SEED]),
+            v_min: v.real[real::CURRENT_V_MIN],
+            v_max: v.real[real::CURRENT_V_MAX],
+            mu: v.real[real::CURRENT_MU],
+            v0: v.real[real::CURRENT_V0],
+            alpha: v.real[real::CURRENT_ALPHA],
+            beta: v.real[real::CURRENT_BETA],
+            randomize: v.boolean[boolean::CURRENT_RANDOMIZE],
+        },
+        stop_at_path_end: v.boolean[boolean::STOP_AT_PATH_END],
+        tunables: tunables(v),
+    })
+}
+
+pub fn tunables(v: &Values) -> Tunables {
+    let r = &v.real;
+    Tunables {
+        lookahead: r[real::LOOKAHEAD],
+        autopilot: AutopilotSettings {
+            surge: v.boolean[boolean::AUTOPILOT_SURGE],
+            rudder: v.boolean[boolean::AUTOPILOT_RUDDER],
+            elevator: v.boolean[boolean::AUTOPILOT_ELEVATOR],
+            surge_gains: Gains {
+                kp: r[real::AUTOPILOT_SURGE_KP],
+                ki: r[real::AUTOPILOT_SURGE_KI],
+                kd: 0.0,
+            },
+            rudder_gains: Gains {
+                kp: r[real::AUTOPILOT_RUDDER_KP],
+                ki: r[real::AUTOPILOT_RUDDER_KI],
+                kd: r[real::AUTOPILOT_RUDDER_KD],
+            },
+            elevator_gains: Gains {
+                kp: r[real::AUTOPILOT_ELEVATOR_KP],
+                ki: r[real::AUTOPILOT_ELEVATOR_KI],
+                kd: r[real::AUTOPILOT_ELEVATOR_KD],
+            },
+            u_d: r[real::U_D],
+        },
+    }
+}
+
+pub fn inputs(v: &Values) -> Inputs {
+    let r = &v.real;
+    Inputs {
+        commands: Commands {
+            n: r[real::N],
+            rudder: r[real::DELTA_R],
+            elevator: r[real::DELTA_S],
+        },
+        current: Vector3::new(
+            r[real::CURRENT_NORTH],
+            r[real::CURRENT_EAST],
+            r[real::CURRENT_DOWN],
+        ),
+    }
+}
+
+/// Writes every output and calculated parameter of `sim` into `v`.
+pub fn write_outputs(sim: &Simulator, v: &mut Values) {
+    let o = sim.outputs();
+    let r = &mut v.real;
+    for (i, idx) in STATE.iter().enumerate() {
+        r[*idx] = o.state[i];
+    }
+    r[real::RUDDER] = o.rudder;
+    r[real::ELEVATOR] = o.elevator;
+    r[real::N_CMD] = o.applied.n;
+    r[real::DELTA_R_CMD] = o.applied.rudder;
+    r[real::DELTA_S_CMD] = o.applied.elevator;
+    r[real::CURRENT_TOTAL_NORTH] = o.current_total[0];
+    r[real::CURRENT_TOTAL_EAST] = o.current_total[1];
+    r[real::CURRENT_TOTAL_DOWN] = o.current_total[2];
+    let g = o.guidance;
+    r[real::S] = g.s;
+    r[real::E] = g.e;
+    r[real::H] = g.h;
+    r[real::CHI] = g.chi;
+    r[real::UPSILON] = g.upsilon;
+    r[real::CHI_D] = g.chi_d;
+    r[real::UPSILON_D] = g.upsilon_d;
+    for (i, idx) in real::OBS_E2E.iter().enumerate() {
+        r[*idx] = o.observations.e2e[i];
+    }
+    for (i, idx) in real::OBS_CT.iter().enumerate() {
+        r[*idx] = o.observations.ct[i];
+    }
+    for (i, idx) in real::OBS_VT.iter().enumerate() {
+        r[*idx] = o.observations.vt[i];
+    }
+    r[real::PATH_LENGTH] = sim.path().length();
+    v.integer[integer::SEGMENT] = g.segment as i32 + 1;
+    v.boolean[boolean::PATH_COMPLETE] = o.path_complete;
+}
+
+/// The `path` calculated parameter (formatted once per run, not per step).
+pub fn write_path(sim: &Simulator, v: &mut Values) {
+    v.string[string::PATH] = sim.path().format();
+}
