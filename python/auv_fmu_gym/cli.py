@@ -43,13 +43,14 @@ def _controllers(args):
         controllers.append(Controller("PID"))
     if args.e2e:
         controllers.append(Controller("end-to-end", e2e=_policy(args.e2e, "PathFollowing", args.fmu)))
-    if args.ct or args.vt:
-        label = " + ".join(x for x, given in (("CT agent", args.ct), ("VT agent", args.vt)) if given) + " + PI surge"
-        controllers.append(
-            Controller(
-                label, ct=_policy(args.ct, "CrossTrack", args.fmu), vt=_policy(args.vt, "VerticalTrack", args.fmu)
-            )
-        )
+    ct = _policy(args.ct, "CrossTrack", args.fmu)
+    vt = _policy(args.vt, "VerticalTrack", args.fmu)
+    if ct is not None and vt is not None and args.single:
+        controllers.append(Controller("CT agent + PID elevator + PI surge", ct=ct))
+        controllers.append(Controller("VT agent + PID rudder + PI surge", vt=vt))
+    if ct is not None or vt is not None:
+        agents = " + ".join(x for x, p in (("CT agent", ct), ("VT agent", vt)) if p is not None)
+        controllers.append(Controller(f"{agents} + PI surge", ct=ct, vt=vt))
     if not controllers:
         raise ValueError("nothing to run: give --pid, --e2e POLICY, and/or --ct POLICY --vt POLICY")
     return controllers
@@ -171,6 +172,7 @@ def parser() -> argparse.ArgumentParser:
         e.add_argument("--e2e", metavar="POLICY", help="end-to-end agent (.json or training folder)")
         e.add_argument("--ct", metavar="POLICY", help="cross-track agent (rudder)")
         e.add_argument("--vt", metavar="POLICY", help="vertical-track agent (elevator)")
+        e.add_argument("--single", action="store_true", help="with --ct and --vt: also each agent alone")
         e.add_argument("--conditions", nargs="+", choices=("calm", "current"), default=["calm", "current"])
         e.add_argument("--max-steps", type=int, default=3000)
         if name == "eval":

@@ -76,7 +76,7 @@ def train(
         )
 
     eval_kwargs = dict(env_kwargs, path="test", start="waypoint", current="none")
-    eval_env = DummyVecEnv([lambda: ENVS[agent](**eval_kwargs)])
+    eval_env = VecMonitor(DummyVecEnv([lambda: ENVS[agent](**eval_kwargs)]))  # wrapped as the training env
     if isinstance(venv, VecNormalize):
         eval_env = VecNormalize(eval_env, training=False, norm_obs=venv.norm_obs, norm_reward=False, clip_obs=10.0)
 

@@ -10,7 +10,7 @@ from gymnasium.utils.env_checker import check_env
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 import auv_fmu_gym
-from auv_fmu_gym.envs import ENVS, CrossTrackEnv, PathFollowingEnv, VerticalTrackEnv
+from auv_fmu_gym.envs import ENVS, CrossTrackEnv, PathFollowingEnv, VerticalTrackEnv, parse_waypoints
 
 
 @pytest.mark.parametrize("agent", list(ENVS))
@@ -87,7 +87,7 @@ def test_test_path_starts_at_its_first_waypoint(fmu_path):
     env = CrossTrackEnv(fmu=fmu_path, path="test", start="waypoint")
     env.reset(seed=0)
     assert env.fmu.get(["x", "y", "z"]) == [0.0, 0.0, 0.0]
-    assert env.path.replace(" ", "").startswith("0,0,0;50,15,5")
+    assert parse_waypoints(env.path)[:2] == [(0, 0, 0), (50, 15, 5)]
     env.close()
 
 

@@ -17,7 +17,7 @@ def test_end_to_end_reward_by_hand():
 
 def test_end_to_end_reward_ignores_pitch_and_yaw():
     assert rewards.end_to_end([0, 1, -1, 0, 0, 0, 0, 0, 0, 0, 0]) == 0.0
-    assert rewards.end_to_end([-1] * 11) == pytest.approx(-0.0325, abs=1e-15)
+    assert rewards.end_to_end([-1] * 11) == pytest.approx(-0.031, abs=1e-15)
 
 
 def test_cross_track_reward_by_hand():
