@@ -54,7 +54,13 @@ pub struct Variable {
     pub max: Option<f64>,
 }
 
-include!(concat!(env!("OUT_DIR"), "/variables.rs"));
+// The generated start values are the model description's literals (pi/4 among them), not Rust constants.
+#[allow(clippy::approx_constant)]
+mod generated {
+    use super::*;
+    include!(concat!(env!("OUT_DIR"), "/variables.rs"));
+}
+pub use generated::*;
 
 /// The variable with value reference `vr`.
 pub fn lookup(vr: fmi2ValueReference) -> Option<&'static Variable> {

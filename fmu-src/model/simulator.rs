@@ -105,7 +105,7 @@ impl Config {
             )));
         }
         let c = &self.current;
-        if !(c.v_min <= c.v_max) {
+        if c.v_min.is_nan() || c.v_max.is_nan() || c.v_min > c.v_max {
             return Err(ConfigError(format!(
                 "current.V_min ({}) must not exceed current.V_max ({})",
                 c.v_min, c.v_max

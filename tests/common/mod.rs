@@ -1,0 +1,79 @@
+//! Shared set-up of the integration tests: the cdylib cargo just built, loaded through the C ABI.
+
+#![allow(dead_code)]
+
+use fmi_import::{Instance, Library};
+use model_description::ModelDescription;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `target/<profile>/libauv_fmu.so`, beside the `deps/` folder holding this test binary.
+pub fn library_path() -> PathBuf {
+    let exe = std::env::current_exe().expect("test binary path");
+    let profile_dir = exe
+        .parent()
+        .and_then(|d| d.parent())
+        .expect("target/<profile>");
+    let lib = profile_dir.join("libauv_fmu.so");
+    assert!(lib.exists(), "{} not built", lib.display());
+    lib
+}
+
+pub fn model_description() -> &'static ModelDescription {
+    static MD: OnceLock<ModelDescription> = OnceLock::new();
+    MD.get_or_init(|| {
+        model_description::read(&root().join("modelDescription/modelDescription.xml"))
+            .expect("model description")
+    })
+}
+
+pub fn library() -> &'static Library {
+    static LIB: OnceLock<Library> = OnceLock::new();
+    LIB.get_or_init(|| Library::load(&library_path()).expect("load the FMU library"))
+}
+
+pub fn vr(name: &str) -> u32 {
+    model_description()
+        .variable(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
+}
+
+pub fn vrs(names: &[&str]) -> Vec<u32> {
+    names.iter().map(|n| vr(n)).collect()
+}
+
+pub fn instance(name: &str) -> Instance<'static> {
+    Instance::new(library(), name, &model_description().guid, false).expect("instantiate")
+}
+
+pub const STATE: [&str; 12] = [
+    "x", "y", "z", "phi", "theta", "psi", "u_r", "v_r", "w_r", "p", "q", "r",
+];
+
+pub fn state(inst: &mut Instance) -> [f64; 12] {
+    let mut out = [0.0; 12];
+    assert_eq!(
+        inst.get_real(&vrs(&STATE), &mut out),
+        fmi_import::status::OK
+    );
+    out
+}
+
+pub fn golden(name: &str) -> serde_json::Value {
+    let text =
+        std::fs::read_to_string(root().join("tests/golden").join(name)).expect("golden file");
+    serde_json::from_str(&text).expect("golden json")
+}
+
+pub fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .expect("array")
+        .iter()
+        .map(|x| x.as_f64().expect("number"))
+        .collect()
+}
