@@ -250,6 +250,24 @@ fn main() {
         writeln!(out, "{row}").unwrap();
     }
     writeln!(out, "];").unwrap();
+    // Value reference -> row of VARIABLES, so that every get and set looks a variable up in O(1).
+    let max_vr = table.last().map_or(0, |(vr, _)| *vr) as usize;
+    assert!(
+        max_vr < 65_535 && table.len() < 65_535,
+        "value references must stay below 65535"
+    );
+    let mut rows = vec![u16::MAX; max_vr + 1];
+    for (row, (vr, _)) in table.iter().enumerate() {
+        rows[*vr as usize] = row as u16;
+    }
+    let rows: Vec<String> = rows.iter().map(|r| r.to_string()).collect();
+    writeln!(
+        out,
+        "pub static VR_ROW: [u16; {}] = [{}];",
+        max_vr + 1,
+        rows.join(", ")
+    )
+    .unwrap();
 
     // Enumeration items: `Integrator::rk4` -> `INTEGRATOR_RK4`.
     writeln!(out, "#[allow(dead_code)]\npub mod enums {{").unwrap();

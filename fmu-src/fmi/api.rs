@@ -288,13 +288,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> fmi2Status {
     guarded(c, "fmi2GetBoolean", allowed::GET, |inst| {
         let vrs = slice(vr, nvr, "the value reference array")?;
-        let out = slice_mut(value, nvr, "the value array")?;
-        let mut values = vec![false; nvr];
-        let status = inst.get_boolean(vrs, &mut values)?;
-        for (o, v) in out.iter_mut().zip(values) {
-            *o = if v { FMI2_TRUE } else { FMI2_FALSE };
-        }
-        Ok(status)
+        inst.get_boolean(vrs, slice_mut(value, nvr, "the value array")?)
     })
 }
 
@@ -351,11 +345,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 ) -> fmi2Status {
     guarded(c, "fmi2SetBoolean", allowed::SET, |inst| {
         let vrs = slice(vr, nvr, "the value reference array")?;
-        let values: Vec<bool> = slice(value, nvr, "the value array")?
-            .iter()
-            .map(|b| *b != FMI2_FALSE)
-            .collect();
-        inst.set_boolean(vrs, &values)
+        inst.set_boolean(vrs, slice(value, nvr, "the value array")?)
     })
 }
 

@@ -324,49 +324,60 @@ impl Instance {
             })
     }
 
-    /// Resolves and checks every value reference before anything is read or written.
-    fn resolve(&self, vrs: &[u32], store: Store) -> Result<Vec<&'static Variable>, Refusal> {
-        vrs.iter().map(|vr| self.variable(*vr, store)).collect()
+    /// Checks every value reference (and, for a setter, that it may be set) before anything is read or
+    /// written, so that a refused call changes nothing. No allocation: this is the hot path of every step.
+    fn check_all(&self, vrs: &[u32], store: Store, setting: bool) -> Result<(), Refusal> {
+        for vr in vrs {
+            let var = self.variable(*vr, store)?;
+            if setting {
+                self.check_settable(var)?;
+            }
+        }
+        Ok(())
     }
 
-    fn prepare_get(
-        &mut self,
-        vrs: &[u32],
-        store: Store,
-    ) -> Result<Vec<&'static Variable>, Refusal> {
-        let vars = self.resolve(vrs, store)?;
+    /// The variables behind already checked value references.
+    fn checked(vrs: &[u32]) -> impl Iterator<Item = &'static Variable> + '_ {
+        vrs.iter().filter_map(|vr| lookup(*vr))
+    }
+
+    fn prepare_get(&mut self, vrs: &[u32], store: Store) -> Result<(), Refusal> {
+        self.check_all(vrs, store, false)?;
         if self.needs_outputs(vrs) {
             self.refresh_initial_outputs()?;
         }
-        Ok(vars)
+        Ok(())
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
-        for (o, var) in out.iter_mut().zip(self.prepare_get(vrs, Store::Real)?) {
+        self.prepare_get(vrs, Store::Real)?;
+        for (o, var) in out.iter_mut().zip(Self::checked(vrs)) {
             *o = self.values.real[var.index];
         }
         Ok(fmi2Status::OK)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
-        for (o, var) in out.iter_mut().zip(self.prepare_get(vrs, Store::Integer)?) {
+        self.prepare_get(vrs, Store::Integer)?;
+        for (o, var) in out.iter_mut().zip(Self::checked(vrs)) {
             *o = self.values.integer[var.index];
         }
         Ok(fmi2Status::OK)
     }
 
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Outcome {
-        for (o, var) in out.iter_mut().zip(self.prepare_get(vrs, Store::Boolean)?) {
-            *o = self.values.boolean[var.index];
+    /// Booleans as `fmi2Boolean` (0 false, anything else true).
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
+        self.prepare_get(vrs, Store::Boolean)?;
+        for (o, var) in out.iter_mut().zip(Self::checked(vrs)) {
+            *o = i32::from(self.values.boolean[var.index]);
         }
         Ok(fmi2Status::OK)
     }
 
     /// The strings, as C strings that stay valid until the next `fmi2GetString` on this instance.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Refusal> {
-        let vars = self.prepare_get(vrs, Store::String)?;
-        self.string_cache = vars
-            .iter()
+        self.prepare_get(vrs, Store::String)?;
+        self.string_cache = Self::checked(vrs)
             .map(|v| CString::new(self.values.string[v.index].clone()).unwrap_or_default())
             .collect();
         Ok(&self.string_cache)
@@ -379,15 +390,14 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
-        let vars = self.resolve(vrs, Store::Real)?;
-        for (var, v) in vars.iter().zip(values) {
-            self.check_settable(var)?;
+        self.check_all(vrs, Store::Real, true)?;
+        for (var, v) in Self::checked(vrs).zip(values) {
             finite(*v, var)?;
             if var.causality == Causality::Parameter {
                 in_bounds(*v, var)?;
             }
         }
-        for (var, v) in vars.iter().zip(values) {
+        for (var, v) in Self::checked(vrs).zip(values) {
             self.values.real[var.index] = *v;
         }
         self.after_set();
@@ -395,36 +405,29 @@ impl Instance {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
-        let vars = self.resolve(vrs, Store::Integer)?;
-        for (var, v) in vars.iter().zip(values) {
-            self.check_settable(var)?;
+        self.check_all(vrs, Store::Integer, true)?;
+        for (var, v) in Self::checked(vrs).zip(values) {
             in_bounds(f64::from(*v), var)?;
         }
-        for (var, v) in vars.iter().zip(values) {
+        for (var, v) in Self::checked(vrs).zip(values) {
             self.values.integer[var.index] = *v;
         }
         self.after_set();
         Ok(fmi2Status::OK)
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Outcome {
-        let vars = self.resolve(vrs, Store::Boolean)?;
-        for var in &vars {
-            self.check_settable(var)?;
-        }
-        for (var, v) in vars.iter().zip(values) {
-            self.values.boolean[var.index] = *v;
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
+        self.check_all(vrs, Store::Boolean, true)?;
+        for (var, v) in Self::checked(vrs).zip(values) {
+            self.values.boolean[var.index] = *v != 0;
         }
         self.after_set();
         Ok(fmi2Status::OK)
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Outcome {
-        let vars = self.resolve(vrs, Store::String)?;
-        for var in &vars {
-            self.check_settable(var)?;
-        }
-        for (var, v) in vars.iter().zip(values) {
+        self.check_all(vrs, Store::String, true)?;
+        for (var, v) in Self::checked(vrs).zip(values) {
             self.values.string[var.index] = v.clone();
         }
         self.after_set();
@@ -573,8 +576,7 @@ mod tests {
         let mut i = Instance::new("t", Logger::new(None, std::ptr::null_mut(), "t", false));
         i.setup_experiment(0.0, None).unwrap();
         i.enter_initialization_mode().unwrap();
-        i.set_boolean(&[vr("start.align_to_path")], &[false])
-            .unwrap();
+        i.set_boolean(&[vr("start.align_to_path")], &[0]).unwrap();
         i.set_real(&[vr("start.y")], &[2.0]).unwrap();
         i.set_string(&[vr("waypoints")], &["0,0,0; 100,0,0".into()])
             .unwrap();

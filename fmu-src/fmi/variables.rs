@@ -64,10 +64,8 @@ pub use generated::*;
 
 /// The variable with value reference `vr`.
 pub fn lookup(vr: fmi2ValueReference) -> Option<&'static Variable> {
-    VARIABLES
-        .binary_search_by_key(&vr, |v| v.vr)
-        .ok()
-        .map(|i| &VARIABLES[i])
+    let row = *VR_ROW.get(usize::try_from(vr).ok()?)?;
+    VARIABLES.get(usize::from(row))
 }
 
 /// The variable called `name`.

@@ -334,3 +334,46 @@ fn random_path_configuration_and_start_alignment() {
     assert_eq!(out.guidance.segment, 0);
     assert!(!out.path_complete);
 }
+
+/// The two integrators at their default settings (euler h = 0.1, rk4 h = 0.01) on the test path with the
+/// autopilots: how far apart the trajectories are (documented in the README).
+#[test]
+fn euler_and_rk4_stay_close_on_the_test_path() {
+    let run = |integrator, h| {
+        let config = Config {
+            integrator,
+            internal_step: h,
+            ..Config::default()
+        };
+        let mut sim = Simulator::new(config, 0.0, &Inputs::default()).unwrap();
+        (0..1000)
+            .map(|_| {
+                sim.step(0.1, &Inputs::default());
+                sim.outputs()
+            })
+            .collect::<Vec<_>>()
+    };
+    let (a, b) = (run(Integrator::Rk4, 0.01), run(Integrator::Euler, 0.1));
+    let mut max_pos: f64 = 0.0;
+    let mut max_e: f64 = 0.0;
+    let mut max_u: f64 = 0.0;
+    for (p, q) in a.iter().zip(&b) {
+        let d = Vector3::new(
+            p.state[0] - q.state[0],
+            p.state[1] - q.state[1],
+            p.state[2] - q.state[2],
+        );
+        max_pos = max_pos.max(d.norm());
+        max_e = max_e.max(
+            (p.guidance.e - q.guidance.e)
+                .abs()
+                .max((p.guidance.h - q.guidance.h).abs()),
+        );
+        max_u = max_u.max((p.state[6] - q.state[6]).abs());
+    }
+    eprintln!("euler(0.1) vs rk4(0.01) over 100 s: max position gap {max_pos:.3} m, max e/h gap {max_e:.3} m, max surge gap {max_u:.4} m/s");
+    assert!(
+        max_pos < 0.5 && max_e < 0.2 && max_u < 0.03,
+        "{max_pos} {max_e} {max_u}"
+    );
+}

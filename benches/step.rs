@@ -1,0 +1,132 @@
+//! `make bench`: the cost of one 0.1 s `fmi2DoStep` with each integrator, through the C ABI and as a plain
+//! Rust call, beside the floor: one evaluation of the equations of motion. Figures and ratios measured side
+//! by side in one run.
+
+use auv_fmu::model::dynamics::{Lauv, State};
+use auv_fmu::model::integrator::Integrator;
+use auv_fmu::model::simulator::{Config, Inputs, Simulator};
+use fmi_import::{status, Instance, Library};
+use nalgebra::{Vector3, Vector6};
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Median over `rounds` of the mean time per call of `f` over `n` calls, in nanoseconds.
+fn time_ns(rounds: usize, n: usize, mut f: impl FnMut()) -> f64 {
+    let mut samples: Vec<f64> = (0..rounds)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..n {
+                f();
+            }
+            t.elapsed().as_nanos() as f64 / n as f64
+        })
+        .collect();
+    samples.sort_by(|a, b| a.total_cmp(b));
+    samples[rounds / 2]
+}
+
+fn library_path() -> PathBuf {
+    let exe = std::env::current_exe().expect("bench binary");
+    exe.parent()
+        .and_then(|d| d.parent())
+        .expect("target/release")
+        .join("libauv_fmu.so")
+}
+
+fn main() {
+    let lauv = Lauv::default();
+    let mut x = State::zeros();
+    x[6] = 1.5;
+    x[9] = 0.01;
+    let tau = Vector3::new(9.0, 0.1, -0.05);
+    let nu_c = Vector6::new(0.1, 0.05, 0.0, 0.0, 0.0, 0.0);
+    let floor = time_ns(15, 200_000, || {
+        black_box(lauv.derivative(black_box(&x), black_box(&tau), black_box(&nu_c)));
+    });
+
+    let md = model_description::read(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"),
+    )
+    .expect("model description");
+    let lib = Library::load(&library_path()).expect("load libauv_fmu.so");
+    let vr = |n: &str| md.variable(n).expect(n).value_reference;
+    let outputs: Vec<u32> = md
+        .variables
+        .iter()
+        .filter(|v| {
+            v.causality == model_description::Causality::Output
+                && v.var_type == model_description::VarType::Real
+        })
+        .map(|v| v.value_reference)
+        .collect();
+
+    println!("auv-fmu step costs (median of 15 rounds)");
+    println!("  equations of motion, one evaluation (the floor): {floor:>10.1} ns");
+    for (name, integrator, h, evals) in [
+        ("rk4, h = 0.01 s", 1, 0.01, 40.0),
+        ("euler, h = 0.1 s", 2, 0.1, 1.0),
+    ] {
+        let mut inst = Instance::new(&lib, "bench", &md.guid, false).expect("instantiate");
+        let code = inst.initialize(0.0, None, |i| {
+            i.set_integer(&[vr("integrator")], &[integrator])
+                .max(i.set_real(&[vr("internal_step")], &[h]))
+        });
+        assert_eq!(code, status::OK);
+        let mut t = 0.0;
+        let ffi = time_ns(15, 2_000, || {
+            assert_eq!(inst.do_step(t, 0.1), status::OK);
+            t += 0.1;
+        });
+        let mut values = vec![0.0; outputs.len()];
+        let inputs = [
+            vr("n"),
+            vr("delta_r"),
+            vr("delta_s"),
+            vr("current_north"),
+            vr("current_east"),
+            vr("current_down"),
+        ];
+        let mut t2 = t;
+        let with_io = time_ns(15, 2_000, || {
+            inst.set_real(&inputs, &[0.6, 0.0, 0.0, 0.0, 0.0, 0.0]);
+            inst.do_step(t2, 0.1);
+            t2 += 0.1;
+            inst.get_real(&outputs, &mut values);
+        });
+        let config = Config {
+            integrator: if integrator == 1 {
+                Integrator::Rk4
+            } else {
+                Integrator::Euler
+            },
+            internal_step: h,
+            ..Config::default()
+        };
+        let mut sim = Simulator::new(config, 0.0, &Inputs::default()).expect("simulator");
+        let plain = time_ns(15, 2_000, || {
+            black_box(sim.step(0.1, &Inputs::default()));
+        });
+        let get_ffi = time_ns(15, 20_000, || {
+            inst.get_real(&outputs, &mut values);
+        });
+        let one = [vr("x")];
+        let mut one_value = [0.0];
+        let get_one = time_ns(15, 200_000, || {
+            inst.get_real(&one, &mut one_value);
+        });
+        println!("  {name}:");
+        println!("    Simulator::step(0.1), plain Rust:       {plain:>10.1} ns  = {:>6.1} x floor ({evals} evaluations: {:.2} x their cost)", plain / floor, plain / (evals * floor));
+        println!("    fmi2DoStep(0.1) through the C ABI:      {ffi:>10.1} ns  = {:>6.1} x floor, {:.3} x plain", ffi / floor, ffi / plain);
+        println!(
+            "    set 6 inputs + doStep + get {} outputs: {with_io:>10.1} ns  = {:>6.1} x floor",
+            outputs.len(),
+            with_io / floor
+        );
+        println!(
+            "    fmi2GetReal of {} outputs alone:        {get_ffi:>10.1} ns",
+            outputs.len()
+        );
+        println!("    fmi2GetReal of 1 value (one FFI call):  {get_one:>10.1} ns");
+    }
+}
