@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from . import rewards
 from .envs import parse_waypoints
 from .export import NumpyPolicy
 from .fmu import FmuInstance, load_model
@@ -123,6 +124,9 @@ def metrics(tr: Trajectory) -> dict[str, float | int | bool]:
     e, h = np.abs(tr["e"][1:]), np.abs(tr["h"][1:])
     surge_error = tr.u_d - tr["u_r"][1:]
     fins = np.stack([tr["delta_r_cmd"][1:], tr["delta_s_cmd"][1:]]) / FIN_MAX
+    e2e = tr.data[1:, [tr.names.index(n) for n in tr.names if n.startswith("obs_e2e[")]]
+    ct = tr.data[1:, [tr.names.index(n) for n in tr.names if n.startswith("obs_ct[")]]
+    vt = tr.data[1:, [tr.names.index(n) for n in tr.names if n.startswith("obs_vt[")]]
     return {
         "rms_e": float(np.sqrt(np.mean(e**2))),
         "max_e": float(e.max()),
@@ -130,11 +134,15 @@ def metrics(tr: Trajectory) -> dict[str, float | int | bool]:
         "rms_h": float(np.sqrt(np.mean(h**2))),
         "max_h": float(h.max()),
         "iae_h": float(h.sum() * DT),
+        "mean_e": float(np.mean(tr["e"][1:])),
         "mean_h": float(np.mean(tr["h"][1:])),
         "rms_surge_error": float(np.sqrt(np.mean(surge_error**2))),
         "mean_thrust": float(np.mean(tr["n_cmd"][1:])),
         "fin_rms": float(np.sqrt(np.mean(fins**2))),
         "fin_variation": float(np.abs(np.diff(fins, axis=1)).sum()),
+        "e2e_return": float(sum(rewards.end_to_end(o) for o in e2e)),
+        "ct_return": float(sum(rewards.cross_track(o, d) for o, d in zip(ct, fins[0], strict=True))),
+        "vt_return": float(sum(rewards.vertical_track(o, d) for o, d in zip(vt, fins[1], strict=True))),
         "steps": len(e),
         "complete": tr.complete,
     }
@@ -150,6 +158,8 @@ COLUMNS = [
     ("rms_surge_error", "RMS u~ m/s", "{:.3f}"),
     ("fin_rms", "fin RMS", "{:.3f}"),
     ("fin_variation", "fin TV", "{:.2f}"),
+    ("ct_return", "CT reward", "{:.3f}"),
+    ("vt_return", "VT reward", "{:.3f}"),
     ("steps", "steps", "{}"),
     ("complete", "end", "{}"),
 ]
@@ -188,7 +198,7 @@ def print_table(rows: list[dict[str, Any]]) -> None:
     for row in rows:
         cells = [("yes" if row[k] else "no") if k == "complete" else fmt.format(row[k]) for k, _, fmt in COLUMNS]
         table.add_row(row["controller"], row["condition"], *cells)
-    Console().print(table)
+    Console(width=200).print(table)
 
 
 def write(

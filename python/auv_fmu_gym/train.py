@@ -34,7 +34,13 @@ def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
         "activation_fn": activation,
         "log_std_init": float(policy.get("log_std_init", 0.0)),
     }
-    return PPO("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **preset["ppo"])
+    ppo = dict(preset["ppo"])
+    if preset.get("lr_schedule", "constant") == "linear":
+        start = float(ppo["learning_rate"])
+        ppo["learning_rate"] = lambda progress_remaining: start * progress_remaining
+    elif preset.get("lr_schedule", "constant") != "constant":
+        raise ValueError(f"lr_schedule must be constant or linear, not {preset['lr_schedule']!r}")
+    return PPO("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **ppo)
 
 
 def train(
