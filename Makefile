@@ -8,7 +8,14 @@ VENV := .venv
 PY := $(VENV)/bin/python
 MODEL_ID := auv_fmu
 FMU := target/fmu/$(MODEL_ID).fmu
-LIB := target/release/lib$(MODEL_ID).so
+# The shipped library: built by zig against an old glibc so that it loads on older distributions.
+TARGET := x86_64-unknown-linux-gnu
+GLIBC_BASELINE := 2.17
+LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
+PACK := target/release/fmu-pack
+CARGO_ZIGBUILD_VERSION := 0.24.1
+# zig comes from PyPI (ziglang), pinned in python/pyproject.toml's dev extra.
+ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.toml)
 
 .PHONY: demo test fmu bench train lint venv rust-test py-test clean
 
@@ -17,14 +24,43 @@ demo: fmu venv
 	$(PY) examples/simulate_pid.py $(FMU)
 
 ## Everything a newcomer needs, then every test suite.
-test: fmu venv rust-test py-test
+test: fmu venv rust-test py-test memcheck
 
-## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation).
-fmu:
-	$(CARGO) build --release --locked -p auv-fmu
-	$(CARGO) run --release --locked -q -p fmu-pack -- \
-		--model-description modelDescription/modelDescription.xml \
-		--library $(LIB) --out $(FMU)
+## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation). The library is linked
+## by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
+## cargo runs every time and decides what is stale; the archive is rewritten only when an input is newer.
+fmu: $(FMU)
+
+$(FMU): $(LIB) $(PACK) modelDescription/modelDescription.xml
+	$(PACK) --model-description modelDescription/modelDescription.xml --library $(LIB) --out $@
+
+$(LIB): zig-tools FORCE
+	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild --release --locked -q -p auv-fmu \
+		--target $(TARGET).$(GLIBC_BASELINE)
+
+$(PACK): FORCE
+	$(CARGO) build --release --locked -q -p fmu-pack
+
+.PHONY: zig-tools memcheck valgrind FORCE
+FORCE:
+
+## zig in .venv and cargo-zigbuild, each installed when missing or of another version.
+zig-tools: $(VENV)/.ziglang
+	@$(CARGO) install --list | grep -qx 'cargo-zigbuild v$(CARGO_ZIGBUILD_VERSION):' || \
+		$(CARGO) install --locked cargo-zigbuild --version $(CARGO_ZIGBUILD_VERSION)
+
+$(VENV)/.ziglang: python/pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet '$(ZIGLANG)'
+	touch $@
+
+## valgrind's memcheck over a full life cycle of the shipped library (crates/fmi-import/examples/lifecycle.rs).
+memcheck: fmu valgrind
+	$(CARGO) build --release --locked -q -p fmi-import --example lifecycle
+	valgrind --error-exitcode=1 --leak-check=full --quiet target/release/examples/lifecycle $(FMU)
+
+valgrind:
+	@command -v valgrind >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y valgrind; }
 
 venv: $(VENV)/.installed
 
