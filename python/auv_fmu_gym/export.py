@@ -41,6 +41,12 @@ AGENTS: dict[str, dict[str, Any]] = {
 ACTIVATIONS = {"Tanh": "tanh", "ReLU": "relu", "Identity": "identity", "ELU": "elu", "LeakyReLU": "leaky_relu"}
 
 
+def _float32_list(tensor) -> list:
+    """A float32 tensor as nested lists of the shortest decimals that read back to the same float32 values."""
+    values = tensor.detach().cpu().numpy().astype(np.float32)
+    return np.vectorize(lambda x: float(f"{x:.9g}"), otypes=[object])(values).tolist()
+
+
 def _layers_of(sequential, final) -> list[dict[str, Any]]:
     """Dense layers of an SB3 MLP (Linear, activation, ...) followed by the final Linear action head."""
     import torch.nn as nn
@@ -50,8 +56,8 @@ def _layers_of(sequential, final) -> list[dict[str, Any]]:
         if isinstance(module, nn.Linear):
             layers.append(
                 {
-                    "weights": module.weight.detach().double().numpy().tolist(),
-                    "bias": module.bias.detach().double().numpy().tolist(),
+                    "weights": _float32_list(module.weight),
+                    "bias": _float32_list(module.bias),
                     "activation": "identity",
                 }
             )
@@ -62,8 +68,8 @@ def _layers_of(sequential, final) -> list[dict[str, Any]]:
             layers[-1]["activation"] = name
     layers.append(
         {
-            "weights": final.weight.detach().double().numpy().tolist(),
-            "bias": final.bias.detach().double().numpy().tolist(),
+            "weights": _float32_list(final.weight),
+            "bias": _float32_list(final.bias),
             "activation": "identity",
         }
     )
@@ -135,7 +141,8 @@ def export_policy(
 
 def save(document: dict[str, Any], path: str | Path) -> None:
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    Path(path).write_text(json.dumps(document, indent=1) + "\n")
+    text = json.dumps(document, separators=(",", ":"))
+    Path(path).write_text(text.replace(',"layers":', ',\n"layers":').replace(',"action":', ',\n"action":') + "\n")
 
 
 _ACT = {
