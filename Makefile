@@ -70,7 +70,9 @@ $(VENV)/.installed: python/pyproject.toml
 	$(PY) -m pip install --quiet -e './python[dev]'
 	touch $@
 
+# cargo test rebuilds the rlib it links, not the cdylib the C-ABI tests load: build it first.
 rust-test:
+	$(CARGO) build --locked --workspace --release
 	$(CARGO) test --locked --workspace --release
 
 py-test: fmu venv

@@ -50,8 +50,14 @@ fn in_state(state: State) -> Instance<'static> {
     assert_eq!(inst.setup_experiment(0.0, None), status::OK);
     assert_eq!(inst.enter_initialization_mode(), status::OK);
     // A 2 m path: the autopilots reach its end within a few seconds, where the run stops.
-    assert_eq!(inst.set_string(&[vr("waypoints")], &["0,0,0; 3,0,0"]), status::OK);
-    assert_eq!(inst.set_boolean(&[vr("stop_at_path_end")], &[true]), status::OK);
+    assert_eq!(
+        inst.set_string(&[vr("waypoints")], &["0,0,0; 3,0,0"]),
+        status::OK
+    );
+    assert_eq!(
+        inst.set_boolean(&[vr("stop_at_path_end")], &[true]),
+        status::OK
+    );
     if state == State::InitializationMode {
         return inst;
     }
@@ -106,7 +112,13 @@ use State::*;
 /// The standard's table (FMI 2.0, section 4.2.4), for the calls as this test makes them. The functions the
 /// FMU does not offer (directional and input/output derivatives, asynchronous status) always refuse.
 fn allowed(call: Call) -> &'static [State] {
-    const GET: &[State] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    const GET: &[State] = &[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
     const ALL: &[State] = &STATES;
     match call {
         SetDebugLogging | Reset => ALL,
@@ -119,8 +131,13 @@ fn allowed(call: Call) -> &'static [State] {
         GetFmuState | SetFmuState | FreeFmuState | SerializedSize | Serialize | DeSerialize => ALL,
         DoStep => &[StepComplete],
         GetRealStatus | GetBooleanStatus => &[StepComplete, StepFailed, Terminated, Error],
-        GetDirectionalDerivative | SetRealInputDerivatives | GetRealOutputDerivatives | CancelStep
-        | GetStatus | GetIntegerStatus | GetStringStatus => &[],
+        GetDirectionalDerivative
+        | SetRealInputDerivatives
+        | GetRealOutputDerivatives
+        | CancelStep
+        | GetStatus
+        | GetIntegerStatus
+        | GetStringStatus => &[],
     }
 }
 
@@ -210,15 +227,24 @@ fn make(inst: &mut Instance, call: Call, saved: FmuState, bytes: &[u8]) -> i32 {
             Reset => (f.fmi2Reset)(c),
             GetReal => (f.fmi2GetReal)(c, x.as_ptr(), 1, real.as_mut_ptr()),
             GetInteger => (f.fmi2GetInteger)(c, [vr("segment")].as_ptr(), 1, int.as_mut_ptr()),
-            GetBoolean => (f.fmi2GetBoolean)(c, [vr("path_complete")].as_ptr(), 1, int.as_mut_ptr()),
+            GetBoolean => {
+                (f.fmi2GetBoolean)(c, [vr("path_complete")].as_ptr(), 1, int.as_mut_ptr())
+            }
             GetString => {
                 let mut s: *const c_char = ptr::null();
                 (f.fmi2GetString)(c, [vr("path")].as_ptr(), 1, &mut s)
             }
             SetRealInput => (f.fmi2SetReal)(c, [vr("n")].as_ptr(), 1, [0.5].as_ptr()),
             SetIntegerFixed => (f.fmi2SetInteger)(c, [vr("path_seed")].as_ptr(), 1, [3].as_ptr()),
-            SetBooleanTunable => (f.fmi2SetBoolean)(c, [vr("autopilot.rudder")].as_ptr(), 1, [1].as_ptr()),
-            SetStringFixed => (f.fmi2SetString)(c, [vr("waypoints")].as_ptr(), 1, [c"0,0,0; 9,0,0".as_ptr()].as_ptr()),
+            SetBooleanTunable => {
+                (f.fmi2SetBoolean)(c, [vr("autopilot.rudder")].as_ptr(), 1, [1].as_ptr())
+            }
+            SetStringFixed => (f.fmi2SetString)(
+                c,
+                [vr("waypoints")].as_ptr(),
+                1,
+                [c"0,0,0; 9,0,0".as_ptr()].as_ptr(),
+            ),
             GetFmuState => {
                 let mut s: FmuState = ptr::null_mut();
                 let code = (f.fmi2GetFMUstate)(c, &mut s);
@@ -242,23 +268,46 @@ fn make(inst: &mut Instance, call: Call, saved: FmuState, bytes: &[u8]) -> i32 {
             }
             DeSerialize => {
                 let mut s: FmuState = ptr::null_mut();
-                let code = (f.fmi2DeSerializeFMUstate)(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s);
+                let code = (f.fmi2DeSerializeFMUstate)(
+                    c,
+                    bytes.as_ptr() as *const c_char,
+                    bytes.len(),
+                    &mut s,
+                );
                 if !s.is_null() {
                     (f.fmi2FreeFMUstate)(c, &mut s);
                 }
                 code
             }
-            GetDirectionalDerivative => {
-                (f.fmi2GetDirectionalDerivative)(c, x.as_ptr(), 1, [vr("n")].as_ptr(), 1, [1.0].as_ptr(), real.as_mut_ptr())
+            GetDirectionalDerivative => (f.fmi2GetDirectionalDerivative)(
+                c,
+                x.as_ptr(),
+                1,
+                [vr("n")].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                real.as_mut_ptr(),
+            ),
+            SetRealInputDerivatives => (f.fmi2SetRealInputDerivatives)(
+                c,
+                [vr("n")].as_ptr(),
+                1,
+                [1].as_ptr(),
+                [0.0].as_ptr(),
+            ),
+            GetRealOutputDerivatives => {
+                (f.fmi2GetRealOutputDerivatives)(c, x.as_ptr(), 1, [1].as_ptr(), real.as_mut_ptr())
             }
-            SetRealInputDerivatives => (f.fmi2SetRealInputDerivatives)(c, [vr("n")].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr()),
-            GetRealOutputDerivatives => (f.fmi2GetRealOutputDerivatives)(c, x.as_ptr(), 1, [1].as_ptr(), real.as_mut_ptr()),
             DoStep => (f.fmi2DoStep)(c, 0.0, 0.1, 1),
             CancelStep => (f.fmi2CancelStep)(c),
             GetStatus => (f.fmi2GetStatus)(c, status_kind::DO_STEP, int.as_mut_ptr()),
-            GetRealStatus => (f.fmi2GetRealStatus)(c, status_kind::LAST_SUCCESSFUL_TIME, real.as_mut_ptr()),
+            GetRealStatus => {
+                (f.fmi2GetRealStatus)(c, status_kind::LAST_SUCCESSFUL_TIME, real.as_mut_ptr())
+            }
             GetIntegerStatus => (f.fmi2GetIntegerStatus)(c, status_kind::DO_STEP, int.as_mut_ptr()),
-            GetBooleanStatus => (f.fmi2GetBooleanStatus)(c, status_kind::TERMINATED, int.as_mut_ptr()),
+            GetBooleanStatus => {
+                (f.fmi2GetBooleanStatus)(c, status_kind::TERMINATED, int.as_mut_ptr())
+            }
             GetStringStatus => {
                 let mut s: *const c_char = ptr::null();
                 (f.fmi2GetStringStatus)(c, status_kind::PENDING, &mut s)
@@ -288,29 +337,42 @@ fn every_function_in_every_state_answers_as_the_standard_says() {
             let log = inst.take_log();
             tried += 1;
             if legal {
-                assert!(code <= status::DISCARD, "{call:?} in {state:?}: expected success, got {code}: {log:?}");
+                assert!(
+                    code <= status::DISCARD,
+                    "{call:?} in {state:?}: expected success, got {code}: {log:?}"
+                );
             } else {
                 assert_eq!(code, status::ERROR, "{call:?} in {state:?} must be refused");
-                let line = log.iter().find(|r| r.status == status::ERROR).unwrap_or_else(|| panic!("{call:?} in {state:?}: no log line"));
+                let line = log
+                    .iter()
+                    .find(|r| r.status == status::ERROR)
+                    .unwrap_or_else(|| panic!("{call:?} in {state:?}: no log line"));
                 assert_eq!(line.category, "logStatusError");
                 assert!(
-                    line.message.starts_with(&format!("{}: ", function_name(call))),
+                    line.message
+                        .starts_with(&format!("{}: ", function_name(call))),
                     "{call:?} in {state:?}: the log line names the function: {line:?}"
                 );
-                let fixed_after_init = matches!(call, SetIntegerFixed | SetStringFixed) && state == StepComplete;
+                let fixed_after_init =
+                    matches!(call, SetIntegerFixed | SetStringFixed) && state == StepComplete;
                 if fixed_after_init {
                     // The function is legal here; the variable is not settable any more.
                     assert!(line.message.contains("fixed parameter"), "{line:?}");
                 } else if !allowed(call).is_empty() {
                     assert!(
-                        line.message.contains(&format!("state '{}'", state.log_name())),
+                        line.message
+                            .contains(&format!("state '{}'", state.log_name())),
                         "{call:?} in {state:?}: the log line names the state: {line:?}"
                     );
                 }
                 // After a refusal the getters still answer and reset recovers.
                 let mut x = [0.0];
                 if state != Instantiated {
-                    assert_eq!(inst.get_real(&[vr("x")], &mut x), status::OK, "{call:?} in {state:?}: getter after the error");
+                    assert_eq!(
+                        inst.get_real(&[vr("x")], &mut x),
+                        status::OK,
+                        "{call:?} in {state:?}: getter after the error"
+                    );
                 }
                 assert_eq!(inst.reset(), status::OK);
                 assert_eq!(inst.initialize(0.0, None, |_| status::OK), status::OK);
@@ -331,7 +393,12 @@ fn a_null_instance_is_refused_by_every_function() {
     let vr = [1u32];
     unsafe {
         assert!(!(f.fmi2GetTypesPlatform)().is_null());
-        assert_eq!(std::ffi::CStr::from_ptr((f.fmi2GetVersion)()).to_str().unwrap(), "2.0");
+        assert_eq!(
+            std::ffi::CStr::from_ptr((f.fmi2GetVersion)())
+                .to_str()
+                .unwrap(),
+            "2.0"
+        );
         let codes = [
             (f.fmi2SetDebugLogging)(c, 1, 0, ptr::null()),
             (f.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
@@ -360,31 +427,109 @@ fn a_null_instance_is_refused_by_every_function() {
 fn bad_arguments_are_refused_cleanly() {
     type Case = (&'static str, fn(&mut Instance) -> i32, &'static str);
     let cases: &[Case] = &[
-        ("NULL value-reference array", |i| unsafe { (i.lib.functions.fmi2GetReal)(i.component, ptr::null(), 2, [0.0; 2].as_mut_ptr()) }, "value reference array is NULL"),
-        ("NULL value array", |i| unsafe { (i.lib.functions.fmi2SetReal)(i.component, [vr("n")].as_ptr(), 1, ptr::null()) }, "value array is NULL"),
-        ("NULL string", |i| unsafe { (i.lib.functions.fmi2SetString)(i.component, [vr("waypoints")].as_ptr(), 1, [ptr::null()].as_ptr()) }, "string 1 is NULL"),
-        ("unknown value reference", |i| i.get_real(&[987_654], &mut [0.0]), "unknown value reference 987654"),
-        ("wrong type", |i| i.get_integer(&[vr("x")], &mut [0]), "is a Real, not a Integer"),
-        ("output set", |i| i.set_real(&[vr("x")], &[1.0]), "x is an output"),
-        ("calculated parameter set", |i| i.set_string(&[vr("path")], &["0,0,0; 1,0,0"]), "calculated parameter"),
-        ("fixed parameter after init", |i| i.set_integer(&[vr("integrator")], &[2]), "fixed parameter"),
+        (
+            "NULL value-reference array",
+            |i| unsafe {
+                (i.lib.functions.fmi2GetReal)(i.component, ptr::null(), 2, [0.0; 2].as_mut_ptr())
+            },
+            "value reference array is NULL",
+        ),
+        (
+            "NULL value array",
+            |i| unsafe {
+                (i.lib.functions.fmi2SetReal)(i.component, [vr("n")].as_ptr(), 1, ptr::null())
+            },
+            "value array is NULL",
+        ),
+        (
+            "NULL string",
+            |i| unsafe {
+                (i.lib.functions.fmi2SetString)(
+                    i.component,
+                    [vr("waypoints")].as_ptr(),
+                    1,
+                    [ptr::null()].as_ptr(),
+                )
+            },
+            "string 1 is NULL",
+        ),
+        (
+            "unknown value reference",
+            |i| i.get_real(&[987_654], &mut [0.0]),
+            "unknown value reference 987654",
+        ),
+        (
+            "wrong type",
+            |i| i.get_integer(&[vr("x")], &mut [0]),
+            "is a Real, not a Integer",
+        ),
+        (
+            "output set",
+            |i| i.set_real(&[vr("x")], &[1.0]),
+            "x is an output",
+        ),
+        (
+            "calculated parameter set",
+            |i| i.set_string(&[vr("path")], &["0,0,0; 1,0,0"]),
+            "calculated parameter",
+        ),
+        (
+            "fixed parameter after init",
+            |i| i.set_integer(&[vr("integrator")], &[2]),
+            "fixed parameter",
+        ),
         ("zero step", |i| i.do_step(0.0, 0.0), "must be positive"),
-        ("negative step", |i| i.do_step(0.0, -0.1), "must be positive"),
+        (
+            "negative step",
+            |i| i.do_step(0.0, -0.1),
+            "must be positive",
+        ),
         ("NaN step", |i| i.do_step(0.0, f64::NAN), "must be positive"),
-        ("discontinuous step", |i| i.do_step(0.5, 0.1), "last communication point is t = 0"),
-        ("infinite input", |i| i.set_real(&[vr("delta_s")], &[f64::INFINITY]), "not a finite number"),
-        ("lookahead below its minimum", |i| i.set_real(&[vr("lookahead")], &[-1.0]), "below its minimum"),
-        ("NULL state pointer", |i| unsafe { (i.lib.functions.fmi2GetFMUstate)(i.component, ptr::null_mut()) }, "NULL"),
-        ("foreign state", |i| unsafe { i.set_fmu_state([0u64; 8].as_ptr() as FmuState) }, "not an FMU state"),
-        ("garbage serialized state", |i| i.deserialize_fmu_state(b"definitely not a state", &mut ptr::null_mut()), "bad magic"),
-        ("wrong status kind", |i| i.get_real_status(status_kind::DO_STEP).0, "fmi2LastSuccessfulTime"),
+        (
+            "discontinuous step",
+            |i| i.do_step(0.5, 0.1),
+            "last communication point is t = 0",
+        ),
+        (
+            "infinite input",
+            |i| i.set_real(&[vr("delta_s")], &[f64::INFINITY]),
+            "not a finite number",
+        ),
+        (
+            "lookahead below its minimum",
+            |i| i.set_real(&[vr("lookahead")], &[-1.0]),
+            "below its minimum",
+        ),
+        (
+            "NULL state pointer",
+            |i| unsafe { (i.lib.functions.fmi2GetFMUstate)(i.component, ptr::null_mut()) },
+            "NULL",
+        ),
+        (
+            "foreign state",
+            |i| unsafe { i.set_fmu_state([0u64; 8].as_ptr() as FmuState) },
+            "not an FMU state",
+        ),
+        (
+            "garbage serialized state",
+            |i| i.deserialize_fmu_state(b"definitely not a state", &mut ptr::null_mut()),
+            "bad magic",
+        ),
+        (
+            "wrong status kind",
+            |i| i.get_real_status(status_kind::DO_STEP).0,
+            "fmi2LastSuccessfulTime",
+        ),
     ];
     for (what, call, reason) in cases {
         let mut inst = in_state(StepComplete);
         let before = state(&mut inst);
         assert_eq!(call(&mut inst), status::ERROR, "{what}");
         let log = inst.take_log();
-        assert!(log.iter().any(|r| r.message.contains(reason)), "{what}: {log:?}");
+        assert!(
+            log.iter().any(|r| r.message.contains(reason)),
+            "{what}: {log:?}"
+        );
         assert_eq!(state(&mut inst), before, "{what}: values untouched");
         assert_eq!(inst.reset(), status::OK, "{what}: reset recovers");
     }
@@ -402,7 +547,10 @@ fn the_enumerations_are_checked() {
     assert!(inst.take_log()[0].message.contains("above its maximum 2"));
     inst.reset();
     inst.enter_initialization_mode();
-    assert_eq!(inst.set_integer(&[vr("current.model")], &[0]), status::ERROR);
+    assert_eq!(
+        inst.set_integer(&[vr("current.model")], &[0]),
+        status::ERROR
+    );
     inst.reset();
     inst.enter_initialization_mode();
     assert_eq!(inst.set_integer(&[vr("n_waypoints")], &[1]), status::ERROR);

@@ -72,6 +72,10 @@ pub mod allowed {
     pub const NONE: u8 = 0;
 }
 
+/// A guard against one call computing for long (about 1-2 s with rk4): a master that wants a longer step
+/// splits it. At the default h = 0.01 s that is a communication step of up to 10^4 s.
+const MAX_INTERNAL_STEPS: f64 = 1e6;
+
 /// A refused call: the reason, logged as `function: reason`.
 pub type Refusal = String;
 
@@ -457,6 +461,15 @@ impl Instance {
                 ));
             }
         }
+        // Internal steps restart at every controller tick, so a step is never longer than a tick.
+        let internal = self.values.real[super::variables::real::INTERNAL_STEP]
+            .min(crate::model::autopilot::TICK);
+        let needed = h / internal;
+        if needed > MAX_INTERNAL_STEPS {
+            return Err(format!(
+                "the step of {h} s needs {needed:.3e} internal steps of {internal} s; at most {MAX_INTERNAL_STEPS:.0e} per call"
+            ));
+        }
         let tunables = bindings::tunables(&self.values);
         let inputs = bindings::inputs(&self.values);
         let Some(sim) = self.sim.as_mut() else {
@@ -464,21 +477,25 @@ impl Instance {
         };
         sim.set_tunables(tunables);
         let end = sim.step(h, &inputs);
+        if end == StepEnd::Diverged {
+            return Err(format!(
+                "the model diverged (a state became infinite or NaN) in the step from t = {t}; it is left as it \
+                 was before the step. Check the start state (e.g. |theta| near pi/2) and the current inputs"
+            ));
+        }
         self.time = sim.time();
         bindings::write_outputs(sim, &mut self.values);
-        match end {
-            StepEnd::Complete => Ok(fmi2Status::OK),
-            StepEnd::PathEnd { time } => {
-                self.machine = Machine::StepFailed;
-                self.terminated = true;
-                self.logger.log(
-                    fmi2Status::Discard,
-                    Category::Discard,
-                    &format!("fmi2DoStep: the path is complete at t = {time}; the simulation ends here (stop_at_path_end)"),
-                );
-                Ok(fmi2Status::Discard)
-            }
+        if let StepEnd::PathEnd { time } = end {
+            self.machine = Machine::StepFailed;
+            self.terminated = true;
+            self.logger.log(
+                fmi2Status::Discard,
+                Category::Discard,
+                &format!("fmi2DoStep: the path is complete at t = {time}; the simulation ends here (stop_at_path_end)"),
+            );
+            return Ok(fmi2Status::Discard);
         }
+        Ok(fmi2Status::OK)
     }
 
     /// What `fmi2GetBooleanStatus(fmi2Terminated)` answers.
@@ -602,5 +619,21 @@ mod tests {
         assert!(i.do_step(i.time(), 0.0).unwrap_err().contains("positive"));
         assert!(i.do_step(i.time(), -1.0).is_err());
         assert!(i.do_step(i.time(), f64::INFINITY).is_err());
+    }
+
+    #[test]
+    fn a_diverging_model_is_refused_and_keeps_its_last_good_values() {
+        let mut i = Instance::new("t", Logger::new(None, std::ptr::null_mut(), "t", false));
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.set_boolean(&[vr("start.align_to_path")], &[0]).unwrap();
+        i.set_real(&[vr("start.u_r")], &[1e200]).unwrap();
+        i.exit_initialization_mode().unwrap();
+        let before = i.values().clone();
+        let err = i.do_step(0.0, 0.1).unwrap_err();
+        assert!(err.contains("diverged"), "{err}");
+        assert_eq!(i.values(), &before);
+        let err = i.do_step(0.0, 1e6).unwrap_err();
+        assert!(err.contains("internal steps"), "{err}");
     }
 }

@@ -144,6 +144,8 @@ pub enum StepEnd {
     Complete,
     /// `stop_at_path_end`: the path completed at this time, inside the step.
     PathEnd { time: f64 },
+    /// The integration blew up (a state became infinite or NaN); the model is as it was before the step.
+    Diverged,
 }
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -152,9 +154,15 @@ pub struct Simulator {
     lauv: Lauv,
     config: Config,
     path: Path,
+    start_time: f64,
+    m: Motion,
+}
+
+/// Everything that changes as the model runs; no heap data, so a step can save and restore it for free.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Motion {
     plant: Plant,
     time: f64,
-    start_time: f64,
     /// Controller ticks taken; tick k is due at `start_time + k TICK`.
     ticks: u64,
     autopilots: Autopilots,
@@ -176,21 +184,23 @@ impl Simulator {
         }
         let mut sim = Simulator {
             lauv: Lauv::default(),
-            current: Current::new(config.current),
+            m: Motion {
+                current: Current::new(config.current),
+                plant: Plant {
+                    x,
+                    fins: Vector2::zeros(),
+                },
+                time: start_time,
+                ticks: 0,
+                autopilots: Autopilots::default(),
+                applied: Commands::default(),
+                current_total: Vector3::zeros(),
+                guidance: Guidance::default(),
+                path_complete: false,
+            },
             config,
             path,
-            plant: Plant {
-                x,
-                fins: Vector2::zeros(),
-            },
-            time: start_time,
             start_time,
-            ticks: 0,
-            autopilots: Autopilots::default(),
-            applied: Commands::default(),
-            current_total: Vector3::zeros(),
-            guidance: Guidance::default(),
-            path_complete: false,
         };
         sim.refresh(inputs);
         sim.update_guidance();
@@ -198,7 +208,7 @@ impl Simulator {
     }
 
     pub fn time(&self) -> f64 {
-        self.time
+        self.m.time
     }
 
     pub fn config(&self) -> &Config {
@@ -219,17 +229,18 @@ impl Simulator {
 
     /// The commands and current in effect from now on.
     fn refresh(&mut self, inputs: &Inputs) {
-        self.applied = self
+        self.m.applied = self
+            .m
             .autopilots
             .select(&self.config.tunables.autopilot, &inputs.commands);
-        self.current_total = inputs.current + self.current.velocity();
+        self.m.current_total = inputs.current + self.m.current.velocity();
     }
 
     fn update_guidance(&mut self) {
-        let x = &self.plant.x;
+        let x = &self.m.plant.x;
         let p = Vector3::new(x[0], x[1], x[2]);
-        let p_dot = ground_velocity(x, &self.current_total);
-        self.guidance = Guidance::evaluate(
+        let p_dot = ground_velocity(x, &self.m.current_total);
+        self.m.guidance = Guidance::evaluate(
             &self.path,
             &p,
             x[4],
@@ -237,91 +248,110 @@ impl Simulator {
             &p_dot,
             self.config.tunables.lookahead,
         );
-        if !self.path_complete && self.guidance.at_end(&self.path, &p) {
-            self.path_complete = true;
+        if !self.m.path_complete && self.m.guidance.at_end(&self.path, &p) {
+            self.m.path_complete = true;
         }
     }
 
     fn tick(&mut self, inputs: &Inputs) {
         let settings = self.config.tunables.autopilot;
-        self.autopilots
-            .tick(&settings, self.plant.x[6], &self.guidance);
-        if self.ticks > 0 {
-            self.current.tick(TICK);
+        self.m
+            .autopilots
+            .tick(&settings, self.m.plant.x[6], &self.m.guidance);
+        if self.m.ticks > 0 {
+            self.m.current.tick(TICK);
         }
-        self.ticks += 1;
+        self.m.ticks += 1;
         self.refresh(inputs);
     }
 
     /// One internal step; true when it completed the path and the run is to stop there.
     fn internal_step(&mut self, h: f64) -> bool {
-        let was_complete = self.path_complete;
-        self.plant.step(
+        let was_complete = self.m.path_complete;
+        self.m.plant.step(
             &self.lauv,
             self.config.integrator,
-            &self.applied,
-            &self.current_total,
+            &self.m.applied,
+            &self.m.current_total,
             h,
             self.config.fin_time_constant,
         );
         self.update_guidance();
-        self.config.stop_at_path_end && self.path_complete && !was_complete
+        self.config.stop_at_path_end && self.m.path_complete && !was_complete
     }
 
     /// Advances by the communication step `h` (> 0) with inputs held. Internal steps restart at every
-    /// controller tick, so the result does not depend on how a master cuts its steps at the ticks.
+    /// controller tick, so the result does not depend on how a master cuts its steps at the ticks. A step
+    /// that diverges is undone.
     pub fn step(&mut self, h: f64, inputs: &Inputs) -> StepEnd {
-        let t_end = self.time + h;
+        let before = self.m.clone();
+        let end = self.advance(h, inputs);
+        if self.is_finite() {
+            end
+        } else {
+            self.m = before;
+            StepEnd::Diverged
+        }
+    }
+
+    fn advance(&mut self, h: f64, inputs: &Inputs) -> StepEnd {
+        let t_end = self.m.time + h;
         let tol = 1e-9 * t_end.abs().max(1.0);
         self.refresh(inputs);
         loop {
-            if self.tick_time(self.ticks) <= self.time + tol {
+            if self.tick_time(self.m.ticks) <= self.m.time + tol {
                 self.tick(inputs);
             }
-            let next_tick = self.tick_time(self.ticks);
+            let next_tick = self.tick_time(self.m.ticks);
             let segment_end = if next_tick < t_end - tol {
                 next_tick
             } else {
                 t_end
             };
-            let start = self.time;
+            let start = self.m.time;
             let cut = partition(segment_end - start, self.config.internal_step);
             for i in 0..cut.count {
                 let stop = self.internal_step(cut.step);
-                self.time = start + (i + 1) as f64 * cut.step;
+                self.m.time = start + (i + 1) as f64 * cut.step;
                 if stop {
-                    return StepEnd::PathEnd { time: self.time };
+                    return StepEnd::PathEnd { time: self.m.time };
                 }
             }
             if cut.partial > 0.0 && self.internal_step(cut.partial) {
-                self.time = segment_end;
-                return StepEnd::PathEnd { time: self.time };
+                self.m.time = segment_end;
+                return StepEnd::PathEnd { time: self.m.time };
             }
-            self.time = segment_end;
+            self.m.time = segment_end;
             if segment_end == t_end {
                 return StepEnd::Complete;
             }
         }
     }
 
+    /// False once the integration has blown up (NaN or infinite state or fins).
+    fn is_finite(&self) -> bool {
+        self.m.plant.x.iter().all(|v| v.is_finite())
+            && self.m.plant.fins.iter().all(|v| v.is_finite())
+    }
+
     pub fn outputs(&self) -> Outputs {
-        let x = self.plant.x;
+        let x = self.m.plant.x;
         let observations = Observations::new(&ObservationInputs {
             x: &x,
-            guidance: &self.guidance,
+            guidance: &self.m.guidance,
             u_d: self.config.tunables.autopilot.u_d,
-            n: self.applied.n,
-            rudder: self.plant.fins[0],
-            elevator: self.plant.fins[1],
+            n: self.m.applied.n,
+            rudder: self.m.plant.fins[0],
+            elevator: self.m.plant.fins[1],
         });
         Outputs {
             state: x.into(),
-            rudder: self.plant.fins[0],
-            elevator: self.plant.fins[1],
-            applied: self.applied,
-            current_total: self.current_total.into(),
-            guidance: self.guidance,
-            path_complete: self.path_complete,
+            rudder: self.m.plant.fins[0],
+            elevator: self.m.plant.fins[1],
+            applied: self.m.applied,
+            current_total: self.m.current_total.into(),
+            guidance: self.m.guidance,
+            path_complete: self.m.path_complete,
             observations,
         }
     }

@@ -19,7 +19,21 @@ pub fn library_path() -> PathBuf {
         .and_then(|d| d.parent())
         .expect("target/<profile>");
     let lib = profile_dir.join("libauv_fmu.so");
-    assert!(lib.exists(), "{} not built", lib.display());
+    assert!(
+        lib.exists(),
+        "{} not built: run `cargo build --release` first",
+        lib.display()
+    );
+    // cargo test rebuilds the rlib it links, not the cdylib: refuse to test a stale library.
+    let modified = |p: &std::path::Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let rlib = profile_dir.join("libauv_fmu.rlib");
+    if let (Some(so), Some(rl)) = (modified(&lib), modified(&rlib)) {
+        assert!(
+            so + std::time::Duration::from_secs(120) >= rl,
+            "{} is older than the crate it was built from: run `cargo build --release` first",
+            lib.display()
+        );
+    }
     lib
 }
 

@@ -1,0 +1,390 @@
+//! Random call sequences with random values through the C ABI: NaN, infinities, huge and tiny numbers,
+//! huge steps, random strings for `waypoints`, corrupted saved states. Nothing may panic (the FMU logs a
+//! caught panic as an internal error), hang, or change a value when it refuses a call, and `fmi2Reset`
+//! must always recover.
+//!
+//! `make test` runs it for a few seconds; a longer run:
+//! `AUV_FUZZ_SECONDS=600 AUV_FUZZ_SEED=7 cargo test --release --test fuzz_calls -- --nocapture`
+
+mod common;
+
+use common::*;
+use fmi_import::{status, FmuState, Instance};
+use model_description::VarType;
+use rand::{Rng, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+struct Fuzzer {
+    rng: Xoshiro256PlusPlus,
+    variables: Vec<(u32, VarType)>,
+}
+
+impl Fuzzer {
+    fn number(&mut self) -> f64 {
+        match self.rng.gen_range(0..14) {
+            0 => 0.0,
+            1 => f64::NAN,
+            2 => f64::INFINITY,
+            3 => f64::NEG_INFINITY,
+            4 => 1e300,
+            5 => -1e300,
+            6 => 1e-300,
+            7 => f64::MIN_POSITIVE,
+            8 => self.rng.gen_range(-1e6..1e6),
+            9 => -0.0,
+            _ => self.rng.gen_range(-3.0..3.0),
+        }
+    }
+
+    fn vr(&mut self, want: Option<VarType>) -> u32 {
+        if self.rng.gen_bool(0.08) {
+            return self.rng.gen();
+        }
+        loop {
+            let (vr, t) = self.variables[self.rng.gen_range(0..self.variables.len())];
+            let t = if t == VarType::Enumeration {
+                VarType::Integer
+            } else {
+                t
+            };
+            if want.is_none_or(|w| w == t) || self.rng.gen_bool(0.1) {
+                return vr;
+            }
+        }
+    }
+
+    fn vrs(&mut self, want: VarType) -> Vec<u32> {
+        let n = self.rng.gen_range(0..5);
+        (0..n).map(|_| self.vr(Some(want))).collect()
+    }
+
+    fn text(&mut self) -> String {
+        match self.rng.gen_range(0..8) {
+            0 => String::new(),
+            1 => "0,0,0; 50,15,5; 80,5,-5; 120,10,0; 150,0,0".into(),
+            2 => "0,0,0; 0,0,0".into(),
+            3 => "nan,1,2; 3,4,5".into(),
+            4 => "1e999,0,0; 1,1,1".into(),
+            5 => (0..self.rng.gen_range(2..40))
+                .map(|i| format!("{},{},{}", i * 7, (i * 3) % 11, -(i as i64)))
+                .collect::<Vec<_>>()
+                .join("; "),
+            _ => {
+                let alphabet = b"0123456789,;. -+eEnaix\t";
+                (0..self.rng.gen_range(0..60))
+                    .map(|_| alphabet[self.rng.gen_range(0..alphabet.len())] as char)
+                    .collect()
+            }
+        }
+    }
+}
+
+/// Everything the instance holds but its state-machine state, read through a saved state (which works in
+/// every state and changes nothing): its values, model, times and flags.
+fn contents(inst: &mut Instance) -> serde_json::Value {
+    let mut s: FmuState = std::ptr::null_mut();
+    assert_eq!(inst.get_fmu_state(&mut s), status::OK);
+    let (code, bytes) = unsafe { inst.serialize_fmu_state(s) };
+    assert_eq!(code, status::OK);
+    inst.free_fmu_state(&mut s);
+    let guid_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let at = 16 + guid_len;
+    let len = u64::from_le_bytes(bytes[at..at + 8].try_into().unwrap()) as usize;
+    let mut v: serde_json::Value = serde_json::from_slice(&bytes[at + 8..at + 8 + len]).unwrap();
+    v.as_object_mut().unwrap().remove("machine");
+    v
+}
+
+#[derive(Default)]
+struct Tally {
+    sequences: usize,
+    calls: usize,
+    refused: usize,
+    discarded: usize,
+    steps_ok: usize,
+}
+
+/// What the fuzzer is doing now, for the watchdog to report when a call does not return.
+static LAST_CALL: Mutex<String> = Mutex::new(String::new());
+
+fn note(what: String) {
+    if let Ok(mut last) = LAST_CALL.lock() {
+        *last = what;
+    }
+}
+
+fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
+    let mut inst = instance("fuzz");
+    let mut t = 0.0;
+    let mut saved: Vec<FmuState> = Vec::new();
+    let mut serialized: Vec<Vec<u8>> = Vec::new();
+    let length = fz.rng.gen_range(1..80);
+    // Most sequences start like a real master (set-up, a few parameters, initialization), so that the random
+    // calls reach stepping; a refusal is often followed by a reset and a new initialization.
+    let mut recover = fz.rng.gen_bool(0.8);
+    // Errors are logged unless the sequence turned their category (and logAll) off.
+    let (mut error_category, mut all_category) = (true, false);
+    for _ in 0..length {
+        if recover {
+            recover = false;
+            inst.reset();
+            inst.setup_experiment(0.0, None);
+            inst.enter_initialization_mode();
+            for _ in 0..fz.rng.gen_range(0..4) {
+                let vr = fz.vr(None);
+                let value = if fz.rng.gen_bool(0.7) {
+                    fz.rng.gen_range(-2.0..2.0)
+                } else {
+                    fz.number()
+                };
+                inst.set_real(&[vr], &[value]);
+            }
+            if fz.rng.gen_bool(0.3) {
+                let text = fz.text();
+                inst.set_string(&[vr("waypoints")], &[&text]);
+            }
+            if inst.exit_initialization_mode() != status::OK {
+                inst.reset();
+                inst.initialize(0.0, None, |_| status::OK);
+            }
+            t = 0.0;
+            inst.take_log();
+        }
+        let op = fz.rng.gen_range(0..20);
+        note(format!("op {op}"));
+        let before = contents(&mut inst);
+        inst.take_log();
+        let started = Instant::now();
+        let mut is_write = false;
+        let code = match op {
+            0 => {
+                let start = if fz.rng.gen_bool(0.8) {
+                    0.0
+                } else {
+                    fz.number()
+                };
+                let stop = fz.rng.gen_bool(0.3).then(|| fz.number());
+                let c = inst.setup_experiment(start, stop);
+                if c == status::OK {
+                    t = start;
+                }
+                c
+            }
+            1 => inst.enter_initialization_mode(),
+            2 | 3 => inst.exit_initialization_mode(),
+            4 | 5 => {
+                is_write = true;
+                let vrs = fz.vrs(VarType::Real);
+                let values: Vec<f64> = vrs.iter().map(|_| fz.number()).collect();
+                note(format!("fmi2SetReal({vrs:?}, {values:?})"));
+                inst.set_real(&vrs, &values)
+            }
+            6 => {
+                is_write = true;
+                let vrs = fz.vrs(VarType::Integer);
+                let values: Vec<i32> = vrs.iter().map(|_| fz.rng.gen_range(-3..20)).collect();
+                inst.set_integer(&vrs, &values)
+            }
+            7 => {
+                is_write = true;
+                let vrs = fz.vrs(VarType::Boolean);
+                let values: Vec<bool> = vrs.iter().map(|_| fz.rng.gen()).collect();
+                inst.set_boolean(&vrs, &values)
+            }
+            8 => {
+                is_write = true;
+                let vrs = fz.vrs(VarType::String);
+                let texts: Vec<String> = vrs.iter().map(|_| fz.text()).collect();
+                let refs: Vec<&str> = texts.iter().map(String::as_str).collect();
+                inst.set_string(&vrs, &refs)
+            }
+            9 => {
+                let vrs = fz.vrs(VarType::Real);
+                inst.get_real(&vrs, &mut vec![0.0; vrs.len()])
+            }
+            10 => {
+                let vrs = fz.vrs(VarType::String);
+                inst.get_string(&vrs).0
+            }
+            11..=14 => {
+                is_write = true;
+                let h = match fz.rng.gen_range(0..10) {
+                    0 => fz.number(),
+                    1 => 1e9,
+                    2 => fz.rng.gen_range(0.0..50.0),
+                    _ => fz.rng.gen_range(0.001..0.5),
+                };
+                let at = if fz.rng.gen_bool(0.9) { t } else { fz.number() };
+                note(format!("fmi2DoStep(t = {at}, h = {h}) after t = {t}"));
+                let c = inst.do_step(at, h);
+                if c == status::OK {
+                    t = at + h;
+                    tally.steps_ok += 1;
+                }
+                c
+            }
+            15 => {
+                let c = inst.reset();
+                t = 0.0;
+                c
+            }
+            16 => inst.terminate(),
+            17 => {
+                let mut s: FmuState = std::ptr::null_mut();
+                let c = inst.get_fmu_state(&mut s);
+                if !s.is_null() {
+                    let (_, bytes) = unsafe { inst.serialize_fmu_state(s) };
+                    serialized.push(bytes);
+                    saved.push(s);
+                }
+                c
+            }
+            18 => match saved.len() {
+                0 => {
+                    let on: bool = fz.rng.gen();
+                    let categories = &["logAll", "logEvents", "nonsense"][..fz.rng.gen_range(0..3)];
+                    let c = inst.set_debug_logging(on, categories);
+                    if c == status::OK || c == status::WARNING {
+                        if categories.is_empty() {
+                            (error_category, all_category) = (on, on);
+                        } else if categories.contains(&"logAll") {
+                            all_category = on;
+                        }
+                    }
+                    c
+                }
+                n => {
+                    let c = unsafe { inst.set_fmu_state(saved[fz.rng.gen_range(0..n)]) };
+                    // The time of a restored state is the last communication point it carries.
+                    let (s, last) =
+                        inst.get_real_status(fmi_import::status_kind::LAST_SUCCESSFUL_TIME);
+                    if s == status::OK {
+                        t = last;
+                    }
+                    c
+                }
+            },
+            _ => match serialized.len() {
+                0 => inst.deserialize_fmu_state(b"AUVFMUST", &mut std::ptr::null_mut()),
+                n => {
+                    let mut bytes = serialized[fz.rng.gen_range(0..n)].clone();
+                    match fz.rng.gen_range(0..3) {
+                        0 if !bytes.is_empty() => {
+                            let i = fz.rng.gen_range(0..bytes.len());
+                            bytes[i] ^= 1 << fz.rng.gen_range(0..8);
+                        }
+                        1 => bytes.truncate(fz.rng.gen_range(0..=bytes.len())),
+                        _ => {}
+                    }
+                    let mut s: FmuState = std::ptr::null_mut();
+                    let c = inst.deserialize_fmu_state(&bytes, &mut s);
+                    if !s.is_null() {
+                        saved.push(s);
+                    }
+                    c
+                }
+            },
+        };
+        tally.calls += 1;
+        assert!(
+            started.elapsed() < Duration::from_secs(5),
+            "op {op} took {:?}",
+            started.elapsed()
+        );
+        assert!(
+            (status::OK..=status::FATAL).contains(&code),
+            "op {op}: status {code}"
+        );
+        assert_ne!(code, status::FATAL, "op {op}");
+        let log = inst.take_log();
+        assert!(
+            !log.iter().any(|r| r.message.contains("panic")),
+            "op {op} panicked inside the FMU: {log:?}"
+        );
+        if code == status::ERROR {
+            tally.refused += 1;
+            recover = fz.rng.gen_bool(0.6);
+            assert!(
+                !log.is_empty() || !(error_category || all_category),
+                "op {op}: an error without a log line"
+            );
+            if is_write {
+                assert_eq!(
+                    contents(&mut inst),
+                    before,
+                    "op {op}: a refused call changed the instance"
+                );
+            }
+        }
+        if code == status::DISCARD {
+            tally.discarded += 1;
+        }
+    }
+    for mut s in saved {
+        inst.free_fmu_state(&mut s);
+    }
+    // Whatever happened, reset recovers to a working instance.
+    assert_eq!(inst.reset(), status::OK);
+    assert_eq!(inst.initialize(0.0, None, |_| status::OK), status::OK);
+    assert_eq!(inst.do_step(0.0, 0.1), status::OK);
+    tally.sequences += 1;
+}
+
+#[test]
+fn random_call_sequences_never_panic_hang_or_corrupt() {
+    let seconds: f64 = std::env::var("AUV_FUZZ_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(6.0);
+    let seed: u64 = std::env::var("AUV_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(2026);
+    let md = model_description();
+    let mut fz = Fuzzer {
+        rng: Xoshiro256PlusPlus::seed_from_u64(seed),
+        variables: md
+            .variables
+            .iter()
+            .map(|v| (v.value_reference, v.var_type))
+            .collect(),
+    };
+    let mut tally = Tally::default();
+    let start = Instant::now();
+    let (done_tx, done_rx) = std::sync::mpsc::channel();
+    let worker = std::thread::spawn(move || {
+        while start.elapsed().as_secs_f64() < seconds {
+            run_sequence(&mut fz, &mut tally);
+            let _ = done_tx.send(());
+        }
+        tally
+    });
+    // The watchdog: every sequence must finish within 20 s.
+    loop {
+        match done_rx.recv_timeout(Duration::from_secs(20)) {
+            Ok(()) => continue,
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => break,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                panic!(
+                    "a call hung: {}",
+                    LAST_CALL.lock().map(|s| s.clone()).unwrap_or_default()
+                )
+            }
+        }
+    }
+    let tally = worker
+        .join()
+        .expect("the fuzzer found a failure (see above)");
+    eprintln!(
+        "fuzz (seed {seed}, {:.1} s): {} sequences, {} calls, {} refused, {} discarded, {} steps taken",
+        start.elapsed().as_secs_f64(),
+        tally.sequences,
+        tally.calls,
+        tally.refused,
+        tally.discarded,
+        tally.steps_ok
+    );
+    assert!(tally.sequences > 10);
+}
