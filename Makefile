@@ -17,11 +17,20 @@ CARGO_ZIGBUILD_VERSION := 0.24.1
 # zig comes from PyPI (ziglang), pinned in python/pyproject.toml's dev extra.
 ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.toml)
 
-.PHONY: demo test fmu bench train lint venv rust-test py-test clean
+.PHONY: demo test fmu bench train lint venv rust-test py-test clean runtime
 
-## The main job: build the FMU and fly the test path on its autopilots through FMPy.
-demo: fmu venv
+RUNTIME := target/release/auv-policy-run
+AGENTS := --policy policies/cross_track.json --policy policies/vertical_track.json
+
+## The main job: build the FMU, fly the test path on its autopilots through FMPy, then run the trained
+## PID-assisted agents in closed loop with the Rust policy runtime beside the PID baseline.
+demo: fmu venv runtime
 	$(PY) examples/simulate_pid.py $(FMU)
+	$(RUNTIME) --fmu $(FMU) --baseline $(AGENTS)
+
+## The Rust policy runtime (policy-runtime/): runs exported agents in closed loop through the FMU's C API.
+runtime:
+	$(CARGO) build --release --locked -q -p policy-runtime
 
 ## Everything a newcomer needs, then every test suite.
 test: fmu venv rust-test py-test memcheck
@@ -75,7 +84,7 @@ rust-test:
 	$(CARGO) build --locked --workspace --release
 	$(CARGO) test --locked --workspace --release
 
-py-test: fmu venv
+py-test: fmu venv runtime
 	AUV_FMU=$(FMU) $(PY) -m pytest -q python/tests
 
 lint:

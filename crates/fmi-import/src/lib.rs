@@ -121,6 +121,8 @@ functions! {
 pub struct Library {
     handle: *mut c_void,
     pub functions: Functions,
+    /// `file://.../resources/` of the FMU the library sits in (`<fmu>/binaries/linux64/<id>.so`).
+    resource_location: CString,
 }
 
 // The library handle and function pointers may be used from any thread; instances are not shared.
@@ -147,7 +149,11 @@ impl Library {
         }
         // SAFETY: a valid handle.
         match unsafe { Functions::resolve(handle) } {
-            Ok(functions) => Ok(Library { handle, functions }),
+            Ok(functions) => Ok(Library {
+                handle,
+                functions,
+                resource_location: resource_location(path),
+            }),
             Err(e) => {
                 // SAFETY: the handle came from dlopen and is closed once.
                 unsafe { libc::dlclose(handle) };
@@ -155,6 +161,20 @@ impl Library {
             }
         }
     }
+}
+
+/// The FMU's `resources/` folder as a file URI, from the library's place in an extracted FMU (the FMU's own
+/// folder if the library is not in one).
+fn resource_location(library: &Path) -> CString {
+    let absolute = std::fs::canonicalize(library).unwrap_or_else(|_| library.to_owned());
+    let fmu_dir = absolute
+        .parent()
+        .and_then(Path::parent)
+        .filter(|d| d.file_name().is_some_and(|n| n == "binaries"))
+        .and_then(Path::parent)
+        .map(Path::to_owned)
+        .unwrap_or_else(|| absolute.parent().map(Path::to_owned).unwrap_or_default());
+    CString::new(format!("file://{}/resources/", fmu_dir.display())).unwrap_or_default()
 }
 
 impl Drop for Library {
@@ -290,7 +310,7 @@ impl<'a> Instance<'a> {
                 name_c.as_ptr(),
                 CO_SIMULATION,
                 guid_c.as_ptr(),
-                c"file:///".as_ptr(),
+                lib.resource_location.as_ptr(),
                 &*callbacks,
                 0,
                 logging_on as c_int,

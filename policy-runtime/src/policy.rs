@@ -1,0 +1,326 @@
+//! An exported agent (`auv-fmu-policy` JSON, version 1, written by `auv-fmu-gym export`) evaluated in f64:
+//! optional observation normalization, dense layers, then PPO's deterministic action (the Gaussian mean)
+//! clipped to the action bounds and scaled to the FMU's input units.
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+pub const FORMAT: &str = "auv-fmu-policy";
+pub const VERSION: u32 = 1;
+
+#[derive(Deserialize)]
+struct Document {
+    format: String,
+    version: u32,
+    agent: String,
+    fmu: FmuRef,
+    observation: Observation,
+    layers: Vec<LayerDoc>,
+    action: Action,
+    #[serde(default)]
+    autopilots: BTreeMap<String, bool>,
+}
+
+#[derive(Deserialize)]
+struct FmuRef {
+    guid: String,
+}
+
+#[derive(Deserialize)]
+struct Observation {
+    variables: Vec<String>,
+    normalization: Option<Normalization>,
+}
+
+#[derive(Deserialize, Clone, Debug)]
+pub struct Normalization {
+    pub mean: Vec<f64>,
+    pub var: Vec<f64>,
+    pub epsilon: f64,
+    pub clip: f64,
+}
+
+#[derive(Deserialize)]
+struct LayerDoc {
+    weights: Vec<Vec<f64>>,
+    bias: Vec<f64>,
+    activation: String,
+}
+
+#[derive(Deserialize)]
+struct Action {
+    variables: Vec<String>,
+    low: Vec<f64>,
+    high: Vec<f64>,
+    scale: Vec<f64>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Activation {
+    Tanh,
+    Relu,
+    Identity,
+    Elu,
+    LeakyRelu,
+}
+
+impl Activation {
+    fn parse(name: &str) -> Option<Activation> {
+        Some(match name {
+            "tanh" => Activation::Tanh,
+            "relu" => Activation::Relu,
+            "identity" => Activation::Identity,
+            "elu" => Activation::Elu,
+            "leaky_relu" => Activation::LeakyRelu,
+            _ => return None,
+        })
+    }
+
+    fn apply(self, x: f64) -> f64 {
+        match self {
+            Activation::Tanh => x.tanh(),
+            Activation::Relu => x.max(0.0),
+            Activation::Identity => x,
+            Activation::Elu => {
+                if x > 0.0 {
+                    x
+                } else {
+                    x.exp_m1()
+                }
+            }
+            Activation::LeakyRelu => {
+                if x > 0.0 {
+                    x
+                } else {
+                    0.01 * x
+                }
+            }
+        }
+    }
+}
+
+/// One dense layer, weights row-major `[outputs][inputs]` as PyTorch stores them.
+#[derive(Clone, Debug)]
+pub struct Layer {
+    pub inputs: usize,
+    pub outputs: usize,
+    pub weights: Vec<f64>,
+    pub bias: Vec<f64>,
+    pub activation: Activation,
+}
+
+#[derive(Clone, Debug)]
+pub struct Policy {
+    pub agent: String,
+    pub guid: String,
+    pub observation_variables: Vec<String>,
+    pub normalization: Option<Normalization>,
+    pub layers: Vec<Layer>,
+    pub action_variables: Vec<String>,
+    pub low: Vec<f64>,
+    pub high: Vec<f64>,
+    pub scale: Vec<f64>,
+    /// The autopilot switches the agent was trained with.
+    pub autopilots: BTreeMap<String, bool>,
+    /// Scratch buffers, so that acting allocates nothing.
+    scratch: (Vec<f64>, Vec<f64>),
+}
+
+impl Policy {
+    pub fn load(path: &Path) -> Result<Policy, String> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        Policy::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    pub fn parse(text: &str) -> Result<Policy, String> {
+        let doc: Document =
+            serde_json::from_str(text).map_err(|e| format!("not an {FORMAT} file: {e}"))?;
+        if doc.format != FORMAT {
+            return Err(format!("format {:?}, expected {FORMAT:?}", doc.format));
+        }
+        if doc.version != VERSION {
+            return Err(format!(
+                "{FORMAT} version {}, this runtime reads version {VERSION}",
+                doc.version
+            ));
+        }
+        let n_obs = doc.observation.variables.len();
+        if n_obs == 0 {
+            return Err("the policy reads no observation".into());
+        }
+        if let Some(n) = &doc.observation.normalization {
+            if n.mean.len() != n_obs || n.var.len() != n_obs {
+                return Err(format!(
+                    "normalization has {} means and {} variances for {n_obs} observations",
+                    n.mean.len(),
+                    n.var.len()
+                ));
+            }
+            if n.var.iter().any(|v| !(v + n.epsilon > 0.0)) || !(n.clip > 0.0) {
+                return Err("normalization variances + epsilon and clip must be positive".into());
+            }
+        }
+        let mut layers = Vec::with_capacity(doc.layers.len());
+        let mut width = n_obs;
+        for (i, l) in doc.layers.iter().enumerate() {
+            let activation = Activation::parse(&l.activation)
+                .ok_or_else(|| format!("layer {}: unknown activation {:?}", i + 1, l.activation))?;
+            let outputs = l.weights.len();
+            if outputs == 0 || l.bias.len() != outputs {
+                return Err(format!(
+                    "layer {}: {outputs} weight rows and {} biases",
+                    i + 1,
+                    l.bias.len()
+                ));
+            }
+            if let Some(row) = l.weights.iter().position(|r| r.len() != width) {
+                return Err(format!(
+                    "layer {}: row {} has {} weights, expected {width}",
+                    i + 1,
+                    row + 1,
+                    l.weights[row].len()
+                ));
+            }
+            let weights: Vec<f64> = l.weights.iter().flatten().copied().collect();
+            if weights.iter().chain(&l.bias).any(|w| !w.is_finite()) {
+                return Err(format!("layer {}: a weight or bias is not finite", i + 1));
+            }
+            layers.push(Layer {
+                inputs: width,
+                outputs,
+                weights,
+                bias: l.bias.clone(),
+                activation,
+            });
+            width = outputs;
+        }
+        let n_act = doc.action.variables.len();
+        if layers.is_empty() || width != n_act {
+            return Err(format!(
+                "the network ends with {width} outputs for {n_act} action variables"
+            ));
+        }
+        let a = &doc.action;
+        if a.low.len() != n_act || a.high.len() != n_act || a.scale.len() != n_act {
+            return Err(
+                "action low, high and scale must have one entry per action variable".into(),
+            );
+        }
+        if a.low.iter().zip(&a.high).any(|(l, h)| !(l <= h)) {
+            return Err("an action's low bound exceeds its high bound".into());
+        }
+        let widest = layers
+            .iter()
+            .map(|l| l.outputs)
+            .max()
+            .unwrap_or(0)
+            .max(n_obs);
+        Ok(Policy {
+            agent: doc.agent,
+            guid: doc.fmu.guid,
+            observation_variables: doc.observation.variables,
+            normalization: doc.observation.normalization,
+            layers,
+            action_variables: doc.action.variables,
+            low: doc.action.low,
+            high: doc.action.high,
+            scale: doc.action.scale,
+            autopilots: doc.autopilots,
+            scratch: (vec![0.0; widest], vec![0.0; widest]),
+        })
+    }
+
+    /// The normalized action in the policy's bounds (as SB3's deterministic `predict`), written to `out`.
+    pub fn action(&mut self, obs: &[f64], out: &mut [f64]) {
+        assert_eq!(
+            obs.len(),
+            self.observation_variables.len(),
+            "observation length"
+        );
+        assert_eq!(out.len(), self.action_variables.len(), "action length");
+        let (a, b) = (&mut self.scratch.0, &mut self.scratch.1);
+        a[..obs.len()].copy_from_slice(obs);
+        if let Some(n) = &self.normalization {
+            for i in 0..obs.len() {
+                a[i] = ((a[i] - n.mean[i]) / (n.var[i] + n.epsilon).sqrt()).clamp(-n.clip, n.clip);
+            }
+        }
+        for layer in &self.layers {
+            for o in 0..layer.outputs {
+                let row = &layer.weights[o * layer.inputs..(o + 1) * layer.inputs];
+                let sum: f64 = row
+                    .iter()
+                    .zip(&a[..layer.inputs])
+                    .map(|(w, x)| w * x)
+                    .sum::<f64>()
+                    + layer.bias[o];
+                b[o] = layer.activation.apply(sum);
+            }
+            std::mem::swap(a, b);
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = a[i].clamp(self.low[i], self.high[i]);
+        }
+    }
+
+    /// The FMU inputs for an action: `clip(action) * scale`.
+    pub fn inputs(&self, action: &[f64], out: &mut [f64]) {
+        for ((o, a), s) in out.iter_mut().zip(action).zip(&self.scale) {
+            *o = a * s;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TINY: &str = r#"{"format":"auv-fmu-policy","version":1,"agent":"CrossTrack","fmu":{"guid":"{g}"},
+      "observation":{"variables":["a","b"],"normalization":{"mean":[1.0,0.0],"var":[3.0,1.0],"epsilon":1.0,"clip":10.0}},
+      "layers":[{"weights":[[1.0,2.0],[0.5,-1.0]],"bias":[0.1,0.0],"activation":"tanh"},
+                {"weights":[[2.0,-3.0]],"bias":[0.25],"activation":"identity"}],
+      "action":{"variables":["delta_r"],"low":[-1.0],"high":[1.0],"scale":[0.5]},
+      "autopilots":{"autopilot.rudder":false}}"#;
+
+    #[test]
+    fn evaluates_the_network_as_written() {
+        let mut p = Policy::parse(TINY).unwrap();
+        // Normalized: ((3 - 1)/2, (0.5 - 0)/sqrt(2)).
+        let (x0, x1) = (1.0, 0.5 / 2f64.sqrt());
+        let h0 = (x0 + 2.0 * x1 + 0.1f64).tanh();
+        let h1 = (0.5 * x0 - x1).tanh();
+        let y = (2.0 * h0 - 3.0 * h1 + 0.25f64).clamp(-1.0, 1.0);
+        let mut out = [0.0];
+        p.action(&[3.0, 0.5], &mut out);
+        assert!((out[0] - y).abs() < 1e-15, "{} vs {y}", out[0]);
+        let mut input = [0.0];
+        p.inputs(&out, &mut input);
+        assert_eq!(input[0], out[0] * 0.5);
+        assert_eq!(p.autopilots.get("autopilot.rudder"), Some(&false));
+        // Clipped to the bounds.
+        p.action(&[100.0, -100.0], &mut out);
+        assert!(out[0].abs() <= 1.0);
+    }
+
+    #[test]
+    fn malformed_files_are_refused_with_the_reason() {
+        let cases = [
+            (TINY.replace("\"version\":1", "\"version\":2"), "version 2"),
+            (TINY.replace("auv-fmu-policy", "other"), "format \"other\""),
+            (TINY.replace("[0.5,-1.0]", "[0.5]"), "row 2 has 1 weights"),
+            (TINY.replace("\"tanh\"", "\"swish\""), "unknown activation"),
+            (
+                TINY.replace("\"var\":[3.0,1.0]", "\"var\":[3.0]"),
+                "normalization",
+            ),
+            (TINY.replace("\"low\":[-1.0]", "\"low\":[2.0]"), "low bound"),
+            ("{".to_string(), "not an auv-fmu-policy file"),
+        ];
+        for (text, want) in cases {
+            let err = Policy::parse(&text).unwrap_err();
+            assert!(err.contains(want), "{want}: {err}");
+        }
+    }
+}

@@ -1,0 +1,78 @@
+"""Cross-check of two independent closed loops: the Rust policy runtime (fmi-import + its own MLP) against
+FMPy + the numpy evaluation of the same exported policy. They must agree to rounding."""
+
+import json
+import math
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+from auv_fmu_gym.export import NumpyPolicy
+
+ROOT = Path(__file__).resolve().parents[2]
+RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
+POLICIES = sorted((ROOT / "policies").glob("*_track.json"))
+
+
+def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: int = 3000) -> dict:
+    md = read_model_description(fmu_path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzip = extract(fmu_path)
+    try:
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier,
+                        instanceName="cross-check")
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        driven = {a for p in policies for a in p.action_variables}
+        switch = {"n": "autopilot.surge", "delta_r": "autopilot.rudder", "delta_s": "autopilot.elevator"}
+        fmu.setBoolean([vr[switch[a]] for a in driven], [False] * len(driven))
+        fmu.exitInitializationMode()
+        t, e2, h2, steps, complete = 0.0, 0.0, 0.0, 0, False
+        while steps < max_steps:
+            for p in policies:
+                obs = np.array(fmu.getReal([vr[n] for n in p.observation_variables]))
+                action = p.action(obs) * p.scale
+                fmu.setReal([vr[n] for n in p.action_variables], list(action))
+            fmu.doStep(t, 0.1)
+            t += 0.1
+            steps += 1
+            e, h = fmu.getReal([vr["e"], vr["h"]])
+            e2, h2 = e2 + e * e, h2 + h * h
+            if fmu.getBoolean([vr["path_complete"]])[0]:
+                complete = True
+                break
+        fmu.terminate()
+        fmu.freeInstance()
+    finally:
+        shutil.rmtree(unzip, ignore_errors=True)
+    return {"steps": steps, "complete": complete, "rms_e": math.sqrt(e2 / steps), "rms_h": math.sqrt(h2 / steps)}
+
+
+@pytest.mark.parametrize("policy", POLICIES, ids=lambda p: p.stem)
+def test_rust_runtime_matches_the_python_closed_loop(fmu_path, policy, tmp_path):
+    assert RUNTIME.exists(), f"{RUNTIME} not built: run `cargo build --release --workspace`"
+    out = tmp_path / "rows.json"
+    subprocess.run([str(RUNTIME), "--fmu", fmu_path, "--policy", str(policy), "--current", "calm",
+                    "--json", str(out)], check=True, capture_output=True)
+    rust = json.loads(out.read_text())[0]
+    py = python_closed_loop(fmu_path, [NumpyPolicy.load(policy)])
+    assert rust["steps"] == py["steps"] and rust["complete"] == py["complete"]
+    assert rust["rms_e"] == pytest.approx(py["rms_e"], rel=1e-9, abs=1e-12)
+    assert rust["rms_h"] == pytest.approx(py["rms_h"], rel=1e-9, abs=1e-12)
+
+
+def test_runtime_cli_refuses_bad_input_with_one_line(fmu_path, tmp_path):
+    assert RUNTIME.exists()
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"format": "auv-fmu-policy", "version": 9}')
+    r = subprocess.run([str(RUNTIME), "--fmu", fmu_path, "--policy", str(bad)], capture_output=True, text=True)
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1 and "auv-policy-run:" in r.stderr, r.stderr
+    r = subprocess.run([str(RUNTIME), "--fmu", fmu_path, "--current", "storm"], capture_output=True, text=True)
+    assert r.returncode == 2 and "--current" in r.stderr
