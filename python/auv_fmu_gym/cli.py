@@ -96,6 +96,8 @@ def cmd_export(args) -> None:
         for k in ("preset", "config_version", "seed", "timesteps", "wall_seconds", "fps", "best_eval_reward")
         if k in run
     }
+    if "preset_values" in run:
+        metadata["training_env"] = run["preset_values"]["env"]
     metadata.update(model=args.which, exported=datetime.date.today().isoformat())
     document = export_policy(model, agent, load_model(args.fmu).description, vec_normalize, metadata)
     save(document, args.out)

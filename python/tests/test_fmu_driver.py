@@ -67,3 +67,38 @@ def test_reference_model_reproduces_golden_dynamics():
     for case in golden["cases"]:
         f = rm.state_dot(np.array(case["state"]), np.array(case["tau_in"]), np.array(case["nu_c"]))
         np.testing.assert_allclose(f, case["state_dot"], rtol=0, atol=1e-12)
+
+
+def test_observations_follow_model_md_section_8(fmu_path):
+    """The FMU's observation vectors, recomputed from its raw outputs along a PID run in the test current."""
+    from auv_fmu_gym.evaluate import Controller, fly
+
+    tr = fly(Controller("PID"), "current", fmu_path, max_steps=400)
+
+    def ssa(a):
+        return (a + np.pi) % (2 * np.pi) - np.pi
+
+    u_err = tr.u_d - tr["u_r"]
+    chi_err = ssa(tr["chi_d"] - tr["chi"])
+    ups_err = ssa(tr["upsilon_d"] - tr["upsilon"])
+    e2e = [
+        tr["phi"] / np.pi,
+        tr["theta"] / np.pi,
+        tr["psi"] / np.pi,
+        tr["p"] / 1.2,
+        tr["q"] / 0.4,
+        tr["r"] / 0.4,
+        u_err / 2,
+        chi_err / np.pi,
+        ups_err / np.pi,
+        tr["e"] / 25,
+        tr["h"] / 25,
+    ]
+    ct = [tr["u_r"] / 2, tr["v_r"] / 0.3, tr["w_r"] / 0.3, *e2e[:6], *e2e[6:], tr["n_cmd"]]
+    for i, expected in enumerate(e2e, start=1):
+        np.testing.assert_allclose(tr[f"obs_e2e[{i}]"][1:], np.clip(expected, -1, 1)[1:], atol=1e-12, err_msg=str(i))
+    for i, expected in enumerate(ct, start=1):
+        np.testing.assert_allclose(tr[f"obs_ct[{i}]"][1:], np.clip(expected, -1, 1)[1:], atol=1e-12, err_msg=str(i))
+        np.testing.assert_allclose(tr[f"obs_vt[{i}]"][1:], tr[f"obs_ct[{i}]"][1:], atol=0)
+    np.testing.assert_allclose(tr["obs_ct[16]"], tr["elevator"] / (math.pi / 6), atol=1e-12)
+    np.testing.assert_allclose(tr["obs_vt[16]"], tr["rudder"] / (math.pi / 6), atol=1e-12)
