@@ -178,7 +178,7 @@ class PathFollowingEnv(AuvFmuEnv):
         self.action_space = spaces.Box(np.array([0.0, -1.0, -1.0], np.float32), np.ones(3, np.float32))
 
     def _apply(self, action) -> float:
-        n, rudder, elevator = (float(a) for a in action)
+        n, rudder, elevator = np.asarray(action, dtype=np.float64).tolist()
         u = self.fmu.inputs
         u[0] = _clamp(n, 0.0, 1.0)
         u[1] = _clamp(rudder, -1.0, 1.0) * FIN_MAX
@@ -205,7 +205,7 @@ class CrossTrackEnv(AuvFmuEnv):
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
 
     def _apply(self, action) -> float:
-        c = _clamp(float(action[0]), -1.0, 1.0)
+        c = _clamp(np.asarray(action, dtype=np.float64).item(0), -1.0, 1.0)
         self.fmu.inputs[0] = c * FIN_MAX
         return c
 
@@ -229,7 +229,7 @@ class VerticalTrackEnv(AuvFmuEnv):
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
 
     def _apply(self, action) -> float:
-        c = _clamp(float(action[0]), -1.0, 1.0)
+        c = _clamp(np.asarray(action, dtype=np.float64).item(0), -1.0, 1.0)
         self.fmu.inputs[0] = c * FIN_MAX
         return c
 

@@ -24,8 +24,12 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzip = extract(fmu_path)
     try:
-        fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier,
-                        instanceName="cross-check")
+        fmu = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzip,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName="cross-check",
+        )
         fmu.instantiate()
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
@@ -58,8 +62,11 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
 def test_rust_runtime_matches_the_python_closed_loop(fmu_path, policy, tmp_path):
     assert RUNTIME.exists(), f"{RUNTIME} not built: run `cargo build --release --workspace`"
     out = tmp_path / "rows.json"
-    subprocess.run([str(RUNTIME), "--fmu", fmu_path, "--policy", str(policy), "--current", "calm",
-                    "--json", str(out)], check=True, capture_output=True)
+    subprocess.run(
+        [str(RUNTIME), "--fmu", fmu_path, "--policy", str(policy), "--current", "calm", "--json", str(out)],
+        check=True,
+        capture_output=True,
+    )
     rust = json.loads(out.read_text())[0]
     py = python_closed_loop(fmu_path, [NumpyPolicy.load(policy)])
     assert rust["steps"] == py["steps"] and rust["complete"] == py["complete"]
