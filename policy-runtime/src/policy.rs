@@ -158,7 +158,8 @@ impl Policy {
                     n.var.len()
                 ));
             }
-            if n.var.iter().any(|v| !(v + n.epsilon > 0.0)) || !(n.clip > 0.0) {
+            let positive = |x: f64| x > 0.0 && x.is_finite();
+            if !n.var.iter().all(|v| positive(v + n.epsilon)) || !positive(n.clip) {
                 return Err("normalization variances + epsilon and clip must be positive".into());
             }
         }
@@ -208,7 +209,7 @@ impl Policy {
                 "action low, high and scale must have one entry per action variable".into(),
             );
         }
-        if a.low.iter().zip(&a.high).any(|(l, h)| !(l <= h)) {
+        if !a.low.iter().zip(&a.high).all(|(l, h)| l <= h) {
             return Err("an action's low bound exceeds its high bound".into());
         }
         let widest = layers
@@ -243,20 +244,16 @@ impl Policy {
         let (a, b) = (&mut self.scratch.0, &mut self.scratch.1);
         a[..obs.len()].copy_from_slice(obs);
         if let Some(n) = &self.normalization {
-            for i in 0..obs.len() {
-                a[i] = ((a[i] - n.mean[i]) / (n.var[i] + n.epsilon).sqrt()).clamp(-n.clip, n.clip);
+            for ((x, mean), var) in a.iter_mut().zip(&n.mean).zip(&n.var) {
+                *x = ((*x - mean) / (var + n.epsilon).sqrt()).clamp(-n.clip, n.clip);
             }
         }
         for layer in &self.layers {
-            for o in 0..layer.outputs {
-                let row = &layer.weights[o * layer.inputs..(o + 1) * layer.inputs];
-                let sum: f64 = row
-                    .iter()
-                    .zip(&a[..layer.inputs])
-                    .map(|(w, x)| w * x)
-                    .sum::<f64>()
-                    + layer.bias[o];
-                b[o] = layer.activation.apply(sum);
+            let x = &a[..layer.inputs];
+            let rows = layer.weights.chunks_exact(layer.inputs);
+            for ((row, bias), y) in rows.zip(&layer.bias).zip(b.iter_mut()) {
+                let sum: f64 = row.iter().zip(x).map(|(w, x)| w * x).sum();
+                *y = layer.activation.apply(sum + bias);
             }
             std::mem::swap(a, b);
         }
