@@ -72,38 +72,55 @@ fn in_state(state: State) -> Instance<'static> {
     inst
 }
 
-#[derive(Clone, Copy, Debug)]
-enum Call {
-    SetDebugLogging,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    GetReal,
-    GetInteger,
-    GetBoolean,
-    GetString,
-    SetRealInput,
-    SetIntegerFixed,
-    SetBooleanTunable,
-    SetStringFixed,
-    GetFmuState,
-    SetFmuState,
-    FreeFmuState,
-    SerializedSize,
-    Serialize,
-    DeSerialize,
-    GetDirectionalDerivative,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-    GetRealStatus,
-    GetIntegerStatus,
-    GetBooleanStatus,
-    GetStringStatus,
+/// Each call this test makes, with the C function it exercises.
+macro_rules! calls {
+    ($($call:ident => $function:literal),* $(,)?) => {
+        #[derive(Clone, Copy, Debug)]
+        enum Call {
+            $($call),*
+        }
+
+        const CALLS: &[Call] = &[$(Call::$call),*];
+
+        fn function_name(call: Call) -> &'static str {
+            match call {
+                $(Call::$call => $function),*
+            }
+        }
+    };
+}
+
+calls! {
+    SetDebugLogging => "fmi2SetDebugLogging",
+    SetupExperiment => "fmi2SetupExperiment",
+    EnterInitializationMode => "fmi2EnterInitializationMode",
+    ExitInitializationMode => "fmi2ExitInitializationMode",
+    Terminate => "fmi2Terminate",
+    Reset => "fmi2Reset",
+    GetReal => "fmi2GetReal",
+    GetInteger => "fmi2GetInteger",
+    GetBoolean => "fmi2GetBoolean",
+    GetString => "fmi2GetString",
+    SetRealInput => "fmi2SetReal",
+    SetIntegerFixed => "fmi2SetInteger",
+    SetBooleanTunable => "fmi2SetBoolean",
+    SetStringFixed => "fmi2SetString",
+    GetFmuState => "fmi2GetFMUstate",
+    SetFmuState => "fmi2SetFMUstate",
+    FreeFmuState => "fmi2FreeFMUstate",
+    SerializedSize => "fmi2SerializedFMUstateSize",
+    Serialize => "fmi2SerializeFMUstate",
+    DeSerialize => "fmi2DeSerializeFMUstate",
+    GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+    SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+    GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+    DoStep => "fmi2DoStep",
+    CancelStep => "fmi2CancelStep",
+    GetStatus => "fmi2GetStatus",
+    GetRealStatus => "fmi2GetRealStatus",
+    GetIntegerStatus => "fmi2GetIntegerStatus",
+    GetBooleanStatus => "fmi2GetBooleanStatus",
+    GetStringStatus => "fmi2GetStringStatus",
 }
 
 use Call::*;
@@ -138,75 +155,6 @@ fn allowed(call: Call) -> &'static [State] {
         | GetStatus
         | GetIntegerStatus
         | GetStringStatus => &[],
-    }
-}
-
-const CALLS: [Call; 30] = [
-    SetDebugLogging,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    GetReal,
-    GetInteger,
-    GetBoolean,
-    GetString,
-    SetRealInput,
-    SetIntegerFixed,
-    SetBooleanTunable,
-    SetStringFixed,
-    GetFmuState,
-    SetFmuState,
-    FreeFmuState,
-    SerializedSize,
-    Serialize,
-    DeSerialize,
-    GetDirectionalDerivative,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-    GetRealStatus,
-    GetIntegerStatus,
-    GetBooleanStatus,
-    GetStringStatus,
-];
-
-/// The C function a call exercises.
-fn function_name(call: Call) -> &'static str {
-    match call {
-        SetDebugLogging => "fmi2SetDebugLogging",
-        SetupExperiment => "fmi2SetupExperiment",
-        EnterInitializationMode => "fmi2EnterInitializationMode",
-        ExitInitializationMode => "fmi2ExitInitializationMode",
-        Terminate => "fmi2Terminate",
-        Reset => "fmi2Reset",
-        GetReal => "fmi2GetReal",
-        GetInteger => "fmi2GetInteger",
-        GetBoolean => "fmi2GetBoolean",
-        GetString => "fmi2GetString",
-        SetRealInput => "fmi2SetReal",
-        SetIntegerFixed => "fmi2SetInteger",
-        SetBooleanTunable => "fmi2SetBoolean",
-        SetStringFixed => "fmi2SetString",
-        GetFmuState => "fmi2GetFMUstate",
-        SetFmuState => "fmi2SetFMUstate",
-        FreeFmuState => "fmi2FreeFMUstate",
-        SerializedSize => "fmi2SerializedFMUstateSize",
-        Serialize => "fmi2SerializeFMUstate",
-        DeSerialize => "fmi2DeSerializeFMUstate",
-        GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
-        SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
-        GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
-        DoStep => "fmi2DoStep",
-        CancelStep => "fmi2CancelStep",
-        GetStatus => "fmi2GetStatus",
-        GetRealStatus => "fmi2GetRealStatus",
-        GetIntegerStatus => "fmi2GetIntegerStatus",
-        GetBooleanStatus => "fmi2GetBooleanStatus",
-        GetStringStatus => "fmi2GetStringStatus",
     }
 }
 
@@ -330,7 +278,7 @@ fn every_function_in_every_state_answers_as_the_standard_says() {
     let (twin, saved, bytes) = saved_state();
     let mut tried = 0;
     for state in STATES {
-        for call in CALLS {
+        for &call in CALLS {
             let mut inst = in_state(state);
             let code = make(&mut inst, call, saved, &bytes);
             let legal = allowed(call).contains(&state);
@@ -380,6 +328,7 @@ fn every_function_in_every_state_answers_as_the_standard_says() {
             }
         }
     }
+    assert_eq!(tried, STATES.len() * CALLS.len());
     assert_eq!(tried, 180);
     drop(twin);
 }

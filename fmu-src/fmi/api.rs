@@ -251,46 +251,52 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 
 // ---- values -------------------------------------------------------------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    guarded(c, "fmi2GetReal", allowed::GET, |inst| {
-        let vrs = slice(vr, nvr, "the value reference array")?;
-        let out = slice_mut(value, nvr, "the value array")?;
-        inst.get_real(vrs, out)
-    })
+/// `fmi2Get<T>` and `fmi2Set<T>` for the numeric types, which differ only in the value type.
+macro_rules! numeric_access {
+    ($get:ident, $set:ident, $t:ty, $get_method:ident, $set_method:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $get(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
+            guarded(c, stringify!($get), allowed::GET, |inst| {
+                let vrs = slice(vr, nvr, "the value reference array")?;
+                inst.$get_method(vrs, slice_mut(value, nvr, "the value array")?)
+            })
+        }
+
+        #[no_mangle]
+        pub unsafe extern "C" fn $set(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $t,
+        ) -> fmi2Status {
+            guarded(c, stringify!($set), allowed::SET, |inst| {
+                let vrs = slice(vr, nvr, "the value reference array")?;
+                inst.$set_method(vrs, slice(value, nvr, "the value array")?)
+            })
+        }
+    };
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    guarded(c, "fmi2GetInteger", allowed::GET, |inst| {
-        let vrs = slice(vr, nvr, "the value reference array")?;
-        let out = slice_mut(value, nvr, "the value array")?;
-        inst.get_integer(vrs, out)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    guarded(c, "fmi2GetBoolean", allowed::GET, |inst| {
-        let vrs = slice(vr, nvr, "the value reference array")?;
-        inst.get_boolean(vrs, slice_mut(value, nvr, "the value array")?)
-    })
-}
+numeric_access!(fmi2GetReal, fmi2SetReal, fmi2Real, get_real, set_real);
+numeric_access!(
+    fmi2GetInteger,
+    fmi2SetInteger,
+    fmi2Integer,
+    get_integer,
+    set_integer
+);
+numeric_access!(
+    fmi2GetBoolean,
+    fmi2SetBoolean,
+    fmi2Boolean,
+    get_boolean,
+    set_boolean
+);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
@@ -307,45 +313,6 @@ pub unsafe extern "C" fn fmi2GetString(
             *o = s.as_ptr();
         }
         Ok(fmi2Status::OK)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    guarded(c, "fmi2SetReal", allowed::SET, |inst| {
-        let vrs = slice(vr, nvr, "the value reference array")?;
-        inst.set_real(vrs, slice(value, nvr, "the value array")?)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    guarded(c, "fmi2SetInteger", allowed::SET, |inst| {
-        let vrs = slice(vr, nvr, "the value reference array")?;
-        inst.set_integer(vrs, slice(value, nvr, "the value array")?)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    guarded(c, "fmi2SetBoolean", allowed::SET, |inst| {
-        let vrs = slice(vr, nvr, "the value reference array")?;
-        inst.set_boolean(vrs, slice(value, nvr, "the value array")?)
     })
 }
 

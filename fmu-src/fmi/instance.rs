@@ -353,29 +353,32 @@ impl Instance {
         Ok(())
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
-        self.prepare_get(vrs, Store::Real)?;
+    /// Reads the variables of one store into `out`, converted by `read`.
+    fn get<T>(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [T],
+        store: Store,
+        read: impl Fn(&Values, usize) -> T,
+    ) -> Outcome {
+        self.prepare_get(vrs, store)?;
         for (o, var) in out.iter_mut().zip(Self::checked(vrs)) {
-            *o = self.values.real[var.index];
+            *o = read(&self.values, var.index);
         }
         Ok(fmi2Status::OK)
     }
 
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
+        self.get(vrs, out, Store::Real, |v, i| v.real[i])
+    }
+
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
-        self.prepare_get(vrs, Store::Integer)?;
-        for (o, var) in out.iter_mut().zip(Self::checked(vrs)) {
-            *o = self.values.integer[var.index];
-        }
-        Ok(fmi2Status::OK)
+        self.get(vrs, out, Store::Integer, |v, i| v.integer[i])
     }
 
     /// Booleans as `fmi2Boolean` (0 false, anything else true).
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Outcome {
-        self.prepare_get(vrs, Store::Boolean)?;
-        for (o, var) in out.iter_mut().zip(Self::checked(vrs)) {
-            *o = i32::from(self.values.boolean[var.index]);
-        }
-        Ok(fmi2Status::OK)
+        self.get(vrs, out, Store::Boolean, |v, i| i32::from(v.boolean[i]))
     }
 
     /// The strings, as C strings that stay valid until the next `fmi2GetString` on this instance.
@@ -393,40 +396,52 @@ impl Instance {
         }
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
-        self.check_all(vrs, Store::Real, true)?;
+    /// Checks every value with `valid`, then writes them all with `write`: a refused call changes nothing.
+    fn set<T: Copy>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+        store: Store,
+        valid: impl Fn(&Variable, T) -> Result<(), Refusal>,
+        write: impl Fn(&mut Values, usize, T),
+    ) -> Outcome {
+        self.check_all(vrs, store, true)?;
         for (var, v) in Self::checked(vrs).zip(values) {
-            finite(*v, var)?;
-            if var.causality == Causality::Parameter {
-                in_bounds(*v, var)?;
-            }
+            valid(var, *v)?;
         }
         for (var, v) in Self::checked(vrs).zip(values) {
-            self.values.real[var.index] = *v;
+            write(&mut self.values, var.index, *v);
         }
         self.after_set();
         Ok(fmi2Status::OK)
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
+        let valid = |var: &Variable, v: f64| {
+            finite(v, var)?;
+            if var.causality == Causality::Parameter {
+                in_bounds(v, var)?;
+            }
+            Ok(())
+        };
+        self.set(vrs, values, Store::Real, valid, |s, i, v| s.real[i] = v)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
-        self.check_all(vrs, Store::Integer, true)?;
-        for (var, v) in Self::checked(vrs).zip(values) {
-            in_bounds(f64::from(*v), var)?;
-        }
-        for (var, v) in Self::checked(vrs).zip(values) {
-            self.values.integer[var.index] = *v;
-        }
-        self.after_set();
-        Ok(fmi2Status::OK)
+        let valid = |var: &Variable, v: i32| in_bounds(f64::from(v), var);
+        self.set(vrs, values, Store::Integer, valid, |s, i, v| {
+            s.integer[i] = v
+        })
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
-        self.check_all(vrs, Store::Boolean, true)?;
-        for (var, v) in Self::checked(vrs).zip(values) {
-            self.values.boolean[var.index] = *v != 0;
-        }
-        self.after_set();
-        Ok(fmi2Status::OK)
+        self.set(
+            vrs,
+            values,
+            Store::Boolean,
+            |_, _| Ok(()),
+            |s, i, v| s.boolean[i] = v != 0,
+        )
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Outcome {
