@@ -95,15 +95,18 @@ bench: fmu venv
 	$(CARGO) bench --locked -p auv-fmu
 	AUV_FMU=$(FMU) $(PY) -m auv_fmu_gym.bench --ppo
 
-## Train the PID-assisted agents with the fast preset (configs/ppo.toml), export them to policies/ and
-## evaluate them next to the PID baseline on the test path, calm and with the test current.
+## Train the PID-assisted agents and the end-to-end agent with the fast preset (configs/ppo.toml), export them to
+## policies/ and evaluate them next to the PID baseline on the test path, calm and with the test current.
 train: fmu venv
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train CrossTrack --preset fast --out runs/CrossTrack-fast
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train VerticalTrack --preset fast --out runs/VerticalTrack-fast
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train PathFollowing --preset fast --out runs/PathFollowing-fast
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/CrossTrack-fast policies/cross_track.json
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/VerticalTrack-fast policies/vertical_track.json
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym eval --pid --ct policies/cross_track.json \
-		--vt policies/vertical_track.json --single --json policies/eval.json --markdown policies/eval.md
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/PathFollowing-fast policies/path_following.json
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym eval --pid --e2e policies/path_following.json \
+		--ct policies/cross_track.json --vt policies/vertical_track.json --single \
+		--json policies/eval.json --markdown policies/eval.md
 
 clean:
 	rm -rf target $(VENV)

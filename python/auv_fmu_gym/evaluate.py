@@ -158,6 +158,7 @@ COLUMNS = [
     ("rms_surge_error", "RMS u~ m/s", "{:.3f}"),
     ("fin_rms", "fin RMS", "{:.3f}"),
     ("fin_variation", "fin TV", "{:.2f}"),
+    ("e2e_return", "E2E reward", "{:.3f}"),
     ("ct_return", "CT reward", "{:.3f}"),
     ("vt_return", "VT reward", "{:.3f}"),
     ("steps", "steps", "{}"),
