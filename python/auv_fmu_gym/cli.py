@@ -143,8 +143,15 @@ def cmd_plot(args) -> None:
         print(f)
 
 
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line (and exit status 2), like every other error of the tool."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="auv-fmu-gym", description=__doc__)
+    p = _Parser(prog="auv-fmu-gym", description=__doc__)
     p.add_argument("--fmu", help="the FMU (default: $AUV_FMU or target/fmu/auv_fmu.fmu)")
     sub = p.add_subparsers(dest="command", required=True)
 

@@ -180,6 +180,11 @@ def test_cli_errors_are_one_line_and_nonzero(capsys, fmu_path, tmp_path):
     assert "nothing to run" in capsys.readouterr().err
     assert main(["--fmu", str(tmp_path / "missing.fmu"), "eval", "--pid"]) == 1
     assert "FMU not found" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_info:
+        main(["train", "nosuchagent"])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "unknown agent 'nosuchagent'" in err
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "something else"}')
     assert main(["--fmu", fmu_path, "eval", "--ct", str(bad)]) == 1
