@@ -189,3 +189,16 @@ def test_cli_errors_are_one_line_and_nonzero(capsys, fmu_path, tmp_path):
     bad.write_text('{"format": "something else"}')
     assert main(["--fmu", fmu_path, "eval", "--ct", str(bad)]) == 1
     assert "not an auv-fmu-policy file" in capsys.readouterr().err
+
+
+def test_presets_of_the_versioned_config():
+    from auv_fmu_gym.config import load_preset
+
+    paper = load_preset("paper")
+    assert paper["n_envs"] == 10 and paper["env"]["current"] == "none" and paper["env"]["min_reward"] == -500
+    assert {
+        k: paper["ppo"][k] for k in ("n_steps", "n_epochs", "batch_size", "learning_rate", "gamma", "gae_lambda")
+    } == {"n_steps": 6144, "n_epochs": 4, "batch_size": 1024, "learning_rate": 5e-5, "gamma": 0.999, "gae_lambda": 0.95}
+    assert paper["timesteps"]["PathFollowing"] == 30_000_000
+    fast = load_preset("fast")
+    assert fast["env"]["current"] == "training" and fast["normalize"] == {"obs": True, "reward": True}
