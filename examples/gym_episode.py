@@ -27,6 +27,8 @@ while True:
     e.append(25.0 * obs[12])  # obs_ct[13] = e / 25 m
     if terminated or truncated:
         break
-print(f"{steps} steps, path complete: {info['is_success']}, episode reward {total:.2f}, "
-      f"RMS cross-track error {np.sqrt(np.mean(np.square(e))):.2f} m")
+print(
+    f"{steps} steps, path complete: {info['is_success']}, episode reward {total:.2f}, "
+    f"RMS cross-track error {np.sqrt(np.mean(np.square(e))):.2f} m"
+)
 env.close()

@@ -20,9 +20,7 @@ def fly(fmu: str, current: bool, step: float = 0.1):
     if current:
         # The paper's test current, constant: V = 0.75 m/s, alpha = pi/4, beta = pi/6 (MODEL.md 7).
         params["current.model"] = 3
-    return simulate_fmu(
-        fmu, stop_time=300.0, output_interval=step, step_size=step, start_values=params, output=OUTPUTS
-    )
+    return simulate_fmu(fmu, stop_time=300.0, output_interval=step, step_size=step, start_values=params, output=OUTPUTS)
 
 
 def summary(r) -> dict:
