@@ -87,9 +87,11 @@ rust-test:
 py-test: fmu venv runtime
 	AUV_FMU=$(FMU) $(PY) -m pytest -q python/tests
 
-lint:
+lint: venv
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --workspace --all-targets --locked -- -D warnings
+	$(VENV)/bin/ruff check --config python/pyproject.toml python examples
+	$(VENV)/bin/ruff format --check --config python/pyproject.toml python examples
 
 bench: fmu venv
 	$(CARGO) bench --locked -p auv-fmu
