@@ -9,9 +9,10 @@ normalized observations and the Gaussian cross-track reward.
 
 import sys
 
-import auv_fmu_gym  # noqa: F401  (registers the auv_fmu/ environments)
 import gymnasium as gym
 import numpy as np
+
+import auv_fmu_gym  # noqa: F401  (registers the auv_fmu/ environments)
 
 fmu = sys.argv[1] if len(sys.argv) > 1 else None
 env = gym.make("auv_fmu/CrossTrack-v0", fmu=fmu, n_waypoints=4, current="training")
