@@ -377,3 +377,37 @@ fn euler_and_rk4_stay_close_on_the_test_path() {
         "{max_pos} {max_e} {max_u}"
     );
 }
+
+#[test]
+fn a_step_that_is_not_a_multiple_ends_with_an_exact_partial_step() {
+    let config = fin_lag_config(Integrator::Euler, 0.1);
+    let inputs = Inputs {
+        commands: fin_lag_command(1),
+        current: Vector3::zeros(),
+    };
+    let mut sim = Simulator::new(config.clone(), 0.0, &inputs).unwrap();
+    assert_eq!(sim.step(0.25, &inputs), StepEnd::Complete);
+    assert_eq!(sim.time(), 0.25);
+    // By hand: steps to the ticks at 0.1 and 0.2, then the partial step that ends exactly at 0.25 (0.25 - 0.2 is
+    // one ulp below 0.05), each with its own fin filter a = h / (h + T).
+    let lauv = Lauv::default();
+    let mut plant = Plant {
+        x: State::from_column_slice(&config.start),
+        fins: Vector2::zeros(),
+    };
+    for h in [0.1, 0.2 - 0.1, 0.25 - 0.2] {
+        plant.step(
+            &lauv,
+            Integrator::Euler,
+            &inputs.commands,
+            &Vector3::zeros(),
+            h,
+            0.2,
+        );
+    }
+    assert_eq!(sim.outputs().state, <[f64; 12]>::from(plant.x));
+    assert_eq!(
+        [sim.outputs().rudder, sim.outputs().elevator],
+        [plant.fins[0], plant.fins[1]]
+    );
+}
