@@ -23,10 +23,11 @@ RUNTIME := target/release/auv-policy-run
 AGENTS := --policy policies/cross_track.json --policy policies/vertical_track.json
 
 ## The main job: build the FMU, fly the test path on its autopilots through FMPy, then run the trained
-## PID-assisted agents in closed loop with the Rust policy runtime beside the PID baseline.
+## PID-assisted agents and the end-to-end agent in closed loop with the Rust policy runtime beside the PID baseline.
 demo: fmu venv runtime
 	$(PY) examples/simulate_pid.py $(FMU)
 	$(RUNTIME) --fmu $(FMU) --baseline $(AGENTS)
+	$(RUNTIME) --fmu $(FMU) --policy policies/path_following.json
 
 ## The Rust policy runtime (policy-runtime/): runs exported agents in closed loop through the FMU's C API.
 runtime:
