@@ -96,6 +96,7 @@ lint: venv
 
 bench: fmu venv
 	$(CARGO) bench --locked -p auv-fmu
+	AUV_FMU=$(FMU) $(CARGO) bench --locked -p policy-runtime
 	AUV_FMU=$(FMU) $(PY) -m auv_fmu_gym.bench --ppo
 
 ## Train the PID-assisted agents and the end-to-end agent with the fast preset (configs/ppo.toml), export them to

@@ -1,0 +1,84 @@
+//! The policy runtime's costs beside the FMU's: one network evaluation, one bare `fmi2DoStep`, and one whole
+//! closed-loop step (read the observations, evaluate both agents, write the fins, step) on the packaged FMU.
+
+use fmi_import::{status, Fmu, Instance, Library};
+use policy_runtime::policy::Policy;
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::time::Instant;
+
+fn time_ns(rounds: usize, n: usize, mut f: impl FnMut()) -> f64 {
+    let mut samples: Vec<f64> = (0..rounds)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..n {
+                f();
+            }
+            t.elapsed().as_nanos() as f64 / n as f64
+        })
+        .collect();
+    samples.sort_by(|a, b| a.total_cmp(b));
+    samples[rounds / 2]
+}
+
+fn main() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let fmu_path = std::env::var_os("AUV_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target/fmu/auv_fmu.fmu"));
+    let dir = std::env::temp_dir().join(format!("policy-runtime-bench-{}", std::process::id()));
+    let fmu = Fmu::extract(&fmu_path, &dir).expect("extract the FMU (make fmu)");
+    let lib = Library::load(&fmu.library_path).expect("load");
+    let mut ct =
+        Policy::load(&root.join("policies/cross_track.json")).expect("policies/cross_track.json");
+    let mut vt = Policy::load(&root.join("policies/vertical_track.json"))
+        .expect("policies/vertical_track.json");
+
+    let obs = vec![0.1; ct.observation_variables.len()];
+    let mut action = [0.0];
+    let network = time_ns(15, 100_000, || {
+        ct.action(black_box(&obs), &mut action);
+        black_box(action);
+    });
+
+    let vr = |n: &str| fmu.vr(n).unwrap();
+    let mut inst = Instance::new(&lib, "bench", &fmu.model_description.guid, false).unwrap();
+    let code = inst.initialize(0.0, None, |i| {
+        i.set_boolean(
+            &[vr("autopilot.rudder"), vr("autopilot.elevator")],
+            &[false, false],
+        )
+    });
+    assert_eq!(code, status::OK);
+    let ct_obs: Vec<u32> = ct.observation_variables.iter().map(|n| vr(n)).collect();
+    let vt_obs: Vec<u32> = vt.observation_variables.iter().map(|n| vr(n)).collect();
+    let fins = [vr("delta_r"), vr("delta_s")];
+    let (mut o1, mut o2) = (vec![0.0; ct_obs.len()], vec![0.0; vt_obs.len()]);
+    let (mut a1, mut a2) = ([0.0], [0.0]);
+    let mut t = 0.0;
+    let bare = time_ns(15, 1_000, || {
+        inst.do_step(t, 0.1);
+        t += 0.1;
+    });
+    let closed = time_ns(15, 1_000, || {
+        inst.get_real(&ct_obs, &mut o1);
+        inst.get_real(&vt_obs, &mut o2);
+        ct.action(&o1, &mut a1);
+        vt.action(&o2, &mut a2);
+        inst.set_real(&fins, &[a1[0] * ct.scale[0], a2[0] * vt.scale[0]]);
+        inst.do_step(t, 0.1);
+        t += 0.1;
+    });
+    drop(inst);
+    drop(lib);
+    std::fs::remove_dir_all(&dir).ok();
+    println!("policy runtime costs (median of 15 rounds, packaged FMU, rk4)");
+    println!("  one 16-64-64-1 network evaluation:            {network:>9.1} ns");
+    println!("  bare fmi2DoStep(0.1):                         {bare:>9.1} ns");
+    println!(
+        "  closed-loop step (2 agents, read, act, write, step): {closed:>9.1} ns = {:.3} x the bare step; {:.0} steps/s, {:.0}x real time",
+        closed / bare,
+        1e9 / closed,
+        0.1e9 / closed
+    );
+}
