@@ -11,7 +11,8 @@ import pytest
 from auv_fmu_gym.fmu import FmuError, FmuInstance
 from auv_fmu_gym.reference_model import LauvEuler
 
-GOLDEN = Path(__file__).resolve().parents[3] / "shared" / "spec" / "golden"
+# The golden files of ../shared/spec/golden, copied into the repository so that a clone is self-contained.
+GOLDEN = Path(__file__).resolve().parents[2] / "tests" / "golden"
 
 
 def test_observation_names_in_index_order(model):
