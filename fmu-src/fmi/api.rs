@@ -347,22 +347,27 @@ unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, String> {
     Ok(s)
 }
 
+/// Puts `snapshot` behind `*state`: a new saved state if `*state` is NULL, else the given one overwritten (as
+/// the standard asks).
+unsafe fn store(state: *mut fmi2FMUstate, snapshot: super::instance::Snapshot) -> Outcome {
+    if (*state).is_null() {
+        *state = Box::into_raw(Box::new(SavedState {
+            tag: STATE_TAG,
+            snapshot,
+        })) as fmi2FMUstate;
+    } else {
+        saved(*state)?.snapshot = snapshot;
+    }
+    Ok(fmi2Status::OK)
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     guarded(c, "fmi2GetFMUstate", allowed::ANY, |inst| {
         if state.is_null() {
             return Err("the FMU state pointer is NULL".into());
         }
-        let snapshot = inst.snapshot();
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(SavedState {
-                tag: STATE_TAG,
-                snapshot,
-            })) as fmi2FMUstate;
-        } else {
-            saved(*state)?.snapshot = snapshot;
-        }
-        Ok(fmi2Status::OK)
+        store(state, inst.snapshot())
     })
 }
 
@@ -440,16 +445,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             return Err("the FMU state pointer is NULL".into());
         }
         let data = slice(bytes as *const u8, size, "the byte buffer")?;
-        let snapshot = state::deserialize(data)?;
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(SavedState {
-                tag: STATE_TAG,
-                snapshot,
-            })) as fmi2FMUstate;
-        } else {
-            saved(*state)?.snapshot = snapshot;
-        }
-        Ok(fmi2Status::OK)
+        store(state, state::deserialize(data)?)
     })
 }
 
