@@ -41,6 +41,15 @@ fn main() {
         black_box(action);
     });
 
+    let mut linear = ct.clone();
+    for layer in &mut linear.layers {
+        layer.activation = policy_runtime::policy::Activation::Identity;
+    }
+    let matrix_only = time_ns(15, 100_000, || {
+        linear.action(black_box(&obs), &mut action);
+        black_box(action);
+    });
+
     let vr = |n: &str| fmu.vr(n).unwrap();
     let mut inst = Instance::new(&lib, "bench", &fmu.model_description.guid, false).unwrap();
     let code = inst.initialize(0.0, None, |i| {
@@ -74,6 +83,7 @@ fn main() {
     std::fs::remove_dir_all(&dir).ok();
     println!("policy runtime costs (median of 15 rounds, packaged FMU, rk4)");
     println!("  one 16-64-64-1 network evaluation:            {network:>9.1} ns");
+    println!("    of which the matrix products (no tanh):     {matrix_only:>9.1} ns");
     println!("  bare fmi2DoStep(0.1):                         {bare:>9.1} ns");
     println!(
         "  closed-loop step (2 agents, read, act, write, step): {closed:>9.1} ns = {:.3} x the bare step; {:.0} steps/s, {:.0}x real time",

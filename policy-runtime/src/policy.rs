@@ -79,7 +79,7 @@ impl Activation {
 
     fn apply(self, x: f64) -> f64 {
         match self {
-            Activation::Tanh => x.tanh(),
+            Activation::Tanh => tanh(x),
             Activation::Relu => x.max(0.0),
             Activation::Identity => x,
             Activation::Elu => {
@@ -252,8 +252,7 @@ impl Policy {
             let x = &a[..layer.inputs];
             let rows = layer.weights.chunks_exact(layer.inputs);
             for ((row, bias), y) in rows.zip(&layer.bias).zip(b.iter_mut()) {
-                let sum: f64 = row.iter().zip(x).map(|(w, x)| w * x).sum();
-                *y = layer.activation.apply(sum + bias);
+                *y = layer.activation.apply(dot(row, x) + bias);
             }
             std::mem::swap(a, b);
         }
@@ -268,6 +267,33 @@ impl Policy {
             *o = a * s;
         }
     }
+}
+
+/// `tanh` through one `exp` of a non-positive argument (which cannot overflow): tanh|x| = (1 - q) / (1 + q),
+/// q = exp(-2|x|). Its absolute error stays below 1e-15 (tested against libm), far inside the exported
+/// weights' float32 precision, and it costs a fraction of libm's `tanh`.
+fn tanh(x: f64) -> f64 {
+    let q = (-2.0 * x.abs()).exp();
+    ((1.0 - q) / (1.0 + q)).copysign(x)
+}
+
+/// A dot product in four interleaved partial sums, which the compiler can keep in vector registers (a single
+/// running sum forces one addition after the other). The order differs from numpy's by rounding only.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = a4
+        .remainder()
+        .iter()
+        .zip(b4.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (p, q) in a4.zip(b4) {
+        for k in 0..4 {
+            acc[k] += p[k] * q[k];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 #[cfg(test)]
@@ -299,6 +325,30 @@ mod tests {
         // Clipped to the bounds.
         p.action(&[100.0, -100.0], &mut out);
         assert!(out[0].abs() <= 1.0);
+    }
+
+    #[test]
+    fn fast_tanh_matches_libm() {
+        let mut worst: f64 = 0.0;
+        for i in -200_000..=200_000 {
+            let x = i as f64 * 1e-4;
+            worst = worst.max((tanh(x) - x.tanh()).abs());
+        }
+        assert!(worst < 1e-15, "worst absolute error {worst:e}");
+        assert_eq!(tanh(0.0), 0.0);
+        assert_eq!(tanh(1e300), 1.0);
+        assert_eq!(tanh(-1e300), -1.0);
+        assert!(tanh(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn dot_products_of_any_length() {
+        for n in 0..11 {
+            let a: Vec<f64> = (0..n).map(|i| i as f64 * 0.5 - 1.0).collect();
+            let b: Vec<f64> = (0..n).map(|i| 2.0 - i as f64).collect();
+            let want: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+            assert!((dot(&a, &b) - want).abs() < 1e-12, "n = {n}");
+        }
     }
 
     #[test]
