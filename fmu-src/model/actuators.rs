@@ -59,6 +59,20 @@ impl InputMatrix {
         b
     }
 
+    /// `B(u_r) tau_in` without forming the matrix.
+    pub fn force(&self, u_r: f64, tau_in: &Vector3<f64>) -> nalgebra::Vector6<f64> {
+        let uu = u_r * u_r;
+        let (rudder, elevator) = (tau_in[1] * uu, tau_in[2] * uu);
+        nalgebra::Vector6::new(
+            tau_in[0],
+            self.y_uudr * rudder,
+            self.z_uuds * elevator,
+            0.0,
+            self.m_uuds * elevator,
+            self.n_uudr * rudder,
+        )
+    }
+
     /// `tau_in = (T, delta_r, delta_s)` for thrust command `n` and actual fin angles.
     pub fn tau_in(&self, n: f64, rudder: f64, elevator: f64) -> Vector3<f64> {
         Vector3::new(self.thrust_max * n, rudder, elevator)

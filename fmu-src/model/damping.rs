@@ -58,6 +58,18 @@ impl Damping {
         }
     }
 
+    /// `D(nu_r) nu_r` without forming the matrix: every entry of `D` sits on the ten places of `PATTERN`.
+    pub fn force(&self, nu_r: &Vector6<f64>) -> Vector6<f64> {
+        let speed = nu_r[0].abs();
+        let mut f = Vector6::zeros();
+        for (k, &(i, j)) in PATTERN.iter().enumerate() {
+            let d = self.linear[(i, j)] + self.lift[(i, j)] * speed
+                - self.quadratic[k] * nu_r[QUADRATIC_SCALE[k]].abs();
+            f[i] += d * nu_r[j];
+        }
+        f
+    }
+
     /// `D(nu_r)`, so that the damping force on the vehicle is `-D(nu_r) nu_r`.
     pub fn matrix(&self, nu_r: &Vector6<f64>) -> Matrix6<f64> {
         let mut d = self.linear + self.lift * nu_r[0].abs();
@@ -78,6 +90,23 @@ mod tests {
         let nu = Vector6::new(1.5, 0.0, 0.0, 0.0, 0.0, 0.0);
         let force = d.matrix(&nu) * nu;
         assert!((force[0] - 9.0).abs() < 1e-12, "{}", force[0]);
+    }
+
+    #[test]
+    fn the_vector_form_equals_the_matrix() {
+        let d = Damping::new(&LauvParams::default());
+        for k in 0..50 {
+            let f = k as f64;
+            let nu = Vector6::new(
+                1.6 - 0.06 * f,
+                (0.3 * f).sin() * 0.3,
+                (0.9 * f).cos() * 0.2,
+                0.2 * f.sin(),
+                -0.3 * (1.1 * f).cos(),
+                0.25 * (0.5 * f).sin(),
+            );
+            assert!((d.force(&nu) - d.matrix(&nu) * nu).norm() < 1e-12);
+        }
     }
 
     #[test]

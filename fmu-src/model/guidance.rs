@@ -64,10 +64,14 @@ impl Guidance {
     /// Path complete: within 0.5 m of the end in arc length, or within 1 m of the last waypoint while on the last
     /// segment.
     pub fn at_end(&self, path: &Path, p: &Vector3<f64>) -> bool {
-        let last = path.waypoints()[path.waypoints().len() - 1];
-        (self.s - path.length()).abs() <= 0.5
-            || (self.segment + 1 == path.segments() && (p - last).norm() <= 1.0)
+        end_reached(path, self.s, self.segment, p)
     }
+}
+
+/// The path-complete test for a closest point at arc length `s` on `segment`, vehicle at `p`.
+pub fn end_reached(path: &Path, s: f64, segment: usize, p: &Vector3<f64>) -> bool {
+    let last = path.waypoints()[path.waypoints().len() - 1];
+    (s - path.length()).abs() <= 0.5 || (segment + 1 == path.segments() && (p - last).norm() <= 1.0)
 }
 
 #[cfg(test)]

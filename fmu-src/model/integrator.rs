@@ -1,7 +1,7 @@
 //! The two fixed-step integrators of MODEL.md §5 and the partition of a step into internal steps.
 
 use super::actuators::{filter_fin, Commands};
-use super::dynamics::{current_in_body, Lauv, State};
+use super::dynamics::{Lauv, State};
 use super::gnc::ssa;
 use nalgebra::{Vector2, Vector3};
 
@@ -50,9 +50,9 @@ impl Plant {
     ) {
         self.fins[0] = filter_fin(self.fins[0], cmd.rudder, h, t_fin);
         self.fins[1] = filter_fin(self.fins[1], cmd.elevator, h, t_fin);
-        let nu_c = current_in_body(&self.x, current_ned);
         let tau = lauv.input.tau_in(cmd.n, self.fins[0], self.fins[1]);
-        self.x += lauv.derivative(&self.x, &tau, &nu_c) * h;
+        // The current is the NED one at the start of the step, held: one Euler stage.
+        self.x += lauv.derivative_in_current(&self.x, &tau, current_ned) * h;
     }
 
     fn rk4(&mut self, lauv: &Lauv, cmd: &Commands, current_ned: &Vector3<f64>, h: f64, t_fin: f64) {
@@ -61,14 +61,14 @@ impl Plant {
             self.fins = target;
         }
         let f = |x: &State, fins: &Vector2<f64>| -> (State, Vector2<f64>) {
-            let nu_c = current_in_body(x, current_ned);
             let tau = lauv.input.tau_in(cmd.n, fins[0], fins[1]);
             let fin_rate = if t_fin > 0.0 {
                 (target - fins) / t_fin
             } else {
                 Vector2::zeros()
             };
-            (lauv.derivative(x, &tau, &nu_c), fin_rate)
+            // nu_c = R(Theta)^T v_c^n at this stage's attitude, through derivative_in_current.
+            (lauv.derivative_in_current(x, &tau, current_ned), fin_rate)
         };
         let (x0, d0) = (self.x, self.fins);
         let (k1, l1) = f(&x0, &d0);

@@ -5,7 +5,7 @@ use super::actuators::Commands;
 use super::autopilot::{AutopilotSettings, Autopilots, TICK};
 use super::current::{Current, CurrentConfig};
 use super::dynamics::{ground_velocity, Lauv, State};
-use super::guidance::Guidance;
+use super::guidance::{end_reached, Guidance};
 use super::integrator::{partition, Integrator, Plant};
 use super::observation::{ObservationInputs, Observations};
 use super::path::{Path, PathError};
@@ -276,8 +276,19 @@ impl Simulator {
             h,
             self.config.fin_time_constant,
         );
-        self.update_guidance();
+        self.latch_path_end();
         self.config.stop_at_path_end && self.m.path_complete && !was_complete
+    }
+
+    /// After every internal step: only the closest point, to latch the end of the path at the exact internal
+    /// step. The rest of the guidance is needed at the ticks and the communication points only.
+    fn latch_path_end(&mut self) {
+        if !self.m.path_complete {
+            let x = &self.m.plant.x;
+            let p = Vector3::new(x[0], x[1], x[2]);
+            let c = self.path.closest(&p);
+            self.m.path_complete = end_reached(&self.path, c.s, c.segment, &p);
+        }
     }
 
     /// Advances by the communication step `h` (> 0) with inputs held. Internal steps restart at every
@@ -314,14 +325,18 @@ impl Simulator {
                 let stop = self.internal_step(cut.step);
                 self.m.time = start + (i + 1) as f64 * cut.step;
                 if stop {
+                    self.update_guidance();
                     return StepEnd::PathEnd { time: self.m.time };
                 }
             }
             if cut.partial > 0.0 && self.internal_step(cut.partial) {
                 self.m.time = segment_end;
+                self.update_guidance();
                 return StepEnd::PathEnd { time: self.m.time };
             }
             self.m.time = segment_end;
+            // What the next tick and the outputs see: the guidance with the current of this segment.
+            self.update_guidance();
             if segment_end == t_end {
                 return StepEnd::Complete;
             }
