@@ -9,22 +9,10 @@ use fmi_import::{status, Instance, Library};
 use nalgebra::{Vector3, Vector6};
 use std::hint::black_box;
 use std::path::PathBuf;
-use std::time::Instant;
 
-/// Median over `rounds` of the mean time per call of `f` over `n` calls, in nanoseconds.
-fn time_ns(rounds: usize, n: usize, mut f: impl FnMut()) -> f64 {
-    let mut samples: Vec<f64> = (0..rounds)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..n {
-                f();
-            }
-            t.elapsed().as_nanos() as f64 / n as f64
-        })
-        .collect();
-    samples.sort_by(|a, b| a.total_cmp(b));
-    samples[rounds / 2]
-}
+#[path = "support/timing.rs"]
+mod timing;
+use timing::time_ns;
 
 fn library_path() -> PathBuf {
     let exe = std::env::current_exe().expect("bench binary");

@@ -553,10 +553,15 @@ mod tests {
         by_name(name).unwrap().vr
     }
 
-    fn initialized() -> Instance {
+    fn in_initialization_mode() -> Instance {
         let mut i = Instance::new("t", Logger::new(None, std::ptr::null_mut(), "t", false));
         i.setup_experiment(0.0, None).unwrap();
         i.enter_initialization_mode().unwrap();
+        i
+    }
+
+    fn initialized() -> Instance {
+        let mut i = in_initialization_mode();
         i.exit_initialization_mode().unwrap();
         i
     }
@@ -591,9 +596,7 @@ mod tests {
 
     #[test]
     fn malformed_waypoints_fail_exit_initialization_with_the_reason() {
-        let mut i = Instance::new("t", Logger::new(None, std::ptr::null_mut(), "t", false));
-        i.setup_experiment(0.0, None).unwrap();
-        i.enter_initialization_mode().unwrap();
+        let mut i = in_initialization_mode();
         i.set_string(&[vr("waypoints")], &["0,0,0; 1,2".into()])
             .unwrap();
         let err = i.exit_initialization_mode().unwrap_err();
@@ -605,9 +608,7 @@ mod tests {
 
     #[test]
     fn getters_in_initialization_mode_answer_from_the_parameters_set_so_far() {
-        let mut i = Instance::new("t", Logger::new(None, std::ptr::null_mut(), "t", false));
-        i.setup_experiment(0.0, None).unwrap();
-        i.enter_initialization_mode().unwrap();
+        let mut i = in_initialization_mode();
         i.set_boolean(&[vr("start.align_to_path")], &[0]).unwrap();
         i.set_real(&[vr("start.y")], &[2.0]).unwrap();
         i.set_string(&[vr("waypoints")], &["0,0,0; 100,0,0".into()])
@@ -638,9 +639,7 @@ mod tests {
 
     #[test]
     fn a_diverging_model_is_refused_and_keeps_its_last_good_values() {
-        let mut i = Instance::new("t", Logger::new(None, std::ptr::null_mut(), "t", false));
-        i.setup_experiment(0.0, None).unwrap();
-        i.enter_initialization_mode().unwrap();
+        let mut i = in_initialization_mode();
         i.set_boolean(&[vr("start.align_to_path")], &[0]).unwrap();
         i.set_real(&[vr("start.u_r")], &[1e200]).unwrap();
         i.exit_initialization_mode().unwrap();

@@ -5,21 +5,10 @@ use fmi_import::{status, Fmu, Instance, Library};
 use policy_runtime::policy::Policy;
 use std::hint::black_box;
 use std::path::PathBuf;
-use std::time::Instant;
 
-fn time_ns(rounds: usize, n: usize, mut f: impl FnMut()) -> f64 {
-    let mut samples: Vec<f64> = (0..rounds)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..n {
-                f();
-            }
-            t.elapsed().as_nanos() as f64 / n as f64
-        })
-        .collect();
-    samples.sort_by(|a, b| a.total_cmp(b));
-    samples[rounds / 2]
-}
+#[path = "../../benches/support/timing.rs"]
+mod timing;
+use timing::time_ns;
 
 fn main() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
