@@ -89,60 +89,64 @@ fn model_structure_lists_every_output_and_initial_unknown() {
     }
 }
 
+const INPUTS: [&str; 6] = [
+    "n",
+    "delta_r",
+    "delta_s",
+    "current_north",
+    "current_east",
+    "current_down",
+];
+
 #[test]
 fn interface_names_are_the_specified_ones() {
     let md = model_description();
-    let mut names: Vec<String> = [
-        "n",
-        "delta_r",
-        "delta_s",
-        "current_north",
-        "current_east",
-        "current_down",
-        "rudder",
-        "elevator",
-        "n_cmd",
-        "delta_r_cmd",
-        "delta_s_cmd",
-        "current_total_north",
-        "current_total_east",
-        "current_total_down",
-        "s",
-        "e",
-        "h",
-        "chi",
-        "upsilon",
-        "chi_d",
-        "upsilon_d",
-        "segment",
-        "path_complete",
-        "integrator",
-        "internal_step",
-        "waypoints",
-        "path_seed",
-        "n_waypoints",
-        "path",
-        "start.align_to_path",
-        "fin_time_constant",
-        "current.model",
-        "current.seed",
-        "current.V_min",
-        "current.V_max",
-        "current.mu",
-        "current.V0",
-        "current.alpha",
-        "current.beta",
-        "current.randomize",
-        "lookahead",
-        "u_d",
-        "autopilot.surge",
-        "autopilot.rudder",
-        "autopilot.elevator",
-        "autopilot.rudder_kp",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
+    let mut names: Vec<String> = INPUTS
+        .iter()
+        .chain(&[
+            "rudder",
+            "elevator",
+            "n_cmd",
+            "delta_r_cmd",
+            "delta_s_cmd",
+            "current_total_north",
+            "current_total_east",
+            "current_total_down",
+            "s",
+            "e",
+            "h",
+            "chi",
+            "upsilon",
+            "chi_d",
+            "upsilon_d",
+            "segment",
+            "path_complete",
+            "integrator",
+            "internal_step",
+            "waypoints",
+            "path_seed",
+            "n_waypoints",
+            "path",
+            "start.align_to_path",
+            "fin_time_constant",
+            "current.model",
+            "current.seed",
+            "current.V_min",
+            "current.V_max",
+            "current.mu",
+            "current.V0",
+            "current.alpha",
+            "current.beta",
+            "current.randomize",
+            "lookahead",
+            "u_d",
+            "autopilot.surge",
+            "autopilot.rudder",
+            "autopilot.elevator",
+            "autopilot.rudder_kp",
+        ])
+        .map(|s| s.to_string())
+        .collect();
     for s in STATE {
         names.push(s.into());
         names.push(format!("start.{s}"));
@@ -155,14 +159,7 @@ fn interface_names_are_the_specified_ones() {
     for name in &names {
         assert!(md.variable(name).is_some(), "missing {name}");
     }
-    for input in [
-        "n",
-        "delta_r",
-        "delta_s",
-        "current_north",
-        "current_east",
-        "current_down",
-    ] {
+    for input in INPUTS {
         let v = md.variable(input).unwrap();
         assert_eq!(
             (v.causality, v.variability, v.start.as_deref()),

@@ -211,10 +211,6 @@ impl Simulator {
         self.m.time
     }
 
-    pub fn config(&self) -> &Config {
-        &self.config
-    }
-
     pub fn path(&self) -> &Path {
         &self.path
     }
