@@ -1,198 +1,453 @@
-//! `auv-policy-run`: flies the test path with exported agents (or the PID baseline) in closed loop with the
-//! FMU and prints the tracking errors. Errors: a one-line reason and exit code 2.
-//!
-//!     auv-policy-run --fmu target/fmu/auv_fmu.fmu --policy policies/cross_track.json \
-//!         --policy policies/vertical_track.json [--current calm|test|both] [--baseline] [--csv FILE]
+//! `auv-policy-run`: flies exported agents (or the PID autopilots) in closed loop with the FMU on the scenarios of
+//! a suite, and reports metrics and statistics. Errors: a one-line reason and exit code 2.
 
-use policy_runtime::{run, Current, Report, Scenario};
+use clap::{Args, Parser, Subcommand};
+use policy_runtime::closed_loop::{Row, Sample, Worker};
+use policy_runtime::controller::{Controller, Spec};
+use policy_runtime::report::{self, write_atomically, ControllerInfo};
+use policy_runtime::stats::{statistics, Bootstrap};
+use policy_runtime::suite::{self, Scenario, Suites};
+use serde_json::{json, Value};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-const USAGE: &str =
-    "usage: auv-policy-run --fmu FILE.fmu [--policy FILE.json]... [--current calm|test|both] \
-                     [--baseline] [--max-steps N] [--csv FILE] [--json FILE]";
+#[derive(Parser)]
+#[command(
+    name = "auv-policy-run",
+    version,
+    about = "Closed-loop runs of exported agents and the PID autopilots on the auv_fmu FMU"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-struct Args {
+#[derive(Subcommand)]
+enum Command {
+    /// Fly every scenario of a suite's split with each controller; rows and statistics.
+    Suite(SuiteArgs),
+    /// Fly one scenario per condition (default: the test path, calm and in the test current) and print a table;
+    /// optionally the trajectories as CSV.
+    Fly(FlyArgs),
+    /// Statistics of the rows of an evaluation document (for example one written by `auv-fmu-gym eval`).
+    Stats(StatsArgs),
+}
+
+#[derive(Args)]
+struct Common {
+    /// The FMU.
+    #[arg(long)]
     fmu: PathBuf,
-    policies: Vec<PathBuf>,
-    currents: Vec<Current>,
-    baseline: bool,
-    max_steps: usize,
+    /// The suites file (default: configs/scenarios.toml here or in a parent folder).
+    #[arg(long)]
+    suites: Option<PathBuf>,
+    #[arg(long, default_value = "standard")]
+    suite: String,
+    #[arg(long, default_value = "test")]
+    split: String,
+    /// A condition of the suite (repeatable; default: all).
+    #[arg(long = "condition")]
+    conditions: Vec<String>,
+}
+
+#[derive(Args)]
+struct StatsOptions {
+    /// The controller the others are paired against (default: pid when it flew).
+    #[arg(long)]
+    baseline: Option<String>,
+    #[arg(long, default_value_t = 10_000)]
+    resamples: usize,
+    #[arg(long, default_value_t = 0)]
+    bootstrap_seed: u64,
+}
+
+#[derive(Args)]
+struct SuiteArgs {
+    #[command(flatten)]
+    common: Common,
+    /// `pid` or `LABEL=A.json[+B.json]` (repeatable).
+    #[arg(long = "controller")]
+    controllers: Vec<String>,
+    /// Only the first N scenarios of each condition.
+    #[arg(long)]
+    limit: Option<usize>,
+    /// Worker threads, one FMU instance each.
+    #[arg(long, default_value_t = 1)]
+    threads: usize,
+    /// Print (or write to --json) the expanded scenarios only, flying nothing.
+    #[arg(long)]
+    expand: bool,
+    #[command(flatten)]
+    stats: StatsOptions,
+    /// The evaluation document.
+    #[arg(long)]
+    json: Option<PathBuf>,
+    /// The rows as CSV.
+    #[arg(long)]
     csv: Option<PathBuf>,
+    /// No table on standard output.
+    #[arg(long)]
+    quiet: bool,
+}
+
+#[derive(Args)]
+struct FlyArgs {
+    #[command(flatten)]
+    common: Common,
+    #[arg(long = "controller", required = true)]
+    controllers: Vec<String>,
+    /// The scenario index within each condition.
+    #[arg(long, default_value_t = 0)]
+    index: usize,
+    /// The trajectories as CSV.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// The rows as JSON (an evaluation document without statistics).
+    #[arg(long)]
     json: Option<PathBuf>,
 }
 
-fn parse_args() -> Result<Args, String> {
-    let mut args = Args {
-        fmu: PathBuf::new(),
-        policies: Vec::new(),
-        currents: vec![Current::Calm, Current::Test],
-        baseline: false,
-        max_steps: 3000,
-        csv: None,
-        json: None,
+#[derive(Args)]
+struct StatsArgs {
+    /// An evaluation document with rows.
+    #[arg(long)]
+    rows: PathBuf,
+    #[command(flatten)]
+    stats: StatsOptions,
+    /// The document with the statistics added (default: standard output).
+    #[arg(long)]
+    json: Option<PathBuf>,
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// An extracted FMU, removed again when dropped.
+struct Extracted {
+    fmu: fmi_import::Fmu,
+}
+
+impl Extracted {
+    fn open(path: &PathBuf) -> Result<Extracted, String> {
+        let dir = std::env::temp_dir().join(format!("auv-policy-run-{}", std::process::id()));
+        let fmu = fmi_import::Fmu::extract(path, &dir).map_err(|e| {
+            let _ = std::fs::remove_dir_all(&dir);
+            e
+        })?;
+        Ok(Extracted { fmu })
+    }
+}
+
+impl Drop for Extracted {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.fmu.dir);
+    }
+}
+
+fn load_suite(common: &Common) -> Result<(Suites, String), String> {
+    let file = match &common.suites {
+        Some(f) => f.clone(),
+        None => suite::default_file()
+            .ok_or("no configs/scenarios.toml here or in a parent folder: pass --suites FILE")?,
     };
-    let mut fmu = None;
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || {
-            it.next()
-                .ok_or_else(|| format!("{flag} needs a value; {USAGE}"))
-        };
-        match flag.as_str() {
-            "--fmu" => fmu = Some(PathBuf::from(value()?)),
-            "--policy" => args.policies.push(PathBuf::from(value()?)),
-            "--current" => {
-                args.currents = match value()?.as_str() {
-                    "calm" => vec![Current::Calm],
-                    "test" => vec![Current::Test],
-                    "both" => vec![Current::Calm, Current::Test],
-                    other => {
-                        return Err(format!("--current {other:?}: expected calm, test or both"))
-                    }
-                }
-            }
-            "--baseline" => args.baseline = true,
-            "--max-steps" => {
-                let v = value()?;
-                args.max_steps = v
-                    .parse()
-                    .map_err(|_| format!("--max-steps {v:?} is not a count"))?;
-            }
-            "--csv" => args.csv = Some(PathBuf::from(value()?)),
-            "--json" => args.json = Some(PathBuf::from(value()?)),
-            "-h" | "--help" => return Err(USAGE.into()),
-            other => return Err(format!("unknown argument {other:?}; {USAGE}")),
+    let suites = Suites::load(&file)?;
+    let s = suites.get(&common.suite)?;
+    s.split(&common.split)?;
+    for c in &common.conditions {
+        s.condition(c)?;
+    }
+    Ok((suites, common.suite.clone()))
+}
+
+fn controllers(specs: &[String]) -> Result<Vec<Controller>, String> {
+    let list: Vec<Controller> = specs
+        .iter()
+        .map(|s| Spec::parse(s).and_then(|spec| spec.load()))
+        .collect::<Result<_, _>>()?;
+    for (i, c) in list.iter().enumerate() {
+        if list[..i].iter().any(|d| d.label == c.label) {
+            return Err(format!("two controllers are labelled {:?}", c.label));
         }
     }
-    args.fmu = fmu.ok_or_else(|| format!("--fmu is missing; {USAGE}"))?;
-    if args.policies.is_empty() {
-        args.baseline = true;
+    Ok(list)
+}
+
+fn head(suites: &Suites, name: &str, split: &str, fmu: &PathBuf, guid: &str) -> Value {
+    let s = &suites.suites[name];
+    json!({
+        "suite": {"name": name, "file": suites.file.display().to_string(), "version": suites.version,
+                  "description": s.description},
+        "split": split,
+        "fmu": {"file": fmu.display().to_string(), "guid": guid},
+    })
+}
+
+fn with_stats(
+    mut head: Value,
+    rows: &[Row],
+    o: &StatsOptions,
+) -> (Value, Vec<policy_runtime::stats::Group>) {
+    let baseline = o.baseline.clone().or_else(|| {
+        rows.iter()
+            .any(|r| r.controller == policy_runtime::controller::PID)
+            .then(|| policy_runtime::controller::PID.to_owned())
+    });
+    let b = Bootstrap {
+        resamples: o.resamples.max(1),
+        seed: o.bootstrap_seed,
+        ..Bootstrap::default()
+    };
+    let groups = statistics(rows, baseline.as_deref(), &b);
+    if let Value::Object(h) = &mut head {
+        h.insert("baseline".into(), json!(baseline));
+        h.insert(
+            "bootstrap".into(),
+            serde_json::to_value(b).unwrap_or_default(),
+        );
     }
-    Ok(args)
+    (report::document(head, rows, &groups), groups)
 }
 
-/// Writes `text` to `path` through a temporary file, so the file is complete or absent.
-fn write_atomically(path: &PathBuf, text: &str) -> Result<(), String> {
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, path).map_err(|e| format!("cannot write {}: {e}", path.display()))
+fn emit(doc: &Value, path: Option<&PathBuf>) -> Result<(), String> {
+    let text = serde_json::to_string_pretty(doc).map_err(|e| e.to_string())? + "\n";
+    match path {
+        Some(p) => write_atomically(p, &text),
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
 }
 
-fn json_row(controller: &str, current: Current, r: &Report) -> String {
-    format!(
-        "{{\"controller\":{controller:?},\"condition\":{:?},\"steps\":{},\"complete\":{},\"rms_e\":{},\"max_e\":{},\"iae_e\":{},\"rms_h\":{},\"max_h\":{},\"iae_h\":{},\"rms_surge_error\":{},\"fin_rms\":{}}}",
-        current.name(),
-        r.steps,
-        r.complete,
-        r.rms_e,
-        r.max_e,
-        r.iae_e,
-        r.rms_h,
-        r.max_h,
-        r.iae_h,
-        r.rms_surge_error,
-        r.fin_rms
-    )
-}
-
-fn main_result() -> Result<(), String> {
-    let args = parse_args()?;
-    let dir = std::env::temp_dir().join(format!("auv-policy-run-{}", std::process::id()));
-    let fmu = fmi_import::Fmu::extract(&args.fmu, &dir)?;
-    let outcome = (|| {
-        let lib = fmi_import::Library::load(&fmu.library_path)?;
-        let mut policies = args
-            .policies
-            .iter()
-            .map(|p| policy_runtime::policy::Policy::load(p))
-            .collect::<Result<Vec<_>, _>>()?;
-        let mut parts: Vec<String> = policies
-            .iter()
-            .map(|p| format!("{} agent", p.agent))
-            .collect();
-        for (switch, on) in policy_runtime::autopilot_switches(&policies) {
-            if on {
-                parts.push(match switch.as_str() {
-                    "autopilot.surge" => "PI surge".into(),
-                    "autopilot.rudder" => "PID rudder".into(),
-                    _ => "PID elevator".into(),
-                });
-            }
-        }
-        let name = parts.join(" + ");
-        let mut controllers: Vec<(String, bool)> = Vec::new();
-        if args.baseline {
-            controllers.push(("PID autopilots".into(), false));
-        }
-        if !policies.is_empty() {
-            controllers.push((name, true));
-        }
-        println!(
-            "Test path, 0.1 s steps, closed loop through the FMU's C API ({}):",
-            args.fmu.display()
+fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
+    let (suites, name) = load_suite(&a.common)?;
+    let s = &suites.suites[&name];
+    if !a.expand && a.controllers.is_empty() {
+        return Err(
+            "give at least one --controller (pid or LABEL=A.json[+B.json]), or --expand".into(),
         );
+    }
+    if a.stats.baseline.as_ref().is_some_and(|b| {
+        !a.controllers
+            .iter()
+            .any(|c| Spec::parse(c).is_ok_and(|s| &s.label == b))
+    }) {
+        return Err(format!(
+            "--baseline {:?} is none of the controllers",
+            a.stats.baseline.unwrap_or_default()
+        ));
+    }
+    let list = controllers(&a.controllers)?;
+    let ex = Extracted::open(&a.common.fmu)?;
+    let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
+    let mut expander = Worker::new(&ex.fmu, &lib, "expand")?;
+    let scenarios = suite::expand_all(
+        s,
+        &a.common.conditions,
+        &a.common.split,
+        a.limit,
+        &ex.fmu,
+        &mut expander.inst,
+    )?;
+    drop(expander);
+    let head = head(
+        &suites,
+        &name,
+        &a.common.split,
+        &a.common.fmu,
+        &ex.fmu.model_description.guid,
+    );
+    if a.expand {
+        let mut doc = head;
+        doc["format"] = json!("auv-fmu-scenarios");
+        doc["version"] = json!(report::VERSION);
+        doc["scenarios"] = serde_json::to_value(&scenarios).map_err(|e| e.to_string())?;
+        return emit(&doc, a.json.as_ref());
+    }
+    let started = std::time::Instant::now();
+    let rows = policy_runtime::runner::fly_all(&ex.fmu, &lib, &list, &scenarios, a.threads, None)?;
+    let wall = started.elapsed().as_secs_f64();
+    let steps: usize = rows.iter().map(|r| r.steps).sum();
+    let mut head = head;
+    head["controllers"] =
+        serde_json::to_value(list.iter().map(ControllerInfo::from).collect::<Vec<_>>())
+            .map_err(|e| e.to_string())?;
+    let (doc, groups) = with_stats(head, &rows, &a.stats);
+    if let Some(p) = &a.json {
+        emit(&doc, Some(p))?;
+    }
+    if let Some(p) = &a.csv {
+        write_atomically(p, &report::csv(&rows))?;
+    }
+    if !a.quiet {
         println!(
-            "{:<50} {:<13} {:>6} {:>8} {:>8} {:>8} {:>8} {:>5}",
-            "controller", "condition", "steps", "RMS e m", "max e m", "RMS h m", "max h m", "end"
+            "suite {name}, split {}: {} scenarios x {} controllers, {steps} steps in {wall:.1} s \
+             ({:.0} steps/s, {} threads)",
+            a.common.split,
+            scenarios.len(),
+            list.len(),
+            steps as f64 / wall.max(1e-9),
+            a.threads.max(1)
         );
-        let mut rows = Vec::new();
-        let mut csv = String::from("controller,condition,time,x,y,z,e,h,rudder,elevator\n");
-        for (controller, with_agents) in &controllers {
-            for current in &args.currents {
-                let scenario = Scenario {
-                    current: *current,
-                    max_steps: args.max_steps,
-                    ..Scenario::default()
-                };
-                let agents: &mut [policy_runtime::policy::Policy] =
-                    if *with_agents { &mut policies } else { &mut [] };
-                let (r, trace) = run(&fmu, &lib, agents, &scenario)?;
-                println!(
-                    "{:<50} {:<13} {:>6} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>5}",
-                    controller,
-                    current.name(),
-                    r.steps,
-                    r.rms_e,
-                    r.max_e,
-                    r.rms_h,
-                    r.max_h,
-                    if r.complete { "yes" } else { "no" }
-                );
-                rows.push(json_row(controller, *current, &r));
-                for s in trace {
-                    csv.push_str(&format!(
-                        "{controller},{},{},{},{},{},{},{},{},{}\n",
-                        current.name(),
-                        s.time,
-                        s.x,
-                        s.y,
-                        s.z,
-                        s.e,
-                        s.h,
-                        s.rudder,
-                        s.elevator
-                    ));
-                }
+        print!("{}", report::table(&groups));
+        for r in rows.iter().filter(|r| r.error.is_some()) {
+            println!(
+                "{} on {}: {}",
+                r.controller,
+                r.scenario.scenario,
+                r.error.as_deref().unwrap_or("")
+            );
+        }
+    }
+    Ok(())
+}
+
+fn cmd_fly(a: FlyArgs) -> Result<(), String> {
+    let mut common = a.common;
+    if common.conditions.is_empty() {
+        common.conditions = vec!["test-path-calm".into(), "test-path-current".into()];
+    }
+    let (suites, name) = load_suite(&common)?;
+    let s = &suites.suites[&name];
+    let mut list = controllers(&a.controllers)?;
+    let ex = Extracted::open(&common.fmu)?;
+    let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
+    let mut worker = Worker::new(&ex.fmu, &lib, "fly")?;
+    let mut scenarios: Vec<Scenario> = Vec::new();
+    for c in &common.conditions {
+        scenarios.push(suite::expand(
+            s,
+            s.condition(c)?,
+            &common.split,
+            a.index,
+            &ex.fmu,
+            &mut worker.inst,
+        )?);
+    }
+    // The GUID check and the flight go through the runner's rules; one scenario at a time here, with traces.
+    policy_runtime::runner::fly_all(&ex.fmu, &lib, &list, &[], 1, None)?;
+    println!(
+        "{:<12} {:<42} {:<20} {:>6} {:>8} {:>8} {:>8} {:>8} {:>5}",
+        "controller",
+        "what flies",
+        "condition",
+        "steps",
+        "RMS e m",
+        "max e m",
+        "RMS h m",
+        "max h m",
+        "end"
+    );
+    let mut rows = Vec::new();
+    let mut csv = String::from("controller,condition,time,x,y,z,e,h,rudder,elevator\n");
+    for c in list.iter_mut() {
+        for sc in &scenarios {
+            let mut trace: Vec<Sample> = Vec::new();
+            let r = worker.fly(c, sc, Some(&mut trace))?;
+            println!(
+                "{:<12} {:<42} {:<20} {:>6} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>5}",
+                c.label,
+                c.description(),
+                sc.condition,
+                r.steps,
+                r.metrics.rms_e,
+                r.metrics.max_e,
+                r.metrics.rms_h,
+                r.metrics.max_h,
+                if r.completed { "yes" } else { "no" }
+            );
+            if let Some(e) = &r.error {
+                println!("  the FMU refused: {e}");
             }
+            for t in trace {
+                csv.push_str(&format!(
+                    "{},{},{},{},{},{},{},{},{},{}\n",
+                    c.label, sc.condition, t.time, t.x, t.y, t.z, t.e, t.h, t.rudder, t.elevator
+                ));
+            }
+            rows.push(r);
         }
-        if let Some(path) = &args.csv {
-            write_atomically(path, &csv)?;
-        }
-        if let Some(path) = &args.json {
-            write_atomically(path, &format!("[\n{}\n]\n", rows.join(",\n")))?;
-        }
-        Ok(())
-    })();
-    let _ = std::fs::remove_dir_all(&dir);
-    outcome
+    }
+    if let Some(p) = &a.csv {
+        write_atomically(p, &csv)?;
+    }
+    if let Some(p) = &a.json {
+        let mut head = head(
+            &suites,
+            &name,
+            &common.split,
+            &common.fmu,
+            &ex.fmu.model_description.guid,
+        );
+        head["controllers"] =
+            serde_json::to_value(list.iter().map(ControllerInfo::from).collect::<Vec<_>>())
+                .map_err(|e| e.to_string())?;
+        emit(&report::document(head, &rows, &[]), Some(p))?;
+    }
+    Ok(())
+}
+
+fn cmd_stats(a: StatsArgs) -> Result<(), String> {
+    let text = std::fs::read_to_string(&a.rows)
+        .map_err(|e| format!("cannot read {}: {e}", a.rows.display()))?;
+    let mut doc: Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: not JSON: {e}", a.rows.display()))?;
+    if doc.get("format").and_then(Value::as_str) != Some(report::FORMAT) {
+        return Err(format!(
+            "{}: not an {} document",
+            a.rows.display(),
+            report::FORMAT
+        ));
+    }
+    let rows: Vec<Row> = serde_json::from_value(doc.get("rows").cloned().unwrap_or(Value::Null))
+        .map_err(|e| format!("{}: rows: {e}", a.rows.display()))?;
+    if let Some(obj) = doc.as_object_mut() {
+        obj.remove("rows");
+        obj.remove("statistics");
+        obj.remove("format");
+        obj.remove("version");
+    }
+    let (out, groups) = with_stats(doc, &rows, &a.stats);
+    if a.json.is_some() || a.quiet {
+        emit(&out, a.json.as_ref())?;
+    } else {
+        emit(&out, None)?;
+    }
+    if !a.quiet && a.json.is_some() {
+        print!("{}", report::table(&groups));
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {
-    match main_result() {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            // --help and --version
+            print!("{e}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            let first = e.to_string();
+            let line = first
+                .lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("invalid arguments");
+            eprintln!(
+                "auv-policy-run: {} (see --help)",
+                line.trim_start_matches("error: ")
+            );
+            return ExitCode::from(2);
+        }
+    };
+    let outcome = match cli.command {
+        Command::Suite(a) => cmd_suite(a),
+        Command::Fly(a) => cmd_fly(a),
+        Command::Stats(a) => cmd_stats(a),
+    };
+    match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("auv-policy-run: {e}");
+            eprintln!("auv-policy-run: {}", e.lines().next().unwrap_or("failed"));
             ExitCode::from(2)
         }
     }

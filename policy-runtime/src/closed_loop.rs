@@ -1,0 +1,211 @@
+//! One scenario flown by one controller, through the FMU's C API: each step reads the agents' observations,
+//! evaluates the networks, writes their commands and steps the FMU; then the metrics of the run.
+
+use crate::controller::Controller;
+use crate::metrics::{Accumulator, Metrics, Signals};
+use crate::suite::Scenario;
+use fmi_import::{status, Fmu, Instance, Library};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use std::collections::BTreeMap;
+
+/// `Ok` for OK and Warning; otherwise the FMU's log messages.
+pub fn check(code: i32, what: &str, inst: &Instance) -> Result<(), String> {
+    if code <= status::WARNING {
+        return Ok(());
+    }
+    let why: Vec<String> = inst.take_log().into_iter().map(|r| r.message).collect();
+    Err(format!("{what} returned status {code}: {}", why.join("; ")))
+}
+
+/// Resets the instance (`fmi2Reset`: a new instance's state), sets `parameters` by name with the type the model
+/// description declares, and initializes.
+pub fn initialize(
+    fmu: &Fmu,
+    inst: &mut Instance,
+    parameters: &BTreeMap<String, Value>,
+) -> Result<(), String> {
+    inst.take_log();
+    check(inst.reset(), "fmi2Reset", inst)?;
+    let md = &fmu.model_description;
+    let mut typed = Vec::with_capacity(parameters.len());
+    for (name, value) in parameters {
+        let var = md
+            .variable(name)
+            .ok_or_else(|| format!("the FMU has no parameter {name:?}"))?;
+        typed.push((var.value_reference, var.var_type.as_str(), name, value));
+    }
+    let mut failure = None;
+    let code = inst.initialize(0.0, None, |i| {
+        let mut code = status::OK;
+        for (vr, kind, name, value) in &typed {
+            let c = match (*kind, *value) {
+                ("Real", Value::Number(x)) => i.set_real(&[*vr], &[x.as_f64().unwrap_or(f64::NAN)]),
+                ("Integer" | "Enumeration", Value::Number(x)) if x.is_i64() => {
+                    match i32::try_from(x.as_i64().unwrap_or_default()) {
+                        Ok(v) => i.set_integer(&[*vr], &[v]),
+                        Err(_) => status::ERROR,
+                    }
+                }
+                ("Boolean", Value::Bool(b)) => i.set_boolean(&[*vr], &[*b]),
+                ("String", Value::String(s)) => i.set_string(&[*vr], &[s]),
+                _ => {
+                    failure.get_or_insert(format!("{name} is a {kind}, not {value}"));
+                    status::ERROR
+                }
+            };
+            if c > status::WARNING && failure.is_none() {
+                failure = Some(format!("setting {name} = {value}"));
+            }
+            code = code.max(c);
+        }
+        code
+    });
+    match failure {
+        Some(what) => check(status::ERROR.max(code), &what, inst),
+        None => check(code, "initialization", inst),
+    }
+}
+
+/// One row of the trajectory, for plots.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Sample {
+    pub time: f64,
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub e: f64,
+    pub h: f64,
+    pub rudder: f64,
+    pub elevator: f64,
+}
+
+/// A result row: the controller, the scenario with every parameter set, and the metrics.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Row {
+    pub controller: String,
+    #[serde(flatten)]
+    pub scenario: Scenario,
+    pub completed: bool,
+    pub steps: usize,
+    /// The FMU's message when it refused the scenario or a step (the metrics then cover the steps flown).
+    pub error: Option<String>,
+    #[serde(flatten)]
+    pub metrics: Metrics,
+}
+
+/// One FMU instance and the value references a closed loop needs; one per worker thread.
+pub struct Worker<'a> {
+    fmu: &'a Fmu,
+    pub inst: Instance<'a>,
+    signals: Signals,
+    complete_vr: u32,
+}
+
+impl<'a> Worker<'a> {
+    pub fn new(fmu: &'a Fmu, lib: &'a Library, name: &str) -> Result<Worker<'a>, String> {
+        let inst = Instance::new(lib, name, &fmu.model_description.guid, false)?;
+        Ok(Worker {
+            fmu,
+            inst,
+            signals: Signals::new(fmu)?,
+            complete_vr: fmu.vr("path_complete")?,
+        })
+    }
+
+    /// Resets the instance and flies `scenario` with `controller` (whose policies act with their own scratch).
+    pub fn fly(
+        &mut self,
+        controller: &mut Controller,
+        scenario: &Scenario,
+        mut trace: Option<&mut Vec<Sample>>,
+    ) -> Result<Row, String> {
+        let fmu = self.fmu;
+        let obs_vrs: Vec<Vec<u32>> = controller
+            .policies
+            .iter()
+            .map(|p| p.observation_variables.iter().map(|n| fmu.vr(n)).collect())
+            .collect::<Result<_, _>>()?;
+        let act_vrs: Vec<Vec<u32>> = controller
+            .policies
+            .iter()
+            .map(|p| p.action_variables.iter().map(|n| fmu.vr(n)).collect())
+            .collect::<Result<_, _>>()?;
+        let mut parameters = scenario.parameters.clone();
+        for (switch, on) in controller.autopilots() {
+            parameters.insert(switch, on.into());
+        }
+        let mut row = Row {
+            controller: controller.label.clone(),
+            scenario: Scenario {
+                parameters,
+                ..scenario.clone()
+            },
+            completed: false,
+            steps: 0,
+            error: None,
+            metrics: Metrics::default(),
+        };
+        let inst = &mut self.inst;
+        if let Err(e) = initialize(fmu, inst, &row.scenario.parameters) {
+            row.error = Some(e);
+            row.metrics = Accumulator::new(scenario.step).finish();
+            return Ok(row);
+        }
+        let mut obs: Vec<Vec<f64>> = obs_vrs.iter().map(|v| vec![0.0; v.len()]).collect();
+        let mut actions: Vec<Vec<f64>> = act_vrs.iter().map(|v| vec![0.0; v.len()]).collect();
+        let mut inputs = actions.clone();
+        let mut done = [false];
+        let mut acc = Accumulator::new(scenario.step);
+        let mut t = 0.0;
+        let outcome = (|| {
+            while row.steps < scenario.max_steps {
+                for (k, p) in controller.policies.iter_mut().enumerate() {
+                    check(
+                        inst.get_real(&obs_vrs[k], &mut obs[k]),
+                        "reading the observations",
+                        inst,
+                    )?;
+                    p.action(&obs[k], &mut actions[k]);
+                    p.inputs(&actions[k], &mut inputs[k]);
+                    check(
+                        inst.set_real(&act_vrs[k], &inputs[k]),
+                        "writing the commands",
+                        inst,
+                    )?;
+                }
+                check(inst.do_step(t, scenario.step), "fmi2DoStep", inst)?;
+                // t as the product keeps the master's clock free of accumulated rounding.
+                row.steps += 1;
+                t = row.steps as f64 * scenario.step;
+                let s = self.signals.read(inst)?;
+                acc.add(s);
+                if let Some(tr) = trace.as_deref_mut() {
+                    tr.push(Sample {
+                        time: t,
+                        x: s.x,
+                        y: s.y,
+                        z: s.z,
+                        e: s.e,
+                        h: s.h,
+                        rudder: s.delta_r,
+                        elevator: s.delta_s,
+                    });
+                }
+                check(
+                    inst.get_boolean(&[self.complete_vr], &mut done),
+                    "reading path_complete",
+                    inst,
+                )?;
+                if done[0] {
+                    row.completed = true;
+                    break;
+                }
+            }
+            Ok::<(), String>(())
+        })();
+        row.error = outcome.err();
+        row.metrics = acc.finish();
+        Ok(row)
+    }
+}

@@ -1,0 +1,177 @@
+//! Controllers, named in one grammar everywhere (the runtime's commands and `auv-fmu-gym eval`):
+//!
+//!     pid                       the FMU's PI surge and PID rudder/elevator autopilots
+//!     LABEL=A.json[+B.json]     exported agents, each on its own actuators; the autopilots hold the rest
+//!
+//! An end-to-end agent drives every actuator and so stands alone; two agents may not share an actuator.
+
+use crate::policy::Policy;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+pub const PID: &str = "pid";
+
+/// The autopilot switch of each actuator input.
+pub const SWITCHES: [(&str, &str); 3] = [
+    ("n", "autopilot.surge"),
+    ("delta_r", "autopilot.rudder"),
+    ("delta_s", "autopilot.elevator"),
+];
+
+#[derive(Clone, Debug)]
+pub struct Controller {
+    pub label: String,
+    pub files: Vec<PathBuf>,
+    pub policies: Vec<Policy>,
+}
+
+/// A parsed but not yet loaded SPEC.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Spec {
+    pub label: String,
+    pub files: Vec<PathBuf>,
+}
+
+impl Spec {
+    pub fn parse(text: &str) -> Result<Spec, String> {
+        let text = text.trim();
+        if text == PID {
+            return Ok(Spec {
+                label: PID.into(),
+                files: vec![],
+            });
+        }
+        let Some((label, files)) = text.split_once('=') else {
+            return Err(format!(
+                "controller {text:?}: expected `pid` or `LABEL=A.json[+B.json]`"
+            ));
+        };
+        let label = label.trim();
+        if label.is_empty() || label == PID || label.contains(['+', ',', '"']) {
+            return Err(format!(
+                "controller {text:?}: the label must be non-empty, not `pid`, without `+`, `,` or quotes"
+            ));
+        }
+        let files: Vec<PathBuf> = files.split('+').map(|f| PathBuf::from(f.trim())).collect();
+        if files.iter().any(|f| f.as_os_str().is_empty()) {
+            return Err(format!("controller {text:?}: an empty policy file name"));
+        }
+        Ok(Spec {
+            label: label.into(),
+            files,
+        })
+    }
+
+    pub fn load(&self) -> Result<Controller, String> {
+        let policies = self
+            .files
+            .iter()
+            .map(|f| Policy::load(f))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| format!("controller {:?}: {e}", self.label))?;
+        let mut driver: BTreeMap<&str, &str> = BTreeMap::new();
+        for p in &policies {
+            for a in &p.action_variables {
+                if !SWITCHES.iter().any(|(input, _)| input == a) {
+                    return Err(format!(
+                        "controller {:?}: the {} agent drives {a:?}, which is no actuator (n, delta_r, delta_s)",
+                        self.label, p.agent
+                    ));
+                }
+                if let Some(other) = driver.insert(a, &p.agent) {
+                    return Err(format!(
+                        "controller {:?}: {a} is driven by both the {other} and the {} agent",
+                        self.label, p.agent
+                    ));
+                }
+            }
+        }
+        Ok(Controller {
+            label: self.label.clone(),
+            files: self.files.clone(),
+            policies,
+        })
+    }
+}
+
+impl Controller {
+    pub fn pid() -> Controller {
+        Controller {
+            label: PID.into(),
+            files: vec![],
+            policies: vec![],
+        }
+    }
+
+    /// The autopilot switches: an actuator that an agent drives is taken off its autopilot.
+    pub fn autopilots(&self) -> BTreeMap<String, bool> {
+        SWITCHES
+            .iter()
+            .map(|(input, switch)| {
+                let driven = self
+                    .policies
+                    .iter()
+                    .any(|p| p.action_variables.iter().any(|a| a == input));
+                (switch.to_string(), !driven)
+            })
+            .collect()
+    }
+
+    /// What flies: "CrossTrack agent + VerticalTrack agent + PI surge".
+    pub fn description(&self) -> String {
+        let mut parts: Vec<String> = self
+            .policies
+            .iter()
+            .map(|p| format!("{} agent", p.agent))
+            .collect();
+        let on = self.autopilots();
+        for ((_, switch), name) in SWITCHES
+            .iter()
+            .zip(["PI surge", "PID rudder", "PID elevator"])
+        {
+            if on[*switch] {
+                parts.push(name.into());
+            }
+        }
+        parts.join(" + ")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_grammar() {
+        assert_eq!(Spec::parse("pid").unwrap().files.len(), 0);
+        let s = Spec::parse("pair=policies/a.json+policies/b.json").unwrap();
+        assert_eq!(s.label, "pair");
+        assert_eq!(
+            s.files,
+            [
+                PathBuf::from("policies/a.json"),
+                PathBuf::from("policies/b.json")
+            ]
+        );
+        for bad in [
+            "",
+            "agents",
+            "=a.json",
+            "pid=a.json",
+            "x=a.json+",
+            "a+b=c.json",
+        ] {
+            let err = Spec::parse(bad).unwrap_err();
+            assert!(err.starts_with("controller"), "{err}");
+        }
+    }
+
+    #[test]
+    fn the_pid_keeps_every_autopilot() {
+        assert!(Controller::pid().autopilots().values().all(|on| *on));
+        assert_eq!(
+            Controller::pid().description(),
+            "PI surge + PID rudder + PID elevator"
+        );
+    }
+}

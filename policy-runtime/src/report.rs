@@ -1,0 +1,174 @@
+//! The evaluation document (`"format": "auv-fmu-eval"`), its CSV form and its console table.
+//!
+//! Schema, version 1 (docs/EVALUATION.md describes every field):
+//! `{format, version, suite: {name, file, version, description}, split, fmu: {file, guid}, controllers:
+//! [{label, files, agents, description, autopilots}], baseline, bootstrap: {resamples, seed, confidence}, rows:
+//! [Row], statistics: [Group]}`.
+
+use crate::closed_loop::Row;
+use crate::controller::Controller;
+use crate::metrics::Metrics;
+use crate::stats::Group;
+use serde::Serialize;
+use serde_json::{json, Value};
+use std::path::Path;
+
+pub const FORMAT: &str = "auv-fmu-eval";
+pub const VERSION: u32 = 1;
+
+#[derive(Serialize)]
+pub struct ControllerInfo {
+    pub label: String,
+    pub files: Vec<String>,
+    pub agents: Vec<String>,
+    pub description: String,
+    pub autopilots: std::collections::BTreeMap<String, bool>,
+}
+
+impl From<&Controller> for ControllerInfo {
+    fn from(c: &Controller) -> Self {
+        ControllerInfo {
+            label: c.label.clone(),
+            files: c.files.iter().map(|f| f.display().to_string()).collect(),
+            agents: c.policies.iter().map(|p| p.agent.clone()).collect(),
+            description: c.description(),
+            autopilots: c.autopilots(),
+        }
+    }
+}
+
+/// Writes `text` through a temporary file beside `path`, so that the file is complete or absent.
+pub fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".partial");
+    let tmp = std::path::PathBuf::from(tmp);
+    std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        format!("cannot write {}: {e}", path.display())
+    })
+}
+
+pub fn document(head: Value, rows: &[Row], statistics: &[Group]) -> Value {
+    let mut doc = json!({"format": FORMAT, "version": VERSION});
+    let obj = doc.as_object_mut().expect("an object");
+    if let Value::Object(h) = head {
+        obj.extend(h);
+    }
+    obj.insert(
+        "rows".into(),
+        serde_json::to_value(rows).expect("rows serialize"),
+    );
+    obj.insert(
+        "statistics".into(),
+        serde_json::to_value(statistics).expect("statistics serialize"),
+    );
+    doc
+}
+
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_owned()
+    }
+}
+
+/// One line per row; the parameters as one JSON field.
+pub fn csv(rows: &[Row]) -> String {
+    let metric_names: Vec<String> = serde_json::to_value(Metrics::default())
+        .ok()
+        .and_then(|v| v.as_object().map(|o| o.keys().cloned().collect()))
+        .unwrap_or_default();
+    let mut out = String::from(
+        "controller,condition,split,index,scenario,seed,current_seed,step,max_steps,path_length,completed,steps,error",
+    );
+    for m in &metric_names {
+        out.push(',');
+        out.push_str(m);
+    }
+    out.push_str(",parameters\n");
+    for r in rows {
+        let s = &r.scenario;
+        let metrics = serde_json::to_value(r.metrics).unwrap_or_default();
+        let cells = [
+            csv_field(&r.controller),
+            csv_field(&s.condition),
+            s.split.clone(),
+            s.index.to_string(),
+            csv_field(&s.scenario),
+            s.seed.to_string(),
+            s.current_seed.to_string(),
+            s.step.to_string(),
+            s.max_steps.to_string(),
+            s.path_length.to_string(),
+            r.completed.to_string(),
+            r.steps.to_string(),
+            csv_field(r.error.as_deref().unwrap_or("")),
+        ];
+        out.push_str(&cells.join(","));
+        for m in &metric_names {
+            out.push(',');
+            match metrics.get(m).and_then(Value::as_f64) {
+                Some(x) => out.push_str(&x.to_string()),
+                None => out.push_str("nan"),
+            }
+        }
+        out.push(',');
+        out.push_str(&csv_field(
+            &serde_json::to_string(&s.parameters).unwrap_or_default(),
+        ));
+        out.push('\n');
+    }
+    out
+}
+
+/// The console table: per controller and condition, success, RMS e and h with their intervals, and the paired
+/// differences against the baseline.
+pub fn table(groups: &[Group]) -> String {
+    let mut out = format!(
+        "{:<16} {:<20} {:>5} {:>7} {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
+        "controller",
+        "condition",
+        "n",
+        "done",
+        "RMS e m [95% CI]",
+        "RMS h m [95% CI]",
+        "d RMS e vs base [CI]",
+        "d RMS h vs base [CI]",
+        "win e",
+        "win h"
+    );
+    let interval = |m: f64, lo: f64, hi: f64| format!("{m:.3} [{lo:.3}, {hi:.3}]");
+    for g in groups {
+        let (e, h) = (&g.metrics["rms_e"], &g.metrics["rms_h"]);
+        let (pe, ph, we, wh) = match &g.paired {
+            Some(p) => {
+                let (a, b) = (&p.metrics["rms_e"], &p.metrics["rms_h"]);
+                let pct =
+                    |w: Option<f64>| w.map(|w| format!("{:.0}%", 100.0 * w)).unwrap_or_default();
+                (
+                    format!("{:+.3} [{:+.3}, {:+.3}]", a.mean_diff, a.ci_low, a.ci_high),
+                    format!("{:+.3} [{:+.3}, {:+.3}]", b.mean_diff, b.ci_low, b.ci_high),
+                    pct(a.win_rate),
+                    pct(b.win_rate),
+                )
+            }
+            None => Default::default(),
+        };
+        out.push_str(&format!(
+            "{:<16} {:<20} {:>5} {:>6.0}% {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
+            g.controller,
+            g.condition,
+            g.scenarios,
+            100.0 * g.success_rate,
+            interval(e.mean, e.ci_low, e.ci_high),
+            interval(h.mean, h.ci_low, h.ci_high),
+            pe,
+            ph,
+            we,
+            wh
+        ));
+    }
+    out
+}
