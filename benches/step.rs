@@ -1,26 +1,21 @@
-//! `make bench`: the cost of one 0.1 s `fmi2DoStep` with each integrator, through the C ABI and as a plain
-//! Rust call, beside the floor: one evaluation of the equations of motion. Figures and ratios measured side
-//! by side in one run.
+//! `make bench`: the cost of one 0.1 s `fmi2DoStep` with each integrator, through the C ABI of the library
+//! shipped in `target/fmu/auv_fmu.fmu` (or `$AUV_FMU`) and as a plain Rust call, beside the floor: one
+//! evaluation of the equations of motion. Figures and ratios measured side by side in one run;
+//! `AUV_BENCH_SMOKE=1` runs one short round (`make bench-smoke`).
 
 use auv_fmu::model::dynamics::{Lauv, State};
 use auv_fmu::model::integrator::Integrator;
 use auv_fmu::model::simulator::{Config, Inputs, Simulator};
-use fmi_import::{status, Instance, Library};
+use fmi_import::{status, Instance};
 use nalgebra::{Vector3, Vector6};
 use std::hint::black_box;
-use std::path::PathBuf;
+use std::path::Path;
 
+#[path = "support/shipped.rs"]
+mod shipped;
 #[path = "support/timing.rs"]
 mod timing;
 use timing::time_ns;
-
-fn library_path() -> PathBuf {
-    let exe = std::env::current_exe().expect("bench binary");
-    exe.parent()
-        .and_then(|d| d.parent())
-        .expect("target/release")
-        .join("libauv_fmu.so")
-}
 
 fn main() {
     let lauv = Lauv::default();
@@ -33,11 +28,8 @@ fn main() {
         black_box(lauv.derivative(black_box(&x), black_box(&tau), black_box(&nu_c)));
     });
 
-    let md = model_description::read(
-        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"),
-    )
-    .expect("model description");
-    let lib = Library::load(&library_path()).expect("load libauv_fmu.so");
+    let shipped = shipped::Shipped::extract(Path::new(env!("CARGO_MANIFEST_DIR")), "step-bench");
+    let (md, lib) = (&shipped.fmu.model_description, &shipped.lib);
     let vr = |n: &str| md.variable(n).expect(n).value_reference;
     let outputs: Vec<u32> = md
         .variables
@@ -49,13 +41,14 @@ fn main() {
         .map(|v| v.value_reference)
         .collect();
 
-    println!("auv-fmu step costs (median of 15 rounds)");
+    println!("auv-fmu step costs ({})", timing::method(15));
+    println!("  the library shipped in {}", shipped.archive.display());
     println!("  equations of motion, one evaluation (the floor): {floor:>10.1} ns");
     for (name, integrator, h, evals) in [
         ("rk4, h = 0.01 s", 1, 0.01, 40.0),
         ("euler, h = 0.1 s", 2, 0.1, 1.0),
     ] {
-        let mut inst = Instance::new(&lib, "bench", &md.guid, false).expect("instantiate");
+        let mut inst = Instance::new(lib, "bench", &md.guid, false).expect("instantiate");
         let code = inst.initialize(0.0, None, |i| {
             i.set_integer(&[vr("integrator")], &[integrator])
                 .max(i.set_real(&[vr("internal_step")], &[h]))

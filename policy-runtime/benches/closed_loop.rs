@@ -1,23 +1,25 @@
 //! The policy runtime's costs beside the FMU's: one network evaluation, one bare `fmi2DoStep`, and one whole
-//! closed-loop step (read the observations, evaluate both agents, write the fins, step) on the packaged FMU.
+//! closed-loop step (read the observations, evaluate both agents, write the fins, step) on the packaged FMU
+//! (`target/fmu/auv_fmu.fmu` or `$AUV_FMU`, relative to the workspace root). `AUV_BENCH_SMOKE=1` runs one
+//! short round (`make bench-smoke`).
 
-use fmi_import::{status, Fmu, Instance, Library};
+use fmi_import::{status, Instance};
 use policy_runtime::policy::Policy;
 use std::hint::black_box;
-use std::path::PathBuf;
+use std::path::Path;
 
+#[path = "../../benches/support/shipped.rs"]
+mod shipped;
 #[path = "../../benches/support/timing.rs"]
 mod timing;
 use timing::time_ns;
 
 fn main() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let fmu_path = std::env::var_os("AUV_FMU")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target/fmu/auv_fmu.fmu"));
-    let dir = std::env::temp_dir().join(format!("policy-runtime-bench-{}", std::process::id()));
-    let fmu = Fmu::extract(&fmu_path, &dir).expect("extract the FMU (make fmu)");
-    let lib = Library::load(&fmu.library_path).expect("load");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("the workspace root");
+    let shipped = shipped::Shipped::extract(root, "policy-runtime-bench");
+    let (fmu, lib) = (&shipped.fmu, &shipped.lib);
     let mut ct =
         Policy::load(&root.join("policies/cross_track.json")).expect("policies/cross_track.json");
     let mut vt = Policy::load(&root.join("policies/vertical_track.json"))
@@ -40,7 +42,7 @@ fn main() {
     });
 
     let vr = |n: &str| fmu.vr(n).unwrap();
-    let mut inst = Instance::new(&lib, "bench", &fmu.model_description.guid, false).unwrap();
+    let mut inst = Instance::new(lib, "bench", &fmu.model_description.guid, false).unwrap();
     let code = inst.initialize(0.0, None, |i| {
         i.set_boolean(
             &[vr("autopilot.rudder"), vr("autopilot.elevator")],
@@ -68,9 +70,11 @@ fn main() {
         t += 0.1;
     });
     drop(inst);
-    drop(lib);
-    std::fs::remove_dir_all(&dir).ok();
-    println!("policy runtime costs (median of 15 rounds, packaged FMU, rk4)");
+    println!(
+        "policy runtime costs ({}, packaged FMU, rk4)",
+        timing::method(15)
+    );
+    println!("  the library shipped in {}", shipped.archive.display());
     println!("  one 16-64-64-1 network evaluation:            {network:>9.1} ns");
     println!("    of which the matrix products (no tanh):     {matrix_only:>9.1} ns");
     println!("  bare fmi2DoStep(0.1):                         {bare:>9.1} ns");
