@@ -4,8 +4,8 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - the Gymnasium environment's `step` (FMU rk4, h = 0.01, plus observation and reward),
 - the bare set/step/get loop on the same FMU, with FMPy's list API and with our preallocated raw ctypes calls,
 - `fmi2Reset` + initialization (a new random episode), against a new instance,
-- the straightforward numpy LAUV model (matrices built each step, Euler h = 0.1), as the authors' environment
-  steps it,
+- a straightforward numpy implementation of the same LAUV model (`reference_model.LauvEuler`: matrices built
+  each step, one explicit Euler step of h = 0.1 s). It is not the authors' environment, which is not run here.
 - optionally SB3 PPO with the paper's settings (10 environments in a DummyVecEnv, 1 torch thread).
 """
 
@@ -185,17 +185,17 @@ def main(argv: list[str] | None = None) -> None:
         ("bare FMI loop, FMPy list API", fmpy_list),
         ("PathFollowing-v0 env.step", e2e),
         ("CrossTrack-v0 env.step", ct),
-        ("numpy LAUV model, Euler h=0.1 (authors' way)", reference),
+        ("straightforward numpy LAUV model, one Euler step h=0.1", reference),
     ]
     if args.ppo:
         rows.append(("SB3 PPO, paper preset, 10 envs (DummyVecEnv)", ppo_rate(args.fmu)))
     print(f"\nPython side, {n} steps of 0.1 s simulated time each (best of 3)")
-    print(f"{'':48s} {'steps/s':>10s} {'us/step':>9s} {'vs numpy model':>15s} {'vs raw loop':>12s}")
+    print(f"{'':56s} {'steps/s':>10s} {'us/step':>9s} {'vs numpy Euler':>15s} {'vs raw loop':>12s}")
     for name, rate in rows:
-        print(f"{name:48s} {rate:10.0f} {1e6 / rate:9.2f} {rate / reference:14.1f}x {rate / raw:11.2f}x")
-    print(f"{'new episode: fmi2Reset + initialization':48s} {'':10s} {reset * 1e6:9.2f}")
+        print(f"{name:56s} {rate:10.0f} {1e6 / rate:9.2f} {rate / reference:14.1f}x {rate / raw:11.2f}x")
+    print(f"{'new episode: fmi2Reset + initialization':56s} {'':10s} {reset * 1e6:9.2f}")
     print(
-        f"{'new episode: new instance (instantiate + free)':48s} {'':10s} {instance * 1e6:9.2f}"
+        f"{'new episode: new instance (instantiate + free)':56s} {'':10s} {instance * 1e6:9.2f}"
         f"   ({instance / reset:.0f}x the reset)"
     )
 
