@@ -7,11 +7,16 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - a straightforward numpy implementation of the same LAUV model (`reference_model.LauvEuler`: matrices built
   each step, one explicit Euler step of h = 0.1 s). It is not the authors' environment, which is not run here.
 - optionally SB3 PPO with the paper's settings (10 environments in a DummyVecEnv, 1 torch thread).
+
+`--smoke` (or AUV_BENCH_SMOKE=1, `make bench-smoke`) runs every row once with a few hundred steps, and PPO, if
+asked for, as one short rollout of 2 environments: it checks that the bench runs, its figures are not
+measurements.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import time
 
 import numpy as np
@@ -19,6 +24,9 @@ import numpy as np
 from .envs import CrossTrackEnv, PathFollowingEnv
 from .fmu import FmuInstance, load_model
 from .reference_model import LauvEuler
+
+STEPS = 20_000
+SMOKE_STEPS = 200
 
 
 def _rate(fn, n: int, repeat: int = 3) -> float:
@@ -31,7 +39,7 @@ def _rate(fn, n: int, repeat: int = 3) -> float:
     return n / best
 
 
-def env_rate(cls, n: int, fmu) -> float:
+def env_rate(cls, n: int, fmu, repeat: int = 3) -> float:
     env = cls(fmu=fmu, path="random", n_waypoints=12, max_steps=100_000)
     env.reset(seed=1)
     action = env.action_space.sample() * 0 + np.float32(0.1)
@@ -44,12 +52,12 @@ def env_rate(cls, n: int, fmu) -> float:
             if terminated or truncated:
                 env.reset()
 
-    rate = _rate(run, n)
+    rate = _rate(run, n, repeat)
     env.close()
     return rate
 
 
-def raw_loop_rate(n: int, fmu) -> float:
+def raw_loop_rate(n: int, fmu, repeat: int = 3) -> float:
     model = load_model(fmu)
     inst = FmuInstance(model, ["n", "delta_r", "delta_s"], model.names("obs_e2e"), ["path_complete"])
     inst.reset({"autopilot.surge": False, "autopilot.rudder": False, "autopilot.elevator": False})
@@ -59,12 +67,12 @@ def raw_loop_rate(n: int, fmu) -> float:
         for _ in range(k):
             inst.step(0.1)
 
-    rate = _rate(run, n)
+    rate = _rate(run, n, repeat)
     inst.close()
     return rate
 
 
-def fmpy_list_rate(n: int, fmu) -> float:
+def fmpy_list_rate(n: int, fmu, repeat: int = 3) -> float:
     from fmpy.fmi2 import FMU2Slave
 
     model = load_model(fmu)
@@ -95,13 +103,13 @@ def fmpy_list_rate(n: int, fmu) -> float:
             slave.getBoolean(vbool)
         state["t"] = t
 
-    rate = _rate(run, n)
+    rate = _rate(run, n, repeat)
     slave.terminate()
     slave.freeInstance()
     return rate
 
 
-def reset_costs(n: int, fmu) -> tuple[float, float]:
+def reset_costs(n: int, fmu, repeat: int = 3) -> tuple[float, float]:
     """Seconds per new random episode (fmi2Reset + initialization) and per new instance."""
     model = load_model(fmu)
     inst = FmuInstance(model, ["n", "delta_r", "delta_s"], model.names("obs_e2e"), ["path_complete"])
@@ -122,18 +130,18 @@ def reset_costs(n: int, fmu) -> tuple[float, float]:
                 }
             )
 
-    reset = 1.0 / _rate(run, n)
+    reset = 1.0 / _rate(run, n, repeat)
     inst.close()
 
     def new_instances(k):
         for _ in range(k):
             FmuInstance(model, [], model.names("obs_e2e"), ["path_complete"]).close()
 
-    instance = 1.0 / _rate(new_instances, max(n // 50, 20))
+    instance = 1.0 / _rate(new_instances, max(n // 50, 20), repeat)
     return reset, instance
 
 
-def numpy_rate(n: int) -> float:
+def numpy_rate(n: int, repeat: int = 3) -> float:
     lauv = LauvEuler()
     lauv.state[6] = 1.0
 
@@ -141,11 +149,12 @@ def numpy_rate(n: int) -> float:
         for _ in range(k):
             lauv.step(0.6, 0.1, -0.05)
 
-    return _rate(run, n)
+    return _rate(run, n, repeat)
 
 
-def ppo_rate(fmu, rollouts: int = 2) -> float:
-    """Environment steps per second absorbed by SB3 PPO with the paper's preset (CrossTrack)."""
+def ppo_rate(fmu, rollouts: int = 2, smoke: bool = False) -> float:
+    """Environment steps per second absorbed by SB3 PPO with the paper's preset (CrossTrack); with `smoke`, one
+    rollout of 2 environments x 64 steps, batch 64, one epoch."""
     import torch
 
     from .config import load_preset
@@ -153,6 +162,9 @@ def ppo_rate(fmu, rollouts: int = 2) -> float:
 
     torch.set_num_threads(1)
     preset = load_preset("paper")
+    if smoke:
+        rollouts = 1
+        preset = dict(preset, n_envs=2, ppo=dict(preset["ppo"], n_steps=64, batch_size=64, n_epochs=1))
     venv = make_vec_env("CrossTrack", preset["n_envs"], 0, dict(preset["env"], fmu=fmu))
     model = build_model("CrossTrack", preset, venv, 0)
     steps = rollouts * preset["n_envs"] * preset["ppo"]["n_steps"]
@@ -168,17 +180,25 @@ def main(argv: list[str] | None = None) -> None:
         prog="python -m auv_fmu_gym.bench", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     p.add_argument("--fmu", help="the FMU (default: $AUV_FMU or target/fmu/auv_fmu.fmu)")
-    p.add_argument("--steps", type=int, default=20_000)
+    p.add_argument("--steps", type=int, help=f"steps per measurement (default {STEPS}, {SMOKE_STEPS} with --smoke)")
     p.add_argument("--ppo", action="store_true", help="also measure PPO training throughput (about a minute)")
+    p.add_argument(
+        "--smoke",
+        action="store_true",
+        default=os.environ.get("AUV_BENCH_SMOKE", "") not in ("", "0"),
+        help="one short round of every row, in seconds (default: set when AUV_BENCH_SMOKE is)",
+    )
     args = p.parse_args(argv)
-    n = args.steps
+    n = args.steps or (SMOKE_STEPS if args.smoke else STEPS)
+    repeat = 1 if args.smoke else 3
 
-    raw = raw_loop_rate(n, args.fmu)
-    fmpy_list = fmpy_list_rate(n, args.fmu)
-    e2e = env_rate(PathFollowingEnv, n, args.fmu)
-    ct = env_rate(CrossTrackEnv, n, args.fmu)
-    reference = numpy_rate(max(n // 10, 500))
-    reset, instance = reset_costs(max(n // 10, 500), args.fmu)
+    small = max(n // 10, 50 if args.smoke else 500)
+    raw = raw_loop_rate(n, args.fmu, repeat)
+    fmpy_list = fmpy_list_rate(n, args.fmu, repeat)
+    e2e = env_rate(PathFollowingEnv, n, args.fmu, repeat)
+    ct = env_rate(CrossTrackEnv, n, args.fmu, repeat)
+    reference = numpy_rate(small, repeat)
+    reset, instance = reset_costs(small, args.fmu, repeat)
 
     rows = [
         ("bare FMI loop, raw ctypes, preallocated (ours)", raw),
@@ -188,8 +208,10 @@ def main(argv: list[str] | None = None) -> None:
         ("straightforward numpy LAUV model, one Euler step h=0.1", reference),
     ]
     if args.ppo:
-        rows.append(("SB3 PPO, paper preset, 10 envs (DummyVecEnv)", ppo_rate(args.fmu)))
-    print(f"\nPython side, {n} steps of 0.1 s simulated time each (best of 3)")
+        name = "SB3 PPO, smoke: 2 envs x 64 steps" if args.smoke else "SB3 PPO, paper preset, 10 envs (DummyVecEnv)"
+        rows.append((name, ppo_rate(args.fmu, smoke=args.smoke)))
+    how = "--smoke: one round, figures not representative" if args.smoke else f"best of {repeat}"
+    print(f"\nPython side, {n} steps of 0.1 s simulated time each ({how})")
     print(f"{'':56s} {'steps/s':>10s} {'us/step':>9s} {'vs numpy Euler':>15s} {'vs raw loop':>12s}")
     for name, rate in rows:
         print(f"{name:56s} {rate:10.0f} {1e6 / rate:9.2f} {rate / reference:14.1f}x {rate / raw:11.2f}x")
