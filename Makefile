@@ -34,7 +34,7 @@ runtime:
 	$(CARGO) build --release --locked -q -p policy-runtime
 
 ## Everything a newcomer needs, then every test suite.
-test: fmu venv rust-test py-test memcheck
+test: fmu venv rust-test py-test memcheck bench-smoke
 
 ## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation). The library is linked
 ## by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
@@ -94,10 +94,21 @@ lint: venv
 	$(VENV)/bin/ruff check --config python/pyproject.toml python examples
 	$(VENV)/bin/ruff format --check --config python/pyproject.toml python examples
 
+## The benchmarks measure the library shipped in $(FMU), extracted with crates/fmi-import, through an absolute
+## path (cargo runs each bench in its package's folder). bench-smoke (part of make test) runs every bench once,
+## briefly, with AUV_BENCH_SMOKE=1: it checks that they run, its figures are not measurements.
+.PHONY: bench-smoke
+BENCH_ENV := AUV_FMU=$(CURDIR)/$(FMU)
+
 bench: fmu venv
-	$(CARGO) bench --locked -p auv-fmu
-	AUV_FMU=$(FMU) $(CARGO) bench --locked -p policy-runtime
-	AUV_FMU=$(FMU) $(PY) -m auv_fmu_gym.bench --ppo
+	$(BENCH_ENV) $(CARGO) bench --locked -p auv-fmu --bench step
+	$(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
+	$(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --ppo
+
+bench-smoke: fmu venv
+	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p auv-fmu --bench step
+	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
+	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench
 
 ## Train the PID-assisted agents and the end-to-end agent with the fast preset (configs/ppo.toml), export them to
 ## policies/ and evaluate them next to the PID baseline on the test path, calm and with the test current.
