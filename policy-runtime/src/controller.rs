@@ -1,7 +1,9 @@
 //! Controllers, named in one grammar everywhere (the runtime's commands and `auv-fmu-gym eval`):
 //!
-//!     pid                       the FMU's PI surge and PID rudder/elevator autopilots
-//!     LABEL=A.json[+B.json]     exported agents, each on its own actuators; the autopilots hold the rest
+//! ```text
+//! pid                       the FMU's PI surge and PID rudder/elevator autopilots
+//! LABEL=A.json[+B.json]     exported agents, each on its own actuators; the autopilots hold the rest
+//! ```
 //!
 //! An end-to-end agent drives every actuator and so stands alone; two agents may not share an actuator.
 

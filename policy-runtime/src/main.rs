@@ -8,7 +8,7 @@ use policy_runtime::report::{self, write_atomically, ControllerInfo};
 use policy_runtime::stats::{statistics, Bootstrap};
 use policy_runtime::suite::{self, Scenario, Suites};
 use serde_json::{json, Value};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -127,11 +127,10 @@ struct Extracted {
 }
 
 impl Extracted {
-    fn open(path: &PathBuf) -> Result<Extracted, String> {
+    fn open(path: &Path) -> Result<Extracted, String> {
         let dir = std::env::temp_dir().join(format!("auv-policy-run-{}", std::process::id()));
-        let fmu = fmi_import::Fmu::extract(path, &dir).map_err(|e| {
+        let fmu = fmi_import::Fmu::extract(path, &dir).inspect_err(|_| {
             let _ = std::fs::remove_dir_all(&dir);
-            e
         })?;
         Ok(Extracted { fmu })
     }
@@ -171,7 +170,7 @@ fn controllers(specs: &[String]) -> Result<Vec<Controller>, String> {
     Ok(list)
 }
 
-fn head(suites: &Suites, name: &str, split: &str, fmu: &PathBuf, guid: &str) -> Value {
+fn head(suites: &Suites, name: &str, split: &str, fmu: &Path, guid: &str) -> Value {
     let s = &suites.suites[name];
     json!({
         "suite": {"name": name, "file": suites.file.display().to_string(), "version": suites.version,

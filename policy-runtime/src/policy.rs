@@ -9,10 +9,15 @@ use std::path::Path;
 pub const FORMAT: &str = "auv-fmu-policy";
 pub const VERSION: u32 = 1;
 
+/// The format and version alone, read first so that a file of another version is named as such.
 #[derive(Deserialize)]
-struct Document {
+struct Header {
     format: String,
     version: u32,
+}
+
+#[derive(Deserialize)]
+struct Document {
     agent: String,
     fmu: FmuRef,
     observation: Observation,
@@ -135,17 +140,19 @@ impl Policy {
     }
 
     pub fn parse(text: &str) -> Result<Policy, String> {
-        let doc: Document =
+        let header: Header =
             serde_json::from_str(text).map_err(|e| format!("not an {FORMAT} file: {e}"))?;
-        if doc.format != FORMAT {
-            return Err(format!("format {:?}, expected {FORMAT:?}", doc.format));
+        if header.format != FORMAT {
+            return Err(format!("format {:?}, expected {FORMAT:?}", header.format));
         }
-        if doc.version != VERSION {
+        if header.version != VERSION {
             return Err(format!(
                 "{FORMAT} version {}, this runtime reads version {VERSION}",
-                doc.version
+                header.version
             ));
         }
+        let doc: Document =
+            serde_json::from_str(text).map_err(|e| format!("not an {FORMAT} file: {e}"))?;
         let n_obs = doc.observation.variables.len();
         if n_obs == 0 {
             return Err("the policy reads no observation".into());

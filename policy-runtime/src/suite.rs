@@ -136,7 +136,8 @@ impl Suites {
 impl Suite {
     fn check(&self) -> Result<(), String> {
         let positive = |x: f64| x.is_finite() && x > 0.0;
-        if !positive(self.step) || !positive(self.cap_factor) || !(self.start_radius >= 0.0) {
+        let radius_ok = self.start_radius.is_finite() && self.start_radius.is_sign_positive();
+        if !(positive(self.step) && positive(self.cap_factor) && radius_ok) {
             return Err("step and cap_factor must be positive, start_radius not negative".into());
         }
         for s in SPLITS {

@@ -1,22 +1,38 @@
-//! The runtime against the packaged FMU: the PID baseline as the FMU flies it, and agents that steer.
+//! The runtime against the packaged FMU: the expansion of the standard suite, the PID baseline as the FMU flies
+//! it, agents that steer, rows independent of the thread count, refusals reported without stopping the suite.
 
 use fmi_import::{Fmu, Library};
+use policy_runtime::closed_loop::Worker;
+use policy_runtime::controller::{Controller, PID};
 use policy_runtime::policy::Policy;
-use policy_runtime::{autopilot_switches, run, Current, Scenario};
-use std::path::PathBuf;
+use policy_runtime::runner::fly_all;
+use policy_runtime::suite::{expand, expand_all, Scenario, Suite, Suites};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
 
 fn packaged() -> PathBuf {
     let fmu = std::env::var_os("AUV_FMU")
         .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu/auv_fmu.fmu")
-        });
+        .map(|p| if p.is_absolute() { p } else { root().join(p) })
+        .unwrap_or_else(|| root().join("target/fmu/auv_fmu.fmu"));
     assert!(
         fmu.exists(),
         "{} not found: run `make fmu` first",
         fmu.display()
     );
     fmu
+}
+
+fn standard() -> Suite {
+    Suites::load(&root().join("configs/scenarios.toml"))
+        .unwrap()
+        .get("standard")
+        .unwrap()
+        .clone()
 }
 
 fn with_fmu(f: impl FnOnce(&Fmu, &Library)) {
@@ -30,6 +46,18 @@ fn with_fmu(f: impl FnOnce(&Fmu, &Library)) {
     f(&fmu, &lib);
     drop(lib);
     std::fs::remove_dir_all(dir).ok();
+}
+
+fn scenarios(
+    fmu: &Fmu,
+    lib: &Library,
+    conditions: &[&str],
+    split: &str,
+    limit: usize,
+) -> Vec<Scenario> {
+    let mut w = Worker::new(fmu, lib, "expand").unwrap();
+    let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
+    expand_all(&standard(), &names, split, Some(limit), fmu, &mut w.inst).unwrap()
 }
 
 /// A one-layer rudder "agent" with a hand-set gain on the normalized cross-track error and course error:
@@ -52,26 +80,185 @@ fn proportional_rudder(guid: &str, gain_e: f64, gain_chi: f64) -> Policy {
     Policy::parse(&text).unwrap()
 }
 
+fn agent(label: &str, p: Policy) -> Controller {
+    Controller {
+        label: label.into(),
+        files: vec![],
+        policies: vec![p],
+    }
+}
+
+fn golden_path() -> PathBuf {
+    root().join("policy-runtime/tests/golden/expansion_standard.json")
+}
+
+#[test]
+fn the_expansion_matches_its_golden_file() {
+    with_fmu(|fmu, lib| {
+        let mut all = scenarios(fmu, lib, &[], "test", 2);
+        all.extend(scenarios(fmu, lib, &[], "validation", 2));
+        let got = serde_json::to_value(&all).unwrap();
+        let path = golden_path();
+        if std::env::var_os("AUV_UPDATE_GOLDEN").is_some() {
+            std::fs::write(&path, serde_json::to_string_pretty(&got).unwrap() + "\n").unwrap();
+        }
+        let want: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        // Floats round-trip exactly through serde_json (float_roundtrip), so this is a bitwise comparison.
+        assert_eq!(got, want, "the expansion changed: bump configs/scenarios.toml's version and update the golden file");
+    });
+}
+
+#[test]
+fn expanded_scenarios_have_the_suites_properties() {
+    with_fmu(|fmu, lib| {
+        let suite = standard();
+        let test = scenarios(fmu, lib, &[], "test", 100);
+        assert_eq!(test.len(), 2 + 4 * 100);
+        let validation = scenarios(fmu, lib, &[], "validation", 100);
+        assert_eq!(validation.len(), 2 + 4 * 10);
+        let range = |s: &str| {
+            let r = suite.split(s).unwrap();
+            r.first..=r.last
+        };
+        for (list, split) in [(&test, "test"), (&validation, "validation")] {
+            for s in list.iter().filter(|s| s.condition.starts_with("random")) {
+                assert!(range(split).contains(&s.seed) && range(split).contains(&s.current_seed));
+                assert!(!range("train").contains(&s.seed), "{}", s.scenario);
+                let p = &s.parameters;
+                let waypoints = p["waypoints"].as_str().unwrap();
+                assert_eq!(waypoints.split(';').count(), 12, "{}", s.scenario);
+                let start: Vec<f64> = ["start.x", "start.y", "start.z"]
+                    .iter()
+                    .map(|k| p[*k].as_f64().unwrap())
+                    .collect();
+                let r = start.iter().map(|x| x * x).sum::<f64>().sqrt();
+                assert!(
+                    r <= suite.start_radius,
+                    "a random start within 5 m of the origin: {r}"
+                );
+                assert_eq!(
+                    s.max_steps,
+                    (2.0 * s.path_length / 1.5 / 0.1).ceil() as usize
+                );
+                if s.condition.starts_with("random-constant") {
+                    let v = p["current.V0"].as_f64().unwrap();
+                    assert_eq!(
+                        v,
+                        if s.condition.ends_with("0.5") {
+                            0.5
+                        } else {
+                            1.0
+                        }
+                    );
+                    let beta = p["current.beta"].as_f64().unwrap();
+                    assert!(beta.abs() <= std::f64::consts::FRAC_PI_2);
+                }
+            }
+        }
+        // Conditions share their index's path and start: they differ by the current only.
+        let by = |c: &str, i: usize| {
+            test.iter()
+                .find(|s| s.condition == c && s.index == i)
+                .unwrap()
+        };
+        for i in [0, 57, 99] {
+            let a = &by("random-calm", i).parameters;
+            let b = &by("random-constant-1.0", i).parameters;
+            for k in ["waypoints", "start.x", "start.y", "start.z"] {
+                assert_eq!(a[k], b[k]);
+            }
+        }
+        // Scenarios differ from one another.
+        let mut paths: Vec<&str> = test
+            .iter()
+            .filter(|s| s.condition == "random-calm")
+            .map(|s| s.parameters["waypoints"].as_str().unwrap())
+            .collect();
+        paths.sort();
+        paths.dedup();
+        assert_eq!(paths.len(), 100);
+        // Constant currents point everywhere: the mean direction of 100 is near zero, and some point up.
+        let downward = test
+            .iter()
+            .filter(|s| s.condition == "random-constant-0.5")
+            .filter(|s| s.parameters["current.alpha"].as_f64().unwrap().sin() > 0.0)
+            .count();
+        assert!(
+            (30..=70).contains(&downward),
+            "{downward} of 100 currents point down"
+        );
+    });
+}
+
+#[test]
+fn an_explicit_waypoint_string_flies_the_generated_path_bitwise() {
+    with_fmu(|fmu, lib| {
+        let s = scenarios(fmu, lib, &["random-gauss-markov"], "test", 1).remove(0);
+        let mut from_seed = s.clone();
+        from_seed.parameters.insert("waypoints".into(), "".into());
+        from_seed
+            .parameters
+            .insert("path_seed".into(), s.seed.into());
+        from_seed.parameters.insert("n_waypoints".into(), 12.into());
+        from_seed.max_steps = 400;
+        let mut explicit = s.clone();
+        explicit.max_steps = 400;
+        let rows = fly_all(
+            fmu,
+            lib,
+            &[Controller::pid()],
+            &[from_seed, explicit],
+            1,
+            None,
+        )
+        .unwrap();
+        assert_eq!(rows[0].steps, 400);
+        assert_eq!(
+            serde_json::to_string(&rows[0].metrics).unwrap(),
+            serde_json::to_string(&rows[1].metrics).unwrap()
+        );
+    });
+}
+
 #[test]
 fn the_pid_baseline_flies_the_test_path() {
     with_fmu(|fmu, lib| {
-        let (r, trace) = run(fmu, lib, &mut [], &Scenario::default()).unwrap();
-        assert!(r.complete && (1000..1150).contains(&r.steps), "{r:?}");
-        assert!(r.rms_e < 0.5 && r.rms_h < 0.5, "{r:?}");
-        assert_eq!(trace.len(), r.steps);
-        let (r2, _) = run(
+        let s = scenarios(
             fmu,
             lib,
-            &mut [],
-            &Scenario {
-                current: Current::Test,
-                ..Scenario::default()
-            },
-        )
-        .unwrap();
+            &["test-path-calm", "test-path-current"],
+            "test",
+            1,
+        );
+        let rows = fly_all(fmu, lib, &[Controller::pid()], &s, 1, None).unwrap();
+        let (calm, current) = (&rows[0], &rows[1]);
         assert!(
-            r2.complete && r2.rms_e > r.rms_e,
-            "the test current pushes the vehicle off: {r2:?}"
+            calm.completed && (1000..1150).contains(&calm.steps),
+            "{calm:?}"
+        );
+        // MODEL.md section 9: RMS e 0.39 m, RMS h 0.15 m in calm water; about 0.7 and 0.3 m in the test current.
+        assert!(
+            (calm.metrics.rms_e - 0.39).abs() < 0.01 && (calm.metrics.rms_h - 0.15).abs() < 0.01
+        );
+        assert!(
+            (current.metrics.rms_e - 0.69).abs() < 0.02
+                && (current.metrics.rms_h - 0.30).abs() < 0.02
+        );
+        assert!(current.completed);
+        assert_eq!(
+            calm.scenario.parameters["autopilot.rudder"],
+            Value::Bool(true)
+        );
+        // The PID's fins have the sign of the errors they correct; the returns are negative and finite.
+        assert!(
+            calm.metrics.ct_return < 0.0
+                && calm.metrics.vt_return < 0.0
+                && calm.metrics.e2e_return < 0.0
+        );
+        assert!(calm.metrics.fin_rms > 0.0 && calm.metrics.fin_variation > 0.0);
+        assert!(
+            (calm.metrics.mean_thrust - 0.0).abs() > 0.1,
+            "the PI drives the thrust"
         );
     });
 }
@@ -80,39 +267,302 @@ fn the_pid_baseline_flies_the_test_path() {
 fn an_agent_drives_its_fin_and_the_autopilot_lets_go() {
     with_fmu(|fmu, lib| {
         let guid = &fmu.model_description.guid;
-        let mut steer = [proportional_rudder(guid, 3.0, 2.0)];
-        assert_eq!(
-            autopilot_switches(&steer).get("autopilot.rudder"),
-            Some(&false)
-        );
-        let (r, _) = run(fmu, lib, &mut steer, &Scenario::default()).unwrap();
+        let steer = agent("p", proportional_rudder(guid, 3.0, 2.0));
+        assert!(!steer.autopilots()["autopilot.rudder"]);
+        let mut s = scenarios(fmu, lib, &["test-path-calm"], "test", 1);
+        let rows = fly_all(fmu, lib, &[steer], &s, 1, None).unwrap();
         assert!(
-            r.complete,
-            "a proportional rudder on e and chi~ follows the path: {r:?}"
+            rows[0].completed,
+            "a proportional rudder on e and chi~ follows the path: {:?}",
+            rows[0]
         );
-        assert!(r.rms_e < 2.0, "{r:?}");
+        assert!(rows[0].metrics.rms_e < 2.0);
+        assert_eq!(
+            rows[0].scenario.parameters["autopilot.rudder"],
+            Value::Bool(false)
+        );
         // A rudder held at zero by a null agent: the autopilot no longer steers, the vehicle leaves the path.
-        let mut idle = [proportional_rudder(guid, 0.0, 0.0)];
-        let (idle_r, trace) = run(
-            fmu,
-            lib,
-            &mut idle,
-            &Scenario {
-                max_steps: 600,
-                ..Scenario::default()
-            },
-        )
-        .unwrap();
-        assert!(trace.iter().all(|s| s.rudder == 0.0));
-        assert!(idle_r.max_e > 5.0, "{idle_r:?}");
+        s[0].max_steps = 600;
+        let mut idle = agent("idle", proportional_rudder(guid, 0.0, 0.0));
+        let mut w = Worker::new(fmu, lib, "idle").unwrap();
+        let mut trace = Vec::new();
+        let r = w.fly(&mut idle, &s[0], Some(&mut trace)).unwrap();
+        assert!(trace.iter().all(|t| t.rudder == 0.0));
+        assert!(r.metrics.max_e > 5.0, "{r:?}");
+        assert!(
+            !r.completed && r.steps == 600 && r.error.is_none(),
+            "a capped run is a failure with its metrics"
+        );
+    });
+}
+
+#[test]
+fn rows_are_bitwise_the_same_for_any_thread_count() {
+    with_fmu(|fmu, lib| {
+        let guid = &fmu.model_description.guid;
+        let mut s = scenarios(fmu, lib, &[], "validation", 2);
+        for x in &mut s {
+            x.max_steps = x.max_steps.min(700);
+        }
+        let controllers = [
+            Controller::pid(),
+            agent("p", proportional_rudder(guid, 3.0, 2.0)),
+        ];
+        let one = fly_all(fmu, lib, &controllers, &s, 1, None).unwrap();
+        let three = fly_all(fmu, lib, &controllers, &s, 3, None).unwrap();
+        assert_eq!(one.len(), 2 * s.len());
+        assert_eq!(
+            serde_json::to_string(&one).unwrap(),
+            serde_json::to_string(&three).unwrap()
+        );
+    });
+}
+
+#[test]
+fn a_refused_scenario_is_reported_and_the_suite_goes_on() {
+    with_fmu(|fmu, lib| {
+        let mut s = scenarios(fmu, lib, &["test-path-calm"], "test", 1);
+        let mut diverging = s[0].clone();
+        diverging.scenario = "diverging".into();
+        diverging
+            .parameters
+            .insert("start.v_r".into(), 1e300.into());
+        let mut bad = s[0].clone();
+        bad.scenario = "bad".into();
+        bad.parameters
+            .insert("waypoints".into(), "0,0,0; 1,2".into());
+        s.insert(0, diverging);
+        s.insert(1, bad);
+        let rows = fly_all(fmu, lib, &[Controller::pid()], &s, 1, None).unwrap();
+        let e0 = rows[0].error.as_deref().unwrap_or_default();
+        assert!(e0.contains("fmi2DoStep") && !rows[0].completed, "{e0}");
+        let e1 = rows[1].error.as_deref().unwrap_or_default();
+        assert!(e1.contains("waypoint"), "the FMU's own message: {e1}");
+        assert!(
+            rows[2].error.is_none() && rows[2].completed,
+            "the next scenario flies normally"
+        );
     });
 }
 
 #[test]
 fn a_policy_for_another_fmu_is_refused() {
     with_fmu(|fmu, lib| {
-        let mut other = [proportional_rudder("{another}", 1.0, 1.0)];
-        let err = run(fmu, lib, &mut other, &Scenario::default()).unwrap_err();
+        let s = scenarios(fmu, lib, &["test-path-calm"], "test", 1);
+        let other = agent("x", proportional_rudder("{another}", 1.0, 1.0));
+        let err = fly_all(fmu, lib, &[other], &s, 1, None).unwrap_err();
         assert!(err.contains("exported for the FMU {another}"), "{err}");
     });
+}
+
+#[test]
+fn an_index_past_the_split_is_refused() {
+    with_fmu(|fmu, lib| {
+        let suite = standard();
+        let mut w = Worker::new(fmu, lib, "x").unwrap();
+        let c = suite.condition("random-calm").unwrap();
+        let err = expand(&suite, c, "test", 100, fmu, &mut w.inst).unwrap_err();
+        assert!(err.contains("no index 100"), "{err}");
+        let err = expand(&suite, c, "train", 0, fmu, &mut w.inst).unwrap_err();
+        assert!(err.contains("train split"), "{err}");
+    });
+}
+
+fn cli(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_auv-policy-run"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn the_cli_refuses_bad_input_with_one_located_line() {
+    let fmu = packaged();
+    let fmu = fmu.to_str().unwrap();
+    let dir = std::env::temp_dir().join(format!("runtime-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad_suite = dir.join("bad.toml");
+    let text = std::fs::read_to_string(root().join("configs/scenarios.toml")).unwrap();
+    std::fs::write(&bad_suite, text.replace("cap_factor", "cap_factr")).unwrap();
+    let bad_policy = dir.join("bad.json");
+    std::fs::write(&bad_policy, r#"{"format": "auv-fmu-policy", "version": 9}"#).unwrap();
+    let policy_spec = format!("x={}", bad_policy.display());
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec![
+                "suite",
+                "--fmu",
+                fmu,
+                "--suites",
+                bad_suite.to_str().unwrap(),
+                "--controller",
+                "pid",
+            ],
+            "cap_factr",
+        ),
+        (
+            vec!["suite", "--fmu", fmu, "--controller", "agents"],
+            "expected `pid` or `LABEL=A.json",
+        ),
+        (
+            vec!["suite", "--fmu", fmu, "--controller", &policy_spec],
+            "version 9",
+        ),
+        (
+            vec![
+                "suite",
+                "--fmu",
+                fmu,
+                "--controller",
+                "pid",
+                "--condition",
+                "storm",
+            ],
+            "no condition \"storm\"",
+        ),
+        (
+            vec![
+                "suite",
+                "--fmu",
+                fmu,
+                "--controller",
+                "pid",
+                "--split",
+                "holdout",
+            ],
+            "no split \"holdout\"",
+        ),
+        (vec!["suite", "--fmu", fmu], "at least one --controller"),
+        (
+            vec!["suite", "--fmu", "/nonexistent.fmu", "--controller", "pid"],
+            "cannot open",
+        ),
+        (
+            vec![
+                "suite",
+                "--fmu",
+                fmu,
+                "--controller",
+                "pid",
+                "--threads",
+                "many",
+            ],
+            "many",
+        ),
+        (
+            vec![
+                "fly",
+                "--fmu",
+                fmu,
+                "--controller",
+                "pid",
+                "--controller",
+                "pid",
+            ],
+            "two controllers",
+        ),
+    ];
+    for (args, expected) in cases {
+        let out = cli(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: one line: {err}");
+        assert!(
+            err.starts_with("auv-policy-run: ") && err.contains(expected),
+            "{args:?}: {err}"
+        );
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn the_suite_command_writes_rows_statistics_and_csv() {
+    let fmu = packaged();
+    let dir = std::env::temp_dir().join(format!("runtime-suite-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (json, csv) = (dir.join("eval.json"), dir.join("rows.csv"));
+    let out = cli(&[
+        "suite",
+        "--fmu",
+        fmu.to_str().unwrap(),
+        "--condition",
+        "test-path-calm",
+        "--condition",
+        "random-calm",
+        "--limit",
+        "2",
+        "--controller",
+        "pid",
+        "--controller",
+        "pair=policies/cross_track.json+policies/vertical_track.json",
+        "--threads",
+        "2",
+        "--json",
+        json.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--resamples",
+        "500",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(doc["format"], "auv-fmu-eval");
+    assert_eq!(doc["baseline"], PID);
+    let rows = doc["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2 * 3);
+    for key in [
+        "controller",
+        "condition",
+        "scenario",
+        "parameters",
+        "step",
+        "completed",
+        "steps",
+        "rms_e",
+        "rms_h",
+    ] {
+        assert!(rows.iter().all(|r| r.get(key).is_some()), "{key}");
+    }
+    let stats = doc["statistics"].as_array().unwrap();
+    assert_eq!(stats.len(), 2 * 2);
+    let pair_random = stats
+        .iter()
+        .find(|g| g["controller"] == "pair" && g["condition"] == "random-calm")
+        .unwrap();
+    assert_eq!(pair_random["paired"]["baseline"], PID);
+    assert_eq!(pair_random["paired"]["n"], 2);
+    let m = &pair_random["metrics"]["rms_e"];
+    assert!(
+        m["ci_low"].as_f64() <= m["mean"].as_f64() && m["mean"].as_f64() <= m["ci_high"].as_f64()
+    );
+    // The CSV has a header and a line per row; `stats` recomputes the same statistics from the rows.
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap().lines().count(),
+        1 + rows.len()
+    );
+    let again = dir.join("again.json");
+    let out = cli(&[
+        "stats",
+        "--rows",
+        json.to_str().unwrap(),
+        "--json",
+        again.to_str().unwrap(),
+        "--resamples",
+        "500",
+        "--quiet",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let again: Value = serde_json::from_str(&std::fs::read_to_string(&again).unwrap()).unwrap();
+    assert_eq!(again["statistics"], doc["statistics"]);
+    assert!(Path::new(&json).exists());
+    std::fs::remove_dir_all(dir).ok();
 }
