@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 CONFIG_VERSION = 1
-SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env")
+SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
 
 
 def default_config() -> Path:

@@ -1,5 +1,6 @@
 """A short PPO run through the CLI, the export round trip (numpy == SB3 predict), evaluation and the CLI's errors."""
 
+import csv
 import json
 
 import numpy as np
@@ -15,8 +16,10 @@ version = 1
 [tiny]
 description = "smoke test"
 n_envs = 2
-eval_freq = 256
-eval_episodes = 1
+[tiny.validation]
+conditions = ["random-gauss-markov"]
+freq = 256
+limit = 2
 [tiny.timesteps]
 PathFollowing = 512
 CrossTrack = 512
@@ -76,13 +79,26 @@ def test_train_writes_models_logs_and_statistics(trained):
         "final_vecnormalize.pkl",
         "monitor.csv",
         "progress.csv",
-        "evaluations.npz",
+        "validation.csv",
         "run.json",
     ):
         assert (trained / name).is_file(), name
     assert list(trained.glob("events.out.tfevents.*"))
     run = json.loads((trained / "run.json").read_text())
     assert run["timesteps"] >= 512 and run["agent"] == "CrossTrack" and run["fps"] > 0
+    # Selection on the validation split: every 256 steps and at the end; the best pass is the kept model.
+    v = run["validation"]
+    assert v["split"] == "validation" and v["conditions"] == ["random-gauss-markov"] and v["passes"] == 2
+    with open(trained / "validation.csv") as f:
+        passes = list(csv.DictReader(f))
+    assert [int(p["timesteps"]) for p in passes] == [256, 512]
+    scores = [float(p["score"]) for p in passes]
+    assert run["validation_score"] == max(scores) < 0
+    assert v["best_timesteps"] == int(passes[scores.index(max(scores))]["timesteps"])
+    with open(trained / "progress.csv") as f:
+        progress = list(csv.DictReader(f))
+    logged = [float(r["validation/score"]) for r in progress if r.get("validation/score")]
+    assert logged and all(x in scores for x in logged)
 
 
 def _random_observations(n, dim, rng):
@@ -130,65 +146,94 @@ def test_vec_normalize_of_export_is_float64_with_clip(trained):
 
 
 def test_eval_and_plot_through_the_cli(trained, tmp_path, fmu_path):
-    table = tmp_path / "eval.json"
-    code = main(
-        [
-            "--fmu",
-            fmu_path,
-            "eval",
-            "--pid",
-            "--ct",
-            str(trained),
-            "--conditions",
-            "calm",
-            "--json",
-            str(table),
-            "--markdown",
-            str(tmp_path / "eval.md"),
-        ]
-    )
-    assert code == 0
-    rows = json.loads(table.read_text())["results"]
-    assert [r["controller"] for r in rows] == ["PID", "CT agent + PI surge"]
+    """A training folder as an agent: exported in memory (python backend) or to a temporary file (runtime)."""
+    docs = {}
+    for backend in ("python", "runtime"):
+        docs[backend] = tmp_path / f"eval-{backend}.json"
+        code = main(
+            [
+                "--fmu",
+                fmu_path,
+                "eval",
+                "--controller",
+                "pid",
+                "--controller",
+                f"ct={trained}",
+                "--condition",
+                "test-path-calm",
+                "--backend",
+                backend,
+                "--json",
+                str(docs[backend]),
+                "--markdown",
+                str(tmp_path / "eval.md"),
+            ]
+        )
+        assert code == 0
+    document = json.loads(docs["python"].read_text())
+    rows = document["rows"]
+    assert [r["controller"] for r in rows] == ["pid", "ct"]
+    assert document["controllers"][1]["files"] == [str(trained)]
+    assert document["controllers"][1]["description"] == "CrossTrack agent + PI surge + PID elevator"
     pid = rows[0]
-    assert pid["complete"] and pid["rms_e"] < 1.0 and pid["rms_h"] < 1.0
-    assert "| PID | calm |" in (tmp_path / "eval.md").read_text()
+    assert pid["completed"] and pid["rms_e"] < 1.0 and pid["rms_h"] < 1.0
+    runtime = json.loads(docs["runtime"].read_text())
+    assert runtime["controllers"] == document["controllers"]
+    for a, b in zip(rows, runtime["rows"], strict=True):
+        assert a["steps"] == b["steps"] and a["rms_e"] == pytest.approx(b["rms_e"], rel=1e-6)
+    assert "| pid | test-path-calm | 1 | 100% |" in (tmp_path / "eval.md").read_text()
     code = main(
         [
             "--fmu",
             fmu_path,
             "plot",
-            "--pid",
-            "--conditions",
-            "calm",
+            "--controller",
+            "pid",
+            "--condition",
+            "test-path-calm",
             "--run",
             str(trained),
+            "--eval",
+            str(docs["python"]),
             "--out",
             str(tmp_path / "fig"),
         ]
     )
     assert code == 0
     names = sorted(p.name for p in (tmp_path / "fig").glob("*.png"))
-    assert names == ["calm_3d.png", "calm_controls.png", "calm_errors.png", "calm_velocities.png", "ct_reward.png"]
+    assert names == [
+        "ct_reward.png",
+        "eval_test-path-calm.png",
+        "test-path-calm_3d.png",
+        "test-path-calm_controls.png",
+        "test-path-calm_errors.png",
+        "test-path-calm_velocities.png",
+    ]
 
 
 def test_cli_errors_are_one_line_and_nonzero(capsys, fmu_path, tmp_path):
-    assert main(["--fmu", fmu_path, "train", "ct", "--preset", "nope"]) == 1
+    assert main(["--fmu", fmu_path, "train", "ct", "--preset", "nope"]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("auv-fmu-gym train: error:") and "no preset 'nope'" in err and "\n" not in err
-    assert main(["--fmu", fmu_path, "eval"]) == 1
-    assert "nothing to run" in capsys.readouterr().err
-    assert main(["--fmu", str(tmp_path / "missing.fmu"), "eval", "--pid"]) == 1
+    assert main(["--fmu", str(tmp_path / "missing.fmu"), "eval", "--controller", "pid"]) == 2
     assert "FMU not found" in capsys.readouterr().err
     with pytest.raises(SystemExit) as exit_info:
         main(["train", "nosuchagent"])
     assert exit_info.value.code == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "unknown agent 'nosuchagent'" in err
+    with pytest.raises(SystemExit) as exit_info:
+        main(["eval"])
+    assert exit_info.value.code == 2
+    assert "--controller" in capsys.readouterr().err
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "something else"}')
-    assert main(["--fmu", fmu_path, "eval", "--ct", str(bad)]) == 1
+    assert main(["--fmu", fmu_path, "eval", "--controller", f"ct={bad}"]) == 2
     assert "not an auv-fmu-policy file" in capsys.readouterr().err
+    folder = tmp_path / "run"
+    folder.mkdir()
+    assert main(["--fmu", fmu_path, "eval", "--controller", f"ct={folder}"]) == 2
+    assert "without run.json" in capsys.readouterr().err
 
 
 def test_presets_of_the_versioned_config():
