@@ -7,6 +7,9 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - a straightforward numpy implementation of the same LAUV model (`reference_model.LauvEuler`: matrices built
   each step, one explicit Euler step of h = 0.1 s). It is not the authors' environment, which is not run here.
 - optionally SB3 PPO with the paper's settings (10 environments in a DummyVecEnv, 1 torch thread).
+- evaluation on the same suite scenarios (the validation split's random-calm paths, the committed cross-track agent
+  with the PID elevator): the Rust runtime with 1 and 2 threads (the whole command, process start included)
+  against the Python loop a user would write (Gymnasium env + SB3 `predict(deterministic=True)`).
 
 `--smoke` (or AUV_BENCH_SMOKE=1, `make bench-smoke`) runs every row once with a few hundred steps, and PPO, if
 asked for, as one short rollout of 2 environments: it checks that the bench runs, its figures are not
@@ -175,6 +178,68 @@ def ppo_rate(fmu, rollouts: int = 2, smoke: bool = False) -> float:
     return rate
 
 
+def sb3_model(document: dict, env):
+    """An SB3 PPO whose actor carries the weights of an exported policy (the reverse of export.export_policy)."""
+    import torch
+    from stable_baselines3 import PPO
+
+    widths = [len(layer["weights"]) for layer in document["layers"][:-1]]
+    model = PPO(
+        "MlpPolicy",
+        env,
+        device="cpu",
+        policy_kwargs={"net_arch": {"pi": widths, "vf": widths}, "activation_fn": torch.nn.Tanh},
+    )
+    linears = [m for m in model.policy.mlp_extractor.policy_net if isinstance(m, torch.nn.Linear)]
+    with torch.no_grad():
+        for linear, layer in zip([*linears, model.policy.action_net], document["layers"], strict=True):
+            linear.weight.copy_(torch.tensor(layer["weights"]))
+            linear.bias.copy_(torch.tensor(layer["bias"]))
+    return model
+
+
+def eval_rates(fmu, smoke: bool = False) -> list[tuple[str, float]]:
+    """Closed-loop steps per second on the same scenarios: the runtime (1 and 2 threads) and the Python loop."""
+    import json
+
+    import torch
+
+    from . import suite
+    from .fmu import find_fmu
+
+    torch.set_num_threads(1)
+    fmu = str(find_fmu(fmu))
+    policy = suite.repository_root() / "policies" / "cross_track.json"
+    document = json.loads(policy.read_text())
+    limit = 1 if smoke else 3
+    where = {"split": "validation", "conditions": ["random-calm"], "limit": limit, "fmu": fmu}
+    rows = []
+    for threads in (1, 2):
+        t = time.perf_counter()
+        done = suite.fly_suite([f"ct={policy}"], threads=threads, **where)
+        steps = sum(r["steps"] for r in done["rows"])
+        rows.append((f"runtime suite, CT agent, {threads} thread(s)", steps / (time.perf_counter() - t)))
+
+    env = CrossTrackEnv(fmu=fmu, current="none", max_steps=10**9)
+    model = sb3_model(document, env)
+    norm = document["observation"]["normalization"]
+    mean, var = np.array(norm["mean"]), np.array(norm["var"])
+    scale, clip = 1.0 / np.sqrt(var + norm["epsilon"]), norm["clip"]
+    steps, t = 0, time.perf_counter()
+    for scenario in suite.expand(**where):
+        obs, _ = env.reset(seed=0, options={"parameters": scenario["parameters"]})
+        cap = 300 if smoke else scenario["max_steps"]
+        for _ in range(cap):
+            action, _ = model.predict(np.clip((obs - mean) * scale, -clip, clip), deterministic=True)
+            obs, _, terminated, truncated, _ = env.step(action)
+            steps += 1
+            if terminated or truncated:
+                break
+    rows.append(("Python loop: env.step + SB3 predict(deterministic)", steps / (time.perf_counter() - t)))
+    env.close()
+    return rows
+
+
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(
         prog="python -m auv_fmu_gym.bench", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -182,6 +247,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--fmu", help="the FMU (default: $AUV_FMU or target/fmu/auv_fmu.fmu)")
     p.add_argument("--steps", type=int, help=f"steps per measurement (default {STEPS}, {SMOKE_STEPS} with --smoke)")
     p.add_argument("--ppo", action="store_true", help="also measure PPO training throughput (about a minute)")
+    p.add_argument("--no-eval", action="store_true", help="skip the evaluation-loop comparison")
     p.add_argument(
         "--smoke",
         action="store_true",
@@ -220,6 +286,13 @@ def main(argv: list[str] | None = None) -> None:
         f"{'new episode: new instance (instantiate + free)':56s} {'':10s} {instance * 1e6:9.2f}"
         f"   ({instance / reset:.0f}x the reset)"
     )
+    if not args.no_eval:
+        evaluation = eval_rates(args.fmu, args.smoke)
+        python_loop = evaluation[-1][1]
+        print("\nEvaluation on the same scenarios (validation split, random-calm), closed-loop steps per second")
+        print(f"{'':56s} {'steps/s':>10s} {'us/step':>9s} {'vs Python':>15s}")
+        for name, rate in evaluation:
+            print(f"{name:56s} {rate:10.0f} {1e6 / rate:9.2f} {rate / python_loop:14.1f}x")
 
 
 if __name__ == "__main__":
