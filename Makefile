@@ -20,14 +20,18 @@ ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.tom
 .PHONY: demo test fmu bench train lint venv rust-test py-test clean runtime
 
 RUNTIME := target/release/auv-policy-run
-AGENTS := --policy policies/cross_track.json --policy policies/vertical_track.json
+# The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
+CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+policies/vertical_track.json \
+	--controller e2e=policies/path_following.json
 
-## The main job: build the FMU, fly the test path on its autopilots through FMPy, then run the trained
-## PID-assisted agents and the end-to-end agent in closed loop with the Rust policy runtime beside the PID baseline.
+## The main job: build the FMU, fly the test path on its autopilots through FMPy, then fly the trained
+## PID-assisted pair and the end-to-end agent beside the PID with the Rust policy runtime: on the test path, then
+## on the standard suite's test split (402 scenarios each), with intervals and paired differences against the PID.
 demo: fmu venv runtime
 	$(PY) examples/simulate_pid.py $(FMU)
-	$(RUNTIME) --fmu $(FMU) --baseline $(AGENTS)
-	$(RUNTIME) --fmu $(FMU) --policy policies/path_following.json
+	$(RUNTIME) fly --fmu $(FMU) $(CONTROLLERS)
+	$(RUNTIME) suite --fmu $(FMU) --suite standard --split test --threads 2 $(CONTROLLERS) \
+		--json target/eval/standard-test.json
 
 ## The Rust policy runtime (policy-runtime/): runs exported agents in closed loop through the FMU's C API.
 runtime:
