@@ -4,6 +4,9 @@ Each environment owns one FMU instance for its whole life. `reset` draws the epi
 within 5 m of the first waypoint, current seed) from the environment's `np_random` and hands it to the FMU as
 fixed parameters through `fmi2Reset` and a new initialization; `step` writes the action, advances the FMU by
 `dt` and reads the paper's observation vector, already normalized by the FMU.
+
+The path and current seeds are drawn uniformly from the `train` split of configs/scenarios.toml only
+(`seed_suite`, default `standard`), which is disjoint from the seeds of the validation and test scenarios.
 """
 
 from __future__ import annotations
@@ -17,12 +20,13 @@ from gymnasium import spaces
 
 from . import rewards
 from .fmu import FmuInstance, load_model
+from .suite import train_range
 
 FIN_MAX = math.pi / 6  # rad per unit of normalized fin command
 PATHS = ("random", "test")
 CURRENTS = ("none", "training", "test")
 STARTS = ("random", "waypoint")
-SEED_MAX = 2**31 - 1
+SEED_PARAMETERS = ("path_seed", "current.seed")
 
 
 def parse_waypoints(text: str) -> list[tuple[float, float, float]]:
@@ -60,6 +64,8 @@ class AuvFmuEnv(gym.Env):
         internal_step: float | None = None,
         parameters: dict[str, Any] | None = None,
         extra_outputs: tuple[str, ...] = (),
+        seed_suite: str = "standard",
+        suites_file: str | None = None,
     ):
         if current not in CURRENTS:
             raise ValueError(f"current must be one of {', '.join(CURRENTS)}, not {current!r}")
@@ -71,6 +77,8 @@ class AuvFmuEnv(gym.Env):
         self.path_mode, self.current, self.start = path, current, start
         self.start_radius, self.n_waypoints = float(start_radius), int(n_waypoints)
         self.max_steps, self.min_reward, self.dt = int(max_steps), float(min_reward), float(dt)
+        # Training seeds: the suite's train split only, so that no evaluation scenario is ever trained on.
+        self.seed_range = train_range(seed_suite, suites_file)
 
         self.obs_names = self.model.names(self.obs_prefix)
         self.n_obs = len(self.obs_names)
@@ -98,6 +106,7 @@ class AuvFmuEnv(gym.Env):
 
         self.steps = 0
         self.episode_reward = 0.0
+        self.episode_seeds: dict[str, int] = {}
 
     def _find_first_waypoint(self) -> np.ndarray:
         """The first waypoint of the path in use: the origin for random paths, else read from the FMU's `path`."""
@@ -110,10 +119,13 @@ class AuvFmuEnv(gym.Env):
         super().reset(seed=seed)
         rng = self.np_random
         params = dict(self._fixed)
+        first, last = self.seed_range
+        seeds = {}
         if self.path_mode == "random":
-            params["path_seed"] = int(rng.integers(0, SEED_MAX))
+            seeds["path_seed"] = int(rng.integers(first, last, endpoint=True))
         if self.current == "training":
-            params["current.seed"] = int(rng.integers(0, SEED_MAX))
+            seeds["current.seed"] = int(rng.integers(first, last, endpoint=True))
+        params.update(seeds)
         p0 = self._first_waypoint
         if self.start == "random":
             direction = rng.normal(size=3)
@@ -123,6 +135,7 @@ class AuvFmuEnv(gym.Env):
         if options:
             params.update(options.get("parameters", {}))
         self.fmu.reset(params)
+        self.episode_seeds = {k: params[k] for k in SEED_PARAMETERS if k in params}
         self.steps = 0
         self.episode_reward = 0.0
         return self.fmu.outputs[: self.n_obs].astype(np.float32), {}

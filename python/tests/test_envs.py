@@ -2,6 +2,7 @@
 
 import itertools
 import math
+import tomllib
 
 import gymnasium as gym
 import numpy as np
@@ -10,6 +11,7 @@ from gymnasium.utils.env_checker import check_env
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 import auv_fmu_gym
+from auv_fmu_gym import suite
 from auv_fmu_gym.envs import ENVS, CrossTrackEnv, PathFollowingEnv, VerticalTrackEnv, parse_waypoints
 
 
@@ -183,3 +185,34 @@ def test_bad_options_are_reported(fmu_path):
         CrossTrackEnv(fmu=fmu_path, current="storm")
     with pytest.raises(ValueError, match="3 coordinates"):
         CrossTrackEnv(fmu=fmu_path, path="0,0; 1,2,3")
+
+
+@pytest.mark.parametrize("cls", [PathFollowingEnv, CrossTrackEnv, VerticalTrackEnv])
+def test_training_seeds_come_from_the_train_split_only(fmu_path, cls):
+    first, last = suite.train_range()
+    splits = tomllib.loads(suite.default_suites_file().read_text())["standard"]["splits"]
+    for name in ("test", "validation"):  # no evaluation seed lies in the range the environments draw from
+        assert splits[name]["last"] < first or splits[name]["first"] > last
+    env = cls(fmu=fmu_path, current="training", n_waypoints=3)
+    env.reset(seed=0)
+    for k in range(60):
+        env.reset(seed=k if k % 2 else None)
+        path_seed, current_seed = env.fmu.get(["path_seed", "current.seed"])  # read back from the FMU
+        assert {"path_seed": path_seed, "current.seed": current_seed} == env.episode_seeds
+        assert first <= path_seed <= last and first <= current_seed <= last
+    env.close()
+
+
+def test_a_narrow_train_range_is_drawn_whole_and_nothing_else(fmu_path, tmp_path):
+    text = suite.default_suites_file().read_text()
+    narrow = tmp_path / "scenarios.toml"
+    train = "train = { first = 1_000_000, last = 2_147_483_647 }"
+    narrow.write_text(text.replace(train, "train = { first = 7, last = 9 }"))
+    assert suite.train_range(suites_file=narrow) == (7, 9)
+    env = CrossTrackEnv(fmu=fmu_path, current="training", n_waypoints=3, suites_file=str(narrow))
+    drawn = set()
+    for k in range(40):
+        env.reset(seed=k)
+        drawn |= set(env.episode_seeds.values())
+    assert drawn == {7, 8, 9}
+    env.close()

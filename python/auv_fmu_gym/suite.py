@@ -1,0 +1,201 @@
+"""The scenario suites of configs/scenarios.toml, through the Rust policy runtime.
+
+A scenario becomes FMU parameter values in one place only, `auv-policy-run suite --expand`; this module runs
+that command (and the runtime's `suite` and `stats` commands) and reads what they write. It never draws an
+evaluation scenario itself. The one thing Python reads from the suites file directly is the `train` split's seed
+range, from which the environments draw their training episodes (`train_range`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import tempfile
+import tomllib
+from pathlib import Path
+from typing import Any
+
+RUNTIME_ENV = "AUV_POLICY_RUN"
+SUITES_VERSION = 1
+SEED_MAX = 2**31 - 1
+EVAL_SPLITS = ("test", "validation")
+SCENARIOS_FORMAT = "auv-fmu-scenarios"
+EVAL_FORMAT = "auv-fmu-eval"
+DOCUMENT_VERSION = 1  # of both formats
+
+
+class SuiteError(ValueError):
+    """A refusal of the policy runtime (its one-line reason) or a malformed suites file."""
+
+
+def repository_root() -> Path:
+    """The source tree this package is installed from (editable install), as config.default_config() finds it."""
+    return Path(__file__).resolve().parents[2]
+
+
+def default_suites_file() -> Path:
+    return repository_root() / "configs" / "scenarios.toml"
+
+
+def find_runtime() -> Path:
+    """$AUV_POLICY_RUN, else target/release/auv-policy-run of the source tree."""
+    path = os.environ.get(RUNTIME_ENV)
+    if path:
+        found = Path(path).expanduser().resolve()
+        if not found.is_file():
+            raise FileNotFoundError(f"${RUNTIME_ENV} = {path}: no such file")
+        return found
+    found = repository_root() / "target" / "release" / "auv-policy-run"
+    if not found.is_file():
+        raise FileNotFoundError(f"the policy runtime {found} is not built: run `make runtime` (or set ${RUNTIME_ENV})")
+    return found
+
+
+def _suites_file(suites_file: str | os.PathLike | None) -> Path:
+    path = Path(suites_file) if suites_file is not None else default_suites_file()
+    if not path.is_file():
+        raise FileNotFoundError(f"suites file not found: {path}")
+    return path.resolve()
+
+
+def train_range(suite: str = "standard", suites_file: str | os.PathLike | None = None) -> tuple[int, int]:
+    """(first, last) of the suite's `train` split: the seeds that training may draw, both ends included."""
+    path = _suites_file(suites_file)
+    try:
+        document = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as err:
+        raise SuiteError(f"{path}: {err}") from None
+    if document.get("version") != SUITES_VERSION:
+        raise SuiteError(f"{path}: version {document.get('version')!r}, this tool reads version {SUITES_VERSION}")
+    suites = [k for k, v in document.items() if isinstance(v, dict)]
+    if suite not in suites:
+        raise SuiteError(f"{path}: no suite {suite!r}; suites: {', '.join(suites)}")
+    split = document[suite].get("splits", {}).get("train")
+    if not isinstance(split, dict):
+        raise SuiteError(f"{path}: suite {suite!r} has no [{suite}.splits] train range")
+    first, last = split.get("first"), split.get("last")
+    if not (isinstance(first, int) and isinstance(last, int) and 0 <= first <= last <= SEED_MAX):
+        raise SuiteError(f"{path}: {suite}.splits.train must have integers 0 <= first <= last <= 2^31 - 1")
+    return first, last
+
+
+def run(arguments: list[str]) -> str:
+    """Runs `auv-policy-run ARGUMENTS`; its standard output, or a SuiteError with its one-line reason."""
+    runtime = find_runtime()
+    done = subprocess.run([str(runtime), *arguments], capture_output=True, text=True)
+    if done.returncode != 0:
+        lines = [line for line in done.stderr.splitlines() if line.strip()]
+        reason = lines[-1] if lines else f"exit status {done.returncode}"
+        raise SuiteError(reason.removeprefix("auv-policy-run: "))
+    return done.stdout
+
+
+def _common(
+    suite: str, split: str, conditions, fmu: str | os.PathLike | None, suites_file: str | os.PathLike | None
+) -> list[str]:
+    from .fmu import find_fmu
+
+    if split not in EVAL_SPLITS:
+        if split == "train":
+            raise SuiteError("the train split is what training draws from: evaluate on test or validation")
+        raise SuiteError(f"split {split!r}: evaluate on one of {', '.join(EVAL_SPLITS)}")
+    args = ["--fmu", str(find_fmu(fmu)), "--suites", str(_suites_file(suites_file)), "--suite", suite]
+    args += ["--split", split]
+    for c in conditions or ():
+        args += ["--condition", c]
+    return args
+
+
+def _limit(limit: int | None) -> list[str]:
+    if limit is None:
+        return []
+    if int(limit) < 1:
+        raise SuiteError(f"--limit {limit}: give at least 1")
+    return ["--limit", str(int(limit))]
+
+
+def expansion(
+    suite: str = "standard",
+    split: str = "test",
+    conditions: list[str] | None = None,
+    limit: int | None = None,
+    fmu: str | os.PathLike | None = None,
+    suites_file: str | os.PathLike | None = None,
+) -> dict[str, Any]:
+    """The `auv-fmu-scenarios` document: the suite, the split, the FMU and the expanded scenarios."""
+    args = ["suite", *_common(suite, split, conditions, fmu, suites_file), *_limit(limit), "--expand"]
+    document = json.loads(run(args))
+    if document.get("format") != SCENARIOS_FORMAT or document.get("version") != DOCUMENT_VERSION:
+        raise SuiteError(
+            f"the runtime wrote {document.get('format')!r} version {document.get('version')!r}, "
+            f"not an {SCENARIOS_FORMAT} document of version {DOCUMENT_VERSION}: rebuild it with `make runtime`"
+        )
+    return document
+
+
+def expand(
+    suite: str = "standard",
+    split: str = "test",
+    conditions: list[str] | None = None,
+    limit: int | None = None,
+    fmu: str | os.PathLike | None = None,
+    suites_file: str | os.PathLike | None = None,
+) -> list[dict[str, Any]]:
+    """The scenarios of `conditions` (default: all of the suite's) in `split`, the first `limit` of each:
+    `{suite, condition, split, index, scenario, seed, current_seed, parameters, step, max_steps, path_length, u_d}`.
+    """
+    return expansion(suite, split, conditions, limit, fmu, suites_file)["scenarios"]
+
+
+def fly_suite(
+    controllers: list[str],
+    suite: str = "standard",
+    split: str = "test",
+    conditions: list[str] | None = None,
+    limit: int | None = None,
+    fmu: str | os.PathLike | None = None,
+    suites_file: str | os.PathLike | None = None,
+    threads: int = 1,
+    baseline: str | None = None,
+) -> dict[str, Any]:
+    """`auv-policy-run suite`: every controller SPEC on every scenario; the `auv-fmu-eval` document."""
+    args = ["suite", *_common(suite, split, conditions, fmu, suites_file), *_limit(limit)]
+    for spec in controllers:
+        args += ["--controller", spec]
+    args += ["--threads", str(max(1, int(threads))), "--quiet"]
+    if baseline is not None:
+        args += ["--baseline", baseline]
+    with tempfile.TemporaryDirectory(prefix="auv-fmu-eval-") as tmp:
+        out = Path(tmp) / "eval.json"
+        run([*args, "--json", str(out)])
+        return json.loads(out.read_text())
+
+
+def statistics(document: dict[str, Any], baseline: str | None = None) -> dict[str, Any]:
+    """`auv-policy-run stats`: the document with the statistics of its rows (NaN metrics written as null)."""
+    with tempfile.TemporaryDirectory(prefix="auv-fmu-stats-") as tmp:
+        rows, out = Path(tmp) / "rows.json", Path(tmp) / "stats.json"
+        rows.write_text(dumps(document))
+        args = ["stats", "--rows", str(rows), "--json", str(out), "--quiet"]
+        if baseline is not None:
+            args += ["--baseline", baseline]
+        run(args)
+        return json.loads(out.read_text())
+
+
+def _no_nan(value):
+    """JSON has no NaN: as the runtime does, write it (and infinities) as null."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _no_nan(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_no_nan(v) for v in value]
+    return value
+
+
+def dumps(document: dict[str, Any], indent: int | None = 1) -> str:
+    """A document as strict JSON (NaN and infinities as null)."""
+    return json.dumps(_no_nan(document), indent=indent, allow_nan=False) + "\n"
