@@ -18,44 +18,6 @@ def _agent(text: str) -> str:
     return AGENT_ALIASES[text]
 
 
-def _policy(path: str | None, agent: str, fmu: str | None):
-    """A policy for evaluation: an exported JSON file, or a training folder (its best model)."""
-    from .export import NumpyPolicy, export_policy
-    from .fmu import load_model
-    from .train import load_run
-
-    if path is None:
-        return None
-    p = Path(path)
-    if p.is_file() and p.suffix == ".json":
-        return NumpyPolicy.load(p)
-    if p.is_dir():
-        model, vec_normalize = load_run(p, "best")
-        return NumpyPolicy(export_policy(model, agent, load_model(fmu).description, vec_normalize))
-    raise FileNotFoundError(f"{path}: neither an exported policy (.json) nor a training folder")
-
-
-def _controllers(args):
-    from .evaluate import Controller
-
-    controllers = []
-    if args.pid:
-        controllers.append(Controller("PID"))
-    if args.e2e:
-        controllers.append(Controller("end-to-end", e2e=_policy(args.e2e, "PathFollowing", args.fmu)))
-    ct = _policy(args.ct, "CrossTrack", args.fmu)
-    vt = _policy(args.vt, "VerticalTrack", args.fmu)
-    if ct is not None and vt is not None and args.single:
-        controllers.append(Controller("CT agent + PID elevator + PI surge", ct=ct))
-        controllers.append(Controller("VT agent + PID rudder + PI surge", vt=vt))
-    if ct is not None or vt is not None:
-        agents = " + ".join(x for x, p in (("CT agent", ct), ("VT agent", vt)) if p is not None)
-        controllers.append(Controller(f"{agents} + PI surge", ct=ct, vt=vt))
-    if not controllers:
-        raise ValueError("nothing to run: give --pid, --e2e POLICY, and/or --ct POLICY --vt POLICY")
-    return controllers
-
-
 def cmd_train(args) -> None:
     from .config import load_preset
     from .fmu import find_fmu
@@ -74,7 +36,7 @@ def cmd_train(args) -> None:
     )
     print(
         f"{summary['agent']}: {summary['timesteps']} steps in {summary['wall_seconds']} s "
-        f"({summary['fps']} steps/s), best test-path reward {summary['best_eval_reward']}; saved in {out}"
+        f"({summary['fps']} steps/s), best validation score {summary['validation_score']}; saved in {out}"
     )
 
 
@@ -93,7 +55,7 @@ def cmd_export(args) -> None:
         raise ValueError(f"{args.run} has no run.json: give --agent")
     metadata = {
         k: run[k]
-        for k in ("preset", "config_version", "seed", "timesteps", "wall_seconds", "fps", "best_eval_reward")
+        for k in ("preset", "config_version", "seed", "timesteps", "wall_seconds", "fps", "validation_score")
         if k in run
     }
     if "preset_values" in run:
@@ -105,42 +67,89 @@ def cmd_export(args) -> None:
 
 
 def cmd_eval(args) -> None:
-    from .evaluate import evaluate, print_table, write
-    from .fmu import find_fmu, load_model
+    from .evaluate import evaluate_suite, print_table, write
 
-    fmu = str(find_fmu(args.fmu))
-    load_model(fmu)
-    controllers = _controllers(args)
-    rows = evaluate(controllers, args.conditions, fmu, args.max_steps)
-    print_table(rows)
-    about = {
-        "path": "the FMU's test path, from rest at its first waypoint",
-        "dt": 0.1,
-        "conditions": {"calm": "no current", "current": "the test current (constant, current.model=constant)"},
-        "policies": {"e2e": args.e2e, "ct": args.ct, "vt": args.vt},
-    }
-    write(rows, args.json, args.markdown, about)
+    document = evaluate_suite(
+        args.controller,
+        args.suite,
+        args.split,
+        args.condition,
+        args.limit,
+        args.fmu,
+        backend=args.backend,
+        threads=args.threads,
+        baseline=args.baseline,
+        suites_file=args.suites,
+        progress=_progress if sys.stderr.isatty() else None,
+    )
+    print_table(document)
+    errors = [r for r in document["rows"] if r.get("error")]
+    for r in errors:
+        print(f"{r['controller']} on {r['scenario']}: {r['error']}")
+    write(document, args.json, args.markdown)
+
+
+def _progress(done: int, total: int) -> None:
+    print(f"\r{done}/{total} flights", end="\n" if done == total else "", file=sys.stderr, flush=True)
 
 
 def cmd_plot(args) -> None:
-    from .evaluate import fly
-    from .fmu import find_fmu, load_model
-    from .plot import reward_figure, trajectory_figures
+    from .evaluate import TEST_PATH_CONDITIONS, fly, parse_controllers
+    from .fmu import find_fmu
+    from .plot import eval_figures, reward_figure, trajectory_figures
+    from .suite import expand
 
-    fmu = str(find_fmu(args.fmu))
-    load_model(fmu)
     files = []
-    if args.pid or args.e2e or args.ct or args.vt:
-        controllers = _controllers(args)
-        for condition in args.conditions:
-            trs = [fly(c, condition, fmu, args.max_steps) for c in controllers]
-            files += trajectory_figures(trs, args.out, condition)
+    if args.controller:
+        fmu = str(find_fmu(args.fmu))
+        chosen = parse_controllers(args.controller, fmu)
+        conditions = args.condition or list(TEST_PATH_CONDITIONS)
+        for scenario in expand(args.suite, args.split, conditions, 1, fmu, args.suites):
+            trs = [fly(c, scenario, fmu) for c in chosen]
+            files += trajectory_figures(trs, args.out, scenario["condition"])
+    elif args.condition:
+        raise ValueError("--condition chooses the scenarios that --controller flies: give --controller too")
+    if args.eval:
+        files += eval_figures(_eval_document(args.eval), args.out)
     for run in args.run or []:
         files.append(reward_figure(run, args.out))
     if not files:
-        raise ValueError("nothing to plot: give controllers (--pid, --e2e, --ct, --vt) and/or --run FOLDER")
+        raise ValueError("nothing to plot: give --controller SPEC, --eval DOC.json and/or --run FOLDER")
     for f in files:
         print(f)
+
+
+def _eval_document(path: str) -> dict:
+    from .suite import EVAL_FORMAT
+
+    p = Path(path)
+    if not p.is_file():
+        raise FileNotFoundError(f"{p}: no such evaluation document")
+    try:
+        document = json.loads(p.read_text())
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{p}: not JSON ({err})") from None
+    if not isinstance(document, dict) or document.get("format") != EVAL_FORMAT:
+        raise ValueError(f"{p}: not an {EVAL_FORMAT} document (written by `auv-fmu-gym eval --json`)")
+    return document
+
+
+def _split(text: str) -> str:
+    if text == "train":
+        raise argparse.ArgumentTypeError("the train split is what training draws from: evaluate on test or validation")
+    if text not in ("test", "validation"):
+        raise argparse.ArgumentTypeError(f"split {text!r}: one of test, validation")
+    return text
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a positive integer")
+    return value
 
 
 class _Parser(argparse.ArgumentParser):
@@ -172,25 +181,37 @@ def parser() -> argparse.ArgumentParser:
     x.add_argument("--agent", type=_agent, help="agent, if the folder has no run.json")
     x.set_defaults(func=cmd_export)
 
-    for name, func, text in (
-        ("eval", cmd_eval, "evaluate controllers on the test path"),
-        ("plot", cmd_plot, "draw the paper's figures as PNG"),
-    ):
-        e = sub.add_parser(name, help=text)
-        e.add_argument("--pid", action="store_true", help="the FMU's PID autopilots")
-        e.add_argument("--e2e", metavar="POLICY", help="end-to-end agent (.json or training folder)")
-        e.add_argument("--ct", metavar="POLICY", help="cross-track agent (rudder)")
-        e.add_argument("--vt", metavar="POLICY", help="vertical-track agent (elevator)")
-        e.add_argument("--single", action="store_true", help="with --ct and --vt: also each agent alone")
-        e.add_argument("--conditions", nargs="+", choices=("calm", "current"), default=["calm", "current"])
-        e.add_argument("--max-steps", type=int, default=3000)
-        if name == "eval":
-            e.add_argument("--json", help="write the results as JSON")
-            e.add_argument("--markdown", help="write the table as markdown")
-        else:
-            e.add_argument("--run", nargs="+", help="training folders: episode reward against time steps")
-            e.add_argument("--out", default="figures", help="folder for the PNG files")
-        e.set_defaults(func=func)
+    controller_help = "`pid` or `LABEL=A.json[+B.json]` (A, B: exported policies or training folders); repeatable"
+
+    def scenarios(e, conditions_help):
+        e.add_argument("--suite", default="standard", help="suite of the suites file (default: standard)")
+        e.add_argument("--suites", metavar="FILE", help="suites file (default: configs/scenarios.toml)")
+        e.add_argument("--split", type=_split, default="test", help="test (default) or validation")
+        e.add_argument("--condition", action="append", metavar="C", help=conditions_help)
+
+    e = sub.add_parser("eval", help="evaluate controllers on a scenario suite: rows, statistics, report")
+    e.add_argument("--controller", action="append", required=True, metavar="SPEC", help=controller_help)
+    scenarios(e, "a condition of the suite (repeatable; default: all)")
+    e.add_argument("--limit", type=_positive, metavar="N", help="only the first N scenarios of each condition")
+    e.add_argument(
+        "--backend",
+        choices=("python", "runtime"),
+        default="runtime",
+        help="runtime: auv-policy-run flies everything (default); python: FMPy and numpy policies",
+    )
+    e.add_argument("--threads", type=_positive, default=1, help="worker threads of the runtime backend")
+    e.add_argument("--baseline", metavar="LABEL", help="the controller the others are paired against (default: pid)")
+    e.add_argument("--json", metavar="OUT", help="write the auv-fmu-eval document")
+    e.add_argument("--markdown", metavar="OUT", help="write the report as markdown")
+    e.set_defaults(func=cmd_eval)
+
+    g = sub.add_parser("plot", help="draw the paper's figures and an evaluation's distributions as PNG")
+    g.add_argument("--controller", action="append", metavar="SPEC", help=controller_help + ": trajectory figures")
+    scenarios(g, "the condition whose first scenario --controller flies (default: test-path-calm, test-path-current)")
+    g.add_argument("--eval", metavar="DOC.json", help="an evaluation document: RMS e and h per condition")
+    g.add_argument("--run", nargs="+", help="training folders: episode reward against time steps")
+    g.add_argument("--out", default="figures", help="folder for the PNG files")
+    g.set_defaults(func=cmd_plot)
     return p
 
 
@@ -204,7 +225,8 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as err:  # every failure is reported as one line; the traceback is not for users
         reason = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
         print(f"auv-fmu-gym {args.command}: error: {reason}", file=sys.stderr)
-        return 1
+        # Bad input (a spec, a condition, a file, a value) is a usage error, as argparse's: status 2.
+        return 2 if isinstance(err, ValueError | FileNotFoundError | KeyError) else 1
     return 0
 
 

@@ -1,14 +1,23 @@
-"""Fly the test path with a controller combination and measure how well it tracks.
+"""Controllers, closed-loop flights of a suite's scenarios, their metrics, and evaluation documents.
 
-Controllers: the FMU's PID autopilots (`pid`), the end-to-end agent (`e2e`), and the PID-assisted agents
-(`ct` drives the rudder, `vt` the elevator, the FMU's PI the thrust, and its PID any fin without an agent).
-Each run starts at rest at the first waypoint of the FMU's test path, in calm water or in the test current.
+A controller is named in the policy runtime's grammar: `pid` (the FMU's PI surge and PID fin autopilots) or
+`LABEL=A.json[+B.json]` (exported agents, each on its own actuators; the autopilots hold the rest). Here A and B may
+also be training folders, whose best model is exported in memory.
+
+Scenarios come from the runtime's expansion (`suite.expand`): every FMU parameter value, the step and the step
+cap. `fly` flies one through FMPy as the runtime does (each step: every agent reads its observation and writes
+its commands, then `fmi2DoStep`; stop at `path_complete` or the cap), and `metrics` computes the runtime's
+figures from the trajectory (policy-runtime/src/metrics.rs; a test holds the two to 1e-6). `evaluate_suite` builds
+the `auv-fmu-eval` document with either backend; its statistics always come from `auv-policy-run stats`.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import os
+import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -16,41 +25,203 @@ from typing import Any
 import numpy as np
 
 from . import rewards
+from . import suite as suites
 from .envs import parse_waypoints
+from .export import FORMAT as POLICY_FORMAT
 from .export import NumpyPolicy
-from .fmu import FmuInstance, load_model
+from .fmu import FmuError, FmuInstance, find_fmu, load_model
 
-DT = 0.1
 FIN_MAX = math.pi / 6
+PID = "pid"
+# The autopilot switch of each actuator input (policy-runtime/src/controller.rs).
+SWITCHES = {"n": "autopilot.surge", "delta_r": "autopilot.rudder", "delta_s": "autopilot.elevator"}
+AUTOPILOT_NAMES = {"n": "PI surge", "delta_r": "PID rudder", "delta_s": "PID elevator"}
 STATE = ["x", "y", "z", "phi", "theta", "psi", "u_r", "v_r", "w_r", "p", "q", "r"]
 GUIDANCE = ["e", "h", "s", "chi", "upsilon", "chi_d", "upsilon_d"]
 SIGNALS = [*STATE, "rudder", "elevator", "n_cmd", "delta_r_cmd", "delta_s_cmd", *GUIDANCE]
-CURRENT_MODELS = {"calm": "input_only", "current": "constant"}
+# The figures of a run, named as the runtime names them (policy-runtime/src/metrics.rs).
+METRICS = (
+    "rms_e",
+    "max_e",
+    "iae_e",
+    "mean_e",
+    "rms_h",
+    "max_h",
+    "iae_h",
+    "mean_h",
+    "rms_surge_error",
+    "mean_thrust",
+    "fin_rms",
+    "fin_variation",
+    "e2e_return",
+    "ct_return",
+    "vt_return",
+)
+SCENARIO_FIELDS = (
+    "suite",
+    "condition",
+    "split",
+    "index",
+    "scenario",
+    "seed",
+    "current_seed",
+    "parameters",
+    "step",
+    "max_steps",
+    "path_length",
+    "u_d",
+)
+BACKENDS = ("python", "runtime")
+TEST_PATH_CONDITIONS = ("test-path-calm", "test-path-current")
+LEGACY_CONDITIONS = {"calm": "test-path-calm", "current": "test-path-current"}
+
+
+class SpecError(ValueError):
+    """A controller SPEC that does not parse, load or combine."""
+
+
+# ---- controllers ---------------------------------------------------------------------------------------------
+
+
+def _check_label(label: str, text: str) -> None:
+    if not label or label == PID or any(c in label for c in '+,"'):
+        raise SpecError(f"controller {text!r}: the label must be non-empty, not `pid`, without `+`, `,` or quotes")
+
+
+def parse_spec(text: str) -> tuple[str, list[str]]:
+    """(label, files) of `pid` or `LABEL=A.json[+B.json]`, with the runtime's rules for labels."""
+    text = text.strip()
+    if text == PID:
+        return PID, []
+    label, sep, files = text.partition("=")
+    if not sep:
+        raise SpecError(f"controller {text!r}: expected `pid` or `LABEL=A.json[+B.json]`")
+    label = label.strip()
+    _check_label(label, text)
+    paths = [f.strip() for f in files.split("+")]
+    if any(not f for f in paths):
+        raise SpecError(f"controller {text!r}: an empty policy file name")
+    return label, paths
+
+
+def load_policy(path: str | os.PathLike, fmu: str | os.PathLike | None = None) -> NumpyPolicy:
+    """An exported policy (.json), or a training folder's best model exported in memory."""
+    p = Path(path)
+    if p.is_dir():
+        from .export import export_policy
+        from .train import load_run
+
+        run_json = p / "run.json"
+        agent = json.loads(run_json.read_text()).get("agent") if run_json.is_file() else None
+        if agent is None:
+            raise SpecError(f"{p}: a training folder without run.json: export it and give the .json")
+        model, vec_normalize = load_run(p, "best")
+        return NumpyPolicy(export_policy(model, agent, load_model(fmu).description, vec_normalize))
+    if not p.is_file():
+        raise FileNotFoundError(f"{p}: no such policy file or training folder")
+    try:
+        return NumpyPolicy.load(p)
+    except (KeyError, TypeError, IndexError, AttributeError) as err:
+        raise SpecError(f"{p}: not an {POLICY_FORMAT} file (missing or malformed {err})") from None
+    except ValueError as err:
+        reason = str(err)
+        raise SpecError(reason if reason.startswith(str(p)) else f"{p}: {reason}") from None
 
 
 @dataclass
 class Controller:
-    """Which agents drive which actuator; the FMU's autopilots drive the rest."""
+    """Agents on their actuators; the FMU's autopilots on every actuator that no agent drives."""
 
     label: str
-    e2e: NumpyPolicy | None = None
-    ct: NumpyPolicy | None = None
-    vt: NumpyPolicy | None = None
+    policies: list[NumpyPolicy] = field(default_factory=list)
+    files: list[str] = field(default_factory=list)
 
     def __post_init__(self):
-        if self.e2e is not None and (self.ct is not None or self.vt is not None):
-            raise ValueError("the end-to-end agent drives every actuator: combine it with no other agent")
-        for policy, agent in ((self.e2e, "PathFollowing"), (self.ct, "CrossTrack"), (self.vt, "VerticalTrack")):
-            if policy is not None and policy.agent != agent:
-                raise ValueError(f"{self.label}: a {policy.agent} policy given where a {agent} policy belongs")
+        driver: dict[str, str] = {}
+        for p in self.policies:
+            for a in p.action_variables:
+                if a not in SWITCHES:
+                    raise SpecError(
+                        f"controller {self.label!r}: the {p.agent} agent drives {a!r}, "
+                        "which is no actuator (n, delta_r, delta_s)"
+                    )
+                if a in driver:
+                    raise SpecError(
+                        f"controller {self.label!r}: {a} is driven by both the {driver[a]} and the {p.agent} agent"
+                    )
+                driver[a] = p.agent
+
+    @classmethod
+    def parse(cls, text: str, fmu: str | os.PathLike | None = None) -> Controller:
+        label, files = parse_spec(text)
+        policies = []
+        for f in files:
+            try:
+                policies.append(load_policy(f, fmu))
+            except (ValueError, OSError) as err:
+                kind = type(err) if isinstance(err, FileNotFoundError) else SpecError
+                raise kind(f"controller {label!r}: {err}") from None
+        return cls(label, policies, files)
+
+    @property
+    def spec(self) -> str:
+        return PID if not self.files else f"{self.label}={'+'.join(self.files)}"
+
+    @property
+    def driven(self) -> list[str]:
+        """The actuator inputs the agents write, in the agents' order."""
+        return [a for p in self.policies for a in p.action_variables]
 
     @property
     def autopilots(self) -> dict[str, bool]:
+        driven = set(self.driven)
+        return {switch: input_ not in driven for input_, switch in SWITCHES.items()}
+
+    @property
+    def description(self) -> str:
+        """What flies, as the runtime says it: "CrossTrack agent + VerticalTrack agent + PI surge"."""
+        on = self.autopilots
+        parts = [f"{p.agent} agent" for p in self.policies]
+        parts += [AUTOPILOT_NAMES[i] for i, switch in SWITCHES.items() if on[switch]]
+        return " + ".join(parts)
+
+    def info(self) -> dict[str, Any]:
+        """The document's description of the controller (as the runtime's `controllers` entries)."""
         return {
-            "autopilot.surge": self.e2e is None,
-            "autopilot.rudder": self.e2e is None and self.ct is None,
-            "autopilot.elevator": self.e2e is None and self.vt is None,
+            "label": self.label,
+            "files": list(self.files),
+            "agents": [p.agent for p in self.policies],
+            "description": self.description,
+            "autopilots": dict(sorted(self.autopilots.items())),
         }
+
+    def check_fmu(self, guid: str) -> None:
+        for p in self.policies:
+            exported = p.document.get("fmu", {}).get("guid")
+            if exported != guid:
+                raise SpecError(
+                    f"controller {self.label!r}: its {p.agent} agent was exported for the FMU {exported}, not {guid}"
+                )
+
+
+def parse_controllers(specs: list[str | Controller], fmu: str | os.PathLike | None = None) -> list[Controller]:
+    """Controllers from SPECs (or Controllers), with distinct labels."""
+    out = [s if isinstance(s, Controller) else Controller.parse(s, fmu) for s in specs]
+    for c in out:
+        if not c.policies and c.label != PID:
+            raise SpecError(f"controller {c.label!r}: a controller without agents is `pid`")
+        if c.policies:
+            _check_label(c.label, c.label)
+    if not out:
+        raise SpecError("give at least one controller (pid or LABEL=A.json[+B.json])")
+    labels = [c.label for c in out]
+    for i, label in enumerate(labels):
+        if label in labels[:i]:
+            raise SpecError(f"two controllers are labelled {label!r}")
+    return out
+
+
+# ---- flights -------------------------------------------------------------------------------------------------
 
 
 @dataclass
@@ -60,154 +231,360 @@ class Trajectory:
     names: list[str]
     data: np.ndarray  # (steps + 1, len(names)): the initial values, then after each step
     path: list[tuple[float, float, float]]
-    complete: bool
+    completed: bool
     u_d: float
-    rewards: dict[str, np.ndarray] = field(default_factory=dict)
+    step: float = 0.1
+    scenario: dict[str, Any] = field(default_factory=dict)
+    error: str | None = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.data[:, self.names.index(name)]
 
     @property
+    def steps(self) -> int:
+        return max(self.data.shape[0] - 1, 0)
+
+    @property
     def time(self) -> np.ndarray:
-        return np.arange(self.data.shape[0]) * DT
+        return np.arange(self.data.shape[0]) * self.step
+
+
+def _signal_names(model, controller: Controller) -> list[str]:
+    names = SIGNALS + model.names("obs_e2e") + model.names("obs_ct") + model.names("obs_vt")
+    for p in controller.policies:
+        names += [n for n in p.observation_variables if n not in names]
+    return names
+
+
+def open_instance(controller: Controller, fmu: str | os.PathLike | None = None) -> FmuInstance:
+    """An FMU instance for `controller`'s flights: its agents' actuators as inputs, every signal as output."""
+    model = load_model(fmu)
+    controller.check_fmu(model.description.guid)
+    return FmuInstance(
+        model, controller.driven, _signal_names(model, controller), ["path_complete"], instance_name=controller.label
+    )
+
+
+def scenario_of(
+    condition: str, fmu: str | os.PathLike | None = None, split: str = "test", suite_name: str = "standard"
+) -> dict[str, Any]:
+    """The first scenario of `condition` in `split`, from the runtime's expansion ("calm" and "current" name the
+    test path's two conditions)."""
+    condition = LEGACY_CONDITIONS.get(condition, condition)
+    return suites.expand(suite_name, split, [condition], 1, fmu)[0]
 
 
 def fly(
     controller: Controller,
-    condition: str = "calm",
-    fmu: str | None = None,
-    max_steps: int = 3000,
-    parameters: dict[str, Any] | None = None,
+    scenario: dict[str, Any] | str,
+    fmu: str | os.PathLike | None = None,
+    max_steps: int | None = None,
+    instance: FmuInstance | None = None,
 ) -> Trajectory:
-    """One run on the test path from rest at its first waypoint; `condition` is "calm" or "current"."""
-    if condition not in CURRENT_MODELS:
-        raise ValueError(f"condition must be one of {', '.join(CURRENT_MODELS)}, not {condition!r}")
-    model = load_model(fmu)
-    obs = {p: model.names(p) for p in ("obs_e2e", "obs_ct", "obs_vt")}
-    names = SIGNALS + obs["obs_e2e"] + obs["obs_ct"] + obs["obs_vt"]
-    inst = FmuInstance(model, ["n", "delta_r", "delta_s"], names, ["path_complete"], instance_name=controller.label)
+    """One expanded scenario (its parameters, step and max_steps) flown by `controller`, as the runtime flies it.
+
+    `scenario` is an entry of `suite.expand`, or a condition name (its first test scenario); `max_steps`, when
+    given, caps the flight below the scenario's own cap. An FMU refusal (of the set-up or of a step) ends the
+    flight; `error` holds the message and the trajectory the steps flown. `instance` (from `open_instance` for
+    the same controller) is reused when given.
+    """
+    if isinstance(scenario, str):
+        scenario = scenario_of(scenario, fmu)
+    if max_steps is not None:
+        scenario = {**scenario, "max_steps": min(int(max_steps), int(scenario["max_steps"]))}
+    inst = instance if instance is not None else open_instance(controller, fmu)
+    names = inst.output_names
+    index = {n: i for i, n in enumerate(names)}
+    inputs = {n: i for i, n in enumerate(inst.input_names)}
+    acting = [
+        (p, np.array([index[n] for n in p.observation_variables]), np.array([inputs[a] for a in p.action_variables]))
+        for p in controller.policies
+    ]
+    step, max_steps = float(scenario["step"]), int(scenario["max_steps"])
+    parameters = {**scenario["parameters"], **controller.autopilots}
+    rows: list[np.ndarray] = []
+    completed, error = False, None
     try:
-        params: dict[str, Any] = dict(controller.autopilots)
-        params["current.model"] = CURRENT_MODELS[condition]
-        params.update(parameters or {})
-        inst.reset(params)
-        path_text, u_d = inst.get(["path", "u_d"])
-        path = parse_waypoints(path_text)
-        params["start.x"], params["start.y"], params["start.z"] = path[0]
-        inst.reset(params)
-
-        index = {n: i for i, n in enumerate(names)}
-        e2e = [index[n] for n in obs["obs_e2e"]]
-        ct = [index[n] for n in obs["obs_ct"]]
-        vt = [index[n] for n in obs["obs_vt"]]
-        rows = [inst.outputs.copy()]
-        for _ in range(max_steps):
-            out = inst.outputs
-            if controller.e2e is not None:
-                inst.inputs[:] = controller.e2e.inputs(out[e2e])
-            if controller.ct is not None:
-                inst.inputs[1] = controller.ct.inputs(out[ct])[0]
-            if controller.vt is not None:
-                inst.inputs[2] = controller.vt.inputs(out[vt])[0]
-            inst.step(DT)
-            rows.append(inst.outputs.copy())
-            if inst.bool_outputs[0]:
-                break
-        complete = bool(inst.bool_outputs[0])
+        try:
+            inst.reset(parameters)
+        except FmuError as err:
+            error = str(err)
+        else:
+            out, u, done = inst.outputs, inst.inputs, inst.bool_outputs
+            rows.append(out.copy())
+            k = 0
+            while k < max_steps:
+                for policy, obs, act in acting:
+                    u[act] = policy.inputs(out[obs])
+                inst.time = k * step  # the master's clock as a product, free of accumulated rounding
+                try:
+                    inst.step(step)
+                except FmuError as err:
+                    error = str(err)
+                    break
+                k += 1
+                rows.append(out.copy())
+                if done[0]:
+                    completed = True
+                    break
     finally:
-        inst.close()
-    return Trajectory(controller.label, condition, names, np.array(rows), path, complete, float(u_d))
+        if instance is None:
+            inst.close()
+    data = np.array(rows) if rows else np.full((1, len(names)), np.nan)
+    waypoints = scenario["parameters"].get("waypoints")
+    return Trajectory(
+        label=controller.label,
+        condition=scenario.get("condition", ""),
+        names=list(names),
+        data=data,
+        path=parse_waypoints(waypoints) if waypoints else [],
+        completed=completed,
+        u_d=float(scenario.get("u_d", 1.5)),
+        step=step,
+        scenario={**scenario, "parameters": dict(sorted(parameters.items()))},
+        error=error,
+    )
 
 
-def metrics(tr: Trajectory) -> dict[str, float | int | bool]:
-    """Tracking and effort figures of a run (the initial sample excluded from the step-wise sums)."""
-    e, h = np.abs(tr["e"][1:]), np.abs(tr["h"][1:])
-    surge_error = tr.u_d - tr["u_r"][1:]
-    fins = np.stack([tr["delta_r_cmd"][1:], tr["delta_s_cmd"][1:]]) / FIN_MAX
-    e2e = tr.data[1:, [tr.names.index(n) for n in tr.names if n.startswith("obs_e2e[")]]
-    ct = tr.data[1:, [tr.names.index(n) for n in tr.names if n.startswith("obs_ct[")]]
-    vt = tr.data[1:, [tr.names.index(n) for n in tr.names if n.startswith("obs_vt[")]]
+def metrics(tr: Trajectory) -> dict[str, Any]:
+    """The runtime's figures of a run: sums over the steps flown (the initial state excluded); with no step
+    flown every figure is NaN. Also `steps` and `completed`."""
+    n = tr.steps
+    if n == 0:
+        return {**dict.fromkeys(METRICS, math.nan), "steps": 0, "completed": tr.completed}
+    after = tr.data[1:]
+    col = {name: i for i, name in enumerate(tr.names)}
+    e, h = after[:, col["e"]], after[:, col["h"]]
+    surge_error = tr.u_d - after[:, col["u_r"]]
+    r, el = after[:, col["delta_r_cmd"]] / FIN_MAX, after[:, col["delta_s_cmd"]] / FIN_MAX
+    e2e = after[:, [col[f"obs_e2e[{i}]"] for i in range(1, 12)]].tolist()
+    ct = after[:, [col[f"obs_ct[{i}]"] for i in range(1, 17)]].tolist()
+    vt = after[:, [col[f"obs_vt[{i}]"] for i in range(1, 17)]].tolist()
     return {
         "rms_e": float(np.sqrt(np.mean(e**2))),
-        "max_e": float(e.max()),
-        "iae_e": float(e.sum() * DT),
+        "max_e": float(np.abs(e).max()),
+        "iae_e": float(np.abs(e).sum() * tr.step),
+        "mean_e": float(np.mean(e)),
         "rms_h": float(np.sqrt(np.mean(h**2))),
-        "max_h": float(h.max()),
-        "iae_h": float(h.sum() * DT),
-        "mean_e": float(np.mean(tr["e"][1:])),
-        "mean_h": float(np.mean(tr["h"][1:])),
+        "max_h": float(np.abs(h).max()),
+        "iae_h": float(np.abs(h).sum() * tr.step),
+        "mean_h": float(np.mean(h)),
         "rms_surge_error": float(np.sqrt(np.mean(surge_error**2))),
-        "mean_thrust": float(np.mean(tr["n_cmd"][1:])),
-        "fin_rms": float(np.sqrt(np.mean(fins**2))),
-        "fin_variation": float(np.abs(np.diff(fins, axis=1)).sum()),
+        "mean_thrust": float(np.mean(after[:, col["n_cmd"]])),
+        "fin_rms": float(np.sqrt(np.mean((r**2 + el**2) / 2))),
+        "fin_variation": float(np.abs(np.diff(r)).sum() + np.abs(np.diff(el)).sum()),
         "e2e_return": float(sum(rewards.end_to_end(o) for o in e2e)),
-        "ct_return": float(sum(rewards.cross_track(o, d) for o, d in zip(ct, fins[0], strict=True))),
-        "vt_return": float(sum(rewards.vertical_track(o, d) for o, d in zip(vt, fins[1], strict=True))),
-        "steps": len(e),
-        "complete": tr.complete,
+        "ct_return": float(sum(rewards.cross_track(o, d) for o, d in zip(ct, r.tolist(), strict=True))),
+        "vt_return": float(sum(rewards.vertical_track(o, d) for o, d in zip(vt, el.tolist(), strict=True))),
+        "steps": n,
+        "completed": tr.completed,
     }
 
 
-COLUMNS = [
-    ("rms_e", "RMS e m", "{:.3f}"),
-    ("max_e", "max e m", "{:.2f}"),
-    ("iae_e", "int|e| m s", "{:.1f}"),
-    ("rms_h", "RMS h m", "{:.3f}"),
-    ("max_h", "max h m", "{:.2f}"),
-    ("iae_h", "int|h| m s", "{:.1f}"),
-    ("rms_surge_error", "RMS u~ m/s", "{:.3f}"),
-    ("fin_rms", "fin RMS", "{:.3f}"),
-    ("fin_variation", "fin TV", "{:.2f}"),
-    ("e2e_return", "E2E reward", "{:.3f}"),
-    ("ct_return", "CT reward", "{:.3f}"),
-    ("vt_return", "VT reward", "{:.3f}"),
-    ("steps", "steps", "{}"),
-    ("complete", "end", "{}"),
-]
+def row(tr: Trajectory) -> dict[str, Any]:
+    """A result row of the `auv-fmu-eval` schema: the scenario (parameters with the autopilot switches), the
+    controller, completed, steps, error and the metrics."""
+    m = metrics(tr)
+    out = {k: tr.scenario[k] for k in SCENARIO_FIELDS}
+    out.update(controller=tr.label, completed=m.pop("completed"), steps=m.pop("steps"), error=tr.error)
+    out.update(m)
+    return out
 
 
-def evaluate(
-    controllers: list[Controller], conditions=("calm", "current"), fmu: str | None = None, max_steps: int = 3000
+# ---- suites --------------------------------------------------------------------------------------------------
+
+
+def _fly_python(
+    chosen: list[Controller],
+    scenarios: list[dict[str, Any]],
+    fmu: str,
+    progress: Callable[[int, int], None] | None,
 ) -> list[dict[str, Any]]:
-    rows = []
-    for controller in controllers:
-        for condition in conditions:
-            tr = fly(controller, condition, fmu, max_steps)
-            rows.append({"controller": controller.label, "condition": condition, **metrics(tr)})
+    rows, total = [], len(chosen) * len(scenarios)
+    for c in chosen:
+        inst = open_instance(c, fmu)
+        try:
+            for sc in scenarios:
+                rows.append(row(fly(c, sc, fmu, instance=inst)))
+                if progress is not None:
+                    progress(len(rows), total)
+        finally:
+            inst.close()
     return rows
 
 
-def markdown_table(rows: list[dict[str, Any]]) -> str:
-    header = ["controller", "condition"] + [title for _, title, _ in COLUMNS]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for row in rows:
-        cells = [row["controller"], row["condition"]]
-        cells += [("yes" if row[k] else "no") if k == "complete" else fmt.format(row[k]) for k, _, fmt in COLUMNS]
-        lines.append("| " + " | ".join(cells) + " |")
+def evaluate_suite(
+    controllers: list[str | Controller],
+    suite: str = "standard",
+    split: str = "test",
+    conditions: list[str] | None = None,
+    limit: int | None = None,
+    fmu: str | os.PathLike | None = None,
+    backend: str = "runtime",
+    threads: int = 1,
+    baseline: str | None = None,
+    suites_file: str | os.PathLike | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> dict[str, Any]:
+    """Every controller on every scenario of `split` (the first `limit` of each condition): the `auv-fmu-eval`
+    document `{format, version, suite, split, fmu, controllers, baseline, bootstrap, rows, statistics, backend}`.
+
+    backend "python" flies the runtime's expansion through FMPy with the numpy policies (`threads` is not used);
+    "runtime" hands the whole evaluation to `auv-policy-run suite` (on `threads` workers). Either way the
+    statistics come from the runtime (per controller and condition, paired against `baseline`, default `pid`).
+    """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend {backend!r}: one of {', '.join(BACKENDS)}")
+    fmu = str(find_fmu(fmu))
+    chosen = parse_controllers(controllers, fmu)
+    labels = [c.label for c in chosen]
+    if baseline is not None and baseline not in labels:
+        raise SpecError(f"the baseline {baseline!r} is none of the controllers ({', '.join(labels)})")
+    if backend == "runtime":
+        document = _runtime_suite(chosen, suite, split, conditions, limit, fmu, threads, baseline, suites_file)
+    else:
+        expansion = suites.expansion(suite, split, conditions, limit, fmu, suites_file)
+        model = load_model(fmu)
+        for c in chosen:
+            c.check_fmu(model.description.guid)
+        head = {k: expansion[k] for k in ("suite", "split", "fmu")}
+        rows = _fly_python(chosen, expansion["scenarios"], fmu, progress)
+        document = {
+            "format": suites.EVAL_FORMAT,
+            "version": suites.DOCUMENT_VERSION,
+            **head,
+            "controllers": [c.info() for c in chosen],
+            "rows": rows,
+        }
+        document = suites.statistics(document, baseline)
+    document["backend"] = backend
+    return document
+
+
+def _runtime_suite(chosen, suite_name, split, conditions, limit, fmu, threads, baseline, suites_file):
+    """`auv-policy-run suite`; agents given as training folders go to it as temporary exported files."""
+    with tempfile.TemporaryDirectory(prefix="auv-fmu-policies-") as tmp:
+        specs = []
+        for i, c in enumerate(chosen):
+            if not c.policies:
+                specs.append(PID)
+                continue
+            files = []
+            for j, p in enumerate(c.policies):
+                f = c.files[j] if j < len(c.files) else None
+                if f is None or not Path(f).is_file():  # a training folder, or a policy held in memory only
+                    f = str(Path(tmp) / f"{i}-{j}.json")
+                    Path(f).write_text(json.dumps(p.document))
+                files.append(f)
+            specs.append(f"{c.label}={'+'.join(files)}")
+        document = suites.fly_suite(specs, suite_name, split, conditions, limit, fmu, suites_file, threads, baseline)
+    for info, c in zip(document.get("controllers", []), chosen, strict=False):
+        info["files"] = list(c.files)
+    return document
+
+
+# ---- reports -------------------------------------------------------------------------------------------------
+
+
+def _f(x, fmt: str = "{:.3f}") -> str:
+    return "n/a" if x is None or (isinstance(x, float) and not math.isfinite(x)) else fmt.format(x)
+
+
+def _interval(s: dict[str, Any] | None, signed: bool = False) -> str:
+    if not s:
+        return ""
+    fmt = "{:+.3f}" if signed else "{:.3f}"
+    centre = s.get("mean_diff", s.get("mean"))
+    return f"{_f(centre, fmt)} [{_f(s.get('ci_low'), fmt)}, {_f(s.get('ci_high'), fmt)}]"
+
+
+def _pct(x) -> str:
+    return "" if x is None else f"{100 * x:.0f}%"
+
+
+REPORT_HEADER = [
+    "controller",
+    "condition",
+    "n",
+    "success",
+    "RMS e m, mean [95% CI]",
+    "RMS h m, mean [95% CI]",
+    "d RMS e vs baseline [95% CI]",
+    "win e",
+    "d RMS h vs baseline [95% CI]",
+    "win h",
+    "|mean h| m",
+]
+# In a markdown table a bare `|` ends the cell.
+MARKDOWN_HEADER = [title.replace("|", "\\|") for title in REPORT_HEADER]
+
+
+def report_rows(document: dict[str, Any]) -> list[list[str]]:
+    """The cells of the report table, one line per controller and condition."""
+    lines = []
+    for g in document.get("statistics", []):
+        m, p = g["metrics"], (g.get("paired") or {}).get("metrics", {})
+        lines.append(
+            [
+                g["controller"],
+                g["condition"],
+                str(g["scenarios"]),
+                f"{100 * g['success_rate']:.0f}%",
+                _interval(m.get("rms_e")),
+                _interval(m.get("rms_h")),
+                _interval(p.get("rms_e"), signed=True),
+                _pct(p.get("rms_e", {}).get("win_rate")),
+                _interval(p.get("rms_h"), signed=True),
+                _pct(p.get("rms_h", {}).get("win_rate")),
+                _f(m.get("abs_mean_h", {}).get("mean")),
+            ]
+        )
+    return lines
+
+
+def markdown(document: dict[str, Any]) -> str:
+    """The evaluation as markdown: what was flown, then the table per controller and condition."""
+    s = document.get("suite", {})
+    b = document.get("bootstrap", {})
+    lines = [
+        f"Suite `{s.get('name')}` (version {s.get('version')}), split `{document.get('split')}`; "
+        f"FMU {document.get('fmu', {}).get('guid')}; backend {document.get('backend', 'runtime')}. "
+        f"Means with {100 * b.get('confidence', 0.95):.0f}% percentile-bootstrap intervals "
+        f"({b.get('resamples')} resamples, seed {b.get('seed')}); d = controller - baseline "
+        f"(`{document.get('baseline')}`) on the same scenarios; win = share of scenarios with the smaller error.",
+        "",
+    ]
+    for c in document.get("controllers", []):
+        files = f" ({', '.join(f'`{f}`' for f in c['files'])})" if c.get("files") else ""
+        lines.append(f"- `{c['label']}`: {c['description']}{files}")
+    lines += ["", "| " + " | ".join(MARKDOWN_HEADER) + " |", "|" + "---|" * len(MARKDOWN_HEADER)]
+    lines += ["| " + " | ".join(cells) + " |" for cells in report_rows(document)]
+    errors = [r for r in document.get("rows", []) if r.get("error")]
+    if errors:
+        lines += ["", f"{len(errors)} flights ended in an FMU error:", ""]
+        lines += [f"- {r['controller']} on {r['scenario']}: {r['error']}" for r in errors]
     return "\n".join(lines) + "\n"
 
 
-def print_table(rows: list[dict[str, Any]]) -> None:
+def print_table(document: dict[str, Any]) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    table = Table(title="Test path (157.85 m, from rest at the first waypoint)")
-    table.add_column("controller")
-    table.add_column("condition")
-    for _, title, _ in COLUMNS:
-        table.add_column(title, justify="right")
-    for row in rows:
-        cells = [("yes" if row[k] else "no") if k == "complete" else fmt.format(row[k]) for k, _, fmt in COLUMNS]
-        table.add_row(row["controller"], row["condition"], *cells)
-    Console(width=200).print(table)
+    s = document.get("suite", {})
+    table = Table(title=f"suite {s.get('name')}, split {document.get('split')}, baseline {document.get('baseline')}")
+    for i, title in enumerate(REPORT_HEADER):
+        table.add_column(title, justify="left" if i < 2 else "right")
+    for cells in report_rows(document):
+        table.add_row(*cells)
+    Console(width=220).print(table)
 
 
-def write(
-    rows: list[dict[str, Any]], json_path: str | Path | None, markdown_path: str | Path | None, about: dict[str, Any]
-) -> None:
-    if json_path:
-        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
-        Path(json_path).write_text(json.dumps({"about": about, "results": rows}, indent=1) + "\n")
-    if markdown_path:
-        Path(markdown_path).parent.mkdir(parents=True, exist_ok=True)
-        Path(markdown_path).write_text(markdown_table(rows))
+def write(document: dict[str, Any], json_path: str | Path | None, markdown_path: str | Path | None) -> None:
+    """The document as JSON (NaN as null) and/or its markdown report, each written whole or not at all."""
+    for path, text in ((json_path, lambda: suites.dumps(document)), (markdown_path, lambda: markdown(document))):
+        if path:
+            path = Path(path)
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_name(path.name + ".partial")
+            tmp.write_text(text())
+            tmp.replace(path)

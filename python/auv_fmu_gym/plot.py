@@ -1,11 +1,13 @@
 """The paper's figures as PNG: 3D path and trajectory, velocities, normalized controls, normalized errors,
-and the episode reward against time steps of a training run."""
+the episode reward against time steps of a training run, and the distributions of an evaluation document."""
 
 from __future__ import annotations
 
 import csv
 import math
+import re
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -130,3 +132,67 @@ def reward_figure(run: str | Path, out: str | Path) -> Path:
     ax.grid(alpha=0.3)
     ax.legend()
     return _save(fig, Path(out) / f"{run.name}_reward.png")
+
+
+EVAL_METRICS = (("rms_e", "RMS e [m]"), ("rms_h", "RMS h [m]"))
+
+
+def _values(rows: list[dict[str, Any]], metric: str) -> dict[str, float]:
+    """Per scenario, the metric of the rows flown without an FMU error."""
+    out = {}
+    for r in rows:
+        x = r.get(metric)
+        if r.get("error") is None and isinstance(x, int | float) and math.isfinite(x):
+            out[r["scenario"]] = float(x)
+    return out
+
+
+def _boxes(ax, data: list[list[float]], labels: list[str]) -> None:
+    """Box plots with every scenario drawn over them as a point."""
+    keep = [(d, label) for d, label in zip(data, labels, strict=True) if d]
+    if not keep:
+        ax.text(0.5, 0.5, "no scenario", ha="center", va="center", transform=ax.transAxes)
+        return
+    data, labels = [d for d, _ in keep], [label for _, label in keep]
+    ax.boxplot(data, tick_labels=labels, showfliers=False)
+    rng = np.random.default_rng(0)
+    for i, d in enumerate(data, start=1):
+        ax.plot(i + rng.uniform(-0.12, 0.12, len(d)), d, ".", color="k", alpha=0.4, markersize=4)
+    ax.grid(alpha=0.3, axis="y")
+
+
+def eval_figures(document: dict[str, Any], out: str | Path, stem: str = "eval") -> list[Path]:
+    """One figure per condition of an `auv-fmu-eval` document: the distribution of RMS e and RMS h over the
+    scenarios per controller, and below (when the document has a baseline) the per-scenario differences of each
+    other controller against the baseline, with the zero line."""
+    plt = _pyplot()
+    rows = document.get("rows", [])
+    controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    conditions = list(dict.fromkeys(r["condition"] for r in rows))
+    baseline = document.get("baseline")
+    others = [c for c in controllers if c != baseline] if baseline in controllers else []
+    files = []
+    for condition in conditions:
+        of = {c: [r for r in rows if r["controller"] == c and r["condition"] == condition] for c in controllers}
+        n_rows = 2 if others else 1
+        fig, axes = plt.subplots(n_rows, 2, figsize=(5 + 1.2 * len(controllers), 3.6 * n_rows), squeeze=False)
+        n = max(len(v) for v in of.values())
+        fig.suptitle(f"{condition}: {n} scenarios ({document.get('split', '')} split)")
+        for k, (metric, title) in enumerate(EVAL_METRICS):
+            per = {c: _values(of[c], metric) for c in controllers}
+            ax = axes[0][k]
+            _boxes(ax, [list(per[c].values()) for c in controllers], controllers)
+            ax.set_ylabel(title)
+            if others:
+                base = per[baseline]
+                diffs = [[v - base[s] for s, v in per[c].items() if s in base] for c in others]
+                ax = axes[1][k]
+                _boxes(ax, diffs, others)
+                ax.axhline(0.0, color="k", linestyle="--", linewidth=0.8)
+                ax.set_ylabel(f"{title.split(' [')[0]} - {baseline} [m]")
+                ax.set_title(f"paired against {baseline} (below zero: better)", fontsize=9)
+        safe = re.sub(r"[^A-Za-z0-9._-]+", "_", condition)
+        files.append(_save(fig, Path(out) / f"{stem}_{safe}.png"))
+    if not files:
+        raise ValueError("the evaluation document has no rows to draw")
+    return files

@@ -1,0 +1,236 @@
+"""Suite evaluation: the runtime's expansion is what both backends fly, the Python backend (FMPy + numpy policies)
+and the runtime backend (`auv-policy-run suite`) give the same rows, and the eval/plot CLI's outputs and errors."""
+
+import json
+import math
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from auv_fmu_gym import suite
+from auv_fmu_gym.cli import main
+from auv_fmu_gym.evaluate import (
+    BACKENDS,
+    METRICS,
+    SCENARIO_FIELDS,
+    Controller,
+    SpecError,
+    evaluate_suite,
+    parse_spec,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+CT, VT, E2E = (str(ROOT / "policies" / f) for f in ("cross_track.json", "vertical_track.json", "path_following.json"))
+SPECS = ["pid", f"pair={CT}+{VT}", f"e2e={E2E}"]
+CONDITIONS = [
+    "test-path-calm",
+    "test-path-current",
+    "random-calm",
+    "random-gauss-markov",
+    "random-constant-0.5",
+    "random-constant-1.0",
+]
+REL, ABS = 1e-6, 1e-9
+
+
+@pytest.fixture(scope="module")
+def documents(fmu_path):
+    """The first scenario of every condition of the test split, flown by both backends."""
+    py = evaluate_suite(SPECS, limit=1, fmu=fmu_path, backend="python")
+    rt = evaluate_suite(SPECS, limit=1, fmu=fmu_path, backend="runtime", threads=2)
+    return py, rt
+
+
+def _close(a, b) -> bool:
+    if a is None or b is None:
+        return a is b
+    return abs(a - b) <= max(REL * abs(b), ABS)
+
+
+def test_the_backends_agree_on_every_row(documents):
+    py, rt = documents
+    assert len(py["rows"]) == len(rt["rows"]) == len(SPECS) * len(CONDITIONS)
+    worst = 0.0
+    for a, b in zip(py["rows"], rt["rows"], strict=True):
+        where = f"{a['controller']} on {a['scenario']}"
+        assert (a["controller"], a["scenario"]) == (b["controller"], b["scenario"])
+        assert a["error"] is None and b["error"] is None, where
+        assert (a["steps"], a["completed"]) == (b["steps"], b["completed"]), where
+        assert a["completed"] and a["steps"] > 100, where
+        assert set(a) == set(b), where
+        for m in METRICS:
+            assert _close(a[m], b[m]), f"{where}: {m} {a[m]} (python) vs {b[m]} (runtime)"
+            worst = max(worst, abs(a[m] - b[m]) / max(abs(b[m]), ABS))
+    print(f"largest relative difference between the backends: {worst:.1e}")
+    # The statistics come from the runtime in both cases: the same numbers to rounding.
+    for g, h in zip(py["statistics"], rt["statistics"], strict=True):
+        assert (g["controller"], g["condition"], g["scenarios"]) == (h["controller"], h["condition"], h["scenarios"])
+        assert _close(g["metrics"]["rms_e"]["mean"], h["metrics"]["rms_e"]["mean"])
+        if g["paired"] is not None:
+            assert _close(g["paired"]["metrics"]["rms_h"]["mean_diff"], h["paired"]["metrics"]["rms_h"]["mean_diff"])
+    assert py["controllers"] == rt["controllers"]
+    assert py["baseline"] == rt["baseline"] == "pid"
+
+
+def test_rows_carry_the_expansion(documents, fmu_path):
+    scenarios = suite.expand("standard", "test", None, 1, fmu_path)
+    assert [s["condition"] for s in scenarios] == CONDITIONS
+    controllers = {c["label"]: c for c in documents[0]["controllers"]}
+    assert controllers["pair"]["autopilots"] == {
+        "autopilot.elevator": False,
+        "autopilot.rudder": False,
+        "autopilot.surge": True,
+    }
+    for doc in documents:
+        rows = doc["rows"]
+        assert [r["scenario"] for r in rows] == [s["scenario"] for s in scenarios] * len(SPECS)
+        for r, s in zip(rows, scenarios * len(SPECS), strict=True):
+            assert {k: r[k] for k in SCENARIO_FIELDS if k != "parameters"} == {
+                k: s[k] for k in SCENARIO_FIELDS if k != "parameters"
+            }
+            assert r["parameters"] == {**s["parameters"], **controllers[r["controller"]]["autopilots"]}
+
+
+def test_splits_are_disjoint_and_training_draws_from_its_own(fmu_path):
+    spec = tomllib.loads(suite.default_suites_file().read_text())["standard"]["splits"]
+    first, last = suite.train_range()
+    assert (first, last) == (spec["train"]["first"], spec["train"]["last"])
+    for split in ("test", "validation"):
+        scenarios = suite.expand("standard", split, ["random-calm"], 3, fmu_path)
+        lo, hi = spec[split]["first"], spec[split]["last"]
+        for s in scenarios:
+            assert lo <= s["seed"] < s["current_seed"] <= hi
+            assert not first <= s["seed"] <= last
+    test = suite.expand("standard", "test", ["random-calm"], 2, fmu_path)
+    validation = suite.expand("standard", "validation", ["random-calm"], 2, fmu_path)
+    assert {s["parameters"]["waypoints"] for s in test}.isdisjoint(s["parameters"]["waypoints"] for s in validation)
+
+
+def test_controller_specs_combine_as_the_runtime_does(documents):
+    assert parse_spec("pid") == ("pid", [])
+    assert parse_spec(" pair = a.json + b.json ") == ("pair", ["a.json", "b.json"])
+    for bad in ["", "agents", "=a.json", "pid=a.json", "x=a.json+", "a+b=c.json", 'q"=a.json']:
+        with pytest.raises(SpecError, match="controller"):
+            parse_spec(bad)
+    runtime = {c["label"]: c for c in documents[1]["controllers"]}
+    for spec in SPECS:
+        c = Controller.parse(spec)
+        info = c.info()
+        assert info == {**runtime[c.label], "files": info["files"]}, spec
+    alone = Controller.parse(f"vt={VT}")
+    assert alone.description == "VerticalTrack agent + PI surge + PID rudder"
+    assert alone.autopilots == {"autopilot.surge": True, "autopilot.rudder": True, "autopilot.elevator": False}
+    for spec, reason in [
+        (f"x={CT}+{CT}", "delta_r is driven by both"),
+        (f"x={E2E}+{VT}", "driven by both the PathFollowing and the VerticalTrack agent"),
+    ]:
+        with pytest.raises(SpecError, match=reason):
+            Controller.parse(spec)
+
+
+def test_runtime_refusals_are_python_exceptions(fmu_path, monkeypatch, tmp_path):
+    with pytest.raises(suite.SuiteError, match='no condition "storm"') as err:
+        suite.expand("standard", "test", ["storm"], 1, fmu_path)
+    assert "\n" not in str(err.value)
+    with pytest.raises(suite.SuiteError, match="train split"):
+        suite.expand("standard", "train", None, 1, fmu_path)
+    monkeypatch.setenv(suite.RUNTIME_ENV, str(tmp_path / "nothing"))
+    with pytest.raises(FileNotFoundError, match="AUV_POLICY_RUN"):
+        suite.find_runtime()
+    monkeypatch.delenv(suite.RUNTIME_ENV)
+    monkeypatch.setattr(suite, "repository_root", lambda: tmp_path)
+    with pytest.raises(FileNotFoundError, match="make runtime"):
+        suite.find_runtime()
+
+
+def test_train_range_checks_the_file(tmp_path):
+    bad = tmp_path / "s.toml"
+    bad.write_text("version = 2\n[standard.splits]\ntrain = { first = 1, last = 2 }\n")
+    with pytest.raises(suite.SuiteError, match="version 2"):
+        suite.train_range(suites_file=bad)
+    bad.write_text("version = 1\n[standard.splits]\ntrain = { first = 5, last = 2 }\n")
+    with pytest.raises(suite.SuiteError, match="first <= last"):
+        suite.train_range(suites_file=bad)
+    with pytest.raises(suite.SuiteError, match="no suite 'other'"):
+        suite.train_range("other", suites_file=bad)
+
+
+def test_eval_cli_writes_json_and_markdown_and_plot_draws_them(fmu_path, tmp_path, capsys):
+    doc, md = tmp_path / "eval.json", tmp_path / "eval.md"
+    args = ["--fmu", fmu_path, "eval", "--controller", "pid", "--controller", f"ct={CT}"]
+    args += ["--condition", "test-path-calm", "--condition", "random-calm", "--limit", "2", "--threads", "2"]
+    assert main([*args, "--json", str(doc), "--markdown", str(md)]) == 0
+    document = json.loads(doc.read_text())
+    assert document["format"] == "auv-fmu-eval" and document["backend"] == "runtime"
+    assert [(r["controller"], r["condition"]) for r in document["rows"]] == [
+        (c, cond) for c in ("pid", "ct") for cond in ("test-path-calm", "random-calm", "random-calm")
+    ]
+    assert len(document["statistics"]) == 4 and document["statistics"][2]["paired"]["n"] == 1
+    text = md.read_text()
+    assert "| pid | test-path-calm | 1 | 100% |" in text and "| ct | random-calm | 2 | 100% |" in text
+    assert "\\|mean h\\|" in text and "CrossTrack agent + PI surge + PID elevator" in text
+    assert "ct" in capsys.readouterr().out
+
+    out = tmp_path / "fig"
+    assert main(["--fmu", fmu_path, "plot", "--eval", str(doc), "--out", str(out)]) == 0
+    assert sorted(p.name for p in out.glob("*.png")) == ["eval_random-calm.png", "eval_test-path-calm.png"]
+    assert all(p.stat().st_size > 10_000 for p in out.glob("*.png"))
+
+
+def _one_line_error(capsys, argv, code=2, expected=""):
+    assert main(argv) == code
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("auv-fmu-gym "), err
+    assert expected in err, err
+
+
+def test_bad_input_is_one_line_and_exit_2(fmu_path, tmp_path, capsys):
+    base = ["--fmu", fmu_path, "eval", "--limit", "1"]
+    policy = tmp_path / "bad.json"
+    policy.write_text('{"format": "something else"}')
+    cases = [
+        (["--controller", "agents"], "expected `pid` or `LABEL=A.json[+B.json]`"),
+        (["--controller", "pid=a.json"], "the label must be"),
+        (["--controller", f"x={tmp_path / 'missing.json'}"], "no such policy file"),
+        (["--controller", f"x={policy}"], "not an auv-fmu-policy file"),
+        (["--controller", f"x={E2E}+{CT}"], "driven by both"),
+        (["--controller", "pid", "--controller", "pid"], "two controllers are labelled 'pid'"),
+        (["--controller", "pid", "--condition", "storm"], 'no condition "storm"'),
+        (["--controller", "pid", "--suite", "nope"], 'no suite "nope"'),
+        (["--controller", "pid", "--baseline", "other"], "baseline 'other' is none of the controllers"),
+    ]
+    for extra, expected in cases:
+        _one_line_error(capsys, base + extra, expected=expected)
+    _one_line_error(capsys, ["--fmu", str(tmp_path / "x.fmu"), "eval", "--controller", "pid"], expected="FMU not found")
+    _one_line_error(capsys, ["--fmu", fmu_path, "plot", "--eval", str(policy)], expected="not an auv-fmu-eval")
+    _one_line_error(capsys, ["--fmu", fmu_path, "plot", "--eval", str(tmp_path / "no.json")], expected="no such")
+    _one_line_error(capsys, ["--fmu", fmu_path, "plot"], expected="nothing to plot")
+    for argv, expected in [
+        (["eval", "--controller", "pid", "--split", "train"], "the train split is what training draws from"),
+        (["eval", "--controller", "pid", "--limit", "0"], "not a positive integer"),
+        (["eval"], "--controller"),
+        (["eval", "--controller", "pid", "--pid"], "unrecognized arguments: --pid"),
+    ]:
+        with pytest.raises(SystemExit) as exit_info:
+            main(argv)
+        assert exit_info.value.code == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and expected in err, err
+
+
+def test_nan_metrics_are_written_as_null():
+    text = suite.dumps({"rows": [{"rms_e": math.nan, "steps": 0, "x": [math.inf, 1.0]}]})
+    assert json.loads(text) == {"rows": [{"rms_e": None, "steps": 0, "x": [None, 1.0]}]}
+
+
+def test_controllers_held_in_memory_fly_on_either_backend(fmu_path):
+    from auv_fmu_gym.export import NumpyPolicy
+
+    held = Controller("ct", [NumpyPolicy.load(CT)])
+    docs = [evaluate_suite([held], conditions=["test-path-calm"], fmu=fmu_path, backend=b) for b in BACKENDS]
+    (a,), (b,) = (d["rows"] for d in docs)
+    assert a["controller"] == b["controller"] == "ct" and a["steps"] == b["steps"]
+    assert _close(a["rms_e"], b["rms_e"]) and docs[0]["baseline"] is None
+    with pytest.raises(SpecError, match="without agents is `pid`"):
+        evaluate_suite([Controller("PID")], fmu=fmu_path)
