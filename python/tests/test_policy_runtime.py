@@ -60,16 +60,21 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
 
 @pytest.mark.parametrize("policy", POLICIES, ids=lambda p: p.stem)
 def test_rust_runtime_matches_the_python_closed_loop(fmu_path, policy, tmp_path):
-    assert RUNTIME.exists(), f"{RUNTIME} not built: run `cargo build --release --workspace`"
+    assert RUNTIME.exists(), f"{RUNTIME} not built: run `make runtime`"
     out = tmp_path / "rows.json"
+    fly = ["fly", "--fmu", fmu_path, "--controller", f"x={policy}", "--condition", "test-path-calm"]
     subprocess.run(
-        [str(RUNTIME), "--fmu", fmu_path, "--policy", str(policy), "--current", "calm", "--json", str(out)],
+        [str(RUNTIME), *fly, "--json", str(out)],
         check=True,
         capture_output=True,
+        cwd=ROOT,
     )
-    rust = json.loads(out.read_text())[0]
+    document = json.loads(out.read_text())
+    assert document["format"] == "auv-fmu-eval"
+    rust = document["rows"][0]
+    assert rust["scenario"] == "standard/test-path-calm/test/0" and rust["error"] is None
     py = python_closed_loop(fmu_path, [NumpyPolicy.load(policy)])
-    assert rust["steps"] == py["steps"] and rust["complete"] == py["complete"]
+    assert rust["steps"] == py["steps"] and rust["completed"] == py["complete"]
     assert rust["rms_e"] == pytest.approx(py["rms_e"], rel=1e-9, abs=1e-12)
     assert rust["rms_h"] == pytest.approx(py["rms_h"], rel=1e-9, abs=1e-12)
 
@@ -78,8 +83,13 @@ def test_runtime_cli_refuses_bad_input_with_one_line(fmu_path, tmp_path):
     assert RUNTIME.exists()
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "auv-fmu-policy", "version": 9}')
-    r = subprocess.run([str(RUNTIME), "--fmu", fmu_path, "--policy", str(bad)], capture_output=True, text=True)
-    assert r.returncode == 2
-    assert r.stderr.count("\n") == 1 and "auv-policy-run:" in r.stderr, r.stderr
-    r = subprocess.run([str(RUNTIME), "--fmu", fmu_path, "--current", "storm"], capture_output=True, text=True)
-    assert r.returncode == 2 and "--current" in r.stderr
+    for argv, expected in [
+        (["fly", "--fmu", fmu_path, "--controller", f"x={bad}"], "bad.json"),
+        (["fly", "--fmu", fmu_path, "--controller", "pid", "--condition", "storm"], "storm"),
+        (["suite", "--fmu", fmu_path, "--controller", "pid", "--split", "train"], "train split"),
+        (["fly", "--fmu", fmu_path, "--policy", str(bad)], "--policy"),
+    ]:
+        r = subprocess.run([str(RUNTIME), *argv], capture_output=True, text=True, cwd=ROOT)
+        assert r.returncode == 2, (argv, r.stderr)
+        assert r.stderr.count("\n") == 1 and r.stderr.startswith("auv-policy-run:"), r.stderr
+        assert expected in r.stderr, r.stderr
