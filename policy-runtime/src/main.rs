@@ -399,6 +399,14 @@ fn cmd_stats(a: StatsArgs) -> Result<(), String> {
     }
     let rows: Vec<Row> = serde_json::from_value(doc.get("rows").cloned().unwrap_or(Value::Null))
         .map_err(|e| format!("{}: rows: {e}", a.rows.display()))?;
+    if let Some(b) = &a.stats.baseline {
+        if !rows.iter().any(|r| &r.controller == b) {
+            return Err(format!(
+                "--baseline {b:?} flew none of the rows of {}",
+                a.rows.display()
+            ));
+        }
+    }
     if let Some(obj) = doc.as_object_mut() {
         obj.remove("rows");
         obj.remove("statistics");

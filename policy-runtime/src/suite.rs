@@ -243,7 +243,8 @@ impl Suite {
         })
     }
 
-    /// How many scenarios `condition` has in `split` (the test path: one).
+    /// How many scenarios `condition` has in `split`. The test path is one scenario, and it belongs to the test
+    /// split only: the same flight in the validation split would select checkpoints on a test scenario.
     pub fn count(&self, condition: &Condition, split: &str) -> Result<usize, String> {
         let s = self.split(split)?;
         if split == "train" {
@@ -252,10 +253,10 @@ impl Suite {
                     .into(),
             );
         }
-        Ok(if condition.path == "test" {
-            1
-        } else {
-            s.count.unwrap_or(0)
+        Ok(match (condition.path.as_str(), split) {
+            ("test", "test") => 1,
+            ("test", _) => 0,
+            _ => s.count.unwrap_or(0),
         })
     }
 }
@@ -515,6 +516,13 @@ mod tests {
         assert!(standard
             .count(standard.condition("random-calm").unwrap(), "train")
             .is_err());
+        let validation =
+            standard.count(standard.condition("test-path-calm").unwrap(), "validation");
+        assert_eq!(
+            validation.unwrap(),
+            0,
+            "the test path is reported on, never selected on"
+        );
     }
 
     #[test]

@@ -115,7 +115,11 @@ fn expanded_scenarios_have_the_suites_properties() {
         let test = scenarios(fmu, lib, &[], "test", 100);
         assert_eq!(test.len(), 2 + 4 * 100);
         let validation = scenarios(fmu, lib, &[], "validation", 100);
-        assert_eq!(validation.len(), 2 + 4 * 10);
+        assert_eq!(
+            validation.len(),
+            4 * 10,
+            "the test path is in the test split only"
+        );
         let range = |s: &str| {
             let r = suite.split(s).unwrap();
             r.first..=r.last
