@@ -114,8 +114,8 @@ bench-smoke: fmu venv
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench
 
-## Train the PID-assisted agents and the end-to-end agent with the fast preset (configs/ppo.toml), export them to
-## policies/ and evaluate them next to the PID baseline on the test path, calm and with the test current.
+## Train the PID-assisted agents and the end-to-end agent with the fast preset (configs/ppo.toml), each checkpoint
+## selected on the validation split, export them to policies/ and evaluate them beside the PID on the test split.
 train: fmu venv
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train CrossTrack --preset fast --out runs/CrossTrack-fast
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train VerticalTrack --preset fast --out runs/VerticalTrack-fast
@@ -123,8 +123,8 @@ train: fmu venv
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/CrossTrack-fast policies/cross_track.json
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/VerticalTrack-fast policies/vertical_track.json
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/PathFollowing-fast policies/path_following.json
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym eval --pid --e2e policies/path_following.json \
-		--ct policies/cross_track.json --vt policies/vertical_track.json --single \
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym eval $(CONTROLLERS) --controller ct=policies/cross_track.json \
+		--controller vt=policies/vertical_track.json --suite standard --split test --threads 2 \
 		--json policies/eval.json --markdown policies/eval.md
 
 clean:
