@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -18,26 +19,69 @@ def _agent(text: str) -> str:
     return AGENT_ALIASES[text]
 
 
+def _agents(names: list[str]) -> list[str]:
+    """Agent names and aliases, `all` for the three agents, in order, without repeats."""
+    agents: list[str] = []
+    for name in names:
+        for agent in ENVS if name == "all" else [_agent(name)]:
+            if agent not in agents:
+                agents.append(agent)
+    return agents
+
+
 def cmd_train(args) -> None:
     from .config import load_preset
     from .fmu import find_fmu
+    from .jobs import Job, command, parse_seeds, run_all
     from .train import train
 
     preset = load_preset(args.preset, args.config)
-    out = Path(args.out or f"runs/{args.agent}-{args.preset}-seed{args.seed}")
-    summary = train(
-        args.agent,
-        preset,
-        out,
-        fmu=str(find_fmu(args.fmu)),
-        seed=args.seed,
-        timesteps=args.timesteps,
+    agents = _agents(args.agent)
+    seeds = parse_seeds(args.seeds) if args.seeds is not None else [args.seed]
+    fmu = str(find_fmu(args.fmu))
+    if args.timesteps is not None and args.timesteps < 1:
+        raise ValueError(f"--timesteps {args.timesteps}: give at least 1")
+    single = len(agents) * len(seeds) == 1
+    if args.out and not single:
+        raise ValueError(
+            "--out names one run's folder: with several agents or seeds, each goes to runs/AGENT-PRESET-seedN"
+        )
+    if single:
+        out = Path(args.out or f"runs/{agents[0]}-{args.preset}-seed{seeds[0]}")
+        summary = train(
+            agents[0], preset, out, fmu=fmu, seed=seeds[0], timesteps=args.timesteps, progress=not args.no_progress
+        )
+        print(
+            f"{summary['agent']}: {summary['timesteps']} steps in {summary['wall_seconds']} s "
+            f"({summary['fps']} steps/s), best validation score {summary['validation_score']}; saved in {out}"
+        )
+        return
+    jobs = [
+        Job(
+            agent,
+            seed,
+            Path(f"runs/{agent}-{args.preset}-seed{seed}"),
+            int(args.timesteps or preset["timesteps"][agent]),
+        )
+        for agent in agents
+        for seed in seeds
+    ]
+    parallel = args.jobs or os.cpu_count() or 1
+    print(f"{len(jobs)} trainings ({', '.join(agents)} x seeds {args.seeds or seeds[0]}), {parallel} at a time")
+    done = run_all(
+        jobs,
+        lambda j: command(j, args.preset, args.config, fmu, args.timesteps),
+        parallel,
         progress=not args.no_progress,
     )
-    print(
-        f"{summary['agent']}: {summary['timesteps']} steps in {summary['wall_seconds']} s "
-        f"({summary['fps']} steps/s), best validation score {summary['validation_score']}; saved in {out}"
-    )
+    for job in done:
+        status = f"done in {job.wall:.0f} s" if job.code == 0 else f"failed: {job.reason}"
+        print(f"{job.label}: {status}; {job.out}")
+    failed = [j for j in done if j.code != 0]
+    if failed:
+        raise RuntimeError(
+            f"{len(failed)} of {len(done)} trainings failed, first {failed[0].label}: {failed[0].reason}"
+        )
 
 
 def cmd_export(args) -> None:
@@ -164,12 +208,19 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--fmu", help="the FMU (default: $AUV_FMU or target/fmu/auv_fmu.fmu)")
     sub = p.add_subparsers(dest="command", required=True)
 
-    t = sub.add_parser("train", help="train one agent with SB3 PPO and a preset")
-    t.add_argument("agent", type=_agent, help="PathFollowing (e2e), CrossTrack (ct) or VerticalTrack (vt)")
+    t = sub.add_parser("train", help="train agents with SB3 PPO and a preset (several: one process each)")
+    t.add_argument(
+        "agent",
+        nargs="+",
+        type=lambda x: x if x == "all" else _agent(x),
+        help="PathFollowing (e2e), CrossTrack (ct), VerticalTrack (vt), or all",
+    )
     t.add_argument("--preset", default="fast", help="preset of the config file (paper, fast)")
     t.add_argument("--config", help="config file (default: configs/ppo.toml)")
     t.add_argument("--timesteps", type=int, help="override the preset's budget")
     t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--seeds", help="several seeds: 0-4, or 0,2,7-9 (one run each)")
+    t.add_argument("--jobs", type=_positive, help="trainings at once (default: the number of cores)")
     t.add_argument("--out", help="output folder (default: runs/AGENT-PRESET-seedN)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
     t.set_defaults(func=cmd_train)

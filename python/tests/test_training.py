@@ -247,3 +247,24 @@ def test_presets_of_the_versioned_config():
     assert paper["timesteps"]["PathFollowing"] == 30_000_000
     fast = load_preset("fast")
     assert fast["env"]["current"] == "training" and fast["normalize"] == {"obs": True, "reward": True}
+
+
+def test_several_trainings_run_as_separate_processes(tmp_path, fmu_path, monkeypatch, capsys):
+    """`train ct vt --seeds 0-1 --jobs 2`: four processes, two at a time, each writing its own run folder."""
+    config = tmp_path / "tiny.toml"
+    config.write_text(TINY)
+    monkeypatch.chdir(tmp_path)
+    argv = ["--fmu", fmu_path, "train", "ct", "vt", "--preset", "tiny", "--config", str(config)]
+    code = main([*argv, "--seeds", "0-1", "--jobs", "2", "--timesteps", "256", "--no-progress"])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    for agent in ("CrossTrack", "VerticalTrack"):
+        for seed in (0, 1):
+            run = json.loads((tmp_path / "runs" / f"{agent}-tiny-seed{seed}" / "run.json").read_text())
+            assert run["agent"] == agent and run["seed"] == seed and run["timesteps"] == 256
+    assert "4 trainings" in out and out.count("done in") == 4
+    # Several runs cannot share one --out folder; bad seed ranges are one-line errors.
+    assert main([*argv, "--seeds", "0-1", "--out", "x"]) == 2
+    assert "--out names one run's folder" in capsys.readouterr().err
+    assert main([*argv, "--seeds", "3-1"]) == 2
+    assert "expected seeds such as" in capsys.readouterr().err
