@@ -117,12 +117,10 @@ bench-smoke: fmu venv
 ## Train the PID-assisted agents and the end-to-end agent with the fast preset (configs/ppo.toml), each checkpoint
 ## selected on the validation split, export them to policies/ and evaluate them beside the PID on the test split.
 train: fmu venv
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train CrossTrack --preset fast --out runs/CrossTrack-fast
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train VerticalTrack --preset fast --out runs/VerticalTrack-fast
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train PathFollowing --preset fast --out runs/PathFollowing-fast
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/CrossTrack-fast policies/cross_track.json
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/VerticalTrack-fast policies/vertical_track.json
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/PathFollowing-fast policies/path_following.json
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train all --preset fast --seeds 0 --jobs 2
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/CrossTrack-fast-seed0 policies/cross_track.json
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/VerticalTrack-fast-seed0 policies/vertical_track.json
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/PathFollowing-fast-seed0 policies/path_following.json
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym eval $(CONTROLLERS) --controller ct=policies/cross_track.json \
 		--controller vt=policies/vertical_track.json --suite standard --split test --threads 2 \
 		--json policies/eval.json --markdown policies/eval.md

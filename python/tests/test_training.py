@@ -240,6 +240,10 @@ def test_presets_of_the_versioned_config():
     from auv_fmu_gym.config import load_preset
 
     paper = load_preset("paper")
+    fast = load_preset("fast")
+    assert fast["n_envs"] == 10 and fast["env"]["current"] == "training"
+    assert fast["validation"]["conditions"] == ["random-gauss-markov"]
+    assert paper["validation"]["conditions"] == ["random-calm"], "the paper trained in calm water"
     assert paper["n_envs"] == 10 and paper["env"]["current"] == "none" and paper["env"]["min_reward"] == -500
     assert {
         k: paper["ppo"][k] for k in ("n_steps", "n_epochs", "batch_size", "learning_rate", "gamma", "gae_lambda")
