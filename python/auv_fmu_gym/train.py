@@ -122,19 +122,28 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
     return Validation()
 
 
-def make_vec_env(agent: str, n_envs: int, seed: int, env_kwargs: dict[str, Any]):
-    """n_envs environments, each with its own FMU instance, stepped in this process."""
+def make_vec_env(agent: str, n_envs: int, seed: int, env_kwargs: dict[str, Any], impl: str | None = None):
+    """n_envs environments, each with its own FMU instance, stepped in this process: a `LeanVecEnv` for the
+    lean PPO implementation, SB3's `DummyVecEnv` for "sb3" (`impl`, else $AUV_PPO_IMPL, else lean)."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 
+    from .fast_ppo import LeanVecEnv, resolve_impl
+
     cls = ENVS[agent]
-    venv = DummyVecEnv([lambda: cls(**env_kwargs) for _ in range(n_envs)])
+    vec_env = LeanVecEnv if resolve_impl(impl) == "lean" else DummyVecEnv
+    venv = vec_env([lambda: cls(**env_kwargs) for _ in range(n_envs)])
     venv.seed(seed)
     return venv
 
 
 def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
+    """The preset's PPO on `venv`: `fast_ppo.LeanPPO` (SB3's PPO with a lean rollout path; its saved models are
+    ordinary PPO zips) or SB3's `PPO`, by the preset's `ppo_impl` ("lean" or "sb3"), else $AUV_PPO_IMPL, else
+    lean."""
     import torch
     from stable_baselines3 import PPO
+
+    from .fast_ppo import LeanPPO, resolve_impl
 
     policy = preset["policy"]
     activation = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[policy.get("activation", "tanh")]
@@ -149,7 +158,8 @@ def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
         ppo["learning_rate"] = lambda progress_remaining: start * progress_remaining
     elif preset.get("lr_schedule", "constant") != "constant":
         raise ValueError(f"lr_schedule must be constant or linear, not {preset['lr_schedule']!r}")
-    return PPO("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **ppo)
+    algorithm = LeanPPO if resolve_impl(preset.get("ppo_impl")) == "lean" else PPO
+    return algorithm("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **ppo)
 
 
 def train(
