@@ -6,7 +6,8 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - `fmi2Reset` + initialization (a new random episode), against a new instance,
 - a straightforward numpy implementation of the same LAUV model (`reference_model.LauvEuler`: matrices built
   each step, one explicit Euler step of h = 0.1 s). It is not the authors' environment, which is not run here.
-- optionally SB3 PPO with the paper's settings (10 environments in a DummyVecEnv, 1 torch thread).
+- optionally PPO training with the paper's settings (10 environments, 1 torch thread) for the cross-track and the
+  end-to-end agent: stock SB3 PPO on a DummyVecEnv against `fast_ppo.LeanPPO` on a `LeanVecEnv`, with the ratio.
 - evaluation on the same suite scenarios (the validation split's random-calm paths, the committed cross-track agent
   with the PID elevator): the Rust runtime with 1 and 2 threads (the whole command, process start included)
   against the Python loop a user would write (Gymnasium env + SB3 `predict(deterministic=True)`).
@@ -155,27 +156,38 @@ def numpy_rate(n: int, repeat: int = 3) -> float:
     return _rate(run, n, repeat)
 
 
-def ppo_rate(fmu, rollouts: int = 2, smoke: bool = False) -> float:
-    """Environment steps per second absorbed by SB3 PPO with the paper's preset (CrossTrack); with `smoke`, one
-    rollout of 2 environments x 64 steps, batch 64, one epoch."""
+PPO_AGENTS = ("CrossTrack", "PathFollowing")
+PPO_IMPLS = (("sb3", "SB3 PPO, DummyVecEnv"), ("lean", "LeanPPO, LeanVecEnv"))
+
+
+def ppo_rate(fmu, agent: str = "CrossTrack", impl: str = "lean", rollouts: int = 2, smoke: bool = False) -> float:
+    """Environment steps per second absorbed by `learn()` with the paper's preset, as `train` builds it
+    (make_vec_env + VecMonitor, build_model) with PPO implementation `impl` ("sb3" or "lean"); `rollouts`
+    rollouts and as many updates. With `smoke`, one rollout of 2 environments x 64 steps, batch 64, one epoch."""
     import torch
+    from stable_baselines3.common.vec_env import VecMonitor
 
     from .config import load_preset
     from .train import build_model, make_vec_env
 
     torch.set_num_threads(1)
-    preset = load_preset("paper")
+    preset = dict(load_preset("paper"), ppo_impl=impl)
     if smoke:
         rollouts = 1
         preset = dict(preset, n_envs=2, ppo=dict(preset["ppo"], n_steps=64, batch_size=64, n_epochs=1))
-    venv = make_vec_env("CrossTrack", preset["n_envs"], 0, dict(preset["env"], fmu=fmu))
-    model = build_model("CrossTrack", preset, venv, 0)
+    venv = VecMonitor(make_vec_env(agent, preset["n_envs"], 0, dict(preset["env"], fmu=fmu), impl=impl))
+    model = build_model(agent, preset, venv, 0)
     steps = rollouts * preset["n_envs"] * preset["ppo"]["n_steps"]
     t = time.perf_counter()
     model.learn(total_timesteps=steps)
     rate = model.num_timesteps / (time.perf_counter() - t)
     venv.close()
     return rate
+
+
+def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, str], float]:
+    """ppo_rate for every (agent, implementation) of PPO_AGENTS x PPO_IMPLS."""
+    return {(agent, impl): ppo_rate(fmu, agent, impl, smoke=smoke) for agent in PPO_AGENTS for impl, _ in PPO_IMPLS}
 
 
 def sb3_model(document: dict, env):
@@ -246,7 +258,11 @@ def main(argv: list[str] | None = None) -> None:
     )
     p.add_argument("--fmu", help="the FMU (default: $AUV_FMU or target/fmu/auv_fmu.fmu)")
     p.add_argument("--steps", type=int, help=f"steps per measurement (default {STEPS}, {SMOKE_STEPS} with --smoke)")
-    p.add_argument("--ppo", action="store_true", help="also measure PPO training throughput (about a minute)")
+    p.add_argument(
+        "--ppo",
+        action="store_true",
+        help="also measure PPO training throughput, stock SB3 against LeanPPO (about a minute)",
+    )
     p.add_argument("--no-eval", action="store_true", help="skip the evaluation-loop comparison")
     p.add_argument(
         "--smoke",
@@ -273,9 +289,6 @@ def main(argv: list[str] | None = None) -> None:
         ("CrossTrack-v0 env.step", ct),
         ("straightforward numpy LAUV model, one Euler step h=0.1", reference),
     ]
-    if args.ppo:
-        name = "SB3 PPO, smoke: 2 envs x 64 steps" if args.smoke else "SB3 PPO, paper preset, 10 envs (DummyVecEnv)"
-        rows.append((name, ppo_rate(args.fmu, smoke=args.smoke)))
     how = "--smoke: one round, figures not representative" if args.smoke else f"best of {repeat}"
     print(f"\nPython side, {n} steps of 0.1 s simulated time each ({how})")
     print(f"{'':56s} {'steps/s':>10s} {'us/step':>9s} {'vs numpy Euler':>15s} {'vs raw loop':>12s}")
@@ -286,6 +299,16 @@ def main(argv: list[str] | None = None) -> None:
         f"{'new episode: new instance (instantiate + free)':56s} {'':10s} {instance * 1e6:9.2f}"
         f"   ({instance / reset:.0f}x the reset)"
     )
+    if args.ppo:
+        rates = ppo_rates(args.fmu, args.smoke)
+        what = (
+            "smoke: 1 rollout of 2 envs x 64 steps" if args.smoke else "2 rollouts of 10 envs x 6144 steps, 2 updates"
+        )
+        print(f"\nPPO training, paper preset ({what}; 1 torch thread): env steps/s of learn()")
+        print(f"{'':16s}" + "".join(f" {label:>24s}" for _, label in PPO_IMPLS) + f" {'lean / SB3':>11s}")
+        for agent in PPO_AGENTS:
+            cells = "".join(f" {rates[agent, impl]:24.0f}" for impl, _ in PPO_IMPLS)
+            print(f"{agent:16s}{cells} {rates[agent, 'lean'] / rates[agent, 'sb3']:10.2f}x")
     if not args.no_eval:
         evaluation = eval_rates(args.fmu, args.smoke)
         python_loop = evaluation[-1][1]
