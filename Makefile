@@ -116,7 +116,9 @@ bench-smoke: fmu venv
 
 ## Train the PID-assisted agents and the end-to-end agent with the fast preset (configs/ppo.toml), each checkpoint
 ## selected on the validation split, export them to policies/ and evaluate them beside the PID on the test split.
-train: fmu venv
+TRAIN_RUNS := runs/CrossTrack-fast-seed0 runs/VerticalTrack-fast-seed0 runs/PathFollowing-fast-seed0
+
+train: fmu venv runtime
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train all --preset fast --seeds 0 --jobs 2
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/CrossTrack-fast-seed0 policies/cross_track.json
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/VerticalTrack-fast-seed0 policies/vertical_track.json
@@ -124,6 +126,11 @@ train: fmu venv
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym eval $(CONTROLLERS) --controller ct=policies/cross_track.json \
 		--controller vt=policies/vertical_track.json --suite standard --split test --threads 2 \
 		--json policies/eval.json --markdown policies/eval.md
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym plot --eval policies/eval.json $(CONTROLLERS) \
+		--run $(TRAIN_RUNS) --out policies/figures
+	for r in $(TRAIN_RUNS); do mkdir -p policies/training/$$(basename $$r) && \
+		cp $$r/run.json $$r/progress.csv $$r/validation.csv $$r/monitor.csv $$r/train.log \
+		policies/training/$$(basename $$r)/; done
 
 clean:
 	rm -rf target $(VENV)

@@ -97,7 +97,8 @@ def run_all(jobs: list[Job], argv_of, parallel: int, progress: bool = True, poll
         TimeElapsedColumn(),
         disable=not progress,
     ) as bar:
-        tasks = {id(j): bar.add_task(j.label, total=j.total, status="waiting") for j in jobs}
+        # Tasks start their clocks when their process starts, not while they wait.
+        tasks = {id(j): bar.add_task(j.label, total=j.total, status="waiting", start=False) for j in jobs}
         while pending or running:
             while pending and len(running) < parallel:
                 job = pending.pop(0)
@@ -107,6 +108,7 @@ def run_all(jobs: list[Job], argv_of, parallel: int, progress: bool = True, poll
                 log.close()
                 job.started = time.perf_counter()
                 running.append(job)
+                bar.start_task(tasks[id(job)])
                 bar.update(tasks[id(job)], status="running")
             time.sleep(poll)
             for job in list(running):
