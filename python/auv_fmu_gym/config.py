@@ -15,21 +15,27 @@ def default_config() -> Path:
     return Path(__file__).resolve().parents[2] / "configs" / "ppo.toml"
 
 
+def read_section(path: Path, version: int, name: str, kind: str, error=ValueError) -> dict[str, Any]:
+    """Table `name` of a versioned TOML file (its top-level `version` must be `version`); `kind` names the tables
+    in messages ("preset", "suite")."""
+    try:
+        document = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as err:
+        raise error(f"{path}: {err}") from None
+    if document.get("version") != version:
+        raise error(f"{path}: version {document.get('version')!r}, this tool reads version {version}")
+    names = [k for k, v in document.items() if isinstance(v, dict)]
+    if name not in names:
+        raise error(f"{path}: no {kind} {name!r}; {kind}s: {', '.join(names)}")
+    return document[name]
+
+
 def load_preset(name: str, path: str | Path | None = None) -> dict[str, Any]:
     """Preset `name` of the config file, checked for its version and sections."""
     path = Path(path) if path is not None else default_config()
     if not path.is_file():
         raise FileNotFoundError(f"config file not found: {path} (pass --config)")
-    try:
-        document = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise ValueError(f"{path}: {err}") from None
-    if document.get("version") != CONFIG_VERSION:
-        raise ValueError(f"{path}: version {document.get('version')!r}, this tool reads version {CONFIG_VERSION}")
-    presets = [k for k, v in document.items() if isinstance(v, dict)]
-    if name not in presets:
-        raise ValueError(f"{path}: no preset {name!r}; presets: {', '.join(presets)}")
-    preset = document[name]
+    preset = read_section(path, CONFIG_VERSION, name, "preset")
     missing = [s for s in SECTIONS if s not in preset]
     if missing:
         raise ValueError(f"{path}: preset {name!r} lacks [{name}.{missing[0]}]")

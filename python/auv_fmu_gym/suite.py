@@ -13,7 +13,6 @@ import math
 import os
 import subprocess
 import tempfile
-import tomllib
 from pathlib import Path
 from typing import Any
 
@@ -62,17 +61,10 @@ def _suites_file(suites_file: str | os.PathLike | None) -> Path:
 
 def train_range(suite: str = "standard", suites_file: str | os.PathLike | None = None) -> tuple[int, int]:
     """(first, last) of the suite's `train` split: the seeds that training may draw, both ends included."""
+    from .config import read_section
+
     path = _suites_file(suites_file)
-    try:
-        document = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise SuiteError(f"{path}: {err}") from None
-    if document.get("version") != SUITES_VERSION:
-        raise SuiteError(f"{path}: version {document.get('version')!r}, this tool reads version {SUITES_VERSION}")
-    suites = [k for k, v in document.items() if isinstance(v, dict)]
-    if suite not in suites:
-        raise SuiteError(f"{path}: no suite {suite!r}; suites: {', '.join(suites)}")
-    split = document[suite].get("splits", {}).get("train")
+    split = read_section(path, SUITES_VERSION, suite, "suite", SuiteError).get("splits", {}).get("train")
     if not isinstance(split, dict):
         raise SuiteError(f"{path}: suite {suite!r} has no [{suite}.splits] train range")
     first, last = split.get("first"), split.get("last")
