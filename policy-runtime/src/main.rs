@@ -8,8 +8,25 @@ use policy_runtime::report::{self, write_atomically, ControllerInfo};
 use policy_runtime::stats::{statistics, Bootstrap};
 use policy_runtime::suite::{self, Scenario, Suites};
 use serde_json::{json, Value};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+
+/// Standard output that a closed pipe (`| head`) ends quietly instead of panicking as `print!` does.
+fn say(text: &str) {
+    let mut out = std::io::stdout().lock();
+    if out
+        .write_all(text.as_bytes())
+        .and_then(|_| out.flush())
+        .is_err()
+    {
+        std::process::exit(0);
+    }
+}
+
+macro_rules! sayln {
+    ($($arg:tt)*) => { say(&format!("{}\n", format!($($arg)*))) };
+}
 
 #[derive(Parser)]
 #[command(
@@ -211,7 +228,7 @@ fn emit(doc: &Value, path: Option<&PathBuf>) -> Result<(), String> {
     match path {
         Some(p) => write_atomically(p, &text),
         None => {
-            print!("{text}");
+            say(&text);
             Ok(())
         }
     }
@@ -278,7 +295,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         write_atomically(p, &report::csv(&rows))?;
     }
     if !a.quiet {
-        println!(
+        sayln!(
             "suite {name}, split {}: {} scenarios x {} controllers, {steps} steps in {wall:.1} s \
              ({:.0} steps/s, {} threads)",
             a.common.split,
@@ -287,9 +304,9 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
             steps as f64 / wall.max(1e-9),
             a.threads.max(1)
         );
-        print!("{}", report::table(&groups));
+        say(&report::table(&groups));
         for r in rows.iter().filter(|r| r.error.is_some()) {
-            println!(
+            sayln!(
                 "{} on {}: {}",
                 r.controller,
                 r.scenario.scenario,
@@ -324,7 +341,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
     }
     // The GUID check and the flight go through the runner's rules; one scenario at a time here, with traces.
     policy_runtime::runner::fly_all(&ex.fmu, &lib, &list, &[], 1, None)?;
-    println!(
+    sayln!(
         "{:<12} {:<42} {:<20} {:>6} {:>8} {:>8} {:>8} {:>8} {:>5}",
         "controller",
         "what flies",
@@ -342,7 +359,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
         for sc in &scenarios {
             let mut trace: Vec<Sample> = Vec::new();
             let r = worker.fly(c, sc, Some(&mut trace))?;
-            println!(
+            sayln!(
                 "{:<12} {:<42} {:<20} {:>6} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>5}",
                 c.label,
                 c.description(),
@@ -355,7 +372,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
                 if r.completed { "yes" } else { "no" }
             );
             if let Some(e) = &r.error {
-                println!("  the FMU refused: {e}");
+                sayln!("  the FMU refused: {e}");
             }
             for t in trace {
                 csv.push_str(&format!(
@@ -420,7 +437,7 @@ fn cmd_stats(a: StatsArgs) -> Result<(), String> {
         emit(&out, None)?;
     }
     if !a.quiet && a.json.is_some() {
-        print!("{}", report::table(&groups));
+        say(&report::table(&groups));
     }
     Ok(())
 }
@@ -430,7 +447,7 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
             // --help and --version
-            print!("{e}");
+            say(&e.to_string());
             return ExitCode::SUCCESS;
         }
         Err(e) => {
