@@ -2,36 +2,37 @@
 
 `LeanPPO` is SB3's `PPO` with one method replaced, `collect_rollouts`. Each vector step evaluates a float32 numpy
 copy of the actor and critic (`NumpyActorCritic`, refreshed from the torch policy at the start of every rollout,
-so after every update) once for all the environments, with the two first layers fused into one product, and
-draws the Gaussian's action and log-probability directly:
+so after every update) once for all the environments, actor and critic side by side in one batched product per
+layer, and draws the Gaussian's action and log-probability directly:
 
     eps ~ N(0, 1)   drawn by torch's default generator into an (n_envs, action_dim) tensor, as SB3's
                     `Normal.rsample` draws it (same generator, same shape, same order)
     action   = mean + std * eps
-    log_prob = sum over the action dims of (-eps^2 / 2 - log std - log sqrt(2 pi))
+    log_prob = sum over the action dims of -(action - mean)^2 / (2 std^2) - log std - log sqrt(2 pi)
 
-instead of building `Normal` distributions. The rollout buffer is written in place; the terminal-value bootstrap
-of truncated episodes, GAE (`RolloutBuffer.compute_returns_and_advantage`), `train()` (clipping, losses,
-normalization of advantages, the optimizer), saving and loading are SB3's, untouched. A saved `LeanPPO` is an
-ordinary PPO zip: `PPO.load` reads it.
+instead of building `Normal` distributions (the log-probabilities in torch's order of operations, for the whole
+rollout at its end, from the actions and the means kept per step). The rollout buffer is written in place; the
+callbacks' `locals` hold what SB3's do except `log_probs` (`actions` is the buffer's row, `values` a numpy
+array). The terminal-value bootstrap of truncated episodes, GAE (`RolloutBuffer.compute_returns_and_advantage`),
+`train()` (clipping, losses, normalization of advantages, the optimizer), saving and loading are SB3's, untouched.
+A saved `LeanPPO` is an ordinary PPO zip: `PPO.load` reads it.
 
 Anything the lean path does not cover (state-dependent exploration, other distributions or feature extractors,
-actor and critic of different depths or activations, squashed outputs, another rollout buffer class) falls back
-to SB3's own `collect_rollouts`.
+actor and critic of different depths or activations, squashed outputs, another rollout buffer class, a policy
+off the CPU) falls back to SB3's own `collect_rollouts`.
 
 The numbers differ from SB3's only by float32 rounding (numpy's BLAS and tanh against torch's), about 1e-7:
 python/tests/test_fast_ppo.py compares a rollout and an update of both.
 
 `LeanVecEnv` is SB3's `DummyVecEnv` without the per-step deep copy of the infos and the dict-of-buffers
-round trip (each step returns a new observation array and shallow copies of the infos), and `LeanVecMonitor` is
-`VecMonitor` visiting only the environments that are done; both return what the stock classes return.
+round trip (each step returns a new observation array and shallow copies of the infos); it returns what
+DummyVecEnv returns. SB3's `VecMonitor` (monitor.csv) and `VecNormalize` wrap it unchanged.
 """
 
 from __future__ import annotations
 
 import math
 import os
-import time
 from typing import Any
 
 import numpy as np
@@ -44,7 +45,7 @@ from stable_baselines3.common.distributions import DiagGaussianDistribution
 from stable_baselines3.common.policies import ActorCriticPolicy
 from stable_baselines3.common.preprocessing import is_image_space
 from stable_baselines3.common.torch_layers import FlattenExtractor
-from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecMonitor
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
 IMPLS = ("lean", "sb3")
 IMPL_ENV = "AUV_PPO_IMPL"
@@ -77,10 +78,12 @@ def unsupported(policy: Any) -> str | None:
     """Why `policy` cannot run on the lean path, or None if it can."""
     if type(policy) is not ActorCriticPolicy:
         return f"policy class {type(policy).__name__} (only MlpPolicy's ActorCriticPolicy)"
+    if policy.device.type != "cpu":
+        return f"policy on {policy.device} (the noise must come from the CPU generator SB3 would use)"
     if not isinstance(policy.action_dist, DiagGaussianDistribution) or policy.squash_output:
         return "not an unsquashed diagonal Gaussian"
-    if not isinstance(policy.action_space, spaces.Box):
-        return "action space is not a Box"
+    if not isinstance(policy.action_space, spaces.Box) or policy.action_space.dtype != np.float32:
+        return "action space is not a float32 Box"
     space = policy.observation_space
     if not isinstance(space, spaces.Box) or is_image_space(space, check_channels=False):
         return "observation space is not a non-image Box"
@@ -101,11 +104,14 @@ def _numpy(t: th.Tensor) -> np.ndarray:
 
 
 class NumpyActorCritic:
-    """A float32 numpy copy of an `ActorCriticPolicy`'s actor and critic, evaluated as one network.
+    """A float32 numpy copy of an `ActorCriticPolicy`'s actor and critic, evaluated side by side.
 
-    Layer 0 is the actor's and the critic's first layers stacked (one product of the observations); the hidden
-    layers after it are two products into the halves of one array (one bias add and one activation for both);
-    the head is the action and value layers as one block matrix, so that `forward` returns [mean | value].
+    Each layer is one batched product: the actor's and the critic's weights stacked into a (2, in + 1, out)
+    array whose last row is the bias (the inputs carry a trailing column of ones), the narrower of the two padded
+    with zero rows and columns (which adds exact zeros); their activations a (2, n, out + 1) array; layer 0
+    broadcasts the observations to both. The head is the action layer beside the value layer (padded to the
+    action's width), so `forward` returns the mean (n, action_dim) and the value (n,). The activations are
+    torch's own (`tanh_`, `relu_` in place on the shared buffers).
     """
 
     def __init__(self, policy: ActorCriticPolicy, n_envs: int):
@@ -117,68 +123,76 @@ class NumpyActorCritic:
         self.n_envs = n_envs
         self.obs_dim = int(np.prod(policy.observation_space.shape))
         self.action_dim = int(np.prod(policy.action_space.shape))
-        # Each layer: list of (input slice, output slice, W^T block), bias over the whole output, activation.
-        self.layers: list[tuple[list[tuple[slice, slice, np.ndarray]], np.ndarray, str | None]] = []
-        width_pi = width_vf = self.obs_dim
-        shared_input = True
-        for (lin_pi, act), (lin_vf, _) in zip(pi, vf, strict=True):
-            out_pi, out_vf = lin_pi.out_features, lin_vf.out_features
-            w_pi, w_vf = _numpy(lin_pi.weight).T, _numpy(lin_vf.weight).T
-            bias = np.concatenate([_numpy(lin_pi.bias), _numpy(lin_vf.bias)])
-            if shared_input:
-                blocks = [(slice(None), slice(None), np.ascontiguousarray(np.concatenate([w_pi, w_vf], axis=1)))]
-            else:
-                blocks = [
-                    (slice(0, width_pi), slice(0, out_pi), np.ascontiguousarray(w_pi)),
-                    (slice(width_pi, width_pi + width_vf), slice(out_pi, None), np.ascontiguousarray(w_vf)),
-                ]
-            self.layers.append((blocks, bias, act))
-            width_pi, width_vf, shared_input = out_pi, out_vf, False
-        # Head: [latent_pi | latent_vf] -> [mean | value] through one (block) matrix.
-        head = np.zeros((width_pi + width_vf, self.action_dim + 1), np.float32)
-        w_a, w_v = _numpy(policy.action_net.weight).T, _numpy(policy.value_net.weight).T
-        if shared_input:  # no hidden layers: both heads read the features
-            head = np.ascontiguousarray(np.concatenate([w_a, w_v], axis=1))
-        else:
-            head[:width_pi, : self.action_dim] = w_a
-            head[width_pi:, self.action_dim :] = w_v
-        bias = np.concatenate([_numpy(policy.action_net.bias), _numpy(policy.value_net.bias)])
-        self.layers.append(([(slice(None), slice(None), head)], bias, None))
+        linears = [(lin_pi, lin_vf, act) for (lin_pi, act), (lin_vf, _) in zip(pi, vf, strict=True)]
+        linears.append((policy.action_net, policy.value_net, None))
+        # Each layer: [W^T; bias] (2, in + 1, out) and its activation (None for the head).
+        self.layers: list[tuple[np.ndarray, str | None]] = []
+        width_in = self.obs_dim
+        for lin_pi, lin_vf, act in linears:
+            width = max(lin_pi.out_features, lin_vf.out_features)
+            weights = np.zeros((2, width_in + 1, width), np.float32)
+            for k, lin in enumerate((lin_pi, lin_vf)):
+                weights[k, : lin.in_features, : lin.out_features] = _numpy(lin.weight).T
+                weights[k, width_in, : lin.out_features] = _numpy(lin.bias)
+            self.layers.append((weights, act))
+            width_in = width
         # The Gaussian's std, 2 var and log std as torch's Normal computes them (scale = 1 * exp(log_std)).
         with th.no_grad():
             scale = th.ones(self.action_dim) * policy.log_std.detach().cpu().float().exp()
             self.std = scale.numpy().reshape(1, -1).copy()
             self.two_var = (2 * scale**2).numpy().reshape(1, -1).copy()
             self.log_std = scale.log().numpy().reshape(1, -1).copy()
-        self._buffers = [np.empty((n_envs, bias.shape[0]), np.float32) for _, bias, _ in self.layers]
+        self._buffers = self._allocate(n_envs)
 
-    def forward(self, obs: np.ndarray) -> np.ndarray:
-        """[mean | value] (n, action_dim + 1) of float32 observations (n, obs_dim); a reused buffer when n ==
-        n_envs (copy what must outlive the next call)."""
-        n = obs.shape[0]
-        x = obs
-        for (blocks, bias, act), buf in zip(self.layers, self._buffers, strict=True):
-            out = buf if n == self.n_envs else np.empty((n, bias.shape[0]), np.float32)
-            for inp, outp, w in blocks:
-                np.matmul(x[:, inp], w, out=out[:, outp])
-            out += bias
-            if act == "tanh":
-                np.tanh(out, out=out)
-            elif act == "relu":
-                np.maximum(out, 0.0, out=out)
+    def _allocate(self, n: int) -> tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray, np.ndarray, Any]]]:
+        """The input buffer (n, obs_dim + 1) and, per layer: weights, the output (the next layer's input, with its
+        column of ones; the head's has none), the view the product writes, and its in-place activation."""
+        inputs = np.ones((n, self.obs_dim + 1), np.float32)
+        plan = []
+        for weights, act in self.layers:
+            width = weights.shape[2]
+            if act is None:
+                out = np.empty((2, n, width), np.float32)
+                plan.append((weights, out, out, None))
+            else:
+                out = np.ones((2, n, width + 1), np.float32)
+                view = th.from_numpy(out)[..., :width]
+                plan.append((weights, out, out[..., :width], {"tanh": view.tanh_, "relu": view.relu_}[act]))
+        return inputs, plan
+
+    def forward(self, obs: np.ndarray, fresh: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """(mean (n, action_dim), value (n,)) of float32 observations (n, obs_dim): views of buffers that the
+        next call with n == n_envs overwrites, unless `fresh` (or n != n_envs)."""
+        x, plan = self._buffers if obs.shape[0] == self.n_envs and not fresh else self._allocate(len(obs))
+        x[:, : self.obs_dim] = obs
+        for weights, out, product, activation in plan:
+            np.matmul(x, weights, out=product)
+            if activation is not None:
+                activation()
             x = out
-        return x
+        return x[0, :, : self.action_dim], x[1, :, 0]
+
+    def log_probs(self, actions: np.ndarray, mean: np.ndarray, out: np.ndarray) -> None:
+        """out[...] = the log-density of `actions` (..., action_dim) under N(mean, std), summed over the action
+        dims: -(a - mean)^2 / (2 var) - log std - log sqrt(2 pi), in torch's `Normal.log_prob` order."""
+        lp = actions - mean
+        lp *= lp
+        lp /= self.two_var
+        np.negative(lp, out=lp)
+        lp -= self.log_std
+        lp -= np.float32(LOG_SQRT_2PI)
+        out[...] = lp.sum(axis=-1)
 
     def values(self, obs: np.ndarray) -> np.ndarray:
-        """The critic's values (n,) of observations (n, obs_dim), in a new array."""
-        return self.forward(obs)[:, self.action_dim].copy()
+        """The critic's values (n,) of observations (n, obs_dim), in a new array (the buffers are untouched)."""
+        return self.forward(obs, fresh=True)[1]
 
 
 class LeanPPO(PPO):
     """SB3 PPO whose rollouts run on `NumpyActorCritic` (see the module docstring); everything else is PPO's."""
 
     def _excluded_save_params(self) -> list[str]:
-        return [*super()._excluded_save_params(), "_lean_net", "_lean_eps"]
+        return [*super()._excluded_save_params(), "_lean_net"]
 
     def collect_rollouts(
         self,
@@ -196,34 +210,29 @@ class LeanPPO(PPO):
         self._lean_net = net
         act_dim, obs_dim = net.action_dim, net.obs_dim
         eps_t = th.empty((n_envs, act_dim), dtype=th.float32)  # the shape of SB3's Normal(mean, std).rsample()
-        self._lean_eps = eps_t
         eps = eps_t.numpy()
-        std, two_var, log_std, log_sqrt_2pi = net.std, net.two_var, net.log_std, np.float32(LOG_SQRT_2PI)
+        std = net.std
         low, high = self.action_space.low, self.action_space.high
         gamma32 = np.float32(self.gamma)
         buf = rollout_buffer
+        means = np.empty((n_rollout_steps, n_envs, act_dim), np.float32)  # for the log-probabilities
 
         n_steps = 0
         rollout_buffer.reset()
         callback.on_rollout_start()
 
         while n_steps < n_rollout_steps:
-            obs = np.ascontiguousarray(self._last_obs, dtype=np.float32).reshape(n_envs, obs_dim)
-            out = net.forward(obs)
+            obs = self._last_obs
+            if obs.dtype != np.float32 or obs.shape != (n_envs, obs_dim) or not obs.flags.c_contiguous:
+                obs = np.ascontiguousarray(obs, dtype=np.float32).reshape(n_envs, obs_dim)
+            mean, values = net.forward(obs)
             eps_t.normal_()
-            mean = out[:, :act_dim]
-            actions = eps * std
+            pos = buf.pos
+            actions = buf.actions[pos]  # mean + eps * std, written in the buffer
+            np.multiply(eps, std, out=actions)
             actions += mean
-            values = out[:, act_dim]
-            # -(a - mean)^2 / (2 var) - log std - log sqrt(2 pi), summed over the action dims, in torch's order
-            log_probs = actions - mean
-            log_probs *= log_probs
-            log_probs /= two_var
-            np.negative(log_probs, out=log_probs)
-            log_probs -= log_std
-            log_probs -= log_sqrt_2pi
-            log_probs = log_probs.sum(axis=1)
-            clipped_actions = np.clip(actions, low, high)
+            clipped_actions = np.maximum(actions, low)  # np.clip(actions, low, high), as SB3 clips
+            np.minimum(clipped_actions, high, out=clipped_actions)
 
             new_obs, rewards, dones, infos = env.step(clipped_actions)
 
@@ -232,31 +241,34 @@ class LeanPPO(PPO):
             # Give access to local variables
             callback.update_locals(locals())
             if not callback.on_step():
+                net.log_probs(buf.actions[:n_steps], means[:n_steps], out=buf.log_probs[:n_steps])
                 return False
 
             self._update_info_buffer(infos, dones)
             n_steps += 1
 
             # Handle timeout by bootstrapping with value function (SB3's GitHub issue #633)
-            for idx in np.flatnonzero(dones):
-                info = infos[idx]
-                if info.get("terminal_observation") is not None and info.get("TimeLimit.truncated", False):
+            for idx, info in enumerate(infos):
+                if (
+                    info.get("TimeLimit.truncated", False)
+                    and dones[idx]
+                    and info.get("terminal_observation") is not None
+                ):
                     terminal = np.asarray(info["terminal_observation"], dtype=np.float32).reshape(1, obs_dim)
                     rewards[idx] += gamma32 * net.values(terminal)[0]
 
-            pos = buf.pos
+            means[pos] = mean
             buf.observations[pos] = self._last_obs
-            buf.actions[pos] = actions
             buf.rewards[pos] = rewards
             buf.episode_starts[pos] = self._last_episode_starts
             buf.values[pos] = values
-            buf.log_probs[pos] = log_probs
             buf.pos = pos + 1
             if buf.pos == buf.buffer_size:
                 buf.full = True
             self._last_obs = new_obs  # type: ignore[assignment]
             self._last_episode_starts = dones
 
+        net.log_probs(buf.actions[:n_steps], means[:n_steps], out=buf.log_probs[:n_steps])
         # Value of the last observation
         last = np.ascontiguousarray(new_obs, dtype=np.float32).reshape(n_envs, obs_dim)
         values = th.from_numpy(net.values(last))
@@ -302,32 +314,3 @@ class LeanVecEnv(DummyVecEnv):
             dones[i] = done
             infos[i] = info
         return obs_buf, rews, dones, infos
-
-
-class LeanVecMonitor(VecMonitor):
-    """`VecMonitor` (same episode infos, same monitor.csv) visiting only the environments that are done."""
-
-    def step_wait(self):
-        obs, rewards, dones, infos = self.venv.step_wait()
-        self.episode_returns += rewards
-        self.episode_lengths += 1
-        done = np.flatnonzero(dones)
-        if done.size:
-            infos = list(infos)
-            for i in done:
-                info = infos[i].copy()
-                episode_info = {
-                    "r": self.episode_returns[i],
-                    "l": self.episode_lengths[i],
-                    "t": round(time.time() - self.t_start, 6),
-                }
-                for key in self.info_keywords:
-                    episode_info[key] = info[key]
-                info["episode"] = episode_info
-                self.episode_count += 1
-                self.episode_returns[i] = 0
-                self.episode_lengths[i] = 0
-                if self.results_writer:
-                    self.results_writer.write_row(episode_info)
-                infos[i] = info
-        return obs, rewards, dones, infos

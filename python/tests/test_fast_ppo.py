@@ -1,7 +1,7 @@
 """LeanPPO (fast_ppo.py) against stock SB3 PPO: the same rollout, the same update, loadable by PPO.load.
 
 Both models are built with the same seed on identical environment stacks (stock: DummyVecEnv + VecMonitor; lean:
-LeanVecEnv + LeanVecMonitor; optionally VecNormalize over either) and run `learn` for one rollout, which ends
+LeanVecEnv + VecMonitor; optionally VecNormalize over either) and run `learn` for one rollout, which ends
 with one update. The lean path evaluates the networks in numpy float32 (OpenBLAS, numpy's tanh) where SB3 uses
 torch float32, so the two agree to float32 rounding (about 1 ulp), not bitwise: arrays are compared with
 `atol = rtol = 1e-6` (returns of magnitude 10 have an ulp of 1e-6) and the maximum differences are printed
@@ -15,7 +15,7 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor, VecNormalize
 
 from auv_fmu_gym.envs import ENVS
-from auv_fmu_gym.fast_ppo import LeanPPO, LeanVecEnv, LeanVecMonitor, NumpyActorCritic, resolve_impl
+from auv_fmu_gym.fast_ppo import LeanPPO, LeanVecEnv, NumpyActorCritic, resolve_impl
 from auv_fmu_gym.train import build_model, make_vec_env
 
 N_ENVS, N_STEPS = 3, 64
@@ -24,17 +24,16 @@ ENV = {"path": "random", "current": "training", "n_waypoints": 3, "max_steps": 4
 ARRAYS = ("observations", "actions", "rewards", "episode_starts", "values", "log_probs", "advantages", "returns")
 
 
-def _stack(agent, fmu_path, lean, normalize):
-    vec, monitor = (LeanVecEnv, LeanVecMonitor) if lean else (DummyVecEnv, VecMonitor)
-    venv = vec([lambda: ENVS[agent](fmu=fmu_path, **ENV) for _ in range(N_ENVS)])
+def _stack(agent, fmu_path, lean, normalize, n_envs=N_ENVS):
+    venv = (LeanVecEnv if lean else DummyVecEnv)([lambda: ENVS[agent](fmu=fmu_path, **ENV) for _ in range(n_envs)])
     venv.seed(0)
-    venv = monitor(venv, info_keywords=("is_success",))
+    venv = VecMonitor(venv, info_keywords=("is_success",))
     return VecNormalize(venv, gamma=0.99, clip_obs=10.0) if normalize else venv
 
 
-def _run(agent, fmu_path, lean, normalize=False, net_arch=None):
+def _run(agent, fmu_path, lean, normalize=False, net_arch=None, n_envs=N_ENVS):
     torch.set_num_threads(1)
-    venv = _stack(agent, fmu_path, lean, normalize)
+    venv = _stack(agent, fmu_path, lean, normalize, n_envs)
     algorithm = LeanPPO if lean else PPO
     model = algorithm(
         "MlpPolicy",
@@ -49,7 +48,7 @@ def _run(agent, fmu_path, lean, normalize=False, net_arch=None):
         policy_kwargs={"net_arch": net_arch or {"pi": [64, 64], "vf": [64, 64]}, "log_std_init": -0.5},
         verbose=0,
     )
-    model.learn(N_ENVS * N_STEPS)  # one rollout, then one update (n_epochs passes)
+    model.learn(n_envs * N_STEPS)  # one rollout, then one update (n_epochs passes)
     buffer = model.rollout_buffer
     result = {k: np.asarray(getattr(buffer, k), np.float64).copy() for k in ARRAYS}
     result["parameters"] = torch.nn.utils.parameters_to_vector(model.policy.parameters()).detach().numpy().copy()
@@ -69,20 +68,25 @@ def _compare(stock, lean, tol=1e-6):
 
 
 @pytest.mark.parametrize(
-    ("agent", "normalize"), [("CrossTrack", False), ("PathFollowing", False), ("CrossTrack", True)]
+    ("agent", "normalize", "n_envs"),
+    [
+        ("CrossTrack", False, N_ENVS),
+        ("PathFollowing", False, N_ENVS),
+        ("CrossTrack", True, N_ENVS),
+        ("CrossTrack", False, 1),
+    ],
 )
-def test_first_rollout_and_update_equal_stock_ppo(fmu_path, agent, normalize):
-    stock = _run(agent, fmu_path, lean=False, normalize=normalize)
-    lean = _run(agent, fmu_path, lean=True, normalize=normalize)
+def test_first_rollout_and_update_equal_stock_ppo(fmu_path, agent, normalize, n_envs):
+    stock = _run(agent, fmu_path, lean=False, normalize=normalize, n_envs=n_envs)
+    lean = _run(agent, fmu_path, lean=True, normalize=normalize, n_envs=n_envs)
     assert lean["lean_path"] and not stock["lean_path"]
     # The same episodes ended in the rollout (several truncations at 40 steps: the bootstrap is exercised).
-    assert len(stock["episodes"]) >= N_ENVS and any(n == ENV["max_steps"] for _, n in stock["episodes"])
+    assert len(stock["episodes"]) >= n_envs and any(n == ENV["max_steps"] for _, n in stock["episodes"])
     assert [n for _, n in lean["episodes"]] == [n for _, n in stock["episodes"]]
     np.testing.assert_allclose([r for r, _ in lean["episodes"]], [r for r, _ in stock["episodes"]], atol=1e-5)
     report = _compare(stock, lean)
-    print(
-        f"\n{agent} normalize={normalize}: max |lean - stock| " + ", ".join(f"{k} {v:.2g}" for k, v in report.items())
-    )
+    figures = ", ".join(f"{k} {v:.2g}" for k, v in report.items())
+    print(f"\n{agent} normalize={normalize} n_envs={n_envs}: max |lean - stock| {figures}")
     # After one update the parameters agree to 1e-5 (measured: a few 1e-8).
     np.testing.assert_allclose(lean["parameters"], stock["parameters"], rtol=0, atol=1e-5)
 
@@ -93,7 +97,7 @@ def test_unsupported_policy_falls_back_to_stock_bitwise(fmu_path):
     lean = _run("CrossTrack", fmu_path, lean=True, net_arch=arch)
     assert not lean["lean_path"]
     for k in (*ARRAYS, "parameters"):
-        # LeanVecEnv/LeanVecMonitor return exactly what DummyVecEnv/VecMonitor return.
+        # LeanVecEnv returns exactly what DummyVecEnv returns.
         np.testing.assert_array_equal(lean[k], stock[k], err_msg=k)
 
 
@@ -118,22 +122,23 @@ def test_numpy_actor_critic_equals_torch(pi, vf, activation):
         latent_pi, latent_vf = policy.mlp_extractor(torch.from_numpy(obs))
         mean, value = policy.action_net(latent_pi).numpy(), policy.value_net(latent_vf).numpy()[:, 0]
     net = NumpyActorCritic(policy, 10)
-    out = net.forward(obs)
-    np.testing.assert_allclose(out[:, :3], mean, rtol=1e-6, atol=1e-6)
-    np.testing.assert_allclose(out[:, 3], value, rtol=1e-6, atol=1e-6)
+    got_mean, got_value = net.forward(obs)
+    np.testing.assert_allclose(got_mean, mean, rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(got_value, value, rtol=1e-6, atol=1e-6)
     np.testing.assert_allclose(net.values(obs[:1]), value[:1], rtol=1e-6, atol=1e-6)  # batch of one (bootstrap)
 
 
-def test_lean_vec_env_and_monitor_equal_stock(fmu_path, tmp_path):
-    """Same observations, rewards, dones, infos (terminal observations included) and monitor.csv rows."""
+def test_lean_vec_env_equals_dummy_vec_env(fmu_path, tmp_path):
+    """Under VecMonitor: the same observations, rewards, dones, infos (terminal observations included) and
+    monitor.csv rows."""
     actions = np.random.default_rng(1).uniform(-1, 1, (120, N_ENVS, 1)).astype(np.float32)
     runs = []
     for lean in (False, True):
-        vec, monitor = (LeanVecEnv, LeanVecMonitor) if lean else (DummyVecEnv, VecMonitor)
+        vec = LeanVecEnv if lean else DummyVecEnv
         venv = vec([lambda: ENVS["CrossTrack"](fmu=fmu_path, **ENV) for _ in range(N_ENVS)])
         venv.seed(5)
         csv = tmp_path / f"{lean}.monitor.csv"
-        venv = monitor(venv, filename=str(csv), info_keywords=("is_success",))
+        venv = VecMonitor(venv, filename=str(csv), info_keywords=("is_success",))
         steps = [venv.reset()]
         for a in actions:
             steps.append(venv.step(a))
