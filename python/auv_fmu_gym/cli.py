@@ -42,6 +42,7 @@ def cmd_train(args) -> None:
     if args.timesteps is not None and args.timesteps < 1:
         raise ValueError(f"--timesteps {args.timesteps}: give at least 1")
     single = len(agents) * len(seeds) == 1
+    folder = "resume" if args.resume else "overwrite" if args.overwrite else "new"
     if args.out and not single:
         raise ValueError(
             "--out names one run's folder: with several agents or seeds, each goes to runs/AGENT-PRESET-seedN"
@@ -49,7 +50,14 @@ def cmd_train(args) -> None:
     if single:
         out = Path(args.out or f"runs/{agents[0]}-{args.preset}-seed{seeds[0]}")
         summary = train(
-            agents[0], preset, out, fmu=fmu, seed=seeds[0], timesteps=args.timesteps, progress=not args.no_progress
+            agents[0],
+            preset,
+            out,
+            fmu=fmu,
+            seed=seeds[0],
+            timesteps=args.timesteps,
+            progress=not args.no_progress,
+            folder=folder,
         )
         print(
             f"{summary['agent']}: {summary['timesteps']} steps in {summary['wall_seconds']} s "
@@ -70,7 +78,7 @@ def cmd_train(args) -> None:
     print(f"{len(jobs)} trainings ({', '.join(agents)} x seeds {args.seeds or seeds[0]}), {parallel} at a time")
     done = run_all(
         jobs,
-        lambda j: command(j, args.preset, args.config, fmu, args.timesteps),
+        lambda j: command(j, args.preset, args.config, fmu, args.timesteps, folder),
         parallel,
         progress=not args.no_progress,
     )
@@ -88,7 +96,7 @@ def cmd_export(args) -> None:
     import datetime
 
     from .export import export_policy, save
-    from .fmu import load_model
+    from .fmu import find_fmu, load_model
     from .train import load_run
 
     model, vec_normalize = load_run(args.run, args.which)
@@ -104,6 +112,11 @@ def cmd_export(args) -> None:
     }
     if "preset_values" in run:
         metadata["training_env"] = run["preset_values"]["env"]
+    if "provenance" in run:
+        metadata["provenance"] = run["provenance"]
+    from . import provenance
+
+    metadata["export_provenance"] = provenance.collect(find_fmu(args.fmu))
     metadata.update(model=args.which, exported=datetime.date.today().isoformat())
     document = export_policy(model, agent, load_model(args.fmu).description, vec_normalize, metadata)
     save(document, args.out)
@@ -223,6 +236,9 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--jobs", type=_positive, help="trainings at once (default: the number of cores)")
     t.add_argument("--out", help="output folder (default: runs/AGENT-PRESET-seedN)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
+    mode = t.add_mutually_exclusive_group()
+    mode.add_argument("--overwrite", action="store_true", help="empty the run folder first")
+    mode.add_argument("--resume", action="store_true", help="continue from the run folder's last checkpoint")
     t.set_defaults(func=cmd_train)
 
     x = sub.add_parser("export", help="export a trained policy to JSON for the Rust runtime")

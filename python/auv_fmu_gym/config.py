@@ -8,6 +8,14 @@ from typing import Any
 
 CONFIG_VERSION = 1
 SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
+# The keys each part of a preset may hold; [ppo] and [env] are checked against the signatures they are passed to.
+TOP_KEYS = ("description", "n_envs", "lr_schedule", "ppo_impl", "checkpoint_freq", *SECTIONS)
+SECTION_KEYS = {
+    "timesteps": ("PathFollowing", "CrossTrack", "VerticalTrack"),
+    "policy": ("pi", "vf", "activation", "log_std_init"),
+    "normalize": ("obs", "reward"),
+    "validation": ("conditions", "freq", "limit", "threads"),
+}
 
 
 def default_config() -> Path:
@@ -39,5 +47,42 @@ def load_preset(name: str, path: str | Path | None = None) -> dict[str, Any]:
     missing = [s for s in SECTIONS if s not in preset]
     if missing:
         raise ValueError(f"{path}: preset {name!r} lacks [{name}.{missing[0]}]")
+    check_keys(preset, name, path)
     preset = dict(preset, name=name, config=str(path), config_version=CONFIG_VERSION)
     return preset
+
+
+def _allowed(section: str) -> tuple[str, ...]:
+    import inspect
+
+    if section == "ppo":
+        from stable_baselines3 import PPO
+
+        taken = ("self", "policy", "env", "seed", "device", "policy_kwargs", "verbose", "_init_setup_model")
+        return tuple(p for p in inspect.signature(PPO.__init__).parameters if p not in taken)
+    if section == "env":
+        from .envs import AuvFmuEnv
+
+        return tuple(p for p in inspect.signature(AuvFmuEnv.__init__).parameters if p not in ("self", "fmu"))
+    return SECTION_KEYS[section]
+
+
+def check_keys(preset: dict[str, Any], name: str, path: Path) -> None:
+    """Refuses a key that nothing reads (a typo such as `lr_schedul` would otherwise be ignored silently)."""
+    import difflib
+
+    def refuse(key: str, where: str, allowed) -> None:
+        close = difflib.get_close_matches(key, allowed, n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else f"; known: {', '.join(allowed)}"
+        raise ValueError(f"{path}: unknown key {key!r} in [{where}]{hint}")
+
+    for key in preset:
+        if key not in TOP_KEYS:
+            refuse(key, name, TOP_KEYS)
+    for section in SECTIONS:
+        if not isinstance(preset[section], dict):
+            raise ValueError(f"{path}: [{name}.{section}] must be a table")
+        allowed = _allowed(section)
+        for key in preset[section]:
+            if key not in allowed:
+                refuse(key, f"{name}.{section}", allowed)

@@ -73,8 +73,12 @@ class Job:
         return 0
 
 
-def command(job: Job, preset: str, config: str | None, fmu: str, timesteps: int | None) -> list[str]:
+def command(
+    job: Job, preset: str, config: str | None, fmu: str, timesteps: int | None, folder: str = "new"
+) -> list[str]:
     cmd = [sys.executable, "-m", "auv_fmu_gym.cli", "--fmu", fmu, "train", job.agent, "--preset", preset]
+    if folder != "new":
+        cmd.append(f"--{folder}")
     cmd += ["--seed", str(job.seed), "--out", str(job.out), "--no-progress"]
     if config:
         cmd += ["--config", config]

@@ -3,14 +3,16 @@ validation split of the scenario suite (flown by the Rust policy runtime), never
 
 from __future__ import annotations
 
+import base64
 import json
+import shutil
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from . import ENV_IDS
+from . import ENV_IDS, provenance
 from .envs import ENVS
 
 # The agent's own paper reward, summed over an episode: the validation score is its mean over the scenarios.
@@ -25,7 +27,7 @@ def validation_score(agent: str, rows: list[dict[str, Any]]) -> float:
     return float(np.mean(values)) if values else float("nan")
 
 
-def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any]):
+def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed: bool = False):
     """Every `validation_freq` steps (and at the end), export the policy as it stands, fly it with the runtime on
     the validation scenarios of the conditions the preset trains in, log the score to progress.csv and
     validation.csv, and keep the best model and its normalization statistics."""
@@ -53,14 +55,25 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
             self.passes = 0
             self.last = -1
             self.log = out / "validation.csv"
-            with open(self.log, "w", newline="") as f:
-                csv.writer(f).writerow(VALIDATION_FIELDS)
+            if not (resumed and self.log.is_file()):
+                with open(self.log, "w", newline="") as f:
+                    csv.writer(f).writerow(VALIDATION_FIELDS)
 
         def _on_step(self) -> bool:
-            calls = max(freq // self.training_env.num_envs, 1)
-            if self.n_calls % calls == 0:
+            # A pass each time the step count crosses a multiple of freq (so a resumed run keeps the rhythm).
+            if self.num_timesteps // freq > max(self.last, 0) // freq:
                 self.validate()
             return True
+
+        def state(self) -> dict[str, Any]:
+            keys = ("best_score", "best_timesteps", "seconds", "passes", "last")
+            return {
+                k: (None if k == "best_score" and not np.isfinite(self.best_score) else getattr(self, k)) for k in keys
+            }
+
+        def restore(self, state: dict[str, Any]) -> None:
+            for k, v in state.items():
+                setattr(self, k, -np.inf if k == "best_score" and v is None else v)
 
         def _on_training_end(self) -> None:
             if self.last != self.num_timesteps:
@@ -122,6 +135,93 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
     return Validation()
 
 
+RUN_MARKERS = ("run.json", "progress.csv", "validation.csv", "monitor.csv", "checkpoint", "best_model.zip")
+CHECKPOINT = "checkpoint"
+
+
+def prepare_folder(out: Path, mode: str) -> None:
+    """A new run needs an empty folder (a `train.log` beside it is the launcher's); `overwrite` empties a run folder
+    first (never a folder that holds no run), `resume` needs the folder's checkpoint. So no stale weights survive."""
+    if mode not in ("new", "overwrite", "resume"):
+        raise ValueError(f"folder mode {mode!r}")
+    present = [p for p in out.iterdir() if p.name != "train.log"] if out.is_dir() else []
+    if mode == "resume":
+        if not (out / CHECKPOINT / "state.json").is_file():
+            raise ValueError(f"{out} has no checkpoint to resume (a run writes one every checkpoint_freq steps)")
+        return
+    if present and mode == "new":
+        raise ValueError(
+            f"{out} is not empty: pass --overwrite to replace the run in it, or --resume to continue its checkpoint"
+        )
+    if present:
+        if not any((out / m).exists() for m in RUN_MARKERS):
+            raise ValueError(f"{out} holds no training run (no run.json, progress.csv, ...): refusing to empty it")
+        for p in present:
+            shutil.rmtree(p) if p.is_dir() and not p.is_symlink() else p.unlink()
+    out.mkdir(parents=True, exist_ok=True)
+
+
+def _rng_state(venv) -> dict[str, Any]:
+    import torch
+
+    envs = venv.unwrapped.envs
+    return {
+        "torch": base64.b64encode(torch.get_rng_state().numpy().tobytes()).decode(),
+        # SB3 shuffles its minibatches with numpy's legacy global generator.
+        "numpy": _jsonable(np.random.get_state()),  # noqa: NPY002
+        "envs": [e.unwrapped.np_random.bit_generator.state for e in envs],
+    }
+
+
+def _jsonable(state) -> list:
+    return [x.tolist() if isinstance(x, np.ndarray) else x for x in state]
+
+
+def _restore_rng(venv, state: dict[str, Any]) -> None:
+    import torch
+
+    torch.set_rng_state(torch.from_numpy(np.frombuffer(base64.b64decode(state["torch"]), dtype=np.uint8).copy()))
+    kind, keys, pos, has_gauss, cached = state["numpy"]
+    np.random.set_state((kind, np.array(keys, dtype=np.uint32), pos, has_gauss, cached))  # noqa: NPY002
+    for env, s in zip(venv.unwrapped.envs, state["envs"], strict=True):
+        env.unwrapped.np_random.bit_generator.state = s
+
+
+def make_checkpoint_callback(out: Path, freq: int, validation):
+    """Every `freq` steps: the model (with its optimizer), the normalization statistics, the step count, the
+    validation state and the random states, written beside the old checkpoint and swapped in whole."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Checkpoint(BaseCallback):
+        def _on_step(self) -> bool:
+            if self.num_timesteps // freq > self.model.last_checkpoint // freq:
+                self.save()
+            return True
+
+        def save(self) -> None:
+            self.model.last_checkpoint = self.num_timesteps
+            new, old, final = out / f"{CHECKPOINT}.new", out / f"{CHECKPOINT}.old", out / CHECKPOINT
+            shutil.rmtree(new, ignore_errors=True)
+            new.mkdir()
+            self.model.save(str(new / "model.zip"))
+            normalize = self.model.get_vec_normalize_env()
+            if normalize is not None:
+                normalize.save(str(new / "vecnormalize.pkl"))
+            state = {
+                "num_timesteps": int(self.num_timesteps),
+                "validation": validation.state(),
+                "rng": _rng_state(self.model.get_env()),
+            }
+            (new / "state.json").write_text(json.dumps(state) + "\n")
+            shutil.rmtree(old, ignore_errors=True)
+            if final.exists():
+                final.rename(old)
+            new.rename(final)
+            shutil.rmtree(old, ignore_errors=True)
+
+    return Checkpoint()
+
+
 def make_vec_env(agent: str, n_envs: int, seed: int, env_kwargs: dict[str, Any], impl: str | None = None):
     """n_envs environments, each with its own FMU instance, stepped in this process: a `LeanVecEnv` for the
     lean PPO implementation, SB3's `DummyVecEnv` for "sb3" (`impl`, else $AUV_PPO_IMPL, else lean)."""
@@ -170,8 +270,12 @@ def train(
     seed: int = 0,
     timesteps: int | None = None,
     progress: bool = True,
+    folder: str = "new",
 ) -> dict[str, Any]:
-    """Train `agent` ("PathFollowing", "CrossTrack" or "VerticalTrack"); everything goes to folder `out`."""
+    """Train `agent` ("PathFollowing", "CrossTrack" or "VerticalTrack"); everything goes to folder `out`, which
+    must be empty (`folder="new"`), is emptied first (`"overwrite"`) or holds the checkpoint to continue
+    (`"resume"`: the model, optimizer, normalization, step count, validation state and random states; the
+    episodes in flight start again, so a resumed run is not bitwise an uninterrupted one)."""
     import stable_baselines3
     import torch
     from stable_baselines3.common.logger import configure
@@ -181,8 +285,20 @@ def train(
         raise ValueError(f"unknown agent {agent!r}; one of {', '.join(ENVS)}")
     torch.set_num_threads(1)
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    prepare_folder(out, folder)
+    resumed = folder == "resume"
+    state = json.loads((out / CHECKPOINT / "state.json").read_text()) if resumed else None
     total = int(timesteps if timesteps is not None else preset["timesteps"][agent])
+    if total < 1:
+        raise ValueError(f"--timesteps {total}: give at least 1")
+    if resumed:
+        done = int(state["num_timesteps"])
+        if done >= total:
+            raise ValueError(f"{out}: its checkpoint is at {done} steps, the budget {total}: nothing to resume")
+        # SB3's CSV writers start their files anew: keep what the run logged before the checkpoint.
+        for name in ("progress.csv", "monitor.csv"):
+            if (out / name).is_file():
+                (out / name).rename(out / f"{Path(name).stem}.before-{done}.csv")
     n_envs = int(preset["n_envs"])
     env_kwargs = dict(preset["env"], fmu=fmu)
 
@@ -190,7 +306,10 @@ def train(
         make_vec_env(agent, n_envs, seed, env_kwargs), filename=str(out / "monitor.csv"), info_keywords=("is_success",)
     )
     norm = preset["normalize"]
-    if norm.get("obs") or norm.get("reward"):
+    if resumed and (out / CHECKPOINT / "vecnormalize.pkl").is_file():
+        venv = VecNormalize.load(str(out / CHECKPOINT / "vecnormalize.pkl"), venv)
+        venv.training = True
+    elif norm.get("obs") or norm.get("reward"):
         venv = VecNormalize(
             venv,
             norm_obs=bool(norm.get("obs")),
@@ -201,10 +320,29 @@ def train(
 
     model = build_model(agent, preset, venv, seed)
     model.set_logger(configure(str(out), ["csv", "tensorboard"]))
-    validation = make_validation_callback(agent, out, fmu, preset)
+    validation = make_validation_callback(agent, out, fmu, preset, resumed)
+    checkpoint = make_checkpoint_callback(
+        out, int(preset.get("checkpoint_freq", preset["validation"]["freq"])), validation
+    )
+    model.last_checkpoint = 0
+    remaining = total
+    if resumed:
+        model.set_parameters(str(out / CHECKPOINT / "model.zip"), exact_match=True, device="cpu")
+        model.num_timesteps = model.last_checkpoint = int(state["num_timesteps"])
+        validation.restore(state["validation"])
+        _restore_rng(venv, state["rng"])
+        remaining = total - model.num_timesteps
+
+    from stable_baselines3.common.callbacks import CallbackList
 
     started = time.perf_counter()
-    model.learn(total_timesteps=total, callback=validation, progress_bar=progress)
+    model.learn(
+        total_timesteps=remaining,
+        callback=CallbackList([validation, checkpoint]),
+        progress_bar=progress,
+        reset_num_timesteps=not resumed,
+    )
+    checkpoint.save()
     wall = time.perf_counter() - started
     selection = validation.summary()
     selection["fraction_of_wall_time"] = round(selection["seconds"] / wall, 4) if wall > 0 else None
@@ -221,11 +359,13 @@ def train(
         "seed": seed,
         "timesteps": int(model.num_timesteps),
         "wall_seconds": round(wall, 1),
-        "fps": round(model.num_timesteps / wall, 1),
+        "resumed_from": int(state["num_timesteps"]) if resumed else None,
+        "fps": round((model.num_timesteps - (int(state["num_timesteps"]) if resumed else 0)) / wall, 1),
         "validation_score": selection["best_score"],
         "validation": selection,
         "n_envs": n_envs,
         "versions": {"stable_baselines3": stable_baselines3.__version__, "torch": torch.__version__},
+        "provenance": provenance.collect(fmu),
         "preset_values": {k: preset[k] for k in ("ppo", "policy", "normalize", "env", "validation")},
     }
     (out / "run.json").write_text(json.dumps(summary, indent=1) + "\n")
@@ -241,7 +381,8 @@ def load_run(folder: str | Path, which: str = "best"):
     folder = Path(folder)
     zip_path = folder / f"{which}_model.zip"
     if not zip_path.is_file():
-        raise FileNotFoundError(f"no {zip_path.name} in {folder}")
+        hint = " (no validation pass kept a model: export --which final)" if which == "best" else ""
+        raise FileNotFoundError(f"no {zip_path.name} in {folder}{hint}")
     model = PPO.load(str(zip_path), device="cpu")
     stats = folder / f"{which}_vecnormalize.pkl"
     vec_normalize = None

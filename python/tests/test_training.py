@@ -272,3 +272,60 @@ def test_several_trainings_run_as_separate_processes(tmp_path, fmu_path, monkeyp
     assert "--out names one run's folder" in capsys.readouterr().err
     assert main([*argv, "--seeds", "3-1"]) == 2
     assert "expected seeds such as" in capsys.readouterr().err
+
+
+def test_a_used_run_folder_is_refused_overwritten_or_resumed(tmp_path, fmu_path, capsys):
+    """No stale weights: a second run into a used folder is refused; --overwrite empties it; --resume continues
+    from the last checkpoint (model, optimizer, normalization, step count, validation state, random states)."""
+    config = tmp_path / "tiny.toml"
+    config.write_text(TINY)
+    out = tmp_path / "run"
+    base = ["--fmu", fmu_path, "train", "ct", "--preset", "tiny", "--config", str(config), "--out", str(out)]
+    assert main([*base, "--timesteps", "256", "--no-progress"]) == 0
+    first = json.loads((out / "run.json").read_text())
+    state = json.loads((out / "checkpoint" / "state.json").read_text())
+    assert state["num_timesteps"] == 256 and state["validation"]["passes"] == 1
+    capsys.readouterr()
+
+    assert main([*base, "--seed", "5", "--timesteps", "256", "--no-progress"]) == 2
+    assert "is not empty: pass --overwrite" in capsys.readouterr().err
+
+    assert main([*base, "--resume", "--timesteps", "512", "--no-progress"]) == 0
+    resumed = json.loads((out / "run.json").read_text())
+    assert resumed["timesteps"] == 512 and resumed["resumed_from"] == 256 and resumed["seed"] == first["seed"]
+    assert resumed["validation"]["passes"] == 2, "the pass at 256 is kept, one more at 512"
+    with open(out / "validation.csv") as f:
+        assert [int(r["timesteps"]) for r in csv.DictReader(f)] == [256, 512]
+    assert (out / "progress.before-256.csv").is_file() and (out / "monitor.before-256.csv").is_file()
+    assert json.loads((out / "checkpoint" / "state.json").read_text())["num_timesteps"] == 512
+    assert main([*base, "--resume", "--timesteps", "512", "--no-progress"]) == 2
+    assert "nothing to resume" in capsys.readouterr().err
+
+    assert main([*base, "--overwrite", "--seed", "5", "--timesteps", "256", "--no-progress"]) == 0
+    again = json.loads((out / "run.json").read_text())
+    assert again["seed"] == 5 and again["timesteps"] == 256 and again["resumed_from"] is None
+    assert not (out / "progress.before-256.csv").exists(), "nothing of the earlier run survives"
+    assert again["provenance"]["fmu"]["guid"] and len(again["provenance"]["fmu"]["sha256"]) == 64
+    assert again["provenance"]["versions"]["stable-baselines3"] and again["provenance"]["command"]
+
+    other = tmp_path / "notes"
+    other.mkdir()
+    (other / "thesis.tex").write_text("keep me")
+    assert main([*base[:-1], str(other), "--overwrite", "--timesteps", "256", "--no-progress"]) == 2
+    assert "holds no training run" in capsys.readouterr().err and (other / "thesis.tex").is_file()
+
+
+def test_unknown_preset_keys_are_refused_with_a_suggestion(tmp_path):
+    from auv_fmu_gym.config import load_preset
+
+    for text, expected in (
+        (TINY.replace('description = "smoke test"', 'description = "x"\nlr_schedul = "linear"'), "'lr_schedule'"),
+        (TINY.replace("n_epochs = 2", "n_epoch = 2"), "'n_epochs'"),
+        (TINY.replace("max_steps = 200", "max_step = 200"), "'max_steps'"),
+        (TINY.replace("freq = 256", "frequency = 256"), "'freq'"),
+    ):
+        path = tmp_path / "c.toml"
+        path.write_text(text)
+        with pytest.raises(ValueError, match="unknown key") as err:
+            load_preset("tiny", path)
+        assert expected in str(err.value), err.value

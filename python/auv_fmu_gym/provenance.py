@@ -1,0 +1,58 @@
+"""Where a run or a policy came from: the source commit, the FMU (hash and GUID), the command line and the versions
+of the libraries that shaped it. `train` writes it to run.json; `export` copies it into the policy file."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.metadata
+import platform
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+PACKAGES = ("gymnasium", "stable-baselines3", "torch", "numpy", "fmpy", "auv-fmu-gym")
+
+
+def _git(root: Path, *args: str) -> str | None:
+    try:
+        done = subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    return done.stdout.strip() if done.returncode == 0 else None
+
+
+def source(root: Path | None = None) -> dict[str, Any]:
+    """The git commit of the source tree and whether it had uncommitted changes (None outside a checkout)."""
+    root = root or Path(__file__).resolve().parents[2]
+    commit = _git(root, "rev-parse", "HEAD")
+    status = _git(root, "status", "--porcelain", "--untracked-files=no")
+    return {"commit": commit, "dirty": bool(status) if status is not None else None}
+
+
+def fmu(path: str | Path) -> dict[str, Any]:
+    from .fmu import load_model
+
+    digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    description = load_model(path).description
+    return {"file": str(path), "sha256": digest, "guid": description.guid}
+
+
+def versions() -> dict[str, str | None]:
+    found: dict[str, str | None] = {"python": platform.python_version()}
+    for name in PACKAGES:
+        try:
+            found[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            found[name] = None
+    return found
+
+
+def collect(fmu_path: str | Path, argv: list[str] | None = None) -> dict[str, Any]:
+    return {
+        "source": source(),
+        "fmu": fmu(fmu_path),
+        "command": list(sys.argv if argv is None else argv),
+        "versions": versions(),
+        "machine": {"platform": platform.platform(), "processor": platform.machine()},
+    }
