@@ -16,6 +16,7 @@ from auv_fmu_gym.export import NumpyPolicy
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
+RUNTIME_POLICY_SOURCE = ROOT / "policy-runtime" / "src" / "policy.rs"
 POLICIES = sorted((ROOT / "policies").glob("*_track.json"))
 
 
@@ -93,3 +94,17 @@ def test_runtime_cli_refuses_bad_input_with_one_line(fmu_path, tmp_path):
         assert r.returncode == 2, (argv, r.stderr)
         assert r.stderr.count("\n") == 1 and r.stderr.startswith("auv-policy-run:"), r.stderr
         assert expected in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("policy", sorted((ROOT / "policies").glob("*.json")), ids=lambda p: p.name)
+def test_committed_policies_fit_the_current_fmu_and_runtime(fmu_path, policy):
+    """`make demo` flies these files: one exported for another FMU, or in a format the runtime cannot read, must
+    fail here rather than there."""
+    import re
+
+    document = json.loads(policy.read_text())
+    if document.get("format") != "auv-fmu-policy":
+        pytest.skip(f"{policy.name} is not a policy file")
+    runtime_version = int(re.search(r"pub const VERSION: u32 = (\d+);", RUNTIME_POLICY_SOURCE.read_text())[1])
+    assert document["version"] <= runtime_version, "a policy format the runtime does not read"
+    assert document["fmu"]["guid"] == read_model_description(fmu_path).guid, "exported for another FMU"
