@@ -303,7 +303,9 @@ def train(
     env_kwargs = dict(preset["env"], fmu=fmu)
 
     venv = VecMonitor(
-        make_vec_env(agent, n_envs, seed, env_kwargs), filename=str(out / "monitor.csv"), info_keywords=("is_success",)
+        make_vec_env(agent, n_envs, seed, env_kwargs, impl=preset.get("ppo_impl")),
+        filename=str(out / "monitor.csv"),
+        info_keywords=("is_success",),
     )
     norm = preset["normalize"]
     if resumed and (out / CHECKPOINT / "vecnormalize.pkl").is_file():
@@ -364,6 +366,7 @@ def train(
         "validation_score": selection["best_score"],
         "validation": selection,
         "n_envs": n_envs,
+        "ppo_impl": type(model).__name__,
         "versions": {"stable_baselines3": stable_baselines3.__version__, "torch": torch.__version__},
         "provenance": provenance.collect(fmu),
         "preset_values": {k: preset[k] for k in ("ppo", "policy", "normalize", "env", "validation")},
