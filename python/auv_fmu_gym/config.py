@@ -6,7 +6,7 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-CONFIG_VERSION = 1
+CONFIG_VERSION = 2
 SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
 # The keys each part of a preset may hold; [ppo] and [env] are checked against the signatures they are passed to.
 TOP_KEYS = ("description", "n_envs", "lr_schedule", "ppo_impl", "checkpoint_freq", *SECTIONS)

@@ -12,7 +12,7 @@ from auv_fmu_gym.export import NumpyPolicy, export_policy
 from auv_fmu_gym.train import build_model, load_run, make_vec_env
 
 TINY = """
-version = 1
+version = 2
 [tiny]
 description = "smoke test"
 n_envs = 2
@@ -244,6 +244,10 @@ def test_presets_of_the_versioned_config():
     assert fast["n_envs"] == 10 and fast["env"]["current"] == "training"
     assert fast["validation"]["conditions"] == ["random-gauss-markov"]
     assert paper["validation"]["conditions"] == ["random-calm"], "the paper trained in calm water"
+    # Stable Baselines 2's PPO2, which the paper used, clipped the value function with the policy's clip range
+    # (cliprange_vf=None) and halved its squared error inside the loss.
+    assert paper["ppo"]["clip_range_vf"] == paper["ppo"]["clip_range"] == 0.2
+    assert paper["ppo"]["vf_coef"] == 0.25
     assert paper["n_envs"] == 10 and paper["env"]["current"] == "none" and paper["env"]["min_reward"] == -500
     assert {
         k: paper["ppo"][k] for k in ("n_steps", "n_epochs", "batch_size", "learning_rate", "gamma", "gae_lambda")
