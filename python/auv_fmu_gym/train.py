@@ -232,8 +232,15 @@ def make_vec_env(agent: str, n_envs: int, seed: int, env_kwargs: dict[str, Any],
     cls = ENVS[agent]
     vec_env = LeanVecEnv if resolve_impl(impl) == "lean" else DummyVecEnv
     venv = vec_env([lambda: cls(**env_kwargs) for _ in range(n_envs)])
-    venv.seed(seed)
+    # SB3's venv.seed(seed) gives env i the seed seed + i, so runs with seeds 0 and 1 would share 9 of their 10
+    # episode streams. Independent streams per run and env instead (the VecEnv's next reset consumes them).
+    venv._seeds = env_seeds(seed, n_envs)
     return venv
+
+
+def env_seeds(seed: int, n_envs: int) -> list[int]:
+    """One independent seed per env of a run, from numpy's SeedSequence of the run's seed."""
+    return [int(child.generate_state(1)[0]) for child in np.random.SeedSequence(seed).spawn(n_envs)]
 
 
 def build_model(agent: str, preset: dict[str, Any], venv, seed: int):

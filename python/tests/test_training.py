@@ -333,3 +333,18 @@ def test_unknown_preset_keys_are_refused_with_a_suggestion(tmp_path):
         with pytest.raises(ValueError, match="unknown key") as err:
             load_preset("tiny", path)
         assert expected in str(err.value), err.value
+
+
+def test_runs_with_neighbouring_seeds_share_no_training_episode(fmu_path):
+    """SB3's `seed + i` would give seeds 0 and 1 nine common streams of ten; SeedSequence gives none."""
+    from auv_fmu_gym.suite import train_range
+
+    first, last = train_range()
+    paths = {}
+    for seed in (0, 1):
+        venv = make_vec_env("CrossTrack", 10, seed, {"fmu": fmu_path, "n_waypoints": 3})
+        venv.reset()
+        paths[seed] = {env.episode_seeds["path_seed"] for env in venv.envs}
+        assert len(paths[seed]) == 10 and all(first <= p <= last for p in paths[seed])
+        venv.close()
+    assert not paths[0] & paths[1]
