@@ -1,13 +1,15 @@
-//! An exported agent (`auv-fmu-policy` JSON, version 1, written by `auv-fmu-gym export`) evaluated in f64:
-//! optional observation normalization, dense layers, then PPO's deterministic action (the Gaussian mean)
-//! clipped to the action bounds and scaled to the FMU's input units.
+//! An exported agent (`auv-fmu-policy` JSON, written by `auv-fmu-gym export`) evaluated in f64: optional
+//! observation normalization, dense layers, then PPO's deterministic action (the Gaussian mean) clipped to the
+//! action bounds, scaled and offset to the FMU's input units. Version 2 added `action.offset` (every action box is
+//! [-1, 1]; the thrust n = (a + 1) / 2 needs scale 0.5 and offset 0.5); version 1 files have no offset (zero).
 
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::Path;
 
 pub const FORMAT: &str = "auv-fmu-policy";
-pub const VERSION: u32 = 1;
+/// The newest version this runtime reads; it reads every version from 1.
+pub const VERSION: u32 = 2;
 
 /// The format and version alone, read first so that a file of another version is named as such.
 #[derive(Deserialize)]
@@ -59,6 +61,9 @@ struct Action {
     low: Vec<f64>,
     high: Vec<f64>,
     scale: Vec<f64>,
+    /// Version 2; absent in version 1 (zero).
+    #[serde(default)]
+    offset: Option<Vec<f64>>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -126,6 +131,7 @@ pub struct Policy {
     pub low: Vec<f64>,
     pub high: Vec<f64>,
     pub scale: Vec<f64>,
+    pub offset: Vec<f64>,
     /// The autopilot switches the agent was trained with.
     pub autopilots: BTreeMap<String, bool>,
     /// Scratch buffers, so that acting allocates nothing.
@@ -145,9 +151,9 @@ impl Policy {
         if header.format != FORMAT {
             return Err(format!("format {:?}, expected {FORMAT:?}", header.format));
         }
-        if header.version != VERSION {
+        if !(1..=VERSION).contains(&header.version) {
             return Err(format!(
-                "{FORMAT} version {}, this runtime reads version {VERSION}",
+                "{FORMAT} version {}, this runtime reads versions 1 to {VERSION}",
                 header.version
             ));
         }
@@ -219,6 +225,15 @@ impl Policy {
         if !a.low.iter().zip(&a.high).all(|(l, h)| l <= h) {
             return Err("an action's low bound exceeds its high bound".into());
         }
+        let offset = match (&a.offset, header.version) {
+            (None, 1) => vec![0.0; n_act],
+            (None, _) => return Err("version 2 needs action.offset".into()),
+            (Some(_), 1) => return Err("action.offset belongs to version 2, not 1".into()),
+            (Some(o), _) if o.len() != n_act || !o.iter().all(|x| x.is_finite()) => {
+                return Err("action.offset must have one finite entry per action variable".into())
+            }
+            (Some(o), _) => o.clone(),
+        };
         let widest = layers
             .iter()
             .map(|l| l.outputs)
@@ -235,6 +250,7 @@ impl Policy {
             low: doc.action.low,
             high: doc.action.high,
             scale: doc.action.scale,
+            offset,
             autopilots: doc.autopilots,
             scratch: (vec![0.0; widest], vec![0.0; widest]),
         })
@@ -268,10 +284,15 @@ impl Policy {
         }
     }
 
-    /// The FMU inputs for an action: `clip(action) * scale`.
+    /// The FMU inputs for an action: `clip(action) * scale + offset`.
     pub fn inputs(&self, action: &[f64], out: &mut [f64]) {
-        for ((o, a), s) in out.iter_mut().zip(action).zip(&self.scale) {
-            *o = a * s;
+        for (((o, a), s), c) in out
+            .iter_mut()
+            .zip(action)
+            .zip(&self.scale)
+            .zip(&self.offset)
+        {
+            *o = a * s + c;
         }
     }
 }
@@ -335,6 +356,25 @@ mod tests {
     }
 
     #[test]
+    fn version_2_adds_the_offset_to_the_scaled_action() {
+        // The end-to-end thrust: a in [-1, 1] to n = (a + 1) / 2.
+        let v2 = TINY
+            .replace("\"version\":1", "\"version\":2")
+            .replace("\"scale\":[0.5]", "\"scale\":[0.5],\"offset\":[0.5]");
+        let p = Policy::parse(&v2).unwrap();
+        let mut n = [0.0];
+        for (a, want) in [(-1.0, 0.0), (0.0, 0.5), (1.0, 1.0)] {
+            p.inputs(&[a], &mut n);
+            assert_eq!(n[0], want);
+        }
+        assert_eq!(
+            Policy::parse(TINY).unwrap().offset,
+            [0.0],
+            "version 1: no offset"
+        );
+    }
+
+    #[test]
     fn fast_tanh_matches_libm() {
         let mut worst: f64 = 0.0;
         for i in -200_000..=200_000 {
@@ -361,7 +401,20 @@ mod tests {
     #[test]
     fn malformed_files_are_refused_with_the_reason() {
         let cases = [
-            (TINY.replace("\"version\":1", "\"version\":2"), "version 2"),
+            (TINY.replace("\"version\":1", "\"version\":3"), "version 3"),
+            (
+                TINY.replace("\"version\":1", "\"version\":2"),
+                "version 2 needs action.offset",
+            ),
+            (
+                TINY.replace("\"scale\":[0.5]", "\"scale\":[0.5],\"offset\":[0.5]"),
+                "belongs to version 2",
+            ),
+            (
+                TINY.replace("\"version\":1", "\"version\":2")
+                    .replace("\"scale\":[0.5]", "\"scale\":[0.5],\"offset\":[]"),
+                "one finite entry",
+            ),
             (TINY.replace("auv-fmu-policy", "other"), "format \"other\""),
             (TINY.replace("[0.5,-1.0]", "[0.5]"), "row 2 has 1 weights"),
             (TINY.replace("\"tanh\"", "\"swish\""), "unknown activation"),
