@@ -119,8 +119,19 @@ def cmd_export(args) -> None:
     metadata["export_provenance"] = provenance.collect(find_fmu(args.fmu))
     metadata.update(model=args.which, exported=datetime.date.today().isoformat())
     document = export_policy(model, agent, load_model(args.fmu).description, vec_normalize, metadata)
-    save(document, args.out)
-    print(f"exported the {args.which} {agent} policy of {args.run} to {args.out}")
+    out = Path(args.out)
+    written = []
+    if args.format in ("json", "both"):
+        written.append(out.with_suffix(".json") if args.format == "both" else out)
+        save(document, written[-1])
+    if args.format in ("onnx", "both"):
+        try:
+            from .onnx_export import save_onnx, to_onnx
+        except ModuleNotFoundError as err:
+            raise RuntimeError(f"ONNX export needs {err.name}: pip install -e './python[dev]'") from None
+        written.append(out.with_suffix(".onnx") if args.format == "both" else out)
+        save_onnx(to_onnx(document), written[-1])
+    print(f"exported the {args.which} {agent} policy of {args.run} to {' and '.join(map(str, written))}")
 
 
 def cmd_eval(args) -> None:
@@ -241,9 +252,15 @@ def parser() -> argparse.ArgumentParser:
     mode.add_argument("--resume", action="store_true", help="continue from the run folder's last checkpoint")
     t.set_defaults(func=cmd_train)
 
-    x = sub.add_parser("export", help="export a trained policy to JSON for the Rust runtime")
+    x = sub.add_parser("export", help="export a trained policy to JSON for the Rust runtime, or to ONNX")
     x.add_argument("run", help="training folder")
-    x.add_argument("out", help="JSON file to write")
+    x.add_argument("out", help="file to write (--format both: OUT with the suffixes .json and .onnx)")
+    x.add_argument(
+        "--format",
+        choices=("json", "onnx", "both"),
+        default="json",
+        help="json: the runtime's auv-fmu-policy file (default); onnx: an ONNX model of the same document",
+    )
     x.add_argument("--which", choices=("best", "final"), default="best")
     x.add_argument("--agent", type=_agent, help="agent, if the folder has no run.json")
     x.set_defaults(func=cmd_export)

@@ -139,10 +139,15 @@ def export_policy(
     }
 
 
+def dumps(document: dict[str, Any]) -> str:
+    """The text `save` writes: compact JSON, the layers and the action on lines of their own."""
+    text = json.dumps(document, separators=(",", ":"))
+    return text.replace(',"layers":', ',\n"layers":').replace(',"action":', ',\n"action":') + "\n"
+
+
 def save(document: dict[str, Any], path: str | Path) -> None:
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(document, separators=(",", ":"))
-    Path(path).write_text(text.replace(',"layers":', ',\n"layers":').replace(',"action":', ',\n"action":') + "\n")
+    Path(path).write_text(dumps(document))
 
 
 _ACT = {
