@@ -116,7 +116,9 @@ def to_onnx(document: dict[str, Any], precision: str = "float64") -> onnx.ModelP
         node("Identity", [x], "action")
     else:
         node("Cast", [x], "action", to=TensorProto.DOUBLE)
-    offset = action.get("offset")  # a later format version's term; absent: zero (no node)
+    offset = action.get("offset")  # a later format version's term; absent or zero: no node
+    if offset is not None and not any(offset):
+        offset = None
     y = node("Mul", ["action", const("action_scale", action["scale"])], "fmu_inputs" if offset is None else "scaled")
     if offset is not None:
         node("Add", [y, const("action_offset", offset)], "fmu_inputs")

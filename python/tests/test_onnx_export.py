@@ -200,12 +200,18 @@ def test_offset_and_other_activations(ct_run, model):
     """`action.offset` (a coming format version's term) is added when present; relu, elu, leaky_relu as numpy."""
     sb3, vec_normalize = load_run(ct_run, "best")
     document = export_policy(sb3, "CrossTrack", model.description, vec_normalize)
-    assert not any(n.op_type == "Add" and n.output[0] == "fmu_inputs" for n in to_onnx(document).graph.node)
     obs = _observations(2000, 16, 3)
-    with_offset = copy.deepcopy(document)
-    with_offset["action"]["offset"] = [0.125]
-    fmu_inputs, _ = _run(to_onnx(with_offset), obs)
-    np.testing.assert_allclose(fmu_inputs, NumpyPolicy(document).inputs(obs) + 0.125, rtol=0, atol=1e-12)
+    expected = NumpyPolicy(document).inputs(obs)
+    for offset in (None, [0.0], [0.125]):
+        with_offset = copy.deepcopy(document)
+        with_offset["action"].pop("offset", None)
+        if offset is not None:
+            with_offset["action"]["offset"] = offset
+        onnx_model = to_onnx(with_offset)
+        added = any(n.op_type == "Add" and n.output[0] == "fmu_inputs" for n in onnx_model.graph.node)
+        assert added == (offset == [0.125]), "a node only for a nonzero offset"
+        fmu_inputs, _ = _run(onnx_model, obs)
+        np.testing.assert_allclose(fmu_inputs, expected + (offset or [0.0])[0], rtol=0, atol=1e-12)
     for activation in ("relu", "elu", "leaky_relu"):
         other = copy.deepcopy(document)
         other["layers"][0]["activation"] = other["layers"][1]["activation"] = activation
