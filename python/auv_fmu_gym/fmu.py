@@ -124,10 +124,19 @@ _CTYPES = {
 
 
 class FmuInstance:
-    """One co-simulation instance with fixed lists of Real inputs, Real outputs and Boolean outputs.
+    """One co-simulation instance with fixed lists of Real inputs, Real outputs and Boolean (and Integer) outputs.
 
     `inputs` and `outputs` are numpy views of the preallocated ctypes buffers: write `inputs`, call `step`,
-    read `outputs` (and `bool_outputs`).
+    read `outputs` (and `bool_outputs`, `int_outputs`).
+
+    The per-step calls (`step`, `read`) go through their own ctypes function objects on the already loaded
+    library (`ctypes.CDLL(..., handle=...)`: no second dlopen, FMPy's own function objects keep their argtypes),
+    without argtypes and with every argument prebuilt as a ctypes object (component, sizes, the step's time and
+    size), which costs less than half of FMPy's call with argtypes. The other calls (reset, set, get) use FMPy's.
+
+    Life cycle: `reset` before the first `step` (a step before it is refused here, without calling the FMU);
+    any call that the FMU refuses puts it in its error state, from which the next `reset` recovers with
+    fmi2Reset; after `close` (twice is fine) every call raises RuntimeError instead of reaching freed memory.
     """
 
     def __init__(
@@ -137,10 +146,13 @@ class FmuInstance:
         outputs: list[str],
         bool_outputs: list[str] = (),
         instance_name: str = "auv_fmu",
+        int_outputs: list[str] = (),
     ):
         self.model = model
+        self.instance_name = instance_name
         md = model.description
         self._log: list[str] = []
+        self._closed = True  # until instantiated: close() and __del__ must not touch a missing instance
         self._slave = FMU2Slave(
             guid=md.guid,
             unzipDirectory=model.unzipdir,
@@ -151,23 +163,49 @@ class FmuInstance:
         self._callbacks.logger = fmi2CallbackLoggerTYPE(self._logger)
         self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self._slave.instantiate(callbacks=self._callbacks)
+        try:
+            self._slave.instantiate(callbacks=self._callbacks)
+        except BaseException:
+            self._slave.freeLibrary()
+            raise
+        self._closed = False
         self._c = self._slave.component
-        f = self._slave._functions
-        self._fn = f
-        self._set_real, self._get_real, self._get_bool = f["fmi2SetReal"], f["fmi2GetReal"], f["fmi2GetBoolean"]
-        self._do_step = f["fmi2DoStep"]
+        self._fn = self._slave._functions
 
-        self.input_names, self.output_names, self.bool_output_names = list(inputs), list(outputs), list(bool_outputs)
+        self.input_names, self.output_names = list(inputs), list(outputs)
+        self.bool_output_names, self.int_output_names = list(bool_outputs), list(int_outputs)
         self._in_vr, self._in_val, self.inputs = _buffers(model, self.input_names, ctypes.c_double, np.float64)
         self._out_vr, self._out_val, self.outputs = _buffers(model, self.output_names, ctypes.c_double, np.float64)
         self._bool_vr, self._bool_val, self.bool_outputs = _buffers(
             model, self.bool_output_names, ctypes.c_int, np.int32
         )
-        self._n_in, self._n_out, self._n_bool = len(self.input_names), len(self.output_names), len(self._bool_vr)
+        self._int_vr, self._int_val, self.int_outputs = _buffers(model, self.int_output_names, ctypes.c_int, np.int32)
+
+        # The step path: fresh function objects on the same library handle, argtypes None, every argument a
+        # prebuilt ctypes object; each transfer as (function, arguments, name) so that a step looks up little.
+        dll = self._slave.dll
+        lib = ctypes.CDLL(dll._name, handle=dll._handle)
+        self._cc = c = ctypes.c_void_p(self._c)
+        self._do_step = _lean(lib, "fmi2DoStep")
+        self._t_c, self._h_c = ctypes.c_double(0.0), ctypes.c_double(0.0)
+        self._h = 0.0  # the step size held in _h_c
+        transfers = (
+            ("fmi2SetReal", "inputs", self._in_vr, self._in_val),
+            ("fmi2GetReal", "outputs", self._out_vr, self._out_val),
+            ("fmi2GetBoolean", "outputs", self._bool_vr, self._bool_val),
+            ("fmi2GetInteger", "outputs", self._int_vr, self._int_val),
+        )
+        calls = [
+            (_lean(lib, name), (c, vr, ctypes.c_size_t(len(val)), val), f"{name}({what})")
+            for name, what, vr, val in transfers
+            if len(val)
+        ]
+        self._writes = tuple(call for call in calls if call[2].startswith("fmi2Set"))
+        self._reads = tuple(call for call in calls if call[2].startswith("fmi2Get"))
         self.time = 0.0
-        self._fresh = True
-        self._closed = False
+        self._fresh = True  # no call made since fmi2Instantiate: the first reset needs no fmi2Reset
+        self._ready = False  # initialized and not refused since: step may call the FMU
+        self._refused: str | None = None  # the first refused call since the last reset (the FMU needs fmi2Reset)
 
     def _logger(self, env, instance_name, status, category, message):
         text = (message or b"").decode("utf-8", "replace").replace("%%", "%")
@@ -177,14 +215,33 @@ class FmuInstance:
     def _check(self, status: int, call: str) -> None:
         if status > 1:
             last = "; ".join(self._log[-3:]) or "no log message"
-            raise FmuError(f"{call} returned fmi2{STATUS[status] if status < len(STATUS) else status}: {last}")
+            message = f"{call} returned fmi2{STATUS[status] if status < len(STATUS) else status}: {last}"
+            self._fresh = self._ready = False
+            if self._refused is None:
+                self._refused = message
+            raise FmuError(message)
+
+    def _usable(self, what: str) -> None:
+        if self._closed:
+            raise RuntimeError(f"FMU instance {self.instance_name!r} is closed: cannot {what}")
+
+    def _not_ready(self) -> RuntimeError:
+        """Why `step` may not call the FMU now."""
+        self._usable("step")
+        if self._refused is not None:
+            return FmuError(f"cannot step: the FMU refused an earlier call ({self._refused}); call reset() first")
+        return RuntimeError("cannot step before reset(): the FMU instance is not initialized")
 
     def reset(self, parameters: dict[str, float | int | bool | str] | None = None, start_time: float = 0.0) -> None:
-        """Start a new episode: fmi2Reset (not on a fresh instance), then initialize with `parameters`."""
+        """Start a new episode: fmi2Reset (unless nothing was called since instantiation), then initialize with
+        `parameters`. Recovers from the FMU's error state."""
+        self._usable("reset")
         f, c = self._fn, self._c
+        self._ready = False
         if not self._fresh:
             self._check(f["fmi2Reset"](c), "fmi2Reset")
         self._fresh = False
+        self._refused = None
         self._log.clear()
         self._check(f["fmi2SetupExperiment"](c, 0, 0.0, start_time, 0, 0.0), "fmi2SetupExperiment")
         self._check(f["fmi2EnterInitializationMode"](c), "fmi2EnterInitializationMode")
@@ -193,9 +250,11 @@ class FmuInstance:
         self._check(f["fmi2ExitInitializationMode"](c), "fmi2ExitInitializationMode")
         self.time = start_time
         self.read()
+        self._ready = True
 
     def set(self, values: dict[str, float | int | bool | str]) -> None:
         """Set variables by name (enumerations by item name or integer), grouped into one call per type."""
+        self._usable("set variables")
         groups: dict[str, tuple[list[int], list]] = {}
         for name, value in values.items():
             var = self.model.variable(name)
@@ -213,6 +272,7 @@ class FmuInstance:
             vrs, vals = groups.setdefault(kind, ([], []))
             vrs.append(var.valueReference)
             vals.append(value)
+        self._fresh = False
         for kind, (vrs, vals) in groups.items():
             n = len(vrs)
             status = self._fn[_SETTERS[kind]](self._c, (ctypes.c_uint * n)(*vrs), n, (_CTYPES[kind] * n)(*vals))
@@ -222,6 +282,7 @@ class FmuInstance:
 
     def get(self, names: list[str]) -> list:
         """Get variables by name (any type); slow path, for parameters and occasional reads."""
+        self._usable("get variables")
         result = []
         for name in names:
             var = self.model.variable(name)
@@ -234,34 +295,41 @@ class FmuInstance:
         return result
 
     def read(self) -> None:
-        """Refresh `outputs` and `bool_outputs`."""
-        if self._n_out:
-            self._check(self._get_real(self._c, self._out_vr, self._n_out, self._out_val), "fmi2GetReal")
-        if self._n_bool:
-            self._check(self._get_bool(self._c, self._bool_vr, self._n_bool, self._bool_val), "fmi2GetBoolean")
+        """Refresh `outputs`, `bool_outputs` and `int_outputs`."""
+        self._usable("read outputs")
+        for fn, args, call in self._reads:
+            self._check(fn(*args), call)
 
     def step(self, h: float) -> None:
-        """Write `inputs`, advance by h, refresh the outputs."""
-        c = self._c
-        if self._n_in:
-            status = self._set_real(c, self._in_vr, self._n_in, self._in_val)
+        """Write `inputs`, advance by h from `time`, refresh the outputs."""
+        if not self._ready:
+            raise self._not_ready()
+        for fn, args, call in self._writes:
+            status = fn(*args)
             if status > 1:
-                self._check(status, "fmi2SetReal(inputs)")
-        status = self._do_step(c, self.time, h, 1)
+                self._check(status, call)
+        if h != self._h:
+            self._h_c.value = self._h = h
+        t = self._t_c
+        t.value = self.time
+        status = self._do_step(self._cc, t, self._h_c, 1)
         if status > 1:
             self._check(status, f"fmi2DoStep(t={self.time}, h={h})")
         self.time += h
-        status = self._get_real(c, self._out_vr, self._n_out, self._out_val)
-        if status > 1:
-            self._check(status, "fmi2GetReal(outputs)")
-        if self._n_bool:
-            status = self._get_bool(c, self._bool_vr, self._n_bool, self._bool_val)
+        for fn, args, call in self._reads:
+            status = fn(*args)
             if status > 1:
-                self._check(status, "fmi2GetBoolean(outputs)")
+                self._check(status, call)
+
+    @property
+    def closed(self) -> bool:
+        return self._closed
 
     def close(self) -> None:
+        """Free the instance and unload the library; later calls raise RuntimeError, a second close does nothing."""
         if not self._closed:
             self._closed = True
+            self._ready = False
             self._fn["fmi2FreeInstance"](self._c)
             self._slave.freeLibrary()
 
@@ -270,6 +338,14 @@ class FmuInstance:
             self.close()
         except Exception:  # interpreter shutdown: ctypes or the library may be gone already
             pass
+
+
+def _lean(lib: ctypes.CDLL, name: str):
+    """`name` of `lib` as a function object without argtypes, returning the fmi2Status as an int."""
+    fn = getattr(lib, name)
+    fn.argtypes = None
+    fn.restype = ctypes.c_int
+    return fn
 
 
 def _buffers(model: FmuModel, names: list[str], ctype, dtype):

@@ -1,6 +1,7 @@
 """The FMPy driver: names from the model description, reset without a new instance, errors with context, and the
 FMU's Euler step against the golden trajectory of the authors' model."""
 
+import ctypes
 import json
 import math
 from pathlib import Path
@@ -103,3 +104,59 @@ def test_observations_follow_model_md_section_8(fmu_path):
         np.testing.assert_allclose(tr[f"obs_vt[{i}]"][1:], tr[f"obs_ct[{i}]"][1:], atol=0)
     np.testing.assert_allclose(tr["obs_ct[16]"], tr["elevator"] / (math.pi / 6), atol=1e-12)
     np.testing.assert_allclose(tr["obs_vt[16]"], tr["rudder"] / (math.pi / 6), atol=1e-12)
+
+
+def test_lean_step_path_is_bitwise_fmpys_path(model):
+    """FmuInstance.step (own function objects without argtypes, prebuilt ctypes arguments) against the same calls
+    through FMPy's function objects (argtypes set, Python arguments), as the driver made them before: identical
+    trajectories bit for bit, with random inputs, varying step sizes and the autopilots on and off."""
+    outputs = model.names("obs_e2e") + model.names("obs_ct") + ["x", "y", "z", "e", "h", "s", "rudder", "elevator"]
+    inputs = ["n", "delta_r", "delta_s"]
+    rng = np.random.default_rng(11)
+    for parameters in (
+        {"autopilot.surge": False, "autopilot.rudder": False, "autopilot.elevator": False, "current.model": "constant"},
+        {"waypoints": "", "path_seed": 77, "current.model": "gauss_markov", "current.randomize": True},
+    ):
+        lean = FmuInstance(model, inputs, outputs, ["path_complete"], int_outputs=["segment"])
+        other = FmuInstance(model, inputs, outputs, ["path_complete"], int_outputs=["segment"])
+        lean.reset(parameters)
+        other.reset(parameters)
+        f, c = other._slave._functions, other._c  # FMPy's own objects: their argtypes are untouched
+        assert f["fmi2DoStep"].argtypes is not None and f["fmi2GetReal"].argtypes is not None
+        n_in, n_out = len(inputs), len(outputs)
+        values, flags, ints = (ctypes.c_double * n_in)(), (ctypes.c_int * 1)(), (ctypes.c_int * 1)()
+        reals = (ctypes.c_double * n_out)()
+        vr_in = (ctypes.c_uint * n_in)(*(model.vr(v) for v in inputs))
+        vr_out = (ctypes.c_uint * n_out)(*(model.vr(v) for v in outputs))
+        vr_done, vr_segment = (ctypes.c_uint * 1)(model.vr("path_complete")), (ctypes.c_uint * 1)(model.vr("segment"))
+        t = 0.0
+        for k in range(3000):
+            u = (rng.uniform(0, 1), rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6))
+            h = 0.1 if k % 5 else 0.05
+            lean.inputs[:] = u
+            lean.step(h)
+            values[:] = u
+            assert f["fmi2SetReal"](c, vr_in, n_in, values) == 0
+            assert f["fmi2DoStep"](c, t, h, 1) == 0
+            t += h
+            assert f["fmi2GetReal"](c, vr_out, n_out, reals) == 0
+            assert f["fmi2GetBoolean"](c, vr_done, 1, flags) == 0
+            assert f["fmi2GetInteger"](c, vr_segment, 1, ints) == 0
+            assert lean.outputs.tobytes() == bytes(reals), k
+            assert (lean.bool_outputs[0], lean.int_outputs[0]) == (flags[0], ints[0])
+        assert lean.time == t
+        lean.close()
+        other.close()
+
+
+def test_failed_steps_report_the_fmu_log(model):
+    inst = FmuInstance(model, ["n"], ["x"], ["path_complete"])
+    inst.reset({"autopilot.surge": False})
+    inst.inputs[0] = math.inf  # the FMU refuses non-finite inputs
+    with pytest.raises(FmuError, match=r"fmi2SetReal\(inputs\) returned fmi2Error: .*n = inf refused"):
+        inst.step(0.1)
+    inst.reset({"autopilot.surge": False})
+    inst.inputs[0] = 0.5
+    with pytest.raises(FmuError, match=r"fmi2DoStep\(t=0.0, h=-0.1\) returned fmi2Error"):
+        inst.step(-0.1)
+    inst.close()
