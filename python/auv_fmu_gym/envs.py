@@ -7,6 +7,26 @@ fixed parameters through `fmi2Reset` and a new initialization; `step` writes the
 
 The path and current seeds are drawn uniformly from the `train` split of configs/scenarios.toml only
 (`seed_suite`, default `standard`), which is disjoint from the seeds of the validation and test scenarios.
+
+One step is four FMI calls through the lean ctypes path of `FmuInstance` plus one for the Integer `segment`:
+fmi2SetReal (the action), fmi2DoStep, one fmi2GetReal of the observation with `e` and `h` (and the position
+when rendering), fmi2GetBoolean (`path_complete`), fmi2GetInteger (`segment`). The reward is computed from the
+output buffer's floats, the returned observation is a new float32 array.
+
+Conventions:
+- `info` holds `e`, `h` (m) and `segment` at every step and at reset; `is_success` (the path completed) when
+  the episode ends; at reset also `parameters` (the dict handed to the FMU) and `seeds` (path and current seeds).
+- Episode ends: `terminated` at the end of the path or when the episode's reward falls below `min_reward`;
+  `truncated` by the environment itself after `max_steps` steps (default `MAX_EPISODE_STEPS`). The registry
+  declares the same `max_episode_steps`, so the `TimeLimit` that `gym.make` adds truncates at the same step;
+  an environment built directly (as `train` builds them) truncates by `max_steps` alone. A `max_steps` given to
+  `gym.make` changes the environment's cap, not the TimeLimit's: the lower of the two ends the episode.
+- An action of the wrong shape, or with a NaN or infinite entry, is refused with ValueError (nothing reaches the
+  FMU); finite actions outside the action space are clipped to it, as the FMU clips its inputs.
+- `step` before the first `reset` raises `gymnasium.error.ResetNeeded`; every call after `close` raises
+  RuntimeError (`close` twice is fine); a reset after an FMU refusal recovers the instance with fmi2Reset.
+- `render_mode="rgb_array"`: `render()` returns an HxWx3 uint8 frame (matplotlib's Agg canvas, no display) of
+  the path and the vehicle's trajectory so far in 3D (north, east, depth).
 """
 
 from __future__ import annotations
@@ -17,8 +37,9 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
+from gymnasium.error import ResetNeeded
 
-from . import rewards
+from . import MAX_EPISODE_STEPS, rewards
 from .fmu import FmuInstance, load_model
 from .suite import train_range
 
@@ -27,6 +48,8 @@ PATHS = ("random", "test")
 CURRENTS = ("none", "training", "test")
 STARTS = ("random", "waypoint")
 SEED_PARAMETERS = ("path_seed", "current.seed")
+_FLOAT32 = np.dtype(np.float32)  # astype with a dtype object costs less than with the type
+RENDER_SIZE = (640, 480)  # pixels (width, height) of an rgb_array frame
 
 
 def parse_waypoints(text: str) -> list[tuple[float, float, float]]:
@@ -44,7 +67,7 @@ def parse_waypoints(text: str) -> list[tuple[float, float, float]]:
 class AuvFmuEnv(gym.Env):
     """Common machinery; subclasses fix the observation, the actuators the agent drives and the reward."""
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
     obs_prefix: ClassVar[str] = ""
     action_inputs: ClassVar[tuple[str, ...]] = ()
     autopilots: ClassVar[dict[str, bool]] = {}
@@ -57,7 +80,7 @@ class AuvFmuEnv(gym.Env):
         start: str = "random",
         start_radius: float = 5.0,
         n_waypoints: int = 12,
-        max_steps: int = 10_000,
+        max_steps: int = MAX_EPISODE_STEPS,
         min_reward: float = -500.0,
         dt: float = 0.1,
         integrator: str | None = None,
@@ -66,26 +89,47 @@ class AuvFmuEnv(gym.Env):
         extra_outputs: tuple[str, ...] = (),
         seed_suite: str = "standard",
         suites_file: str | None = None,
+        render_mode: str | None = None,
     ):
+        self.fmu = None  # so that close() works on an environment whose construction failed
+        self._closed = False
+        self._needs_reset = True  # until a reset succeeds
         if current not in CURRENTS:
             raise ValueError(f"current must be one of {', '.join(CURRENTS)}, not {current!r}")
         if start not in STARTS:
             raise ValueError(f"start must be one of {', '.join(STARTS)}, not {start!r}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            modes = ", ".join(self.metadata["render_modes"])
+            raise ValueError(f"render_mode must be None or one of {modes}, not {render_mode!r}")
         if path not in PATHS:
             parse_waypoints(path)
+        self.render_mode = render_mode
         self.model = load_model(fmu)
         self.path_mode, self.current, self.start = path, current, start
         self.start_radius, self.n_waypoints = float(start_radius), int(n_waypoints)
         self.max_steps, self.min_reward, self.dt = int(max_steps), float(min_reward), float(dt)
+        if self.dt != 0.1:
+            self.metadata = {**self.metadata, "render_fps": 1.0 / self.dt}
         # Training seeds: the suite's train split only, so that no evaluation scenario is ever trained on.
         self.seed_range = train_range(seed_suite, suites_file)
 
         self.obs_names = self.model.names(self.obs_prefix)
         self.n_obs = len(self.obs_names)
+        outputs = self.obs_names + list(extra_outputs)
+        wanted = ["e", "h"] + (["x", "y", "z"] if render_mode is not None else [])
+        outputs += [name for name in wanted if name not in outputs]
         self.fmu = FmuInstance(
-            self.model, list(self.action_inputs), self.obs_names + list(extra_outputs), ["path_complete"]
+            self.model, list(self.action_inputs), outputs, ["path_complete"], int_outputs=["segment"]
         )
         self.observation_space = spaces.Box(-1.0, 1.0, (self.n_obs,), np.float32)
+        # What step reads: the ctypes buffers behind the FMU instance's numpy views.
+        self._u, self._values, self._fmu_step = self.fmu._in_val, self.fmu._out_val, self.fmu.step
+        self._done, self._segment = self.fmu._bool_val, self.fmu._int_val
+        self._obs = self.fmu.outputs[: self.n_obs]
+        self._ie, self._ih = outputs.index("e"), outputs.index("h")
+        self._ixyz = tuple(outputs.index(n) for n in "xyz") if render_mode is not None else ()
+        # What step reads, in one tuple (one look-up instead of six).
+        self._step_refs = (self._values, self._ie, self._ih, self._segment, self._done, self._obs)
 
         fixed: dict[str, Any] = dict(self.autopilots)
         fixed["current.model"] = {"none": "input_only", "training": "gauss_markov", "test": "constant"}[current]
@@ -107,6 +151,9 @@ class AuvFmuEnv(gym.Env):
         self.steps = 0
         self.episode_reward = 0.0
         self.episode_seeds: dict[str, int] = {}
+        self._track: list[tuple[float, float, float]] = []  # positions so far, when rendering
+        self._waypoints: list[tuple[float, float, float]] = []
+        self._figure = None
 
     def _find_first_waypoint(self) -> np.ndarray:
         """The first waypoint of the path in use: the origin for random paths, else read from the FMU's `path`."""
@@ -115,7 +162,12 @@ class AuvFmuEnv(gym.Env):
         self.fmu.reset(self._fixed)
         return np.array(parse_waypoints(self.fmu.get(["path"])[0])[0])
 
+    def _check_open(self, what: str) -> None:
+        if self._closed:
+            raise RuntimeError(f"{type(self).__name__} is closed: cannot call {what}")
+
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        self._check_open("reset()")
         super().reset(seed=seed)
         rng = self.np_random
         params = dict(self._fixed)
@@ -134,45 +186,137 @@ class AuvFmuEnv(gym.Env):
         params["start.x"], params["start.y"], params["start.z"] = (float(p0[0]), float(p0[1]), float(p0[2]))
         if options:
             params.update(options.get("parameters", {}))
+        self._needs_reset = True
         self.fmu.reset(params)
+        self._needs_reset = False
         self.episode_seeds = {k: params[k] for k in SEED_PARAMETERS if k in params}
         self.steps = 0
         self.episode_reward = 0.0
-        return self.fmu.outputs[: self.n_obs].astype(np.float32), {}
+        v = self._values
+        info = {
+            "e": v[self._ie],
+            "h": v[self._ih],
+            "segment": self._segment[0],
+            "parameters": params,
+            "seeds": dict(self.episode_seeds),
+        }
+        if self.render_mode is not None:
+            self._waypoints = parse_waypoints(self.fmu.get(["path"])[0])
+            self._track = [tuple(v[i] for i in self._ixyz)]
+        return self._obs.astype(_FLOAT32), info
 
     def _apply(self, action) -> float:
-        """Write the clamped action to the FMU's inputs; returns what the reward needs of it."""
+        """Check the action, write it clipped to the FMU's inputs; returns what the reward needs of it."""
         raise NotImplementedError
 
-    def _reward(self, obs: list[float], applied: float) -> float:
+    @staticmethod
+    def _reward(values, applied: float) -> float:
+        """The reward from the output buffer (the observation first, indexable as floats) and what `_apply`
+        returned (a plain function: subclasses bind the one of `rewards`)."""
         raise NotImplementedError
+
+    def _refuse_step(self):
+        self._check_open("step()")
+        raise ResetNeeded("Cannot call env.step() before calling env.reset()")
 
     def step(self, action):
+        if self._needs_reset:
+            self._refuse_step()
         applied = self._apply(action)
-        fmu = self.fmu
-        fmu.step(self.dt)
-        out = fmu.outputs
-        obs = out[: self.n_obs]
-        reward = self._reward(obs.tolist(), applied)
-        self.steps += 1
-        self.episode_reward += reward
-        complete = bool(fmu.bool_outputs[0])
-        terminated = complete or self.episode_reward < self.min_reward
-        truncated = not terminated and self.steps >= self.max_steps
-        info = {"is_success": complete} if terminated or truncated else {}
-        return obs.astype(np.float32), reward, terminated, truncated, info
+        self._fmu_step(self.dt)
+        v, ie, ih, segment, done, obs = self._step_refs
+        reward = self._reward(v, applied)
+        self.steps = steps = self.steps + 1
+        self.episode_reward = total = self.episode_reward + reward
+        info = {"e": v[ie], "h": v[ih], "segment": segment[0]}
+        if done[0]:  # path_complete
+            terminated = info["is_success"] = True
+            truncated = False
+        elif total < self.min_reward:
+            terminated, truncated = True, False
+            info["is_success"] = False
+        elif steps >= self.max_steps:
+            terminated, truncated = False, True
+            info["is_success"] = False
+        else:
+            terminated = truncated = False
+        if self._ixyz:
+            self._track.append(tuple(v[i] for i in self._ixyz))
+        return obs.astype(_FLOAT32), reward, terminated, truncated, info
+
+    def _action(self, action, shape: tuple[int, ...]) -> list[float]:
+        """The slow path of `_apply`: any array-like of the action space's shape, as floats."""
+        try:
+            array = np.asarray(action, dtype=np.float64)
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"{type(self).__name__}: action {action!r} is not an array of numbers: {err}") from None
+        if array.shape != shape:
+            raise ValueError(
+                f"{type(self).__name__}: action of shape {array.shape} refused: the action space is {shape}"
+            )
+        return array.tolist()
+
+    def _refuse_action(self, action):
+        raise ValueError(
+            f"{type(self).__name__}: action {np.asarray(action).tolist()} refused: every entry must be a finite "
+            "number (NaN and infinities are not clipped and never reach the FMU)"
+        )
 
     @property
     def path(self) -> str:
         """The waypoints in use, as the FMU reports them (its `path` parameter)."""
+        self._check_open("path")
         return self.fmu.get(["path"])[0]
 
+    def render(self):
+        """An rgb_array frame (HxWx3 uint8) of the path and the trajectory so far; None without a render mode."""
+        self._check_open("render()")
+        if self.render_mode is None:
+            gym.logger.warn(f"{type(self).__name__}.render() called without a render_mode; returning None")
+            return None
+        if not self._track:
+            raise ResetNeeded("Cannot call env.render() before calling env.reset()")
+        return self._frame()
+
+    def _frame(self) -> np.ndarray:
+        if self._figure is None:
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+            from matplotlib.figure import Figure
+
+            dpi = 80
+            figure = Figure(figsize=(RENDER_SIZE[0] / dpi, RENDER_SIZE[1] / dpi), dpi=dpi)
+            FigureCanvasAgg(figure)
+            figure.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.95)
+            self._figure = figure
+            self._axes = figure.add_subplot(projection="3d")
+        ax = self._axes
+        ax.cla()
+        wp = np.array(self._waypoints).reshape(-1, 3)
+        track = np.array(self._track)
+        ax.plot(wp[:, 0], wp[:, 1], wp[:, 2], "--o", color="tab:gray", markersize=3, linewidth=1, label="path")
+        ax.plot(track[:, 0], track[:, 1], track[:, 2], color="tab:blue", linewidth=1.5, label="vehicle")
+        ax.scatter(*track[-1], color="tab:red", s=20)
+        points = np.vstack([wp, track])
+        low, high = points.min(axis=0), points.max(axis=0)
+        centre, half = (low + high) / 2, max(float((high - low).max()) / 2, 1.0)
+        ax.set_xlim(centre[0] - half, centre[0] + half)
+        ax.set_ylim(centre[1] - half, centre[1] + half)
+        ax.set_zlim(centre[2] + half, centre[2] - half)  # depth grows downwards
+        ax.set_xlabel("north (m)")
+        ax.set_ylabel("east (m)")
+        ax.set_zlabel("depth (m)")
+        ax.set_title(f"{type(self).__name__}: step {self.steps}, t = {self.fmu.time:.1f} s", fontsize=9)
+        ax.legend(loc="upper left", fontsize=8)
+        self._figure.canvas.draw()
+        return np.asarray(self._figure.canvas.buffer_rgba())[:, :, :3].copy()
+
     def close(self):
-        self.fmu.close()
-
-
-def _clamp(value: float, low: float, high: float) -> float:
-    return low if value < low else high if value > high else value
+        """Free the FMU instance; later calls raise RuntimeError (a second close does nothing)."""
+        self._closed = True
+        self._needs_reset = True
+        if self.fmu is not None:
+            self.fmu.close()
+        self._figure = None
 
 
 class PathFollowingEnv(AuvFmuEnv):
@@ -191,18 +335,52 @@ class PathFollowingEnv(AuvFmuEnv):
         self.action_space = spaces.Box(np.array([0.0, -1.0, -1.0], np.float32), np.ones(3, np.float32))
 
     def _apply(self, action) -> float:
-        n, rudder, elevator = np.asarray(action, dtype=np.float64).tolist()
-        u = self.fmu.inputs
-        u[0] = _clamp(n, 0.0, 1.0)
-        u[1] = _clamp(rudder, -1.0, 1.0) * FIN_MAX
-        u[2] = _clamp(elevator, -1.0, 1.0) * FIN_MAX
+        try:  # the fast path: a float array of shape (3,) (anything else goes through _action's checks)
+            n, rudder, elevator = action.tolist()
+        except (AttributeError, TypeError, ValueError):
+            n = None
+        if type(n) is not float or type(rudder) is not float or type(elevator) is not float:
+            n, rudder, elevator = self._action(action, (3,))
+        if not (0.0 <= n <= 1.0 and -1.0 <= rudder <= 1.0 and -1.0 <= elevator <= 1.0):
+            if not (math.isfinite(n) and math.isfinite(rudder) and math.isfinite(elevator)):
+                self._refuse_action(action)
+            n = 0.0 if n < 0.0 else 1.0 if n > 1.0 else n
+            rudder = -1.0 if rudder < -1.0 else 1.0 if rudder > 1.0 else rudder
+            elevator = -1.0 if elevator < -1.0 else 1.0 if elevator > 1.0 else elevator
+        u = self._u
+        u[0] = n
+        u[1] = rudder * FIN_MAX
+        u[2] = elevator * FIN_MAX
         return 0.0
 
-    def _reward(self, obs, applied):
-        return rewards.end_to_end(obs)
+    @staticmethod
+    def _reward(values, applied):
+        return rewards.end_to_end(values)
 
 
-class CrossTrackEnv(AuvFmuEnv):
+class _OneFinEnv(AuvFmuEnv):
+    """An agent that drives one fin (normalized command in [-1, 1], x 30 deg); the FMU's autopilots the rest."""
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
+
+    def _apply(self, action) -> float:
+        try:  # the fast path: a float array of shape (1,) (anything else goes through _action's checks)
+            (c,) = action.tolist()
+        except (AttributeError, TypeError, ValueError):
+            c = None
+        if type(c) is not float:
+            c = self._action(action, (1,))[0]
+        if not -1.0 <= c <= 1.0:
+            if not math.isfinite(c):
+                self._refuse_action(action)
+            c = -1.0 if c < -1.0 else 1.0
+        self._u[0] = c * FIN_MAX
+        return c
+
+
+class CrossTrackEnv(_OneFinEnv):
     """PID-assisted cross-track agent: rudder; elevator by the FMU's PID, thrust by its PI; Gaussian reward."""
 
     obs_prefix = "obs_ct"
@@ -213,20 +391,10 @@ class CrossTrackEnv(AuvFmuEnv):
         "autopilot.elevator": True,
     }
 
-    def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
-
-    def _apply(self, action) -> float:
-        c = _clamp(np.asarray(action, dtype=np.float64).item(0), -1.0, 1.0)
-        self.fmu.inputs[0] = c * FIN_MAX
-        return c
-
-    def _reward(self, obs, applied):
-        return rewards.cross_track(obs, applied)
+    _reward = staticmethod(rewards.cross_track)
 
 
-class VerticalTrackEnv(AuvFmuEnv):
+class VerticalTrackEnv(_OneFinEnv):
     """PID-assisted vertical-track agent: elevator; rudder by the FMU's PID, thrust by its PI; quadratic reward."""
 
     obs_prefix = "obs_vt"
@@ -237,17 +405,7 @@ class VerticalTrackEnv(AuvFmuEnv):
         "autopilot.elevator": False,
     }
 
-    def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
-
-    def _apply(self, action) -> float:
-        c = _clamp(np.asarray(action, dtype=np.float64).item(0), -1.0, 1.0)
-        self.fmu.inputs[0] = c * FIN_MAX
-        return c
-
-    def _reward(self, obs, applied):
-        return rewards.vertical_track(obs, applied)
+    _reward = staticmethod(rewards.vertical_track)
 
 
 ENVS = {

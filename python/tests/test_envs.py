@@ -3,6 +3,7 @@
 import itertools
 import math
 import tomllib
+import warnings
 
 import gymnasium as gym
 import numpy as np
@@ -16,9 +17,14 @@ from auv_fmu_gym.envs import ENVS, CrossTrackEnv, PathFollowingEnv, VerticalTrac
 
 
 @pytest.mark.parametrize("agent", list(ENVS))
-def test_check_env(fmu_path, agent):
-    env = gym.make(auv_fmu_gym.ENV_IDS[agent], fmu=fmu_path, n_waypoints=4, max_steps=500)
-    check_env(env.unwrapped, skip_render_check=True)
+@pytest.mark.parametrize("render_mode", [None, "rgb_array"])
+def test_check_env(fmu_path, agent, render_mode):
+    """Gymnasium's checker, render and close checks included (it builds further environments from the spec),
+    with every warning it gives turned into a failure."""
+    env = gym.make(auv_fmu_gym.ENV_IDS[agent], fmu=fmu_path, n_waypoints=4, max_steps=500, render_mode=render_mode)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped)
     env.close()
 
 
@@ -215,4 +221,124 @@ def test_a_narrow_train_range_is_drawn_whole_and_nothing_else(fmu_path, tmp_path
         env.reset(seed=k)
         drawn |= set(env.episode_seeds.values())
     assert drawn == {7, 8, 9}
+    env.close()
+
+
+@pytest.mark.parametrize("cls", [PathFollowingEnv, CrossTrackEnv])
+def test_render_rgb_array_draws_the_path_and_the_trajectory(fmu_path, cls):
+    assert cls.metadata["render_modes"] == ["rgb_array"]
+    assert cls.metadata["render_fps"] == 10  # 1 / dt
+    env = cls(fmu=fmu_path, n_waypoints=4, render_mode="rgb_array")
+    with pytest.raises(gym.error.ResetNeeded):
+        env.render()
+    env.reset(seed=0)
+    first = env.render()
+    assert first.shape == (480, 640, 3) and first.dtype == np.uint8
+    action = np.full(env.action_space.shape, 0.2, np.float32)
+    for _ in range(100):
+        env.step(action)
+    assert len(env._track) == 101  # the start and every step's position
+    later = env.render()
+    assert later.shape == first.shape and later.dtype == np.uint8
+    assert np.count_nonzero(np.any(later != first, axis=2)) > 500  # the trajectory has grown on the frame
+    assert len(np.unique(later.reshape(-1, 3), axis=0)) > 10  # not a blank frame
+    env.close()
+
+
+def test_render_modes_are_checked(fmu_path):
+    with pytest.raises(ValueError, match="render_mode must be None or one of rgb_array"):
+        CrossTrackEnv(fmu=fmu_path, render_mode="human")
+    env = CrossTrackEnv(fmu=fmu_path, dt=0.2)
+    assert env.metadata["render_fps"] == 5 and CrossTrackEnv.metadata["render_fps"] == 10
+    env.reset(seed=0)
+    with pytest.warns(UserWarning, match="without a render_mode"):
+        assert env.render() is None
+    assert "x" not in env.fmu.output_names  # positions are read only when rendering
+    env.close()
+
+
+@pytest.mark.parametrize("agent", list(ENVS))
+def test_registry_time_limit_agrees_with_the_env_cap(fmu_path, agent):
+    env = gym.make(auv_fmu_gym.ENV_IDS[agent], fmu=fmu_path)
+    assert env.spec.max_episode_steps == auv_fmu_gym.MAX_EPISODE_STEPS == env.unwrapped.max_steps == 10_000
+    assert any(isinstance(w, gym.wrappers.TimeLimit) for w in _wrappers(env))
+    action = np.zeros(env.action_space.shape, np.float32)
+    action[0] = 0.5 if agent == "PathFollowing" else 0.0
+    env.close()
+    for kwargs in ({"max_steps": 5, "max_episode_steps": 5}, {"max_steps": 5}, {"max_episode_steps": 5}):
+        env = gym.make(auv_fmu_gym.ENV_IDS[agent], fmu=fmu_path, n_waypoints=3, **kwargs)
+        env.reset(seed=0)
+        ends = [env.step(action)[2:4] for _ in range(5)]
+        assert ends == [(False, False)] * 4 + [(False, True)], kwargs  # whichever cap is lower truncates
+        env.close()
+
+
+def _wrappers(env):
+    while isinstance(env, gym.Wrapper):
+        yield env
+        env = env.env
+
+
+@pytest.mark.parametrize("cls", [PathFollowingEnv, CrossTrackEnv, VerticalTrackEnv])
+def test_bad_actions_are_refused_before_the_fmu(fmu_path, cls):
+    env = cls(fmu=fmu_path, n_waypoints=3)
+    reference = cls(fmu=fmu_path, n_waypoints=3)
+    env.reset(seed=2)
+    reference.reset(seed=2)
+    n = env.action_space.shape[0]
+    good = np.full(n, 0.25, np.float32)
+    np.testing.assert_array_equal(env.step(good)[0], reference.step(good)[0])
+    inputs = env.fmu.inputs.copy()
+    wrong_shapes = [np.zeros(n + 1, np.float32), np.zeros((1, n), np.float32), np.float32(0.1), [0.1] * (n + 1), []]
+    not_finite = [np.full(n, np.nan, np.float32), np.full(n, np.inf), [math.nan] * n, [-math.inf] * n]
+    not_finite.append(np.array([0.5] * (n - 1) + [np.nan], np.float32))
+    for action in wrong_shapes:
+        with pytest.raises(ValueError, match=r"action of shape .* refused: the action space is"):
+            env.step(action)
+    for action in not_finite:
+        with pytest.raises(ValueError, match="must be a finite number"):
+            env.step(action)
+    for action in (np.array(["a"] * n), {"rudder": 0.1}, None):
+        with pytest.raises(ValueError, match="action"):
+            env.step(action)
+    np.testing.assert_array_equal(env.fmu.inputs, inputs)  # nothing written
+    assert env.steps == 1
+    # Array-likes of the right shape are accepted, as floats: the same episode as float32 arrays.
+    for action in (good.astype(np.float64), good.tolist(), tuple(good.tolist()), np.full(n, 1, np.int64)):
+        expected = reference.step(np.asarray(action, np.float32))
+        got = env.step(action)
+        np.testing.assert_array_equal(got[0], expected[0])
+        assert got[1] == expected[1]
+    env.close()
+    reference.close()
+
+
+@pytest.mark.parametrize("cls", [PathFollowingEnv, CrossTrackEnv, VerticalTrackEnv])
+def test_info_carries_e_h_segment_parameters_and_seeds(fmu_path, cls):
+    env = cls(fmu=fmu_path, n_waypoints=3, current="training")
+    obs, info = env.reset(seed=9)
+    assert set(info) == {"e", "h", "segment", "parameters", "seeds"}
+    assert info["seeds"] == env.episode_seeds and set(info["seeds"]) == {"path_seed", "current.seed"}
+    parameters = info["parameters"]
+    names = ["path_seed", "current.seed", "start.x", "start.y", "start.z", "n_waypoints", "autopilot.rudder"]
+    assert env.fmu.get(names) == [parameters[k] for k in names]  # the values the FMU was initialized with
+    assert parameters["current.model"] == "gauss_markov" and parameters["waypoints"] == ""
+    assert [info["e"], info["h"], info["segment"]] == env.fmu.get(["e", "h", "segment"])
+    segments = set()
+    for _ in range(900):
+        # CrossTrack steers on its course error (obs_ct[11]), VerticalTrack leaves the course to the PID
+        action = np.full(env.action_space.shape, 0.0 if cls is VerticalTrackEnv else -3.0 * obs[10], np.float32)
+        if cls is PathFollowingEnv:
+            action[0] = 0.6
+        obs, _, terminated, truncated, info = env.step(action)
+        assert set(info) == ({"e", "h", "segment", "is_success"} if terminated or truncated else {"e", "h", "segment"})
+        assert [info["e"], info["h"], info["segment"]] == env.fmu.get(["e", "h", "segment"])
+        assert type(info["e"]) is float and type(info["segment"]) is int
+        segments.add(info["segment"])
+        if terminated or truncated:
+            break
+    if cls is not PathFollowingEnv:  # these two fly along the path, past its first waypoint
+        assert len(segments) > 1
+    _, info = env.reset(options={"parameters": {"u_d": 1.2}})
+    assert info["parameters"]["u_d"] == 1.2 == env.fmu.get(["u_d"])[0]
     env.close()
