@@ -20,6 +20,7 @@ measurements.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import time
 
@@ -43,22 +44,53 @@ def _rate(fn, n: int, repeat: int = 3) -> float:
     return n / best
 
 
-def env_rate(cls, n: int, fmu, repeat: int = 3) -> float:
-    env = cls(fmu=fmu, path="random", n_waypoints=12, max_steps=100_000)
-    env.reset(seed=1)
+def env_rates(cls, n: int, fmu, repeat: int = 3) -> tuple[float, float]:
+    """Steps per second of `env.step` (its info included) and of the same FMU work without the environment.
+
+    One environment on a random 12-waypoint path, a constant action; an episode ends only at the path's end
+    (no reward floor, no step cap), where both loops call `env.reset()`. Every round starts from
+    `reset(seed=1)`, so both loops fly the same episodes: the second calls the environment's own
+    `FmuInstance.step` (set the action, fmi2DoStep, get the observation with e and h, path_complete and segment:
+    everything env.step reads) with the action written once. Best of `repeat` rounds each."""
+    env = cls(fmu=fmu, path="random", n_waypoints=12, max_steps=10**9, min_reward=-math.inf)
     action = env.action_space.sample() * 0 + np.float32(0.1)
     if cls is PathFollowingEnv:
         action[0] = 0.6
+    inst, dt = env.fmu, env.dt
 
-    def run(k):
+    def run_env(k):
+        step = env.step
         for _ in range(k):
-            _, _, terminated, truncated, _ = env.step(action)
+            _, _, terminated, truncated, _ = step(action)
             if terminated or truncated:
                 env.reset()
 
-    rate = _rate(run, n, repeat)
+    def run_bare(k):
+        step, done = inst.step, inst.bool_outputs
+        for _ in range(k):
+            step(dt)
+            if done[0]:
+                env.reset()
+
+    best_env = best_bare = float("inf")
+    for _ in range(repeat):
+        env.reset(seed=1)
+        t = time.perf_counter()
+        run_env(n)
+        best_env = min(best_env, time.perf_counter() - t)
+        env.reset(seed=1)
+        env.step(action)  # writes the action into the inputs, which the bare loop then keeps
+        env.reset(seed=1)
+        t = time.perf_counter()
+        run_bare(n)
+        best_bare = min(best_bare, time.perf_counter() - t)
     env.close()
-    return rate
+    return n / best_env, n / best_bare
+
+
+def env_rate(cls, n: int, fmu, repeat: int = 3) -> float:
+    """Steps per second of `env.step` (see env_rates)."""
+    return env_rates(cls, n, fmu, repeat)[0]
 
 
 def raw_loop_rate(n: int, fmu, repeat: int = 3) -> float:
@@ -277,16 +309,18 @@ def main(argv: list[str] | None = None) -> None:
     small = max(n // 10, 50 if args.smoke else 500)
     raw = raw_loop_rate(n, args.fmu, repeat)
     fmpy_list = fmpy_list_rate(n, args.fmu, repeat)
-    e2e = env_rate(PathFollowingEnv, n, args.fmu, repeat)
-    ct = env_rate(CrossTrackEnv, n, args.fmu, repeat)
+    e2e, e2e_bare = env_rates(PathFollowingEnv, n, args.fmu, repeat)
+    ct, ct_bare = env_rates(CrossTrackEnv, n, args.fmu, repeat)
     reference = numpy_rate(small, repeat)
     reset, instance = reset_costs(small, args.fmu, repeat)
 
     rows = [
         ("bare FMI loop, raw ctypes, preallocated (ours)", raw),
         ("bare FMI loop, FMPy list API", fmpy_list),
-        ("PathFollowing-v0 env.step", e2e),
-        ("CrossTrack-v0 env.step", ct),
+        ("PathFollowing-v0 env.step (with info)", e2e),
+        ("  the same FMU work, bare FmuInstance.step", e2e_bare),
+        ("CrossTrack-v0 env.step (with info)", ct),
+        ("  the same FMU work, bare FmuInstance.step", ct_bare),
         ("straightforward numpy LAUV model, one Euler step h=0.1", reference),
     ]
     how = "--smoke: one round, figures not representative" if args.smoke else f"best of {repeat}"
@@ -294,6 +328,10 @@ def main(argv: list[str] | None = None) -> None:
     print(f"{'':56s} {'steps/s':>10s} {'us/step':>9s} {'vs numpy Euler':>15s} {'vs raw loop':>12s}")
     for name, rate in rows:
         print(f"{name:56s} {rate:10.0f} {1e6 / rate:9.2f} {rate / reference:14.1f}x {rate / raw:11.2f}x")
+    print(
+        f"env.step against the same FMU work without the environment: PathFollowing {e2e_bare / e2e:.2f}x, "
+        f"CrossTrack {ct_bare / ct:.2f}x"
+    )
     print(f"{'new episode: fmi2Reset + initialization':56s} {'':10s} {reset * 1e6:9.2f}")
     print(
         f"{'new episode: new instance (instantiate + free)':56s} {'':10s} {instance * 1e6:9.2f}"
