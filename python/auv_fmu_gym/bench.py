@@ -55,7 +55,7 @@ def env_rates(cls, n: int, fmu, repeat: int = 3) -> tuple[float, float]:
     env = cls(fmu=fmu, path="random", n_waypoints=12, max_steps=10**9, min_reward=-math.inf)
     action = env.action_space.sample() * 0 + np.float32(0.1)
     if cls is PathFollowingEnv:
-        action[0] = 0.6
+        action[0] = 0.2  # thrust n = (a + 1) / 2 = 0.6
     inst, dt = env.fmu, env.dt
 
     def run_env(k):

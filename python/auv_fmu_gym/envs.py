@@ -332,7 +332,9 @@ class PathFollowingEnv(AuvFmuEnv):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        self.action_space = spaces.Box(np.array([0.0, -1.0, -1.0], np.float32), np.ones(3, np.float32))
+        # Every action in [-1, 1], the thrust mapped to n = (a + 1) / 2: a [0, 1] box would clip about half of the
+        # early Gaussian samples (mean near 0) to zero thrust, and SB3's checker warns about asymmetric boxes.
+        self.action_space = spaces.Box(-1.0, 1.0, (3,), np.float32)
 
     def _apply(self, action) -> float:
         try:  # the fast path: a float array of shape (3,) (anything else goes through _action's checks)
@@ -341,14 +343,14 @@ class PathFollowingEnv(AuvFmuEnv):
             n = None
         if type(n) is not float or type(rudder) is not float or type(elevator) is not float:
             n, rudder, elevator = self._action(action, (3,))
-        if not (0.0 <= n <= 1.0 and -1.0 <= rudder <= 1.0 and -1.0 <= elevator <= 1.0):
+        if not (-1.0 <= n <= 1.0 and -1.0 <= rudder <= 1.0 and -1.0 <= elevator <= 1.0):
             if not (math.isfinite(n) and math.isfinite(rudder) and math.isfinite(elevator)):
                 self._refuse_action(action)
-            n = 0.0 if n < 0.0 else 1.0 if n > 1.0 else n
+            n = -1.0 if n < -1.0 else 1.0 if n > 1.0 else n
             rudder = -1.0 if rudder < -1.0 else 1.0 if rudder > 1.0 else rudder
             elevator = -1.0 if elevator < -1.0 else 1.0 if elevator > 1.0 else elevator
         u = self._u
-        u[0] = n
+        u[0] = 0.5 * n + 0.5
         u[1] = rudder * FIN_MAX
         u[2] = elevator * FIN_MAX
         return 0.0

@@ -16,24 +16,26 @@ from typing import Any
 import numpy as np
 
 FORMAT = "auv-fmu-policy"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2: action.offset (every action box is [-1, 1]; thrust n = 0.5 a + 0.5)
+READABLE_VERSIONS = (1, 2)
 FIN_MAX = math.pi / 6
 
 # What each agent reads and drives, and the autopilots it expects to be running.
 AGENTS: dict[str, dict[str, Any]] = {
     "PathFollowing": {
         "observation": "obs_e2e",
-        "actions": [("n", 1.0, "1"), ("delta_r", FIN_MAX, "rad"), ("delta_s", FIN_MAX, "rad")],
+        # (input, scale, offset, unit): input = clip(a, -1, 1) * scale + offset
+        "actions": [("n", 0.5, 0.5, "1"), ("delta_r", FIN_MAX, 0.0, "rad"), ("delta_s", FIN_MAX, 0.0, "rad")],
         "autopilots": {"autopilot.surge": False, "autopilot.rudder": False, "autopilot.elevator": False},
     },
     "CrossTrack": {
         "observation": "obs_ct",
-        "actions": [("delta_r", FIN_MAX, "rad")],
+        "actions": [("delta_r", FIN_MAX, 0.0, "rad")],
         "autopilots": {"autopilot.surge": True, "autopilot.rudder": False, "autopilot.elevator": True},
     },
     "VerticalTrack": {
         "observation": "obs_vt",
-        "actions": [("delta_s", FIN_MAX, "rad")],
+        "actions": [("delta_s", FIN_MAX, 0.0, "rad")],
         "autopilots": {"autopilot.surge": True, "autopilot.rudder": True, "autopilot.elevator": False},
     },
 }
@@ -127,12 +129,13 @@ def export_policy(
         },
         "layers": _layers_of(policy.mlp_extractor.policy_net, policy.action_net),
         "action": {
-            "variables": [name for name, _, _ in spec["actions"]],
+            "variables": [name for name, _, _, _ in spec["actions"]],
             "low": np.asarray(space.low, np.float64).tolist(),
             "high": np.asarray(space.high, np.float64).tolist(),
-            "scale": [scale for _, scale, _ in spec["actions"]],
-            "units": [unit for _, _, unit in spec["actions"]],
-            "formula": "input = clip(network(obs), low, high) * scale (network: the Gaussian mean)",
+            "scale": [scale for _, scale, _, _ in spec["actions"]],
+            "offset": [offset for _, _, offset, _ in spec["actions"]],
+            "units": [unit for _, _, _, unit in spec["actions"]],
+            "formula": "input = clip(network(obs), low, high) * scale + offset (network: the Gaussian mean)",
         },
         "autopilots": spec["autopilots"],
         "metadata": metadata or {},
@@ -165,8 +168,10 @@ class NumpyPolicy:
     def __init__(self, document: dict[str, Any]):
         if document.get("format") != FORMAT:
             raise ValueError(f"not an {FORMAT} file (format {document.get('format')!r})")
-        if document.get("version") != FORMAT_VERSION:
-            raise ValueError(f"unsupported {FORMAT} version {document.get('version')!r}, expected {FORMAT_VERSION}")
+        if document.get("version") not in READABLE_VERSIONS:
+            raise ValueError(
+                f"unsupported {FORMAT} version {document.get('version')!r}, expected one of {READABLE_VERSIONS}"
+            )
         self.document = document
         self.agent = document["agent"]
         self.observation_variables = document["observation"]["variables"]
@@ -184,6 +189,7 @@ class NumpyPolicy:
         action = document["action"]
         self.action_variables = action["variables"]
         self.low, self.high, self.scale = np.array(action["low"]), np.array(action["high"]), np.array(action["scale"])
+        self.offset = np.array(action.get("offset", [0.0] * len(self.action_variables)))
 
     @classmethod
     def load(cls, path: str | Path) -> NumpyPolicy:
@@ -205,4 +211,4 @@ class NumpyPolicy:
 
     def inputs(self, obs: np.ndarray) -> np.ndarray:
         """The FMU inputs (`action_variables`, in their units) for an observation."""
-        return self.action(obs) * self.scale
+        return self.action(obs) * self.scale + self.offset

@@ -168,7 +168,12 @@ def test_actions_reach_the_fmu_as_angles(fmu_path):
     env.reset(seed=0)
     env.step(np.array([0.5, -0.5, 2.0], np.float32))
     n, dr, ds = env.fmu.get(["n_cmd", "delta_r_cmd", "delta_s_cmd"])
-    assert (n, dr, ds) == pytest.approx((0.5, -math.pi / 12, math.pi / 6), abs=1e-7)
+    assert (n, dr, ds) == pytest.approx((0.75, -math.pi / 12, math.pi / 6), abs=1e-7)
+    # Every action box is [-1, 1]; the thrust maps to n = (a + 1) / 2, so -1 stops the propeller, 0 is half.
+    assert env.action_space.low.tolist() == [-1.0] * 3 and env.action_space.high.tolist() == [1.0] * 3
+    for a, want in ((-1.0, 0.0), (0.0, 0.5), (1.0, 1.0), (-3.0, 0.0)):
+        env.step(np.array([a, 0.0, 0.0], np.float32))
+        assert env.fmu.get(["n_cmd"])[0] == pytest.approx(want, abs=1e-12)
     env.close()
 
 

@@ -134,8 +134,11 @@ def test_export_round_trip_end_to_end_without_normalization(fmu_path, model):
     expected, _ = sb3.predict(obs, deterministic=True)
     got = policy.action(obs)
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6)
-    assert got[:, 0].min() >= 0.0 and got[:, 1:].min() >= -1.0 and got.max() <= 1.0
-    assert policy.inputs(obs[:1])[0, 1] == pytest.approx(got[0, 1] * np.pi / 6)
+    assert got.min() >= -1.0 and got.max() <= 1.0
+    inputs = policy.inputs(obs[:1])[0]
+    assert inputs[0] == pytest.approx((got[0, 0] + 1) / 2), "thrust n = (a + 1) / 2"
+    assert inputs[1] == pytest.approx(got[0, 1] * np.pi / 6)
+    assert policy.document["version"] == 2 and policy.document["action"]["offset"] == [0.5, 0.0, 0.0]
     venv.close()
 
 
