@@ -32,7 +32,7 @@ import numpy as np
 import onnx
 from onnx import TensorProto, helper, numpy_helper
 
-from .export import FORMAT, FORMAT_VERSION, dumps
+from .export import FORMAT, READABLE_VERSIONS, dumps
 
 OPSET = 17  # onnxruntime >= 1.13, tract and most other readers implement it; every op used here exists in it
 IR_VERSION = 8  # the IR version of opset 17 (onnx 1.12); the helper's default would be the newest
@@ -42,9 +42,10 @@ PRECISIONS = {"float64": (TensorProto.DOUBLE, np.float64), "float32": (TensorPro
 def _check(document: dict[str, Any]) -> None:
     if document.get("format") != FORMAT:
         raise ValueError(f"not an {FORMAT} document (format {document.get('format')!r})")
-    version = document.get("version")
-    if not isinstance(version, int) or not 1 <= version <= FORMAT_VERSION:
-        raise ValueError(f"unsupported {FORMAT} version {version!r}, expected 1 to {FORMAT_VERSION}")
+    if document.get("version") not in READABLE_VERSIONS:
+        raise ValueError(
+            f"unsupported {FORMAT} version {document.get('version')!r}, expected one of {READABLE_VERSIONS}"
+        )
     n = len(document["observation"]["variables"])
     for i, layer in enumerate(document["layers"]):
         shape = np.shape(layer["weights"])
