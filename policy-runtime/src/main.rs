@@ -342,7 +342,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
     // The GUID check and the flight go through the runner's rules; one scenario at a time here, with traces.
     policy_runtime::runner::fly_all(&ex.fmu, &lib, &list, &[], 1, None)?;
     sayln!(
-        "{:<12} {:<42} {:<20} {:>6} {:>8} {:>8} {:>8} {:>8} {:>5}",
+        "{:<12} {:<50} {:<20} {:>6} {:>8} {:>8} {:>8} {:>8} {:>5}",
         "controller",
         "what flies",
         "condition",
@@ -360,7 +360,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
             let mut trace: Vec<Sample> = Vec::new();
             let r = worker.fly(c, sc, Some(&mut trace))?;
             sayln!(
-                "{:<12} {:<42} {:<20} {:>6} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>5}",
+                "{:<12} {:<50} {:<20} {:>6} {:>8.3} {:>8.3} {:>8.3} {:>8.3} {:>5}",
                 c.label,
                 c.description(),
                 sc.condition,
