@@ -114,6 +114,11 @@ def test_export_round_trip_matches_sb3_predict(trained, tmp_path, fmu_path, mode
     assert document["observation"]["variables"] == model.names("obs_ct")
     assert document["action"]["variables"] == ["delta_r"]
     assert document["observation"]["normalization"] is not None
+    # The run's provenance travels with the policy: the commit, the FMU it trained on, the libraries.
+    run = json.loads((trained / "run.json").read_text())
+    assert document["metadata"]["provenance"] == run["provenance"]
+    assert document["metadata"]["provenance"]["fmu"]["guid"] == document["fmu"]["guid"]
+    assert document["metadata"]["seed"] == run["seed"] and document["metadata"]["timesteps"] == run["timesteps"]
     sb3, vec_normalize = load_run(trained, "best")
     obs = _random_observations(2000, 16, np.random.default_rng(0))
     expected, _ = sb3.predict(vec_normalize.normalize_obs(obs), deterministic=True)
@@ -218,6 +223,13 @@ def test_cli_errors_are_one_line_and_nonzero(capsys, fmu_path, tmp_path):
     assert main(["--fmu", fmu_path, "train", "ct", "--preset", "nope"]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("auv-fmu-gym train: error:") and "no preset 'nope'" in err and "\n" not in err
+    for steps in ("0", "-5"):
+        assert main(["--fmu", fmu_path, "train", "ct", "--timesteps", steps, "--out", str(tmp_path / "t")]) == 2
+        assert f"--timesteps {steps}: give at least 1" in capsys.readouterr().err
+    unevaluated = tmp_path / "unevaluated"
+    unevaluated.mkdir()
+    assert main(["--fmu", fmu_path, "export", str(unevaluated), str(tmp_path / "x.json"), "--agent", "ct"]) == 2
+    assert "export --which final" in capsys.readouterr().err
     assert main(["--fmu", str(tmp_path / "missing.fmu"), "eval", "--controller", "pid"]) == 2
     assert "FMU not found" in capsys.readouterr().err
     with pytest.raises(SystemExit) as exit_info:
