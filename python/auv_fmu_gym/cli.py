@@ -121,16 +121,18 @@ def cmd_export(args) -> None:
     document = export_policy(model, agent, load_model(args.fmu).description, vec_normalize, metadata)
     out = Path(args.out)
     written = []
-    if args.format in ("json", "both"):
-        written.append(out.with_suffix(".json") if args.format == "both" else out)
-        save(document, written[-1])
-    if args.format in ("onnx", "both"):
+    if args.format in ("onnx", "both"):  # built first: nothing is written if it cannot be
         try:
             from .onnx_export import save_onnx, to_onnx
         except ModuleNotFoundError as err:
             raise RuntimeError(f"ONNX export needs {err.name}: pip install -e './python[dev]'") from None
+        onnx_model = to_onnx(document)
+    if args.format in ("json", "both"):
+        written.append(out.with_suffix(".json") if args.format == "both" else out)
+        save(document, written[-1])
+    if args.format in ("onnx", "both"):
         written.append(out.with_suffix(".onnx") if args.format == "both" else out)
-        save_onnx(to_onnx(document), written[-1])
+        save_onnx(onnx_model, written[-1])
     print(f"exported the {args.which} {agent} policy of {args.run} to {' and '.join(map(str, written))}")
 
 
