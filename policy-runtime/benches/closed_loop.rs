@@ -55,6 +55,7 @@ fn main() {
     let fins = [vr("delta_r"), vr("delta_s")];
     let (mut o1, mut o2) = (vec![0.0; ct_obs.len()], vec![0.0; vt_obs.len()]);
     let (mut a1, mut a2) = ([0.0], [0.0]);
+    let mut inputs = [[0.0], [0.0]];
     let mut t = 0.0;
     let bare = time_ns(15, 1_000, || {
         inst.do_step(t, 0.1);
@@ -65,7 +66,9 @@ fn main() {
         inst.get_real(&vt_obs, &mut o2);
         ct.action(&o1, &mut a1);
         vt.action(&o2, &mut a2);
-        inst.set_real(&fins, &[a1[0] * ct.scale[0], a2[0] * vt.scale[0]]);
+        ct.inputs(&a1, &mut inputs[0]);
+        vt.inputs(&a2, &mut inputs[1]);
+        inst.set_real(&fins, &[inputs[0][0], inputs[1][0]]);
         inst.do_step(t, 0.1);
         t += 0.1;
     });
