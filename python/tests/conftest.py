@@ -13,3 +13,19 @@ def fmu_path() -> str:
 @pytest.fixture(scope="session")
 def model(fmu_path):
     return load_model(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def tiny_e2e_model(fmu_path):
+    """A briefly trained end-to-end (PathFollowing) PPO model without VecNormalize, for export tests."""
+    from auv_fmu_gym.train import build_model, make_vec_env
+
+    preset = {
+        "ppo": {"n_steps": 32, "batch_size": 32, "n_epochs": 1},
+        "policy": {"pi": [64, 64], "vf": [64, 64], "activation": "tanh", "log_std_init": 0.0},
+    }
+    venv = make_vec_env("PathFollowing", 1, 0, {"fmu": fmu_path, "max_steps": 100})
+    sb3 = build_model("PathFollowing", preset, venv, 0)
+    sb3.learn(64)
+    venv.close()
+    return sb3

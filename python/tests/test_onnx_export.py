@@ -17,7 +17,7 @@ from test_training import TINY
 from auv_fmu_gym.cli import main
 from auv_fmu_gym.export import NumpyPolicy, export_policy
 from auv_fmu_gym.onnx_export import IR_VERSION, OPSET, PRECISIONS, metadata_of, to_onnx
-from auv_fmu_gym.train import build_model, load_run, make_vec_env
+from auv_fmu_gym.train import load_run
 
 
 def _session(model: onnx.ModelProto) -> ort.InferenceSession:
@@ -103,16 +103,9 @@ def ct_run(tmp_path_factory, fmu_path):
 
 
 @pytest.fixture(scope="module")
-def e2e(fmu_path, model):
+def e2e(tiny_e2e_model, model):
     """An end-to-end (PathFollowing) PPO model without VecNormalize, and its document."""
-    preset = {
-        "ppo": {"n_steps": 32, "batch_size": 32, "n_epochs": 1},
-        "policy": {"pi": [64, 64], "vf": [64, 64], "activation": "tanh", "log_std_init": 0.0},
-    }
-    venv = make_vec_env("PathFollowing", 1, 0, {"fmu": fmu_path, "max_steps": 100})
-    sb3 = build_model("PathFollowing", preset, venv, 0)
-    sb3.learn(64)
-    venv.close()
+    sb3 = tiny_e2e_model
     return sb3, export_policy(sb3, "PathFollowing", model.description, metadata={"note": "test"})
 
 

@@ -9,7 +9,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from auv_fmu_gym.cli import main
 from auv_fmu_gym.export import NumpyPolicy, export_policy
-from auv_fmu_gym.train import build_model, load_run, make_vec_env
+from auv_fmu_gym.train import load_run, make_vec_env
 
 TINY = """
 version = 2
@@ -126,14 +126,8 @@ def test_export_round_trip_matches_sb3_predict(trained, tmp_path, fmu_path, mode
     assert np.abs(expected).max() > 0  # not a degenerate all-zero policy
 
 
-def test_export_round_trip_end_to_end_without_normalization(fmu_path, model):
-    preset = {
-        "ppo": {"n_steps": 32, "batch_size": 32, "n_epochs": 1},
-        "policy": {"pi": [64, 64], "vf": [64, 64], "activation": "tanh", "log_std_init": 0.0},
-    }
-    venv = make_vec_env("PathFollowing", 1, 0, {"fmu": fmu_path, "max_steps": 100})
-    sb3 = build_model("PathFollowing", preset, venv, 0)
-    sb3.learn(64)
+def test_export_round_trip_end_to_end_without_normalization(tiny_e2e_model, model):
+    sb3 = tiny_e2e_model
     policy = NumpyPolicy(export_policy(sb3, "PathFollowing", model.description))
     obs = _random_observations(2000, 11, np.random.default_rng(1))
     expected, _ = sb3.predict(obs, deterministic=True)
@@ -144,7 +138,6 @@ def test_export_round_trip_end_to_end_without_normalization(fmu_path, model):
     assert inputs[0] == pytest.approx((got[0, 0] + 1) / 2), "thrust n = (a + 1) / 2"
     assert inputs[1] == pytest.approx(got[0, 1] * np.pi / 6)
     assert policy.document["version"] == 2 and policy.document["action"]["offset"] == [0.5, 0.0, 0.0]
-    venv.close()
 
 
 def test_vec_normalize_of_export_is_float64_with_clip(trained):
