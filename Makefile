@@ -95,8 +95,8 @@ py-test: fmu venv runtime
 lint: venv
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --workspace --all-targets --locked -- -D warnings
-	$(VENV)/bin/ruff check --config python/pyproject.toml python examples
-	$(VENV)/bin/ruff format --check --config python/pyproject.toml python examples
+	$(VENV)/bin/ruff check --config python/pyproject.toml python examples experiments
+	$(VENV)/bin/ruff format --check --config python/pyproject.toml python examples experiments
 
 ## The benchmarks measure the library shipped in $(FMU), extracted with crates/fmi-import, through an absolute
 ## path (cargo runs each bench in its package's folder). bench-smoke (part of make test) runs every bench once,
