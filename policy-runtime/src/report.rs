@@ -39,6 +39,10 @@ impl From<&Controller> for ControllerInfo {
 
 /// Writes `text` through a temporary file beside `path`, so that the file is complete or absent.
 pub fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent)
+            .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
+    }
     let mut tmp = path.as_os_str().to_owned();
     tmp.push(".partial");
     let tmp = std::path::PathBuf::from(tmp);

@@ -485,7 +485,8 @@ fn the_suite_command_writes_rows_statistics_and_csv() {
     let fmu = packaged();
     let dir = std::env::temp_dir().join(format!("runtime-suite-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let (json, csv) = (dir.join("eval.json"), dir.join("rows.csv"));
+    // Output folders that do not exist yet are created (make demo writes into target/eval/).
+    let (json, csv) = (dir.join("new/eval.json"), dir.join("other/new/rows.csv"));
     let out = cli(&[
         "suite",
         "--fmu",
