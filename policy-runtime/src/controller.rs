@@ -119,6 +119,17 @@ impl Controller {
             .collect()
     }
 
+    /// Refuses agents exported for another FMU than the one with `guid`.
+    pub fn check_fmu(&self, guid: &str) -> Result<(), String> {
+        match self.policies.iter().find(|p| p.guid != guid) {
+            Some(p) => Err(format!(
+                "controller {:?}: its {} agent was exported for the FMU {}, not {guid}",
+                self.label, p.agent, p.guid
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// What flies: "CrossTrack agent + VerticalTrack agent + PI surge".
     pub fn description(&self) -> String {
         let mut parts: Vec<String> = self

@@ -187,6 +187,10 @@ fn controllers(specs: &[String]) -> Result<Vec<Controller>, String> {
     Ok(list)
 }
 
+fn controllers_info(list: &[Controller]) -> Value {
+    json!(list.iter().map(ControllerInfo::from).collect::<Vec<_>>())
+}
+
 fn head(suites: &Suites, name: &str, split: &str, fmu: &Path, guid: &str) -> Value {
     let s = &suites.suites[name];
     json!({
@@ -280,13 +284,11 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         return emit(&doc, a.json.as_ref());
     }
     let started = std::time::Instant::now();
-    let rows = policy_runtime::runner::fly_all(&ex.fmu, &lib, &list, &scenarios, a.threads, None)?;
+    let rows = policy_runtime::runner::fly_all(&ex.fmu, &lib, &list, &scenarios, a.threads)?;
     let wall = started.elapsed().as_secs_f64();
     let steps: usize = rows.iter().map(|r| r.steps).sum();
     let mut head = head;
-    head["controllers"] =
-        serde_json::to_value(list.iter().map(ControllerInfo::from).collect::<Vec<_>>())
-            .map_err(|e| e.to_string())?;
+    head["controllers"] = controllers_info(&list);
     let (doc, groups) = with_stats(head, &rows, &a.stats);
     if let Some(p) = &a.json {
         emit(&doc, Some(p))?;
@@ -339,8 +341,9 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
             &mut worker.inst,
         )?);
     }
-    // The GUID check and the flight go through the runner's rules; one scenario at a time here, with traces.
-    policy_runtime::runner::fly_all(&ex.fmu, &lib, &list, &[], 1, None)?;
+    for c in &list {
+        c.check_fmu(&ex.fmu.model_description.guid)?;
+    }
     sayln!(
         "{:<12} {:<50} {:<20} {:>6} {:>8} {:>8} {:>8} {:>8} {:>5}",
         "controller",
@@ -394,9 +397,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
             &common.fmu,
             &ex.fmu.model_description.guid,
         );
-        head["controllers"] =
-            serde_json::to_value(list.iter().map(ControllerInfo::from).collect::<Vec<_>>())
-                .map_err(|e| e.to_string())?;
+        head["controllers"] = controllers_info(&list);
         emit(&report::document(head, &rows, &[]), Some(p))?;
     }
     Ok(())
@@ -431,11 +432,7 @@ fn cmd_stats(a: StatsArgs) -> Result<(), String> {
         obj.remove("version");
     }
     let (out, groups) = with_stats(doc, &rows, &a.stats);
-    if a.json.is_some() || a.quiet {
-        emit(&out, a.json.as_ref())?;
-    } else {
-        emit(&out, None)?;
-    }
+    emit(&out, a.json.as_ref())?;
     if !a.quiet && a.json.is_some() {
         say(&report::table(&groups));
     }

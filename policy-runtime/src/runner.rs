@@ -16,29 +16,20 @@ pub fn fly_all(
     controllers: &[Controller],
     scenarios: &[Scenario],
     threads: usize,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
 ) -> Result<Vec<Row>, String> {
     for c in controllers {
-        for p in &c.policies {
-            if p.guid != fmu.model_description.guid {
-                return Err(format!(
-                    "controller {:?}: its {} agent was exported for the FMU {}, not {}",
-                    c.label, p.agent, p.guid, fmu.model_description.guid
-                ));
-            }
-        }
+        c.check_fmu(&fmu.model_description.guid)?;
     }
     let jobs: Vec<(usize, usize)> = (0..controllers.len())
         .flat_map(|c| (0..scenarios.len()).map(move |s| (c, s)))
         .collect();
     let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<Row>>> = Mutex::new(vec![None; jobs.len()]);
     let failure: Mutex<Option<String>> = Mutex::new(None);
     let threads = threads.clamp(1, jobs.len().max(1));
     std::thread::scope(|scope| {
         for w in 0..threads {
-            let (jobs, next, done, results, failure) = (&jobs, &next, &done, &results, &failure);
+            let (jobs, next, results, failure) = (&jobs, &next, &results, &failure);
             scope.spawn(move || {
                 let mut worker = match Worker::new(fmu, lib, &format!("worker-{w}")) {
                     Ok(worker) => worker,
@@ -61,10 +52,6 @@ pub fn fly_all(
                             failure.lock().unwrap().get_or_insert(e);
                             return;
                         }
-                    }
-                    let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-                    if let Some(report) = progress {
-                        report(n, jobs.len());
                     }
                 }
             });
