@@ -187,19 +187,24 @@ def _restore_rng(venv, state: dict[str, Any]) -> None:
         env.unwrapped.np_random.bit_generator.state = s
 
 
-def make_checkpoint_callback(out: Path, freq: int, validation):
+def make_checkpoint_callback(out: Path, freq: int, validation, start: int = 0):
     """Every `freq` steps: the model (with its optimizer), the normalization statistics, the step count, the
-    validation state and the random states, written beside the old checkpoint and swapped in whole."""
+    validation state and the random states, written beside the old checkpoint and swapped in whole. `start`: the
+    step of the checkpoint a resumed run continues from."""
     from stable_baselines3.common.callbacks import BaseCallback
 
     class Checkpoint(BaseCallback):
+        def __init__(self):
+            super().__init__()
+            self.last = start
+
         def _on_step(self) -> bool:
-            if self.num_timesteps // freq > self.model.last_checkpoint // freq:
+            if self.num_timesteps // freq > self.last // freq:
                 self.save()
             return True
 
         def save(self) -> None:
-            self.model.last_checkpoint = self.num_timesteps
+            self.last = self.num_timesteps
             new, old, final = out / f"{CHECKPOINT}.new", out / f"{CHECKPOINT}.old", out / CHECKPOINT
             shutil.rmtree(new, ignore_errors=True)
             new.mkdir()
@@ -295,11 +300,11 @@ def train(
     prepare_folder(out, folder)
     resumed = folder == "resume"
     state = json.loads((out / CHECKPOINT / "state.json").read_text()) if resumed else None
+    done = int(state["num_timesteps"]) if resumed else 0  # the step the run continues from
     total = int(timesteps if timesteps is not None else preset["timesteps"][agent])
     if total < 1:
         raise ValueError(f"--timesteps {total}: give at least 1")
     if resumed:
-        done = int(state["num_timesteps"])
         if done >= total:
             raise ValueError(f"{out}: its checkpoint is at {done} steps, the budget {total}: nothing to resume")
         # SB3's CSV writers start their files anew: keep what the run logged before the checkpoint.
@@ -331,22 +336,19 @@ def train(
     model.set_logger(configure(str(out), ["csv", "tensorboard"]))
     validation = make_validation_callback(agent, out, fmu, preset, resumed)
     checkpoint = make_checkpoint_callback(
-        out, int(preset.get("checkpoint_freq", preset["validation"]["freq"])), validation
+        out, int(preset.get("checkpoint_freq", preset["validation"]["freq"])), validation, start=done
     )
-    model.last_checkpoint = 0
-    remaining = total
     if resumed:
         model.set_parameters(str(out / CHECKPOINT / "model.zip"), exact_match=True, device="cpu")
-        model.num_timesteps = model.last_checkpoint = int(state["num_timesteps"])
+        model.num_timesteps = done
         validation.restore(state["validation"])
         _restore_rng(venv, state["rng"])
-        remaining = total - model.num_timesteps
 
     from stable_baselines3.common.callbacks import CallbackList
 
     started = time.perf_counter()
     model.learn(
-        total_timesteps=remaining,
+        total_timesteps=total - done,
         callback=CallbackList([validation, checkpoint]),
         progress_bar=progress,
         reset_num_timesteps=not resumed,
@@ -368,8 +370,8 @@ def train(
         "seed": seed,
         "timesteps": int(model.num_timesteps),
         "wall_seconds": round(wall, 1),
-        "resumed_from": int(state["num_timesteps"]) if resumed else None,
-        "fps": round((model.num_timesteps - (int(state["num_timesteps"]) if resumed else 0)) / wall, 1),
+        "resumed_from": done if resumed else None,
+        "fps": round((model.num_timesteps - done) / wall, 1),
         "validation_score": selection["best_score"],
         "validation": selection,
         "n_envs": n_envs,
