@@ -14,8 +14,14 @@ instead of building `Normal` distributions (the log-probabilities in torch's ord
 rollout at its end, from the actions and the means kept per step). The rollout buffer is written in place; the
 callbacks' `locals` hold what SB3's do except `log_probs` (`actions` is the buffer's row, `values` a numpy
 array). The terminal-value bootstrap of truncated episodes, GAE (`RolloutBuffer.compute_returns_and_advantage`),
-`train()` (clipping, losses, normalization of advantages, the optimizer), saving and loading are SB3's, untouched.
+`train()` (clipping, losses, normalization of advantages), saving and loading are SB3's, untouched.
 A saved `LeanPPO` is an ordinary PPO zip: `PPO.load` reads it.
+
+The optimizer is SB3's (Adam, eps 1e-5) in torch's fused CPU implementation (`fused=True`: one kernel for all the
+parameters instead of a Python loop over the 13 tensors), unless the policy_kwargs name an optimizer or its
+arguments: the same Adam update, 4x cheaper per minibatch step (0.24 against 0.95 ms measured), 10% of a `paper`
+update. Torch's distributions skip their argument validation (a check that never changes a number) during
+`train()`.
 
 Anything the lean path does not cover (state-dependent exploration, other distributions or feature extractors,
 actor and critic of different depths or activations, squashed outputs, another rollout buffer class, a policy
@@ -189,7 +195,25 @@ class NumpyActorCritic:
 
 
 class LeanPPO(PPO):
-    """SB3 PPO whose rollouts run on `NumpyActorCritic` (see the module docstring); everything else is PPO's."""
+    """SB3 PPO whose rollouts run on `NumpyActorCritic`, with a fused Adam (see the module docstring); everything
+    else is PPO's."""
+
+    def __init__(self, policy, env, *args, **kwargs):
+        policy_kwargs = dict(kwargs.pop("policy_kwargs", None) or {})
+        if "optimizer_class" not in policy_kwargs and "optimizer_kwargs" not in policy_kwargs:
+            device = str(kwargs.get("device", "auto"))
+            if device == "cpu" or (device == "auto" and not th.cuda.is_available()):
+                # SB3's own default for PPO's Adam (eps 1e-5), plus the fused kernel.
+                policy_kwargs["optimizer_kwargs"] = {"eps": 1e-5, "fused": True}
+        super().__init__(policy, env, *args, policy_kwargs=policy_kwargs, **kwargs)
+
+    def train(self) -> None:
+        validate = th.distributions.Distribution._validate_args
+        th.distributions.Distribution.set_default_validate_args(False)
+        try:
+            super().train()
+        finally:
+            th.distributions.Distribution.set_default_validate_args(validate)
 
     def _excluded_save_params(self) -> list[str]:
         return [*super()._excluded_save_params(), "_lean_net"]

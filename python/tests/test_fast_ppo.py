@@ -96,9 +96,21 @@ def test_unsupported_policy_falls_back_to_stock_bitwise(fmu_path):
     stock = _run("CrossTrack", fmu_path, lean=False, net_arch=arch)
     lean = _run("CrossTrack", fmu_path, lean=True, net_arch=arch)
     assert not lean["lean_path"]
-    for k in (*ARRAYS, "parameters"):
+    for k in ARRAYS:
         # LeanVecEnv returns exactly what DummyVecEnv returns.
         np.testing.assert_array_equal(lean[k], stock[k], err_msg=k)
+    # The update differs by the fused Adam's rounding only (measured: 3e-8).
+    np.testing.assert_allclose(lean["parameters"], stock["parameters"], rtol=0, atol=1e-6)
+
+
+def test_lean_ppo_uses_fused_adam_unless_told_otherwise(fmu_path):
+    venv = DummyVecEnv([lambda: ENVS["CrossTrack"](fmu=fmu_path, **ENV)])
+    model = LeanPPO("MlpPolicy", venv, device="cpu", n_steps=64, batch_size=64)
+    assert model.policy.optimizer.defaults["fused"] and model.policy.optimizer.defaults["eps"] == 1e-5
+    mine = {"optimizer_kwargs": {"eps": 1e-7}}
+    model = LeanPPO("MlpPolicy", venv, device="cpu", n_steps=64, batch_size=64, policy_kwargs=mine)
+    assert not model.policy.optimizer.defaults["fused"] and model.policy.optimizer.defaults["eps"] == 1e-7
+    venv.close()
 
 
 @pytest.mark.parametrize(
