@@ -14,7 +14,7 @@ SECTION_KEYS = {
     "timesteps": ("PathFollowing", "CrossTrack", "VerticalTrack"),
     "policy": ("pi", "vf", "activation", "log_std_init"),
     "normalize": ("obs", "reward"),
-    "validation": ("conditions", "freq", "limit", "threads"),
+    "validation": ("conditions", "freq", "limit", "threads", "score"),
 }
 
 

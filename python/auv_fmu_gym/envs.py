@@ -14,6 +14,7 @@ when rendering), fmi2GetBoolean (`path_complete`), fmi2GetInteger (`segment`). T
 output buffer's floats, the returned observation is a new float32 array.
 
 Conventions:
+- `reward`: the paper's (default) or a variant of `rewards.VARIANTS` (the track errors in metres).
 - `info` holds `e`, `h` (m) and `segment` at every step and at reset; `is_success` (the path completed) when
   the episode ends; at reset also `parameters` (the dict handed to the FMU) and `seeds` (path and current seeds).
 - Episode ends: `terminated` at the end of the path or when the episode's reward falls below `min_reward`;
@@ -90,6 +91,7 @@ class AuvFmuEnv(gym.Env):
         seed_suite: str = "standard",
         suites_file: str | None = None,
         render_mode: str | None = None,
+        reward: str = "paper",
     ):
         self.fmu = None  # so that close() works on an environment whose construction failed
         self._closed = False
@@ -98,6 +100,11 @@ class AuvFmuEnv(gym.Env):
             raise ValueError(f"current must be one of {', '.join(CURRENTS)}, not {current!r}")
         if start not in STARTS:
             raise ValueError(f"start must be one of {', '.join(STARTS)}, not {start!r}")
+        if reward not in rewards.VARIANTS:
+            raise ValueError(f"reward must be one of {', '.join(rewards.VARIANTS)}, not {reward!r}")
+        # The instance's reward function (a plain function, bound once: step calls it without a method lookup).
+        self.reward_variant = reward
+        self._reward = self.reward_functions[reward]
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             modes = ", ".join(self.metadata["render_modes"])
             raise ValueError(f"render_mode must be None or one of {modes}, not {render_mode!r}")
@@ -209,11 +216,9 @@ class AuvFmuEnv(gym.Env):
         """Check the action, write it clipped to the FMU's inputs; returns what the reward needs of it."""
         raise NotImplementedError
 
-    @staticmethod
-    def _reward(values, applied: float) -> float:
-        """The reward from the output buffer (the observation first, indexable as floats) and what `_apply`
-        returned (a plain function: subclasses bind the one of `rewards`)."""
-        raise NotImplementedError
+    # Per reward variant, the reward from the output buffer (the observation first, indexable as floats) and what
+    # `_apply` returned: plain functions of `rewards`.
+    reward_functions: ClassVar[dict[str, Any]] = {}
 
     def _refuse_step(self):
         self._check_open("step()")
@@ -355,9 +360,10 @@ class PathFollowingEnv(AuvFmuEnv):
         u[2] = elevator * FIN_MAX
         return 0.0
 
-    @staticmethod
-    def _reward(values, applied):
-        return rewards.end_to_end(values)
+    reward_functions: ClassVar[dict[str, Any]] = {
+        "paper": lambda values, applied: rewards.end_to_end(values),
+        "metres": lambda values, applied: rewards.end_to_end_metres(values),
+    }
 
 
 class _OneFinEnv(AuvFmuEnv):
@@ -393,7 +399,10 @@ class CrossTrackEnv(_OneFinEnv):
         "autopilot.elevator": True,
     }
 
-    _reward = staticmethod(rewards.cross_track)
+    reward_functions: ClassVar[dict[str, Any]] = {
+        "paper": rewards.cross_track,
+        "metres": rewards.cross_track_metres,
+    }
 
 
 class VerticalTrackEnv(_OneFinEnv):
@@ -407,7 +416,10 @@ class VerticalTrackEnv(_OneFinEnv):
         "autopilot.elevator": False,
     }
 
-    _reward = staticmethod(rewards.vertical_track)
+    reward_functions: ClassVar[dict[str, Any]] = {
+        "paper": rewards.vertical_track,
+        "metres": rewards.vertical_track_metres,
+    }
 
 
 ENVS = {

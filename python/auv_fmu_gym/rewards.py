@@ -1,7 +1,15 @@
-"""The paper's reward functions (MODEL.md section 8), on the FMU's normalized observations and the clamped action.
+"""The paper's reward functions (MODEL.md section 8), on the FMU's normalized observations and the clamped action,
+and one variant of each with its track errors in metres.
 
 Each function takes the observation vector in the paper's order (as `obs_e2e`, `obs_ct` or `obs_vt` give it) and
 the clamped, normalized action, and returns the reward as a Python float.
+
+Variants (`VARIANTS`, the environments' `reward` argument):
+- `paper`: the paper's, every term on the normalized observation (e/25 m, h/25 m).
+- `metres`: the same terms and weights with the track error in metres (the observation's e or h times 25 m).
+  With the paper's normalization a 10% fin deflection costs about as much as 1 m of track error, so an agent
+  trades sub-metre tracking for fin economy; in metres 1 m of error costs 25x (Gaussian, near the path) to 625x
+  (quadratic) what it did. Everything else (course and elevation errors, fin terms, widths) is the paper's.
 """
 
 from __future__ import annotations
@@ -19,6 +27,8 @@ CT_CHI_ERR, CT_UPSILON_ERR, CT_E, CT_H = 10, 11, 12, 13
 CT_WEIGHTS = (-0.02, -0.05, -0.01)
 VT_WEIGHTS = (-0.02, -0.05, -0.01)
 GAUSSIAN_WIDTH = 5.0
+TRACK_SCALE = 25.0  # m: the observations carry e/25 m and h/25 m (MODEL.md section 8)
+VARIANTS = ("paper", "metres")
 
 
 def end_to_end(obs: Sequence[float]) -> float:
@@ -37,11 +47,18 @@ def end_to_end(obs: Sequence[float]) -> float:
     )
 
 
-def cross_track(obs: Sequence[float], rudder: float) -> float:
-    """Gaussian reward of the cross-track agent: course error, cross-track error, rudder command (all normalized)."""
+def end_to_end_metres(obs: Sequence[float]) -> float:
+    """`end_to_end` with e and h in metres."""
+    a = E2E_ALPHA
+    return end_to_end(obs) + (TRACK_SCALE - 1.0) * (a[9] * abs(obs[9]) + a[10] * abs(obs[10]))
+
+
+def cross_track(obs: Sequence[float], rudder: float, e_scale: float = 1.0) -> float:
+    """Gaussian reward of the cross-track agent: course error, cross-track error, rudder command (all normalized;
+    the cross-track error times `e_scale`)."""
     k = GAUSSIAN_WIDTH
     w1, w2, w3 = CT_WEIGHTS
-    chi, e = obs[CT_CHI_ERR], obs[CT_E]
+    chi, e = obs[CT_CHI_ERR], obs[CT_E] * e_scale
     return (
         w1 * (1.0 - math.exp(-k * chi * chi))
         + w2 * (1.0 - math.exp(-k * e * e))
@@ -49,8 +66,19 @@ def cross_track(obs: Sequence[float], rudder: float) -> float:
     )
 
 
-def vertical_track(obs: Sequence[float], elevator: float) -> float:
-    """Quadratic reward of the vertical-track agent: elevation error, vertical-track error, elevator command."""
+def vertical_track(obs: Sequence[float], elevator: float, h_scale: float = 1.0) -> float:
+    """Quadratic reward of the vertical-track agent: elevation error, vertical-track error, elevator command (all
+    normalized; the vertical-track error times `h_scale`)."""
     w1, w2, w3 = VT_WEIGHTS
-    ups, h = obs[CT_UPSILON_ERR], obs[CT_H]
+    ups, h = obs[CT_UPSILON_ERR], obs[CT_H] * h_scale
     return w1 * ups * ups + w2 * h * h + w3 * elevator * elevator
+
+
+def cross_track_metres(obs: Sequence[float], rudder: float) -> float:
+    """`cross_track` with e in metres."""
+    return cross_track(obs, rudder, TRACK_SCALE)
+
+
+def vertical_track_metres(obs: Sequence[float], elevator: float) -> float:
+    """`vertical_track` with h in metres."""
+    return vertical_track(obs, elevator, TRACK_SCALE)

@@ -20,11 +20,33 @@ OWN_RETURN = {"PathFollowing": "e2e_return", "CrossTrack": "ct_return", "Vertica
 VALIDATION_FIELDS = ("timesteps", "score", "rms_e", "rms_h", "success_rate", "seconds")
 
 
-def validation_score(agent: str, rows: list[dict[str, Any]]) -> float:
-    """The mean of the agent's own episode return over the validation rows (a refused scenario scores -inf)."""
-    key = OWN_RETURN[agent]
-    values = [r[key] if r.get("error") is None and r.get(key) is not None else -np.inf for r in rows]
+# The track errors each agent drives, whose RMS (m) the `tracking` score averages.
+DRIVEN_ERRORS = {"PathFollowing": ("rms_e", "rms_h"), "CrossTrack": ("rms_e",), "VerticalTrack": ("rms_h",)}
+SCORES = ("return", "tracking")
+
+
+def validation_score(agent: str, rows: list[dict[str, Any]], score: str = "return") -> float:
+    """The validation score of `rows` (a refused scenario scores -inf), higher is better:
+    `return`: the mean of the agent's own paper return; `tracking`: minus the mean over the scenarios of the RMS
+    track error of the axis the agent drives, in metres (the sum of RMS e and RMS h end to end)."""
+    if score not in SCORES:
+        raise ValueError(f"validation score must be one of {', '.join(SCORES)}, not {score!r}")
+    if score == "return":
+        key = OWN_RETURN[agent]
+        values = [r[key] if r.get("error") is None and r.get(key) is not None else -np.inf for r in rows]
+    else:
+        keys = DRIVEN_ERRORS[agent]
+        values = [
+            -sum(r[k] for k in keys) if r.get("error") is None and all(r.get(k) is not None for k in keys) else -np.inf
+            for r in rows
+        ]
     return float(np.mean(values)) if values else float("nan")
+
+
+def score_description(agent: str, score: str) -> str:
+    if score == "return":
+        return f"mean {OWN_RETURN[agent]} over the scenarios"
+    return f"minus the mean {' + '.join(DRIVEN_ERRORS[agent])} (m) over the scenarios"
 
 
 def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed: bool = False):
@@ -45,6 +67,9 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
     freq = int(validation["freq"])
     limit = validation.get("limit")
     threads = int(validation.get("threads", 2))
+    score_kind = validation.get("score", "return")
+    if score_kind not in SCORES:
+        raise ValueError(f"[validation] score must be one of {', '.join(SCORES)}, not {score_kind!r}")
 
     class Validation(BaseCallback):
         def __init__(self):
@@ -97,7 +122,7 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
             finally:
                 policy.unlink(missing_ok=True)
             rows = document["rows"]
-            score = validation_score(agent, rows)
+            score = validation_score(agent, rows, score_kind)
             figures = {
                 "score": score,
                 "rms_e": float(np.mean([r["rms_e"] for r in rows if r["rms_e"] is not None])),
@@ -124,7 +149,7 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
                 "split": "validation",
                 "conditions": conditions,
                 "limit": limit,
-                "score": f"mean {OWN_RETURN[agent]} over the scenarios",
+                "score": score_description(agent, score_kind),
                 "freq": freq,
                 "passes": self.passes,
                 "best_score": float(self.best_score) if np.isfinite(self.best_score) else None,

@@ -39,16 +39,41 @@ def test_vertical_track_reward_by_hand():
     assert rewards.vertical_track(np.ones(16), 1.0) == pytest.approx(-0.08, abs=1e-15)
 
 
+def test_metres_variants_scale_the_track_errors_only():
+    obs = np.zeros(16)
+    obs[10], obs[11], obs[12], obs[13] = 0.2, 0.1, 0.01, -0.02  # e = 0.25 m, h = -0.5 m
+    metric = obs.copy()
+    metric[12], metric[13] = 0.25, -0.5
+    assert rewards.cross_track_metres(obs, 0.3) == pytest.approx(rewards.cross_track(metric, 0.3), abs=1e-15)
+    assert rewards.vertical_track_metres(obs, 0.3) == pytest.approx(rewards.vertical_track(metric, 0.3), abs=1e-15)
+    # By hand: -0.02 * 0.01 - 0.05 * 0.25 - 0.01 * 0.09 (h in metres: 0.5 m squared)
+    assert rewards.vertical_track_metres(obs, 0.3) == pytest.approx(-0.0136, abs=1e-15)
+    e2e = [0.1, -0.2, 0.3, 0.5, -0.25, 0.4, 0.2, -0.1, 0.05, 0.04, -0.08]
+    metric = [*e2e[:9], 1.0, -2.0]
+    assert rewards.end_to_end_metres(e2e) == pytest.approx(rewards.end_to_end(metric), abs=1e-15)
+    # Without track errors the variants are the paper's rewards.
+    obs[12] = obs[13] = 0.0
+    assert rewards.cross_track_metres(obs, 0.3) == rewards.cross_track(obs, 0.3)
+
+
+def test_env_refuses_an_unknown_reward_variant(fmu_path):
+    with pytest.raises(ValueError, match="reward must be one of paper, metres, not 'meters'"):
+        CrossTrackEnv(fmu=fmu_path, reward="meters")
+
+
 @pytest.mark.parametrize(
     ("cls", "reward"),
     [
         (PathFollowingEnv, lambda o, a: rewards.end_to_end(o)),
+        ((VerticalTrackEnv, "metres"), lambda o, a: rewards.vertical_track_metres(o, min(max(a[0], -1), 1))),
+        ((CrossTrackEnv, "metres"), lambda o, a: rewards.cross_track_metres(o, min(max(a[0], -1), 1))),
         (CrossTrackEnv, lambda o, a: rewards.cross_track(o, min(max(a[0], -1), 1))),
         (VerticalTrackEnv, lambda o, a: rewards.vertical_track(o, min(max(a[0], -1), 1))),
     ],
 )
 def test_env_reward_is_the_function_of_the_fmu_observation(fmu_path, cls, reward):
-    env = cls(fmu=fmu_path, path="test", start="waypoint")
+    cls, variant = cls if isinstance(cls, tuple) else (cls, "paper")
+    env = cls(fmu=fmu_path, path="test", start="waypoint", reward=variant)
     env.reset(seed=0)
     rng = np.random.default_rng(3)
     seen_penalty = False
@@ -58,7 +83,8 @@ def test_env_reward_is_the_function_of_the_fmu_observation(fmu_path, cls, reward
             action[0] = 0.7
         obs, r, terminated, truncated, _ = env.step(action)
         assert obs.shape == env.observation_space.shape
-        assert r == pytest.approx(reward(obs.astype(np.float64), action.astype(np.float64)), abs=1e-7)
+        # abs for the paper's rewards, rel for the metres variants (the float32 observation times 25 m, squared)
+        assert r == pytest.approx(reward(obs.astype(np.float64), action.astype(np.float64)), rel=1e-6, abs=1e-7)
         assert r <= 0.0
         seen_penalty |= r < -1e-4
         assert not (terminated or truncated), k

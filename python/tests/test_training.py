@@ -263,6 +263,27 @@ def test_presets_of_the_versioned_config():
     assert paper["timesteps"]["PathFollowing"] == 30_000_000
     fast = load_preset("fast")
     assert fast["env"]["current"] == "training" and fast["normalize"] == {"obs": True, "reward": True}
+    metres = load_preset("metres")
+    assert metres["env"]["reward"] == "metres" and metres["validation"]["score"] == "tracking"
+    assert {k: v for k, v in metres["ppo"].items()} == fast["ppo"], "metres is fast with another reward"
+    assert "reward" not in paper["env"] and "score" not in paper["validation"], "the paper's reward and selection"
+
+
+def test_validation_scores():
+    from auv_fmu_gym.train import validation_score
+
+    rows = [
+        {"rms_e": 0.5, "rms_h": 0.25, "ct_return": -2.0, "error": None},
+        {"rms_e": 1.5, "rms_h": 0.75, "ct_return": -4.0, "error": None},
+    ]
+    assert validation_score("CrossTrack", rows) == -3.0
+    assert validation_score("CrossTrack", rows, "tracking") == -1.0
+    assert validation_score("VerticalTrack", rows, "tracking") == -0.5
+    assert validation_score("PathFollowing", rows, "tracking") == -1.5
+    refused = [*rows, {"rms_e": None, "rms_h": None, "ct_return": None, "error": "fmi2DoStep failed"}]
+    assert validation_score("CrossTrack", refused, "tracking") == -np.inf
+    with pytest.raises(ValueError, match="return, tracking"):
+        validation_score("CrossTrack", rows, "rms")
 
 
 def test_several_trainings_run_as_separate_processes(tmp_path, fmu_path, monkeypatch, capsys):
