@@ -135,6 +135,9 @@ impl<'a> Worker<'a> {
         for (switch, on) in controller.autopilots() {
             parameters.insert(switch, on.into());
         }
+        for (gain, value) in &controller.gains {
+            parameters.insert(gain.clone(), (*value).into());
+        }
         let mut row = Row {
             controller: controller.label.clone(),
             scenario: Scenario {

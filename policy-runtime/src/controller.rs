@@ -5,8 +5,10 @@
 //! LABEL=A.json[+B.json]     exported agents, each on its own actuators; the autopilots hold the rest
 //! ```
 //!
-//! An end-to-end agent drives every actuator and so stands alone; two agents may not share an actuator.
+//! An end-to-end agent drives every actuator and so stands alone; two agents may not share an actuator. One of
+//! the files may be autopilot gains (`gains`) instead of an agent: the autopilots fly with them.
 
+use crate::gains;
 use crate::policy::Policy;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -25,6 +27,8 @@ pub struct Controller {
     pub label: String,
     pub files: Vec<PathBuf>,
     pub policies: Vec<Policy>,
+    /// Autopilot gains that replace the FMU's defaults (empty: the FMU's, the paper's).
+    pub gains: BTreeMap<String, f64>,
 }
 
 /// A parsed but not yet loaded SPEC.
@@ -65,12 +69,33 @@ impl Spec {
     }
 
     pub fn load(&self) -> Result<Controller, String> {
-        let policies = self
-            .files
-            .iter()
-            .map(|f| Policy::load(f))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| format!("controller {:?}: {e}", self.label))?;
+        let mut policies = Vec::new();
+        let mut gains = None;
+        for f in &self.files {
+            let text = std::fs::read_to_string(f).map_err(|e| {
+                format!(
+                    "controller {:?}: cannot read {}: {e}",
+                    self.label,
+                    f.display()
+                )
+            })?;
+            if gains::is_gains(&text) {
+                let g = gains::parse(&text)
+                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
+                if gains.replace(g).is_some() {
+                    return Err(format!(
+                        "controller {:?}: more than one gains file",
+                        self.label
+                    ));
+                }
+            } else {
+                policies.push(
+                    Policy::parse(&text).map_err(|e| {
+                        format!("controller {:?}: {}: {e}", self.label, f.display())
+                    })?,
+                );
+            }
+        }
         let mut driver: BTreeMap<&str, &str> = BTreeMap::new();
         for p in &policies {
             for a in &p.action_variables {
@@ -92,6 +117,7 @@ impl Spec {
             label: self.label.clone(),
             files: self.files.clone(),
             policies,
+            gains: gains.unwrap_or_default(),
         })
     }
 }
@@ -102,6 +128,7 @@ impl Controller {
             label: PID.into(),
             files: vec![],
             policies: vec![],
+            gains: BTreeMap::new(),
         }
     }
 
@@ -146,7 +173,11 @@ impl Controller {
                 parts.push(name.into());
             }
         }
-        parts.join(" + ")
+        let mut text = parts.join(" + ");
+        if !self.gains.is_empty() {
+            text.push_str(" (tuned gains)");
+        }
+        text
     }
 }
 

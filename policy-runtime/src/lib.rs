@@ -11,6 +11,7 @@
 
 pub mod closed_loop;
 pub mod controller;
+pub mod gains;
 pub mod metrics;
 pub mod policy;
 pub mod report;

@@ -248,10 +248,12 @@ impl Suite {
     pub fn count(&self, condition: &Condition, split: &str) -> Result<usize, String> {
         let s = self.split(split)?;
         if split == "train" {
-            return Err(
-                "the train split is a range that training draws from, not a list of scenarios"
-                    .into(),
-            );
+            // Scenario i of the train split is seed first + 2 i, as in the other splits: the whole range, which
+            // training draws from at random; flown only as its first `--limit` scenarios (tuning on train).
+            return Ok(match condition.path.as_str() {
+                "test" => 0,
+                _ => usize::try_from((s.last - s.first) / 2 + 1).unwrap_or(usize::MAX),
+            });
         }
         Ok(match (condition.path.as_str(), split) {
             ("test", "test") => 1,
@@ -420,6 +422,13 @@ pub fn expand_all(
             .map(|c| suite.condition(c))
             .collect::<Result<_, _>>()?
     };
+    if split == "train" && limit.is_none() {
+        return Err(
+            "the train split is the range training draws from (about 5.7e8 scenarios per condition): \
+             fly its first scenarios with --limit N"
+                .into(),
+        );
+    }
     let mut out = Vec::new();
     for c in chosen {
         let n = suite.count(c, split)?.min(limit.unwrap_or(usize::MAX));
@@ -513,9 +522,19 @@ mod tests {
                 .unwrap(),
             1
         );
-        assert!(standard
-            .count(standard.condition("random-calm").unwrap(), "train")
-            .is_err());
+        // The train split: seeds 1,000,000 + 2 i up to 2^31 - 1, never the test path.
+        assert_eq!(
+            standard
+                .count(standard.condition("random-calm").unwrap(), "train")
+                .unwrap(),
+            (2_147_483_647 - 1_000_000) / 2 + 1
+        );
+        assert_eq!(
+            standard
+                .count(standard.condition("test-path-calm").unwrap(), "train")
+                .unwrap(),
+            0
+        );
         let validation =
             standard.count(standard.condition("test-path-calm").unwrap(), "validation");
         assert_eq!(

@@ -85,6 +85,7 @@ fn agent(label: &str, p: Policy) -> Controller {
         label: label.into(),
         files: vec![],
         policies: vec![p],
+        gains: Default::default(),
     }
 }
 
@@ -359,8 +360,82 @@ fn an_index_past_the_split_is_refused() {
         let c = suite.condition("random-calm").unwrap();
         let err = expand(&suite, c, "test", 100, fmu, &mut w.inst).unwrap_err();
         assert!(err.contains("no index 100"), "{err}");
-        let err = expand(&suite, c, "train", 0, fmu, &mut w.inst).unwrap_err();
-        assert!(err.contains("train split"), "{err}");
+    });
+}
+
+#[test]
+fn the_train_split_flies_its_first_scenarios_only_with_a_limit() {
+    with_fmu(|fmu, lib| {
+        let suite = standard();
+        let mut w = Worker::new(fmu, lib, "x").unwrap();
+        let names = vec!["random-calm".to_string()];
+        let err = expand_all(&suite, &names, "train", None, fmu, &mut w.inst).unwrap_err();
+        assert!(err.contains("--limit"), "{err}");
+        let train = scenarios(fmu, lib, &["random-calm", "test-path-calm"], "train", 3);
+        let seeds: Vec<i64> = train.iter().map(|s| s.seed).collect();
+        assert_eq!(
+            seeds,
+            [1_000_000, 1_000_002, 1_000_004],
+            "no test path in train"
+        );
+        let test = scenarios(fmu, lib, &["random-calm"], "test", 3);
+        assert_ne!(
+            train[0].parameters["waypoints"],
+            test[0].parameters["waypoints"]
+        );
+    });
+}
+
+/// A gains file for `controller`'s file list.
+fn gains_file(name: &str, gains: &str) -> PathBuf {
+    let path = std::env::temp_dir().join(format!("gains-{}-{name}.json", std::process::id()));
+    let text = format!(r#"{{"format": "auv-fmu-pid-gains", "version": 1, "gains": {gains}}}"#);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn gains_files_retune_the_autopilots_and_bad_ones_are_refused() {
+    use policy_runtime::controller::Spec;
+    with_fmu(|fmu, lib| {
+        let s = scenarios(fmu, lib, &["random-calm"], "validation", 2);
+        let stiff = gains_file(
+            "stiff",
+            r#"{"autopilot.rudder_kp": 6.0, "autopilot.rudder_kd": 0.5}"#,
+        );
+        let same = gains_file("same", r#"{"autopilot.surge_kp": 0.0}"#);
+        let spec = |text: String| Spec::parse(&text).unwrap().load().unwrap();
+        let tuned = spec(format!("tuned={}", stiff.display()));
+        assert!(tuned.description().ends_with("(tuned gains)"));
+        assert!(
+            tuned.autopilots().values().all(|on| *on),
+            "a gains file drives nothing"
+        );
+        let rows = fly_all(fmu, lib, &[Controller::pid(), tuned], &s, 1).unwrap();
+        let (pid, tuned) = rows.split_at(2);
+        for (a, b) in pid.iter().zip(tuned) {
+            assert!(a.error.is_none() && b.error.is_none());
+            assert_eq!(b.scenario.parameters["autopilot.rudder_kp"], 6.0);
+            assert_ne!(
+                a.metrics.rms_e, b.metrics.rms_e,
+                "the gains reached the FMU"
+            );
+        }
+        // Two gains files, and a file that is neither, are refused by name.
+        let err = Spec::parse(&format!("x={}+{}", stiff.display(), same.display()))
+            .unwrap()
+            .load()
+            .unwrap_err();
+        assert!(err.contains("more than one gains file"), "{err}");
+        let bad = gains_file("bad", r#"{"autopilot.rudder_kp": -1.0}"#);
+        let err = Spec::parse(&format!("x={}", bad.display()))
+            .unwrap()
+            .load()
+            .unwrap_err();
+        assert!(err.contains(">= 0") && err.contains("gains-"), "{err}");
+        for f in [stiff, same, bad] {
+            std::fs::remove_file(f).ok();
+        }
     });
 }
 

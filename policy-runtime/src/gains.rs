@@ -1,0 +1,113 @@
+//! Autopilot gains (`auv-fmu-pid-gains` JSON, written by `auv-fmu-gym tune-pid`): FMU parameter values for the
+//! PI surge and PID rudder/elevator autopilots that a controller flies with instead of the FMU's defaults (the
+//! paper's untuned gains). A gains file sits in a controller's file list beside or instead of agents:
+//! `tuned=pid.json` is the tuned PID alone, `ct-tuned=ct.json+pid.json` an agent with tuned autopilots.
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+pub const FORMAT: &str = "auv-fmu-pid-gains";
+pub const VERSION: u32 = 1;
+/// The gain parameters a file may set: `autopilot.<loop>_<term>`.
+pub const LOOPS: [&str; 3] = ["surge", "rudder", "elevator"];
+pub const TERMS: [&str; 3] = ["kp", "ki", "kd"];
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Document {
+    format: String,
+    version: u32,
+    #[serde(default)]
+    #[allow(dead_code)]
+    // read for the schema (deny_unknown_fields); provenance for people, not for flying
+    description: Option<serde_json::Value>,
+    gains: BTreeMap<String, f64>,
+}
+
+/// Whether `text` is a gains document (its `format` field), so that a controller's file list can hold both.
+pub fn is_gains(text: &str) -> bool {
+    #[derive(Deserialize)]
+    struct Header {
+        format: Option<String>,
+    }
+    serde_json::from_str::<Header>(text).is_ok_and(|h| h.format.as_deref() == Some(FORMAT))
+}
+
+/// The gains of a document, checked: known gain names only, finite and non-negative values, at least one.
+pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
+    let doc: Document =
+        serde_json::from_str(text).map_err(|e| format!("not an {FORMAT} file: {e}"))?;
+    if doc.format != FORMAT {
+        return Err(format!("format {:?}, expected {FORMAT:?}", doc.format));
+    }
+    if doc.version != VERSION {
+        return Err(format!(
+            "{FORMAT} version {}, this runtime reads version {VERSION}",
+            doc.version
+        ));
+    }
+    if doc.gains.is_empty() {
+        return Err("no gains".into());
+    }
+    for (name, value) in &doc.gains {
+        let known = name
+            .strip_prefix("autopilot.")
+            .and_then(|rest| rest.split_once('_'))
+            .is_some_and(|(l, t)| LOOPS.contains(&l) && TERMS.contains(&t));
+        if !known {
+            return Err(format!(
+                "{name:?} is no autopilot gain (autopilot.LOOP_TERM, LOOP one of {}, TERM one of {})",
+                LOOPS.join(", "),
+                TERMS.join(", ")
+            ));
+        }
+        if !value.is_finite() || *value < 0.0 {
+            return Err(format!("{name} = {value}: a gain is a finite number >= 0"));
+        }
+    }
+    Ok(doc.gains)
+}
+
+pub fn load(path: &Path) -> Result<BTreeMap<String, f64>, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn doc(gains: &str) -> String {
+        format!(r#"{{"format": "{FORMAT}", "version": 1, "gains": {gains}}}"#)
+    }
+
+    #[test]
+    fn reads_gains_and_refuses_what_is_not_a_gain() {
+        let g = parse(&doc(
+            r#"{"autopilot.rudder_kp": 2.5, "autopilot.elevator_kd": 0.0}"#,
+        ))
+        .unwrap();
+        assert_eq!(g["autopilot.rudder_kp"], 2.5);
+        assert!(is_gains(&doc("{}")) && !is_gains(r#"{"format": "auv-fmu-policy"}"#));
+        for (bad, why) in [
+            (doc(r#"{"autopilot.rudder": 1.0}"#), "no autopilot gain"),
+            (doc(r#"{"autopilot.yaw_kp": 1.0}"#), "no autopilot gain"),
+            (doc(r#"{"u_d": 1.0}"#), "no autopilot gain"),
+            (doc(r#"{"autopilot.rudder_kp": -1.0}"#), ">= 0"),
+            (doc("{}"), "no gains"),
+            (
+                doc(r#"{"autopilot.rudder_kp": 1}, "extra": 1"#),
+                "unknown field",
+            ),
+            (
+                r#"{"format": "auv-fmu-pid-gains", "version": 2, "gains": {}}"#.into(),
+                "version 2",
+            ),
+        ] {
+            let err = parse(&bad).unwrap_err();
+            assert!(err.contains(why), "{bad}: {err}");
+        }
+    }
+}
