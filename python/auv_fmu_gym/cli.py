@@ -298,7 +298,38 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("--run", nargs="+", help="training folders: episode reward against time steps")
     g.add_argument("--out", default="figures", help="folder for the PNG files")
     g.set_defaults(func=cmd_plot)
+
+    u = sub.add_parser("tune-pid", help="tune the autopilots' gains with Optuna on the train split (a baseline)")
+    u.add_argument("out", help="gains file to write (auv-fmu-pid-gains; OUT.trials.csv beside it)")
+    u.add_argument("--trials", type=_positive, default=150, help="Optuna trials (default 150)")
+    u.add_argument("--scenarios", type=_positive, default=20, help="train scenarios per condition (default 20)")
+    u.add_argument("--top", type=_positive, default=5, help="best trials flown on validation (default 5)")
+    u.add_argument("--seed", type=int, default=0, help="the sampler's seed")
+    u.add_argument("--threads", type=_positive, default=2, help="worker threads of the runtime")
+    u.add_argument("--no-progress", action="store_true", help="no progress bar")
+    u.set_defaults(func=cmd_tune_pid)
     return p
+
+
+def cmd_tune_pid(args) -> None:
+    from .tune import tune_pid
+
+    d = tune_pid(
+        args.out,
+        trials=args.trials,
+        scenarios=args.scenarios,
+        top=args.top,
+        seed=args.seed,
+        fmu=args.fmu,
+        threads=args.threads,
+        progress=not args.no_progress,
+    )["description"]
+    paper_v = d["paper_validation_score"]
+    print(
+        f"trial {d['chosen_trial']} of {d['trials']} ({d['completed_trials']} completed): mean RMS e + h "
+        f"{d['train_score']:.3f} m on train, {d['validation_score']:.3f} m on validation (the paper's gains: "
+        f"{d['paper_train_score']:.3f} and {'-' if paper_v is None else f'{paper_v:.3f}'} m); written to {args.out}"
+    )
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -85,13 +85,20 @@ def run(arguments: list[str]) -> str:
 
 
 def _common(
-    suite: str, split: str, conditions, fmu: str | os.PathLike | None, suites_file: str | os.PathLike | None
+    suite: str,
+    split: str,
+    conditions,
+    fmu: str | os.PathLike | None,
+    suites_file: str | os.PathLike | None,
+    limit: int | None = None,
 ) -> list[str]:
     from .fmu import find_fmu
 
-    if split not in EVAL_SPLITS:
-        if split == "train":
+    if split == "train":
+        # Its first scenarios are what tuning (tune.py) flies; an evaluation never does.
+        if limit is None:
             raise SuiteError("the train split is what training draws from: evaluate on test or validation")
+    elif split not in EVAL_SPLITS:
         raise SuiteError(f"split {split!r}: evaluate on one of {', '.join(EVAL_SPLITS)}")
     args = ["--fmu", str(find_fmu(fmu)), "--suites", str(_suites_file(suites_file)), "--suite", suite]
     args += ["--split", split]
@@ -117,7 +124,7 @@ def expansion(
     suites_file: str | os.PathLike | None = None,
 ) -> dict[str, Any]:
     """The `auv-fmu-scenarios` document: the suite, the split, the FMU and the expanded scenarios."""
-    args = ["suite", *_common(suite, split, conditions, fmu, suites_file), *_limit(limit), "--expand"]
+    args = ["suite", *_common(suite, split, conditions, fmu, suites_file, limit), *_limit(limit), "--expand"]
     document = json.loads(run(args))
     if document.get("format") != SCENARIOS_FORMAT or document.get("version") != DOCUMENT_VERSION:
         raise SuiteError(
@@ -152,8 +159,9 @@ def fly_suite(
     threads: int = 1,
     baseline: str | None = None,
 ) -> dict[str, Any]:
-    """`auv-policy-run suite`: every controller SPEC on every scenario; the `auv-fmu-eval` document."""
-    args = ["suite", *_common(suite, split, conditions, fmu, suites_file), *_limit(limit)]
+    """`auv-policy-run suite`: every controller SPEC on every scenario; the `auv-fmu-eval` document. The train
+    split flies only with a `limit` (its first scenarios: tuning on train)."""
+    args = ["suite", *_common(suite, split, conditions, fmu, suites_file, limit), *_limit(limit)]
     for spec in controllers:
         args += ["--controller", spec]
     args += ["--threads", str(max(1, int(threads))), "--quiet"]

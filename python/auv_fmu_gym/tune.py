@@ -1,0 +1,164 @@
+"""A tuned PID baseline: Optuna over the rudder and elevator autopilot gains, on the train split.
+
+The paper's PID gains (MODEL.md section 9) are untuned, so an agent that beats them may only beat a weak
+baseline. `tune_pid` searches the six gains of the rudder and elevator PIDs (the surge PI holds the speed, which
+the track errors do not score) with Optuna's TPE sampler:
+
+- each trial flies, with the runtime, the first `scenarios` scenarios of the suite's **train** split in each of
+  `conditions` (calm water and the Gauss-Markov current by default) and scores the mean over them of
+  RMS e + RMS h (m); a trial with a scenario not completed or refused is pruned;
+- the paper's gains are the first trial, so the search starts from them;
+- the `top` best trials are then flown on the **validation** split, and the one with the lowest validation
+  figure (the same mean) is written as an `auv-fmu-pid-gains` file (policy-runtime/src/gains.rs), with the
+  paper's gains' figures beside it in its description. The test split is never flown here.
+
+The file is a controller like any other: `auv-policy-run suite --controller pid-tuned=policies/pid_tuned.json`.
+"""
+
+from __future__ import annotations
+
+import datetime
+import json
+import math
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from . import suite
+
+FORMAT, VERSION = "auv-fmu-pid-gains", 1
+# (name, low, high): log-uniform ranges about a decade either side of the paper's gains.
+SEARCH = (
+    ("autopilot.rudder_kp", 0.2, 20.0),
+    ("autopilot.rudder_ki", 1e-4, 0.5),
+    ("autopilot.rudder_kd", 1e-3, 2.0),
+    ("autopilot.elevator_kp", 0.3, 30.0),
+    ("autopilot.elevator_ki", 1e-4, 0.5),
+    ("autopilot.elevator_kd", 1e-3, 2.0),
+)
+CONDITIONS = ("random-calm", "random-gauss-markov")
+
+
+def paper_gains(fmu: str | None = None) -> dict[str, float]:
+    """The FMU's default gains (the paper's), from its model description."""
+    from .fmu import load_model
+
+    model = load_model(fmu)
+    return {name: float(model.variable(name).start) for name, _, _ in SEARCH}
+
+
+def gains_document(gains: dict[str, float], description: dict[str, Any]) -> dict[str, Any]:
+    return {"format": FORMAT, "version": VERSION, "description": description, "gains": gains}
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """`path` holds `text` entirely or is untouched (a temporary file beside it, renamed)."""
+    import os
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def score(rows: list[dict[str, Any]]) -> tuple[float, bool]:
+    """(mean RMS e + RMS h over the rows in m, whether every scenario completed without a refusal)."""
+    ok = all(r.get("error") is None and r.get("completed") for r in rows)
+    values = [r["rms_e"] + r["rms_h"] for r in rows if r.get("rms_e") is not None and r.get("rms_h") is not None]
+    return (sum(values) / len(values) if values else math.inf), ok and len(values) == len(rows)
+
+
+def fly(
+    gains: dict[str, float],
+    split: str,
+    conditions,
+    limit: int | None,
+    fmu: str | None,
+    threads: int,
+    tmp: Path,
+) -> tuple[float, bool]:
+    path = tmp / "gains.json"
+    path.write_text(json.dumps(gains_document(gains, {"trial": True})))
+    document = suite.fly_suite(
+        [f"tuned={path}"], split=split, conditions=list(conditions), limit=limit, fmu=fmu, threads=threads
+    )
+    return score(document["rows"])
+
+
+def tune_pid(
+    out: str | Path,
+    trials: int = 150,
+    scenarios: int = 20,
+    top: int = 5,
+    conditions=CONDITIONS,
+    seed: int = 0,
+    fmu: str | None = None,
+    threads: int = 2,
+    progress: bool = True,
+) -> dict[str, Any]:
+    """Searches, selects on validation and writes the gains file `out` (and `out` with .trials.csv: every trial);
+    returns the file's document."""
+    import optuna
+
+    from .fmu import find_fmu, load_model
+
+    if trials < 1 or scenarios < 1 or top < 1:
+        raise ValueError("--trials, --scenarios and --top must each be at least 1")
+    fmu = str(find_fmu(fmu))
+    paper = paper_gains(fmu)
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    sampler = optuna.samplers.TPESampler(seed=seed)
+    study = optuna.create_study(direction="minimize", sampler=sampler)
+    study.enqueue_trial(paper)
+    started = datetime.datetime.now(datetime.UTC)
+    with tempfile.TemporaryDirectory(prefix="auv-fmu-tune-") as tmp:
+        tmp = Path(tmp)
+
+        def objective(trial) -> float:
+            gains = {name: trial.suggest_float(name, low, high, log=True) for name, low, high in SEARCH}
+            value, ok = fly(gains, "train", conditions, scenarios, fmu, threads, tmp)
+            if not ok:
+                raise optuna.TrialPruned("a train scenario was not completed")
+            return value
+
+        study.optimize(objective, n_trials=trials, show_progress_bar=progress)
+        done = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
+        if not done:
+            raise RuntimeError("no trial completed every train scenario")
+        best = sorted(done, key=lambda t: t.value)[:top]
+        validated = []
+        for t in best:
+            value, ok = fly(dict(t.params), "validation", conditions, None, fmu, threads, tmp)
+            validated.append((value if ok else math.inf, t))
+        paper_validation, paper_ok = fly(paper, "validation", conditions, None, fmu, threads, tmp)
+    value, chosen = min(validated, key=lambda vt: vt[0])
+    if not math.isfinite(value):
+        raise RuntimeError(f"none of the {len(best)} best trials completed every validation scenario")
+    description = {
+        "tool": "auv-fmu-gym tune-pid",
+        "created": started.isoformat(timespec="seconds"),
+        "fmu_guid": load_model(fmu).description.guid,
+        "objective": "mean RMS e + RMS h (m) over the scenarios; a trial with a scenario not completed is pruned",
+        "conditions": list(conditions),
+        "train_scenarios_per_condition": scenarios,
+        "trials": trials,
+        "completed_trials": len(done),
+        "sampler": f"optuna {optuna.__version__} TPESampler(seed={seed}), the paper's gains as trial 0",
+        "search": {name: [low, high, "log"] for name, low, high in SEARCH},
+        "selection": f"the best of the {len(best)} best train trials on the validation split",
+        "chosen_trial": chosen.number,
+        "train_score": chosen.value,
+        "validation_score": value,
+        "paper_gains": paper,
+        "paper_train_score": study.trials[0].value,
+        "paper_validation_score": paper_validation if paper_ok else None,
+    }
+    document = gains_document({k: float(v) for k, v in chosen.params.items()}, description)
+    out = Path(out)
+    lines = ["trial,state,train_score," + ",".join(name for name, _, _ in SEARCH)]
+    for t in study.trials:
+        values = ",".join(f"{t.params[name]:.6g}" if name in t.params else "" for name, _, _ in SEARCH)
+        lines.append(f"{t.number},{t.state.name},{'' if t.value is None else f'{t.value:.6f}'},{values}")
+    write_atomically(out.with_suffix(".trials.csv"), "\n".join(lines) + "\n")
+    write_atomically(out, json.dumps(document, indent=1) + "\n")
+    return document
