@@ -17,7 +17,7 @@ CARGO_ZIGBUILD_VERSION := 0.24.1
 # zig comes from PyPI (ziglang), pinned in python/pyproject.toml's dev extra.
 ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.toml)
 
-.PHONY: demo test fmu bench train lint venv rust-test py-test clean runtime
+.PHONY: demo test fmu bench train lint venv rust-test py-test clean runtime pid-tuned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -131,6 +131,11 @@ train: fmu venv runtime
 	for r in $(TRAIN_RUNS); do mkdir -p policies/training/$$(basename $$r) && \
 		cp $$r/run.json $$r/progress.csv $$r/validation.csv $$r/monitor.csv $$r/train.log \
 		policies/training/$$(basename $$r)/; done
+
+## The tuned-PID baseline: Optuna over the rudder and elevator PID gains on the train split's first 20 scenarios per
+## condition (calm, Gauss-Markov), the best 5 trials selected on the validation split (auv_fmu_gym/tune.py).
+pid-tuned: fmu venv runtime
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym tune-pid policies/pid_tuned.json --trials 150 --scenarios 20 --top 5
 
 clean:
 	rm -rf target $(VENV)

@@ -1,0 +1,48 @@
+"""Results across seeds: the paired matrix, rliable's interquartile mean and interval, curves and thresholds."""
+
+import numpy as np
+import pytest
+
+from auv_fmu_gym.seeds import band, iqm, paired_matrix, steps_to_reach
+
+
+def test_paired_matrix_pairs_each_seed_with_the_baseline_on_the_same_scenario():
+    rows = [
+        {"controller": c, "condition": k, "index": i, "rms_e": v}
+        for c, k, i, v in [
+            ("pid", "calm", 0, 1.0),
+            ("pid", "calm", 1, 2.0),
+            ("pid", "calm", 2, 3.0),
+            ("s0", "calm", 0, 0.5),
+            ("s0", "calm", 1, 2.5),
+            ("s0", "calm", 2, None),  # a missing metric drops scenario 2 for every seed
+            ("s1", "calm", 0, 1.5),
+            ("s1", "calm", 1, 1.0),
+            ("s1", "calm", 2, 3.0),
+            ("s0", "current", 0, 9.0),
+        ]
+    ]
+    m = paired_matrix(rows, ["s0", "s1"], "pid", "calm", "rms_e")
+    np.testing.assert_array_equal(m, [[-0.5, 0.5], [0.5, -1.0]])
+
+
+def test_iqm_is_the_mean_of_the_middle_half_with_an_interval_around_it():
+    rng = np.random.default_rng(0)
+    m = rng.normal(1.0, 0.1, size=(5, 100))
+    m[0, :] = 50.0  # one wild seed: the IQM barely moves, the mean would
+    flat = np.sort(m.ravel())
+    r = iqm(m, reps=500)
+    assert r["iqm"] == pytest.approx(flat[125:375].mean(), rel=1e-12)
+    assert r["ci_low"] < r["iqm"] < r["ci_high"] and r["ci_high"] < 1.2
+    assert (r["runs"], r["tasks"]) == (5, 100)
+    assert iqm(-m, reps=500)["ci_high"] < 0
+
+
+def test_band_and_steps_to_reach():
+    x = np.array([0.0, 10.0, 20.0])
+    curves = [(x, np.array([0.0, 1.0, 2.0])), (x, np.array([0.0, 2.0, 4.0])), (x + 5, np.array([1.0, 1.0, 1.0]))]
+    b = band(curves, points=3)
+    np.testing.assert_allclose(b["x"], [5.0, 12.5, 20.0])
+    np.testing.assert_allclose(b["median"], [1.0, 1.25, 2.0])
+    assert steps_to_reach(x, np.array([-3.0, -1.0, -2.0]), -1.5) == 10.0
+    assert steps_to_reach(x, np.array([-3.0, -2.0, -2.0]), -1.5) is None
