@@ -88,10 +88,11 @@ def command(
 
 
 def run_all(jobs: list[Job], argv_of, parallel: int, progress: bool = True, poll: float = 1.0) -> list[Job]:
-    """Runs the jobs, `parallel` at a time; returns them with their exit codes (a failure stops no other job)."""
+    """Runs the jobs, `parallel` at a time, the longest budgets first (so that a 30M-step run does not start last
+    beside idle cores); returns them in the given order with their exit codes (a failure stops no other job)."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    pending, running = list(jobs), []
+    pending, running = sorted(jobs, key=lambda j: -j.total), []
     env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
     with Progress(
         TextColumn("{task.description:28s}"),

@@ -377,3 +377,18 @@ def test_runs_with_neighbouring_seeds_share_no_training_episode(fmu_path):
         assert len(paths[seed]) == 10 and all(first <= p <= last for p in paths[seed])
         venv.close()
     assert not paths[0] & paths[1]
+
+
+def test_jobs_start_longest_budget_first(tmp_path):
+    import sys
+
+    from auv_fmu_gym.jobs import Job, run_all
+
+    order = tmp_path / "order.txt"
+    jobs = [Job("CrossTrack", 0, tmp_path / "a", 10), Job("PathFollowing", 0, tmp_path / "b", 30)]
+    jobs.append(Job("VerticalTrack", 0, tmp_path / "c", 5))
+    argv = lambda j: [sys.executable, "-c", f"open({str(order)!r}, 'a').write('{j.agent}\\n')"]  # noqa: E731
+    done = run_all(jobs, argv, parallel=1, progress=False, poll=0.01)
+    assert [j.agent for j in done] == ["CrossTrack", "PathFollowing", "VerticalTrack"], "reported as given"
+    assert order.read_text().split() == ["PathFollowing", "CrossTrack", "VerticalTrack"], "started longest first"
+    assert all(j.code == 0 for j in done)
