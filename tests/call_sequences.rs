@@ -126,8 +126,9 @@ calls! {
 use Call::*;
 use State::*;
 
-/// The standard's table (FMI 2.0, section 4.2.4), for the calls as this test makes them. The functions the
-/// FMU does not offer (directional and input/output derivatives, asynchronous status) always refuse.
+/// The standard's table (FMI 2.0.4, section 4.2.4, "State Machine of Calling Sequence from Master to Slave"),
+/// for the calls as this test makes them, with the section that fixes each row. The functions the FMU does not
+/// offer (directional and input/output derivatives, asynchronous steps) always refuse.
 fn allowed(call: Call) -> &'static [State] {
     const GET: &[State] = &[
         InitializationMode,
@@ -136,25 +137,40 @@ fn allowed(call: Call) -> &'static [State] {
         Terminated,
         Error,
     ];
+    const STATUS: &[State] = &[StepComplete, StepFailed, Terminated, Error];
     const ALL: &[State] = &STATES;
     match call {
+        // 2.1.5 (fmi2SetDebugLogging), 2.1.6 (fmi2Reset): in every state but fatal.
         SetDebugLogging | Reset => ALL,
+        // 2.1.6: fmi2SetupExperiment and fmi2EnterInitializationMode after fmi2Instantiate only.
         SetupExperiment | EnterInitializationMode => &[Instantiated],
         ExitInitializationMode => &[InitializationMode],
+        // 4.2.4: fmi2Terminate from stepComplete or stepFailed.
         Terminate => &[StepComplete, StepFailed],
+        // 2.1.7, 4.2.4: the getters from initialization mode on, also in error (to read the last values).
         GetReal | GetInteger | GetBoolean | GetString => GET,
+        // 2.1.7: inputs and tunable parameters until and while stepping; fixed ones until initialization ends.
         SetRealInput | SetBooleanTunable => &[Instantiated, InitializationMode, StepComplete],
         SetIntegerFixed | SetStringFixed => &[Instantiated, InitializationMode],
+        // 2.1.8: FMU states in every state but fatal.
         GetFmuState | SetFmuState | FreeFmuState | SerializedSize | Serialize | DeSerialize => ALL,
+        // 4.2.2: fmi2DoStep from stepComplete.
         DoStep => &[StepComplete],
-        GetRealStatus | GetBooleanStatus => &[StepComplete, StepFailed, Terminated, Error],
+        // 4.2.3: the status queries after a step; one that cannot provide its status answers fmi2Discard.
+        GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => STATUS,
+        // Not offered: canGetAndSetFMUstate aside, the model description declares none of these (4.2.2, 4.3.1).
         GetDirectionalDerivative
         | SetRealInputDerivatives
         | GetRealOutputDerivatives
-        | CancelStep
-        | GetStatus
-        | GetIntegerStatus
-        | GetStringStatus => &[],
+        | CancelStep => &[],
+    }
+}
+
+/// What a legal call answers (4.2.3: a status this FMU cannot provide is fmi2Discard, and changes nothing).
+fn answer(call: Call) -> i32 {
+    match call {
+        GetStatus | GetIntegerStatus | GetStringStatus => status::DISCARD,
+        _ => status::OK,
     }
 }
 
@@ -280,15 +296,32 @@ fn every_function_in_every_state_answers_as_the_standard_says() {
     for state in STATES {
         for &call in CALLS {
             let mut inst = in_state(state);
-            let code = make(&mut inst, call, saved, &bytes);
             let legal = allowed(call).contains(&state);
+            if legal && answer(call) == status::DISCARD {
+                // Without logging on only errors are reported; turn the Discard category on to see its line.
+                assert_eq!(inst.set_debug_logging(true, &["logStatusDiscard"]), status::OK);
+            }
+            let code = make(&mut inst, call, saved, &bytes);
             let log = inst.take_log();
             tried += 1;
             if legal {
-                assert!(
-                    code <= status::DISCARD,
-                    "{call:?} in {state:?}: expected success, got {code}: {log:?}"
-                );
+                assert_eq!(code, answer(call), "{call:?} in {state:?}: {log:?}");
+                if code == status::DISCARD {
+                    let line = log
+                        .iter()
+                        .find(|r| r.status == status::DISCARD)
+                        .unwrap_or_else(|| panic!("{call:?} in {state:?}: no log line"));
+                    assert_eq!(line.category, "logStatusDiscard");
+                    assert!(line
+                        .message
+                        .starts_with(&format!("{}: ", function_name(call))));
+                    // The instance goes on as before: a step after stepComplete, termination after stepFailed.
+                    match state {
+                        StepComplete => assert_eq!(inst.do_step(0.0, 0.1), status::OK, "{call:?}"),
+                        StepFailed => assert_eq!(inst.terminate(), status::OK, "{call:?}"),
+                        _ => {}
+                    }
+                }
             } else {
                 assert_eq!(code, status::ERROR, "{call:?} in {state:?} must be refused");
                 let line = log
@@ -464,11 +497,6 @@ fn bad_arguments_are_refused_cleanly() {
             |i| i.deserialize_fmu_state(b"definitely not a state", &mut ptr::null_mut()),
             "bad magic",
         ),
-        (
-            "wrong status kind",
-            |i| i.get_real_status(status_kind::DO_STEP).0,
-            "fmi2LastSuccessfulTime",
-        ),
     ];
     for (what, call, reason) in cases {
         let mut inst = in_state(StepComplete);
@@ -503,4 +531,22 @@ fn the_enumerations_are_checked() {
     inst.reset();
     inst.enter_initialization_mode();
     assert_eq!(inst.set_integer(&[vr("n_waypoints")], &[1]), status::ERROR);
+}
+
+#[test]
+fn a_status_that_cannot_be_provided_is_a_discard_that_changes_nothing() {
+    // FMI 2.0.4 section 4.2.3: the unsupported kinds of the Real and Boolean status queries, beside the queries
+    // that have no status at all (the table test above).
+    let mut inst = in_state(StepComplete);
+    assert_eq!(inst.set_debug_logging(true, &["logStatusDiscard"]), status::OK);
+    let before = state(&mut inst);
+    assert_eq!(inst.get_real_status(status_kind::DO_STEP).0, status::DISCARD);
+    assert_eq!(inst.get_boolean_status(status_kind::PENDING).0, status::DISCARD);
+    let log = inst.take_log();
+    assert_eq!(log.len(), 2, "{log:?}");
+    assert!(log.iter().all(|r| r.category == "logStatusDiscard"), "{log:?}");
+    assert!(log[0].message.contains("fmi2LastSuccessfulTime"), "{log:?}");
+    assert_eq!(state(&mut inst), before);
+    assert_eq!(inst.do_step(0.0, 0.1), status::OK, "the instance steps on");
+    assert_eq!(inst.get_real_status(status_kind::LAST_SUCCESSFUL_TIME), (status::OK, 0.1));
 }

@@ -6,6 +6,7 @@
 
 use super::instance::{allowed, Instance, Outcome};
 use super::logging::{Category, Logger};
+use super::registry::{self, Handle};
 use super::state::{self, SavedState, STATE_TAG};
 use super::types::*;
 use super::variables::{GUID, LOG_CATEGORIES};
@@ -13,7 +14,7 @@ use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
-/// Marks a live instance; cleared when it is freed, so that a stale pointer is refused rather than used.
+/// Marks an instance of this library (a second check, after the registry's membership).
 const INSTANCE_TAG: u64 = 0x4155_565F_464D_5532;
 
 struct Component {
@@ -21,9 +22,9 @@ struct Component {
     instance: Instance,
 }
 
-/// The instance behind `c`, if `c` is one of ours and alive.
+/// The instance behind `c`, if `c` is one of ours and alive (checked before `c` is dereferenced).
 unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
-    if c.is_null() {
+    if !registry::contains(Handle::Instance, c) {
         return None;
     }
     let comp = &mut *(c as *mut Component);
@@ -154,7 +155,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             instance: Instance::new(&name, logger),
         });
         comp.instance.log_event(&format!("instantiated '{name}'"));
-        Box::into_raw(comp) as fmi2Component
+        let raw = Box::into_raw(comp);
+        registry::insert(Handle::Instance, raw);
+        raw as fmi2Component
     }));
     made.unwrap_or(ptr::null_mut())
 }
@@ -163,6 +166,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if let Some(comp) = component(c) {
         comp.tag = 0;
+        registry::remove(Handle::Instance, c);
         let boxed = Box::from_raw(comp as *mut Component);
         let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
     }
@@ -340,6 +344,9 @@ unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, String> {
     if state.is_null() {
         return Err("the FMU state is NULL".into());
     }
+    if !registry::contains(Handle::State, state) {
+        return Err("not an FMU state of this FMU (or already freed)".into());
+    }
     let s = &mut *(state as *mut SavedState);
     if s.tag != STATE_TAG {
         return Err("not an FMU state of this FMU (or already freed)".into());
@@ -351,10 +358,12 @@ unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, String> {
 /// the standard asks).
 unsafe fn store(state: *mut fmi2FMUstate, snapshot: super::instance::Snapshot) -> Outcome {
     if (*state).is_null() {
-        *state = Box::into_raw(Box::new(SavedState {
+        let raw = Box::into_raw(Box::new(SavedState {
             tag: STATE_TAG,
             snapshot,
-        })) as fmi2FMUstate;
+        }));
+        registry::insert(Handle::State, raw);
+        *state = raw as fmi2FMUstate;
     } else {
         saved(*state)?.snapshot = snapshot;
     }
@@ -391,6 +400,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         }
         let s = saved(*state)?;
         s.tag = 0;
+        registry::remove(Handle::State, *state);
         drop(Box::from_raw(s as *mut SavedState));
         *state = ptr::null_mut();
         Ok(fmi2Status::OK)
@@ -513,17 +523,22 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     })
 }
 
+// The status queries (FMI 2.0.4 section 4.2.3). Steps are never pending (no asynchronous steps), so
+// fmi2GetStatus, the Integer and String statuses and the kinds a query does not know cannot be provided: the
+// standard's answer is fmi2Discard, which leaves the instance as it was. A NULL value pointer is a misuse,
+// refused as an error.
+
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(
     c: fmi2Component,
     kind: std::os::raw::c_int,
-    value: *mut fmi2Status,
+    _value: *mut fmi2Status,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetStatus", allowed::STATUS, |_| {
-        let _ = value;
-        Err(format!(
-            "status kind {kind} is not provided: steps are never pending"
-        ))
+    guarded(c, "fmi2GetStatus", allowed::STATUS, |inst| {
+        inst.discard(
+            "fmi2GetStatus",
+            &format!("status kind {kind} cannot be provided: steps are never pending"),
+        )
     })
 }
 
@@ -538,7 +553,10 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
             return Err("the value pointer is NULL".into());
         }
         if kind != FMI2_LAST_SUCCESSFUL_TIME {
-            return Err(format!("only fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME}) is a Real status, got {kind}"));
+            return inst.discard(
+                "fmi2GetRealStatus",
+                &format!("only fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME}) is a Real status, got {kind}"),
+            );
         }
         *value = inst.time();
         Ok(fmi2Status::OK)
@@ -551,8 +569,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     kind: std::os::raw::c_int,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetIntegerStatus", allowed::STATUS, |_| {
-        Err(format!("there is no Integer status (kind {kind})"))
+    guarded(c, "fmi2GetIntegerStatus", allowed::STATUS, |inst| {
+        inst.discard(
+            "fmi2GetIntegerStatus",
+            &format!("there is no Integer status (kind {kind})"),
+        )
     })
 }
 
@@ -567,9 +588,10 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
             return Err("the value pointer is NULL".into());
         }
         if kind != FMI2_TERMINATED {
-            return Err(format!(
-                "only fmi2Terminated ({FMI2_TERMINATED}) is a Boolean status, got {kind}"
-            ));
+            return inst.discard(
+                "fmi2GetBooleanStatus",
+                &format!("only fmi2Terminated ({FMI2_TERMINATED}) is a Boolean status, got {kind}"),
+            );
         }
         *value = if inst.terminated() {
             FMI2_TRUE
@@ -586,9 +608,10 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: std::os::raw::c_int,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetStringStatus", allowed::STATUS, |_| {
-        Err(format!(
-            "there is no String status (kind {kind}): steps are never pending"
-        ))
+    guarded(c, "fmi2GetStringStatus", allowed::STATUS, |inst| {
+        inst.discard(
+            "fmi2GetStringStatus",
+            &format!("there is no String status (kind {kind}): steps are never pending"),
+        )
     })
 }

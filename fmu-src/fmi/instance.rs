@@ -192,6 +192,17 @@ impl Instance {
         self.machine = Machine::Error;
     }
 
+    /// A request the standard answers with `fmi2Discard` (a status that cannot be provided, FMI 2.0.4 section
+    /// 4.2.3): logged under `logStatusDiscard`; the instance's state is unchanged.
+    pub fn discard(&self, function: &str, reason: &str) -> Outcome {
+        self.logger.log(
+            fmi2Status::Discard,
+            Category::Discard,
+            &format!("{function}: {reason}"),
+        );
+        Ok(fmi2Status::Discard)
+    }
+
     pub fn log_event(&self, message: &str) {
         self.logger.log(fmi2Status::OK, Category::Events, message);
     }

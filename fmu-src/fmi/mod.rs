@@ -5,6 +5,7 @@ pub mod api;
 pub mod bindings;
 pub mod instance;
 pub mod logging;
+pub mod registry;
 pub mod state;
 pub mod types;
 pub mod variables;

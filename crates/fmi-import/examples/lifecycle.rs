@@ -160,11 +160,29 @@ fn run(path: PathBuf) -> Result<(), String> {
             inst.get_fmu_state(&mut saved),
             status::OK,
         )?;
+        let stale = saved;
         check(
             "fmi2FreeFMUstate",
             inst.free_fmu_state(&mut saved),
             status::OK,
         )?;
+        // A freed state is refused without being read (valgrind reports any read of freed memory).
+        // SAFETY: the FMU checks the pointer against its live states before touching it.
+        check(
+            "fmi2SetFMUstate(freed state)",
+            unsafe { inst.set_fmu_state(stale) },
+            status::ERROR,
+        )?;
+        check("fmi2Reset", inst.reset(), status::OK)?;
+        initialize(&mut inst, &fmu, waypoints, 1, 7)?;
+        // A status the FMU cannot provide is a Discard that leaves the instance stepping (FMI 2.0.4, 4.2.3).
+        let mut pending = 0;
+        // SAFETY: a live instance and a valid out-pointer.
+        let code = unsafe {
+            (lib.functions.fmi2GetStatus)(inst.component, status_kind::DO_STEP, &mut pending)
+        };
+        check("fmi2GetStatus(fmi2DoStepStatus)", code, status::DISCARD)?;
+        steps(&mut inst, &vrs, 0.0, h, 5)?;
         check(
             "fmi2FreeFMUstate",
             inst.free_fmu_state(&mut restored),
@@ -188,7 +206,24 @@ fn run(path: PathBuf) -> Result<(), String> {
         initialize(&mut inst, &fmu, "0,0,0; 30,-10,2; 60,0,0", 2, 11)?;
         steps(&mut inst, &vrs, 0.0, h, 50)?;
         check("fmi2Terminate", inst.terminate(), status::OK)?;
+        let freed = inst.component;
         drop(inst);
+        // A freed instance is refused without being read, by every kind of call.
+        // SAFETY: the FMU checks the pointer against its live instances before touching it.
+        let codes = unsafe {
+            [
+                (lib.functions.fmi2DoStep)(freed, 0.0, 0.1, 1),
+                (lib.functions.fmi2Reset)(freed),
+                (lib.functions.fmi2GetStatus)(freed, status_kind::DO_STEP, &mut pending),
+            ]
+        };
+        if codes != [status::ERROR; 3] {
+            return Err(format!(
+                "calls on a freed instance answered {codes:?}, not fmi2Error"
+            ));
+        }
+        // SAFETY: as above; freeing a freed instance does nothing.
+        unsafe { (lib.functions.fmi2FreeInstance)(freed) };
         drop(lib);
         Ok(())
     })();

@@ -45,6 +45,9 @@ pub struct CallbackFunctions {
 }
 
 extern "C" {
+    fn fmi_import_set_fallback(
+        sink: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
+    );
     fn fmi_import_logger(
         env: *mut c_void,
         instance: *const c_char,
@@ -270,6 +273,51 @@ unsafe extern "C" fn collect(
     }
 }
 
+thread_local! {
+    /// The log of the instance being instantiated on this thread (NULL outside `Instance::new`): where a message
+    /// logged with a NULL component environment goes. A `Cell` of a raw pointer: no destructor.
+    static INSTANTIATING: std::cell::Cell<*const Mutex<Vec<LogRecord>>> =
+        const { std::cell::Cell::new(std::ptr::null()) };
+}
+
+/// The sink of messages logged with a NULL component environment: the log of the instance being instantiated
+/// on this thread, else standard error (with the instance name the FMU gave).
+unsafe extern "C" fn fallback(
+    _user: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let log = INSTANTIATING.with(|c| c.get());
+    if !log.is_null() {
+        collect(log as *mut c_void, instance, status, category, message);
+        return;
+    }
+    let text = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    eprintln!(
+        "{} [{}, status {status}]: {}",
+        text(instance),
+        text(category),
+        text(message)
+    );
+}
+
+/// Clears `INSTANTIATING` when `Instance::new` leaves, by any path.
+struct ClearOnDrop;
+
+impl Drop for ClearOnDrop {
+    fn drop(&mut self) {
+        INSTANTIATING.with(|c| c.set(std::ptr::null()));
+    }
+}
+
 /// A live instance; freed when dropped.
 pub struct Instance<'a> {
     pub lib: &'a Library,
@@ -304,8 +352,11 @@ impl<'a> Instance<'a> {
         });
         let name_c = CString::new(name).map_err(|_| "the instance name has a NUL byte")?;
         let guid_c = CString::new(guid).map_err(|_| "the GUID has a NUL byte")?;
-        // SAFETY: valid C strings and callbacks that outlive the instance.
+        // SAFETY: valid C strings and callbacks that outlive the instance; the fallback sink is a plain function.
         let component = unsafe {
+            fmi_import_set_fallback(fallback);
+            INSTANTIATING.with(|c| c.set(&*log));
+            let _clear = ClearOnDrop;
             (lib.functions.fmi2Instantiate)(
                 name_c.as_ptr(),
                 CO_SIMULATION,
@@ -539,5 +590,43 @@ impl Drop for Instance<'_> {
     fn drop(&mut self) {
         // SAFETY: the component came from fmi2Instantiate of this library and is freed once.
         unsafe { (self.lib.functions.fmi2FreeInstance)(self.component) };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_with_a_null_environment_reach_the_instance_being_instantiated() {
+        let log: Mutex<Vec<LogRecord>> = Mutex::default();
+        // SAFETY: the shim formats with the given arguments; the fallback sink reads C strings only.
+        unsafe {
+            fmi_import_set_fallback(fallback);
+            INSTANTIATING.with(|c| c.set(&log));
+            fmi_import_logger(
+                std::ptr::null_mut(),
+                c"vdp".as_ptr(),
+                2,
+                c"logStatusDiscard".as_ptr(),
+                c"kind %d of %s".as_ptr(),
+                7 as c_int,
+                c"fmi2GetStatus".as_ptr(),
+            );
+            INSTANTIATING.with(|c| c.set(std::ptr::null()));
+            // Outside an instantiation it goes to stderr, not to the log.
+            fmi_import_logger(
+                std::ptr::null_mut(),
+                c"vdp".as_ptr(),
+                0,
+                c"logAll".as_ptr(),
+                c"later".as_ptr(),
+            );
+        }
+        let records = log.into_inner().unwrap();
+        assert_eq!(records.len(), 1);
+        assert_eq!(records[0].status, 2);
+        assert_eq!(records[0].category, "logStatusDiscard");
+        assert_eq!(records[0].message, "kind 7 of fmi2GetStatus");
     }
 }
