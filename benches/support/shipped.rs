@@ -27,6 +27,7 @@ impl Shipped {
             )
         });
         let dir = std::env::temp_dir().join(format!("auv-fmu-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir); // left over by a killed run with this process id
         let fmu = Fmu::extract(&archive, &dir).unwrap_or_else(|e| panic!("{e}"));
         let lib = Library::load(&fmu.library_path).unwrap_or_else(|e| panic!("{e}"));
         Shipped { archive, fmu, lib }

@@ -146,6 +146,8 @@ struct Extracted {
 impl Extracted {
     fn open(path: &Path) -> Result<Extracted, String> {
         let dir = std::env::temp_dir().join(format!("auv-policy-run-{}", std::process::id()));
+        // A folder of this name can only be left over by a killed run whose process id this one reuses.
+        let _ = std::fs::remove_dir_all(&dir);
         let fmu = fmi_import::Fmu::extract(path, &dir).inspect_err(|_| {
             let _ = std::fs::remove_dir_all(&dir);
         })?;

@@ -41,6 +41,7 @@ fn with_fmu(f: impl FnOnce(&Fmu, &Library)) {
         std::process::id(),
         std::thread::current().id()
     ));
+    let _ = std::fs::remove_dir_all(&dir);
     let fmu = Fmu::extract(&packaged(), &dir).unwrap();
     let lib = Library::load(&fmu.library_path).unwrap();
     f(&fmu, &lib);

@@ -8,6 +8,8 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+pub mod archive;
+
 pub type Component = *mut c_void;
 pub type FmuState = *mut c_void;
 pub type ValueReference = u32;
@@ -166,10 +168,11 @@ impl Library {
     }
 }
 
-/// The FMU's `resources/` folder as a file URI, from the library's place in an extracted FMU (the FMU's own
-/// folder if the library is not in one).
+/// The FMU's `resources/` folder as a percent-encoded file URI, from the library's place in an extracted FMU (the
+/// FMU's own folder if the library is not in one). Made absolute without resolving symbolic links: the resources
+/// are the extraction folder's, wherever a link would point.
 fn resource_location(library: &Path) -> CString {
-    let absolute = std::fs::canonicalize(library).unwrap_or_else(|_| library.to_owned());
+    let absolute = std::path::absolute(library).unwrap_or_else(|_| library.to_owned());
     let fmu_dir = absolute
         .parent()
         .and_then(Path::parent)
@@ -177,7 +180,14 @@ fn resource_location(library: &Path) -> CString {
         .and_then(Path::parent)
         .map(Path::to_owned)
         .unwrap_or_else(|| absolute.parent().map(Path::to_owned).unwrap_or_default());
-    CString::new(format!("file://{}/resources/", fmu_dir.display())).unwrap_or_default()
+    CString::new(archive::file_uri(&fmu_dir.join("resources/"))).unwrap_or_default()
+}
+
+impl Library {
+    /// The `fmuResourceLocation` this library's instances receive.
+    pub fn resource_location(&self) -> &str {
+        self.resource_location.to_str().unwrap_or_default()
+    }
 }
 
 impl Drop for Library {
@@ -195,15 +205,16 @@ pub struct Fmu {
 }
 
 impl Fmu {
-    /// Extracts `fmu` into `dir` (created if needed) and reads its model description.
+    /// Unpacks `fmu` into `dir` (new, or an empty folder) and reads its model description. The archive is
+    /// checked first and unpacked whole or not at all (see [`archive`]): links, entries outside the folder and
+    /// archives past [`archive::MAX_UNPACKED_BYTES`] are refused.
     pub fn extract(fmu: &Path, dir: &Path) -> Result<Fmu, String> {
-        let file =
-            std::fs::File::open(fmu).map_err(|e| format!("cannot open {}: {e}", fmu.display()))?;
-        let mut archive = zip::ZipArchive::new(file)
-            .map_err(|e| format!("{} is not an FMU archive: {e}", fmu.display()))?;
-        archive
-            .extract(dir)
-            .map_err(|e| format!("cannot extract {}: {e}", fmu.display()))?;
+        Fmu::extract_with_limit(fmu, dir, archive::MAX_UNPACKED_BYTES)
+    }
+
+    /// [`Fmu::extract`] with another limit on the unpacked size.
+    pub fn extract_with_limit(fmu: &Path, dir: &Path, limit: u64) -> Result<Fmu, String> {
+        archive::unpack(fmu, dir, limit)?;
         Fmu::open_dir(dir)
     }
 
