@@ -104,7 +104,11 @@ class AuvFmuEnv(gym.Env):
             raise ValueError(f"reward must be one of {', '.join(rewards.VARIANTS)}, not {reward!r}")
         # The instance's reward function (a plain function, bound once: step calls it without a method lookup).
         self.reward_variant = reward
-        self._reward = self.reward_functions[reward]
+        self._smooth = reward.endswith("-smooth")
+        if self._smooth and type(self).__name__ == "PathFollowingEnv":
+            raise ValueError(f"reward {reward!r} is for the PID-assisted agents (one fin), not end to end")
+        self._reward = self.reward_functions[reward.removesuffix("-smooth")]
+        self._last_fin = 0.0
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             modes = ", ".join(self.metadata["render_modes"])
             raise ValueError(f"render_mode must be None or one of {modes}, not {render_mode!r}")
@@ -199,6 +203,7 @@ class AuvFmuEnv(gym.Env):
         self.episode_seeds = {k: params[k] for k in SEED_PARAMETERS if k in params}
         self.steps = 0
         self.episode_reward = 0.0
+        self._last_fin = 0.0
         v = self._values
         info = {
             "e": v[self._ie],
@@ -231,6 +236,10 @@ class AuvFmuEnv(gym.Env):
         self._fmu_step(self.dt)
         v, ie, ih, segment, done, obs = self._step_refs
         reward = self._reward(v, applied)
+        if self._smooth:
+            change = applied - self._last_fin
+            reward += rewards.FIN_RATE_WEIGHT * change * change
+            self._last_fin = applied
         self.steps = steps = self.steps + 1
         self.episode_reward = total = self.episode_reward + reward
         info = {"e": v[ie], "h": v[ih], "segment": segment[0]}

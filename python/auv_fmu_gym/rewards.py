@@ -10,6 +10,9 @@ Variants (`VARIANTS`, the environments' `reward` argument):
   With the paper's normalization a 10% fin deflection costs about as much as 1 m of track error, so an agent
   trades sub-metre tracking for fin economy; in metres 1 m of error costs 25x (Gaussian, near the path) to 625x
   (quadratic) what it did. Everything else (course and elevation errors, fin terms, widths) is the paper's.
+- `metres-smooth`: `metres` plus `FIN_RATE_WEIGHT (a_k - a_(k-1))^2` on the agent's fin command (the PID-assisted
+  agents only): in metres the fin term is relatively so cheap that vertical-track agents learned to chatter
+  (elevator RMS 0.43 of full scale against the PID's 0.08) around a steady offset.
 """
 
 from __future__ import annotations
@@ -28,7 +31,10 @@ CT_WEIGHTS = (-0.02, -0.05, -0.01)
 VT_WEIGHTS = (-0.02, -0.05, -0.01)
 GAUSSIAN_WIDTH = 5.0
 TRACK_SCALE = 25.0  # m: the observations carry e/25 m and h/25 m (MODEL.md section 8)
-VARIANTS = ("paper", "metres")
+VARIANTS = ("paper", "metres", "metres-smooth")
+# metres-smooth: the fin's change from one 0.1 s step to the next, (a_k - a_(k-1))^2 in normalized units, costs this
+# much: a chattering fin (+-0.4 every step) pays about 0.03 a step, a smooth one nothing to speak of.
+FIN_RATE_WEIGHT = -0.05
 
 
 def end_to_end(obs: Sequence[float]) -> float:

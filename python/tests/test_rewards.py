@@ -57,8 +57,26 @@ def test_metres_variants_scale_the_track_errors_only():
 
 
 def test_env_refuses_an_unknown_reward_variant(fmu_path):
-    with pytest.raises(ValueError, match="reward must be one of paper, metres, not 'meters'"):
+    with pytest.raises(ValueError, match="reward must be one of paper, metres, metres-smooth, not 'meters'"):
         CrossTrackEnv(fmu=fmu_path, reward="meters")
+    with pytest.raises(ValueError, match="not end to end"):
+        PathFollowingEnv(fmu=fmu_path, reward="metres-smooth")
+
+
+def test_smooth_variant_charges_the_fin_change(fmu_path):
+    env = VerticalTrackEnv(fmu=fmu_path, path="test", start="waypoint", reward="metres-smooth")
+    env.reset(seed=0)
+    previous = 0.0
+    for a in (0.5, -0.3, -0.3, 2.0):
+        obs, r, *_ = env.step(np.array([a], np.float32))
+        fin = min(max(a, -1.0), 1.0)
+        expected = rewards.vertical_track_metres(obs.astype(np.float64), fin) - 0.05 * (fin - previous) ** 2
+        assert r == pytest.approx(expected, rel=1e-6, abs=1e-7)
+        previous = fin
+    env.reset(seed=1)  # a new episode starts from a fin of 0
+    obs, r, *_ = env.step(np.array([0.5], np.float32))
+    assert r == pytest.approx(rewards.vertical_track_metres(obs.astype(np.float64), 0.5) - 0.05 * 0.25, rel=1e-6)
+    env.close()
 
 
 @pytest.mark.parametrize(

@@ -1,0 +1,101 @@
+"""Learning across seeds: validation-score curves as the median with an interquartile band, and the steps each seed
+needs to reach the PID's validation score, for every (preset, agent) with several seeds in runs/.
+
+Usage: python experiments/seeds-curves/analyze.py [OUT_DIR]
+
+The PID's validation score is the same figure the runs select on (train.validation_score), computed from the PID
+flown by the runtime on the same validation scenarios: the agent's own paper return (the `fast` preset) or minus
+its driven axis' RMS track error (`metres`, `metres-calm`).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from auv_fmu_gym import suite
+from auv_fmu_gym.config import load_preset
+from auv_fmu_gym.seeds import band, read_validation, steps_to_reach
+from auv_fmu_gym.train import validation_score
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+GROUPS = [
+    ("fast", "CrossTrack"),
+    ("fast", "VerticalTrack"),
+    ("fast", "PathFollowing"),
+    ("metres", "CrossTrack"),
+    ("metres", "VerticalTrack"),
+    ("metres-calm", "CrossTrack"),
+    ("metres-calm", "VerticalTrack"),
+]
+
+
+def runs_of(preset: str, agent: str) -> list[Path]:
+    return sorted(p for p in (ROOT / "runs").glob(f"{agent}-{preset}-seed*") if (p / "run.json").is_file())
+
+
+def main(out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out.mkdir(parents=True, exist_ok=True)
+    groups = [(p, a, runs_of(p, a)) for p, a in GROUPS]
+    groups = [g for g in groups if len(g[2]) >= 2]
+    fig, axes = plt.subplots(1, len(groups), figsize=(4.2 * len(groups), 3.6), squeeze=False)
+    lines = [
+        "| preset | agent | seeds | PID's validation score | seeds reaching it | steps to reach it (each seed) "
+        "| best validation score (median [min, max]) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    summary = {}
+    for ax, (preset_name, agent, runs) in zip(axes[0], groups, strict=True):
+        preset = load_preset(preset_name)
+        validation = preset["validation"]
+        kind = validation.get("score", "return")
+        pid_rows = suite.fly_suite(["pid"], split="validation", conditions=list(validation["conditions"]))["rows"]
+        pid = validation_score(agent, pid_rows, kind)
+        curves = [read_validation(r) for r in runs]
+        reach = [steps_to_reach(x, y, pid) for x, y in curves]
+        best = sorted(max(y) for _, y in curves)
+        b = band(curves)
+        ax.fill_between(b["x"] / 1e6, b["q25"], b["q75"], alpha=0.3, color="tab:blue", label="interquartile")
+        ax.plot(b["x"] / 1e6, b["median"], color="tab:blue", label=f"median of {len(runs)} seeds")
+        ax.axhline(pid, color="tab:red", linestyle="--", label="PID")
+        ax.set_title(f"{agent}, {preset_name}", fontsize=9)
+        ax.set_xlabel("time steps (millions)")
+        ax.set_ylabel(f"validation score ({kind})")
+        # The first passes can be hundreds of times worse: show the last three quarters of the steps.
+        tail = slice(len(b["x"]) // 4, None)
+        low = min(float(b["q25"][tail].min()), pid)
+        high = max(float(b["q75"][tail].max()), pid)
+        pad = 0.1 * (high - low or 1.0)
+        ax.set_ylim(low - pad, high + pad)
+        ax.legend(fontsize=7)
+        steps = ", ".join("-" if s is None else f"{s / 1e6:.2f}M" for s in reach)
+        n_reach = sum(s is not None for s in reach)
+        median = best[len(best) // 2] if len(best) % 2 else (best[len(best) // 2 - 1] + best[len(best) // 2]) / 2
+        lines.append(
+            f"| {preset_name} | {agent} | {len(runs)} | {pid:.4g} | {n_reach}/{len(runs)} | {steps} "
+            f"| {median:.4g} [{best[0]:.4g}, {best[-1]:.4g}] |"
+        )
+        summary[f"{preset_name}/{agent}"] = {
+            "runs": [r.name for r in runs],
+            "score": kind,
+            "pid_validation_score": pid,
+            "steps_to_reach_pid": reach,
+            "best_validation_scores": best,
+        }
+    fig.tight_layout()
+    fig.savefig(out / "validation_curves.png", dpi=110)
+    (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    text = "\n".join(lines) + "\n"
+    (out / "results.md").write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main(Path(sys.argv[1]) if len(sys.argv) > 1 else HERE)
