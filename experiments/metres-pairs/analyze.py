@@ -2,16 +2,20 @@
 
 Usage: python experiments/metres-pairs/analyze.py OUT_DIR (after run.sh has trained and exported the agents).
 
-1. Selection, on the validation split only: every pair of seed k (ct-seedk + vt-seedk, `metres` preset) flies
-   random-calm and random-gauss-markov; the pair with the lowest mean RMS e + RMS h is the one `policies/`
-   commits.
-2. The test split: the PID, the tuned PID, the five metres pairs and the five paper-reward pairs of
-   experiments/fast-seeds (the reward ablation: the same preset but for the reward and the selection score) on
-   the test path (calm, current) and 100 random 12-waypoint paths in calm water, the Gauss-Markov current and
-   a 0.5 m/s constant current.
+Methods (pairs of seed k: the cross-track agent of seed k with the vertical-track agent of seed k):
+- `metres`: both agents of the `metres` preset (seeds 0-4);
+- `smooth`: the `metres` cross-track agent with a `metres-smooth` vertical-track agent (the seeds trained);
+- `paper`: both agents of experiments/fast-seeds, the `fast` preset with the paper's reward (the reward
+  ablation: the same preset but for the reward and the selection score).
+
+1. Selection, on the validation split only: every metres and smooth pair flies random-calm and
+   random-gauss-markov; the pair with the lowest mean RMS e + RMS h (every scenario completed) is the one that
+   `policies/` commits.
+2. The test split: the PID, the tuned PID and every pair, on the test path (calm, current) and 100 random
+   12-waypoint paths in calm water, the Gauss-Markov current and a 0.5 m/s constant current.
 3. Statistics: per pair the paired differences against the PID (and the tuned PID) with their 95% bootstrap
-   intervals over the scenarios; across the five seeds of each method the interquartile mean of the paired
-   differences over (seed, scenario) with rliable's stratified-bootstrap 95% interval.
+   intervals over the scenarios; per method, the interquartile mean of the paired differences over
+   (seed, scenario) with rliable's stratified-bootstrap 95% interval.
 """
 
 from __future__ import annotations
@@ -26,42 +30,55 @@ from auv_fmu_gym.tune import score
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
-SEEDS = range(5)
 SELECT_ON = ["random-calm", "random-gauss-markov"]
 TEST_CONDITIONS = ["test-path-calm", "test-path-current", "random-calm", "random-gauss-markov", "random-constant-0.5"]
 RANDOM = ["random-calm", "random-gauss-markov", "random-constant-0.5"]
 METRICS = ("rms_e", "rms_h", "fin_rms")
+FAST = ROOT / "experiments/fast-seeds/policies"
+# method: (cross-track file of seed k, vertical-track file of seed k)
+METHODS = {
+    "metres": (HERE / "policies/ct-seed{k}.json", HERE / "policies/vt-seed{k}.json"),
+    "smooth": (HERE / "policies/ct-seed{k}.json", HERE / "policies/vt-smooth-seed{k}.json"),
+    "paper": (FAST / "ct-seed{k}.json", FAST / "vt-seed{k}.json"),
+}
+SELECTABLE = ("metres", "smooth")
 
 
-def pair(method: str, k: int) -> str:
-    folder = {"metres": HERE / "policies", "paper": ROOT / "experiments/fast-seeds/policies"}[method]
-    return f"{method}-pair{k}={folder / f'ct-seed{k}.json'}+{folder / f'vt-seed{k}.json'}"
+def pairs(method: str) -> list[tuple[str, str]]:
+    """(label, controller spec) of every seed of `method` whose two files exist."""
+    ct, vt = METHODS[method]
+    out = []
+    for k in range(10):
+        a, b = Path(str(ct).format(k=k)), Path(str(vt).format(k=k))
+        if a.is_file() and b.is_file():
+            out.append((f"{method}-pair{k}", f"{method}-pair{k}={a}+{b}"))
+    return out
 
 
 def main(out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     tuned = ROOT / "policies/pid_tuned.json"
+    methods = {m: pairs(m) for m in METHODS}
+    methods = {m: p for m, p in methods.items() if p}
+
     # 1. Selection on validation.
-    validation = suite.fly_suite(
-        [pair("metres", k) for k in SEEDS], split="validation", conditions=SELECT_ON, threads=2
-    )
+    candidates = [p for m in SELECTABLE for p in methods.get(m, [])]
+    validation = suite.fly_suite([spec for _, spec in candidates], split="validation", conditions=SELECT_ON, threads=2)
     chosen, lines = None, ["| pair | validation mean RMS e + h (m) | all completed |", "|---|---|---|"]
-    for k in SEEDS:
-        rows = [r for r in validation["rows"] if r["controller"] == f"metres-pair{k}"]
-        value, ok = score(rows)
-        lines.append(f"| metres-pair{k} | {value:.3f} | {'yes' if ok else 'no'} |")
+    for label, spec in candidates:
+        value, ok = score([r for r in validation["rows"] if r["controller"] == label])
+        lines.append(f"| {label} | {value:.3f} | {'yes' if ok else 'no'} |")
         if ok and (chosen is None or value < chosen[1]):
-            chosen = (k, value)
+            chosen = (label, value, spec)
     selection = "\n".join(lines)
 
     # 2. The test split.
-    controllers = ["pid", f"pid-tuned={tuned}"] + [pair(m, k) for m in ("metres", "paper") for k in SEEDS]
+    controllers = ["pid", f"pid-tuned={tuned}"] + [spec for p in methods.values() for _, spec in p]
     document = suite.fly_suite(controllers, split="test", conditions=TEST_CONDITIONS, threads=2, baseline="pid")
     rows = document["rows"]
     against_tuned = suite.statistics(document, baseline="pid-tuned")
-    (out / "statistics.json").write_text(
-        suite.dumps({k: v for k, v in document.items() if k != "rows"} | {"chosen_pair": chosen[0]})
-    )
+    kept = {k: v for k, v in document.items() if k != "rows"}
+    (out / "statistics.json").write_text(suite.dumps(kept | {"chosen_pair": chosen[2]}))
     (out / "statistics-vs-tuned.json").write_text(suite.dumps({k: v for k, v in against_tuned.items() if k != "rows"}))
 
     # 3. Tables.
@@ -74,19 +91,22 @@ def main(out: Path) -> None:
         "",
         selection,
         "",
-        f"Chosen: metres-pair{chosen[0]} (committed to policies/cross_track.json and policies/vertical_track.json).",
+        f"Chosen: {chosen[0]} ({chosen[2].split('=', 1)[1]}).",
         "",
         "## Test split: each controller's mean (95% bootstrap interval over the scenarios)",
         "",
-        "| controller | condition | completed | RMS e m | RMS h m | fin RMS |",
-        "|---|---|---|---|---|---|",
+        "| controller | condition | completed | RMS e m | RMS h m | fin RMS | mean h m |",
+        "|---|---|---|---|---|---|---|",
     ]
-    for c in ["pid", "pid-tuned", f"metres-pair{chosen[0]}", "paper-pair0"]:
+    shown = ["pid", "pid-tuned", chosen[0]] + [p[0][0] for m, p in methods.items() if p[0][0] != chosen[0]]
+    for c in shown:
         for cond in TEST_CONDITIONS:
             g = groups[(c, cond)]
             m = g["metrics"]
             cells = " | ".join(f"{m[x]['mean']:.3f} [{m[x]['ci_low']:.3f}, {m[x]['ci_high']:.3f}]" for x in METRICS)
-            report.append(f"| {c} | {cond} | {g['completed']}/{g['scenarios']} | {cells} |")
+            report.append(
+                f"| {c} | {cond} | {g['completed']}/{g['scenarios']} | {cells} | {m['mean_h']['mean']:+.3f} |"
+            )
     report += [
         "",
         "## Test split: each pair minus the PID on the same scenarios, mean [95% interval], and minus the tuned PID",
@@ -99,9 +119,8 @@ def main(out: Path) -> None:
         p = g["paired"]["metrics"][metric]
         return f"{p['mean_diff']:+.3f} [{p['ci_low']:+.3f}, {p['ci_high']:+.3f}]"
 
-    for method in ("metres", "paper"):
-        for k in SEEDS:
-            c = f"{method}-pair{k}"
+    for p in methods.values():
+        for c, _ in p:
             for cond in TEST_CONDITIONS:
                 g, t = groups[(c, cond)], tuned_groups[(c, cond)]
                 report.append(
@@ -110,20 +129,24 @@ def main(out: Path) -> None:
                 )
     report += [
         "",
-        "## Across the five seeds: interquartile mean of (pair - baseline) over (seed, scenario), rliable's",
-        "stratified-bootstrap 95% interval",
+        "## Across seeds: interquartile mean of (pair - baseline) over (seed, scenario), rliable's stratified-bootstrap",
+        "95% interval",
         "",
-        "| method | baseline | condition | d RMS e m | d RMS h m | d fin RMS |",
-        "|---|---|---|---|---|---|",
+        "| method | seeds | baseline | condition | d RMS e m | d RMS h m | d fin RMS |",
+        "|---|---|---|---|---|---|---|",
     ]
     summary = {}
-    for method in ("metres", "paper"):
-        labels = [f"{method}-pair{k}" for k in SEEDS]
+    for method, p in methods.items():
+        labels = [c for c, _ in p]
         for base in ("pid", "pid-tuned"):
             for cond in RANDOM:
                 figures = {m: iqm(paired_matrix(rows, labels, base, cond, m)) for m in METRICS}
                 summary[f"{method}/{base}/{cond}"] = figures
-                report.append(f"| {method} | {base} | {cond} | " + " | ".join(fmt(figures[m]) for m in METRICS) + " |")
+                report.append(
+                    f"| {method} | {len(labels)} | {base} | {cond} | "
+                    + " | ".join(fmt(figures[m]) for m in METRICS)
+                    + " |"
+                )
     (out / "seeds.json").write_text(json.dumps(summary, indent=1) + "\n")
     text = "\n".join(report) + "\n"
     (out / "results.md").write_text(text)

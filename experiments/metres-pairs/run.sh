@@ -2,7 +2,8 @@
 # PID-assisted pairs with the reward's track errors in metres (`metres` preset): CrossTrack and VerticalTrack,
 # seeds 0-4, 1M steps each, selected on validation tracking; flown as pairs on the standard suite's test split
 # beside the paper's PID, the tuned PID (policies/pid_tuned.json, `make pid-tuned`) and the paper-reward pairs of
-# experiments/fast-seeds. Run from the repository root after `make fmu runtime venv`.
+# experiments/fast-seeds, and with the metres-smooth vertical-track agents where trained. Run from the repository
+# root after `make fmu runtime venv`.
 set -euo pipefail
 export AUV_FMU=${AUV_FMU:-target/fmu/auv_fmu.fmu}
 GYM=.venv/bin/auv-fmu-gym
@@ -25,5 +26,13 @@ for s in "${SEEDS[@]}"; do
         mkdir -p "$HERE/training/$a-metres-seed$s"
         cp "runs/$a-metres-seed$s"/{run.json,progress.csv,validation.csv} "$HERE/training/$a-metres-seed$s/"
     done
+done
+# The metres-smooth vertical-track agents trained so far (`train vt --preset metres-smooth --seeds 0-2`).
+for run in runs/VerticalTrack-metres-smooth-seed*; do
+    [ -f "$run/run.json" ] || continue
+    s=${run##*seed}
+    $GYM export "$run" "$HERE/policies/vt-smooth-seed$s.json" >/dev/null
+    mkdir -p "$HERE/training/$(basename "$run")"
+    cp "$run"/{run.json,progress.csv,validation.csv} "$HERE/training/$(basename "$run")/"
 done
 .venv/bin/python "$HERE/analyze.py" "$HERE"
