@@ -129,8 +129,8 @@ def main(out: Path) -> None:
                 )
     report += [
         "",
-        "## Across seeds: interquartile mean of (pair - baseline) over (seed, scenario), rliable's stratified-bootstrap",
-        "95% interval",
+        "## Across seeds: interquartile mean of (pair - baseline) over (seed, scenario), rliable's stratified",
+        "bootstrap 95% interval",
         "",
         "| method | seeds | baseline | condition | d RMS e m | d RMS h m | d fin RMS |",
         "|---|---|---|---|---|---|---|",
