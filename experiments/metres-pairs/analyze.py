@@ -6,7 +6,8 @@ Methods (pairs of seed k: the cross-track agent of seed k with the vertical-trac
 - `metres`: both agents of the `metres` preset (seeds 0-4);
 - `smooth`: the `metres` cross-track agent with a `metres-smooth` vertical-track agent (the seeds trained);
 - `paper`: both agents of experiments/fast-seeds, the `fast` preset with the paper's reward (the reward
-  ablation: the same preset but for the reward and the selection score).
+  ablation: the same preset but for the reward and the selection score);
+- `metres-ct`: the metres cross-track agents alone, the PID on the elevator.
 
 1. Selection, on the validation split only: every metres and smooth pair flies random-calm and
    random-gauss-markov; the pair with the lowest mean RMS e + RMS h (every scenario completed) is the one that
@@ -40,6 +41,8 @@ METHODS = {
     "metres": (HERE / "policies/ct-seed{k}.json", HERE / "policies/vt-seed{k}.json"),
     "smooth": (HERE / "policies/ct-seed{k}.json", HERE / "policies/vt-smooth-seed{k}.json"),
     "paper": (FAST / "ct-seed{k}.json", FAST / "vt-seed{k}.json"),
+    # The metres cross-track agents alone (the PID on the elevator): what the pair's RMS e owes to them.
+    "metres-ct": (HERE / "policies/ct-seed{k}.json", None),
 }
 SELECTABLE = ("metres", "smooth")
 
@@ -49,7 +52,12 @@ def pairs(method: str) -> list[tuple[str, str]]:
     ct, vt = METHODS[method]
     out = []
     for k in range(10):
-        a, b = Path(str(ct).format(k=k)), Path(str(vt).format(k=k))
+        a = Path(str(ct).format(k=k))
+        if vt is None:
+            if a.is_file():
+                out.append((f"{method}{k}", f"{method}{k}={a}"))
+            continue
+        b = Path(str(vt).format(k=k))
         if a.is_file() and b.is_file():
             out.append((f"{method}-pair{k}", f"{method}-pair{k}={a}+{b}"))
     return out
