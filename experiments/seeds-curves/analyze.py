@@ -27,6 +27,7 @@ GROUPS = [
     ("fast", "PathFollowing"),
     ("metres", "CrossTrack"),
     ("metres", "VerticalTrack"),
+    ("metres-smooth", "VerticalTrack"),
     ("metres-calm", "CrossTrack"),
     ("metres-calm", "VerticalTrack"),
 ]
