@@ -114,22 +114,28 @@ bench-smoke: fmu venv
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench
 
-## Train the PID-assisted agents and the end-to-end agent with the fast preset (configs/ppo.toml), each checkpoint
-## selected on the validation split, export them to policies/ and evaluate them beside the PID on the test split.
-TRAIN_RUNS := runs/CrossTrack-fast-seed0 runs/VerticalTrack-fast-seed0 runs/PathFollowing-fast-seed0
+## Train the committed agents and evaluate them beside the PID on the test split (about an hour on 2 cores):
+## the cross-track agents with the `metres` preset (seeds 0-4), the vertical-track agents with `metres-smooth`
+## (seeds 0-2, 3M steps), the end-to-end agent with `fast` (seed 0); the pair is chosen on the validation split
+## by experiments/metres-pairs/analyze.py (which also writes its test-split results there).
+TRAIN_RUNS := runs/CrossTrack-metres-seed0 runs/VerticalTrack-metres-smooth-seed0 runs/PathFollowing-fast-seed0
+GYM := AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym
 
 train: fmu venv runtime
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym train all --preset fast --seeds 0 --jobs 2
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/CrossTrack-fast-seed0 policies/cross_track.json
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/VerticalTrack-fast-seed0 policies/vertical_track.json
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym export runs/PathFollowing-fast-seed0 policies/path_following.json
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym eval $(CONTROLLERS) --controller ct=policies/cross_track.json \
-		--controller vt=policies/vertical_track.json --suite standard --split test --threads 2 \
-		--json policies/eval.json --markdown policies/eval.md
-	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym plot --eval policies/eval.json $(CONTROLLERS) \
-		--run $(TRAIN_RUNS) --out policies/figures
+	$(GYM) train e2e --preset fast --seeds 0 --jobs 1 --no-progress
+	$(GYM) train vt --preset metres-smooth --seeds 0-2 --jobs 2 --no-progress
+	AUV_FMU=$(FMU) bash experiments/metres-pairs/run.sh
+	cp $$($(PY) -c "import json; print(json.load(open('experiments/metres-pairs/chosen.json'))['cross_track'])") \
+		policies/cross_track.json
+	cp $$($(PY) -c "import json; print(json.load(open('experiments/metres-pairs/chosen.json'))['vertical_track'])") \
+		policies/vertical_track.json
+	$(GYM) export runs/PathFollowing-fast-seed0 policies/path_following.json
+	$(GYM) eval $(CONTROLLERS) --controller pid-tuned=policies/pid_tuned.json \
+		--controller ct=policies/cross_track.json --controller vt=policies/vertical_track.json \
+		--suite standard --split test --threads 2 --json policies/eval.json --markdown policies/eval.md
+	$(GYM) plot --eval policies/eval.json $(CONTROLLERS) --run $(TRAIN_RUNS) --out policies/figures
 	for r in $(TRAIN_RUNS); do mkdir -p policies/training/$$(basename $$r) && \
-		cp $$r/run.json $$r/progress.csv $$r/validation.csv $$r/monitor.csv $$r/train.log \
+		cp $$r/run.json $$r/progress.csv $$r/validation.csv $$r/monitor.csv \
 		policies/training/$$(basename $$r)/; done
 
 ## The tuned-PID baseline: Optuna over the rudder and elevator PID gains on the train split's first 20 scenarios per
