@@ -134,7 +134,7 @@ def test_runtime_refusals_are_python_exceptions(fmu_path, monkeypatch, tmp_path)
         suite.expand("standard", "test", ["storm"], 1, fmu_path)
     assert "\n" not in str(err.value)
     with pytest.raises(suite.SuiteError, match="train split"):
-        suite.expand("standard", "train", None, 1, fmu_path)
+        suite.expand("standard", "train", None, None, fmu_path)  # only its first scenarios, with a limit
     monkeypatch.setenv(suite.RUNTIME_ENV, str(tmp_path / "nothing"))
     with pytest.raises(FileNotFoundError, match="AUV_POLICY_RUN"):
         suite.find_runtime()
