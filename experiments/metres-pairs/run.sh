@@ -33,6 +33,6 @@ for run in runs/VerticalTrack-metres-smooth-seed*; do
     s=${run##*seed}
     $GYM export "$run" "$HERE/policies/vt-smooth-seed$s.json" >/dev/null
     mkdir -p "$HERE/training/$(basename "$run")"
-    cp "$run"/{run.json,progress.csv,validation.csv} "$HERE/training/$(basename "$run")/"
+    cp "$run"/{run.json,validation.csv} "$run"/progress*.csv "$HERE/training/$(basename "$run")/"  # resumed: two CSVs
 done
 .venv/bin/python "$HERE/analyze.py" "$HERE"
