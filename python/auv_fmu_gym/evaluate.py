@@ -135,6 +135,9 @@ class Controller:
     label: str
     policies: list[NumpyPolicy] = field(default_factory=list)
     files: list[str] = field(default_factory=list)
+    # Autopilot gains from an auv-fmu-pid-gains file in the list (empty: the FMU's, the paper's).
+    gains: dict[str, float] = field(default_factory=dict)
+    gains_file: str | None = None
 
     def __post_init__(self):
         driver: dict[str, str] = {}
@@ -153,15 +156,23 @@ class Controller:
 
     @classmethod
     def parse(cls, text: str, fmu: str | os.PathLike | None = None) -> Controller:
+        from .tune import read_gains
+
         label, files = parse_spec(text)
-        policies = []
+        policies, gains, gains_file = [], None, None
         for f in files:
             try:
+                found = read_gains(f)
+                if found is not None:
+                    if gains is not None:
+                        raise SpecError("more than one gains file")
+                    gains, gains_file = found, f
+                    continue
                 policies.append(load_policy(f, fmu))
             except (ValueError, OSError) as err:
                 kind = type(err) if isinstance(err, FileNotFoundError) else SpecError
                 raise kind(f"controller {label!r}: {err}") from None
-        return cls(label, policies, files)
+        return cls(label, policies, files, gains or {}, gains_file)
 
     @property
     def spec(self) -> str:
@@ -183,7 +194,7 @@ class Controller:
         on = self.autopilots
         parts = [f"{p.agent} agent" for p in self.policies]
         parts += [AUTOPILOT_NAMES[i] for i, switch in SWITCHES.items() if on[switch]]
-        return " + ".join(parts)
+        return " + ".join(parts) + (" (tuned gains)" if self.gains else "")
 
     def info(self) -> dict[str, Any]:
         """The document's description of the controller (as the runtime's `controllers` entries)."""
@@ -208,9 +219,9 @@ def parse_controllers(specs: list[str | Controller], fmu: str | os.PathLike | No
     """Controllers from SPECs (or Controllers), with distinct labels."""
     out = [s if isinstance(s, Controller) else Controller.parse(s, fmu) for s in specs]
     for c in out:
-        if not c.policies and c.label != PID:
+        if not c.policies and not c.gains and c.label != PID:
             raise SpecError(f"controller {c.label!r}: a controller without agents is `pid`")
-        if c.policies:
+        if c.policies or c.gains:
             _check_label(c.label, c.label)
     if not out:
         raise SpecError("give at least one controller (pid or LABEL=A.json[+B.json])")
@@ -301,7 +312,7 @@ def fly(
         for p in controller.policies
     ]
     step, max_steps = float(scenario["step"]), int(scenario["max_steps"])
-    parameters = {**scenario["parameters"], **controller.autopilots}
+    parameters = {**scenario["parameters"], **controller.autopilots, **controller.gains}
     rows: list[np.ndarray] = []
     completed, error = False, None
     try:
@@ -466,12 +477,13 @@ def _runtime_suite(chosen, suite_name, split, conditions, limit, fmu, threads, b
     with tempfile.TemporaryDirectory(prefix="auv-fmu-policies-") as tmp:
         specs = []
         for i, c in enumerate(chosen):
-            if not c.policies:
+            if not c.policies and not c.gains:
                 specs.append(PID)
                 continue
-            files = []
+            files = [c.gains_file] if c.gains_file else []
+            policy_files = [f for f in c.files if f != c.gains_file]
             for j, p in enumerate(c.policies):
-                f = c.files[j] if j < len(c.files) else None
+                f = policy_files[j] if j < len(policy_files) else None
                 if f is None or not Path(f).is_file():  # a training folder, or a policy held in memory only
                     f = str(Path(tmp) / f"{i}-{j}.json")
                     Path(f).write_text(json.dumps(p.document))

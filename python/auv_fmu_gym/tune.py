@@ -47,6 +47,32 @@ def paper_gains(fmu: str | None = None) -> dict[str, float]:
     return {name: float(model.variable(name).start) for name, _, _ in SEARCH}
 
 
+LOOPS, TERMS = ("surge", "rudder", "elevator"), ("kp", "ki", "kd")
+
+
+def read_gains(path: str | Path) -> dict[str, float] | None:
+    """The gains of an `auv-fmu-pid-gains` file, checked as the runtime checks them (policy-runtime/src/gains.rs:
+    `autopilot.LOOP_TERM` names only, finite values >= 0, at least one); None if the file is another format."""
+    try:
+        document = json.loads(Path(path).read_text())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(document, dict) or document.get("format") != FORMAT:
+        return None
+    if document.get("version") != VERSION:
+        raise ValueError(f"{path}: {FORMAT} version {document.get('version')!r}, this tool reads version {VERSION}")
+    gains = document.get("gains")
+    if not isinstance(gains, dict) or not gains:
+        raise ValueError(f"{path}: no gains")
+    for name, value in gains.items():
+        loop, _, term = name.removeprefix("autopilot.").partition("_")
+        if not name.startswith("autopilot.") or loop not in LOOPS or term not in TERMS:
+            raise ValueError(f"{path}: {name!r} is no autopilot gain (autopilot.LOOP_TERM)")
+        if not isinstance(value, int | float) or not math.isfinite(value) or value < 0:
+            raise ValueError(f"{path}: {name} = {value!r}: a gain is a finite number >= 0")
+    return {k: float(v) for k, v in gains.items()}
+
+
 def gains_document(gains: dict[str, float], description: dict[str, Any]) -> dict[str, Any]:
     return {"format": FORMAT, "version": VERSION, "description": description, "gains": gains}
 

@@ -19,10 +19,13 @@ from auv_fmu_gym.evaluate import (
     evaluate_suite,
     parse_spec,
 )
+from auv_fmu_gym.tune import read_gains
 
 ROOT = Path(__file__).resolve().parents[2]
 CT, VT, E2E = (str(ROOT / "policies" / f) for f in ("cross_track.json", "vertical_track.json", "path_following.json"))
-SPECS = ["pid", f"pair={CT}+{VT}", f"e2e={E2E}"]
+TUNED = str(ROOT / "policies" / "pid_tuned.json")
+# With the tuned-PID gains alone and beside an agent: both backends must set the gains file's parameters.
+SPECS = ["pid", f"pair={CT}+{VT}", f"e2e={E2E}", f"tuned={TUNED}", f"ct-tuned={CT}+{TUNED}"]
 CONDITIONS = [
     "test-path-calm",
     "test-path-current",
@@ -89,7 +92,8 @@ def test_rows_carry_the_expansion(documents, fmu_path):
             assert {k: r[k] for k in SCENARIO_FIELDS if k != "parameters"} == {
                 k: s[k] for k in SCENARIO_FIELDS if k != "parameters"
             }
-            assert r["parameters"] == {**s["parameters"], **controllers[r["controller"]]["autopilots"]}
+            gains = read_gains(TUNED) if r["controller"].endswith("tuned") else {}
+            assert r["parameters"] == {**s["parameters"], **controllers[r["controller"]]["autopilots"], **gains}
 
 
 def test_splits_are_disjoint_and_training_draws_from_its_own(fmu_path):
