@@ -299,7 +299,10 @@ fn every_function_in_every_state_answers_as_the_standard_says() {
             let legal = allowed(call).contains(&state);
             if legal && answer(call) == status::DISCARD {
                 // Without logging on only errors are reported; turn the Discard category on to see its line.
-                assert_eq!(inst.set_debug_logging(true, &["logStatusDiscard"]), status::OK);
+                assert_eq!(
+                    inst.set_debug_logging(true, &["logStatusDiscard"]),
+                    status::OK
+                );
             }
             let code = make(&mut inst, call, saved, &bytes);
             let log = inst.take_log();
@@ -538,15 +541,30 @@ fn a_status_that_cannot_be_provided_is_a_discard_that_changes_nothing() {
     // FMI 2.0.4 section 4.2.3: the unsupported kinds of the Real and Boolean status queries, beside the queries
     // that have no status at all (the table test above).
     let mut inst = in_state(StepComplete);
-    assert_eq!(inst.set_debug_logging(true, &["logStatusDiscard"]), status::OK);
+    assert_eq!(
+        inst.set_debug_logging(true, &["logStatusDiscard"]),
+        status::OK
+    );
     let before = state(&mut inst);
-    assert_eq!(inst.get_real_status(status_kind::DO_STEP).0, status::DISCARD);
-    assert_eq!(inst.get_boolean_status(status_kind::PENDING).0, status::DISCARD);
+    assert_eq!(
+        inst.get_real_status(status_kind::DO_STEP).0,
+        status::DISCARD
+    );
+    assert_eq!(
+        inst.get_boolean_status(status_kind::PENDING).0,
+        status::DISCARD
+    );
     let log = inst.take_log();
     assert_eq!(log.len(), 2, "{log:?}");
-    assert!(log.iter().all(|r| r.category == "logStatusDiscard"), "{log:?}");
+    assert!(
+        log.iter().all(|r| r.category == "logStatusDiscard"),
+        "{log:?}"
+    );
     assert!(log[0].message.contains("fmi2LastSuccessfulTime"), "{log:?}");
     assert_eq!(state(&mut inst), before);
     assert_eq!(inst.do_step(0.0, 0.1), status::OK, "the instance steps on");
-    assert_eq!(inst.get_real_status(status_kind::LAST_SUCCESSFUL_TIME), (status::OK, 0.1));
+    assert_eq!(
+        inst.get_real_status(status_kind::LAST_SUCCESSFUL_TIME),
+        (status::OK, 0.1)
+    );
 }

@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("fmi-import-archives-{}-{name}", std::process::id()));
+    let dir =
+        std::env::temp_dir().join(format!("fmi-import-archives-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
@@ -29,16 +30,27 @@ fn archive(path: &Path, entries: &[(&str, &[u8])], link: Option<(&str, &str)>) {
     w.finish().unwrap();
 }
 
-fn refused(name: &str, entries: &[(&str, &[u8])], link: Option<(&str, &str)>, limit: u64, why: &str) {
+fn refused(
+    name: &str,
+    entries: &[(&str, &[u8])],
+    link: Option<(&str, &str)>,
+    limit: u64,
+    why: &str,
+) {
     let dir = scratch(name);
     let fmu = dir.join("crafted.fmu");
     archive(&fmu, entries, link);
     let target = dir.join("out");
-    let err = Fmu::extract_with_limit(&fmu, &target, limit).err().expect("refused");
+    let err = Fmu::extract_with_limit(&fmu, &target, limit)
+        .err()
+        .expect("refused");
     assert!(err.contains(why), "{name}: {err}");
     assert!(err.contains("refused"), "{name}: {err}");
     // Nothing written: no target, no partial folder, nothing outside.
-    let left: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(left, ["crafted.fmu"], "{name}: {left:?}");
     assert!(!dir.parent().unwrap().join("evil.txt").exists());
     println!("{name}: {err}");
@@ -94,8 +106,14 @@ fn a_good_archive_unpacks_whole_and_a_used_folder_is_refused() {
     let target = dir.join("out");
     // extract reads the model description, which this stub lacks: the archive itself unpacked whole.
     let _ = Fmu::extract(&fmu, &target);
-    assert_eq!(std::fs::read(target.join("resources/a/b.txt")).unwrap(), b"resource");
-    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(
+        std::fs::read(target.join("resources/a/b.txt")).unwrap(),
+        b"resource"
+    );
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(names.len(), 2, "no partial folder left: {names:?}");
     let err = Fmu::extract(&fmu, &target).err().unwrap();
     assert!(err.contains("exists and is not empty"), "{err}");
@@ -133,7 +151,11 @@ fn the_resources_location_is_percent_encoded_and_not_resolved_through_links() {
     let link = dir.join("linked");
     std::os::unix::fs::symlink(&odd, &link).unwrap();
     let lib = Library::load(&link.join("binaries/linux64/auv_fmu.so")).unwrap();
-    assert!(lib.resource_location().ends_with("/linked/resources/"), "{}", lib.resource_location());
+    assert!(
+        lib.resource_location().ends_with("/linked/resources/"),
+        "{}",
+        lib.resource_location()
+    );
     drop(lib);
     std::fs::remove_dir_all(dir).unwrap();
 }
