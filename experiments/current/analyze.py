@@ -28,6 +28,11 @@ CONDITIONS = ["test-path-current", "random-constant-0.5", "random-constant-1.0",
 METRICS = ("abs_mean_h", "rms_h", "rms_e")
 
 
+def value(row: dict, metric: str) -> float:
+    """A row's metric; `abs_mean_h` is |mean h| (rows carry the signed mean, the statistics its absolute value)."""
+    return abs(row["mean_h"]) if metric == "abs_mean_h" else row[metric]
+
+
 def export(preset: str, agent: str, seed: int) -> Path:
     out = HERE / "policies" / f"{preset}-{agent}-seed{seed}.json"
     if not out.is_file():
@@ -60,12 +65,13 @@ def main(out: Path) -> None:
     summary = {}
     for cond in CONDITIONS:
         pid = [r for r in rows if r["controller"] == "pid" and r["condition"] == cond]
-        pid_offset = float(np.mean([r["abs_mean_h"] for r in pid]))
+        pid_offset = float(np.mean([value(r, "abs_mean_h") for r in pid]))
         for method, names in labels.items():
             figures = {}
             for m in METRICS:
                 matrix = np.array(
-                    [[r[m] for r in rows if r["controller"] == c and r["condition"] == cond] for c in names], float
+                    [[value(r, m) for r in rows if r["controller"] == c and r["condition"] == cond] for c in names],
+                    float,
                 )
                 figures[m] = iqm(matrix)
             summary[f"{method}/{cond}"] = figures
