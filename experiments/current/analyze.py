@@ -12,14 +12,13 @@ directions). Seeds 0-2 of each method, pair k = the cross-track and vertical-tra
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
 from auv_fmu_gym import suite
-from auv_fmu_gym.seeds import fmt, iqm
+from auv_fmu_gym.seeds import fmt, iqm, write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -85,9 +84,7 @@ def main(out: Path) -> None:
         ratio = current["abs_mean_h"]["iqm"] / calm["abs_mean_h"]["iqm"]
         summary[f"ratio/{cond}"] = ratio
         lines.append(f"| current / calm offset | {cond} | | {ratio:.2f} | | |")
-    (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
-    text = "\n".join(lines) + "\n"
-    (out / "results.md").write_text(text)
+    text = write_report(out, lines, summary)
     print(text)
 
 

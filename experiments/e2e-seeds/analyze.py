@@ -7,12 +7,11 @@ split, with rliable's stratified-bootstrap 95% interval.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main as cli
-from auv_fmu_gym.seeds import fmt, iqm, paired_matrix
+from auv_fmu_gym.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -51,9 +50,7 @@ def main() -> None:
                 f"{p[m]['mean_diff']:+.3f} [{p[m]['ci_low']:+.3f}, {p[m]['ci_high']:+.3f}]" for m in ("rms_e", "rms_h")
             )
             per_seed.append(f"| {g['controller']} | {g['condition']} | {cells} |")
-    (HERE / "seeds.json").write_text(json.dumps(summary, indent=1) + "\n")
-    text = "\n".join(lines + per_seed) + "\n"
-    (HERE / "results.md").write_text(text)
+    text = write_report(HERE, lines + per_seed, summary, "seeds.json")
     print(text)
 
 

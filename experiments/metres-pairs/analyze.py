@@ -26,7 +26,7 @@ import sys
 from pathlib import Path
 
 from auv_fmu_gym import suite
-from auv_fmu_gym.seeds import fmt, iqm, paired_matrix
+from auv_fmu_gym.seeds import fmt, iqm, paired_matrix, write_report
 from auv_fmu_gym.tune import score
 
 HERE = Path(__file__).resolve().parent
@@ -159,9 +159,7 @@ def main(out: Path) -> None:
                     + " | ".join(fmt(figures[m]) for m in METRICS)
                     + " |"
                 )
-    (out / "seeds.json").write_text(json.dumps(summary, indent=1) + "\n")
-    text = "\n".join(report) + "\n"
-    (out / "results.md").write_text(text)
+    text = write_report(out, report, summary, "seeds.json")
     print(text)
 
 

@@ -10,13 +10,12 @@ its driven axis' RMS track error (`metres`, `metres-calm`).
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.config import load_preset
-from auv_fmu_gym.seeds import band, read_validation, steps_to_reach
+from auv_fmu_gym.seeds import band, read_validation, steps_to_reach, write_report
 from auv_fmu_gym.train import validation_score
 
 HERE = Path(__file__).resolve().parent
@@ -92,9 +91,7 @@ def main(out: Path) -> None:
         }
     fig.tight_layout()
     fig.savefig(out / "validation_curves.png", dpi=110)
-    (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
-    text = "\n".join(lines) + "\n"
-    (out / "results.md").write_text(text)
+    text = write_report(out, lines, summary)
     print(text)
 
 

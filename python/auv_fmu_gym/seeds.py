@@ -87,3 +87,14 @@ def steps_to_reach(timesteps: np.ndarray, scores: np.ndarray, target: float) -> 
 
 def fmt(x: dict[str, float], digits: int = 3) -> str:
     return f"{x['iqm']:+.{digits}f} [{x['ci_low']:+.{digits}f}, {x['ci_high']:+.{digits}f}]"
+
+
+def write_report(out: str | Path, lines: list[str], summary: dict[str, Any], summary_name: str = "summary.json") -> str:
+    """Writes an experiment's markdown (`results.md`) and its figures as JSON beside it; returns the markdown."""
+    import json
+
+    out = Path(out)
+    (out / summary_name).write_text(json.dumps(summary, indent=1) + "\n")
+    text = "\n".join(lines) + "\n"
+    (out / "results.md").write_text(text)
+    return text
