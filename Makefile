@@ -22,10 +22,10 @@ ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.tom
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
 CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+policies/vertical_track.json \
-	--controller e2e=policies/path_following.json
+	--controller e2e=policies/path_following.json --controller pid-tuned=policies/pid_tuned.json
 
 ## The main job: build the FMU, fly the test path on its autopilots through FMPy, then fly the trained
-## PID-assisted pair and the end-to-end agent beside the PID with the Rust policy runtime: on the test path, then
+## PID-assisted pair, the end-to-end agent and the tuned PID beside the PID with the Rust policy runtime: on the test path, then
 ## on the standard suite's test split (402 scenarios each), with intervals and paired differences against the PID.
 demo: fmu venv runtime
 	$(PY) examples/simulate_pid.py $(FMU)
@@ -130,8 +130,7 @@ train: fmu venv runtime
 	cp $$($(PY) -c "import json; print(json.load(open('experiments/metres-pairs/chosen.json'))['vertical_track'])") \
 		policies/vertical_track.json
 	$(GYM) export runs/PathFollowing-fast-seed0 policies/path_following.json
-	$(GYM) eval $(CONTROLLERS) --controller pid-tuned=policies/pid_tuned.json \
-		--controller ct=policies/cross_track.json --controller vt=policies/vertical_track.json \
+	$(GYM) eval $(CONTROLLERS) --controller ct=policies/cross_track.json --controller vt=policies/vertical_track.json \
 		--suite standard --split test --threads 2 --json policies/eval.json --markdown policies/eval.md
 	$(GYM) plot --eval policies/eval.json $(CONTROLLERS) --run $(TRAIN_RUNS) --out policies/figures
 	for r in $(TRAIN_RUNS); do mkdir -p policies/training/$$(basename $$r) && \
