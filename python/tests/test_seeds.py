@@ -46,3 +46,13 @@ def test_band_and_steps_to_reach():
     np.testing.assert_allclose(b["median"], [1.0, 1.25, 2.0])
     assert steps_to_reach(x, np.array([-3.0, -1.0, -2.0]), -1.5) == 10.0
     assert steps_to_reach(x, np.array([-3.0, -2.0, -2.0]), -1.5) is None
+
+
+def test_write_report_writes_markdown_and_figures(tmp_path):
+    import json
+
+    from auv_fmu_gym.seeds import write_report
+
+    text = write_report(tmp_path, ["| a |", "|---|"], {"x": 1.5}, "seeds.json")
+    assert text == "| a |\n|---|\n" == (tmp_path / "results.md").read_text()
+    assert json.loads((tmp_path / "seeds.json").read_text()) == {"x": 1.5}
