@@ -58,7 +58,7 @@ def main(out: Path) -> None:
     rows = document["rows"]
 
     lines = [
-        "| method | condition | seeds x scenarios | |mean h| m (IQM [95%]) | RMS h m | RMS e m |",
+        "| method | condition | seeds x scenarios | \\|mean h\\| m (IQM [95%]) | RMS h m | RMS e m |",
         "|---|---|---|---|---|---|",
     ]
     summary = {}
