@@ -5,7 +5,6 @@
 
 use serde::Deserialize;
 use std::collections::BTreeMap;
-use std::path::Path;
 
 pub const FORMAT: &str = "auv-fmu-pid-gains";
 pub const VERSION: u32 = 1;
@@ -67,12 +66,6 @@ pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
         }
     }
     Ok(doc.gains)
-}
-
-pub fn load(path: &Path) -> Result<BTreeMap<String, f64>, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    parse(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 #[cfg(test)]

@@ -105,7 +105,7 @@ class AuvFmuEnv(gym.Env):
         # The instance's reward function (a plain function, bound once: step calls it without a method lookup).
         self.reward_variant = reward
         self._smooth = reward.endswith("-smooth")
-        if self._smooth and type(self).__name__ == "PathFollowingEnv":
+        if self._smooth and not self.one_fin:
             raise ValueError(f"reward {reward!r} is for the PID-assisted agents (one fin), not end to end")
         self._reward = self.reward_functions[reward.removesuffix("-smooth")]
         self._last_fin = 0.0
@@ -224,6 +224,8 @@ class AuvFmuEnv(gym.Env):
     # Per reward variant, the reward from the output buffer (the observation first, indexable as floats) and what
     # `_apply` returned: plain functions of `rewards`.
     reward_functions: ClassVar[dict[str, Any]] = {}
+    # Whether the agent drives one fin (what the `-smooth` variants' fin-rate cost is defined on).
+    one_fin: ClassVar[bool] = False
 
     def _refuse_step(self):
         self._check_open("step()")
@@ -377,6 +379,8 @@ class PathFollowingEnv(AuvFmuEnv):
 
 class _OneFinEnv(AuvFmuEnv):
     """An agent that drives one fin (normalized command in [-1, 1], x 30 deg); the FMU's autopilots the rest."""
+
+    one_fin = True
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)

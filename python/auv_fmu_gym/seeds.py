@@ -11,6 +11,7 @@ scenario) gives its 95% interval: the spread of the seeds is in the interval, no
 from __future__ import annotations
 
 import csv
+import json
 from pathlib import Path
 from typing import Any
 
@@ -91,8 +92,6 @@ def fmt(x: dict[str, float], digits: int = 3) -> str:
 
 def write_report(out: str | Path, lines: list[str], summary: dict[str, Any], summary_name: str = "summary.json") -> str:
     """Writes an experiment's markdown (`results.md`) and its figures as JSON beside it; returns the markdown."""
-    import json
-
     out = Path(out)
     (out / summary_name).write_text(json.dumps(summary, indent=1) + "\n")
     text = "\n".join(lines) + "\n"

@@ -25,12 +25,16 @@ DRIVEN_ERRORS = {"PathFollowing": ("rms_e", "rms_h"), "CrossTrack": ("rms_e",), 
 SCORES = ("return", "tracking")
 
 
+def check_score(score: str) -> None:
+    if score not in SCORES:
+        raise ValueError(f"validation score must be one of {', '.join(SCORES)}, not {score!r}")
+
+
 def validation_score(agent: str, rows: list[dict[str, Any]], score: str = "return") -> float:
     """The validation score of `rows` (a refused scenario scores -inf), higher is better:
     `return`: the mean of the agent's own paper return; `tracking`: minus the mean over the scenarios of the RMS
     track error of the axis the agent drives, in metres (the sum of RMS e and RMS h end to end)."""
-    if score not in SCORES:
-        raise ValueError(f"validation score must be one of {', '.join(SCORES)}, not {score!r}")
+    check_score(score)
     if score == "return":
         key = OWN_RETURN[agent]
         values = [r[key] if r.get("error") is None and r.get(key) is not None else -np.inf for r in rows]
@@ -68,8 +72,7 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
     limit = validation.get("limit")
     threads = int(validation.get("threads", 2))
     score_kind = validation.get("score", "return")
-    if score_kind not in SCORES:
-        raise ValueError(f"[validation] score must be one of {', '.join(SCORES)}, not {score_kind!r}")
+    check_score(score_kind)  # at the start, not at the first validation pass
 
     class Validation(BaseCallback):
         def __init__(self):
