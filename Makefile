@@ -14,6 +14,7 @@ GLIBC_BASELINE := 2.17
 LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ZIGBUILD_VERSION := 0.24.1
+CARGO_ABOUT_VERSION := 0.9.3
 # zig comes from PyPI (ziglang), pinned in python/pyproject.toml's dev extra.
 ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.toml)
 
@@ -67,6 +68,20 @@ $(VENV)/.ziglang: python/pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet '$(ZIGLANG)'
 	touch $@
+
+## The full license texts of the crates linked into the library, regenerated from Cargo.lock by cargo-about (installed
+## when missing or of another version; about.toml, templates in about/) into $(LICENSES): index.html for the reader,
+## crates.txt (name version) for tests/licenses.rs, which fails under make test when the list is stale.
+.PHONY: licenses
+LICENSES := modelDescription/documentation/licenses
+
+licenses:
+	@$(CARGO) install --list | grep -qx 'cargo-about v$(CARGO_ABOUT_VERSION):' || \
+		$(CARGO) install --locked cargo-about --version $(CARGO_ABOUT_VERSION) --features cli
+	$(CARGO) fetch --locked
+	mkdir -p $(LICENSES)
+	$(CARGO) about generate --frozen --fail --name index.html -o $(LICENSES)/index.html about
+	$(CARGO) about generate --frozen --fail --name crates.txt -o $(LICENSES)/crates.txt about
 
 ## valgrind's memcheck over a full life cycle of the shipped library (crates/fmi-import/examples/lifecycle.rs).
 memcheck: fmu valgrind
