@@ -41,13 +41,17 @@ runtime:
 ## Everything a newcomer needs, then every test suite.
 test: fmu venv rust-test py-test memcheck bench-smoke
 
-## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation). The library is linked
-## by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
+## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation and the license texts of the
+## linked crates). The library is linked by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
 ## cargo runs every time and decides what is stale; the archive is rewritten only when an input is newer.
 fmu: $(FMU)
 
-$(FMU): $(LIB) $(PACK) modelDescription/modelDescription.xml
-	$(PACK) --model-description modelDescription/modelDescription.xml --library $(LIB) --out $@
+# generationDateAndTime is the commit's time, not the build's, so that the same commit packs the same bytes.
+GENERATION_DATE := $(shell TZ=UTC0 git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ 2>/dev/null)
+
+$(FMU): $(LIB) $(PACK) modelDescription/modelDescription.xml $(wildcard modelDescription/documentation/licenses/*)
+	$(PACK) --model-description modelDescription/modelDescription.xml --library $(LIB) --out $@ \
+		--licenses modelDescription/documentation/licenses $(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
 
 $(LIB): zig-tools FORCE
 	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild --release --locked -q -p auv-fmu \

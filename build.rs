@@ -269,14 +269,24 @@ fn main() {
     )
     .unwrap();
 
-    // Enumeration items: `Integrator::rk4` -> `INTEGRATOR_RK4`.
+    // Choice items (Integers whose description lists them): `integrator` 1=rk4 -> `INTEGRATOR_RK4`. The bounds
+    // declared on the variable must be those of its items, so that the FMI layer's range check is the item check.
     writeln!(out, "#[allow(dead_code)]\npub mod enums {{").unwrap();
-    for t in &md.simple_types {
-        for item in &t.items {
+    for v in &md.variables {
+        let Some(items) = v.choices() else { continue };
+        let items = items.unwrap_or_else(|e| panic!("{MODEL_DESCRIPTION}: {e}"));
+        let values: Vec<i32> = items.iter().map(|c| c.value).collect();
+        let (lo, hi) = (values.iter().min().unwrap(), values.iter().max().unwrap());
+        assert!(
+            v.min.as_deref() == Some(&lo.to_string()) && v.max.as_deref() == Some(&hi.to_string()),
+            "{MODEL_DESCRIPTION}: {} lists items {lo}..{hi}: declare min=\"{lo}\" max=\"{hi}\"",
+            v.name
+        );
+        for item in &items {
             writeln!(
                 out,
                 "    pub const {}_{}: i32 = {};",
-                const_name(&t.name),
+                const_name(&v.name),
                 const_name(&item.name),
                 item.value
             )

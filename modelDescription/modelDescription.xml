@@ -1,32 +1,22 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="auv_fmu" guid="{8c4e3f2a-6d1b-4f7e-9a35-2b8d0c1e7f64}"
+<fmiModelDescription fmiVersion="2.0" modelName="auv_fmu" guid="{4385fe0e-caf2-4fe9-b31e-f55cd2d34e4f}"
   description="LAUV 6-DOF autonomous underwater vehicle with 3D waypoint guidance (Serret-Frenet errors, line of sight), ocean current and PI/PID autopilots, after Havenstrom et al. (2021)"
-  author="auv-fmu developers" version="0.1.0" license="MIT" generationTool="auv-fmu (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  author="auv-fmu developers" version="0.1.0" license="MIT" generationTool="auv-fmu 0.1.0 (Rust, fmu-pack)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="auv_fmu" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
-    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="s/m"><BaseUnit m="-1" s="1"/></Unit>
+    <Unit name="1/m"><BaseUnit m="-1"/></Unit>
+    <Unit name="1/rad"><BaseUnit rad="-1"/></Unit>
+    <Unit name="1/(rad.s)"><BaseUnit rad="-1" s="-1"/></Unit>
+    <Unit name="s/rad"><BaseUnit rad="-1" s="1"/></Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Integrator" description="Fixed-step integrator of the equations of motion">
-      <Enumeration>
-        <Item name="rk4" value="1" description="Classical 4th-order Runge-Kutta, fins integrated with the state, current at every stage"/>
-        <Item name="euler" value="2" description="Explicit Euler with the discrete fin filter (the authors' reference step)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="CurrentModel" description="Built-in ocean current model, added to the current inputs">
-      <Enumeration>
-        <Item name="input_only" value="1" description="No built-in current: the inputs only"/>
-        <Item name="gauss_markov" value="2" description="Gauss-Markov random-walk intensity, fixed direction (MODEL.md 7)"/>
-        <Item name="constant" value="3" description="Constant intensity V0 in the direction alpha, beta"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, path completion and other events"/>
     <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
@@ -35,19 +25,19 @@
     <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
     <Category name="logAll" description="Every message"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="150" stepSize="0.2"/>
+  <DefaultExperiment startTime="0" stopTime="110" stepSize="0.2"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="n" valueReference="1" causality="input" variability="continuous" description="Thrust command in [0, 1]; surge force T = 14 n N. Clamped. Ignored while autopilot.surge is on">
+    <ScalarVariable name="n" valueReference="1" causality="input" variability="continuous" description="Thrust command in [0, 1]; surge force T = 14 n N. Clamped. Ignored while autopilot.surge is on (a warning is logged once)">
       <Real unit="1" start="0"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="delta_r" valueReference="2" causality="input" variability="continuous" description="Rudder angle command in [-pi/6, pi/6]. Clamped. Ignored while autopilot.rudder is on">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="delta_r" valueReference="2" causality="input" variability="continuous" description="Rudder angle command in [-pi/6, pi/6]; positive turns the vehicle to port (psi decreases). Clamped. Ignored while autopilot.rudder is on (a warning is logged once)">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="delta_s" valueReference="3" causality="input" variability="continuous" description="Elevator (stern plane) angle command in [-pi/6, pi/6]. Clamped. Ignored while autopilot.elevator is on">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="delta_s" valueReference="3" causality="input" variability="continuous" description="Elevator (stern plane) angle command in [-pi/6, pi/6]; positive pitches the nose down and dives. Clamped. Ignored while autopilot.elevator is on (a warning is logged once)">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="current_north" valueReference="4" causality="input" variability="continuous" description="Ocean current, north component (NED), added to the built-in current model">
@@ -62,475 +52,496 @@
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 7 -->
+    <ScalarVariable name="u_d_cmd" valueReference="7" causality="input" variability="continuous" description="Surge-speed setpoint of the surge PI while setpoint.surge_external is on (otherwise u_d); also the desired speed of the observations' surge error">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="chi_d_cmd" valueReference="8" causality="input" variability="continuous" description="Course setpoint of the rudder PID while setpoint.course_external is on (otherwise the line-of-sight course); output as chi_d and used by the observations' course error">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="upsilon_d_cmd" valueReference="9" causality="input" variability="continuous" description="Elevation setpoint of the elevator PID while setpoint.elevation_external is on (otherwise the line-of-sight elevation); positive climbs; output as upsilon_d and used by the observations' elevation error">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 10 -->
     <ScalarVariable name="x" valueReference="100" causality="output" variability="continuous" initial="calculated" description="North position of the CO (NED)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 8 -->
+    <!-- 11 -->
     <ScalarVariable name="y" valueReference="101" causality="output" variability="continuous" initial="calculated" description="East position of the CO (NED)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 9 -->
+    <!-- 12 -->
     <ScalarVariable name="z" valueReference="102" causality="output" variability="continuous" initial="calculated" description="Depth of the CO (NED, down positive)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 10 -->
-    <ScalarVariable name="phi" valueReference="103" causality="output" variability="continuous" initial="calculated" description="Roll angle, wrapped to [-pi, pi)">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 11 -->
-    <ScalarVariable name="theta" valueReference="104" causality="output" variability="continuous" initial="calculated" description="Pitch angle, wrapped to [-pi, pi)">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 12 -->
-    <ScalarVariable name="psi" valueReference="105" causality="output" variability="continuous" initial="calculated" description="Yaw angle (heading), wrapped to [-pi, pi)">
-      <Real unit="rad"/>
-    </ScalarVariable>
     <!-- 13 -->
+    <ScalarVariable name="phi" valueReference="103" causality="output" variability="continuous" initial="calculated" description="Roll angle, wrapped to [-pi, pi)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="theta" valueReference="104" causality="output" variability="continuous" initial="calculated" description="Pitch angle, wrapped to [-pi, pi)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="psi" valueReference="105" causality="output" variability="continuous" initial="calculated" description="Yaw angle (heading), wrapped to [-pi, pi)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 16 -->
     <ScalarVariable name="u_r" valueReference="106" causality="output" variability="continuous" initial="calculated" description="Surge velocity relative to the water">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 14 -->
+    <!-- 17 -->
     <ScalarVariable name="v_r" valueReference="107" causality="output" variability="continuous" initial="calculated" description="Sway velocity relative to the water">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 15 -->
+    <!-- 18 -->
     <ScalarVariable name="w_r" valueReference="108" causality="output" variability="continuous" initial="calculated" description="Heave velocity relative to the water">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 16 -->
-    <ScalarVariable name="p" valueReference="109" causality="output" variability="continuous" initial="calculated" description="Roll rate">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- 17 -->
-    <ScalarVariable name="q" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Pitch rate">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- 18 -->
-    <ScalarVariable name="r" valueReference="111" causality="output" variability="continuous" initial="calculated" description="Yaw rate">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="rudder" valueReference="112" causality="output" variability="continuous" initial="calculated" description="Actual rudder angle, after the fin lag">
-      <Real unit="rad"/>
+    <ScalarVariable name="p" valueReference="109" causality="output" variability="continuous" initial="calculated" description="Roll rate">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="elevator" valueReference="113" causality="output" variability="continuous" initial="calculated" description="Actual elevator angle, after the fin lag">
-      <Real unit="rad"/>
+    <ScalarVariable name="q" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Pitch rate">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 21 -->
+    <ScalarVariable name="r" valueReference="111" causality="output" variability="continuous" initial="calculated" description="Yaw rate">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="rudder" valueReference="112" causality="output" variability="continuous" initial="calculated" description="Actual rudder angle, after the fin lag">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="elevator" valueReference="113" causality="output" variability="continuous" initial="calculated" description="Actual elevator angle, after the fin lag">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 24 -->
     <ScalarVariable name="n_cmd" valueReference="114" causality="output" variability="continuous" initial="calculated" description="Thrust command in effect over the last step (input or surge autopilot, clamped)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 25 -->
     <ScalarVariable name="delta_r_cmd" valueReference="115" causality="output" variability="continuous" initial="calculated" description="Rudder command in effect over the last step (input or course autopilot, clamped)">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 26 -->
     <ScalarVariable name="delta_s_cmd" valueReference="116" causality="output" variability="continuous" initial="calculated" description="Elevator command in effect over the last step (input or elevation autopilot, clamped)">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 27 -->
     <ScalarVariable name="current_total_north" valueReference="117" causality="output" variability="continuous" initial="calculated" description="Current acting on the vehicle, north (input plus built-in model)">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 28 -->
     <ScalarVariable name="current_total_east" valueReference="118" causality="output" variability="continuous" initial="calculated" description="Current acting on the vehicle, east (input plus built-in model)">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 29 -->
     <ScalarVariable name="current_total_down" valueReference="119" causality="output" variability="continuous" initial="calculated" description="Current acting on the vehicle, down (input plus built-in model)">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 30 -->
     <ScalarVariable name="s" valueReference="120" causality="output" variability="continuous" initial="calculated" description="Arc length of the closest point on the path">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 31 -->
     <ScalarVariable name="e" valueReference="121" causality="output" variability="continuous" initial="calculated" description="Cross-track error (Serret-Frenet frame of the active segment)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 32 -->
     <ScalarVariable name="h" valueReference="122" causality="output" variability="continuous" initial="calculated" description="Vertical-track error (Serret-Frenet frame of the active segment)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 30 -->
-    <ScalarVariable name="chi" valueReference="123" causality="output" variability="continuous" initial="calculated" description="Course angle of the vehicle over ground">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 31 -->
-    <ScalarVariable name="upsilon" valueReference="124" causality="output" variability="continuous" initial="calculated" description="Elevation (flight-path) angle of the vehicle over ground, positive up">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- 32 -->
-    <ScalarVariable name="chi_d" valueReference="125" causality="output" variability="continuous" initial="calculated" description="Line-of-sight desired course">
-      <Real unit="rad"/>
-    </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="upsilon_d" valueReference="126" causality="output" variability="continuous" initial="calculated" description="Line-of-sight desired elevation">
-      <Real unit="rad"/>
+    <ScalarVariable name="chi" valueReference="123" causality="output" variability="continuous" initial="calculated" description="Course angle of the vehicle over ground">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 34 -->
+    <ScalarVariable name="upsilon" valueReference="124" causality="output" variability="continuous" initial="calculated" description="Elevation (flight-path) angle of the vehicle over ground, positive up">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="chi_d" valueReference="125" causality="output" variability="continuous" initial="calculated" description="Desired course: the line-of-sight course, or the input chi_d_cmd while setpoint.course_external">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="upsilon_d" valueReference="126" causality="output" variability="continuous" initial="calculated" description="Desired elevation: the line-of-sight elevation, or the input upsilon_d_cmd while setpoint.elevation_external">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 37 -->
     <ScalarVariable name="segment" valueReference="127" causality="output" variability="discrete" initial="calculated" description="Index of the active path segment, from 1">
       <Integer/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 38 -->
     <ScalarVariable name="path_complete" valueReference="128" causality="output" variability="discrete" initial="calculated" description="End of the path reached; latches until reset">
       <Boolean/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 39 -->
     <ScalarVariable name="obs_e2e[1]" valueReference="129" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 1: phi/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 40 -->
     <ScalarVariable name="obs_e2e[2]" valueReference="130" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 2: theta/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 41 -->
     <ScalarVariable name="obs_e2e[3]" valueReference="131" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 3: psi/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 42 -->
     <ScalarVariable name="obs_e2e[4]" valueReference="132" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 4: p/1.2, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 43 -->
     <ScalarVariable name="obs_e2e[5]" valueReference="133" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 5: q/0.4, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 44 -->
     <ScalarVariable name="obs_e2e[6]" valueReference="134" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 6: r/0.4, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 45 -->
     <ScalarVariable name="obs_e2e[7]" valueReference="135" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 7: surge error (u_d - u_r)/2, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 46 -->
     <ScalarVariable name="obs_e2e[8]" valueReference="136" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 8: course error chi~/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 47 -->
     <ScalarVariable name="obs_e2e[9]" valueReference="137" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 9: elevation error upsilon~/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 48 -->
     <ScalarVariable name="obs_e2e[10]" valueReference="138" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 10: cross-track error e/25, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 49 -->
     <ScalarVariable name="obs_e2e[11]" valueReference="139" causality="output" variability="continuous" initial="calculated" description="End-to-end observation 11: vertical-track error h/25, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 50 -->
     <ScalarVariable name="obs_ct[1]" valueReference="140" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 1: u_r/2, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 51 -->
     <ScalarVariable name="obs_ct[2]" valueReference="141" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 2: v_r/0.3, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 52 -->
     <ScalarVariable name="obs_ct[3]" valueReference="142" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 3: w_r/0.3, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 53 -->
     <ScalarVariable name="obs_ct[4]" valueReference="143" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 4: phi/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 54 -->
     <ScalarVariable name="obs_ct[5]" valueReference="144" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 5: theta/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 55 -->
     <ScalarVariable name="obs_ct[6]" valueReference="145" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 6: psi/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 56 -->
     <ScalarVariable name="obs_ct[7]" valueReference="146" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 7: p/1.2, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 57 -->
     <ScalarVariable name="obs_ct[8]" valueReference="147" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 8: q/0.4, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 58 -->
     <ScalarVariable name="obs_ct[9]" valueReference="148" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 9: r/0.4, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 59 -->
     <ScalarVariable name="obs_ct[10]" valueReference="149" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 10: surge error (u_d - u_r)/2, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 60 -->
     <ScalarVariable name="obs_ct[11]" valueReference="150" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 11: course error chi~/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 61 -->
     <ScalarVariable name="obs_ct[12]" valueReference="151" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 12: elevation error upsilon~/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 62 -->
     <ScalarVariable name="obs_ct[13]" valueReference="152" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 13: cross-track error e/25, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 63 -->
     <ScalarVariable name="obs_ct[14]" valueReference="153" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 14: vertical-track error h/25, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 64 -->
     <ScalarVariable name="obs_ct[15]" valueReference="154" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 15: thrust command n applied over the last step, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 65 -->
     <ScalarVariable name="obs_ct[16]" valueReference="155" causality="output" variability="continuous" initial="calculated" description="Cross-track agent observation 16: actual elevator angle / (pi/6), clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 66 -->
     <ScalarVariable name="obs_vt[1]" valueReference="156" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 1: u_r/2, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 67 -->
     <ScalarVariable name="obs_vt[2]" valueReference="157" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 2: v_r/0.3, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 68 -->
     <ScalarVariable name="obs_vt[3]" valueReference="158" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 3: w_r/0.3, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 69 -->
     <ScalarVariable name="obs_vt[4]" valueReference="159" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 4: phi/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 70 -->
     <ScalarVariable name="obs_vt[5]" valueReference="160" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 5: theta/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 71 -->
     <ScalarVariable name="obs_vt[6]" valueReference="161" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 6: psi/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 72 -->
     <ScalarVariable name="obs_vt[7]" valueReference="162" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 7: p/1.2, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 73 -->
     <ScalarVariable name="obs_vt[8]" valueReference="163" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 8: q/0.4, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 74 -->
     <ScalarVariable name="obs_vt[9]" valueReference="164" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 9: r/0.4, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 75 -->
     <ScalarVariable name="obs_vt[10]" valueReference="165" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 10: surge error (u_d - u_r)/2, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 76 -->
     <ScalarVariable name="obs_vt[11]" valueReference="166" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 11: course error chi~/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 77 -->
     <ScalarVariable name="obs_vt[12]" valueReference="167" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 12: elevation error upsilon~/pi, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 78 -->
     <ScalarVariable name="obs_vt[13]" valueReference="168" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 13: cross-track error e/25, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 79 -->
     <ScalarVariable name="obs_vt[14]" valueReference="169" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 14: vertical-track error h/25, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 80 -->
     <ScalarVariable name="obs_vt[15]" valueReference="170" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 15: thrust command n applied over the last step, clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 81 -->
     <ScalarVariable name="obs_vt[16]" valueReference="171" causality="output" variability="continuous" initial="calculated" description="Vertical-track agent observation 16: actual rudder angle / (pi/6), clipped to [-1, 1]">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 79 -->
-    <ScalarVariable name="integrator" valueReference="1000" causality="parameter" variability="fixed" description="Integrator: rk4 (default, internal step 0.01 s) or euler (the authors' reference step)">
-      <Enumeration declaredType="Integrator" start="1"/>
+    <!-- 82 -->
+    <ScalarVariable name="integrator" valueReference="1000" causality="parameter" variability="fixed" description="Fixed-step integrator of the equations of motion: rk4 is the classical 4th-order Runge-Kutta (fins integrated with the state, current at every stage; default, internal step 0.01 s), euler the explicit Euler with the discrete fin filter (the authors' reference step). Items: 1=rk4; 2=euler">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 83 -->
     <ScalarVariable name="internal_step" valueReference="1001" causality="parameter" variability="fixed" description="Internal integration step; a communication step that is not a multiple ends with an exact partial step">
-      <Real unit="s" min="1e-6" max="1" start="0.01"/>
+      <Real unit="s" min="1e-6" max="0.1" start="0.01"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 84 -->
     <ScalarVariable name="waypoints" valueReference="1002" causality="parameter" variability="fixed" description="Waypoints 'x,y,z; x,y,z; ...' in m (NED), at least 2, no zero-length segment; empty: a random path from path_seed and n_waypoints">
       <String start="0,0,0; 50,15,5; 80,5,-5; 120,10,0; 150,0,0"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 85 -->
     <ScalarVariable name="path_seed" valueReference="1003" causality="parameter" variability="fixed" description="Seed of the random path generator (used when waypoints is empty)">
       <Integer start="0"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 86 -->
     <ScalarVariable name="n_waypoints" valueReference="1004" causality="parameter" variability="fixed" description="Number of waypoints of a random path, the origin included">
       <Integer min="2" max="1000" start="12"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 87 -->
     <ScalarVariable name="path" valueReference="1005" causality="calculatedParameter" variability="fixed" initial="calculated" description="The waypoints in use (given or generated), same grammar as waypoints, full precision">
       <String/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 88 -->
     <ScalarVariable name="path_length" valueReference="1006" causality="calculatedParameter" variability="fixed" initial="calculated" description="Length of the path in use">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 89 -->
     <ScalarVariable name="start.x" valueReference="1007" causality="parameter" variability="fixed" description="Initial x">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 90 -->
     <ScalarVariable name="start.y" valueReference="1008" causality="parameter" variability="fixed" description="Initial y">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 91 -->
     <ScalarVariable name="start.z" valueReference="1009" causality="parameter" variability="fixed" description="Initial z">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- 89 -->
-    <ScalarVariable name="start.phi" valueReference="1010" causality="parameter" variability="fixed" description="Initial phi">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- 90 -->
-    <ScalarVariable name="start.theta" valueReference="1011" causality="parameter" variability="fixed" description="Initial theta (replaced by the first segment's elevation/azimuth while start.align_to_path)">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
-    <!-- 91 -->
-    <ScalarVariable name="start.psi" valueReference="1012" causality="parameter" variability="fixed" description="Initial psi (replaced by the first segment's elevation/azimuth while start.align_to_path)">
-      <Real unit="rad" start="0"/>
-    </ScalarVariable>
     <!-- 92 -->
+    <ScalarVariable name="start.phi" valueReference="1010" causality="parameter" variability="fixed" description="Initial phi">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="start.theta" valueReference="1011" causality="parameter" variability="fixed" description="Initial theta (replaced by the first segment's elevation/azimuth while start.align_to_path)">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="start.psi" valueReference="1012" causality="parameter" variability="fixed" description="Initial psi (replaced by the first segment's elevation/azimuth while start.align_to_path)">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 95 -->
     <ScalarVariable name="start.u_r" valueReference="1013" causality="parameter" variability="fixed" description="Initial u_r">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 96 -->
     <ScalarVariable name="start.v_r" valueReference="1014" causality="parameter" variability="fixed" description="Initial v_r">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 97 -->
     <ScalarVariable name="start.w_r" valueReference="1015" causality="parameter" variability="fixed" description="Initial w_r">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 95 -->
-    <ScalarVariable name="start.p" valueReference="1016" causality="parameter" variability="fixed" description="Initial p">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- 96 -->
-    <ScalarVariable name="start.q" valueReference="1017" causality="parameter" variability="fixed" description="Initial q">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- 97 -->
-    <ScalarVariable name="start.r" valueReference="1018" causality="parameter" variability="fixed" description="Initial r">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
     <!-- 98 -->
+    <ScalarVariable name="start.p" valueReference="1016" causality="parameter" variability="fixed" description="Initial p">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="start.q" valueReference="1017" causality="parameter" variability="fixed" description="Initial q">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="start.r" valueReference="1018" causality="parameter" variability="fixed" description="Initial r">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- 101 -->
     <ScalarVariable name="start.align_to_path" valueReference="1019" causality="parameter" variability="fixed" description="Start with theta and psi aligned to the first path segment instead of start.theta and start.psi">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 102 -->
     <ScalarVariable name="fin_time_constant" valueReference="1020" causality="parameter" variability="fixed" description="Time constant of the first-order fin lag; 0: no lag">
       <Real unit="s" min="0" start="0.2"/>
     </ScalarVariable>
-    <!-- 100 -->
-    <ScalarVariable name="current.model" valueReference="1021" causality="parameter" variability="fixed" description="Built-in current model: input_only (none), gauss_markov (random-walk intensity), constant (V0, alpha, beta held)">
-      <Enumeration declaredType="CurrentModel" start="1"/>
+    <!-- 103 -->
+    <ScalarVariable name="current.model" valueReference="1021" causality="parameter" variability="fixed" description="Built-in ocean current model, added to the current inputs: input_only (none, the inputs only), gauss_markov (random-walk intensity from V_min, V_max, mu, fixed direction alpha, beta), constant (intensity V0 in the direction alpha, beta). Items: 1=input_only; 2=gauss_markov; 3=constant">
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 104 -->
     <ScalarVariable name="current.seed" valueReference="1022" causality="parameter" variability="fixed" description="Seed of the built-in current model's random numbers">
       <Integer start="0"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 105 -->
     <ScalarVariable name="current.V_min" valueReference="1023" causality="parameter" variability="fixed" description="Gauss-Markov lower intensity bound">
       <Real unit="m/s" start="0.5"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 106 -->
     <ScalarVariable name="current.V_max" valueReference="1024" causality="parameter" variability="fixed" description="Gauss-Markov upper intensity bound">
       <Real unit="m/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 107 -->
     <ScalarVariable name="current.mu" valueReference="1025" causality="parameter" variability="fixed" description="Gauss-Markov decay rate">
       <Real unit="1/s" start="0.2"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 108 -->
     <ScalarVariable name="current.V0" valueReference="1026" causality="parameter" variability="fixed" description="Initial current intensity">
       <Real unit="m/s" start="0.75"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 109 -->
     <ScalarVariable name="current.alpha" valueReference="1027" causality="parameter" variability="fixed" description="Current direction: v_c = V [cos(alpha)cos(beta), sin(beta), sin(alpha)cos(beta)] (NED)">
-      <Real unit="rad" start="0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 110 -->
     <ScalarVariable name="current.beta" valueReference="1028" causality="parameter" variability="fixed" description="Current direction, second angle (see current.alpha)">
-      <Real unit="rad" start="0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 111 -->
     <ScalarVariable name="current.randomize" valueReference="1029" causality="parameter" variability="fixed" description="Draw V0 ~ U(0.5, 1), alpha ~ U(-pi, pi), beta ~ U(-pi/4, pi/4) from current.seed instead of the given values">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 112 -->
     <ScalarVariable name="lookahead" valueReference="1030" causality="parameter" variability="tunable" description="Line-of-sight look-ahead distance Delta">
       <Real unit="m" min="1e-3" start="3"/>
     </ScalarVariable>
-    <!-- 110 -->
-    <ScalarVariable name="u_d" valueReference="1031" causality="parameter" variability="tunable" description="Desired (cruise) surge speed">
+    <!-- 113 -->
+    <ScalarVariable name="u_d" valueReference="1031" causality="parameter" variability="tunable" description="Desired (cruise) surge speed, unless setpoint.surge_external (then the input u_d_cmd)">
       <Real unit="m/s" start="1.5"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 114 -->
     <ScalarVariable name="autopilot.surge" valueReference="1032" causality="parameter" variability="tunable" description="The PI surge-speed autopilot drives the thrust (input n ignored)">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 115 -->
     <ScalarVariable name="autopilot.rudder" valueReference="1033" causality="parameter" variability="tunable" description="The PID course autopilot drives the rudder (input delta_r ignored)">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 116 -->
     <ScalarVariable name="autopilot.elevator" valueReference="1034" causality="parameter" variability="tunable" description="The PID elevation autopilot drives the elevator (input delta_s ignored)">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 114 -->
-    <ScalarVariable name="autopilot.surge_kp" valueReference="1035" causality="parameter" variability="tunable" description="Gain kp of the surge autopilot">
-      <Real unit="1" start="2"/>
-    </ScalarVariable>
-    <!-- 115 -->
-    <ScalarVariable name="autopilot.surge_ki" valueReference="1036" causality="parameter" variability="tunable" description="Gain ki of the surge autopilot">
-      <Real unit="1" start="1.5"/>
-    </ScalarVariable>
-    <!-- 116 -->
-    <ScalarVariable name="autopilot.rudder_kp" valueReference="1037" causality="parameter" variability="tunable" description="Gain kp of the rudder autopilot">
-      <Real unit="1" start="1.8"/>
-    </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="autopilot.rudder_ki" valueReference="1038" causality="parameter" variability="tunable" description="Gain ki of the rudder autopilot">
-      <Real unit="1" start="0.01"/>
+    <ScalarVariable name="setpoint.surge_external" valueReference="1044" causality="parameter" variability="tunable" description="The surge PI follows the input u_d_cmd instead of the parameter u_d">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="autopilot.rudder_kd" valueReference="1039" causality="parameter" variability="tunable" description="Gain kd of the rudder autopilot">
-      <Real unit="1" start="0.035"/>
+    <ScalarVariable name="setpoint.course_external" valueReference="1045" causality="parameter" variability="tunable" description="The rudder PID follows the input chi_d_cmd instead of the line-of-sight course (chi_d outputs the input)">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="autopilot.elevator_kp" valueReference="1040" causality="parameter" variability="tunable" description="Gain kp of the elevator autopilot">
-      <Real unit="1" start="3.5"/>
+    <ScalarVariable name="setpoint.elevation_external" valueReference="1046" causality="parameter" variability="tunable" description="The elevator PID follows the input upsilon_d_cmd instead of the line-of-sight elevation (upsilon_d outputs the input)">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="autopilot.elevator_ki" valueReference="1041" causality="parameter" variability="tunable" description="Gain ki of the elevator autopilot">
-      <Real unit="1" start="0.05"/>
+    <ScalarVariable name="autopilot.surge_kp" valueReference="1035" causality="parameter" variability="tunable" description="Proportional gain: multiplies the speed error (u_d - u_r)/2 in m/s; the surge PI sums the terms into the thrust command n, clamped">
+      <Real unit="s/m" start="2"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="autopilot.elevator_kd" valueReference="1042" causality="parameter" variability="tunable" description="Gain kd of the elevator autopilot">
-      <Real unit="1" start="0.03"/>
+    <ScalarVariable name="autopilot.surge_ki" valueReference="1036" causality="parameter" variability="tunable" description="Integral gain: multiplies the time integral of the speed error (u_d - u_r)/2 in m/s; the surge PI sums the terms into the thrust command n, clamped">
+      <Real unit="1/m" start="1.5"/>
     </ScalarVariable>
     <!-- 122 -->
+    <ScalarVariable name="autopilot.rudder_kp" valueReference="1037" causality="parameter" variability="tunable" description="Proportional gain: multiplies the course error ssa(chi_d - chi)/pi in rad; the course PID sums the terms into minus the rudder command / (pi/6), clamped">
+      <Real unit="1/rad" start="1.8"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="autopilot.rudder_ki" valueReference="1038" causality="parameter" variability="tunable" description="Integral gain: multiplies the time integral of the course error ssa(chi_d - chi)/pi in rad; the course PID sums the terms into minus the rudder command / (pi/6), clamped">
+      <Real unit="1/(rad.s)" start="0.01"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="autopilot.rudder_kd" valueReference="1039" causality="parameter" variability="tunable" description="Derivative gain: multiplies the rate of change of the course error ssa(chi_d - chi)/pi in rad; the course PID sums the terms into minus the rudder command / (pi/6), clamped">
+      <Real unit="s/rad" start="0.035"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="autopilot.elevator_kp" valueReference="1040" causality="parameter" variability="tunable" description="Proportional gain: multiplies the elevation error ssa(upsilon_d - upsilon)/pi in rad; the elevation PID sums the terms into minus the elevator command / (pi/6), clamped">
+      <Real unit="1/rad" start="3.5"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="autopilot.elevator_ki" valueReference="1041" causality="parameter" variability="tunable" description="Integral gain: multiplies the time integral of the elevation error ssa(upsilon_d - upsilon)/pi in rad; the elevation PID sums the terms into minus the elevator command / (pi/6), clamped">
+      <Real unit="1/(rad.s)" start="0.05"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="autopilot.elevator_kd" valueReference="1042" causality="parameter" variability="tunable" description="Derivative gain: multiplies the rate of change of the elevation error ssa(upsilon_d - upsilon)/pi in rad; the elevation PID sums the terms into minus the elevator command / (pi/6), clamped">
+      <Real unit="s/rad" start="0.03"/>
+    </ScalarVariable>
+    <!-- 128 -->
     <ScalarVariable name="stop_at_path_end" valueReference="1043" causality="parameter" variability="fixed" description="Stop the simulation at the internal step where the path completes: that fmi2DoStep returns fmi2Discard and the FMU reports terminated">
       <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
@@ -600,11 +611,11 @@
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
@@ -674,8 +685,11 @@
       <Unknown index="76"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

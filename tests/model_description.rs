@@ -32,6 +32,25 @@ fn every_variable_has_explicit_variability_a_description_and_a_declared_unit() {
                 v.name
             );
         }
+        if let Some(d) = &v.display_unit {
+            let unit = model_description()
+                .units
+                .iter()
+                .find(|u| Some(&u.name) == v.unit.as_ref())
+                .unwrap_or_else(|| panic!("{}: display unit {d} without a unit", v.name));
+            assert!(
+                unit.display_units.iter().any(|(n, _)| n == d),
+                "{}: unit {} has no display unit {d}",
+                v.name,
+                unit.name
+            );
+        }
+        // Angles display in degrees (and rates in deg/s) in the tools that honour display units.
+        match v.unit.as_deref() {
+            Some("rad") => assert_eq!(v.display_unit.as_deref(), Some("deg"), "{}", v.name),
+            Some("rad/s") => assert_eq!(v.display_unit.as_deref(), Some("deg/s"), "{}", v.name),
+            _ => {}
+        }
         if v.var_type == VarType::Real && v.causality != Causality::Parameter {
             assert!(v.unit.is_some(), "{} has no unit", v.name);
         }
@@ -89,13 +108,16 @@ fn model_structure_lists_every_output_and_initial_unknown() {
     }
 }
 
-const INPUTS: [&str; 6] = [
+const INPUTS: [&str; 9] = [
     "n",
     "delta_r",
     "delta_s",
     "current_north",
     "current_east",
     "current_down",
+    "u_d_cmd",
+    "chi_d_cmd",
+    "upsilon_d_cmd",
 ];
 
 #[test]
@@ -144,6 +166,9 @@ fn interface_names_are_the_specified_ones() {
             "autopilot.rudder",
             "autopilot.elevator",
             "autopilot.rudder_kp",
+            "setpoint.surge_external",
+            "setpoint.course_external",
+            "setpoint.elevation_external",
         ])
         .map(|s| s.to_string())
         .collect();
@@ -166,19 +191,53 @@ fn interface_names_are_the_specified_ones() {
             (Causality::Input, Variability::Continuous, Some("0"))
         );
     }
-    for e in ["integrator", "current.model"] {
-        let v = md.variable(e).unwrap();
-        assert_eq!(v.var_type, VarType::Enumeration);
-        let t = md
-            .simple_types
-            .iter()
-            .find(|t| Some(&t.name) == v.declared_type.as_ref())
-            .unwrap();
-        assert!(t.items.len() >= 2);
+    // Choices are Integers (libcosim ignores Enumerations) whose description lists the items, with the bounds of
+    // the items; the names are those the Python driver and the runtime accept.
+    for (name, items) in [
+        ("integrator", vec![(1, "rk4"), (2, "euler")]),
+        (
+            "current.model",
+            vec![(1, "input_only"), (2, "gauss_markov"), (3, "constant")],
+        ),
+    ] {
+        let v = md.variable(name).unwrap();
+        assert_eq!(v.var_type, VarType::Integer, "{name}");
+        let parsed: Vec<(i32, String)> = v
+            .choices()
+            .unwrap()
+            .unwrap()
+            .into_iter()
+            .map(|c| (c.value, c.name))
+            .collect();
+        let want: Vec<(i32, String)> = items.iter().map(|(v, n)| (*v, n.to_string())).collect();
+        assert_eq!(parsed, want, "{name}");
+        assert_eq!(v.min.as_deref(), Some("1"));
+        assert_eq!(v.max.as_deref(), Some(items.len().to_string().as_str()));
+        assert_eq!(v.start.as_deref(), Some("1"));
+    }
+    assert!(
+        md.simple_types.is_empty()
+            && md
+                .variables
+                .iter()
+                .all(|v| v.var_type != VarType::Enumeration),
+        "no Enumeration variables: libcosim cannot set them"
+    );
+    for s in ["surge", "course", "elevation"] {
+        let v = md.variable(&format!("setpoint.{s}_external")).unwrap();
+        assert_eq!(
+            (v.var_type, v.causality, v.variability, v.start.as_deref()),
+            (
+                VarType::Boolean,
+                Causality::Parameter,
+                Variability::Tunable,
+                Some("false")
+            )
+        );
     }
     assert_eq!(
-        md.variable("integrator").unwrap().start.as_deref(),
-        Some("1")
+        md.generation_tool,
+        format!("auv-fmu {} (Rust, fmu-pack)", env!("CARGO_PKG_VERSION"))
     );
     let cs = md.co_simulation.as_ref().unwrap();
     for flag in [
@@ -192,6 +251,9 @@ fn interface_names_are_the_specified_ones() {
     let d = &md.default_experiment;
     let steps = (d.stop_time.unwrap() - d.start_time.unwrap()) / d.step_size.unwrap();
     assert!(steps <= 1000.0, "{steps} output steps");
+    // The test path completes at about 107 s on the autopilots (tests/golden): stop soon after, not 40 s beyond.
+    let stop = d.stop_time.unwrap();
+    assert!((107.0..=115.0).contains(&stop), "stop time {stop}");
     let categories: Vec<&str> = md.log_categories.iter().map(|c| c.name.as_str()).collect();
     assert_eq!(
         categories,

@@ -1,12 +1,14 @@
 //! The one place that names variables: model configuration from the parameter values, inputs, and the
 //! outputs written back. Everything else in the FMI layer is generic over the generated table.
 
-use super::variables::{boolean, enums, integer, real, string, Values};
+use super::variables::{boolean, enums, integer, real, string, Values, REAL_START};
 use crate::model::actuators::Commands;
 use crate::model::autopilot::{AutopilotSettings, Gains};
 use crate::model::current::{CurrentConfig, CurrentKind};
 use crate::model::integrator::Integrator;
-use crate::model::simulator::{Config, ConfigError, Inputs, PathSource, Simulator, Tunables};
+use crate::model::simulator::{
+    Config, ConfigError, ExternalSetpoints, Inputs, PathSource, Setpoints, Simulator, Tunables,
+};
 use nalgebra::Vector3;
 
 const START: [usize; 12] = [
@@ -39,6 +41,76 @@ const STATE: [usize; 12] = [
     real::R,
 ];
 
+/// The inputs that a switch can make the model ignore: `(input, its name, switch, its name, the switch value that
+/// ignores the input, what then drives that loop)`.
+const IGNORABLE: [(usize, &str, usize, &str, bool, &str); 6] = [
+    (
+        real::N,
+        "n",
+        boolean::AUTOPILOT_SURGE,
+        "autopilot.surge",
+        true,
+        "the surge autopilot drives the thrust",
+    ),
+    (
+        real::DELTA_R,
+        "delta_r",
+        boolean::AUTOPILOT_RUDDER,
+        "autopilot.rudder",
+        true,
+        "the course autopilot drives the rudder",
+    ),
+    (
+        real::DELTA_S,
+        "delta_s",
+        boolean::AUTOPILOT_ELEVATOR,
+        "autopilot.elevator",
+        true,
+        "the elevation autopilot drives the elevator",
+    ),
+    (
+        real::U_D_CMD,
+        "u_d_cmd",
+        boolean::SETPOINT_SURGE_EXTERNAL,
+        "setpoint.surge_external",
+        false,
+        "the surge setpoint is the parameter u_d",
+    ),
+    (
+        real::CHI_D_CMD,
+        "chi_d_cmd",
+        boolean::SETPOINT_COURSE_EXTERNAL,
+        "setpoint.course_external",
+        false,
+        "the course setpoint is the line-of-sight course",
+    ),
+    (
+        real::UPSILON_D_CMD,
+        "upsilon_d_cmd",
+        boolean::SETPOINT_ELEVATION_EXTERNAL,
+        "setpoint.elevation_external",
+        false,
+        "the elevation setpoint is the line-of-sight elevation",
+    ),
+];
+
+/// The inputs set away from their start value that the switches make the model ignore, as `(slot, message)`:
+/// `slot` numbers the input (0..6) so that a caller can warn once per input.
+pub fn ignored_inputs(v: &Values) -> impl Iterator<Item = (usize, String)> + '_ {
+    IGNORABLE.iter().enumerate().filter_map(|(slot, &(input, name, switch, switch_name, ignoring, instead))| {
+        let value = v.real[input];
+        (v.boolean[switch] == ignoring && value != REAL_START[input]).then(|| {
+            (
+                slot,
+                format!(
+                    "input {name} = {value} is ignored: {instead} while {switch_name} is {ignoring}; set {switch_name} = {} to use the input",
+                    !ignoring
+                ),
+            )
+        })
+    })
+}
+
 /// Integers seed the generators bit for bit, so a negative seed is as good as any other.
 fn seed(v: i32) -> u64 {
     u64::from(v as u32)
@@ -48,21 +120,13 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
     let integrator = match v.integer[integer::INTEGRATOR] {
         enums::INTEGRATOR_RK4 => Integrator::Rk4,
         enums::INTEGRATOR_EULER => Integrator::Euler,
-        other => {
-            return Err(ConfigError(format!(
-                "integrator: no such enumeration item {other}"
-            )))
-        }
+        other => return Err(ConfigError(format!("integrator: no such item {other}"))),
     };
     let kind = match v.integer[integer::CURRENT_MODEL] {
-        enums::CURRENTMODEL_INPUT_ONLY => CurrentKind::InputOnly,
-        enums::CURRENTMODEL_GAUSS_MARKOV => CurrentKind::GaussMarkov,
-        enums::CURRENTMODEL_CONSTANT => CurrentKind::Constant,
-        other => {
-            return Err(ConfigError(format!(
-                "current.model: no such enumeration item {other}"
-            )))
-        }
+        enums::CURRENT_MODEL_INPUT_ONLY => CurrentKind::InputOnly,
+        enums::CURRENT_MODEL_GAUSS_MARKOV => CurrentKind::GaussMarkov,
+        enums::CURRENT_MODEL_CONSTANT => CurrentKind::Constant,
+        other => return Err(ConfigError(format!("current.model: no such item {other}"))),
     };
     let waypoints = &v.string[string::WAYPOINTS];
     let path = if waypoints.trim().is_empty() {
@@ -123,6 +187,11 @@ pub fn tunables(v: &Values) -> Tunables {
             },
             u_d: r[real::U_D],
         },
+        external: ExternalSetpoints {
+            surge: v.boolean[boolean::SETPOINT_SURGE_EXTERNAL],
+            course: v.boolean[boolean::SETPOINT_COURSE_EXTERNAL],
+            elevation: v.boolean[boolean::SETPOINT_ELEVATION_EXTERNAL],
+        },
     }
 }
 
@@ -139,6 +208,11 @@ pub fn inputs(v: &Values) -> Inputs {
             r[real::CURRENT_EAST],
             r[real::CURRENT_DOWN],
         ),
+        setpoints: Setpoints {
+            u_d: r[real::U_D_CMD],
+            chi_d: r[real::CHI_D_CMD],
+            upsilon_d: r[real::UPSILON_D_CMD],
+        },
     }
 }
 

@@ -108,6 +108,8 @@ pub struct Instance {
     outputs_stale: bool,
     /// Keeps the strings handed out by `fmi2GetString` alive until the next call.
     string_cache: Vec<CString>,
+    /// The ignored inputs already warned about (bit per `bindings::ignored_inputs` slot): once per instance.
+    warned: u8,
 }
 
 fn finite(v: f64, var: &Variable) -> Result<(), Refusal> {
@@ -155,6 +157,7 @@ impl Instance {
             terminated: false,
             outputs_stale: true,
             string_cache: Vec::new(),
+            warned: 0,
         }
     }
 
@@ -496,6 +499,14 @@ impl Instance {
                 "the step of {h} s needs {needed:.3e} internal steps of {internal} s; at most {MAX_INTERNAL_STEPS:.0e} per call"
             ));
         }
+        let mut status = fmi2Status::OK;
+        for (slot, message) in bindings::ignored_inputs(&self.values) {
+            if self.warned & (1 << slot) == 0 {
+                self.warned |= 1 << slot;
+                self.warn(&format!("fmi2DoStep: {message}"));
+                status = fmi2Status::Warning;
+            }
+        }
         let tunables = bindings::tunables(&self.values);
         let inputs = bindings::inputs(&self.values);
         let Some(sim) = self.sim.as_mut() else {
@@ -521,7 +532,7 @@ impl Instance {
             );
             return Ok(fmi2Status::Discard);
         }
-        Ok(fmi2Status::OK)
+        Ok(status)
     }
 
     /// What `fmi2GetBooleanStatus(fmi2Terminated)` answers.

@@ -40,8 +40,9 @@ pub struct Logger {
 }
 
 impl Logger {
-    /// With `logging_on` every category is on; without it only errors are reported, so that a refused call
-    /// always says why unless the importer turns that off too.
+    /// With `logging_on` every category is on; without it only warnings and errors are reported, so that a
+    /// refused call always says why and a call that returns fmi2Warning has logged its reason (as the standard
+    /// expects), unless the importer turns that off too.
     pub fn new(
         callback: fmi2CallbackLogger,
         environment: fmi2ComponentEnvironment,
@@ -56,6 +57,7 @@ impl Logger {
         };
         logger.set_all(logging_on);
         if !logging_on {
+            logger.enabled[Category::Warning as usize] = true;
             logger.enabled[Category::Error as usize] = true;
             logger.enabled[Category::Fatal as usize] = true;
         }
@@ -136,9 +138,10 @@ mod tests {
     }
 
     #[test]
-    fn errors_are_on_by_default_and_can_be_turned_off() {
+    fn warnings_and_errors_are_on_by_default_and_can_be_turned_off() {
         let mut l = Logger::new(None, std::ptr::null_mut(), "x", false);
-        assert!(l.is_enabled(Category::Error) && !l.is_enabled(Category::Events));
+        assert!(l.is_enabled(Category::Error) && l.is_enabled(Category::Warning));
+        assert!(!l.is_enabled(Category::Events) && !l.is_enabled(Category::Discard));
         l.set_all(false);
         assert!(!l.is_enabled(Category::Error));
         assert!(l.set("logAll", true));

@@ -42,6 +42,24 @@ pub struct Config {
 pub struct Tunables {
     pub lookahead: f64,
     pub autopilot: AutopilotSettings,
+    pub external: ExternalSetpoints,
+}
+
+/// Which autopilot setpoints come from the inputs instead of `u_d` and the line-of-sight guidance: a master's own
+/// guidance over our autopilots.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ExternalSetpoints {
+    pub surge: bool,
+    pub course: bool,
+    pub elevation: bool,
+}
+
+/// The setpoint inputs, in effect where [`ExternalSetpoints`] says so.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Setpoints {
+    pub u_d: f64,
+    pub chi_d: f64,
+    pub upsilon_d: f64,
 }
 
 impl Default for Config {
@@ -58,6 +76,7 @@ impl Default for Config {
             tunables: Tunables {
                 lookahead: 3.0,
                 autopilot: AutopilotSettings::default(),
+                external: ExternalSetpoints::default(),
             },
         }
     }
@@ -135,6 +154,7 @@ impl Config {
 pub struct Inputs {
     pub commands: Commands,
     pub current: Vector3<f64>,
+    pub setpoints: Setpoints,
 }
 
 /// How a step ended.
@@ -170,6 +190,8 @@ struct Motion {
     applied: Commands,
     current_total: Vector3<f64>,
     guidance: Guidance,
+    /// The setpoint inputs held over the current communication step.
+    setpoints: Setpoints,
     path_complete: bool,
 }
 
@@ -196,6 +218,7 @@ impl Simulator {
                 applied: Commands::default(),
                 current_total: Vector3::zeros(),
                 guidance: Guidance::default(),
+                setpoints: inputs.setpoints,
                 path_complete: false,
             },
             config,
@@ -230,6 +253,29 @@ impl Simulator {
             .autopilots
             .select(&self.config.tunables.autopilot, &inputs.commands);
         self.m.current_total = inputs.current + self.m.current.velocity();
+        self.m.setpoints = inputs.setpoints;
+        // The tick at the start of a step sees the setpoints set at this communication point.
+        self.apply_setpoints();
+    }
+
+    /// The external setpoints replace the line-of-sight targets where switched on.
+    fn apply_setpoints(&mut self) {
+        let external = self.config.tunables.external;
+        if external.course {
+            self.m.guidance.chi_d = self.m.setpoints.chi_d;
+        }
+        if external.elevation {
+            self.m.guidance.upsilon_d = self.m.setpoints.upsilon_d;
+        }
+    }
+
+    /// The surge speed the surge PI and the observations aim at.
+    fn desired_speed(&self) -> f64 {
+        if self.config.tunables.external.surge {
+            self.m.setpoints.u_d
+        } else {
+            self.config.tunables.autopilot.u_d
+        }
     }
 
     fn update_guidance(&mut self) {
@@ -244,13 +290,17 @@ impl Simulator {
             &p_dot,
             self.config.tunables.lookahead,
         );
+        self.apply_setpoints();
         if !self.m.path_complete && self.m.guidance.at_end(&self.path, &p) {
             self.m.path_complete = true;
         }
     }
 
     fn tick(&mut self, inputs: &Inputs) {
-        let settings = self.config.tunables.autopilot;
+        let settings = AutopilotSettings {
+            u_d: self.desired_speed(),
+            ..self.config.tunables.autopilot
+        };
         self.m
             .autopilots
             .tick(&settings, self.m.plant.x[6], &self.m.guidance);
@@ -350,7 +400,7 @@ impl Simulator {
         let observations = Observations::new(&ObservationInputs {
             x: &x,
             guidance: &self.m.guidance,
-            u_d: self.config.tunables.autopilot.u_d,
+            u_d: self.desired_speed(),
             n: self.m.applied.n,
             rudder: self.m.plant.fins[0],
             elevator: self.m.plant.fins[1],

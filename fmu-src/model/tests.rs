@@ -118,6 +118,7 @@ fn golden_fin_lag_trajectory_through_the_simulator() {
         let inputs = Inputs {
             commands: cmd,
             current: Vector3::zeros(),
+            ..Inputs::default()
         };
         assert_eq!(sim.step(0.1, &inputs), StepEnd::Complete);
         let out = sim.outputs();
@@ -260,6 +261,7 @@ fn fly_test_path(integrator: Integrator, h: f64, current: Vector3<f64>) -> (f64,
     let inputs = Inputs {
         commands: Commands::default(),
         current,
+        ..Inputs::default()
     };
     let mut sim = Simulator::new(config, 0.0, &inputs).unwrap();
     let (mut se, mut sh, mut n) = (0.0, 0.0, 0);
@@ -386,6 +388,7 @@ fn a_step_that_is_not_a_multiple_ends_with_an_exact_partial_step() {
     let inputs = Inputs {
         commands: fin_lag_command(1),
         current: Vector3::zeros(),
+        ..Inputs::default()
     };
     let mut sim = Simulator::new(config.clone(), 0.0, &inputs).unwrap();
     assert_eq!(sim.step(0.25, &inputs), StepEnd::Complete);

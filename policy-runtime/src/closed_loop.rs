@@ -33,15 +33,25 @@ pub fn initialize(
         let var = md
             .variable(name)
             .ok_or_else(|| format!("the FMU has no parameter {name:?}"))?;
-        typed.push((var.value_reference, var.var_type.as_str(), name, value));
+        // A choice may be given by item name, as the Python driver accepts it.
+        let value = match (var.choices(), value) {
+            (Some(_), Value::String(item)) => &Value::from(var.choice_value(item)?),
+            _ => value,
+        };
+        typed.push((
+            var.value_reference,
+            var.var_type.as_str(),
+            name,
+            value.clone(),
+        ));
     }
     let mut failure = None;
     let code = inst.initialize(0.0, None, |i| {
         let mut code = status::OK;
         for (vr, kind, name, value) in &typed {
-            let c = match (*kind, *value) {
+            let c = match (*kind, value) {
                 ("Real", Value::Number(x)) => i.set_real(&[*vr], &[x.as_f64().unwrap_or(f64::NAN)]),
-                ("Integer" | "Enumeration", Value::Number(x)) if x.is_i64() => {
+                ("Integer", Value::Number(x)) if x.is_i64() => {
                     match i32::try_from(x.as_i64().unwrap_or_default()) {
                         Ok(v) => i.set_integer(&[*vr], &[v]),
                         Err(_) => status::ERROR,

@@ -282,22 +282,13 @@ pub struct Scenario {
     pub u_d: f64,
 }
 
-/// The integer of enumeration item `item` of variable `name`.
-fn enum_item(fmu: &Fmu, name: &str, item: &str) -> Result<i64, String> {
-    let md = &fmu.model_description;
-    let var = md
+/// The integer of item `item` of the choice `name` (an Integer whose description lists its items).
+fn choice_item(fmu: &Fmu, name: &str, item: &str) -> Result<i64, String> {
+    fmu.model_description
         .variable(name)
-        .ok_or_else(|| format!("the FMU has no variable {name:?}"))?;
-    let declared = var
-        .declared_type
-        .as_deref()
-        .ok_or_else(|| format!("{name} is not an enumeration"))?;
-    md.simple_types
-        .iter()
-        .find(|t| t.name == declared)
-        .and_then(|t| t.items.iter().find(|i| i.name == item))
-        .map(|i| i64::from(i.value))
-        .ok_or_else(|| format!("{name} has no item {item:?}"))
+        .ok_or_else(|| format!("the FMU has no variable {name:?}"))?
+        .choice_value(item)
+        .map(i64::from)
 }
 
 /// The expansion of scenario `index` of `condition` in `split`, resolved with the FMU instance `inst` (which it
@@ -383,7 +374,7 @@ pub fn expand(
     };
     p.insert(
         "current.model".into(),
-        enum_item(fmu, "current.model", model)?.into(),
+        choice_item(fmu, "current.model", model)?.into(),
     );
     p.extend(values.into_iter().map(|(k, v)| (k.to_owned(), v)));
 

@@ -136,6 +136,21 @@ def cmd_export(args) -> None:
     print(f"exported the {args.which} {agent} policy of {args.run} to {' and '.join(map(str, written))}")
 
 
+def cmd_restamp(args) -> None:
+    from .export import restamp, save
+    from .fmu import load_model
+
+    description = load_model(args.fmu).description
+    documents = [json.loads(Path(p).read_text()) for p in args.policy]
+    stamped = [restamp(d, description, args.evidence) for d in documents]  # every check before any write
+    for path, before, after in zip(args.policy, documents, stamped, strict=True):
+        if after is before:
+            print(f"{path}: already for the FMU {description.guid}")
+        else:
+            save(after, path)
+            print(f"{path}: {before['fmu']['guid']} -> {description.guid}")
+
+
 def cmd_eval(args) -> None:
     from .evaluate import evaluate_suite, print_table, write
 
@@ -266,6 +281,14 @@ def parser() -> argparse.ArgumentParser:
     x.add_argument("--which", choices=("best", "final"), default="best")
     x.add_argument("--agent", type=_agent, help="agent, if the folder has no run.json")
     x.set_defaults(func=cmd_export)
+
+    r = sub.add_parser(
+        "restamp",
+        help="move exported policies to the current FMU's GUID after an interface change that kept the behaviour",
+    )
+    r.add_argument("policy", nargs="+", help="exported policy files, rewritten in place")
+    r.add_argument("--evidence", required=True, help="how the behaviour was shown unchanged (recorded in the file)")
+    r.set_defaults(func=cmd_restamp)
 
     controller_help = "`pid` or `LABEL=A.json[+B.json]` (A, B: exported policies or training folders); repeatable"
 

@@ -149,8 +149,38 @@ def dumps(document: dict[str, Any]) -> str:
 
 
 def save(document: dict[str, Any], path: str | Path) -> None:
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    Path(path).write_text(dumps(document))
+    """Write `document` to `path`, complete or not at all (a temporary file beside it, then renamed)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.partial")
+    try:
+        tmp.write_text(dumps(document))
+        tmp.replace(path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def restamp(document: dict[str, Any], description, evidence: str) -> dict[str, Any]:
+    """The policy `document` for the FMU of model description `description`, whose GUID has changed (an
+    interface change that leaves what the policy reads and drives in place): same model name, every observation
+    and every switch it sets still present. `evidence` says how the behaviour was shown to be unchanged (for
+    example the evaluation rows compared); it is recorded in `metadata.restamped` beside the old GUID."""
+    if not evidence.strip():
+        raise ValueError("restamp needs the evidence that the FMU's behaviour is unchanged")
+    fmu = document["fmu"]
+    if fmu.get("modelName") != description.modelName:
+        raise ValueError(f"the policy is for the model {fmu.get('modelName')!r}, not {description.modelName!r}")
+    names = {v.name for v in description.modelVariables}
+    missing = [n for n in [*document["observation"]["variables"], *document.get("autopilots", {})] if n not in names]
+    if missing:
+        raise ValueError(f"the FMU {description.guid} lacks the variables {', '.join(missing)} that the policy uses")
+    if fmu["guid"] == description.guid:
+        return document
+    out = json.loads(json.dumps(document))
+    history = out["metadata"].setdefault("restamped", [])
+    history.append({"from": fmu["guid"], "to": description.guid, "evidence": evidence.strip()})
+    out["fmu"]["guid"] = description.guid
+    return out
 
 
 _ACT = {

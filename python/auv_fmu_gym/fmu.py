@@ -11,6 +11,7 @@ from __future__ import annotations
 import atexit
 import ctypes
 import os
+import re
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,6 +54,38 @@ def find_fmu(path: str | os.PathLike | None = None) -> Path:
     raise FileNotFoundError(f"FMU not found: set ${FMU_ENV} or build {DEFAULT_FMU} with `make fmu`")
 
 
+CHOICES_MARKER = "Items: "
+_CHOICE_NAME = re.compile(r"[a-z][a-z0-9_]*")
+
+
+def parse_choices(description: str) -> dict[str, int] | None:
+    """The items of a choice's description, which ends with `Items: 1=rk4; 2=euler` (None when it lists none).
+
+    The grammar of the model description (the Rust reader, `model_description::parse_choices`, is the other
+    parser): integer values, names `[a-z][a-z0-9_]*`, neither repeated; ValueError on a malformed list.
+    """
+    at = description.rfind(CHOICES_MARKER)
+    if at < 0:
+        return None
+    items: dict[str, int] = {}
+    for raw in description[at + len(CHOICES_MARKER) :].split(";"):
+        item = raw.strip()
+        value, sep, name = item.partition("=")
+        name = name.strip()
+        if not sep:
+            raise ValueError(f"choice item {item!r} is not VALUE=name")
+        try:
+            number = int(value.strip())
+        except ValueError:
+            raise ValueError(f"choice item {item!r}: {value.strip()!r} is not an integer") from None
+        if not _CHOICE_NAME.fullmatch(name):
+            raise ValueError(f"choice item {item!r}: the name must match [a-z][a-z0-9_]*")
+        if name in items or number in items.values():
+            raise ValueError(f"choice item {item!r} repeats a value or a name")
+        items[name] = number
+    return items
+
+
 @dataclass(frozen=True)
 class FmuModel:
     """An extracted FMU and its model description, shared by every instance in the process."""
@@ -71,16 +104,21 @@ class FmuModel:
     def vr(self, name: str) -> int:
         return self.variable(name).valueReference
 
-    def enum_value(self, name: str, item: str | int) -> int:
-        """The integer of enumeration item `item` of variable `name` (an int passes through)."""
-        if isinstance(item, (int, np.integer)):
+    def choices(self, name: str) -> dict[str, int]:
+        """The items of the choice `name` (an Integer whose description lists them), item name -> value."""
+        items = parse_choices(self.variable(name).description or "")
+        if items is None or self.variable(name).type != "Integer":
+            raise ValueError(f"{name} is not a choice (an Integer whose description ends with {CHOICES_MARKER!r})")
+        return items
+
+    def choice_value(self, name: str, item: str | int) -> int:
+        """The integer of item `item` of the choice `name` (an int passes through)."""
+        if isinstance(item, (int, np.integer)) and not isinstance(item, bool):
             return int(item)
-        declared = self.variable(name).declaredType
-        items = [] if declared is None else declared.items
-        for i, it in enumerate(items):
-            if it.name == item:
-                return int(it.value) if it.value is not None else i + 1
-        raise ValueError(f"{name} has no item {item!r}; items: {', '.join(it.name for it in items)}")
+        items = self.choices(name)
+        if item not in items:
+            raise ValueError(f"{name} has no item {item!r}; items: {', '.join(items)}")
+        return items[item]
 
     def names(self, prefix: str) -> list[str]:
         """The names `prefix[1]`, `prefix[2]`, ... in index order."""
@@ -110,14 +148,12 @@ def load_model(path: str | os.PathLike | None = None) -> FmuModel:
 _SETTERS = {
     "Real": "fmi2SetReal",
     "Integer": "fmi2SetInteger",
-    "Enumeration": "fmi2SetInteger",
     "Boolean": "fmi2SetBoolean",
     "String": "fmi2SetString",
 }
 _CTYPES = {
     "Real": ctypes.c_double,
     "Integer": ctypes.c_int,
-    "Enumeration": ctypes.c_int,
     "Boolean": ctypes.c_int,
     "String": ctypes.c_char_p,
 }
@@ -253,20 +289,18 @@ class FmuInstance:
         self._ready = True
 
     def set(self, values: dict[str, float | int | bool | str]) -> None:
-        """Set variables by name (enumerations by item name or integer), grouped into one call per type."""
+        """Set variables by name (choices by item name or integer), grouped into one call per type."""
         self._usable("set variables")
         groups: dict[str, tuple[list[int], list]] = {}
         for name, value in values.items():
             var = self.model.variable(name)
             kind = var.type
-            if kind == "Enumeration":
-                value = self.model.enum_value(name, value)
-            elif kind == "String":
+            if kind == "String":
                 value = str(value).encode("utf-8")
             elif kind == "Boolean":
                 value = int(bool(value))
             elif kind == "Integer":
-                value = int(value)
+                value = self.model.choice_value(name, value) if isinstance(value, str) else int(value)
             else:
                 value = float(value)
             vrs, vals = groups.setdefault(kind, ([], []))
@@ -286,7 +320,7 @@ class FmuInstance:
         result = []
         for name in names:
             var = self.model.variable(name)
-            kind = "Integer" if var.type == "Enumeration" else var.type
+            kind = var.type
             vr = (ctypes.c_uint * 1)(var.valueReference)
             value = (_CTYPES[kind] * 1)()
             self._check(self._fn[f"fmi2Get{kind}"](self._c, vr, 1, value), f"fmi2Get{kind}({name})")

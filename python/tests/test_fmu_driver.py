@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from auv_fmu_gym.fmu import FmuError, FmuInstance
+from auv_fmu_gym.fmu import FmuError, FmuInstance, parse_choices
 from auv_fmu_gym.reference_model import LauvEuler
 
 # The golden files of ../shared/spec/golden, copied into the repository so that a clone is self-contained.
@@ -19,7 +19,30 @@ GOLDEN = Path(__file__).resolve().parents[2] / "tests" / "golden"
 def test_observation_names_in_index_order(model):
     assert model.names("obs_e2e") == [f"obs_e2e[{i}]" for i in range(1, 12)]
     assert model.names("obs_ct") == [f"obs_ct[{i}]" for i in range(1, 17)]
-    assert model.enum_value("current.model", "constant") != model.enum_value("current.model", "input_only")
+
+
+def test_choices_are_integers_whose_description_lists_the_items(model):
+    # One grammar, read here and by the Rust reader (tests/model_description.rs checks the same items).
+    assert model.choices("integrator") == {"rk4": 1, "euler": 2}
+    assert model.choices("current.model") == {"input_only": 1, "gauss_markov": 2, "constant": 3}
+    for name in ("integrator", "current.model"):
+        var = model.variable(name)
+        assert var.type == "Integer" and int(var.min) == 1 and int(var.max) == len(model.choices(name))
+    assert model.choice_value("current.model", "gauss_markov") == 2 and model.choice_value("integrator", 2) == 2
+    with pytest.raises(ValueError, match="items: rk4, euler"):
+        model.choice_value("integrator", "heun")
+    with pytest.raises(ValueError, match="not a choice"):
+        model.choice_value("path_seed", "one")
+    assert parse_choices("no list") is None
+    for bad in ("Items: 1=rk4;", "Items: 1=rk4; 1=euler", "Items: x=rk4", "Items: 1=RK4", "Items: 1 rk4"):
+        with pytest.raises(ValueError):
+            parse_choices(bad)
+    # Item names and numbers set the same thing.
+    inst = FmuInstance(model, [], ["x"])
+    for item in ("euler", 2):
+        inst.reset({"integrator": item, "current.model": "gauss_markov"})
+        assert inst.get(["integrator", "current.model"]) == [2, 2]
+    inst.close()
 
 
 def test_reset_reuses_the_instance_and_recovers_from_a_bad_path(model):
@@ -137,7 +160,8 @@ def test_lean_step_path_is_bitwise_fmpys_path(model):
             lean.step(h)
             values[:] = u
             assert f["fmi2SetReal"](c, vr_in, n_in, values) == 0
-            assert f["fmi2DoStep"](c, t, h, 1) == 0
+            # With the autopilots on the inputs are ignored: the first step warns (once), as the lean path's did.
+            assert f["fmi2DoStep"](c, t, h, 1) == (1 if k == 0 and "autopilot.surge" not in parameters else 0)
             t += h
             assert f["fmi2GetReal"](c, vr_out, n_out, reals) == 0
             assert f["fmi2GetBoolean"](c, vr_done, 1, flags) == 0

@@ -108,3 +108,31 @@ def test_committed_policies_fit_the_current_fmu_and_runtime(fmu_path, policy):
     runtime_version = int(re.search(r"pub const VERSION: u32 = (\d+);", RUNTIME_POLICY_SOURCE.read_text())[1])
     assert document["version"] <= runtime_version, "a policy format the runtime does not read"
     assert document["fmu"]["guid"] == read_model_description(fmu_path).guid, "exported for another FMU"
+
+
+def test_restamp_moves_a_policy_to_a_new_guid_only_with_its_variables_and_evidence(fmu_path, tmp_path):
+    from auv_fmu_gym.cli import main
+    from auv_fmu_gym.export import restamp
+
+    md = read_model_description(fmu_path)
+    document = json.loads((ROOT / "policies" / "cross_track.json").read_text())
+    old = dict(document, fmu=dict(document["fmu"], guid="{old}"))
+    stamped = restamp(old, md, "rows compared")
+    assert stamped["fmu"]["guid"] == md.guid and old["fmu"]["guid"] == "{old}"
+    assert stamped["metadata"]["restamped"][-1] == {"from": "{old}", "to": md.guid, "evidence": "rows compared"}
+    assert restamp(stamped, md, "again") is stamped  # already there: unchanged
+    with pytest.raises(ValueError, match="evidence"):
+        restamp(old, md, " ")
+    renamed = dict(old, observation=dict(old["observation"], variables=["obs_ct[1]", "obs_gone[1]"]))
+    with pytest.raises(ValueError, match="obs_gone"):
+        restamp(renamed, md, "rows compared")
+    with pytest.raises(ValueError, match="model"):
+        restamp(dict(old, fmu=dict(old["fmu"], modelName="other")), md, "rows compared")
+    # The command line checks every file before it writes any.
+    good, bad = tmp_path / "good.json", tmp_path / "bad.json"
+    good.write_text(json.dumps(old))
+    bad.write_text(json.dumps(renamed))
+    assert main(["--fmu", str(fmu_path), "restamp", str(good), str(bad), "--evidence", "x"]) == 2
+    assert json.loads(good.read_text())["fmu"]["guid"] == "{old}"
+    assert main(["--fmu", str(fmu_path), "restamp", str(good), "--evidence", "x"]) == 0
+    assert json.loads(good.read_text())["fmu"]["guid"] == md.guid

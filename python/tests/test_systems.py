@@ -397,3 +397,38 @@ def test_ecos_applies_parameters_only_from_a_named_set(built):
     """Ecos applies no parameter set unless init() names it: the vehicle then keeps its rudder autopilot."""
     _, rudder_autopilot = run_ecos(built["ssp"], built["tmp"], parameter_set=None, n=1)
     assert rudder_autopilot is True
+
+
+def test_libcosim_sets_the_choices_integrator_and_current_model(built, tmp_path):
+    """The choices are Integers, so libcosim sets them from an OSP file (it ignores Enumerations): Euler and the
+    Gauss-Markov current each change the trajectory, and libcosim's run equals FMPy's with the same values."""
+    from libcosimpy.CosimExecution import CosimExecution
+
+    libcosim_quiet()
+    n = 300
+    runs = {}
+    for label, choices in {
+        "default": {},
+        "euler": {"integrator": integer(2), "internal_step": real(0.1)},
+        "gauss_markov": {"current.model": integer(2), "current.seed": integer(7)},
+    }.items():
+        folder = tmp_path / label
+        folder.mkdir()
+        vehicle = Path(shutil.copyfile(built["vehicle"], folder / "auv_fmu.fmu"))
+        controller = Path(shutil.copyfile(built["controller"], folder / "heading_controller.fmu"))
+        base = systems.heading_example(vehicle, controller)
+        parameters = {**base.component("vehicle").parameters, **choices}
+        system = System(
+            base.name,
+            (Component("vehicle", vehicle, parameters), base.component("controller")),
+            base.connections,
+            base_step=base.base_step,
+            stop_time=base.stop_time,
+        )
+        assert systems.check_against_fmus(system) == []
+        osp = systems.write_osp(system, folder, copy_fmus=False)
+        runs[label] = run_libcosim(CosimExecution.from_osp_config_file(str(osp)), n=n)
+        np.testing.assert_allclose(runs[label], run_fmpy(system, n=n), rtol=0, atol=1e-9, err_msg=label)
+    for label in ("euler", "gauss_markov"):
+        moved = np.abs(runs[label][:, 1:3] - runs["default"][:, 1:3]).max()
+        assert moved > (1e-3 if label == "euler" else 0.5), f"{label}: positions moved by {moved} m only"

@@ -1,7 +1,8 @@
 //! `fmu-pack`: writes an FMI 2.0 `.fmu` archive from a model description and a compiled shared library:
-//! `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so` and `documentation/index.html` (generated
-//! from the model description). The archive is written to a temporary file and renamed, so it is complete or
-//! absent.
+//! `modelDescription.xml` (stamped with `generationDateAndTime`), `binaries/linux64/<modelIdentifier>.so`,
+//! `documentation/index.html` (generated from the model description) and the files of a licenses folder under
+//! `documentation/licenses/`. The archive is written to a temporary file and renamed, so it is complete or absent;
+//! every entry carries the generation time, so the same inputs give the same bytes.
 
 use model_description::{Causality, ModelDescription};
 use std::io::Write;
@@ -13,20 +14,28 @@ struct Args {
     model_description: PathBuf,
     library: PathBuf,
     out: PathBuf,
+    /// `YYYY-MM-DDThh:mm:ssZ`: the source's commit time, not the build's, so that rebuilds are reproducible.
+    generation_date: Option<String>,
+    licenses: Option<PathBuf>,
 }
 
-const USAGE: &str = "usage: fmu-pack --model-description FILE --library FILE.so --out FILE.fmu";
+const USAGE: &str = "usage: fmu-pack --model-description FILE --library FILE.so --out FILE.fmu \
+                     [--generation-date YYYY-MM-DDThh:mm:ssZ] [--licenses DIR]";
 
 fn parse_args() -> Result<Args, String> {
     let mut md = None;
     let mut lib = None;
     let mut out = None;
+    let mut date = None;
+    let mut licenses = None;
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let slot = match flag.as_str() {
             "--model-description" => &mut md,
             "--library" => &mut lib,
             "--out" => &mut out,
+            "--generation-date" => &mut date,
+            "--licenses" => &mut licenses,
             "-h" | "--help" => return Err(USAGE.into()),
             other => return Err(format!("unknown argument {other:?}; {USAGE}")),
         };
@@ -38,7 +47,58 @@ fn parse_args() -> Result<Args, String> {
         model_description: md.ok_or_else(|| format!("--model-description is missing; {USAGE}"))?,
         library: lib.ok_or_else(|| format!("--library is missing; {USAGE}"))?,
         out: out.ok_or_else(|| format!("--out is missing; {USAGE}"))?,
+        generation_date: date
+            .map(|d| {
+                let d = d.to_string_lossy().into_owned();
+                parse_date(&d).map(|_| d)
+            })
+            .transpose()?,
+        licenses,
     })
+}
+
+/// `YYYY-MM-DDThh:mm:ssZ` (the xs:dateTime form FMI asks for, in UTC) as zip's date-time.
+fn parse_date(d: &str) -> Result<zip::DateTime, String> {
+    let bad = || format!("--generation-date {d:?} is not YYYY-MM-DDThh:mm:ssZ");
+    let b = d.as_bytes();
+    if b.len() != 20
+        || b[4] != b'-'
+        || b[7] != b'-'
+        || b[10] != b'T'
+        || b[13] != b':'
+        || b[16] != b':'
+        || b[19] != b'Z'
+    {
+        return Err(bad());
+    }
+    let field = |r: std::ops::Range<usize>| d[r].parse::<u16>().map_err(|_| bad());
+    zip::DateTime::from_date_and_time(
+        field(0..4)?,
+        field(5..7)? as u8,
+        field(8..10)? as u8,
+        field(11..13)? as u8,
+        field(14..16)? as u8,
+        field(17..19)? as u8,
+    )
+    .map_err(|_| bad())
+}
+
+/// The model description with `generationDateAndTime` set on its root element.
+fn stamp(xml: &str, date: &str) -> Result<String, String> {
+    if xml.contains("generationDateAndTime=") {
+        return Err(
+            "the model description sets generationDateAndTime itself: fmu-pack stamps it".into(),
+        );
+    }
+    let root = xml
+        .find("<fmiModelDescription")
+        .ok_or("no <fmiModelDescription> element")?
+        + "<fmiModelDescription".len();
+    Ok(format!(
+        "{} generationDateAndTime=\"{date}\"{}",
+        &xml[..root],
+        &xml[root..]
+    ))
 }
 
 fn escape(s: &str) -> String {
@@ -47,6 +107,54 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
+
+const MODEL: &str = "<h2>The model</h2>\n<p>The LAUV 6-DOF model (rigid body and added mass at the CO, Coriolis, \
+    linear and quadratic damping, body and fin lift, restoring forces; thrust T = 14 n N and two fins with a first-order \
+    lag) moves relative to an ocean current. Guidance follows straight segments between waypoints: the closest point \
+    gives the arc length <code>s</code> and the Serret-Frenet cross-track and vertical-track errors <code>e</code>, \
+    <code>h</code>; line-of-sight angles with look-ahead <code>lookahead</code> give the desired course <code>chi_d</code> \
+    and elevation <code>upsilon_d</code>. PI/PID autopilots on a 0.1 s clock can drive any actuator; the outputs \
+    <code>obs_e2e</code>, <code>obs_ct</code> and <code>obs_vt</code> are the paper's normalized observation vectors for \
+    the end-to-end, cross-track and vertical-track agents.</p>\n";
+
+const SIGNS: &str = "<h2>Sign conventions</h2>\n<ul>\n\
+    <li>Positions in NED (x north, y east, z down: depth is positive), Euler angles zyx (phi roll, theta pitch, psi \
+    yaw), body velocities relative to the water (u_r forward, v_r starboard, w_r down).</li>\n\
+    <li>A positive rudder <code>delta_r</code> turns the vehicle to port: psi decreases.</li>\n\
+    <li>A positive elevator <code>delta_s</code> pitches the nose down and the vehicle dives: theta decreases, z \
+    increases.</li>\n\
+    <li>Course chi and elevation upsilon are those of the velocity over ground; a positive upsilon climbs.</li>\n\
+    <li>Angles are in rad and rates in rad/s on the interface (tools that honour display units show deg and deg/s).</li>\n\
+    </ul>\n";
+
+const EXTERNAL_CONTROL: &str = "<h2>Driving the vehicle from your own controllers</h2>\n\
+    <p>By default the vehicle flies the <code>waypoints</code> on its own autopilots. Two switches per loop decide who \
+    closes it:</p>\n<table><tr><th>loop</th><th>actuator input, used when the switch is false</th>\
+    <th>setpoint input, used when the switch is true</th></tr>\n\
+    <tr><td>surge</td><td><code>n</code> (<code>autopilot.surge</code>)</td><td><code>u_d_cmd</code> instead of \
+    <code>u_d</code> (<code>setpoint.surge_external</code>)</td></tr>\n\
+    <tr><td>course</td><td><code>delta_r</code> (<code>autopilot.rudder</code>)</td><td><code>chi_d_cmd</code> instead of \
+    the line-of-sight course (<code>setpoint.course_external</code>)</td></tr>\n\
+    <tr><td>elevation</td><td><code>delta_s</code> (<code>autopilot.elevator</code>)</td><td><code>upsilon_d_cmd</code> \
+    instead of the line-of-sight elevation (<code>setpoint.elevation_external</code>)</td></tr></table>\n\
+    <ul>\n<li><b>Your controllers under our guidance</b>: set <code>autopilot.rudder = false</code> (and/or \
+    <code>autopilot.surge</code>, <code>autopilot.elevator</code>), connect your controller's output to \
+    <code>delta_r</code>, and feed it from <code>psi</code>, <code>r</code>, or the guidance outputs <code>chi</code>, \
+    <code>chi_d</code>, <code>e</code>, <code>h</code>, <code>upsilon</code>, <code>upsilon_d</code> (or the observation \
+    vectors, as the trained agents do).</li>\n\
+    <li><b>Your guidance over our autopilots</b>: set <code>setpoint.course_external = true</code> (and the others as \
+    needed) and connect your guidance to <code>chi_d_cmd</code>, <code>upsilon_d_cmd</code>, <code>u_d_cmd</code>. The \
+    outputs <code>chi_d</code>, <code>upsilon_d</code> and the observations' surge, course and elevation errors then use \
+    your setpoints.</li>\n\
+    <li>An input that a switch makes the model ignore (for example <code>delta_r</code> while \
+    <code>autopilot.rudder</code> is true), set away from 0, makes <code>fmi2DoStep</code> return fmi2Warning once per \
+    instance and input, with a <code>logStatusWarning</code> message naming the switch.</li>\n\
+    <li>The start: <code>start.x</code> .. <code>start.r</code> give the initial state; with \
+    <code>start.align_to_path</code> (default true) theta and psi come from the first segment instead, so set it to \
+    false to start from your own attitude.</li>\n\
+    <li>Timing: the autopilots tick every 0.1 s of simulated time and hold their output in between, and no output \
+    depends directly on an input: a command set at a communication point acts over the following step. Communication \
+    steps of 0.1 s (or divisors of it) keep a master's controllers in phase with the ticks.</li>\n</ul>\n";
 
 /// The documentation page: the model, its capabilities and every variable.
 fn documentation(md: &ModelDescription) -> String {
@@ -66,14 +174,40 @@ fn documentation(md: &ModelDescription) -> String {
         escape(&md.version),
         escape(&md.guid)
     ));
-    h.push_str("<h2>The model</h2>\n<p>The LAUV 6-DOF model (rigid body and added mass at the CO, Coriolis, linear and \
-        quadratic damping, body and fin lift, restoring forces; thrust T = 14 n N and two fins with a first-order lag) \
-        moves relative to an ocean current. Guidance follows straight segments between waypoints: the closest point \
-        gives the arc length <code>s</code> and the Serret-Frenet cross-track and vertical-track errors <code>e</code>, \
-        <code>h</code>; line-of-sight angles with look-ahead <code>lookahead</code> give the desired course and \
-        elevation. PI/PID autopilots on a 0.1 s clock can drive any actuator (switches <code>autopilot.*</code>); \
-        the outputs <code>obs_e2e</code>, <code>obs_ct</code> and <code>obs_vt</code> are the normalized observation \
-        vectors of Havenstrom et al. (2021) for the end-to-end, cross-track and vertical-track agents.</p>\n");
+    h.push_str(
+        "<p>After S. T. Havenstrom, C. Sterud, A. Rasheed and O. San, &ldquo;Proportional integral derivative \
+         controller assisted reinforcement learning for path following by autonomous underwater vehicles&rdquo; \
+         (2021). The full license texts of the Rust crates linked into the binary are in \
+         <a href=\"licenses/index.html\">licenses/</a>.</p>\n",
+    );
+    h.push_str(MODEL);
+    h.push_str(SIGNS);
+    h.push_str(EXTERNAL_CONTROL);
+    let choices: Vec<_> = md
+        .variables
+        .iter()
+        .filter_map(|v| v.choices().and_then(Result::ok).map(|c| (v, c)))
+        .collect();
+    if !choices.is_empty() {
+        h.push_str(
+            "<h2>Choices</h2>\n<p>Integers (not Enumerations, which libcosim cannot set) whose description ends \
+             with their items as <code>Items: 1=rk4; 2=euler</code>; set the number (FMPy and the project's own \
+             tools also take the name).</p>\n<ul>\n",
+        );
+        for (v, items) in choices {
+            let list: Vec<String> = items
+                .iter()
+                .map(|c| format!("{} <code>{}</code>", c.value, escape(&c.name)))
+                .collect();
+            h.push_str(&format!(
+                "<li><code>{}</code> (default {}): {}</li>\n",
+                escape(&v.name),
+                escape(v.start.as_deref().unwrap_or("")),
+                list.join(", ")
+            ));
+        }
+        h.push_str("</ul>\n");
+    }
     if let Some(cs) = &md.co_simulation {
         h.push_str("<h2>Capabilities</h2>\n<ul>\n");
         for (k, v) in &cs.flags {
@@ -87,27 +221,12 @@ fn documentation(md: &ModelDescription) -> String {
     }
     let d = &md.default_experiment;
     h.push_str(&format!(
-        "<h2>Default experiment</h2>\n<p>start {} s, stop {} s, step {} s: the test path flown on the autopilots.</p>\n",
+        "<h2>Default experiment</h2>\n<p>start {} s, stop {} s, step {} s: the test path flown on the autopilots \
+         (it completes at about 107 s; <code>path_complete</code> then latches).</p>\n",
         d.start_time.unwrap_or(0.0),
         d.stop_time.map_or("-".into(), |v| v.to_string()),
         d.step_size.map_or("-".into(), |v| v.to_string())
     ));
-    for t in &md.simple_types {
-        h.push_str(&format!(
-            "<h3>Enumeration <code>{}</code></h3>\n<p>{}</p>\n<ul>\n",
-            escape(&t.name),
-            escape(&t.description)
-        ));
-        for i in &t.items {
-            h.push_str(&format!(
-                "<li>{} <code>{}</code>: {}</li>\n",
-                i.value,
-                escape(&i.name),
-                escape(&i.description)
-            ));
-        }
-        h.push_str("</ul>\n");
-    }
     let sections = [
         ("Inputs", vec![Causality::Input]),
         ("Outputs", vec![Causality::Output]),
@@ -137,7 +256,11 @@ fn documentation(md: &ModelDescription) -> String {
                 escape(&ty),
                 v.causality.as_str(),
                 v.variability.as_str(),
-                escape(v.unit.as_deref().unwrap_or("")),
+                escape(&match (&v.unit, &v.display_unit) {
+                    (Some(u), Some(d)) => format!("{u} (shown in {d})"),
+                    (Some(u), None) => u.clone(),
+                    _ => String::new(),
+                }),
                 escape(v.start.as_deref().unwrap_or("")),
                 escape(&v.description)
             ));
@@ -156,16 +279,17 @@ fn documentation(md: &ModelDescription) -> String {
     h
 }
 
-fn write_archive(tmp: &Path, xml: &str, library: &[u8], id: &str, doc: &str) -> Result<(), String> {
+fn write_archive(
+    tmp: &Path,
+    entries: &[(String, Vec<u8>)],
+    time: zip::DateTime,
+) -> Result<(), String> {
     let file =
         std::fs::File::create(tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(String, &[u8]); 3] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (format!("binaries/linux64/{id}.so"), library),
-        ("documentation/index.html".into(), doc.as_bytes()),
-    ];
+    let options = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(time);
     for (name, data) in entries {
         zip.start_file(name.as_str(), options)
             .map_err(|e| format!("zip {name}: {e}"))?;
@@ -204,8 +328,38 @@ fn run() -> Result<PathBuf, String> {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
+    let (xml, time) = match &args.generation_date {
+        Some(d) => (stamp(&xml, d)?, parse_date(d)?),
+        None => (xml, zip::DateTime::default()),
+    };
+    let mut entries: Vec<(String, Vec<u8>)> = vec![
+        ("modelDescription.xml".into(), xml.into_bytes()),
+        (format!("binaries/linux64/{id}.so"), library),
+        (
+            "documentation/index.html".into(),
+            documentation(&md).into_bytes(),
+        ),
+    ];
+    if let Some(dir) = &args.licenses {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+            .map_err(|e| format!("cannot read {}: {e}", dir.display()))?
+            .map(|e| e.map(|e| e.path()))
+            .collect::<Result<_, _>>()
+            .map_err(|e| format!("cannot read {}: {e}", dir.display()))?;
+        files.retain(|p| p.is_file());
+        files.sort();
+        if files.is_empty() {
+            return Err(format!("{}: no license files", dir.display()));
+        }
+        for f in files {
+            let data =
+                std::fs::read(&f).map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+            let name = f.file_name().unwrap_or_default().to_string_lossy();
+            entries.push((format!("documentation/licenses/{name}"), data));
+        }
+    }
     let tmp = args.out.with_extension("fmu.partial");
-    let written = write_archive(&tmp, &xml, &library, &id, &documentation(&md));
+    let written = write_archive(&tmp, &entries, time);
     if let Err(e) = written {
         let _ = std::fs::remove_file(&tmp);
         return Err(e);

@@ -120,9 +120,90 @@ pub struct ScalarVariable {
     pub var_type: VarType,
     pub declared_type: Option<String>,
     pub unit: Option<String>,
+    pub display_unit: Option<String>,
     pub start: Option<String>,
     pub min: Option<String>,
     pub max: Option<String>,
+}
+
+/// One item of a choice: an Integer variable whose description ends with the item list
+/// `Items: 1=rk4; 2=euler` (the grammar of [`parse_choices`]). Masters that ignore Enumerations (libcosim) can
+/// set such a variable; tools map the names.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Choice {
+    pub value: i32,
+    pub name: String,
+}
+
+/// What introduces the item list in a choice's description.
+pub const CHOICES_MARKER: &str = "Items: ";
+
+/// The items of a description that ends with `Items: V=name; V=name; ...` (`None` when it lists none): values are
+/// integers, names `[a-z][a-z0-9_]*`, neither repeated. Everything before the marker is free text.
+pub fn parse_choices(description: &str) -> Option<Result<Vec<Choice>, String>> {
+    let list = &description[description.rfind(CHOICES_MARKER)? + CHOICES_MARKER.len()..];
+    let parse = || -> Result<Vec<Choice>, String> {
+        let mut items: Vec<Choice> = Vec::new();
+        for item in list.split(';') {
+            let item = item.trim();
+            let (value, name) = item
+                .split_once('=')
+                .ok_or_else(|| format!("item {item:?} is not VALUE=name"))?;
+            let value: i32 = value
+                .trim()
+                .parse()
+                .map_err(|_| format!("item {item:?}: {:?} is not an integer", value.trim()))?;
+            let name = name.trim();
+            let valid = name.starts_with(|c: char| c.is_ascii_lowercase())
+                && name
+                    .chars()
+                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+            if !valid {
+                return Err(format!(
+                    "item {item:?}: the name must match [a-z][a-z0-9_]*"
+                ));
+            }
+            if items.iter().any(|c| c.value == value || c.name == name) {
+                return Err(format!("item {item:?} repeats a value or a name"));
+            }
+            items.push(Choice {
+                value,
+                name: name.to_owned(),
+            });
+        }
+        Ok(items)
+    };
+    Some(parse())
+}
+
+impl ScalarVariable {
+    /// The items of a choice (see [`parse_choices`]); `None` for any other variable.
+    pub fn choices(&self) -> Option<Result<Vec<Choice>, String>> {
+        if self.var_type != VarType::Integer {
+            return None;
+        }
+        parse_choices(&self.description)
+            .map(|r| r.map_err(|e| format!("variable {}: {e}", self.name)))
+    }
+
+    /// The value of the choice item `name`.
+    pub fn choice_value(&self, name: &str) -> Result<i32, String> {
+        let items = self
+            .choices()
+            .ok_or_else(|| format!("{} is not a choice", self.name))??;
+        items
+            .iter()
+            .find(|c| c.name == name)
+            .map(|c| c.value)
+            .ok_or_else(|| {
+                let known: Vec<&str> = items.iter().map(|c| c.name.as_str()).collect();
+                format!(
+                    "{}: no item {name:?} (one of {})",
+                    self.name,
+                    known.join(", ")
+                )
+            })
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -144,6 +225,8 @@ pub struct Unit {
     pub name: String,
     /// Exponents of the SI base units, as written (`m="1" s="-1"`).
     pub base_units: Vec<(String, String)>,
+    /// `(name, factor)` of each `<DisplayUnit>`: display value = factor * value (+ offset, unused here).
+    pub display_units: Vec<(String, f64)>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -188,6 +271,7 @@ pub struct ModelDescription {
     pub guid: String,
     pub description: String,
     pub version: String,
+    pub generation_tool: String,
     pub co_simulation: Option<CoSimulation>,
     pub units: Vec<Unit>,
     pub simple_types: Vec<SimpleType>,
@@ -363,6 +447,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
                     .to_owned();
                 md.description = attrs.text("description");
                 md.version = attrs.text("version");
+                md.generation_tool = attrs.text("generationTool");
             }
             b"CoSimulation" => {
                 md.co_simulation = Some(CoSimulation {
@@ -381,6 +466,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
                 let unit = Unit {
                     name: attrs.required("name", "Unit", pos)?.to_owned(),
                     base_units: Vec::new(),
+                    display_units: Vec::new(),
                 };
                 if empty {
                     md.units.push(unit);
@@ -391,6 +477,15 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
             b"BaseUnit" => {
                 if let Some(u) = current_unit.as_mut() {
                     u.base_units = attrs.0.clone();
+                }
+            }
+            b"DisplayUnit" => {
+                if let Some(u) = current_unit.as_mut() {
+                    let factor = attrs.number("factor", pos)?.unwrap_or(1.0);
+                    u.display_units.push((
+                        attrs.required("name", "DisplayUnit", pos)?.to_owned(),
+                        factor,
+                    ));
                 }
             }
             b"SimpleType" => {
@@ -462,6 +557,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
                     var_type: VarType::Real,
                     declared_type: None,
                     unit: None,
+                    display_unit: None,
                     start: None,
                     min: None,
                     max: None,
@@ -472,6 +568,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
                     v.var_type = VarType::from_tag(tag).expect("matched above");
                     v.declared_type = attrs.owned("declaredType");
                     v.unit = attrs.owned("unit");
+                    v.display_unit = attrs.owned("displayUnit");
                     v.start = attrs.owned("start");
                     v.min = attrs.owned("min");
                     v.max = attrs.owned("max");
@@ -573,5 +670,45 @@ mod tests {
         assert!(err.message.contains("malformed"), "{err}");
         let bad = SMALL.replace("valueReference=\"1\"", "valueReference=\"x\"");
         assert!(parse(&bad).unwrap_err().message.contains("valueReference"));
+    }
+
+    #[test]
+    fn choices_follow_one_grammar() {
+        let items = parse_choices("The integrator: rk4 or euler. Items: 1=rk4; 2=euler")
+            .unwrap()
+            .unwrap();
+        assert_eq!(
+            items,
+            vec![
+                Choice {
+                    value: 1,
+                    name: "rk4".into()
+                },
+                Choice {
+                    value: 2,
+                    name: "euler".into()
+                }
+            ]
+        );
+        assert!(parse_choices("No list here").is_none());
+        for bad in [
+            "Items: 1=rk4;",
+            "Items: 1=rk4; 1=euler",
+            "Items: 1=rk4; 2=rk4",
+            "Items: one=rk4",
+            "Items: 1=Rk4",
+            "Items: 1 rk4",
+        ] {
+            assert!(parse_choices(bad).unwrap().is_err(), "{bad}");
+        }
+        let md = parse(&SMALL.replace(
+            r#"<ScalarVariable name="k" valueReference="3" causality="parameter" variability="fixed"><Enumeration declaredType="E" start="2"/>"#,
+            r#"<ScalarVariable name="k" valueReference="3" causality="parameter" variability="fixed" description="Pick. Items: 1=a; 2=b"><Integer min="1" max="2" start="2"/>"#,
+        ))
+        .unwrap();
+        let k = md.variable("k").unwrap();
+        assert_eq!(k.choice_value("b"), Ok(2));
+        assert!(k.choice_value("c").unwrap_err().contains("one of a, b"));
+        assert!(md.variable("u").unwrap().choices().is_none());
     }
 }
