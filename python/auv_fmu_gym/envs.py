@@ -15,6 +15,8 @@ output buffer's floats, the returned observation is a new float32 array.
 
 Conventions:
 - `reward`: the paper's (default) or a variant of `rewards.VARIANTS` (the track errors in metres).
+- `partner` (the PID-assisted environments): an exported policy of the other agent flies the other fin instead
+  of the FMU's PID (co-training; `_OneFinEnv`).
 - `info` holds `e`, `h` (m) and `segment` at every step and at reset; `is_success` (the path completed) when
   the episode ends; at reset also `parameters` (the dict handed to the FMU) and `seeds` (path and current seeds).
 - Episode ends: `terminated` at the end of the path or when the episode's reward falls below `min_reward`;
@@ -92,8 +94,14 @@ class AuvFmuEnv(gym.Env):
         suites_file: str | None = None,
         render_mode: str | None = None,
         reward: str = "paper",
+        partner: str | None = None,
     ):
         self.fmu = None  # so that close() works on an environment whose construction failed
+        self.partner = None
+        if partner is not None:
+            if not self.one_fin:
+                raise ValueError(f"partner is for the PID-assisted agents (one fin), not {type(self).__name__}")
+            extra_outputs = self._take_partner(partner, extra_outputs)
         self._closed = False
         self._needs_reset = True  # until a reset succeeds
         if current not in CURRENTS:
@@ -107,7 +115,13 @@ class AuvFmuEnv(gym.Env):
         self._smooth = reward.endswith("-smooth")
         if self._smooth and not self.one_fin:
             raise ValueError(f"reward {reward!r} is for the PID-assisted agents (one fin), not end to end")
-        self._reward = self.reward_functions[reward.removesuffix("-smooth")]
+        base = reward.removesuffix("-smooth")
+        if base not in self.reward_functions:
+            raise ValueError(
+                f"reward {reward!r} is not defined for {type(self).__name__} "
+                f"(it has {', '.join(sorted(self.reward_functions))})"
+            )
+        self._reward = self.reward_functions[base]
         self._last_fin = 0.0
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             modes = ", ".join(self.metadata["render_modes"])
@@ -139,6 +153,9 @@ class AuvFmuEnv(gym.Env):
         self._obs = self.fmu.outputs[: self.n_obs]
         self._ie, self._ih = outputs.index("e"), outputs.index("h")
         self._ixyz = tuple(outputs.index(n) for n in "xyz") if render_mode is not None else ()
+        if self.partner is not None:  # where the partner's observation sits in the output buffer
+            self._partner_obs = np.array([outputs.index(v) for v in self.partner.observation_variables])
+            self._partner_out = self.fmu.outputs
         # What step reads, in one tuple (one look-up instead of six).
         self._step_refs = (self._values, self._ie, self._ih, self._segment, self._done, self._obs)
 
@@ -378,13 +395,39 @@ class PathFollowingEnv(AuvFmuEnv):
 
 
 class _OneFinEnv(AuvFmuEnv):
-    """An agent that drives one fin (normalized command in [-1, 1], x 30 deg); the FMU's autopilots the rest."""
+    """An agent that drives one fin (normalized command in [-1, 1], x 30 deg); the FMU's autopilots the rest.
+
+    `partner` (an `AuvFmuEnv` argument): an exported policy file (`auv-fmu-export`, the other PID-assisted
+    agent) that flies the other fin instead of the FMU's PID, as the pair flies in `auv-policy-run` (co-training):
+    at every step its input is computed in numpy (`export.NumpyPolicy`) from its observation before the step, the
+    same instant as the agent's own, and written with the agent's action. The reward is the agent's own.
+    """
 
     one_fin = True
+    # The other fin: (its input, its autopilot switch), what a partner policy must drive.
+    other_fin: ClassVar[tuple[str, str]] = ("", "")
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
+
+    def _take_partner(self, partner: str, extra_outputs: tuple[str, ...]) -> tuple[str, ...]:
+        from .export import NumpyPolicy
+
+        policy = NumpyPolicy.load(partner)
+        fin, switch = self.other_fin
+        if policy.action_variables != [fin]:
+            raise ValueError(
+                f"partner {partner}: drives {policy.action_variables}, but {type(self).__name__}'s other fin is {fin!r}"
+            )
+        self.partner = policy
+        self.action_inputs = (*self.action_inputs, fin)
+        self.autopilots = {**self.autopilots, switch: False}
+        return tuple(extra_outputs) + tuple(v for v in policy.observation_variables if v not in extra_outputs)
+
+    def _fly_partner(self) -> None:
+        """Write the partner's fin input, from its observation now (before the step)."""
+        self._u[1] = float(self.partner.inputs(self._partner_out[self._partner_obs])[0])
 
     def _apply(self, action) -> float:
         try:  # the fast path: a float array of shape (1,) (anything else goes through _action's checks)
@@ -398,6 +441,8 @@ class _OneFinEnv(AuvFmuEnv):
                 self._refuse_action(action)
             c = -1.0 if c < -1.0 else 1.0
         self._u[0] = c * FIN_MAX
+        if self.partner is not None:
+            self._fly_partner()
         return c
 
 
@@ -406,6 +451,7 @@ class CrossTrackEnv(_OneFinEnv):
 
     obs_prefix = "obs_ct"
     action_inputs = ("delta_r",)
+    other_fin = ("delta_s", "autopilot.elevator")
     autopilots: ClassVar[dict[str, bool]] = {
         "autopilot.surge": True,
         "autopilot.rudder": False,
@@ -423,6 +469,7 @@ class VerticalTrackEnv(_OneFinEnv):
 
     obs_prefix = "obs_vt"
     action_inputs = ("delta_s",)
+    other_fin = ("delta_r", "autopilot.rudder")
     autopilots: ClassVar[dict[str, bool]] = {
         "autopilot.surge": True,
         "autopilot.rudder": True,
@@ -432,6 +479,7 @@ class VerticalTrackEnv(_OneFinEnv):
     reward_functions: ClassVar[dict[str, Any]] = {
         "paper": rewards.vertical_track,
         "metres": rewards.vertical_track_metres,
+        "metres-gauss": rewards.vertical_track_metres_gauss,
     }
 
 

@@ -13,6 +13,12 @@ Variants (`VARIANTS`, the environments' `reward` argument):
 - `metres-smooth`: `metres` plus `FIN_RATE_WEIGHT (a_k - a_(k-1))^2` on the agent's fin command (the PID-assisted
   agents only): in metres the fin term is relatively so cheap that vertical-track agents learned to chatter
   (elevator RMS 0.43 of full scale against the PID's 0.08) around a steady offset.
+- `metres-gauss` (vertical-track agent only): `metres` plus the cross-track agent's Gaussian shape on h in metres,
+  `VT_GAUSS_WEIGHT (1 - exp(-5 h^2))`. The quadratic term alone is flat near the path (0.3 m of h costs 0.0045 a
+  step, a 5 m start 1.25), so the start transients dominate the returns and the agents settle for 0.3-0.5 m of RMS
+  h; the Gaussian term, the shape with which the cross-track agents out-track the PID, is steepest at 0.3 m (it
+  costs 0.018 there) and saturates beyond 1.5 m, where the quadratic term keeps pulling. `metres-gauss-smooth`
+  adds the fin-rate cost of `metres-smooth`.
 """
 
 from __future__ import annotations
@@ -31,10 +37,12 @@ CT_WEIGHTS = (-0.02, -0.05, -0.01)
 VT_WEIGHTS = (-0.02, -0.05, -0.01)
 GAUSSIAN_WIDTH = 5.0
 TRACK_SCALE = 25.0  # m: the observations carry e/25 m and h/25 m (MODEL.md section 8)
-VARIANTS = ("paper", "metres", "metres-smooth")
+VARIANTS = ("paper", "metres", "metres-smooth", "metres-gauss", "metres-gauss-smooth")
 # metres-smooth: the fin's change from one 0.1 s step to the next, (a_k - a_(k-1))^2 in normalized units, costs this
 # much: a chattering fin (+-0.4 every step) pays about 0.03 a step, a smooth one nothing to speak of.
 FIN_RATE_WEIGHT = -0.05
+# metres-gauss: the weight of the Gaussian vertical-track term (the cross-track agent's track weight).
+VT_GAUSS_WEIGHT = -0.05
 
 
 def end_to_end(obs: Sequence[float]) -> float:
@@ -88,3 +96,9 @@ def cross_track_metres(obs: Sequence[float], rudder: float) -> float:
 def vertical_track_metres(obs: Sequence[float], elevator: float) -> float:
     """`vertical_track` with h in metres."""
     return vertical_track(obs, elevator, TRACK_SCALE)
+
+
+def vertical_track_metres_gauss(obs: Sequence[float], elevator: float) -> float:
+    """`vertical_track_metres` plus `VT_GAUSS_WEIGHT (1 - exp(-5 h^2))`, h in metres."""
+    h = obs[CT_H] * TRACK_SCALE
+    return vertical_track(obs, elevator, TRACK_SCALE) + VT_GAUSS_WEIGHT * (1.0 - math.exp(-GAUSSIAN_WIDTH * h * h))

@@ -53,6 +53,15 @@ def score_description(agent: str, score: str) -> str:
     return f"minus the mean {' + '.join(DRIVEN_ERRORS[agent])} (m) over the scenarios"
 
 
+def validation_spec(agent: str, policy: Path, partner: str | None = None) -> str:
+    """The runtime's controller for a validation pass: the agent alone (the PID on the other fin), or with a
+    co-training partner (the preset's `env.partner`) the pair as it trained, cross-track file first."""
+    if partner is None:
+        return f"agent={policy}"
+    ct, vt = (policy, partner) if agent == "CrossTrack" else (partner, policy)
+    return f"pair={ct}+{vt}"
+
+
 def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed: bool = False):
     """Every `validation_freq` steps (and at the end), export the policy as it stands, fly it with the runtime on
     the validation scenarios of the conditions the preset trains in, log the score to progress.csv and
@@ -115,7 +124,7 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
             save(export_policy(self.model, agent, description, normalize), policy)
             try:
                 document = suite.fly_suite(
-                    [f"agent={policy}"],
+                    [validation_spec(agent, policy, preset["env"].get("partner"))],
                     split="validation",
                     conditions=conditions,
                     limit=limit,

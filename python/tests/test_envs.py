@@ -347,3 +347,36 @@ def test_info_carries_e_h_segment_parameters_and_seeds(fmu_path, cls):
     _, info = env.reset(options={"parameters": {"u_d": 1.2}})
     assert info["parameters"]["u_d"] == 1.2 == env.fmu.get(["u_d"])[0]
     env.close()
+
+
+def test_a_partner_policy_flies_the_other_fin(fmu_path):
+    """Co-training: the committed cross-track agent on the rudder of the vertical-track environment, its input
+    computed from its observation before each step (as auv-policy-run flies the pair), the rudder PID off."""
+    from pathlib import Path
+
+    from auv_fmu_gym.export import NumpyPolicy
+
+    root = Path(auv_fmu_gym.__file__).resolve().parents[2]
+    ct = root / "policies/cross_track.json"
+    policy = NumpyPolicy.load(ct)
+    env = VerticalTrackEnv(fmu=fmu_path, path="test", start="waypoint", current="training", partner=str(ct))
+    alone = VerticalTrackEnv(fmu=fmu_path, path="test", start="waypoint", current="training")
+    assert env.fmu.input_names == ["delta_s", "delta_r"] and env._fixed["autopilot.rudder"] is False
+    assert env.observation_space.shape == (16,)
+    env.reset(seed=0)
+    alone.reset(seed=0)
+    moved = False
+    for _ in range(50):
+        obs_ct = np.array(env.fmu.get(policy.observation_variables))
+        obs, *_ = env.step(np.array([0.1], np.float32))
+        assert env.fmu.inputs[1] == pytest.approx(policy.inputs(obs_ct)[0], abs=1e-12)
+        assert env.fmu.inputs[0] == pytest.approx(0.1 * math.pi / 6, rel=1e-6)
+        other, *_ = alone.step(np.array([0.1], np.float32))
+        moved |= not np.allclose(obs, other)
+    assert moved, "the partner flies the rudder, not the PID"
+    env.close()
+    alone.close()
+    with pytest.raises(ValueError, match=r"drives \['delta_s'\], but VerticalTrackEnv's other fin is 'delta_r'"):
+        VerticalTrackEnv(fmu=fmu_path, partner=str(root / "policies/vertical_track.json"))
+    with pytest.raises(ValueError, match="partner is for the PID-assisted agents"):
+        PathFollowingEnv(fmu=fmu_path, partner=str(ct))

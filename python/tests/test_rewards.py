@@ -56,11 +56,29 @@ def test_metres_variants_scale_the_track_errors_only():
     assert rewards.cross_track_metres(obs, 0.3) == rewards.cross_track(obs, 0.3)
 
 
+def test_gauss_variant_adds_a_gaussian_term_on_h_in_metres():
+    obs = np.zeros(16)
+    obs[11], obs[13] = 0.1, -0.02  # h = -0.5 m
+    # By hand: the metres reward (-0.0136 at elevator 0.3) minus 0.05 (1 - exp(-5 * 0.25))
+    expected = -0.0136 - 0.05 * (1.0 - math.exp(-1.25))
+    assert rewards.vertical_track_metres_gauss(obs, 0.3) == pytest.approx(expected, abs=1e-15)
+    obs[13] = 0.0  # on the path the Gaussian term costs nothing
+    assert rewards.vertical_track_metres_gauss(obs, 0.3) == rewards.vertical_track_metres(obs, 0.3)
+    obs[13] = 0.2  # 5 m off: the Gaussian term has saturated at its weight, the quadratic one keeps growing
+    gauss = rewards.vertical_track_metres_gauss(obs, 0.0) - rewards.vertical_track_metres(obs, 0.0)
+    assert gauss == pytest.approx(rewards.VT_GAUSS_WEIGHT, rel=1e-9)
+
+
 def test_env_refuses_an_unknown_reward_variant(fmu_path):
-    with pytest.raises(ValueError, match="reward must be one of paper, metres, metres-smooth, not 'meters'"):
+    with pytest.raises(
+        ValueError,
+        match="reward must be one of paper, metres, metres-smooth, metres-gauss, metres-gauss-smooth, not 'meters'",
+    ):
         CrossTrackEnv(fmu=fmu_path, reward="meters")
     with pytest.raises(ValueError, match="not end to end"):
         PathFollowingEnv(fmu=fmu_path, reward="metres-smooth")
+    with pytest.raises(ValueError, match="'metres-gauss-smooth' is not defined for CrossTrackEnv"):
+        CrossTrackEnv(fmu=fmu_path, reward="metres-gauss-smooth")
 
 
 def test_smooth_variant_charges_the_fin_change(fmu_path):
@@ -85,6 +103,10 @@ def test_smooth_variant_charges_the_fin_change(fmu_path):
         (PathFollowingEnv, lambda o, a: rewards.end_to_end(o)),
         ((VerticalTrackEnv, "metres"), lambda o, a: rewards.vertical_track_metres(o, min(max(a[0], -1), 1))),
         ((CrossTrackEnv, "metres"), lambda o, a: rewards.cross_track_metres(o, min(max(a[0], -1), 1))),
+        (
+            (VerticalTrackEnv, "metres-gauss"),
+            lambda o, a: rewards.vertical_track_metres_gauss(o, min(max(a[0], -1), 1)),
+        ),
         (CrossTrackEnv, lambda o, a: rewards.cross_track(o, min(max(a[0], -1), 1))),
         (VerticalTrackEnv, lambda o, a: rewards.vertical_track(o, min(max(a[0], -1), 1))),
     ],

@@ -286,6 +286,17 @@ def test_validation_scores():
         validation_score("CrossTrack", rows, "rms")
 
 
+def test_validation_spec_flies_a_co_training_partner_in_the_pair():
+    from pathlib import Path
+
+    from auv_fmu_gym.train import validation_spec
+
+    policy = Path("runs/x/validation_policy.json")
+    assert validation_spec("VerticalTrack", policy) == "agent=runs/x/validation_policy.json"
+    assert validation_spec("VerticalTrack", policy, "ct.json") == "pair=ct.json+runs/x/validation_policy.json"
+    assert validation_spec("CrossTrack", policy, "vt.json") == "pair=runs/x/validation_policy.json+vt.json"
+
+
 def test_several_trainings_run_as_separate_processes(tmp_path, fmu_path, monkeypatch, capsys):
     """`train ct vt --seeds 0-1 --jobs 2`: four processes, two at a time, each writing its own run folder."""
     config = tmp_path / "tiny.toml"
