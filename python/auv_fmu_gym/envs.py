@@ -15,6 +15,7 @@ output buffer's floats, the returned observation is a new float32 array.
 
 Conventions:
 - `reward`: the paper's (default) or a variant of `rewards.VARIANTS` (the track errors in metres).
+- `fin_rate_weight`: the weight of the `-smooth` variants' fin-rate cost (default `rewards.FIN_RATE_WEIGHT`).
 - `partner` (the PID-assisted environments): an exported policy of the other agent flies the other fin instead
   of the FMU's PID (co-training; `_OneFinEnv`).
 - `info` holds `e`, `h` (m) and `segment` at every step and at reset; `is_success` (the path completed) when
@@ -95,6 +96,7 @@ class AuvFmuEnv(gym.Env):
         render_mode: str | None = None,
         reward: str = "paper",
         partner: str | None = None,
+        fin_rate_weight: float | None = None,
     ):
         self.fmu = None  # so that close() works on an environment whose construction failed
         self.partner = None
@@ -122,6 +124,9 @@ class AuvFmuEnv(gym.Env):
                 f"(it has {', '.join(sorted(self.reward_functions))})"
             )
         self._reward = self.reward_functions[base]
+        if fin_rate_weight is not None and not self._smooth:
+            raise ValueError(f"fin_rate_weight is the weight of the -smooth variants' cost, not of {reward!r}")
+        self.fin_rate_weight = rewards.FIN_RATE_WEIGHT if fin_rate_weight is None else float(fin_rate_weight)
         self._last_fin = 0.0
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             modes = ", ".join(self.metadata["render_modes"])
@@ -257,7 +262,7 @@ class AuvFmuEnv(gym.Env):
         reward = self._reward(v, applied)
         if self._smooth:
             change = applied - self._last_fin
-            reward += rewards.FIN_RATE_WEIGHT * change * change
+            reward += self.fin_rate_weight * change * change
             self._last_fin = applied
         self.steps = steps = self.steps + 1
         self.episode_reward = total = self.episode_reward + reward

@@ -97,6 +97,18 @@ def test_smooth_variant_charges_the_fin_change(fmu_path):
     env.close()
 
 
+def test_fin_rate_weight_sets_the_smooth_cost(fmu_path):
+    env = VerticalTrackEnv(fmu=fmu_path, path="test", start="waypoint", reward="metres-smooth", fin_rate_weight=-1.5)
+    env.reset(seed=0)
+    obs, r, *_ = env.step(np.array([0.4], np.float32))
+    assert r == pytest.approx(rewards.vertical_track_metres(obs.astype(np.float64), 0.4) - 1.5 * 0.16, rel=1e-6)
+    env.close()
+    with pytest.raises(
+        ValueError, match="fin_rate_weight is the weight of the -smooth variants' cost, not of 'metres'"
+    ):
+        VerticalTrackEnv(fmu=fmu_path, reward="metres", fin_rate_weight=-1.0)
+
+
 @pytest.mark.parametrize(
     ("cls", "reward"),
     [
