@@ -485,6 +485,7 @@ class VerticalTrackEnv(_OneFinEnv):
         "paper": rewards.vertical_track,
         "metres": rewards.vertical_track_metres,
         "metres-gauss": rewards.vertical_track_metres_gauss,
+        "metres-gaussian": rewards.vertical_track_gaussian_metres,
     }
 
 

@@ -19,6 +19,12 @@ Variants (`VARIANTS`, the environments' `reward` argument):
   h; the Gaussian term, the shape with which the cross-track agents out-track the PID, is steepest at 0.3 m (it
   costs 0.018 there) and saturates beyond 1.5 m, where the quadratic term keeps pulling. `metres-gauss-smooth`
   adds the fin-rate cost of `metres-smooth`.
+- `metres-gaussian` (vertical-track agent only): the cross-track agent's reward on the vertical plane, every term
+  Gaussian (elevation error, h in metres, elevator; the cross-track weights and width). Near the path it is the
+  quadratic reward times about 5 (1 - exp(-5 x^2) ~ 5 x^2, the same ratios between the terms), but it is bounded
+  (-0.08 a step at most), so a 5 m start no longer outweighs sub-metre tracking in the returns. The cross-track
+  agents, trained on it, fly their rudder smoothly (0.0026 rad a step) and out-track the PID; the quadratic
+  vertical-track agents fly a limit cycle.
 """
 
 from __future__ import annotations
@@ -37,7 +43,7 @@ CT_WEIGHTS = (-0.02, -0.05, -0.01)
 VT_WEIGHTS = (-0.02, -0.05, -0.01)
 GAUSSIAN_WIDTH = 5.0
 TRACK_SCALE = 25.0  # m: the observations carry e/25 m and h/25 m (MODEL.md section 8)
-VARIANTS = ("paper", "metres", "metres-smooth", "metres-gauss", "metres-gauss-smooth")
+VARIANTS = ("paper", "metres", "metres-smooth", "metres-gauss", "metres-gauss-smooth", "metres-gaussian")
 # metres-smooth: the fin's change from one 0.1 s step to the next, (a_k - a_(k-1))^2 in normalized units, costs this
 # much: a chattering fin (+-0.4 every step) pays about 0.03 a step, a smooth one nothing to speak of.
 FIN_RATE_WEIGHT = -0.05
@@ -102,3 +108,15 @@ def vertical_track_metres_gauss(obs: Sequence[float], elevator: float) -> float:
     """`vertical_track_metres` plus `VT_GAUSS_WEIGHT (1 - exp(-5 h^2))`, h in metres."""
     h = obs[CT_H] * TRACK_SCALE
     return vertical_track(obs, elevator, TRACK_SCALE) + VT_GAUSS_WEIGHT * (1.0 - math.exp(-GAUSSIAN_WIDTH * h * h))
+
+
+def vertical_track_gaussian_metres(obs: Sequence[float], elevator: float) -> float:
+    """`cross_track`'s Gaussian reward on the vertical plane: elevation error, h in metres, elevator command."""
+    k = GAUSSIAN_WIDTH
+    w1, w2, w3 = CT_WEIGHTS
+    ups, h = obs[CT_UPSILON_ERR], obs[CT_H] * TRACK_SCALE
+    return (
+        w1 * (1.0 - math.exp(-k * ups * ups))
+        + w2 * (1.0 - math.exp(-k * h * h))
+        + w3 * (1.0 - math.exp(-k * elevator * elevator))
+    )

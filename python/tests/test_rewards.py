@@ -69,10 +69,25 @@ def test_gauss_variant_adds_a_gaussian_term_on_h_in_metres():
     assert gauss == pytest.approx(rewards.VT_GAUSS_WEIGHT, rel=1e-9)
 
 
+def test_gaussian_variant_is_the_cross_track_reward_on_the_vertical_plane():
+    obs = np.zeros(16)
+    obs[11], obs[13] = 0.1, -0.02  # upsilon~ = 0.1 (normalized), h = -0.5 m
+    ct = np.zeros(16)
+    ct[10], ct[12] = 0.1, -0.5  # the same errors in the cross-track reward's slots, e in metres
+    assert rewards.vertical_track_gaussian_metres(obs, 0.3) == pytest.approx(rewards.cross_track(ct, 0.3), abs=1e-15)
+    # By hand: -0.02 (1 - e^-0.05) - 0.05 (1 - e^-1.25) - 0.01 (1 - e^-0.45)
+    by_hand = -0.02 * (1 - math.exp(-0.05)) - 0.05 * (1 - math.exp(-1.25)) - 0.01 * (1 - math.exp(-0.45))
+    assert rewards.vertical_track_gaussian_metres(obs, 0.3) == pytest.approx(by_hand, abs=1e-15)
+    obs[:] = 0.0
+    obs[11], obs[13] = 1.0, 1.0
+    assert rewards.vertical_track_gaussian_metres(obs, 1.0) > -0.0801, "bounded"
+
+
 def test_env_refuses_an_unknown_reward_variant(fmu_path):
     with pytest.raises(
         ValueError,
-        match="reward must be one of paper, metres, metres-smooth, metres-gauss, metres-gauss-smooth, not 'meters'",
+        match="reward must be one of paper, metres, metres-smooth, metres-gauss, metres-gauss-smooth, "
+        "metres-gaussian, not 'meters'",
     ):
         CrossTrackEnv(fmu=fmu_path, reward="meters")
     with pytest.raises(ValueError, match="not end to end"):
@@ -115,6 +130,10 @@ def test_fin_rate_weight_sets_the_smooth_cost(fmu_path):
         (PathFollowingEnv, lambda o, a: rewards.end_to_end(o)),
         ((VerticalTrackEnv, "metres"), lambda o, a: rewards.vertical_track_metres(o, min(max(a[0], -1), 1))),
         ((CrossTrackEnv, "metres"), lambda o, a: rewards.cross_track_metres(o, min(max(a[0], -1), 1))),
+        (
+            (VerticalTrackEnv, "metres-gaussian"),
+            lambda o, a: rewards.vertical_track_gaussian_metres(o, min(max(a[0], -1), 1)),
+        ),
         (
             (VerticalTrackEnv, "metres-gauss"),
             lambda o, a: rewards.vertical_track_metres_gauss(o, min(max(a[0], -1), 1)),
