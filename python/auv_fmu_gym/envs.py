@@ -431,8 +431,17 @@ class _OneFinEnv(AuvFmuEnv):
         return tuple(extra_outputs) + tuple(v for v in policy.observation_variables if v not in extra_outputs)
 
     def _fly_partner(self) -> None:
-        """Write the partner's fin input, from its observation now (before the step)."""
-        self._u[1] = float(self.partner.inputs(self._partner_out[self._partner_obs])[0])
+        """Write the partner's fin input, from its observation now (before the step): `NumpyPolicy.inputs` with
+        fewer numpy calls (the test checks that they agree)."""
+        p = self.partner
+        x = self._partner_out[self._partner_obs]
+        if p.norm is not None:
+            mean, std, clip = p.norm
+            x = np.minimum(np.maximum((x - mean) / std, -clip), clip)
+        for weights, bias, act in p.layers:
+            x = act(weights @ x + bias)
+        a = min(max(float(x[0]), float(p.low[0])), float(p.high[0]))
+        self._u[1] = a * float(p.scale[0]) + float(p.offset[0])
 
     def _apply(self, action) -> float:
         try:  # the fast path: a float array of shape (1,) (anything else goes through _action's checks)
