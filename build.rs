@@ -234,7 +234,7 @@ fn main() {
             table.push((
                 v.value_reference,
                 format!(
-                    "    Variable {{ name: {:?}, vr: {}, store: Store::{}, index: {i}, causality: Causality::{causality}, variability: Variability::{variability}, min: {}, max: {} }},",
+                    "    Spec {{ name: {:?}, vr: {}, store: Store::{}, index: {i}, causality: Causality::{causality}, variability: Variability::{variability}, min: {}, max: {} }},",
                     v.name,
                     v.value_reference,
                     ["Real", "Integer", "Boolean", "String"][k],
@@ -245,29 +245,16 @@ fn main() {
         }
     }
     table.sort_by_key(|(vr, _)| *vr);
-    writeln!(out, "pub static VARIABLES: [Variable; {}] = [", table.len()).unwrap();
+    writeln!(out, "pub static VARIABLES: [Spec; {}] = [", table.len()).unwrap();
     for (_, row) in &table {
         writeln!(out, "{row}").unwrap();
     }
     writeln!(out, "];").unwrap();
-    // Value reference -> row of VARIABLES, so that every get and set looks a variable up in O(1).
     let max_vr = table.last().map_or(0, |(vr, _)| *vr) as usize;
     assert!(
         max_vr < 65_535 && table.len() < 65_535,
         "value references must stay below 65535"
     );
-    let mut rows = vec![u16::MAX; max_vr + 1];
-    for (row, (vr, _)) in table.iter().enumerate() {
-        rows[*vr as usize] = row as u16;
-    }
-    let rows: Vec<String> = rows.iter().map(|r| r.to_string()).collect();
-    writeln!(
-        out,
-        "pub static VR_ROW: [u16; {}] = [{}];",
-        max_vr + 1,
-        rows.join(", ")
-    )
-    .unwrap();
 
     // Choice items (Integers whose description lists them): `integrator` 1=rk4 -> `INTEGRATOR_RK4`. The bounds
     // declared on the variable must be those of its items, so that the FMI layer's range check is the item check.
@@ -294,18 +281,19 @@ fn main() {
         }
     }
     writeln!(out, "}}").unwrap();
-    let cats: Vec<String> = md
-        .log_categories
-        .iter()
-        .map(|c| format!("{:?}", c.name))
-        .collect();
-    writeln!(
-        out,
-        "pub const LOG_CATEGORIES: [&str; {}] = [{}];",
-        cats.len(),
-        cats.join(", ")
-    )
-    .unwrap();
+    let cats: Vec<&str> = md.log_categories.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(
+        cats,
+        [
+            "logEvents",
+            "logStatusWarning",
+            "logStatusDiscard",
+            "logStatusError",
+            "logStatusFatal",
+            "logAll"
+        ],
+        "{MODEL_DESCRIPTION}: the log categories are fmi-slave's, in its order"
+    );
 
     let dest = PathBuf::from(std::env::var("OUT_DIR").unwrap()).join("variables.rs");
     std::fs::write(&dest, out).unwrap();

@@ -23,7 +23,7 @@ fn read(name: &str) -> String {
 }
 
 /// `name version` of every crate the auv-fmu library links for the shipped target, from the lock file, without
-/// auv-fmu itself.
+/// the workspace's own crates (auv-fmu, fmi-slave: `cargo tree` shows their path), which are this project's code.
 fn linked_crates() -> BTreeSet<String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let out = Command::new(cargo)
@@ -44,9 +44,9 @@ fn linked_crates() -> BTreeSet<String> {
             let mut words = line.split_whitespace();
             let name = words.next()?;
             let version = words.next()?.strip_prefix('v')?;
-            Some(format!("{name} {version}"))
+            let local = words.next().is_some_and(|w| w.starts_with("(/"));
+            (!local).then(|| format!("{name} {version}"))
         })
-        .filter(|c| !c.starts_with("auv-fmu "))
         .collect();
     assert!(crates.len() > 10, "cargo tree found only {crates:?}");
     crates

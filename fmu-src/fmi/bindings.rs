@@ -1,7 +1,7 @@
 //! The one place that names variables: model configuration from the parameter values, inputs, and the
 //! outputs written back. Everything else in the FMI layer is generic over the generated table.
 
-use super::variables::{boolean, enums, integer, real, string, Values, REAL_START};
+use super::variables::{boolean, enums, integer, real, string, REAL_START};
 use crate::model::actuators::Commands;
 use crate::model::autopilot::{AutopilotSettings, Gains};
 use crate::model::current::{CurrentConfig, CurrentKind};
@@ -9,6 +9,7 @@ use crate::model::integrator::Integrator;
 use crate::model::simulator::{
     Config, ConfigError, ExternalSetpoints, Inputs, PathSource, Setpoints, Simulator, Tunables,
 };
+use fmi_slave::Values;
 use nalgebra::Vector3;
 
 const START: [usize; 12] = [

@@ -1,15 +1,15 @@
-//! The FMI 2.0 C API: thin `extern "C"` adapters over [`Instance`]. Each checks its pointers, checks the call
-//! against the state machine, catches any panic, and turns a refusal into `fmi2Error` with a log line.
+//! The FMI 2.0 C API over [`Instance`], generic over the model: [`export_fmi2!`](crate::export_fmi2) exports
+//! each function for one model type. Each checks its pointers, checks the call against the state machine, catches
+//! any panic, and turns a refusal into `fmi2Error` with a log line.
 
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
-use super::instance::{allowed, Instance, Outcome};
-use super::logging::{Category, Logger};
+use super::instance::{allowed, Instance, Model, Outcome, Snapshot};
+use super::logging::{Category, Logger, LOG_CATEGORIES};
 use super::registry::{self, Handle};
 use super::state::{self, SavedState, STATE_TAG};
 use super::types::*;
-use super::variables::{GUID, LOG_CATEGORIES};
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -17,28 +17,28 @@ use std::ptr;
 /// Marks an instance of this library (a second check, after the registry's membership).
 const INSTANCE_TAG: u64 = 0x4155_565F_464D_5532;
 
-struct Component {
+struct Component<M: Model> {
     tag: u64,
-    instance: Instance,
+    instance: Instance<M>,
 }
 
 /// The instance behind `c`, if `c` is one of ours and alive (checked before `c` is dereferenced).
-unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
+unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
     if !registry::contains(Handle::Instance, c) {
         return None;
     }
-    let comp = &mut *(c as *mut Component);
+    let comp = &mut *(c as *mut Component<M>);
     (comp.tag == INSTANCE_TAG).then_some(comp)
 }
 
 /// Runs `body` for a checked instance in an allowed state; any refusal or panic becomes `fmi2Error`.
-unsafe fn guarded(
+unsafe fn guarded<M: Model>(
     c: fmi2Component,
     function: &str,
     states: u8,
-    body: impl FnOnce(&mut Instance) -> Outcome,
+    body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    let Some(comp) = component(c) else {
+    let Some(comp) = component::<M>(c) else {
         return fmi2Status::Error;
     };
     let inst = &mut comp.instance;
@@ -95,24 +95,24 @@ unsafe fn text(p: fmi2String, what: &str) -> Result<String, String> {
 
 // ---- inquiry ------------------------------------------------------------------------------------------------
 
-#[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+#[doc(hidden)]
+pub fn fmi2GetTypesPlatform<M: Model>() -> *const c_char {
     c"default".as_ptr()
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+#[doc(hidden)]
+pub fn fmi2GetVersion<M: Model>() -> *const c_char {
     c"2.0".as_ptr()
 }
 
 // ---- life cycle ---------------------------------------------------------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+#[doc(hidden)]
+pub unsafe fn fmi2Instantiate<M: Model>(
     instance_name: fmi2String,
     fmu_type: std::os::raw::c_int,
     fmu_guid: fmi2String,
-    _fmu_resource_location: fmi2String,
+    fmu_resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -145,14 +145,26 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 "this FMU supports co-simulation only (fmi2CoSimulation = {FMI2_CO_SIMULATION}), got fmuType {fmu_type}"
             ));
         }
+        let resources = if fmu_resource_location.is_null() {
+            None
+        } else {
+            match text(fmu_resource_location, "the resource location") {
+                Ok(r) => Some(r),
+                Err(e) => return refuse(e),
+            }
+        };
+        let (context, table) = match M::instantiate(resources.as_deref()) {
+            Ok(made) => made,
+            Err(e) => return refuse(e),
+        };
         match text(fmu_guid, "the GUID") {
-            Ok(g) if g == GUID => {}
-            Ok(g) => return refuse(format!("GUID {g} does not match this FMU's {GUID}")),
+            Ok(g) if g == table.guid => {}
+            Ok(g) => return refuse(format!("GUID {g} does not match this FMU's {}", table.guid)),
             Err(e) => return refuse(e),
         }
         let comp = Box::new(Component {
             tag: INSTANCE_TAG,
-            instance: Instance::new(&name, logger),
+            instance: Instance::<M>::new(&name, logger, table, context),
         });
         comp.instance.log_event(&format!("instantiated '{name}'"));
         let raw = Box::into_raw(comp);
@@ -162,24 +174,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
     made.unwrap_or(ptr::null_mut())
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if let Some(comp) = component(c) {
+#[doc(hidden)]
+pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
+    if let Some(comp) = component::<M>(c) {
         comp.tag = 0;
         registry::remove(Handle::Instance, c);
-        let boxed = Box::from_raw(comp as *mut Component);
+        let boxed = Box::from_raw(comp as *mut Component<M>);
         let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
     }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+#[doc(hidden)]
+pub unsafe fn fmi2SetDebugLogging<M: Model>(
     c: fmi2Component,
     logging_on: fmi2Boolean,
     n_categories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetDebugLogging", allowed::ANY, |inst| {
+    guarded::<M>(c, "fmi2SetDebugLogging", allowed::ANY, |inst| {
         let on = logging_on != FMI2_FALSE;
         let names = slice(categories, n_categories, "the categories array")?;
         if names.is_empty() {
@@ -204,8 +216,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+#[doc(hidden)]
+pub unsafe fn fmi2SetupExperiment<M: Model>(
     c: fmi2Component,
     _tolerance_defined: fmi2Boolean,
     _tolerance: fmi2Real,
@@ -213,7 +225,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetupExperiment", allowed::INSTANTIATED, |inst| {
+    guarded::<M>(c, "fmi2SetupExperiment", allowed::INSTANTIATED, |inst| {
         inst.setup_experiment(
             start_time,
             (stop_time_defined != FMI2_FALSE).then_some(stop_time),
@@ -221,9 +233,9 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(
+#[doc(hidden)]
+pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(
         c,
         "fmi2EnterInitializationMode",
         allowed::INSTANTIATED,
@@ -231,9 +243,9 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
     )
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(
+#[doc(hidden)]
+pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(
         c,
         "fmi2ExitInitializationMode",
         allowed::INITIALIZATION,
@@ -241,16 +253,16 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
     )
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2Terminate", allowed::TERMINATE, |inst| {
+#[doc(hidden)]
+pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2Terminate", allowed::TERMINATE, |inst| {
         inst.terminate()
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2Reset", allowed::ANY, |inst| inst.reset())
+#[doc(hidden)]
+pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2Reset", allowed::ANY, |inst| inst.reset())
 }
 
 // ---- values -------------------------------------------------------------------------------------------------
@@ -258,27 +270,27 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 /// `fmi2Get<T>` and `fmi2Set<T>` for the numeric types, which differ only in the value type.
 macro_rules! numeric_access {
     ($get:ident, $set:ident, $t:ty, $get_method:ident, $set_method:ident) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $get(
+        #[doc(hidden)]
+        pub unsafe fn $get<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             nvr: usize,
             value: *mut $t,
         ) -> fmi2Status {
-            guarded(c, stringify!($get), allowed::GET, |inst| {
+            guarded::<M>(c, stringify!($get), allowed::GET, |inst| {
                 let vrs = slice(vr, nvr, "the value reference array")?;
                 inst.$get_method(vrs, slice_mut(value, nvr, "the value array")?)
             })
         }
 
-        #[no_mangle]
-        pub unsafe extern "C" fn $set(
+        #[doc(hidden)]
+        pub unsafe fn $set<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             nvr: usize,
             value: *const $t,
         ) -> fmi2Status {
-            guarded(c, stringify!($set), allowed::SET, |inst| {
+            guarded::<M>(c, stringify!($set), allowed::SET, |inst| {
                 let vrs = slice(vr, nvr, "the value reference array")?;
                 inst.$set_method(vrs, slice(value, nvr, "the value array")?)
             })
@@ -302,14 +314,14 @@ numeric_access!(
     set_boolean
 );
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
+#[doc(hidden)]
+pub unsafe fn fmi2GetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetString", allowed::GET, |inst| {
+    guarded::<M>(c, "fmi2GetString", allowed::GET, |inst| {
         let vrs = slice(vr, nvr, "the value reference array")?;
         let out = slice_mut(value, nvr, "the value array")?;
         let strings = inst.get_string(vrs)?;
@@ -320,14 +332,14 @@ pub unsafe extern "C" fn fmi2GetString(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
+#[doc(hidden)]
+pub unsafe fn fmi2SetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetString", allowed::SET, |inst| {
+    guarded::<M>(c, "fmi2SetString", allowed::SET, |inst| {
         let vrs = slice(vr, nvr, "the value reference array")?;
         let values = slice(value, nvr, "the value array")?
             .iter()
@@ -340,14 +352,14 @@ pub unsafe extern "C" fn fmi2SetString(
 
 // ---- saved states -------------------------------------------------------------------------------------------
 
-unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, String> {
+unsafe fn saved<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a mut SavedState<M>, String> {
     if state.is_null() {
         return Err("the FMU state is NULL".into());
     }
     if !registry::contains(Handle::State, state) {
         return Err("not an FMU state of this FMU (or already freed)".into());
     }
-    let s = &mut *(state as *mut SavedState);
+    let s = &mut *(state as *mut SavedState<M>);
     if s.tag != STATE_TAG {
         return Err("not an FMU state of this FMU (or already freed)".into());
     }
@@ -356,7 +368,7 @@ unsafe fn saved<'a>(state: fmi2FMUstate) -> Result<&'a mut SavedState, String> {
 
 /// Puts `snapshot` behind `*state`: a new saved state if `*state` is NULL, else the given one overwritten (as
 /// the standard asks).
-unsafe fn store(state: *mut fmi2FMUstate, snapshot: super::instance::Snapshot) -> Outcome {
+unsafe fn store<M: Model>(state: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Outcome {
     if (*state).is_null() {
         let raw = Box::into_raw(Box::new(SavedState {
             tag: STATE_TAG,
@@ -365,14 +377,14 @@ unsafe fn store(state: *mut fmi2FMUstate, snapshot: super::instance::Snapshot) -
         registry::insert(Handle::State, raw);
         *state = raw as fmi2FMUstate;
     } else {
-        saved(*state)?.snapshot = snapshot;
+        saved::<M>(*state)?.snapshot = snapshot;
     }
     Ok(fmi2Status::OK)
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    guarded(c, "fmi2GetFMUstate", allowed::ANY, |inst| {
+#[doc(hidden)]
+pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    guarded::<M>(c, "fmi2GetFMUstate", allowed::ANY, |inst| {
         if state.is_null() {
             return Err("the FMU state pointer is NULL".into());
         }
@@ -380,57 +392,54 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    guarded(c, "fmi2SetFMUstate", allowed::ANY, |inst| {
-        let s = saved(state)?;
+#[doc(hidden)]
+pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetFMUstate", allowed::ANY, |inst| {
+        let s = saved::<M>(state)?;
         inst.restore(&s.snapshot);
         Ok(fmi2Status::OK)
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
-    c: fmi2Component,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    guarded(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
+#[doc(hidden)]
+pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    guarded::<M>(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
         if state.is_null() || (*state).is_null() {
             return Ok(fmi2Status::OK);
         }
-        let s = saved(*state)?;
+        let s = saved::<M>(*state)?;
         s.tag = 0;
         registry::remove(Handle::State, *state);
-        drop(Box::from_raw(s as *mut SavedState));
+        drop(Box::from_raw(s as *mut SavedState<M>));
         *state = ptr::null_mut();
         Ok(fmi2Status::OK)
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+#[doc(hidden)]
+pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guarded(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2SerializedFMUstateSize", allowed::ANY, |inst| {
         if size.is_null() {
             return Err("the size pointer is NULL".into());
         }
-        *size = state::serialize(&saved(state)?.snapshot)?.len();
+        *size = state::serialize(&saved::<M>(state)?.snapshot, inst.table())?.len();
         Ok(fmi2Status::OK)
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+#[doc(hidden)]
+pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guarded(c, "fmi2SerializeFMUstate", allowed::ANY, |_| {
-        let data = state::serialize(&saved(state)?.snapshot)?;
+    guarded::<M>(c, "fmi2SerializeFMUstate", allowed::ANY, |inst| {
+        let data = state::serialize(&saved::<M>(state)?.snapshot, inst.table())?;
         if size != data.len() {
             return Err(format!(
                 "the buffer holds {size} bytes; the state needs exactly {} (fmi2SerializedFMUstateSize)",
@@ -443,26 +452,26 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+#[doc(hidden)]
+pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     c: fmi2Component,
     bytes: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded(c, "fmi2DeSerializeFMUstate", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2DeSerializeFMUstate", allowed::ANY, |inst| {
         if state.is_null() {
             return Err("the FMU state pointer is NULL".into());
         }
         let data = slice(bytes as *const u8, size, "the byte buffer")?;
-        store(state, state::deserialize(data)?)
+        store(state, state::deserialize::<M>(data, inst.table())?)
     })
 }
 
 // ---- not offered (the model description says so) --------------------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+#[doc(hidden)]
+pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     c: fmi2Component,
     _unknown: *const fmi2ValueReference,
     _n_unknown: usize,
@@ -471,54 +480,54 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetDirectionalDerivative", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2GetDirectionalDerivative", allowed::ANY, |_| {
         Err("directional derivatives are not provided (providesDirectionalDerivative=false)".into())
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+#[doc(hidden)]
+pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetRealInputDerivatives", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2SetRealInputDerivatives", allowed::ANY, |_| {
         Err("input derivatives are not supported (canInterpolateInputs=false)".into())
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+#[doc(hidden)]
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetRealOutputDerivatives", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2GetRealOutputDerivatives", allowed::ANY, |_| {
         Err("output derivatives are not provided (maxOutputDerivativeOrder=0)".into())
     })
 }
 
 // ---- co-simulation ------------------------------------------------------------------------------------------
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
+#[doc(hidden)]
+pub unsafe fn fmi2DoStep<M: Model>(
     c: fmi2Component,
     current_communication_point: fmi2Real,
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2DoStep", allowed::STEP_COMPLETE, |inst| {
+    guarded::<M>(c, "fmi2DoStep", allowed::STEP_COMPLETE, |inst| {
         inst.do_step(current_communication_point, communication_step_size)
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2CancelStep", allowed::NONE, |_| {
+#[doc(hidden)]
+pub unsafe fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2CancelStep", allowed::NONE, |_| {
         Err("no asynchronous step is in progress".into())
     })
 }
@@ -528,13 +537,13 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 // standard's answer is fmi2Discard, which leaves the instance as it was. A NULL value pointer is a misuse,
 // refused as an error.
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
+#[doc(hidden)]
+pub unsafe fn fmi2GetStatus<M: Model>(
     c: fmi2Component,
     kind: std::os::raw::c_int,
     _value: *mut fmi2Status,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetStatus", allowed::STATUS, |inst| {
+    guarded::<M>(c, "fmi2GetStatus", allowed::STATUS, |inst| {
         inst.discard(
             "fmi2GetStatus",
             &format!("status kind {kind} cannot be provided: steps are never pending"),
@@ -542,13 +551,13 @@ pub unsafe extern "C" fn fmi2GetStatus(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+#[doc(hidden)]
+pub unsafe fn fmi2GetRealStatus<M: Model>(
     c: fmi2Component,
     kind: std::os::raw::c_int,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetRealStatus", allowed::STATUS, |inst| {
+    guarded::<M>(c, "fmi2GetRealStatus", allowed::STATUS, |inst| {
         if value.is_null() {
             return Err("the value pointer is NULL".into());
         }
@@ -563,13 +572,13 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+#[doc(hidden)]
+pub unsafe fn fmi2GetIntegerStatus<M: Model>(
     c: fmi2Component,
     kind: std::os::raw::c_int,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetIntegerStatus", allowed::STATUS, |inst| {
+    guarded::<M>(c, "fmi2GetIntegerStatus", allowed::STATUS, |inst| {
         inst.discard(
             "fmi2GetIntegerStatus",
             &format!("there is no Integer status (kind {kind})"),
@@ -577,13 +586,13 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+#[doc(hidden)]
+pub unsafe fn fmi2GetBooleanStatus<M: Model>(
     c: fmi2Component,
     kind: std::os::raw::c_int,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetBooleanStatus", allowed::STATUS, |inst| {
+    guarded::<M>(c, "fmi2GetBooleanStatus", allowed::STATUS, |inst| {
         if value.is_null() {
             return Err("the value pointer is NULL".into());
         }
@@ -602,13 +611,13 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+#[doc(hidden)]
+pub unsafe fn fmi2GetStringStatus<M: Model>(
     c: fmi2Component,
     kind: std::os::raw::c_int,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetStringStatus", allowed::STATUS, |inst| {
+    guarded::<M>(c, "fmi2GetStringStatus", allowed::STATUS, |inst| {
         inst.discard(
             "fmi2GetStringStatus",
             &format!("there is no String status (kind {kind}): steps are never pending"),

@@ -1,10 +1,20 @@
 //! Log categories and the importer's logger callback.
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
-use super::variables::LOG_CATEGORIES;
 use std::ffi::CString;
 
-/// Positions in [`LOG_CATEGORIES`] (checked by a test against the model description).
+/// The log categories of every FMU built on this crate: the standard's names, which each model description
+/// declares in this order (its tests check it).
+pub const LOG_CATEGORIES: [&str; 6] = [
+    "logEvents",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+    "logAll",
+];
+
+/// Positions in [`LOG_CATEGORIES`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
     Events = 0,

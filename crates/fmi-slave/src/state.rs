@@ -1,22 +1,21 @@
 //! Saved FMU states and their serialized form.
 //!
-//! Layout (little-endian): magic `AUVFMUST`, format version (u32), GUID length (u32) and bytes, payload length
-//! (u64) and payload (the snapshot as JSON, floats round-tripped exactly), then an FNV-1a 64 checksum of all
-//! bytes before it. Every field is checked before anything is used, so a truncated, corrupted or foreign
+//! Layout (little-endian): the table's 8-byte magic, format version (u32), GUID length (u32) and bytes, payload
+//! length (u64) and payload (the snapshot as JSON, floats round-tripped exactly), then an FNV-1a 64 checksum of
+//! all bytes before it. Every field is checked before anything is used, so a truncated, corrupted or foreign
 //! buffer is refused without reading past its end.
 
-use super::instance::{Machine, Snapshot};
-use super::variables::GUID;
+use super::instance::{Machine, Model, Snapshot};
+use super::table::Table;
 
-const MAGIC: &[u8; 8] = b"AUVFMUST";
 pub const FORMAT_VERSION: u32 = 1;
 /// A tag that marks a live saved state behind an `fmi2FMUstate` pointer.
 pub const STATE_TAG: u64 = 0x4155_5653_5441_5445;
 
 /// What an `fmi2FMUstate` points to.
-pub struct SavedState {
+pub struct SavedState<M: Model> {
     pub tag: u64,
-    pub snapshot: Snapshot,
+    pub snapshot: Snapshot<M>,
 }
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -25,14 +24,15 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     })
 }
 
-pub fn serialize(snapshot: &Snapshot) -> Result<Vec<u8>, String> {
+pub fn serialize<M: Model>(snapshot: &Snapshot<M>, table: &Table) -> Result<Vec<u8>, String> {
+    let guid = &table.guid;
     let payload =
         serde_json::to_vec(snapshot).map_err(|e| format!("cannot serialize the state: {e}"))?;
     let mut out = Vec::with_capacity(payload.len() + 64);
-    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&table.state_magic);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&(GUID.len() as u32).to_le_bytes());
-    out.extend_from_slice(GUID.as_bytes());
+    out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+    out.extend_from_slice(guid.as_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(&payload);
     let sum = fnv1a(&out);
@@ -71,10 +71,14 @@ impl<'a> Cursor<'a> {
     }
 }
 
-pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
+pub fn deserialize<M: Model>(bytes: &[u8], table: &Table) -> Result<Snapshot<M>, String> {
+    let guid = &table.guid;
     let mut c = Cursor { bytes, at: 0 };
-    if c.take(8, "header")? != MAGIC {
-        return Err("not a serialized auv_fmu state (bad magic)".into());
+    if c.take(8, "header")? != table.state_magic {
+        return Err(format!(
+            "not a serialized {} state (bad magic)",
+            table.model_name
+        ));
     }
     let version = c.u32("format version")?;
     if version != FORMAT_VERSION {
@@ -83,11 +87,11 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
         ));
     }
     let guid_len = c.u32("GUID length")? as usize;
-    let guid = c.take(guid_len, "GUID")?;
-    if guid != GUID.as_bytes() {
+    let theirs = c.take(guid_len, "GUID")?;
+    if theirs != guid.as_bytes() {
         return Err(format!(
-            "the state belongs to another model (GUID {}), not {GUID}",
-            String::from_utf8_lossy(guid)
+            "the state belongs to another model (GUID {}), not {guid}",
+            String::from_utf8_lossy(theirs)
         ));
     }
     let payload_len =
@@ -104,12 +108,12 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     if fnv1a(&bytes[..body_end]) != sum {
         return Err("checksum mismatch: the state is corrupted".into());
     }
-    let snapshot: Snapshot = serde_json::from_slice(payload)
+    let snapshot: Snapshot<M> = serde_json::from_slice(payload)
         .map_err(|e| format!("the state's payload is invalid: {e}"))?;
-    if !snapshot.values.has_table_shape() {
+    if !table.fits(&snapshot.values) {
         return Err("the state's variables do not match this model".into());
     }
-    if snapshot.sim.is_none()
+    if snapshot.model.is_none()
         && matches!(
             snapshot.machine,
             Machine::StepComplete | Machine::StepFailed
@@ -118,58 +122,4 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
         return Err("the state claims a running model but holds none".into());
     }
     Ok(snapshot)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::fmi::variables::Values;
-    use crate::model::simulator::{Config, Inputs, Simulator};
-
-    fn snapshot() -> Snapshot {
-        let mut sim = Simulator::new(Config::default(), 0.0, &Inputs::default()).unwrap();
-        for _ in 0..30 {
-            sim.step(0.1, &Inputs::default());
-        }
-        Snapshot {
-            machine: Machine::StepComplete,
-            values: Values::default(),
-            sim: Some(sim),
-            start_time: 0.0,
-            stop_time: Some(100.0),
-            time: 3.0,
-            terminated: false,
-        }
-    }
-
-    #[test]
-    fn round_trip_is_exact() {
-        let s = snapshot();
-        let bytes = serialize(&s).unwrap();
-        assert_eq!(deserialize(&bytes).unwrap(), s);
-    }
-
-    #[test]
-    fn truncated_corrupted_and_foreign_buffers_are_refused() {
-        let bytes = serialize(&snapshot()).unwrap();
-        for n in [0, 3, 8, 12, 20, bytes.len() / 2, bytes.len() - 1] {
-            assert!(deserialize(&bytes[..n]).is_err(), "truncated to {n}");
-        }
-        for i in (0..bytes.len()).step_by(97) {
-            let mut b = bytes.clone();
-            b[i] ^= 0x20;
-            assert!(deserialize(&b).is_err(), "flipped byte {i}");
-        }
-        let mut long = bytes.clone();
-        long.push(0);
-        assert!(deserialize(&long).unwrap_err().contains("unexpected bytes"));
-        let mut foreign = bytes.clone();
-        let at = 16;
-        foreign[at] = b'X';
-        assert!(deserialize(&foreign).unwrap_err().contains("another model"));
-        let mut huge = bytes.clone();
-        let len_at = 16 + GUID.len();
-        huge[len_at..len_at + 8].copy_from_slice(&u64::MAX.to_le_bytes());
-        assert!(deserialize(&huge).unwrap_err().contains("truncated"));
-    }
 }

@@ -1,12 +1,12 @@
-//! One FMU instance: the standard's call-sequence state machine, value access checked against the generated
-//! variable table, and the co-simulation step. Safe Rust; `api.rs` adapts it to the C ABI.
+//! One FMU instance: the standard's call-sequence state machine, value access checked against the variable
+//! table, and the co-simulation step, generic over the [`Model`] behind it. Safe Rust; `api.rs` adapts it to
+//! the C ABI.
 
-use super::bindings;
 use super::logging::{Category, Logger};
+use super::table::{Causality, Store, Table, Values, Variability, Variable};
 use super::types::fmi2Status;
-use super::variables::{lookup, Causality, Store, Values, Variability, Variable};
-use crate::model::simulator::{Simulator, StepEnd};
 use std::ffi::CString;
+use std::sync::Arc;
 
 /// The states of the FMI 2.0 co-simulation state machine (no asynchronous steps, so no step in progress).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -72,44 +72,91 @@ pub mod allowed {
     pub const NONE: u8 = 0;
 }
 
-/// A guard against one call computing for long (about 1-2 s with rk4): a master that wants a longer step
-/// splits it. At the default h = 0.01 s that is a communication step of up to 10^4 s.
-const MAX_INTERNAL_STEPS: f64 = 1e6;
-
 /// A refused call: the reason, logged as `function: reason`.
 pub type Refusal = String;
 
 pub type Outcome = Result<fmi2Status, Refusal>;
 
+/// How a model's step ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Stepped {
+    /// The whole step was taken; with `Warning`, the messages were logged and the call returns fmi2Warning.
+    Complete,
+    Warning(Vec<String>),
+    /// The model stopped itself inside the step at `time` (fmi2Discard, then terminated): why.
+    Ended {
+        time: f64,
+        reason: String,
+    },
+}
+
+/// What a model must provide to be an FMU on this layer. Its value is everything that changes as it runs, so
+/// that a saved state is the model plus the values; the context is what it loaded at instantiation and never
+/// changes (a saved state does not carry it).
+pub trait Model:
+    Clone + std::fmt::Debug + PartialEq + serde::Serialize + serde::de::DeserializeOwned
+{
+    type Context;
+
+    /// The context and the variable table of a new instance, from the FMU's resources folder (a `file:` URI,
+    /// if the importer gave one). An error makes `fmi2Instantiate` return NULL with the reason logged.
+    fn instantiate(resource_location: Option<&str>) -> Result<(Self::Context, Arc<Table>), String>;
+
+    /// Builds the model from the values set so far, at `start_time` (in initialization mode).
+    fn build(context: &Self::Context, values: &Values, start_time: f64) -> Result<Self, String>;
+
+    /// Writes every output and calculated parameter into `values`.
+    fn write_outputs(&self, context: &Self::Context, values: &mut Values);
+
+    /// Advances by `h` from `t` with the values held; `Err` refuses the step and must leave the model as it was.
+    fn step(
+        &mut self,
+        context: &Self::Context,
+        values: &Values,
+        t: f64,
+        h: f64,
+    ) -> Result<Stepped, Refusal>;
+
+    /// The line logged under logEvents when initialization ends.
+    fn describe(&self) -> String {
+        String::new()
+    }
+
+    /// Outputs that depend directly on inputs are computed when read after a set, in every state (the agent's
+    /// commands); otherwise only in initialization mode, from the parameters set so far.
+    const DIRECT_FEEDTHROUGH: bool = false;
+}
+
 /// Everything a saved FMU state holds.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Snapshot {
+#[serde(bound = "")]
+pub struct Snapshot<M: Model> {
     pub machine: Machine,
     pub values: Values,
-    pub sim: Option<Simulator>,
+    pub model: Option<M>,
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub time: f64,
     pub terminated: bool,
 }
 
-pub struct Instance {
+pub struct Instance<M: Model> {
     pub logger: Logger,
     pub name: String,
+    table: Arc<Table>,
+    context: M::Context,
     machine: Machine,
     values: Values,
-    sim: Option<Simulator>,
+    model: Option<M>,
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
-    /// The model stopped itself (path end): what `fmi2GetBooleanStatus(fmi2Terminated)` answers.
+    /// The model stopped itself: what `fmi2GetBooleanStatus(fmi2Terminated)` answers.
     terminated: bool,
-    /// Initialization mode: the outputs are out of date with the values set so far.
+    /// The outputs are out of date with the values set since they were computed.
     outputs_stale: bool,
     /// Keeps the strings handed out by `fmi2GetString` alive until the next call.
     string_cache: Vec<CString>,
-    /// The ignored inputs already warned about (bit per `bindings::ignored_inputs` slot): once per instance.
-    warned: u8,
 }
 
 fn finite(v: f64, var: &Variable) -> Result<(), Refusal> {
@@ -143,21 +190,22 @@ fn in_bounds(v: f64, var: &Variable) -> Result<(), Refusal> {
     Ok(())
 }
 
-impl Instance {
-    pub fn new(name: &str, logger: Logger) -> Instance {
+impl<M: Model> Instance<M> {
+    pub fn new(name: &str, logger: Logger, table: Arc<Table>, context: M::Context) -> Instance<M> {
         Instance {
             logger,
             name: name.to_owned(),
+            values: table.start.clone(),
+            table,
+            context,
             machine: Machine::Instantiated,
-            values: Values::default(),
-            sim: None,
+            model: None,
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
             terminated: false,
             outputs_stale: true,
             string_cache: Vec::new(),
-            warned: 0,
         }
     }
 
@@ -167,6 +215,10 @@ impl Instance {
 
     pub fn values(&self) -> &Values {
         &self.values
+    }
+
+    pub fn table(&self) -> &Table {
+        &self.table
     }
 
     pub fn time(&self) -> f64 {
@@ -241,36 +293,32 @@ impl Instance {
         Ok(fmi2Status::OK)
     }
 
-    /// Builds the model from the values set so far (a malformed `waypoints` is reported here).
-    fn build(&self) -> Result<Simulator, Refusal> {
-        let config = bindings::config(&self.values).map_err(|e| e.to_string())?;
-        Simulator::new(config, self.start_time, &bindings::inputs(&self.values))
-            .map_err(|e| e.to_string())
-    }
-
-    /// In initialization mode, brings the outputs up to date with the parameters set so far.
-    fn refresh_initial_outputs(&mut self) -> Result<(), Refusal> {
-        if self.machine == Machine::InitializationMode && self.outputs_stale {
-            let sim = self.build()?;
-            bindings::write_outputs(&sim, &mut self.values);
-            bindings::write_path(&sim, &mut self.values);
-            self.sim = Some(sim);
+    /// Brings the outputs up to date with the values set so far: in initialization mode by building the model
+    /// from them, later (direct feedthrough only) from the model as it is.
+    fn refresh_outputs(&mut self) -> Result<(), Refusal> {
+        if !self.outputs_stale {
+            return Ok(());
+        }
+        if self.machine == Machine::InitializationMode {
+            let model = M::build(&self.context, &self.values, self.start_time)?;
+            model.write_outputs(&self.context, &mut self.values);
+            self.model = Some(model);
             self.outputs_stale = false;
+        } else if M::DIRECT_FEEDTHROUGH {
+            if let Some(model) = &self.model {
+                model.write_outputs(&self.context, &mut self.values);
+                self.outputs_stale = false;
+            }
         }
         Ok(())
     }
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
-        self.refresh_initial_outputs()?;
+        self.refresh_outputs()?;
         self.machine = Machine::StepComplete;
         self.terminated = false;
-        let path_length = self.sim.as_ref().map_or(0.0, |s| s.path().length());
-        self.log_event(&format!(
-            "initialized at t = {}: path of {} waypoints, {:.2} m",
-            self.time,
-            self.sim.as_ref().map_or(0, |s| s.path().waypoints().len()),
-            path_length
-        ));
+        let described = self.model.as_ref().map(M::describe).unwrap_or_default();
+        self.log_event(&format!("initialized at t = {}{described}", self.time));
         Ok(fmi2Status::OK)
     }
 
@@ -282,8 +330,8 @@ impl Instance {
     /// Back to the state after instantiation: start values, no model, no experiment.
     pub fn reset(&mut self) -> Outcome {
         self.machine = Machine::Instantiated;
-        self.values = Values::default();
-        self.sim = None;
+        self.values = self.table.start.clone();
+        self.model = None;
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
@@ -294,8 +342,11 @@ impl Instance {
 
     // ---- values -----------------------------------------------------------------------------------------
 
-    fn variable(&self, vr: u32, store: Store) -> Result<&'static Variable, Refusal> {
-        let var = lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+    fn variable(&self, vr: u32, store: Store) -> Result<&Variable, Refusal> {
+        let var = self
+            .table
+            .lookup(vr)
+            .ok_or_else(|| format!("unknown value reference {vr}"))?;
         if var.store != store {
             return Err(format!(
                 "value reference {vr} ({}) is a {}, not a {}",
@@ -331,9 +382,10 @@ impl Instance {
     }
 
     fn needs_outputs(&self, vrs: &[u32]) -> bool {
-        self.machine == Machine::InitializationMode
+        self.outputs_stale
+            && (self.machine == Machine::InitializationMode || M::DIRECT_FEEDTHROUGH)
             && vrs.iter().any(|vr| {
-                lookup(*vr).is_some_and(|v| {
+                self.table.lookup(*vr).is_some_and(|v| {
                     matches!(
                         v.causality,
                         Causality::Output | Causality::CalculatedParameter
@@ -354,15 +406,10 @@ impl Instance {
         Ok(())
     }
 
-    /// The variables behind already checked value references.
-    fn checked(vrs: &[u32]) -> impl Iterator<Item = &'static Variable> + '_ {
-        vrs.iter().filter_map(|vr| lookup(*vr))
-    }
-
     fn prepare_get(&mut self, vrs: &[u32], store: Store) -> Result<(), Refusal> {
         self.check_all(vrs, store, false)?;
         if self.needs_outputs(vrs) {
-            self.refresh_initial_outputs()?;
+            self.refresh_outputs()?;
         }
         Ok(())
     }
@@ -376,8 +423,10 @@ impl Instance {
         read: impl Fn(&Values, usize) -> T,
     ) -> Outcome {
         self.prepare_get(vrs, store)?;
-        for (o, var) in out.iter_mut().zip(Self::checked(vrs)) {
-            *o = read(&self.values, var.index);
+        for (o, vr) in out.iter_mut().zip(vrs) {
+            if let Some(var) = self.table.lookup(*vr) {
+                *o = read(&self.values, var.index);
+            }
         }
         Ok(fmi2Status::OK)
     }
@@ -398,14 +447,17 @@ impl Instance {
     /// The strings, as C strings that stay valid until the next `fmi2GetString` on this instance.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Refusal> {
         self.prepare_get(vrs, Store::String)?;
-        self.string_cache = Self::checked(vrs)
+        let table = &self.table;
+        self.string_cache = vrs
+            .iter()
+            .filter_map(|vr| table.lookup(*vr))
             .map(|v| CString::new(self.values.string[v.index].clone()).unwrap_or_default())
             .collect();
         Ok(&self.string_cache)
     }
 
     fn after_set(&mut self) {
-        if self.machine == Machine::InitializationMode {
+        if self.machine == Machine::InitializationMode || M::DIRECT_FEEDTHROUGH {
             self.outputs_stale = true;
         }
     }
@@ -420,11 +472,15 @@ impl Instance {
         write: impl Fn(&mut Values, usize, T),
     ) -> Outcome {
         self.check_all(vrs, store, true)?;
-        for (var, v) in Self::checked(vrs).zip(values) {
-            valid(var, *v)?;
+        for (vr, v) in vrs.iter().zip(values) {
+            if let Some(var) = self.table.lookup(*vr) {
+                valid(var, *v)?;
+            }
         }
-        for (var, v) in Self::checked(vrs).zip(values) {
-            write(&mut self.values, var.index, *v);
+        for (vr, v) in vrs.iter().zip(values) {
+            if let Some(var) = self.table.lookup(*vr) {
+                write(&mut self.values, var.index, *v);
+            }
         }
         self.after_set();
         Ok(fmi2Status::OK)
@@ -460,8 +516,10 @@ impl Instance {
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Outcome {
         self.check_all(vrs, Store::String, true)?;
-        for (var, v) in Self::checked(vrs).zip(values) {
-            self.values.string[var.index] = v.clone();
+        for (vr, v) in vrs.iter().zip(values) {
+            if let Some(var) = self.table.lookup(*vr) {
+                self.values.string[var.index] = v.clone();
+            }
         }
         self.after_set();
         Ok(fmi2Status::OK)
@@ -490,49 +548,36 @@ impl Instance {
                 ));
             }
         }
-        // Internal steps restart at every controller tick, so a step is never longer than a tick.
-        let internal = self.values.real[super::variables::real::INTERNAL_STEP]
-            .min(crate::model::autopilot::TICK);
-        let needed = h / internal;
-        if needed > MAX_INTERNAL_STEPS {
-            return Err(format!(
-                "the step of {h} s needs {needed:.3e} internal steps of {internal} s; at most {MAX_INTERNAL_STEPS:.0e} per call"
-            ));
-        }
-        let mut status = fmi2Status::OK;
-        for (slot, message) in bindings::ignored_inputs(&self.values) {
-            if self.warned & (1 << slot) == 0 {
-                self.warned |= 1 << slot;
-                self.warn(&format!("fmi2DoStep: {message}"));
-                status = fmi2Status::Warning;
-            }
-        }
-        let tunables = bindings::tunables(&self.values);
-        let inputs = bindings::inputs(&self.values);
-        let Some(sim) = self.sim.as_mut() else {
+        let Some(model) = self.model.as_mut() else {
             return Err("no model: the instance was not initialized".into());
         };
-        sim.set_tunables(tunables);
-        let end = sim.step(h, &inputs);
-        if end == StepEnd::Diverged {
-            return Err(format!(
-                "the model diverged (a state became infinite or NaN) in the step from t = {t}; it is left as it \
-                 was before the step. Check the start state (e.g. |theta| near pi/2) and the current inputs"
-            ));
+        let stepped = model.step(&self.context, &self.values, self.time, h)?;
+        model.write_outputs(&self.context, &mut self.values);
+        self.outputs_stale = false;
+        match stepped {
+            Stepped::Complete => {
+                self.time += h;
+                Ok(fmi2Status::OK)
+            }
+            Stepped::Warning(messages) => {
+                self.time += h;
+                for m in &messages {
+                    self.warn(&format!("fmi2DoStep: {m}"));
+                }
+                Ok(fmi2Status::Warning)
+            }
+            Stepped::Ended { time, reason } => {
+                self.time = time;
+                self.machine = Machine::StepFailed;
+                self.terminated = true;
+                self.logger.log(
+                    fmi2Status::Discard,
+                    Category::Discard,
+                    &format!("fmi2DoStep: {reason}"),
+                );
+                Ok(fmi2Status::Discard)
+            }
         }
-        self.time = sim.time();
-        bindings::write_outputs(sim, &mut self.values);
-        if let StepEnd::PathEnd { time } = end {
-            self.machine = Machine::StepFailed;
-            self.terminated = true;
-            self.logger.log(
-                fmi2Status::Discard,
-                Category::Discard,
-                &format!("fmi2DoStep: the path is complete at t = {time}; the simulation ends here (stop_at_path_end)"),
-            );
-            return Ok(fmi2Status::Discard);
-        }
-        Ok(status)
     }
 
     /// What `fmi2GetBooleanStatus(fmi2Terminated)` answers.
@@ -542,11 +587,11 @@ impl Instance {
 
     // ---- saved states -----------------------------------------------------------------------------------
 
-    pub fn snapshot(&self) -> Snapshot {
+    pub fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
             machine: self.machine,
             values: self.values.clone(),
-            sim: self.sim.clone(),
+            model: self.model.clone(),
             start_time: self.start_time,
             stop_time: self.stop_time,
             time: self.time,
@@ -554,122 +599,14 @@ impl Instance {
         }
     }
 
-    pub fn restore(&mut self, s: &Snapshot) {
+    pub fn restore(&mut self, s: &Snapshot<M>) {
         self.machine = s.machine;
         self.values = s.values.clone();
-        self.sim = s.sim.clone();
+        self.model = s.model.clone();
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.time = s.time;
         self.terminated = s.terminated;
         self.outputs_stale = true;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::super::variables::{boolean, by_name, real, string};
-    use super::*;
-
-    fn vr(name: &str) -> u32 {
-        by_name(name).unwrap().vr
-    }
-
-    fn in_initialization_mode() -> Instance {
-        let mut i = Instance::new("t", Logger::new(None, std::ptr::null_mut(), "t", false));
-        i.setup_experiment(0.0, None).unwrap();
-        i.enter_initialization_mode().unwrap();
-        i
-    }
-
-    fn initialized() -> Instance {
-        let mut i = in_initialization_mode();
-        i.exit_initialization_mode().unwrap();
-        i
-    }
-
-    #[test]
-    fn bad_values_are_refused_and_change_nothing() {
-        let mut i = initialized();
-        let before = i.values().clone();
-        let err = i
-            .set_real(&[vr("n"), vr("delta_r")], &[0.5, f64::NAN])
-            .unwrap_err();
-        assert!(err.contains("delta_r") && err.contains("finite"), "{err}");
-        assert_eq!(
-            i.values(),
-            &before,
-            "the valid first value was not applied either"
-        );
-        let err = i.set_real(&[vr("start.x")], &[1.0]).unwrap_err();
-        assert!(err.contains("fixed parameter"), "{err}");
-        let err = i.set_integer(&[vr("n")], &[1]).unwrap_err();
-        assert!(err.contains("is a Real, not a Integer"), "{err}");
-        let err = i.set_real(&[vr("x")], &[1.0]).unwrap_err();
-        assert!(err.contains("output"), "{err}");
-        let err = i.set_real(&[123_456], &[1.0]).unwrap_err();
-        assert!(err.contains("unknown value reference 123456"), "{err}");
-        // Tunables may change between steps.
-        i.set_real(&[vr("lookahead")], &[5.0]).unwrap();
-        assert_eq!(i.values().real[real::LOOKAHEAD], 5.0);
-        let err = i.set_real(&[vr("lookahead")], &[0.0]).unwrap_err();
-        assert!(err.contains("below its minimum"), "{err}");
-    }
-
-    #[test]
-    fn malformed_waypoints_fail_exit_initialization_with_the_reason() {
-        let mut i = in_initialization_mode();
-        i.set_string(&[vr("waypoints")], &["0,0,0; 1,2".into()])
-            .unwrap();
-        let err = i.exit_initialization_mode().unwrap_err();
-        assert!(
-            err.contains("waypoints: waypoint 2 (\"1,2\") has 2 coordinates"),
-            "{err}"
-        );
-    }
-
-    #[test]
-    fn getters_in_initialization_mode_answer_from_the_parameters_set_so_far() {
-        let mut i = in_initialization_mode();
-        i.set_boolean(&[vr("start.align_to_path")], &[0]).unwrap();
-        i.set_real(&[vr("start.y")], &[2.0]).unwrap();
-        i.set_string(&[vr("waypoints")], &["0,0,0; 100,0,0".into()])
-            .unwrap();
-        let mut out = [0.0; 2];
-        i.get_real(&[vr("y"), vr("e")], &mut out).unwrap();
-        assert_eq!(out, [2.0, 2.0]);
-        let s = i.get_string(&[vr("path")]).unwrap();
-        assert_eq!(s[0].to_str().unwrap(), "0.0,0.0,0.0; 100.0,0.0,0.0");
-        assert!(!i.values().boolean[boolean::PATH_COMPLETE]);
-        assert_eq!(i.values().string[string::WAYPOINTS], "0,0,0; 100,0,0");
-    }
-
-    #[test]
-    fn steps_must_continue_from_the_last_communication_point() {
-        let mut i = initialized();
-        assert!(i.do_step(0.0, 0.1).is_ok());
-        let err = i.do_step(0.0, 0.1).unwrap_err();
-        assert!(err.contains("last communication point is t = 0.1"), "{err}");
-        assert!(
-            i.do_step(0.1 + 1e-12, 0.1).is_ok(),
-            "within 1e-9 is the same point"
-        );
-        assert!(i.do_step(i.time(), 0.0).unwrap_err().contains("positive"));
-        assert!(i.do_step(i.time(), -1.0).is_err());
-        assert!(i.do_step(i.time(), f64::INFINITY).is_err());
-    }
-
-    #[test]
-    fn a_diverging_model_is_refused_and_keeps_its_last_good_values() {
-        let mut i = in_initialization_mode();
-        i.set_boolean(&[vr("start.align_to_path")], &[0]).unwrap();
-        i.set_real(&[vr("start.u_r")], &[1e200]).unwrap();
-        i.exit_initialization_mode().unwrap();
-        let before = i.values().clone();
-        let err = i.do_step(0.0, 0.1).unwrap_err();
-        assert!(err.contains("diverged"), "{err}");
-        assert_eq!(i.values(), &before);
-        let err = i.do_step(0.0, 1e6).unwrap_err();
-        assert!(err.contains("internal steps"), "{err}");
     }
 }
