@@ -495,6 +495,7 @@ class VerticalTrackEnv(_OneFinEnv):
         "metres": rewards.vertical_track_metres,
         "metres-gauss": rewards.vertical_track_metres_gauss,
         "metres-gaussian": rewards.vertical_track_gaussian_metres,
+        "metres-gaussian-wide": rewards.vertical_track_gaussian_wide_metres,
     }
 
 

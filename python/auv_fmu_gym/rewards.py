@@ -25,6 +25,10 @@ Variants (`VARIANTS`, the environments' `reward` argument):
   (-0.08 a step at most), so a 5 m start no longer outweighs sub-metre tracking in the returns. The cross-track
   agents, trained on it, fly their rudder smoothly (0.0026 rad a step) and out-track the PID; the quadratic
   vertical-track agents fly a limit cycle.
+- `metres-gaussian-wide` (vertical-track agent only): `metres-gaussian` plus a wide Gaussian on h in metres,
+  `VT_WIDE_WEIGHT (1 - exp(-VT_WIDE_WIDTH h^2))`: the narrow term has saturated at 1 m (1 m and 2 m of h cost the
+  same), so the `metres-gaussian` agents, better than the PID between waypoints, still let the transients after
+  a waypoint reach 1-2 m; the wide term prices 1-3 m (at 1 m it costs 0.020, at 2 m 0.043) and stays bounded.
 """
 
 from __future__ import annotations
@@ -43,12 +47,23 @@ CT_WEIGHTS = (-0.02, -0.05, -0.01)
 VT_WEIGHTS = (-0.02, -0.05, -0.01)
 GAUSSIAN_WIDTH = 5.0
 TRACK_SCALE = 25.0  # m: the observations carry e/25 m and h/25 m (MODEL.md section 8)
-VARIANTS = ("paper", "metres", "metres-smooth", "metres-gauss", "metres-gauss-smooth", "metres-gaussian")
+VARIANTS = (
+    "paper",
+    "metres",
+    "metres-smooth",
+    "metres-gauss",
+    "metres-gauss-smooth",
+    "metres-gaussian",
+    "metres-gaussian-wide",
+)
 # metres-smooth: the fin's change from one 0.1 s step to the next, (a_k - a_(k-1))^2 in normalized units, costs this
 # much: a chattering fin (+-0.4 every step) pays about 0.03 a step, a smooth one nothing to speak of.
 FIN_RATE_WEIGHT = -0.05
 # metres-gauss: the weight of the Gaussian vertical-track term (the cross-track agent's track weight).
 VT_GAUSS_WEIGHT = -0.05
+# metres-gaussian-wide: the wide Gaussian term on h, weight and width (1/m^2: 1 - exp(-0.5 h^2), sigma 1 m).
+VT_WIDE_WEIGHT = -0.05
+VT_WIDE_WIDTH = 0.5
 
 
 def end_to_end(obs: Sequence[float]) -> float:
@@ -120,3 +135,9 @@ def vertical_track_gaussian_metres(obs: Sequence[float], elevator: float) -> flo
         + w2 * (1.0 - math.exp(-k * h * h))
         + w3 * (1.0 - math.exp(-k * elevator * elevator))
     )
+
+
+def vertical_track_gaussian_wide_metres(obs: Sequence[float], elevator: float) -> float:
+    """`vertical_track_gaussian_metres` plus `VT_WIDE_WEIGHT (1 - exp(-VT_WIDE_WIDTH h^2))`, h in metres."""
+    h = obs[CT_H] * TRACK_SCALE
+    return vertical_track_gaussian_metres(obs, elevator) + VT_WIDE_WEIGHT * (1.0 - math.exp(-VT_WIDE_WIDTH * h * h))

@@ -83,11 +83,24 @@ def test_gaussian_variant_is_the_cross_track_reward_on_the_vertical_plane():
     assert rewards.vertical_track_gaussian_metres(obs, 1.0) > -0.0801, "bounded"
 
 
+def test_wide_variant_prices_the_metres_the_narrow_gaussian_does_not():
+    obs = np.zeros(16)
+    obs[11] = 0.1
+    for h, wide in ((0.0, 0.0), (1.0, -0.05 * (1 - math.exp(-0.5))), (2.0, -0.05 * (1 - math.exp(-2.0)))):
+        obs[13] = h / 25.0
+        extra = rewards.vertical_track_gaussian_wide_metres(obs, 0.3) - rewards.vertical_track_gaussian_metres(obs, 0.3)
+        assert extra == pytest.approx(wide, abs=1e-15)
+    obs[13] = 1.0 / 25.0
+    one = rewards.vertical_track_gaussian_wide_metres(obs, 0.0)
+    obs[13] = 2.0 / 25.0
+    assert rewards.vertical_track_gaussian_wide_metres(obs, 0.0) < one - 0.02, "2 m costs more than 1 m"
+
+
 def test_env_refuses_an_unknown_reward_variant(fmu_path):
     with pytest.raises(
         ValueError,
         match="reward must be one of paper, metres, metres-smooth, metres-gauss, metres-gauss-smooth, "
-        "metres-gaussian, not 'meters'",
+        "metres-gaussian, metres-gaussian-wide, not 'meters'",
     ):
         CrossTrackEnv(fmu=fmu_path, reward="meters")
     with pytest.raises(ValueError, match="not end to end"):
@@ -133,6 +146,10 @@ def test_fin_rate_weight_sets_the_smooth_cost(fmu_path):
         (
             (VerticalTrackEnv, "metres-gaussian"),
             lambda o, a: rewards.vertical_track_gaussian_metres(o, min(max(a[0], -1), 1)),
+        ),
+        (
+            (VerticalTrackEnv, "metres-gaussian-wide"),
+            lambda o, a: rewards.vertical_track_gaussian_wide_metres(o, min(max(a[0], -1), 1)),
         ),
         (
             (VerticalTrackEnv, "metres-gauss"),
