@@ -18,7 +18,7 @@ CARGO_ABOUT_VERSION := 0.9.3
 # zig comes from PyPI (ziglang), pinned in python/pyproject.toml's dev extra.
 ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.toml)
 
-.PHONY: demo test fmu bench train lint venv rust-test py-test clean runtime pid-tuned
+.PHONY: demo test fmu agents bench train lint venv rust-test py-test clean runtime pid-tuned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -39,7 +39,7 @@ runtime:
 	$(CARGO) build --release --locked -q -p policy-runtime
 
 ## Everything a newcomer needs, then every test suite.
-test: fmu venv rust-test py-test memcheck bench-smoke
+test: fmu agents venv rust-test py-test memcheck bench-smoke
 
 ## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation and the license texts of the
 ## linked crates). The library is linked by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
@@ -49,9 +49,38 @@ fmu: $(FMU)
 # generationDateAndTime is the commit's time, not the build's, so that the same commit packs the same bytes.
 GENERATION_DATE := $(shell TZ=UTC0 git log -1 --format=%cd --date=format-local:%Y-%m-%dT%H:%M:%SZ 2>/dev/null)
 
-$(FMU): $(LIB) $(PACK) modelDescription/modelDescription.xml $(wildcard modelDescription/documentation/licenses/*)
+$(FMU): $(LIB) $(PACK) modelDescription/modelDescription.xml modelDescription/documentation/notes.html \
+		$(wildcard modelDescription/documentation/licenses/*)
 	$(PACK) --model-description modelDescription/modelDescription.xml --library $(LIB) --out $@ \
-		--licenses modelDescription/documentation/licenses $(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
+		--notes modelDescription/documentation/notes.html --licenses modelDescription/documentation/licenses \
+		$(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
+
+## The agent FMUs (crates/agent-fmu): every exported policy in policies/ packed as an FMI 2.0 co-simulation FMU,
+## target/agents/NAME.fmu, with one library (built by zig against the same glibc baseline as the vehicle's) that
+## reads its policy from resources/policy.json, and a model description that agent-describe derives from the
+## policy file.
+AGENT_POLICIES := policies/cross_track.json policies/vertical_track.json policies/path_following.json
+AGENT_FMUS := $(patsubst policies/%.json,target/agents/%.fmu,$(AGENT_POLICIES))
+AGENT_LIB := target/$(TARGET)/release/libauv_agent.so
+AGENT_DESCRIBE := target/release/agent-describe
+
+agents: $(AGENT_FMUS)
+
+$(AGENT_LIB): zig-tools FORCE
+	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild --release --locked -q -p agent-fmu --lib \
+		--target $(TARGET).$(GLIBC_BASELINE)
+
+$(AGENT_DESCRIBE): FORCE
+	$(CARGO) build --release --locked -q -p agent-fmu --bin agent-describe
+
+target/agents/%.fmu: policies/%.json $(AGENT_LIB) $(AGENT_DESCRIBE) $(PACK)
+	mkdir -p target/agents/$*
+	cp $< target/agents/$*/policy.json
+	$(AGENT_DESCRIBE) target/agents/$*/policy.json --out target/agents/$*/modelDescription.xml \
+		--notes target/agents/$*/notes.html
+	$(PACK) --model-description target/agents/$*/modelDescription.xml --library $(AGENT_LIB) --out $@ \
+		--notes target/agents/$*/notes.html --resource target/agents/$*/policy.json \
+		$(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
 
 $(LIB): zig-tools FORCE
 	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild --release --locked -q -p auv-fmu \
@@ -108,8 +137,8 @@ rust-test:
 	$(CARGO) build --locked --workspace --release
 	$(CARGO) test --locked --workspace --release
 
-py-test: fmu venv runtime
-	AUV_FMU=$(FMU) $(PY) -m pytest -q python/tests
+py-test: fmu agents venv runtime
+	AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents $(PY) -m pytest -q python/tests
 
 lint: venv
 	$(CARGO) fmt --all --check

@@ -114,9 +114,13 @@ fn defined_dynamic_symbols(library: &Path) -> Vec<(String, String, String)> {
 }
 
 #[test]
-fn the_shipped_library_needs_at_most_glibc_2_17_and_no_libgcc_s() {
-    let packaged = packaged::extract("portability-glibc");
-    let library = &packaged.0.library_path;
+fn the_shipped_libraries_need_at_most_glibc_2_17_and_no_libgcc_s() {
+    for packaged in packaged::shipped("portability-glibc") {
+        needs_at_most_the_baseline(&packaged.0.library_path);
+    }
+}
+
+fn needs_at_most_the_baseline(library: &Path) {
     let header = readelf(&["--file-header"], library);
     assert!(header.contains("DYN (Shared object file)"), "{header}");
     assert!(header.contains("X86-64"), "{header}");
@@ -163,9 +167,13 @@ fn the_shipped_library_needs_at_most_glibc_2_17_and_no_libgcc_s() {
 }
 
 #[test]
-fn the_shipped_library_exports_exactly_the_34_fmi2_functions() {
-    let packaged = packaged::extract("portability-symbols");
-    let library = &packaged.0.library_path;
+fn the_shipped_libraries_export_exactly_the_34_fmi2_functions() {
+    for packaged in packaged::shipped("portability-symbols") {
+        exports_exactly_the_fmi2_functions(&packaged.0.library_path);
+    }
+}
+
+fn exports_exactly_the_fmi2_functions(library: &Path) {
     let symbols = defined_dynamic_symbols(library);
     let exported: BTreeSet<&str> = symbols
         .iter()

@@ -13,7 +13,8 @@ pub mod closed_loop;
 pub mod controller;
 pub mod gains;
 pub mod metrics;
-pub mod policy;
+/// The network code, shared with the agent FMUs (crates/auv-policy).
+pub use auv_policy as policy;
 pub mod report;
 pub mod rng;
 pub mod runner;

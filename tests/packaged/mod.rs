@@ -36,3 +36,25 @@ pub fn extract(purpose: &str) -> Extracted {
     let _ = std::fs::remove_dir_all(&dir);
     Extracted(Fmu::extract(&fmu_path(), &dir).unwrap_or_else(|e| panic!("{e}")))
 }
+
+/// An agent FMU of `make agents` (`target/agents/cross_track.fmu`, or the folder `$AUV_AGENTS`), extracted.
+pub fn extract_agent(purpose: &str) -> Extracted {
+    let folder = std::env::var_os("AUV_AGENTS")
+        .filter(|p| !p.is_empty())
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/agents"));
+    let path = folder.join("cross_track.fmu");
+    assert!(
+        path.exists(),
+        "{} does not exist: run `make agents` first (or set AUV_AGENTS)",
+        path.display()
+    );
+    let dir = std::env::temp_dir().join(format!("auv-agent-{purpose}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    Extracted(Fmu::extract(&path, &dir).unwrap_or_else(|e| panic!("{e}")))
+}
+
+/// Both shipped libraries: the vehicle's and the agents' (one library serves every agent FMU).
+pub fn shipped(purpose: &str) -> [Extracted; 2] {
+    [extract(purpose), extract_agent(purpose)]
+}

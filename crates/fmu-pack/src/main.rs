@@ -17,10 +17,14 @@ struct Args {
     /// `YYYY-MM-DDThh:mm:ssZ`: the source's commit time, not the build's, so that rebuilds are reproducible.
     generation_date: Option<String>,
     licenses: Option<PathBuf>,
+    /// An HTML fragment that the documentation page shows after its header (what the model is and how to use it).
+    notes: Option<PathBuf>,
+    /// Files packed under `resources/` by their names.
+    resources: Vec<PathBuf>,
 }
 
 const USAGE: &str = "usage: fmu-pack --model-description FILE --library FILE.so --out FILE.fmu \
-                     [--generation-date YYYY-MM-DDThh:mm:ssZ] [--licenses DIR]";
+                     [--generation-date YYYY-MM-DDThh:mm:ssZ] [--licenses DIR] [--notes FILE.html] [--resource FILE]...";
 
 fn parse_args() -> Result<Args, String> {
     let mut md = None;
@@ -28,14 +32,21 @@ fn parse_args() -> Result<Args, String> {
     let mut out = None;
     let mut date = None;
     let mut licenses = None;
+    let mut notes = None;
+    let mut resources = Vec::new();
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
+        if flag == "--resource" {
+            resources.push(PathBuf::from(it.next().ok_or("--resource needs a value")?));
+            continue;
+        }
         let slot = match flag.as_str() {
             "--model-description" => &mut md,
             "--library" => &mut lib,
             "--out" => &mut out,
             "--generation-date" => &mut date,
             "--licenses" => &mut licenses,
+            "--notes" => &mut notes,
             "-h" | "--help" => return Err(USAGE.into()),
             other => return Err(format!("unknown argument {other:?}; {USAGE}")),
         };
@@ -54,6 +65,8 @@ fn parse_args() -> Result<Args, String> {
             })
             .transpose()?,
         licenses,
+        notes,
+        resources,
     })
 }
 
@@ -108,56 +121,8 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-const MODEL: &str = "<h2>The model</h2>\n<p>The LAUV 6-DOF model (rigid body and added mass at the CO, Coriolis, \
-    linear and quadratic damping, body and fin lift, restoring forces; thrust T = 14 n N and two fins with a first-order \
-    lag) moves relative to an ocean current. Guidance follows straight segments between waypoints: the closest point \
-    gives the arc length <code>s</code> and the Serret-Frenet cross-track and vertical-track errors <code>e</code>, \
-    <code>h</code>; line-of-sight angles with look-ahead <code>lookahead</code> give the desired course <code>chi_d</code> \
-    and elevation <code>upsilon_d</code>. PI/PID autopilots on a 0.1 s clock can drive any actuator; the outputs \
-    <code>obs_e2e</code>, <code>obs_ct</code> and <code>obs_vt</code> are the paper's normalized observation vectors for \
-    the end-to-end, cross-track and vertical-track agents.</p>\n";
-
-const SIGNS: &str = "<h2>Sign conventions</h2>\n<ul>\n\
-    <li>Positions in NED (x north, y east, z down: depth is positive), Euler angles zyx (phi roll, theta pitch, psi \
-    yaw), body velocities relative to the water (u_r forward, v_r starboard, w_r down).</li>\n\
-    <li>A positive rudder <code>delta_r</code> turns the vehicle to port: psi decreases.</li>\n\
-    <li>A positive elevator <code>delta_s</code> pitches the nose down and the vehicle dives: theta decreases, z \
-    increases.</li>\n\
-    <li>Course chi and elevation upsilon are those of the velocity over ground; a positive upsilon climbs.</li>\n\
-    <li>Angles are in rad and rates in rad/s on the interface (tools that honour display units show deg and deg/s).</li>\n\
-    </ul>\n";
-
-const EXTERNAL_CONTROL: &str = "<h2>Driving the vehicle from your own controllers</h2>\n\
-    <p>By default the vehicle flies the <code>waypoints</code> on its own autopilots. Two switches per loop decide who \
-    closes it:</p>\n<table><tr><th>loop</th><th>actuator input, used when the switch is false</th>\
-    <th>setpoint input, used when the switch is true</th></tr>\n\
-    <tr><td>surge</td><td><code>n</code> (<code>autopilot.surge</code>)</td><td><code>u_d_cmd</code> instead of \
-    <code>u_d</code> (<code>setpoint.surge_external</code>)</td></tr>\n\
-    <tr><td>course</td><td><code>delta_r</code> (<code>autopilot.rudder</code>)</td><td><code>chi_d_cmd</code> instead of \
-    the line-of-sight course (<code>setpoint.course_external</code>)</td></tr>\n\
-    <tr><td>elevation</td><td><code>delta_s</code> (<code>autopilot.elevator</code>)</td><td><code>upsilon_d_cmd</code> \
-    instead of the line-of-sight elevation (<code>setpoint.elevation_external</code>)</td></tr></table>\n\
-    <ul>\n<li><b>Your controllers under our guidance</b>: set <code>autopilot.rudder = false</code> (and/or \
-    <code>autopilot.surge</code>, <code>autopilot.elevator</code>), connect your controller's output to \
-    <code>delta_r</code>, and feed it from <code>psi</code>, <code>r</code>, or the guidance outputs <code>chi</code>, \
-    <code>chi_d</code>, <code>e</code>, <code>h</code>, <code>upsilon</code>, <code>upsilon_d</code> (or the observation \
-    vectors, as the trained agents do).</li>\n\
-    <li><b>Your guidance over our autopilots</b>: set <code>setpoint.course_external = true</code> (and the others as \
-    needed) and connect your guidance to <code>chi_d_cmd</code>, <code>upsilon_d_cmd</code>, <code>u_d_cmd</code>. The \
-    outputs <code>chi_d</code>, <code>upsilon_d</code> and the observations' surge, course and elevation errors then use \
-    your setpoints.</li>\n\
-    <li>An input that a switch makes the model ignore (for example <code>delta_r</code> while \
-    <code>autopilot.rudder</code> is true), set away from 0, makes <code>fmi2DoStep</code> return fmi2Warning once per \
-    instance and input, with a <code>logStatusWarning</code> message naming the switch.</li>\n\
-    <li>The start: <code>start.x</code> .. <code>start.r</code> give the initial state; with \
-    <code>start.align_to_path</code> (default true) theta and psi come from the first segment instead, so set it to \
-    false to start from your own attitude.</li>\n\
-    <li>Timing: the autopilots tick every 0.1 s of simulated time and hold their output in between, and no output \
-    depends directly on an input: a command set at a communication point acts over the following step. Communication \
-    steps of 0.1 s (or divisors of it) keep a master's controllers in phase with the ticks.</li>\n</ul>\n";
-
 /// The documentation page: the model, its capabilities and every variable.
-fn documentation(md: &ModelDescription) -> String {
+fn documentation(md: &ModelDescription, notes: &str, has_licenses: bool) -> String {
     let mut h = String::new();
     let title = escape(&md.model_name);
     h.push_str(&format!(
@@ -174,15 +139,13 @@ fn documentation(md: &ModelDescription) -> String {
         escape(&md.version),
         escape(&md.guid)
     ));
-    h.push_str(
-        "<p>After S. T. Havenstrom, C. Sterud, A. Rasheed and O. San, &ldquo;Proportional integral derivative \
-         controller assisted reinforcement learning for path following by autonomous underwater vehicles&rdquo; \
-         (2021). The full license texts of the Rust crates linked into the binary are in \
-         <a href=\"licenses/index.html\">licenses/</a>.</p>\n",
-    );
-    h.push_str(MODEL);
-    h.push_str(SIGNS);
-    h.push_str(EXTERNAL_CONTROL);
+    if has_licenses {
+        h.push_str(
+            "<p>The full license texts of the Rust crates linked into the binary are in \
+             <a href=\"licenses/index.html\">licenses/</a>.</p>\n",
+        );
+    }
+    h.push_str(notes);
     let choices: Vec<_> = md
         .variables
         .iter()
@@ -221,8 +184,7 @@ fn documentation(md: &ModelDescription) -> String {
     }
     let d = &md.default_experiment;
     h.push_str(&format!(
-        "<h2>Default experiment</h2>\n<p>start {} s, stop {} s, step {} s: the test path flown on the autopilots \
-         (it completes at about 107 s; <code>path_complete</code> then latches).</p>\n",
+        "<h2>Default experiment</h2>\n<p>start {} s, stop {} s, step {} s.</p>\n",
         d.start_time.unwrap_or(0.0),
         d.stop_time.map_or("-".into(), |v| v.to_string()),
         d.step_size.map_or("-".into(), |v| v.to_string())
@@ -335,11 +297,20 @@ fn run() -> Result<PathBuf, String> {
     let mut entries: Vec<(String, Vec<u8>)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes()),
         (format!("binaries/linux64/{id}.so"), library),
-        (
-            "documentation/index.html".into(),
-            documentation(&md).into_bytes(),
-        ),
     ];
+    let notes = match &args.notes {
+        Some(p) => {
+            std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?
+        }
+        None => String::new(),
+    };
+    let doc = documentation(&md, &notes, args.licenses.is_some());
+    entries.push(("documentation/index.html".into(), doc.into_bytes()));
+    for r in &args.resources {
+        let data = std::fs::read(r).map_err(|e| format!("cannot read {}: {e}", r.display()))?;
+        let name = r.file_name().unwrap_or_default().to_string_lossy();
+        entries.push((format!("resources/{name}"), data));
+    }
     if let Some(dir) = &args.licenses {
         let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
             .map_err(|e| format!("cannot read {}: {e}", dir.display()))?

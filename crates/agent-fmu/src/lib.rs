@@ -1,0 +1,200 @@
+//! A trained agent as an FMI 2.0 co-simulation FMU. One library serves every agent: it reads the exported policy
+//! from `resources/policy.json` at `fmi2Instantiate` and derives its variables from it, the same way
+//! [`describe`] derives the model description when the FMU is packaged (so the two cannot disagree):
+//!
+//! - inputs: the observation variables, with the vehicle's names (`obs_ct[1]`, ...), value references 1..;
+//! - outputs: the commands (`delta_r`, `delta_s`, `n`), value references 1001.., computed when read from the
+//!   inputs set (direct feedthrough, declared in the ModelStructure), so that a master that orders its FMUs
+//!   sees no extra delay;
+//! - the GUID: a hash of the policy file, so that two agents never share one (libcosim tells FMUs apart by it).
+//!
+//! The agent has no state of its own; saved states still work (masters and RL resets use them).
+
+use auv_policy::Policy;
+use fmi_slave::{Causality, Model, Refusal, Stepped, Store, Table, Values, Variability, Variable};
+use std::cell::RefCell;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+fmi_slave::export_fmi2!(crate::Agent);
+
+/// The model identifier (the library's name in `binaries/linux64/`).
+pub const MODEL_IDENTIFIER: &str = "auv_agent";
+/// Where the packaged FMU holds its policy.
+pub const POLICY_RESOURCE: &str = "policy.json";
+/// The first value reference of the outputs.
+const FIRST_OUTPUT_VR: u32 = 1001;
+
+/// The agent between steps: nothing (its commands are a function of the inputs).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Agent {}
+
+/// The policy of an instance, and its action buffer.
+pub struct Context {
+    policy: RefCell<Policy>,
+    action: RefCell<Vec<f64>>,
+}
+
+/// FNV-1a 64 from `seed`: two of them give the GUID's 128 bits.
+fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
+    bytes.iter().fold(seed, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// The GUID of the agent FMU made from the policy file `text`: a name-based UUID (version 8, RFC 9562) of its
+/// bytes, so that the same policy always packs to the same GUID and another policy never does.
+pub fn guid(text: &str) -> String {
+    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let b = fnv1a(text.as_bytes(), a ^ 0x9e37_79b9_7f4a_7c15);
+    let b = (b & 0x3fff_ffff_ffff_ffff) | 0x8000_0000_0000_0000; // RFC 9562 variant
+    let a = (a & 0xffff_ffff_ffff_0fff) | 0x0000_0000_0000_8000; // version 8
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+/// The agent's variables, in model-description order: the observations (inputs), then the commands (outputs).
+pub fn variables(policy: &Policy) -> Vec<Variable> {
+    let n_obs = policy.observation_variables.len();
+    let input = |(i, name): (usize, &String)| Variable {
+        name: name.clone(),
+        vr: i as u32 + 1,
+        store: Store::Real,
+        index: i,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        min: None,
+        max: None,
+    };
+    let output = |(i, name): (usize, &String)| Variable {
+        name: name.clone(),
+        vr: FIRST_OUTPUT_VR + i as u32,
+        store: Store::Real,
+        index: n_obs + i,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        min: None,
+        max: None,
+    };
+    let inputs = policy.observation_variables.iter().enumerate().map(input);
+    inputs
+        .chain(policy.action_variables.iter().enumerate().map(output))
+        .collect()
+}
+
+/// The policy file behind a `file:` resource location (`file:///abs/path/resources` or `file:/abs/path/...`,
+/// percent-escapes decoded).
+pub fn policy_path(resource_location: &str) -> Result<PathBuf, String> {
+    let rest = resource_location
+        .strip_prefix("file://")
+        .or_else(|| resource_location.strip_prefix("file:"))
+        .ok_or_else(|| format!("the resource location {resource_location:?} is not a file: URI"))?;
+    // `file://localhost/path` and `file:///path` name the same file.
+    let rest = rest.strip_prefix("localhost").unwrap_or(rest);
+    let mut bytes = Vec::with_capacity(rest.len());
+    let mut it = rest.bytes();
+    while let Some(b) = it.next() {
+        if b == b'%' {
+            let hex: Vec<u8> = it.by_ref().take(2).collect();
+            let text = std::str::from_utf8(&hex).unwrap_or("");
+            let v = u8::from_str_radix(text, 16).map_err(|_| {
+                format!("the resource location {resource_location:?} has a bad escape %{text}")
+            })?;
+            bytes.push(v);
+        } else {
+            bytes.push(b);
+        }
+    }
+    let path = String::from_utf8(bytes)
+        .map_err(|_| format!("the resource location {resource_location:?} is not UTF-8"))?;
+    Ok(PathBuf::from(path).join(POLICY_RESOURCE))
+}
+
+/// The policy and the table of an agent FMU, from the policy file's text.
+pub fn load(text: &str) -> Result<(Policy, Arc<Table>), String> {
+    let policy = Policy::parse(text)?;
+    let vars = variables(&policy);
+    let start = Values {
+        real: vec![0.0; vars.len()],
+        ..Values::default()
+    };
+    let table = Table::new(&guid(text), MODEL_IDENTIFIER, *b"AUVAGENT", vars, start)?;
+    Ok((policy, Arc::new(table)))
+}
+
+impl Model for Agent {
+    type Context = Context;
+    const DIRECT_FEEDTHROUGH: bool = true;
+
+    fn instantiate(resource_location: Option<&str>) -> Result<(Context, Arc<Table>), String> {
+        let location = resource_location.ok_or(
+            "no resource location: the agent reads its policy from the FMU's resources/policy.json",
+        )?;
+        let path = policy_path(location)?;
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("cannot read the policy {}: {e}", path.display()))?;
+        let (policy, table) = load(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let n_act = policy.action_variables.len();
+        Ok((
+            Context {
+                policy: RefCell::new(policy),
+                action: RefCell::new(vec![0.0; n_act]),
+            },
+            table,
+        ))
+    }
+
+    fn build(_: &Context, _: &Values, _: f64) -> Result<Agent, String> {
+        Ok(Agent {})
+    }
+
+    fn write_outputs(&self, context: &Context, values: &mut Values) {
+        let mut policy = context.policy.borrow_mut();
+        let mut action = context.action.borrow_mut();
+        let n_obs = policy.observation_variables.len();
+        let (obs, commands) = values.real.split_at_mut(n_obs);
+        policy.action(obs, &mut action);
+        policy.inputs(&action, commands);
+    }
+
+    fn step(&mut self, _: &Context, _: &Values, _: f64, _: f64) -> Result<Stepped, Refusal> {
+        Ok(Stepped::Complete)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_locations_are_file_uris() {
+        let p = policy_path("file:///tmp/a%20b/resources").unwrap();
+        assert_eq!(p, PathBuf::from("/tmp/a b/resources/policy.json"));
+        assert_eq!(
+            policy_path("file:/x/resources").unwrap(),
+            PathBuf::from("/x/resources/policy.json")
+        );
+        assert_eq!(
+            policy_path("file://localhost/x").unwrap(),
+            PathBuf::from("/x/policy.json")
+        );
+        assert!(policy_path("http://x/resources").is_err());
+        assert!(policy_path("file:///x%zz").is_err());
+    }
+
+    #[test]
+    fn the_guid_is_a_uuid_of_the_policy_bytes() {
+        let g = guid("{}");
+        assert_eq!(g.len(), 38);
+        assert_eq!(&g[15..16], "8", "version 8: {g}");
+        assert!("89ab".contains(&g[20..21]), "RFC 9562 variant: {g}");
+        assert_eq!(guid("{}"), g);
+        assert_ne!(guid("{} "), g);
+    }
+}
