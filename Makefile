@@ -18,7 +18,7 @@ CARGO_ABOUT_VERSION := 0.9.3
 # zig comes from PyPI (ziglang), pinned in python/pyproject.toml's dev extra.
 ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.toml)
 
-.PHONY: demo test fmu agents bench train lint venv rust-test py-test clean runtime pid-tuned
+.PHONY: demo test fmu agents ssp bench train lint venv rust-test py-test clean runtime pid-tuned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -81,6 +81,13 @@ target/agents/%.fmu: policies/%.json $(AGENT_LIB) $(AGENT_DESCRIBE) $(PACK)
 	$(PACK) --model-description target/agents/$*/modelDescription.xml --library $(AGENT_LIB) --out $@ \
 		--notes target/agents/$*/notes.html --resource target/agents/$*/policy.json \
 		$(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
+
+## The closed loops as co-simulation systems (auv_fmu_gym.systems): target/ssp/auv_agents.ssp (the vehicle, the
+## cross-track and vertical-track agent FMUs, the connections and the autopilot switches the agents declare) and
+## target/ssp/auv_end_to_end.ssp, and the same systems as OSP folders (target/ssp/NAME/OspSystemStructure.xml with
+## the FMUs beside it). Refuses agents trained for another vehicle GUID. examples/systems/README.md: how to run them.
+ssp: fmu agents venv
+	$(PY) -m auv_fmu_gym.systems agents --vehicle $(FMU) --agents target/agents --out target/ssp
 
 $(LIB): zig-tools FORCE
 	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild --release --locked -q -p auv-fmu \

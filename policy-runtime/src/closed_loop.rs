@@ -1,5 +1,10 @@
 //! One scenario flown by one controller, through the FMU's C API: each step reads the agents' observations,
 //! evaluates the networks, writes their commands and steps the FMU; then the metrics of the run.
+//!
+//! [`Transfer`] says when a command reaches the FMU: at once (`ordered`, the default: the step from t_k applies
+//! the command computed from the observation at t_k), or one communication step late (`delayed`: the command
+//! computed from the observation at t_(k-1), and at the first step the one from t_0), which is what libcosim and
+//! Ecos do with an agent FMU beside the vehicle FMU, as they transfer values only after all FMUs have stepped.
 
 use crate::controller::Controller;
 use crate::metrics::{Accumulator, Metrics, Signals};
@@ -77,6 +82,43 @@ pub fn initialize(
     }
 }
 
+/// When the commands computed from an observation reach the FMU.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Transfer {
+    /// Before the step from the observation's time: the runtime's own loop, and a master that orders its FMUs.
+    #[default]
+    Ordered,
+    /// One communication step later (the first step uses the command from the initial observation): a Jacobi
+    /// master (libcosim, Ecos), which moves every output to its inputs only after all FMUs have stepped.
+    Delayed,
+}
+
+impl Transfer {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Transfer::Ordered => "ordered",
+            Transfer::Delayed => "delayed",
+        }
+    }
+}
+
+impl std::str::FromStr for Transfer {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Transfer, String> {
+        match s {
+            "ordered" => Ok(Transfer::Ordered),
+            "delayed" => Ok(Transfer::Delayed),
+            _ => Err(format!("transfer {s:?}: expected ordered or delayed")),
+        }
+    }
+}
+
+impl std::fmt::Display for Transfer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 /// One row of the trajectory, for plots.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Sample {
@@ -110,6 +152,8 @@ pub struct Worker<'a> {
     pub inst: Instance<'a>,
     signals: Signals,
     complete_vr: u32,
+    /// When the commands reach the FMU (default `Ordered`).
+    pub transfer: Transfer,
 }
 
 impl<'a> Worker<'a> {
@@ -120,6 +164,7 @@ impl<'a> Worker<'a> {
             inst,
             signals: Signals::new(fmu)?,
             complete_vr: fmu.vr("path_complete")?,
+            transfer: Transfer::Ordered,
         })
     }
 
@@ -168,6 +213,9 @@ impl<'a> Worker<'a> {
         let mut obs: Vec<Vec<f64>> = obs_vrs.iter().map(|v| vec![0.0; v.len()]).collect();
         let mut actions: Vec<Vec<f64>> = act_vrs.iter().map(|v| vec![0.0; v.len()]).collect();
         let mut inputs = actions.clone();
+        // Delayed transfer: the commands computed at the previous communication point.
+        let mut pending = actions.clone();
+        let transfer = self.transfer;
         let mut done = [false];
         let mut acc = Accumulator::new(scenario.step);
         let mut t = 0.0;
@@ -181,11 +229,18 @@ impl<'a> Worker<'a> {
                     )?;
                     p.action(&obs[k], &mut actions[k]);
                     p.inputs(&actions[k], &mut inputs[k]);
+                    let applied = match transfer {
+                        Transfer::Delayed if row.steps > 0 => &mut pending[k],
+                        _ => &mut inputs[k],
+                    };
                     check(
-                        inst.set_real(&act_vrs[k], &inputs[k]),
+                        inst.set_real(&act_vrs[k], applied),
                         "writing the commands",
                         inst,
                     )?;
+                    if transfer == Transfer::Delayed {
+                        pending[k].copy_from_slice(&inputs[k]);
+                    }
                 }
                 check(inst.do_step(t, scenario.step), "fmi2DoStep", inst)?;
                 // t as the product keeps the master's clock free of accumulated rounding.

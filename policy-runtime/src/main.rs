@@ -2,7 +2,7 @@
 //! a suite, and reports metrics and statistics. Errors: a one-line reason and exit code 2.
 
 use clap::{Args, Parser, Subcommand};
-use policy_runtime::closed_loop::{Row, Sample, Worker};
+use policy_runtime::closed_loop::{Row, Sample, Transfer, Worker};
 use policy_runtime::controller::{Controller, Spec};
 use policy_runtime::report::{self, write_atomically, ControllerInfo};
 use policy_runtime::stats::{statistics, Bootstrap};
@@ -65,6 +65,11 @@ struct Common {
     /// A condition of the suite (repeatable; default: all).
     #[arg(long = "condition")]
     conditions: Vec<String>,
+    /// When the agents' commands reach the FMU: `ordered` (before the step from the observation's time) or
+    /// `delayed` (one communication step later, as libcosim and Ecos pass values between FMUs: the step from
+    /// t_k applies the command computed from the observation at t_(k-1), the first step the one from t_0).
+    #[arg(long, default_value = "ordered")]
+    transfer: Transfer,
 }
 
 #[derive(Args)]
@@ -193,14 +198,26 @@ fn controllers_info(list: &[Controller]) -> Value {
     json!(list.iter().map(ControllerInfo::from).collect::<Vec<_>>())
 }
 
-fn head(suites: &Suites, name: &str, split: &str, fmu: &Path, guid: &str) -> Value {
+fn head(
+    suites: &Suites,
+    name: &str,
+    split: &str,
+    fmu: &Path,
+    guid: &str,
+    transfer: Transfer,
+) -> Value {
     let s = &suites.suites[name];
-    json!({
+    let mut head = json!({
         "suite": {"name": name, "file": suites.file.display().to_string(), "version": suites.version,
                   "description": s.description},
         "split": split,
         "fmu": {"file": fmu.display().to_string(), "guid": guid},
-    })
+    });
+    // Only a run in the non-default mode says so: the default documents stay as they were.
+    if transfer != Transfer::Ordered {
+        head["transfer"] = json!(transfer.as_str());
+    }
+    head
 }
 
 fn with_stats(
@@ -277,6 +294,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         &a.common.split,
         &a.common.fmu,
         &ex.fmu.model_description.guid,
+        a.common.transfer,
     );
     if a.expand {
         let mut doc = head;
@@ -286,7 +304,14 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         return emit(&doc, a.json.as_ref());
     }
     let started = std::time::Instant::now();
-    let rows = policy_runtime::runner::fly_all(&ex.fmu, &lib, &list, &scenarios, a.threads)?;
+    let rows = policy_runtime::runner::fly_all_with(
+        &ex.fmu,
+        &lib,
+        &list,
+        &scenarios,
+        a.threads,
+        a.common.transfer,
+    )?;
     let wall = started.elapsed().as_secs_f64();
     let steps: usize = rows.iter().map(|r| r.steps).sum();
     let mut head = head;
@@ -301,12 +326,16 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
     if !a.quiet {
         sayln!(
             "suite {name}, split {}: {} scenarios x {} controllers, {steps} steps in {wall:.1} s \
-             ({:.0} steps/s, {} threads)",
+             ({:.0} steps/s, {} threads){}",
             a.common.split,
             scenarios.len(),
             list.len(),
             steps as f64 / wall.max(1e-9),
-            a.threads.max(1)
+            a.threads.max(1),
+            match a.common.transfer {
+                Transfer::Ordered => String::new(),
+                t => format!(", transfer {t}"),
+            }
         );
         say(&report::table(&groups));
         for r in rows.iter().filter(|r| r.error.is_some()) {
@@ -332,6 +361,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
     let ex = Extracted::open(&common.fmu)?;
     let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
     let mut worker = Worker::new(&ex.fmu, &lib, "fly")?;
+    worker.transfer = common.transfer;
     let mut scenarios: Vec<Scenario> = Vec::new();
     for c in &common.conditions {
         scenarios.push(suite::expand(
@@ -398,6 +428,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
             &common.split,
             &common.fmu,
             &ex.fmu.model_description.guid,
+            common.transfer,
         );
         head["controllers"] = controllers_info(&list);
         emit(&report::document(head, &rows, &[]), Some(p))?;

@@ -2,7 +2,7 @@
 //! starts from `fmi2Reset`, so the rows do not depend on which worker flew them: they are bitwise the same for any
 //! thread count (a test checks it).
 
-use crate::closed_loop::{Row, Worker};
+use crate::closed_loop::{Row, Transfer, Worker};
 use crate::controller::Controller;
 use crate::suite::Scenario;
 use fmi_import::{Fmu, Library};
@@ -16,6 +16,18 @@ pub fn fly_all(
     controllers: &[Controller],
     scenarios: &[Scenario],
     threads: usize,
+) -> Result<Vec<Row>, String> {
+    fly_all_with(fmu, lib, controllers, scenarios, threads, Transfer::Ordered)
+}
+
+/// [`fly_all`] with the commands transferred as `transfer` says.
+pub fn fly_all_with(
+    fmu: &Fmu,
+    lib: &Library,
+    controllers: &[Controller],
+    scenarios: &[Scenario],
+    threads: usize,
+    transfer: Transfer,
 ) -> Result<Vec<Row>, String> {
     for c in controllers {
         c.check_fmu(&fmu.model_description.guid)?;
@@ -32,7 +44,10 @@ pub fn fly_all(
             let (jobs, next, results, failure) = (&jobs, &next, &results, &failure);
             scope.spawn(move || {
                 let mut worker = match Worker::new(fmu, lib, &format!("worker-{w}")) {
-                    Ok(worker) => worker,
+                    Ok(mut worker) => {
+                        worker.transfer = transfer;
+                        worker
+                    }
                     Err(e) => {
                         failure.lock().unwrap().get_or_insert(e);
                         return;

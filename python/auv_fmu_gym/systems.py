@@ -16,6 +16,14 @@ bytes; archive entries with a fixed timestamp and mode), so that committed examp
 The example of issue 8, the vehicle steered by a heading controller FMU built from C, is `heading_example`;
 `python -m auv_fmu_gym.systems examples/systems` rewrites the committed example files, and with `--fmu` also
 builds the controller FMU and writes a runnable folder (FMUs, OSP file, `.ssp`).
+
+The closed loops of issue 13, the vehicle flown by the trained agents as FMUs (`make agents`), are `agent_system`
+(the vehicle, agent FMUs, each agent's inputs from the vehicle's outputs of the same names and its commands back,
+and the vehicle's autopilot switches that the agents' VendorAnnotations declare); `write_agent_systems` writes
+`auv_agents` (cross-track + vertical-track) and `auv_end_to_end` as `.ssp` archives and OSP folders, refusing an
+agent trained for another vehicle GUID: `python -m auv_fmu_gym.systems agents --vehicle target/fmu/auv_fmu.fmu
+--agents target/agents --out target/ssp` (`make ssp`). `fly_fmpy` flies such a system in FMPy with the runtime's
+transfer order (`python -m auv_fmu_gym.systems fly-fmpy target/ssp/auv_agents`).
 """
 
 from __future__ import annotations
@@ -25,6 +33,7 @@ import math
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
@@ -413,7 +422,6 @@ def load_ecospy():
     puts in this environment's lib/, where the dynamic linker does not look: load it first, by path, so that the
     dependency resolves to it (or have it on LD_LIBRARY_PATH, or install Debian's libtbb12)."""
     import ctypes
-    import sys
 
     lib = Path(sys.prefix) / "lib" / "libtbb.so.12"
     if lib.is_file():
@@ -421,6 +429,292 @@ def load_ecospy():
     import ecospy
 
     return ecospy
+
+
+# ---- the agents of issue 13 ----
+
+AGENT_TOOL = "auv-fmu"
+VEHICLE = "vehicle"
+# The agent systems `make ssp` writes: system name -> the agent FMUs (by file stem) that fly the vehicle.
+AGENT_SYSTEMS = {
+    "auv_agents": ("cross_track", "vertical_track"),
+    "auv_end_to_end": ("path_following",),
+}
+AGENT_SYSTEM_DESCRIPTIONS = {
+    "auv_agents": "auv_fmu flown by the trained cross-track (rudder) and vertical-track (elevator) agent FMUs",
+    "auv_end_to_end": "auv_fmu flown by the trained end-to-end agent FMU (propeller, rudder and elevator)",
+}
+# The vehicle's default experiment: the test path takes about 107 s at 1.5 m/s.
+AGENT_STOP_TIME = 110.0
+
+
+class GuidMismatch(ValueError):
+    """An agent FMU trained for another vehicle than the one it is put beside."""
+
+
+@dataclass(frozen=True)
+class AgentInfo:
+    """What an agent FMU's model description declares: its GUID, the vehicle it was trained with (GUID and the
+    vehicle's switches, `VendorAnnotations/Tool[@name='auv-fmu']/Agent`), its inputs and its outputs."""
+
+    fmu: Path
+    guid: str
+    vehicle_guid: str
+    vehicle_parameters: dict[str, Value]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+
+
+def _model_description(fmu: str | os.PathLike) -> ET.Element:
+    with zipfile.ZipFile(fmu) as z:
+        return ET.fromstring(z.read("modelDescription.xml"))
+
+
+def fmu_guid(fmu: str | os.PathLike) -> str:
+    return _model_description(fmu).get("guid", "")
+
+
+def agent_info(fmu: str | os.PathLike) -> AgentInfo:
+    """Reads an agent FMU's model description; a ValueError when it is no agent FMU of `make agents`."""
+    root = _model_description(fmu)
+    agent = root.find(f"VendorAnnotations/Tool[@name='{AGENT_TOOL}']/Agent")
+    if agent is None or not agent.get("vehicleGuid"):
+        raise ValueError(f"{fmu}: no VendorAnnotations/Tool[@name='{AGENT_TOOL}']/Agent with a vehicleGuid")
+    parameters = {}
+    for p in agent.findall("VehicleParameter"):
+        name, text = p.get("name"), p.get("value")
+        if text not in ("true", "false"):
+            raise ValueError(f"{fmu}: vehicle parameter {name} = {text!r}, expected true or false")
+        parameters[name] = boolean(text == "true")
+    variables = root.findall("ModelVariables/ScalarVariable")
+    return AgentInfo(
+        fmu=Path(fmu),
+        guid=root.get("guid", ""),
+        vehicle_guid=agent.get("vehicleGuid"),
+        vehicle_parameters=parameters,
+        inputs=tuple(v.get("name") for v in variables if v.get("causality") == "input"),
+        outputs=tuple(v.get("name") for v in variables if v.get("causality") == "output"),
+    )
+
+
+def agent_system(
+    name: str,
+    vehicle_fmu: str | os.PathLike,
+    agent_fmus: Mapping[str, str | os.PathLike],
+    *,
+    stop_time: float | None = AGENT_STOP_TIME,
+    base_step: float = 0.1,
+    vehicle_parameters: Mapping[str, Value | float | int | bool | str] | None = None,
+    description: str = "",
+) -> System:
+    """The vehicle (component `vehicle`) flown by the agent FMUs `{component name: file}`: each agent input from
+    the vehicle output of the same name, each agent output to the vehicle input of the same name. The vehicle's
+    parameters are the switches the agents declare, a switch off when any agent turns it off (the autopilots the
+    agents drive), then `vehicle_parameters`. Refuses (GuidMismatch) an agent trained for another vehicle GUID."""
+    vehicle_guid = fmu_guid(vehicle_fmu)
+    switches: dict[str, Value] = {}
+    connections = []
+    components = []
+    for component, fmu in agent_fmus.items():
+        info = agent_info(fmu)
+        if info.vehicle_guid != vehicle_guid:
+            raise GuidMismatch(
+                f"agent {component} ({fmu}) was trained for the vehicle GUID {info.vehicle_guid}, but the vehicle "
+                f"FMU {vehicle_fmu} has the GUID {vehicle_guid}: rebuild the agents for this vehicle "
+                "(`make agents` from policies exported for it) or use the vehicle they were trained with"
+            )
+        for switch, on in info.vehicle_parameters.items():
+            switches[switch] = boolean(switches.get(switch, boolean(True)).value and on.value)
+        connections += [Connection(f"{VEHICLE}.{v}", f"{component}.{v}") for v in info.inputs]
+        connections += [Connection(f"{component}.{v}", f"{VEHICLE}.{v}") for v in info.outputs]
+        components.append(Component(component, fmu))
+    parameters = dict(sorted(switches.items()))
+    parameters.update({k: typed(v) for k, v in (vehicle_parameters or {}).items()})
+    return System(
+        name=name,
+        description=description,
+        components=(Component(VEHICLE, vehicle_fmu, parameters), *components),
+        connections=connections,
+        base_step=base_step,
+        stop_time=stop_time,
+    )
+
+
+def agent_systems(vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike) -> dict[str, System]:
+    """`auv_agents` and `auv_end_to_end` from the agent FMUs of `make agents` in `agents_dir`."""
+    agents_dir = Path(agents_dir)
+    out = {}
+    for name, agents in AGENT_SYSTEMS.items():
+        fmus = {}
+        for agent in agents:
+            fmu = agents_dir / f"{agent}.fmu"
+            if not fmu.is_file():
+                raise FileNotFoundError(f"{fmu} is missing: run `make agents`")
+            fmus[agent] = fmu
+        out[name] = agent_system(name, vehicle_fmu, fmus, description=AGENT_SYSTEM_DESCRIPTIONS[name])
+    return out
+
+
+def write_agent_systems(
+    vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike, out: str | os.PathLike
+) -> list[Path]:
+    """`out/NAME.ssp` and `out/NAME/OspSystemStructure.xml` (the FMUs beside it) for each of `agent_systems`,
+    after checking each system against its FMUs' model descriptions."""
+    out = Path(out)
+    written = []
+    for name, system in agent_systems(vehicle_fmu, agents_dir).items():
+        problems = check_against_fmus(system)
+        if problems:
+            raise ValueError(f"{name}: " + "; ".join(problems))
+        written.append(write_ssp(system, out / f"{name}.ssp"))
+        written.append(write_osp(system, out / name))
+    return written
+
+
+def system_from_osp(path: str | os.PathLike) -> System:
+    """A System read back from an `OspSystemStructure.xml` that `osp_xml` wrote (FMUs beside it)."""
+    path = Path(path)
+    if path.is_dir():
+        path = path / "OspSystemStructure.xml"
+    ns = {"o": OSP_NS}
+    root = ET.parse(path).getroot()
+    parse = {"Real": float, "Integer": int, "Boolean": lambda t: t == "true", "String": str}
+    components = []
+    for sim in root.findall("o:Simulators/o:Simulator", ns):
+        parameters = {}
+        for iv in sim.findall("o:InitialValues/o:InitialValue", ns):
+            kind = iv[0].tag.split("}")[1]
+            parameters[iv.get("variable")] = Value(kind, parse[kind](iv[0].get("value")))
+        step = sim.get("stepSize")
+        components.append(
+            Component(
+                sim.get("name"), path.parent / sim.get("source"), parameters, None if step is None else float(step)
+            )
+        )
+    connections = []
+    for vc in root.findall("o:Connections/o:VariableConnection", ns):
+        a, b = vc.findall("o:Variable", ns)
+        connections.append(Connection(f"{a.get('simulator')}.{a.get('name')}", f"{b.get('simulator')}.{b.get('name')}"))
+    end = root.find("o:EndTime", ns)
+    return System(
+        name=path.parent.name,
+        components=components,
+        connections=connections,
+        base_step=float(root.find("o:BaseStepSize", ns).text),
+        start_time=float(root.find("o:StartTime", ns).text),
+        stop_time=None if end is None else float(end.text),
+    )
+
+
+FLOWN = ("x", "y", "z", "e", "h")
+
+
+def fly_fmpy(
+    system: System,
+    steps: int | None = None,
+    *,
+    transfer: str = "ordered",
+    record: Sequence[str] = FLOWN,
+    stop_at_path_end: bool = True,
+) -> list[list[float]]:
+    """Fly an agent system (the vehicle is component `vehicle`) in FMPy, one row of the vehicle's `record` per
+    step, until `steps` steps, the stop time or (with `stop_at_path_end`) the vehicle's `path_complete`.
+
+    `transfer="ordered"` is the runtime's loop (`auv-policy-run fly`): at each communication point the agents get
+    the vehicle's outputs and the vehicle gets their commands, then every FMU steps. An agent computes its
+    commands when they are read, so the step from t_k applies the command computed from the observation at t_k.
+    `transfer="jacobi"` is what libcosim and Ecos do: every FMU steps with the inputs it was given, then all
+    outputs are read and moved to the inputs at once; the initial values are propagated in initialization mode by
+    one round of transfers per component (as both masters do)."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    if transfer not in ("ordered", "jacobi"):
+        raise ValueError(f"transfer {transfer!r}: expected ordered or jacobi")
+    fmus, refs, dirs = {}, {}, []
+    try:
+        for c in system.components:
+            md = read_model_description(str(c.fmu))
+            refs[c.name] = {v.name: v.valueReference for v in md.modelVariables}
+            dirs.append(extract(str(c.fmu)))
+            fmu = FMU2Slave(
+                guid=md.guid,
+                unzipDirectory=dirs[-1],
+                modelIdentifier=md.coSimulation.modelIdentifier,
+                instanceName=c.name,
+            )
+            fmu.instantiate()
+            fmus[c.name] = fmu
+            fmu.setupExperiment(startTime=system.start_time)
+            fmu.enterInitializationMode()
+            for name, value in c.parameters.items():
+                vr = [refs[c.name][name]]
+                if value.type == "String":
+                    fmu.setString(vr, [value.value.encode()])
+                else:
+                    setter = {"Real": fmu.setReal, "Integer": fmu.setInteger, "Boolean": fmu.setBoolean}[value.type]
+                    setter(vr, [value.value])
+        # Connections grouped per agent: (agent, [(vehicle vr, agent vr)] in, [(agent vr, vehicle vr)] out).
+        agents: dict[str, tuple[list, list]] = {}
+        for conn in system.connections:
+            (sc, sv), (ec, ev) = Connection.split(conn.start), Connection.split(conn.end)
+            if sc == VEHICLE:
+                agents.setdefault(ec, ([], []))[0].append((refs[sc][sv], refs[ec][ev]))
+            else:
+                agents.setdefault(sc, ([], []))[1].append((refs[sc][sv], refs[ec][ev]))
+        vehicle = fmus[VEHICLE]
+
+        def pass_values(source, target, pairs):
+            if pairs:
+                values = source.getReal([a for a, _ in pairs])
+                target.setReal([b for _, b in pairs], values)
+
+        def transfer_all():
+            """Jacobi: every output read first, then every input set."""
+            moves = []
+            for name, (inputs, outputs) in agents.items():
+                if inputs:
+                    moves.append((fmus[name], [b for _, b in inputs], vehicle.getReal([a for a, _ in inputs])))
+                if outputs:
+                    moves.append((vehicle, [b for _, b in outputs], fmus[name].getReal([a for a, _ in outputs])))
+            for target, vrs, values in moves:
+                target.setReal(vrs, values)
+
+        if transfer == "jacobi":
+            for _ in system.components:
+                transfer_all()
+        for fmu in fmus.values():
+            fmu.exitInitializationMode()
+        if transfer == "jacobi":
+            transfer_all()
+        if steps is None:
+            if system.stop_time is None:
+                raise ValueError("give steps: the system has no stop time")
+            steps = round((system.stop_time - system.start_time) / system.base_step)
+        record_vrs = [refs[VEHICLE][v] for v in record]
+        complete = refs[VEHICLE].get("path_complete")
+        rows = []
+        for k in range(steps):
+            t = system.start_time + k * system.base_step
+            if transfer == "ordered":
+                for name, (inputs, outputs) in agents.items():
+                    pass_values(vehicle, fmus[name], inputs)
+                    pass_values(fmus[name], vehicle, outputs)
+            for fmu in fmus.values():
+                fmu.doStep(currentCommunicationPoint=t, communicationStepSize=system.base_step)
+            rows.append(vehicle.getReal(record_vrs))
+            if transfer == "jacobi":
+                transfer_all()
+            if stop_at_path_end and complete is not None and vehicle.getBoolean([complete])[0]:
+                break
+        for fmu in fmus.values():
+            fmu.terminate()
+        return rows
+    finally:
+        for fmu in fmus.values():
+            fmu.freeInstance()
+        for d in dirs:
+            shutil.rmtree(d, ignore_errors=True)
 
 
 # ---- the example of issue 8 ----
@@ -481,11 +775,56 @@ def write_example(folder: str | os.PathLike, vehicle_fmu: str | os.PathLike | No
     return written
 
 
+def main_agents(argv: list[str]) -> None:
+    parser = argparse.ArgumentParser(
+        prog="python -m auv_fmu_gym.systems agents", description=write_agent_systems.__doc__
+    )
+    parser.add_argument("--vehicle", required=True, help="the vehicle FMU (target/fmu/auv_fmu.fmu)")
+    parser.add_argument("--agents", required=True, help="the folder of the agent FMUs (target/agents)")
+    parser.add_argument("--out", required=True, help="where to write (target/ssp)")
+    args = parser.parse_args(argv)
+    try:
+        written = write_agent_systems(args.vehicle, args.agents, args.out)
+    except (ValueError, FileNotFoundError) as e:
+        raise SystemExit(f"auv_fmu_gym.systems agents: {e}") from None
+    for path in written:
+        print(path)
+
+
+def main_fly_fmpy(argv: list[str]) -> None:
+    parser = argparse.ArgumentParser(prog="python -m auv_fmu_gym.systems fly-fmpy", description=fly_fmpy.__doc__)
+    parser.add_argument("system", help="an OSP folder or OspSystemStructure.xml of `make ssp` (target/ssp/auv_agents)")
+    parser.add_argument("--steps", type=int, help="at most this many steps (default: to the stop time)")
+    parser.add_argument("--transfer", choices=("ordered", "jacobi"), default="ordered")
+    parser.add_argument("--csv", help="the trajectory (time, x, y, z, e, h) as CSV")
+    args = parser.parse_args(argv)
+    system = system_from_osp(args.system)
+    rows = fly_fmpy(system, args.steps, transfer=args.transfer)
+    e = [r[3] for r in rows]
+    h = [r[4] for r in rows]
+    rms = lambda v: math.sqrt(sum(x * x for x in v) / len(v))  # noqa: E731
+    print(f"{system.name}: {len(rows)} steps, RMS e {rms(e):.3f} m, RMS h {rms(h):.3f} m ({args.transfer})")
+    if args.csv:
+        lines = ["time," + ",".join(FLOWN)]
+        lines += [",".join(map(repr, [(k + 1) * system.base_step, *r])) for k, r in enumerate(rows)]
+        Path(args.csv).write_text("\n".join(lines) + "\n")
+
+
 def main(argv: Iterable[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(prog="python -m auv_fmu_gym.systems", description=write_example.__doc__)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["agents"]:
+        return main_agents(argv[1:])
+    if argv[:1] == ["fly-fmpy"]:
+        return main_fly_fmpy(argv[1:])
+    parser = argparse.ArgumentParser(
+        prog="python -m auv_fmu_gym.systems",
+        description=write_example.__doc__,
+        epilog="Also: `agents --vehicle FMU --agents DIR --out DIR` (the agent systems of `make ssp`) and "
+        "`fly-fmpy SYSTEM` (fly one in FMPy).",
+    )
     parser.add_argument("folder", help="where to write (examples/systems for the committed files)")
     parser.add_argument("--fmu", help="the vehicle FMU (target/fmu/auv_fmu.fmu): also write a runnable system")
-    args = parser.parse_args(None if argv is None else list(argv))
+    args = parser.parse_args(argv)
     for path in write_example(args.folder, args.fmu):
         print(path)
 

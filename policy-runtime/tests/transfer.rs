@@ -1,0 +1,184 @@
+//! The transfer modes of the closed loop: `ordered` (the default, the runtime's loop as it always was) and
+//! `delayed` (a Jacobi master's: the step from t_k applies the command computed from the observation at t_(k-1),
+//! the first step the one from t_0), checked against a loop written out here by hand on the FMU's C API.
+
+use fmi_import::{Fmu, Library};
+use policy_runtime::closed_loop::{initialize, Sample, Transfer, Worker};
+use policy_runtime::controller::Controller;
+use policy_runtime::policy::Policy;
+use policy_runtime::runner::{fly_all, fly_all_with};
+use policy_runtime::suite::{expand_all, Scenario, Suites};
+use std::path::PathBuf;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn with_fmu(f: impl FnOnce(&Fmu, &Library)) {
+    let fmu = std::env::var_os("AUV_FMU")
+        .map(PathBuf::from)
+        .map(|p| if p.is_absolute() { p } else { root().join(p) })
+        .unwrap_or_else(|| root().join("target/fmu/auv_fmu.fmu"));
+    assert!(fmu.exists(), "{} not found: run `make fmu`", fmu.display());
+    let dir = std::env::temp_dir().join(format!(
+        "policy-runtime-transfer-{}-{:?}",
+        std::process::id(),
+        std::thread::current().id()
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    let fmu = Fmu::extract(&fmu, &dir).unwrap();
+    let lib = Library::load(&fmu.library_path).unwrap();
+    f(&fmu, &lib);
+    drop(lib);
+    std::fs::remove_dir_all(dir).ok();
+}
+
+fn test_path(fmu: &Fmu, lib: &Library, max_steps: usize) -> Scenario {
+    let suite = Suites::load(&root().join("configs/scenarios.toml"))
+        .unwrap()
+        .get("standard")
+        .unwrap()
+        .clone();
+    let mut w = Worker::new(fmu, lib, "expand").unwrap();
+    let mut s = expand_all(
+        &suite,
+        &["test-path-calm".to_string()],
+        "test",
+        Some(1),
+        fmu,
+        &mut w.inst,
+    )
+    .unwrap()
+    .remove(0);
+    s.max_steps = max_steps;
+    s
+}
+
+/// A rudder "agent" proportional to the normalized cross-track and course errors: it steers, and it reacts to
+/// every step's observation, so that a delay shows.
+fn steering(guid: &str) -> Controller {
+    let mut w = vec![0.0; 16];
+    w[12] = 3.0; // obs_ct[13] = e/25
+    w[10] = -2.0; // obs_ct[11] = chi~/pi
+    let names: Vec<String> = (1..=16).map(|i| format!("\"obs_ct[{i}]\"")).collect();
+    let text = format!(
+        r#"{{"format":"auv-fmu-policy","version":1,"agent":"CrossTrack","fmu":{{"guid":"{}"}},
+        "observation":{{"variables":[{}],"normalization":null}},
+        "layers":[{{"weights":[{:?}],"bias":[0.0],"activation":"identity"}}],
+        "action":{{"variables":["delta_r"],"low":[-1.0],"high":[1.0],"scale":[0.5235987755982988]}},
+        "autopilots":{{"autopilot.rudder":false}}}}"#,
+        guid.replace('"', "\\\""),
+        names.join(","),
+        w
+    );
+    Controller {
+        label: "p".into(),
+        files: vec![],
+        policies: vec![Policy::parse(&text).unwrap()],
+        gains: Default::default(),
+    }
+}
+
+/// The delayed loop by hand: x, y, z, e, h after each step.
+fn by_hand(fmu: &Fmu, w: &mut Worker, c: &mut Controller, s: &Scenario) -> Vec<[f64; 5]> {
+    let mut parameters = s.parameters.clone();
+    for (switch, on) in c.autopilots() {
+        parameters.insert(switch, on.into());
+    }
+    initialize(fmu, &mut w.inst, &parameters).unwrap();
+    let p = &mut c.policies[0];
+    let obs_vrs: Vec<u32> = p
+        .observation_variables
+        .iter()
+        .map(|n| fmu.vr(n).unwrap())
+        .collect();
+    let rudder = [fmu.vr("delta_r").unwrap()];
+    let watched: Vec<u32> = ["x", "y", "z", "e", "h"]
+        .iter()
+        .map(|n| fmu.vr(n).unwrap())
+        .collect();
+    let (mut obs, mut action, mut command) = (vec![0.0; obs_vrs.len()], [0.0], [0.0]);
+    let mut previous: Option<[f64; 1]> = None;
+    let mut rows = Vec::new();
+    for k in 0..s.max_steps {
+        assert_eq!(w.inst.get_real(&obs_vrs, &mut obs), 0);
+        p.action(&obs, &mut action);
+        p.inputs(&action, &mut command);
+        // The first step applies the command from t_0, every later one the command from the previous point.
+        let applied = previous.unwrap_or(command);
+        assert_eq!(w.inst.set_real(&rudder, &applied), 0);
+        previous = Some(command);
+        assert_eq!(w.inst.do_step(k as f64 * s.step, s.step), 0);
+        let mut v = [0.0; 5];
+        assert_eq!(w.inst.get_real(&watched, &mut v), 0);
+        rows.push(v);
+    }
+    rows
+}
+
+fn flown(trace: &[Sample]) -> Vec<[f64; 5]> {
+    trace.iter().map(|t| [t.x, t.y, t.z, t.e, t.h]).collect()
+}
+
+#[test]
+fn ordered_is_the_default_and_delayed_applies_the_previous_command() {
+    with_fmu(|fmu, lib| {
+        let s = test_path(fmu, lib, 400);
+        let mut c = steering(&fmu.model_description.guid);
+        let mut w = Worker::new(fmu, lib, "w").unwrap();
+        assert_eq!(w.transfer, Transfer::Ordered);
+        assert_eq!(Transfer::default(), Transfer::Ordered);
+        let mut ordered = Vec::new();
+        w.fly(&mut c, &s, Some(&mut ordered)).unwrap();
+        w.transfer = Transfer::Delayed;
+        let mut delayed = Vec::new();
+        let row = w.fly(&mut c, &s, Some(&mut delayed)).unwrap();
+        assert!(row.error.is_none() && row.steps == 400, "{row:?}");
+        let hand = by_hand(fmu, &mut w, &mut c, &s);
+        assert_eq!(
+            flown(&delayed),
+            hand,
+            "bitwise the loop written out by hand"
+        );
+        // The first step is the same in both modes (the command from t_0), the later ones are not.
+        assert_eq!(flown(&ordered)[0], flown(&delayed)[0]);
+        let moved = ordered
+            .iter()
+            .zip(&delayed)
+            .map(|(a, b)| (a.e - b.e).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            moved > 1e-4,
+            "a one-step delay moves the trajectory ({moved})"
+        );
+    });
+}
+
+#[test]
+fn the_mode_changes_nothing_without_an_agent_and_parses_from_its_name() {
+    with_fmu(|fmu, lib| {
+        let s = vec![test_path(fmu, lib, 300)];
+        let pid = [Controller::pid()];
+        let a = fly_all(fmu, lib, &pid, &s, 1).unwrap();
+        let b = fly_all_with(fmu, lib, &pid, &s, 1, Transfer::Delayed).unwrap();
+        assert_eq!(
+            serde_json::to_string(&a).unwrap(),
+            serde_json::to_string(&b).unwrap()
+        );
+        // fly_all is fly_all_with(Ordered).
+        let agent = [steering(&fmu.model_description.guid)];
+        let c = fly_all(fmu, lib, &agent, &s, 1).unwrap();
+        let d = fly_all_with(fmu, lib, &agent, &s, 2, Transfer::Ordered).unwrap();
+        assert_eq!(
+            serde_json::to_string(&c).unwrap(),
+            serde_json::to_string(&d).unwrap()
+        );
+    });
+    assert_eq!("delayed".parse::<Transfer>(), Ok(Transfer::Delayed));
+    assert_eq!("ordered".parse::<Transfer>(), Ok(Transfer::Ordered));
+    assert!("jacobi"
+        .parse::<Transfer>()
+        .unwrap_err()
+        .contains("ordered or delayed"));
+    assert_eq!(Transfer::Delayed.to_string(), "delayed");
+}
