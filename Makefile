@@ -18,7 +18,7 @@ CARGO_ABOUT_VERSION := 0.9.3
 # zig comes from PyPI (ziglang), pinned in python/pyproject.toml's dev extra.
 ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.toml)
 
-.PHONY: demo test fmu agents ssp bench train lint venv rust-test py-test clean runtime pid-tuned
+.PHONY: demo test fmu agents ssp guid bench train lint venv rust-test py-test clean runtime pid-tuned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -122,6 +122,12 @@ licenses:
 	mkdir -p $(LICENSES)
 	$(CARGO) about generate --frozen --fail --name index.html -o $(LICENSES)/index.html about
 	$(CARGO) about generate --frozen --fail --name crates.txt -o $(LICENSES)/crates.txt about
+
+## The vehicle's GUID, derived from the model description (without its GUID) and the behaviour fingerprint of
+## fmu-src/model/fingerprint.rs, written into modelDescription/modelDescription.xml (tests/provenance.rs fails when
+## it is stale). After it changes: re-evaluate the committed policies and restamp them (auv-fmu-gym restamp).
+guid:
+	$(CARGO) run --release --locked -q --bin auv-fmu-guid -- --write
 
 ## valgrind's memcheck over a full life cycle of the shipped library (crates/fmi-import/examples/lifecycle.rs).
 memcheck: fmu valgrind

@@ -5,3 +5,4 @@
 
 pub mod fmi;
 pub mod model;
+pub mod provenance;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="auv_fmu" guid="{4385fe0e-caf2-4fe9-b31e-f55cd2d34e4f}"
+<fmiModelDescription fmiVersion="2.0" modelName="auv_fmu" guid="{4c48d85d-fa8c-875b-ad76-e27ef004c954}"
   description="LAUV 6-DOF autonomous underwater vehicle with 3D waypoint guidance (Serret-Frenet errors, line of sight), ocean current and PI/PID autopilots, after Havenstrom et al. (2021)"
   author="auv-fmu developers" version="0.1.0" license="MIT" generationTool="auv-fmu 0.1.0 (Rust, fmu-pack)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="auv_fmu" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>

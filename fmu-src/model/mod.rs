@@ -6,6 +6,7 @@ pub mod coriolis;
 pub mod current;
 pub mod damping;
 pub mod dynamics;
+pub mod fingerprint;
 pub mod gnc;
 pub mod guidance;
 pub mod integrator;

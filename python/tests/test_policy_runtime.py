@@ -16,7 +16,7 @@ from auv_fmu_gym.export import NumpyPolicy
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
-RUNTIME_POLICY_SOURCE = ROOT / "policy-runtime" / "src" / "policy.rs"
+RUNTIME_POLICY_SOURCE = ROOT / "crates" / "auv-policy" / "src" / "lib.rs"
 POLICIES = sorted((ROOT / "policies").glob("*_track.json"))
 
 

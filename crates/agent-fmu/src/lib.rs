@@ -35,28 +35,10 @@ pub struct Context {
     action: RefCell<Vec<f64>>,
 }
 
-/// FNV-1a 64 from `seed`: two of them give the GUID's 128 bits.
-fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
-    bytes.iter().fold(seed, |h, b| {
-        (h ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
-}
-
-/// The GUID of the agent FMU made from the policy file `text`: a name-based UUID (version 8, RFC 9562) of its
-/// bytes, so that the same policy always packs to the same GUID and another policy never does.
+/// The GUID of the agent FMU made from the policy file `text`, so that the same policy always packs to the same
+/// GUID and another policy never does.
 pub fn guid(text: &str) -> String {
-    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
-    let b = fnv1a(text.as_bytes(), a ^ 0x9e37_79b9_7f4a_7c15);
-    let b = (b & 0x3fff_ffff_ffff_ffff) | 0x8000_0000_0000_0000; // RFC 9562 variant
-    let a = (a & 0xffff_ffff_ffff_0fff) | 0x0000_0000_0000_8000; // version 8
-    format!(
-        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
-        a >> 32,
-        (a >> 16) & 0xffff,
-        a & 0xffff,
-        b >> 48,
-        b & 0xffff_ffff_ffff
-    )
+    fmi_slave::guid::name_based(text.as_bytes())
 }
 
 /// The agent's variables, in model-description order: the observations (inputs), then the commands (outputs).
@@ -189,12 +171,8 @@ mod tests {
     }
 
     #[test]
-    fn the_guid_is_a_uuid_of_the_policy_bytes() {
-        let g = guid("{}");
-        assert_eq!(g.len(), 38);
-        assert_eq!(&g[15..16], "8", "version 8: {g}");
-        assert!("89ab".contains(&g[20..21]), "RFC 9562 variant: {g}");
-        assert_eq!(guid("{}"), g);
-        assert_ne!(guid("{} "), g);
+    fn the_guid_is_the_policys() {
+        assert_eq!(guid("{}"), fmi_slave::guid::name_based(b"{}"));
+        assert_ne!(guid("{} "), guid("{}"));
     }
 }

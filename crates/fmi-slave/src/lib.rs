@@ -5,6 +5,7 @@
 //! model implements [`instance::Model`] and exports the C API with [`export_fmi2!`].
 
 pub mod api;
+pub mod guid;
 pub mod instance;
 pub mod logging;
 pub mod registry;

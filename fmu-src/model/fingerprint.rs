@@ -1,0 +1,98 @@
+//! The behaviour fingerprint: the model flown through a fixed set of runs that exercise every part of it (both
+//! integrators, the autopilots, the guidance and its observations, the fin lag, all current models, the random
+//! path generator), with every output at every step written out at full precision. The FMU's GUID is derived
+//! from it and the model description (`auv-fmu-guid`), so that a change of behaviour changes the GUID and an
+//! agent trained on another behaviour is refused. Float results are those of this platform's libm (x86_64 glibc
+//! for the shipped GUID).
+
+use super::actuators::Commands;
+use super::current::{CurrentConfig, CurrentKind};
+use super::integrator::Integrator;
+use super::simulator::{Config, Inputs, PathSource, Simulator};
+use nalgebra::Vector3;
+use std::fmt::Write as _;
+
+fn record(out: &mut String, sim: &Simulator) {
+    let o = sim.outputs();
+    let g = o.guidance;
+    let fins = [
+        o.rudder,
+        o.elevator,
+        o.applied.n,
+        o.applied.rudder,
+        o.applied.elevator,
+    ];
+    let guidance = [g.s, g.e, g.h, g.chi, g.upsilon, g.chi_d, g.upsilon_d];
+    let values = o
+        .state
+        .iter()
+        .chain(&fins)
+        .chain(&o.current_total)
+        .chain(&guidance)
+        .chain(&o.observations.e2e)
+        .chain(&o.observations.ct)
+        .chain(&o.observations.vt);
+    for v in values {
+        // {:?} is the shortest text that reads back to the same f64: equal text, equal bits.
+        let _ = write!(out, "{v:?} ");
+    }
+    let _ = writeln!(out, "{} {}", g.segment, o.path_complete);
+}
+
+/// The fingerprint text (about 1 MB; hash it).
+pub fn behaviour() -> String {
+    let mut out = String::new();
+    // The test path on the autopilots, rk4, to its end: what the FMU's default experiment flies.
+    let mut sim =
+        Simulator::new(Config::default(), 0.0, &Inputs::default()).expect("default config");
+    for _ in 0..1100 {
+        sim.step(0.1, &Inputs::default());
+        record(&mut out, &sim);
+    }
+    // A random path in a Gauss-Markov current, Euler at the authors' step, with an input current on top.
+    let config = Config {
+        integrator: Integrator::Euler,
+        internal_step: 0.1,
+        path: PathSource::Random {
+            seed: 7,
+            n_waypoints: 8,
+        },
+        current: CurrentConfig {
+            kind: CurrentKind::GaussMarkov,
+            seed: 3,
+            randomize: true,
+            ..CurrentConfig::default()
+        },
+        ..Config::default()
+    };
+    let inputs = Inputs {
+        current: Vector3::new(0.1, -0.05, 0.02),
+        ..Inputs::default()
+    };
+    let mut sim = Simulator::new(config, 0.0, &inputs).expect("random config");
+    for _ in 0..600 {
+        sim.step(0.1, &inputs);
+        record(&mut out, &sim);
+    }
+    // Open loop: the commands as inputs (autopilots off), a constant current, uneven communication steps.
+    let mut config = Config::default();
+    config.tunables.autopilot.surge = false;
+    config.tunables.autopilot.rudder = false;
+    config.tunables.autopilot.elevator = false;
+    config.current.kind = CurrentKind::Constant;
+    let mut sim = Simulator::new(config, 0.0, &Inputs::default()).expect("open-loop config");
+    for k in 0..400 {
+        let commands = Commands {
+            n: 0.5 + 0.4 * (k as f64 * 0.05).sin(),
+            rudder: 0.4 * (k as f64 * 0.03).sin(),
+            elevator: -0.3 * (k as f64 * 0.07).cos(),
+        };
+        let inputs = Inputs {
+            commands,
+            ..Inputs::default()
+        };
+        sim.step(if k % 3 == 0 { 0.05 } else { 0.15 }, &inputs);
+        record(&mut out, &sim);
+    }
+    out
+}
