@@ -284,14 +284,7 @@ fn main() {
     let cats: Vec<&str> = md.log_categories.iter().map(|c| c.name.as_str()).collect();
     assert_eq!(
         cats,
-        [
-            "logEvents",
-            "logStatusWarning",
-            "logStatusDiscard",
-            "logStatusError",
-            "logStatusFatal",
-            "logAll"
-        ],
+        fmi_slave::logging::LOG_CATEGORIES,
         "{MODEL_DESCRIPTION}: the log categories are fmi-slave's, in its order"
     );
 

@@ -51,7 +51,13 @@ pub fn table() -> Arc<Table> {
             max: s.max,
         })
         .collect();
-    let table = Table::new(GUID, MODEL_IDENTIFIER, *b"AUVFMUST", variables, start_values());
+    let table = Table::new(
+        GUID,
+        MODEL_IDENTIFIER,
+        *b"AUVFMUST",
+        variables,
+        start_values(),
+    );
     Arc::new(table.expect("build.rs checked the table"))
 }
 

@@ -465,6 +465,21 @@ class AgentInfo:
     outputs: tuple[str, ...]
 
 
+def ecos_simulation(ssp: str | os.PathLike, step_size: float, tmpdir: str | os.PathLike):
+    """An Ecos simulation of the archive `ssp`, which Ecos extracts into the temporary folder and leaves there
+    (`ecos_ssp_*`): `tmpdir` is that folder, for this call only."""
+    ecospy = load_ecospy()
+    saved = os.environ.get("TMPDIR")
+    os.environ["TMPDIR"] = str(tmpdir)
+    try:
+        return ecospy.EcosSimulation(ssp_path=str(ssp), step_size=step_size)
+    finally:
+        if saved is None:
+            del os.environ["TMPDIR"]
+        else:
+            os.environ["TMPDIR"] = saved
+
+
 def _model_description(fmu: str | os.PathLike) -> ET.Element:
     with zipfile.ZipFile(fmu) as z:
         return ET.fromstring(z.read("modelDescription.xml"))

@@ -222,16 +222,7 @@ def run_libcosim(execution, n: int, extra=()) -> tuple[np.ndarray, np.ndarray]:
 
 def run_ecos(ssp: Path, tmp: Path, n: int, extra=()) -> tuple[np.ndarray, np.ndarray]:
     """x, y, z, e, h per step, and `extra` (an input reads as the value just transferred, for the next step)."""
-    ecospy = systems.load_ecospy()
-    saved = os.environ.get("TMPDIR")
-    os.environ["TMPDIR"] = str(tmp)  # Ecos leaves its extracted archive there
-    try:
-        sim = ecospy.EcosSimulation(ssp_path=str(ssp), step_size=STEP)
-    finally:
-        if saved is None:
-            del os.environ["TMPDIR"]
-        else:
-            os.environ["TMPDIR"] = saved
+    sim = systems.ecos_simulation(ssp, STEP, tmp)
     assert sim.init(parameter_set="initial")
     rows, extras = [], []
     for _ in range(n):

@@ -8,7 +8,6 @@ have ended. A value therefore reaches the other FMU one step later. The four tra
 """
 
 import math
-import os
 import shutil
 import xml.etree.ElementTree as ET
 import zipfile
@@ -292,16 +291,7 @@ def libcosim_quiet():
 
 def run_ecos(ssp, tmp, parameter_set="initial", n=N_STEPS):
     """Ecos leaves the extracted archive (ecos_ssp_*) in the temporary folder: point TMPDIR at a pytest one."""
-    ecospy = systems.load_ecospy()
-    saved = os.environ.get("TMPDIR")
-    os.environ["TMPDIR"] = str(tmp)
-    try:
-        sim = ecospy.EcosSimulation(ssp_path=str(ssp), step_size=STEP)
-    finally:
-        if saved is None:
-            del os.environ["TMPDIR"]
-        else:
-            os.environ["TMPDIR"] = saved
+    sim = systems.ecos_simulation(ssp, STEP, tmp)
     assert sim.init(parameter_set=parameter_set)
     rows = []
     for _ in range(n):
