@@ -29,8 +29,10 @@ done
 # 2. metres-gaussian-co (co-trained with policies/ct.json on the rudder), 1M steps, seeds 0-2.
 for s in 0 1 2; do
     run=runs/VerticalTrack-metres-gaussian-co-seed$s
-    [ -f "$run/run.json" ] || $GYM train vt --preset metres-gaussian-co --seed "$s" --no-progress
-    keep "$run" "vt-gaussian-co-seed$s" "VerticalTrack-metres-gaussian-co-seed$s"
+    if [ ! -f "$run/run.json" ]; then
+        $GYM train vt --preset metres-gaussian-co --seed "$s" --no-progress
+        keep "$run" "vt-gaussian-co-seed$s" "VerticalTrack-metres-gaussian-co-seed$s"
+    fi
 done
 # 3. metres-gaussian resumed to 2M steps (longer training; the best checkpoint over the 2M).
 for s in 0 1 2; do
@@ -38,4 +40,22 @@ for s in 0 1 2; do
     $GYM train vt --preset metres-gaussian --seed "$s" --resume --timesteps 2000000 --no-progress
     keep "$run" "vt-gaussian2m-seed$s" "VerticalTrack-metres-gaussian-seed$s"
 done
+# 4. metres-gaussian-co resumed to 2M steps.
+for s in 0 1 2; do
+    run=runs/VerticalTrack-metres-gaussian-co-seed$s
+    $GYM train vt --preset metres-gaussian-co --seed "$s" --resume --timesteps 2000000 --no-progress
+    keep "$run" "vt-gaussian-co2m-seed$s" "VerticalTrack-metres-gaussian-co-seed$s-2M"
+done
+# 5. metres-gaussian-wide, 1M steps, seeds 0-2.
+for s in 0 1 2; do
+    run=runs/VerticalTrack-metres-gaussian-wide-seed$s
+    [ -f "$run/run.json" ] || $GYM train vt --preset metres-gaussian-wide --seed "$s" --no-progress
+    keep "$run" "vt-gaussian-wide-seed$s" "VerticalTrack-metres-gaussian-wide-seed$s"
+done
+# Selection on validation, every pair on the test split, the statistics (results.md, seeds.json, chosen.json).
 .venv/bin/python "$HERE/analyze.py" "$HERE"
+# The chosen pair and the PID through the runtime's own table (test-chosen.txt, test-chosen.json).
+read -r CTF VTF < <(.venv/bin/python -c "import json; c = json.load(open('$HERE/chosen.json')); print(c['cross_track'], c['vertical_track'])")
+target/release/auv-policy-run suite --fmu "$AUV_FMU" --suite standard --split test --threads 2 --controller pid \
+    --controller "pair=$CTF+$VTF" --json "$HERE/test-chosen.json" > "$HERE/test-chosen.txt"
+gzip -f "$HERE/validation.json" "$HERE/statistics.json" "$HERE/test-chosen.json"
