@@ -175,21 +175,24 @@ bench-smoke: fmu venv
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench
 
-## Train the committed agents and evaluate them beside the PID on the test split (about an hour on 2 cores):
-## the cross-track agents with the `metres` preset (seeds 0-4), the vertical-track agents with `metres-smooth`
-## (seeds 0-2, 3M steps), the end-to-end agent with `fast` (seed 0); the pair is chosen on the validation split
-## by experiments/metres-pairs/analyze.py (which also writes its test-split results there).
-TRAIN_RUNS := runs/CrossTrack-metres-seed0 runs/VerticalTrack-metres-smooth-seed0 runs/PathFollowing-fast-seed0
+## Train the committed agents and evaluate them beside the PID on the test split (about two hours on 2 cores):
+## the cross-track agents with the `metres` preset (seeds 0-4), the pair chosen on the validation split by
+## experiments/metres-pairs (with `metres-smooth` vertical-track agents, seeds 0-2); then the vertical-track agents of
+## experiments/outtrack (the `metres-gaussian`, `-wide` and `-co` presets, 3 seeds each, 1M and 2M steps; `-co`
+## trained with the chosen cross-track agent on the rudder), chosen on validation by its analyze.py (which also writes
+## its test-split results there); the end-to-end agent with `fast` (seed 0).
+TRAIN_RUNS := runs/CrossTrack-metres-seed0 runs/VerticalTrack-metres-gaussian-co-seed0 runs/PathFollowing-fast-seed0
 GYM := AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym
+CHOSEN = $$($(PY) -c "import json; print(json.load(open('$(1)'))['$(2)'])")
 
 train: fmu venv runtime
 	$(GYM) train e2e --preset fast --seeds 0 --jobs 1 --no-progress
 	$(GYM) train vt --preset metres-smooth --seeds 0-2 --jobs 2 --no-progress
 	AUV_FMU=$(FMU) bash experiments/metres-pairs/run.sh
-	cp $$($(PY) -c "import json; print(json.load(open('experiments/metres-pairs/chosen.json'))['cross_track'])") \
-		policies/cross_track.json
-	cp $$($(PY) -c "import json; print(json.load(open('experiments/metres-pairs/chosen.json'))['vertical_track'])") \
-		policies/vertical_track.json
+	cp $(call CHOSEN,experiments/metres-pairs/chosen.json,cross_track) policies/cross_track.json
+	cp policies/cross_track.json experiments/outtrack/policies/ct.json
+	AUV_FMU=$(FMU) bash experiments/outtrack/run.sh
+	cp $(call CHOSEN,experiments/outtrack/chosen.json,vertical_track) policies/vertical_track.json
 	$(GYM) export runs/PathFollowing-fast-seed0 policies/path_following.json
 	$(GYM) eval $(CONTROLLERS) --controller ct=policies/cross_track.json --controller vt=policies/vertical_track.json \
 		--suite standard --split test --threads 2 --json policies/eval.json --markdown policies/eval.md
