@@ -1,53 +1,16 @@
 //! The runtime against the packaged FMU: the expansion of the standard suite, the PID baseline as the FMU flies
 //! it, agents that steer, rows independent of the thread count, refusals reported without stopping the suite.
 
+mod common;
+
+use common::{agent, packaged, proportional_rudder, root, standard, with_fmu};
 use fmi_import::{Fmu, Library};
 use policy_runtime::closed_loop::Worker;
 use policy_runtime::controller::{Controller, PID};
-use policy_runtime::policy::Policy;
 use policy_runtime::runner::fly_all;
-use policy_runtime::suite::{expand, expand_all, Scenario, Suite, Suites};
+use policy_runtime::suite::{expand, expand_all, Scenario};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn packaged() -> PathBuf {
-    let fmu = std::env::var_os("AUV_FMU")
-        .map(PathBuf::from)
-        .map(|p| if p.is_absolute() { p } else { root().join(p) })
-        .unwrap_or_else(|| root().join("target/fmu/auv_fmu.fmu"));
-    assert!(
-        fmu.exists(),
-        "{} not found: run `make fmu` first",
-        fmu.display()
-    );
-    fmu
-}
-
-fn standard() -> Suite {
-    Suites::load(&root().join("configs/scenarios.toml"))
-        .unwrap()
-        .get("standard")
-        .unwrap()
-        .clone()
-}
-
-fn with_fmu(f: impl FnOnce(&Fmu, &Library)) {
-    let dir = std::env::temp_dir().join(format!(
-        "policy-runtime-test-{}-{:?}",
-        std::process::id(),
-        std::thread::current().id()
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    let fmu = Fmu::extract(&packaged(), &dir).unwrap();
-    let lib = Library::load(&fmu.library_path).unwrap();
-    f(&fmu, &lib);
-    drop(lib);
-    std::fs::remove_dir_all(dir).ok();
-}
 
 fn scenarios(
     fmu: &Fmu,
@@ -59,35 +22,6 @@ fn scenarios(
     let mut w = Worker::new(fmu, lib, "expand").unwrap();
     let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
     expand_all(&standard(), &names, split, Some(limit), fmu, &mut w.inst).unwrap()
-}
-
-/// A one-layer rudder "agent" with a hand-set gain on the normalized cross-track error and course error:
-/// enough to steer, and its output is known exactly.
-fn proportional_rudder(guid: &str, gain_e: f64, gain_chi: f64) -> Policy {
-    let mut w = vec![0.0; 16];
-    w[12] = gain_e; // obs_ct[13] = e/25
-    w[10] = -gain_chi; // obs_ct[11] = chi~/pi; a positive course error needs a negative rudder
-    let names: Vec<String> = (1..=16).map(|i| format!("\"obs_ct[{i}]\"")).collect();
-    let text = format!(
-        r#"{{"format":"auv-fmu-policy","version":1,"agent":"CrossTrack","fmu":{{"guid":"{}"}},
-        "observation":{{"variables":[{}],"normalization":null}},
-        "layers":[{{"weights":[{:?}],"bias":[0.0],"activation":"identity"}}],
-        "action":{{"variables":["delta_r"],"low":[-1.0],"high":[1.0],"scale":[0.5235987755982988]}},
-        "autopilots":{{"autopilot.rudder":false}}}}"#,
-        guid.replace('"', "\\\""),
-        names.join(","),
-        w
-    );
-    Policy::parse(&text).unwrap()
-}
-
-fn agent(label: &str, p: Policy) -> Controller {
-    Controller {
-        label: label.into(),
-        files: vec![],
-        policies: vec![p],
-        gains: Default::default(),
-    }
 }
 
 fn golden_path() -> PathBuf {

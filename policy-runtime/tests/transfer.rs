@@ -2,43 +2,17 @@
 //! `delayed` (a Jacobi master's: the step from t_k applies the command computed from the observation at t_(k-1),
 //! the first step the one from t_0), checked against a loop written out here by hand on the FMU's C API.
 
+mod common;
+
+use common::{agent, proportional_rudder, standard, with_fmu};
 use fmi_import::{Fmu, Library};
 use policy_runtime::closed_loop::{initialize, Sample, Transfer, Worker};
 use policy_runtime::controller::Controller;
-use policy_runtime::policy::Policy;
 use policy_runtime::runner::{fly_all, fly_all_with};
-use policy_runtime::suite::{expand_all, Scenario, Suites};
-use std::path::PathBuf;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn with_fmu(f: impl FnOnce(&Fmu, &Library)) {
-    let fmu = std::env::var_os("AUV_FMU")
-        .map(PathBuf::from)
-        .map(|p| if p.is_absolute() { p } else { root().join(p) })
-        .unwrap_or_else(|| root().join("target/fmu/auv_fmu.fmu"));
-    assert!(fmu.exists(), "{} not found: run `make fmu`", fmu.display());
-    let dir = std::env::temp_dir().join(format!(
-        "policy-runtime-transfer-{}-{:?}",
-        std::process::id(),
-        std::thread::current().id()
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    let fmu = Fmu::extract(&fmu, &dir).unwrap();
-    let lib = Library::load(&fmu.library_path).unwrap();
-    f(&fmu, &lib);
-    drop(lib);
-    std::fs::remove_dir_all(dir).ok();
-}
+use policy_runtime::suite::{expand_all, Scenario};
 
 fn test_path(fmu: &Fmu, lib: &Library, max_steps: usize) -> Scenario {
-    let suite = Suites::load(&root().join("configs/scenarios.toml"))
-        .unwrap()
-        .get("standard")
-        .unwrap()
-        .clone();
+    let suite = standard();
     let mut w = Worker::new(fmu, lib, "expand").unwrap();
     let mut s = expand_all(
         &suite,
@@ -57,26 +31,7 @@ fn test_path(fmu: &Fmu, lib: &Library, max_steps: usize) -> Scenario {
 /// A rudder "agent" proportional to the normalized cross-track and course errors: it steers, and it reacts to
 /// every step's observation, so that a delay shows.
 fn steering(guid: &str) -> Controller {
-    let mut w = vec![0.0; 16];
-    w[12] = 3.0; // obs_ct[13] = e/25
-    w[10] = -2.0; // obs_ct[11] = chi~/pi
-    let names: Vec<String> = (1..=16).map(|i| format!("\"obs_ct[{i}]\"")).collect();
-    let text = format!(
-        r#"{{"format":"auv-fmu-policy","version":1,"agent":"CrossTrack","fmu":{{"guid":"{}"}},
-        "observation":{{"variables":[{}],"normalization":null}},
-        "layers":[{{"weights":[{:?}],"bias":[0.0],"activation":"identity"}}],
-        "action":{{"variables":["delta_r"],"low":[-1.0],"high":[1.0],"scale":[0.5235987755982988]}},
-        "autopilots":{{"autopilot.rudder":false}}}}"#,
-        guid.replace('"', "\\\""),
-        names.join(","),
-        w
-    );
-    Controller {
-        label: "p".into(),
-        files: vec![],
-        policies: vec![Policy::parse(&text).unwrap()],
-        gains: Default::default(),
-    }
+    agent("p", proportional_rudder(guid, 3.0, 2.0))
 }
 
 /// The delayed loop by hand: x, y, z, e, h after each step.
