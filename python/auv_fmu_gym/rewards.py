@@ -88,17 +88,21 @@ def end_to_end_metres(obs: Sequence[float]) -> float:
     return end_to_end(obs) + (TRACK_SCALE - 1.0) * (a[9] * abs(obs[9]) + a[10] * abs(obs[10]))
 
 
+def _gaussian(angle_error: float, track_error: float, fin: float) -> float:
+    """The cross-track agent's Gaussian reward terms (weights `CT_WEIGHTS`, width `GAUSSIAN_WIDTH`), for any plane."""
+    k = GAUSSIAN_WIDTH
+    w1, w2, w3 = CT_WEIGHTS
+    return (
+        w1 * (1.0 - math.exp(-k * angle_error * angle_error))
+        + w2 * (1.0 - math.exp(-k * track_error * track_error))
+        + w3 * (1.0 - math.exp(-k * fin * fin))
+    )
+
+
 def cross_track(obs: Sequence[float], rudder: float, e_scale: float = 1.0) -> float:
     """Gaussian reward of the cross-track agent: course error, cross-track error, rudder command (all normalized;
     the cross-track error times `e_scale`)."""
-    k = GAUSSIAN_WIDTH
-    w1, w2, w3 = CT_WEIGHTS
-    chi, e = obs[CT_CHI_ERR], obs[CT_E] * e_scale
-    return (
-        w1 * (1.0 - math.exp(-k * chi * chi))
-        + w2 * (1.0 - math.exp(-k * e * e))
-        + w3 * (1.0 - math.exp(-k * rudder * rudder))
-    )
+    return _gaussian(obs[CT_CHI_ERR], obs[CT_E] * e_scale, rudder)
 
 
 def vertical_track(obs: Sequence[float], elevator: float, h_scale: float = 1.0) -> float:
@@ -127,14 +131,7 @@ def vertical_track_metres_gauss(obs: Sequence[float], elevator: float) -> float:
 
 def vertical_track_gaussian_metres(obs: Sequence[float], elevator: float) -> float:
     """`cross_track`'s Gaussian reward on the vertical plane: elevation error, h in metres, elevator command."""
-    k = GAUSSIAN_WIDTH
-    w1, w2, w3 = CT_WEIGHTS
-    ups, h = obs[CT_UPSILON_ERR], obs[CT_H] * TRACK_SCALE
-    return (
-        w1 * (1.0 - math.exp(-k * ups * ups))
-        + w2 * (1.0 - math.exp(-k * h * h))
-        + w3 * (1.0 - math.exp(-k * elevator * elevator))
-    )
+    return _gaussian(obs[CT_UPSILON_ERR], obs[CT_H] * TRACK_SCALE, elevator)
 
 
 def vertical_track_gaussian_wide_metres(obs: Sequence[float], elevator: float) -> float:
