@@ -142,7 +142,7 @@ venv: $(VENV)/.installed
 $(VENV)/.installed: python/pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e './python[dev]'
+	$(PY) -m pip install --quiet -e './python[dev,ray]'
 	touch $@
 
 # cargo test rebuilds the rlib it links, not the cdylib the C-ABI tests load: build it first.

@@ -11,6 +11,8 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - evaluation on the same suite scenarios (the validation split's random-calm paths, the committed cross-track agent
   with the PID elevator): the Rust runtime with 1 and 2 threads (the whole command, process start included)
   against the Python loop a user would write (Gymnasium env + SB3 `predict(deterministic=True)`).
+- optionally training throughput on the `fast` preset: SB3 as `train` runs it beside Ray RLlib's PPO with 0, 1 and
+  2 env runners (`--rllib`, with the [ray] extra installed).
 
 `--smoke` (or AUV_BENCH_SMOKE=1, `make bench-smoke`) runs every row once with a few hundred steps, and PPO, if
 asked for, as one short rollout of 2 environments: it checks that the bench runs, its figures are not
@@ -27,7 +29,7 @@ import time
 import numpy as np
 
 from .envs import CrossTrackEnv, PathFollowingEnv
-from .fmu import FmuInstance, load_model
+from .fmu import FmuInstance, find_fmu, load_model
 from .reference_model import LauvEuler
 
 STEPS = 20_000
@@ -222,6 +224,65 @@ def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, str], float]:
     return {(agent, impl): ppo_rate(fmu, agent, impl, smoke=smoke) for agent in PPO_AGENTS for impl, _ in PPO_IMPLS}
 
 
+RLLIB_RUNNERS = (0, 1, 2)
+
+
+def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
+    """Training throughput on the `fast` preset (10 envs x 512 steps per update, 10 epochs of 512-step
+    minibatches), cross-track agent, measured side by side: SB3 as `train` runs it (LeanPPO, one process, one torch
+    thread) and RLlib's PPO with 0 (the driver samples), 1 and 2 env runners (local Ray, the learner in the
+    driver). (label, env steps/s over the timed updates, detail) rows; RLlib's set-up (Ray, actors) is not timed.
+    With `smoke`: 2 envs x 64 steps, one update each."""
+    import ray
+    import torch
+    from stable_baselines3.common.vec_env import VecMonitor
+
+    from .config import load_preset
+    from .rllib import ppo_config, register
+    from .train import build_model, make_vec_env
+
+    preset = load_preset("fast")
+    updates = 1 if smoke else 3
+    if smoke:
+        preset = dict(preset, n_envs=2, ppo=dict(preset["ppo"], n_steps=64, batch_size=64, n_epochs=1))
+    batch = preset["n_envs"] * preset["ppo"]["n_steps"]
+    rows = []
+
+    torch.set_num_threads(1)
+    venv = VecMonitor(make_vec_env("CrossTrack", preset["n_envs"], 0, dict(preset["env"], fmu=fmu)))
+    model = build_model("CrossTrack", preset, venv, 0)
+    t = time.perf_counter()
+    model.learn(total_timesteps=updates * batch)
+    rows.append(("SB3 (LeanPPO), one process", model.num_timesteps / (time.perf_counter() - t), "1 torch thread"))
+    venv.close()
+    torch.set_num_threads(os.cpu_count() or 1)
+
+    ray.init(num_cpus=os.cpu_count() or 1, include_dashboard=False, log_to_driver=False)
+    try:
+        register()
+        for runners in RLLIB_RUNNERS:
+            algo = ppo_config("CrossTrack", preset, fmu, 0, runners, cpus_per_env_runner=0.5).build_algo()
+            try:
+                algo.train()  # the first update pays for lazy set-up: not timed
+                steps, sampling, learning = 0, 0.0, 0.0
+                t = time.perf_counter()
+                for _ in range(updates):
+                    result = algo.train()
+                    steps += int(result["env_runners"]["num_env_steps_sampled"])
+                    timers = result.get("timers", {})
+                    sampling += float(timers.get("env_runner_sampling_timer", 0.0))
+                    learning += float(timers.get("learner_update_timer", 0.0))
+                rate = steps / (time.perf_counter() - t)
+            finally:
+                algo.stop()
+            where = "the driver samples" if runners == 0 else f"{runners} env runner{'s' * (runners > 1)}"
+            detail = f"sampling {sampling / updates:.2f} s + learning {learning / updates:.2f} s per update"
+            rows.append((f"RLlib PPO, {where}", rate, detail))
+    finally:
+        ray.shutdown()
+    return rows
+
+
 def sb3_model(document: dict, env):
     """An SB3 PPO whose actor carries the weights of an exported policy (the reverse of export.export_policy)."""
     import torch
@@ -295,6 +356,11 @@ def main(argv: list[str] | None = None) -> None:
         action="store_true",
         help="also measure PPO training throughput, stock SB3 against LeanPPO (about a minute)",
     )
+    p.add_argument(
+        "--rllib",
+        action="store_true",
+        help="also measure training on Ray RLlib with 0, 1 and 2 env runners beside SB3 (needs the [ray] extra)",
+    )
     p.add_argument("--no-eval", action="store_true", help="skip the evaluation-loop comparison")
     p.add_argument(
         "--smoke",
@@ -347,6 +413,19 @@ def main(argv: list[str] | None = None) -> None:
         for agent in PPO_AGENTS:
             cells = "".join(f" {rates[agent, impl]:24.0f}" for impl, _ in PPO_IMPLS)
             print(f"{agent:16s}{cells} {rates[agent, 'lean'] / rates[agent, 'sb3']:10.2f}x")
+    if args.rllib:
+        try:
+            import ray  # noqa: F401
+        except ModuleNotFoundError:
+            print("\nTraining on Ray RLlib: skipped (Ray is not installed: pip install -e './python[ray]')")
+        else:
+            rates = training_rates(str(find_fmu(args.fmu)), args.smoke)
+            sb3 = rates[0][1]
+            what = "smoke: 2 envs x 64 steps, 1 update" if args.smoke else "3 timed updates of 10 envs x 512 steps"
+            print(f"\nPPO training, fast preset, CrossTrack ({what}; {os.cpu_count()} CPUs): env steps/s")
+            print(f"{'':40s} {'steps/s':>10s} {'vs SB3':>8s}")
+            for name, rate, detail in rates:
+                print(f"{name:40s} {rate:10.0f} {rate / sb3:7.2f}x   {detail}")
     if not args.no_eval:
         evaluation = eval_rates(args.fmu, args.smoke)
         python_loop = evaluation[-1][1]

@@ -43,6 +43,47 @@ def cmd_train(args) -> None:
         raise ValueError(f"--timesteps {args.timesteps}: give at least 1")
     single = len(agents) * len(seeds) == 1
     folder = "resume" if args.resume else "overwrite" if args.overwrite else "new"
+    rllib_only = [
+        flag
+        for flag, value in (
+            ("--env-runners", args.env_runners),
+            ("--cpus-per-env-runner", args.cpus_per_env_runner),
+            ("--address", args.address),
+        )
+        if value is not None
+    ]
+    if args.backend == "sb3" and rllib_only:
+        raise ValueError(f"{rllib_only[0]} is for --backend rllib")
+    if args.backend == "rllib":
+        if not single:
+            raise ValueError(
+                "--backend rllib trains one agent and seed per command (its env runners use the cores); "
+                "several seeds or a search: `auv-fmu-gym sweep CONFIG`"
+            )
+        if args.jobs is not None:
+            raise ValueError("--jobs is for several SB3 trainings; RLlib spreads one over --env-runners")
+        from .rllib import train_rllib
+
+        out = Path(args.out or f"runs/{agents[0]}-{args.preset}-rllib-seed{seeds[0]}")
+        summary = train_rllib(
+            agents[0],
+            preset,
+            out,
+            fmu,
+            seed=seeds[0],
+            timesteps=args.timesteps,
+            env_runners=2 if args.env_runners is None else args.env_runners,
+            cpus_per_env_runner=0.5 if args.cpus_per_env_runner is None else args.cpus_per_env_runner,
+            address=args.address,
+            progress=not args.no_progress,
+            folder=folder,
+        )
+        print(
+            f"{summary['agent']} (RLlib, {summary['env_runners']} env runners): {summary['timesteps']} steps in "
+            f"{summary['wall_seconds']} s ({summary['fps']} steps/s), best validation score "
+            f"{summary['validation_score']}; saved in {out}"
+        )
+        return
     if args.out and not single:
         raise ValueError(
             "--out names one run's folder: with several agents or seeds, each goes to runs/AGENT-PRESET-seedN"
@@ -92,14 +133,27 @@ def cmd_train(args) -> None:
         )
 
 
+def cmd_sweep(args) -> None:
+    from .fmu import find_fmu
+    from .sweep import run_sweep, table
+
+    out = Path(args.out or f"runs/sweeps/{Path(args.config).stem}")
+    rows = run_sweep(args.config, out, str(find_fmu(args.fmu)), address=args.address, overwrite=args.overwrite)
+    print(table(rows))
+    print(f"{len(rows)} trials; the table: {out / 'summary.csv'}, the trials' run folders: {out / 'trials'}")
+    failed = [r for r in rows if r["status"].startswith("error")]
+    if failed:
+        raise RuntimeError(
+            f"{len(failed)} of {len(rows)} trials failed, first {failed[0]['trial']}: {failed[0]['status']}"
+        )
+
+
 def cmd_export(args) -> None:
     import datetime
 
-    from .export import export_policy, save
+    from .export import export_run, save
     from .fmu import find_fmu, load_model
-    from .train import load_run
 
-    model, vec_normalize = load_run(args.run, args.which)
     run_json = Path(args.run) / "run.json"
     run = json.loads(run_json.read_text()) if run_json.is_file() else {}
     agent = args.agent or run.get("agent")
@@ -118,7 +172,7 @@ def cmd_export(args) -> None:
 
     metadata["export_provenance"] = provenance.collect(find_fmu(args.fmu))
     metadata.update(model=args.which, exported=datetime.date.today().isoformat())
-    document = export_policy(model, agent, load_model(args.fmu).description, vec_normalize, metadata)
+    document = export_run(args.run, args.which, agent, load_model(args.fmu).description, metadata)
     out = Path(args.out)
     written = []
     if args.format in ("onnx", "both"):  # built first: nothing is written if it cannot be
@@ -249,7 +303,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--fmu", help="the FMU (default: $AUV_FMU or target/fmu/auv_fmu.fmu)")
     sub = p.add_subparsers(dest="command", required=True)
 
-    t = sub.add_parser("train", help="train agents with SB3 PPO and a preset (several: one process each)")
+    t = sub.add_parser("train", help="train agents with PPO and a preset: SB3 (several: one process each) or Ray RLlib")
     t.add_argument(
         "agent",
         nargs="+",
@@ -264,13 +318,31 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--jobs", type=_positive, help="trainings at once (default: the number of cores)")
     t.add_argument("--out", help="output folder (default: runs/AGENT-PRESET-seedN)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
+    t.add_argument(
+        "--backend",
+        choices=("sb3", "rllib"),
+        default="sb3",
+        help="sb3: Stable-Baselines3 PPO in this process (default); rllib: Ray RLlib's PPO over env runners",
+    )
+    t.add_argument("--env-runners", type=int, metavar="N", help="rllib: env runners (default 2; 0: the driver)")
+    t.add_argument(
+        "--cpus-per-env-runner", type=float, metavar="C", help="rllib: CPUs each env runner reserves (default 0.5)"
+    )
+    t.add_argument("--address", help="rllib: a running Ray cluster (`ray start --head` prints it; default: local)")
     mode = t.add_mutually_exclusive_group()
     mode.add_argument("--overwrite", action="store_true", help="empty the run folder first")
     mode.add_argument("--resume", action="store_true", help="continue from the run folder's last checkpoint")
     t.set_defaults(func=cmd_train)
 
+    w = sub.add_parser("sweep", help="search seeds, preset values and reward variants with Ray Tune, on either backend")
+    w.add_argument("config", help="sweep file (TOML; examples in configs/sweeps/)")
+    w.add_argument("--out", help="folder for the trials and the summary (default: runs/sweeps/CONFIG-NAME)")
+    w.add_argument("--address", help="a running Ray cluster (default: a local Ray on this machine's cores)")
+    w.add_argument("--overwrite", action="store_true", help="replace the sweep in --out")
+    w.set_defaults(func=cmd_sweep)
+
     x = sub.add_parser("export", help="export a trained policy to JSON for the Rust runtime, or to ONNX")
-    x.add_argument("run", help="training folder")
+    x.add_argument("run", help="training folder (SB3 or RLlib), or an RLlib checkpoint folder")
     x.add_argument("out", help="file to write (--format both: OUT with the suffixes .json and .onnx)")
     x.add_argument(
         "--format",

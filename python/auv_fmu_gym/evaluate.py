@@ -105,18 +105,16 @@ def parse_spec(text: str) -> tuple[str, list[str]]:
 
 
 def load_policy(path: str | os.PathLike, fmu: str | os.PathLike | None = None) -> NumpyPolicy:
-    """An exported policy (.json), or a training folder's best model exported in memory."""
+    """An exported policy (.json), or a training folder's best model (SB3 or RLlib) exported in memory."""
     p = Path(path)
     if p.is_dir():
-        from .export import export_policy
-        from .train import load_run
+        from .export import export_run
 
         run_json = p / "run.json"
         agent = json.loads(run_json.read_text()).get("agent") if run_json.is_file() else None
         if agent is None:
             raise SpecError(f"{p}: a training folder without run.json: export it and give the .json")
-        model, vec_normalize = load_run(p, "best")
-        return NumpyPolicy(export_policy(model, agent, load_model(fmu).description, vec_normalize))
+        return NumpyPolicy(export_run(p, "best", agent, load_model(fmu).description))
     if not p.is_file():
         raise FileNotFoundError(f"{p}: no such policy file or training folder")
     try:
@@ -593,10 +591,8 @@ def print_table(document: dict[str, Any]) -> None:
 
 def write(document: dict[str, Any], json_path: str | Path | None, markdown_path: str | Path | None) -> None:
     """The document as JSON (NaN as null) and/or its markdown report, each written whole or not at all."""
+    from .export import save_text
+
     for path, text in ((json_path, lambda: suites.dumps(document)), (markdown_path, lambda: markdown(document))):
         if path:
-            path = Path(path)
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_name(path.name + ".partial")
-            tmp.write_text(text())
-            tmp.replace(path)
+            save_text(path, text())

@@ -49,12 +49,13 @@ def _float32_list(tensor) -> list:
     return np.vectorize(lambda x: float(f"{x:.9g}"), otypes=[object])(values).tolist()
 
 
-def _layers_of(sequential, final) -> list[dict[str, Any]]:
-    """Dense layers of an SB3 MLP (Linear, activation, ...) followed by the final Linear action head."""
+def dense_layers(modules) -> list[dict[str, Any]]:
+    """The dense layers of an MLP given as its modules in order (Linear, activation, ..., Linear): SB3's policy net
+    and action head, RLlib's actor encoder and pi head."""
     import torch.nn as nn
 
     layers: list[dict[str, Any]] = []
-    for module in sequential:
+    for module in modules:
         if isinstance(module, nn.Linear):
             layers.append(
                 {
@@ -65,54 +66,47 @@ def _layers_of(sequential, final) -> list[dict[str, Any]]:
             )
         else:
             name = ACTIVATIONS.get(type(module).__name__)
-            if name is None or not layers:
+            if name is None or not layers or layers[-1]["activation"] != "identity":
                 raise ValueError(f"cannot export policy layer {type(module).__name__}")
             layers[-1]["activation"] = name
-    layers.append(
-        {
-            "weights": _float32_list(final.weight),
-            "bias": _float32_list(final.bias),
-            "activation": "identity",
-        }
-    )
+    if not layers or layers[-1]["activation"] != "identity":
+        raise ValueError("the policy network must end with a Linear layer (the Gaussian mean)")
     return layers
 
 
-def export_policy(
-    model, agent: str, model_description, vec_normalize=None, metadata: dict[str, Any] | None = None
-) -> dict[str, Any]:
-    """The JSON document for a PPO `model` of `agent`; `vec_normalize` is the training VecNormalize, if any."""
-    import torch.nn as nn
-
-    if agent not in AGENTS:
-        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(AGENTS)}")
+def observation_variables(agent: str, model_description, n_obs: int) -> list[str]:
+    """The FMU variables an agent reads, in order; their number must be the policy's input size."""
     spec = AGENTS[agent]
-    policy = model.policy
-    extractor = getattr(policy, "pi_features_extractor", policy.features_extractor)
-    if not isinstance(getattr(extractor, "flatten", None), nn.Flatten) or policy.squash_output:
-        raise ValueError("only an MlpPolicy with a flat observation and no squashing can be exported")
-
-    variables = {v.name: v for v in model_description.modelVariables}
-    obs_names = sorted(
+    variables = {v.name for v in model_description.modelVariables}
+    names = sorted(
         (n for n in variables if n.startswith(spec["observation"] + "[")),
         key=lambda n: int(n[len(spec["observation"]) + 1 : -1]),
     )
-    n_obs = policy.observation_space.shape[0]
-    if len(obs_names) != n_obs:
-        raise ValueError(f"the FMU has {len(obs_names)} {spec['observation']} variables, the policy {n_obs} inputs")
+    if len(names) != n_obs:
+        raise ValueError(f"the FMU has {len(names)} {spec['observation']} variables, the policy {n_obs} inputs")
+    return names
 
-    normalization = None
-    if vec_normalize is not None and vec_normalize.norm_obs:
-        rms = vec_normalize.obs_rms
-        normalization = {
-            "mean": np.asarray(rms.mean, np.float64).tolist(),
-            "var": np.asarray(rms.var, np.float64).tolist(),
-            "epsilon": float(vec_normalize.epsilon),
-            "clip": float(vec_normalize.clip_obs),
-            "formula": "clip((obs - mean) / sqrt(var + epsilon), -clip, clip), in float64",
-        }
 
-    space = policy.action_space
+def policy_document(
+    agent: str,
+    model_description,
+    layers: list[dict[str, Any]],
+    normalization: dict[str, Any] | None,
+    action_space,
+    metadata: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """The JSON document of a Gaussian MLP policy of `agent`, whichever library trained it: `layers` from
+    `dense_layers`, `normalization` {mean, var, epsilon, clip} or None, `action_space` the agent's action Box."""
+    if agent not in AGENTS:
+        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(AGENTS)}")
+    spec = AGENTS[agent]
+    n_obs = len(layers[0]["weights"][0])
+    obs_names = observation_variables(agent, model_description, n_obs)
+    if len(layers[-1]["bias"]) != len(spec["actions"]):
+        raise ValueError(f"the policy has {len(layers[-1]['bias'])} outputs, {agent} drives {len(spec['actions'])}")
+    if normalization is not None:
+        normalization = dict(normalization, formula="clip((obs - mean) / sqrt(var + epsilon), -clip, clip), in float64")
+    descriptions = {v.name: v.description for v in model_description.modelVariables}
     return {
         "format": FORMAT,
         "version": FORMAT_VERSION,
@@ -124,14 +118,14 @@ def export_policy(
         },
         "observation": {
             "variables": obs_names,
-            "descriptions": [variables[n].description for n in obs_names],
+            "descriptions": [descriptions[n] for n in obs_names],
             "normalization": normalization,
         },
-        "layers": _layers_of(policy.mlp_extractor.policy_net, policy.action_net),
+        "layers": layers,
         "action": {
             "variables": [name for name, _, _, _ in spec["actions"]],
-            "low": np.asarray(space.low, np.float64).tolist(),
-            "high": np.asarray(space.high, np.float64).tolist(),
+            "low": np.asarray(action_space.low, np.float64).tolist(),
+            "high": np.asarray(action_space.high, np.float64).tolist(),
             "scale": [scale for _, scale, _, _ in spec["actions"]],
             "offset": [offset for _, _, offset, _ in spec["actions"]],
             "units": [unit for _, _, _, unit in spec["actions"]],
@@ -142,6 +136,51 @@ def export_policy(
     }
 
 
+def export_policy(
+    model, agent: str, model_description, vec_normalize=None, metadata: dict[str, Any] | None = None
+) -> dict[str, Any]:
+    """The JSON document for an SB3 PPO `model` of `agent`; `vec_normalize` is the training VecNormalize, if any."""
+    import torch.nn as nn
+
+    if agent not in AGENTS:
+        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(AGENTS)}")
+    policy = model.policy
+    extractor = getattr(policy, "pi_features_extractor", policy.features_extractor)
+    if not isinstance(getattr(extractor, "flatten", None), nn.Flatten) or policy.squash_output:
+        raise ValueError("only an MlpPolicy with a flat observation and no squashing can be exported")
+    n_obs = policy.observation_space.shape[0]
+    observation_variables(agent, model_description, n_obs)  # the FMU's count first: the clearer message
+
+    normalization = None
+    if vec_normalize is not None and vec_normalize.norm_obs:
+        rms = vec_normalize.obs_rms
+        normalization = {
+            "mean": np.asarray(rms.mean, np.float64).tolist(),
+            "var": np.asarray(rms.var, np.float64).tolist(),
+            "epsilon": float(vec_normalize.epsilon),
+            "clip": float(vec_normalize.clip_obs),
+        }
+    layers = dense_layers([*policy.mlp_extractor.policy_net, policy.action_net])
+    return policy_document(agent, model_description, layers, normalization, policy.action_space, metadata)
+
+
+def export_run(folder: str | Path, which: str, agent: str, model_description, metadata=None) -> dict[str, Any]:
+    """The policy document of a training folder of either backend (`which`: its best or final model): SB3's zip
+    and VecNormalize, or RLlib's checkpoint (the folder may also be an RLlib checkpoint itself)."""
+    from .rllib import is_rllib_run
+
+    if is_rllib_run(folder):
+        from .rllib import export_module, load_checkpoint, run_checkpoint
+
+        checkpoint = run_checkpoint(folder, which)
+        metadata = dict(metadata or {}, backend="rllib", checkpoint=str(checkpoint))
+        return export_module(*load_checkpoint(checkpoint), agent, model_description, metadata)
+    from .train import load_run
+
+    model, vec_normalize = load_run(folder, which)
+    return export_policy(model, agent, model_description, vec_normalize, metadata)
+
+
 def dumps(document: dict[str, Any]) -> str:
     """The text `save` writes: compact JSON, the layers and the action on lines of their own."""
     text = json.dumps(document, separators=(",", ":"))
@@ -149,12 +188,17 @@ def dumps(document: dict[str, Any]) -> str:
 
 
 def save(document: dict[str, Any], path: str | Path) -> None:
-    """Write `document` to `path`, complete or not at all (a temporary file beside it, then renamed)."""
+    """Write `document` to `path`, complete or not at all."""
+    save_text(path, dumps(document))
+
+
+def save_text(path: str | Path, text: str) -> None:
+    """Write `text` to `path`, complete or not at all (a temporary file beside it, then renamed)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.partial")
     try:
-        tmp.write_text(dumps(document))
+        tmp.write_text(text)
         tmp.replace(path)
     finally:
         tmp.unlink(missing_ok=True)

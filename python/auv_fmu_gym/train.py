@@ -4,6 +4,8 @@ validation split of the scenario suite (flown by the Rust policy runtime), never
 from __future__ import annotations
 
 import base64
+import csv
+import io
 import json
 import shutil
 import time
@@ -62,112 +64,150 @@ def validation_spec(agent: str, policy: Path, partner: str | None = None) -> str
     return f"pair={ct}+{vt}"
 
 
-def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed: bool = False):
-    """Every `validation_freq` steps (and at the end), export the policy as it stands, fly it with the runtime on
-    the validation scenarios of the conditions the preset trains in, log the score to progress.csv and
-    validation.csv, and keep the best model and its normalization statistics."""
-    import csv
+class Validator:
+    """The validation passes of a run, whichever library trains it: every `validation_freq` steps (and at the
+    end) the policy as it stands, exported, flies the validation scenarios of the conditions the preset trains in
+    with the runtime; the score goes to validation.csv and the best one is remembered (the caller keeps the best
+    model: SB3 a zip, RLlib a checkpoint)."""
 
+    def __init__(self, agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed_at: int | None = None):
+        validation = preset["validation"]
+        self.agent, self.out, self.fmu = agent, out, fmu
+        self.partner = preset["env"].get("partner")
+        self.conditions = list(validation["conditions"])
+        self.freq = int(validation["freq"])
+        self.limit = validation.get("limit")
+        self.threads = int(validation.get("threads", 2))
+        self.score_kind = validation.get("score", "return")
+        check_score(self.score_kind)  # at the start, not at the first validation pass
+        self.best_score = -np.inf
+        self.best_timesteps = None
+        self.seconds = 0.0
+        self.passes = 0
+        self.last = -1
+        self.latest: dict[str, float] = {}  # the figures of the last pass
+        self.log = out / "validation.csv"
+        kept = []
+        if resumed_at is not None and self.log.is_file():
+            # A run resumed from the checkpoint at step `resumed_at` validates again what came after it (a pass
+            # logged after the last checkpoint, before a crash): those rows go, so that no step is logged twice.
+            with open(self.log, newline="") as f:
+                kept = list(csv.reader(f))[1:]
+            kept = [r for r in kept if r and int(r[0]) <= resumed_at]
+        from .export import save_text
+
+        text = io.StringIO()
+        csv.writer(text).writerows([VALIDATION_FIELDS, *kept])
+        save_text(self.log, text.getvalue())
+
+    def due(self, timesteps: int) -> bool:
+        """A pass each time the step count crosses a multiple of freq (so a resumed run keeps the rhythm)."""
+        return timesteps // self.freq > max(self.last, 0) // self.freq
+
+    def validate(self, timesteps: int, document: dict[str, Any]) -> tuple[dict[str, float], bool]:
+        """Fly the exported policy `document`; (its figures, whether it is the best so far)."""
+        from . import suite
+        from .export import save
+
+        started = time.perf_counter()
+        self.last = timesteps
+        policy = self.out / "validation_policy.json"
+        save(document, policy)
+        try:
+            flown = suite.fly_suite(
+                [validation_spec(self.agent, policy, self.partner)],
+                split="validation",
+                conditions=self.conditions,
+                limit=self.limit,
+                fmu=self.fmu,
+                threads=self.threads,
+            )
+        finally:
+            policy.unlink(missing_ok=True)
+        rows = flown["rows"]
+        figures = {
+            "score": validation_score(self.agent, rows, self.score_kind),
+            "rms_e": float(np.mean([r["rms_e"] for r in rows if r["rms_e"] is not None])),
+            "rms_h": float(np.mean([r["rms_h"] for r in rows if r["rms_h"] is not None])),
+            "success_rate": float(np.mean([bool(r["completed"]) for r in rows])),
+        }
+        self.latest = figures
+        best = figures["score"] > self.best_score
+        if best:
+            self.best_score, self.best_timesteps = figures["score"], timesteps
+        self.passes += 1
+        spent = time.perf_counter() - started
+        self.seconds += spent
+        with open(self.log, "a", newline="") as f:
+            csv.writer(f).writerow([timesteps, *(figures[k] for k in VALIDATION_FIELDS[1:-1]), round(spent, 3)])
+        return figures, best
+
+    def state(self) -> dict[str, Any]:
+        keys = ("best_score", "best_timesteps", "seconds", "passes", "last")
+        return {k: (None if k == "best_score" and not np.isfinite(self.best_score) else getattr(self, k)) for k in keys}
+
+    def restore(self, state: dict[str, Any]) -> None:
+        for k, v in state.items():
+            setattr(self, k, -np.inf if k == "best_score" and v is None else v)
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "suite": "standard",
+            "split": "validation",
+            "conditions": self.conditions,
+            "limit": self.limit,
+            "score": score_description(self.agent, self.score_kind),
+            "freq": self.freq,
+            "passes": self.passes,
+            "best_score": float(self.best_score) if np.isfinite(self.best_score) else None,
+            "best_timesteps": self.best_timesteps,
+            "seconds": round(self.seconds, 2),
+        }
+
+
+def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed_at: int | None = None):
+    """SB3's side of the validation passes: the policy exported with its normalization statistics, the best model
+    and its statistics kept as best_model.zip and best_vecnormalize.pkl, the figures in SB3's logger."""
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from . import suite
-    from .export import export_policy, save
+    from .export import export_policy
     from .fmu import load_model
 
     description = load_model(fmu).description
-    validation = preset["validation"]
-    conditions = list(validation["conditions"])
-    freq = int(validation["freq"])
-    limit = validation.get("limit")
-    threads = int(validation.get("threads", 2))
-    score_kind = validation.get("score", "return")
-    check_score(score_kind)  # at the start, not at the first validation pass
 
     class Validation(BaseCallback):
         def __init__(self):
             super().__init__()
-            self.best_score = -np.inf
-            self.best_timesteps = None
-            self.seconds = 0.0
-            self.passes = 0
-            self.last = -1
-            self.log = out / "validation.csv"
-            if not (resumed and self.log.is_file()):
-                with open(self.log, "w", newline="") as f:
-                    csv.writer(f).writerow(VALIDATION_FIELDS)
+            self.validator = Validator(agent, out, fmu, preset, resumed_at)
 
         def _on_step(self) -> bool:
-            # A pass each time the step count crosses a multiple of freq (so a resumed run keeps the rhythm).
-            if self.num_timesteps // freq > max(self.last, 0) // freq:
+            if self.validator.due(self.num_timesteps):
                 self.validate()
             return True
 
-        def state(self) -> dict[str, Any]:
-            keys = ("best_score", "best_timesteps", "seconds", "passes", "last")
-            return {
-                k: (None if k == "best_score" and not np.isfinite(self.best_score) else getattr(self, k)) for k in keys
-            }
-
-        def restore(self, state: dict[str, Any]) -> None:
-            for k, v in state.items():
-                setattr(self, k, -np.inf if k == "best_score" and v is None else v)
-
         def _on_training_end(self) -> None:
-            if self.last != self.num_timesteps:
+            if self.validator.last != self.num_timesteps:
                 self.validate()
 
         def validate(self) -> None:
-            started = time.perf_counter()
-            self.last = self.num_timesteps
             normalize = self.model.get_vec_normalize_env()
-            policy = out / "validation_policy.json"
-            save(export_policy(self.model, agent, description, normalize), policy)
-            try:
-                document = suite.fly_suite(
-                    [validation_spec(agent, policy, preset["env"].get("partner"))],
-                    split="validation",
-                    conditions=conditions,
-                    limit=limit,
-                    fmu=fmu,
-                    threads=threads,
-                )
-            finally:
-                policy.unlink(missing_ok=True)
-            rows = document["rows"]
-            score = validation_score(agent, rows, score_kind)
-            figures = {
-                "score": score,
-                "rms_e": float(np.mean([r["rms_e"] for r in rows if r["rms_e"] is not None])),
-                "rms_h": float(np.mean([r["rms_h"] for r in rows if r["rms_h"] is not None])),
-                "success_rate": float(np.mean([bool(r["completed"]) for r in rows])),
-            }
-            if score > self.best_score:
-                self.best_score, self.best_timesteps = score, self.num_timesteps
+            document = export_policy(self.model, agent, description, normalize)
+            figures, best = self.validator.validate(self.num_timesteps, document)
+            if best:
                 self.model.save(str(out / "best_model.zip"))
                 if normalize is not None:
                     normalize.save(str(out / "best_vecnormalize.pkl"))
             for k, v in figures.items():
                 self.logger.record(f"validation/{k}", v)
-            self.passes += 1
-            spent = time.perf_counter() - started
-            self.seconds += spent
-            with open(self.log, "a", newline="") as f:
-                row = [self.num_timesteps, *(figures[k] for k in VALIDATION_FIELDS[1:-1]), round(spent, 3)]
-                csv.writer(f).writerow(row)
+
+        def state(self) -> dict[str, Any]:
+            return self.validator.state()
+
+        def restore(self, state: dict[str, Any]) -> None:
+            self.validator.restore(state)
 
         def summary(self) -> dict[str, Any]:
-            return {
-                "suite": "standard",
-                "split": "validation",
-                "conditions": conditions,
-                "limit": limit,
-                "score": score_description(agent, score_kind),
-                "freq": freq,
-                "passes": self.passes,
-                "best_score": float(self.best_score) if np.isfinite(self.best_score) else None,
-                "best_timesteps": self.best_timesteps,
-                "seconds": round(self.seconds, 2),
-            }
+            return self.validator.summary()
 
     return Validation()
 
@@ -264,6 +304,35 @@ def make_checkpoint_callback(out: Path, freq: int, validation, start: int = 0):
     return Checkpoint()
 
 
+def make_report_callback(report, validation, checkpoint, out: Path):
+    """After each validation pass (the callbacks run in order: validation, checkpoint, this), a checkpoint of
+    that step unless one was just written, then `report(figures, out / "checkpoint")`."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Report(BaseCallback):
+        def __init__(self):
+            super().__init__()
+            self.reported = validation.validator.passes
+
+        def _on_step(self) -> bool:
+            self.send()
+            return True
+
+        def _on_training_end(self) -> None:
+            self.send()
+
+        def send(self) -> None:
+            v = validation.validator
+            if v.passes == self.reported:
+                return
+            self.reported = v.passes
+            if checkpoint.last != self.num_timesteps:
+                checkpoint.save()
+            report({"timesteps": int(self.num_timesteps), **v.latest}, out / CHECKPOINT)
+
+    return Report()
+
+
 def make_vec_env(agent: str, n_envs: int, seed: int, env_kwargs: dict[str, Any], impl: str | None = None):
     """n_envs environments, each with its own FMU instance, stepped in this process: a `LeanVecEnv` for the
     lean PPO implementation, SB3's `DummyVecEnv` for "sb3" (`impl`, else $AUV_PPO_IMPL, else lean)."""
@@ -320,11 +389,14 @@ def train(
     timesteps: int | None = None,
     progress: bool = True,
     folder: str = "new",
+    report=None,
 ) -> dict[str, Any]:
     """Train `agent` ("PathFollowing", "CrossTrack" or "VerticalTrack"); everything goes to folder `out`, which
     must be empty (`folder="new"`), is emptied first (`"overwrite"`) or holds the checkpoint to continue
     (`"resume"`: the model, optimizer, normalization, step count, validation state and random states; the
-    episodes in flight start again, so a resumed run is not bitwise an uninterrupted one)."""
+    episodes in flight start again, so a resumed run is not bitwise an uninterrupted one).
+    `report(figures, checkpoint_folder)`, if given, is called after every validation pass with a checkpoint of
+    the state at that pass written first (Tune's trials report through it)."""
     import stable_baselines3
     import torch
     from stable_baselines3.common.logger import configure
@@ -371,7 +443,7 @@ def train(
 
     model = build_model(agent, preset, venv, seed)
     model.set_logger(configure(str(out), ["csv", "tensorboard"]))
-    validation = make_validation_callback(agent, out, fmu, preset, resumed)
+    validation = make_validation_callback(agent, out, fmu, preset, done if resumed else None)
     checkpoint = make_checkpoint_callback(
         out, int(preset.get("checkpoint_freq", preset["validation"]["freq"])), validation, start=done
     )
@@ -383,10 +455,13 @@ def train(
 
     from stable_baselines3.common.callbacks import CallbackList
 
+    callbacks = [validation, checkpoint]
+    if report is not None:
+        callbacks.append(make_report_callback(report, validation, checkpoint, out))
     started = time.perf_counter()
     model.learn(
         total_timesteps=total - done,
-        callback=CallbackList([validation, checkpoint]),
+        callback=CallbackList(callbacks),
         progress_bar=progress,
         reset_num_timesteps=not resumed,
     )

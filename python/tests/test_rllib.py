@@ -1,0 +1,268 @@
+"""RLlib's PPO on the FMU environments: a short run on a local 2-CPU Ray with two env runners (fractional CPUs), the
+run folder, the export against RLlib's own deterministic action, the exported policy in closed loop, resuming,
+an env runner killed in the middle of training, and an FMU that refuses its set-up."""
+
+import csv
+import json
+import os
+import shutil
+import signal
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import ray
+
+from auv_fmu_gym import suite
+from auv_fmu_gym.cli import main
+from auv_fmu_gym.config import load_preset
+from auv_fmu_gym.export import NumpyPolicy
+from auv_fmu_gym.fmu import load_model
+from auv_fmu_gym.rllib import (
+    CHECKPOINT,
+    deterministic_action,
+    export_module,
+    load_checkpoint,
+    load_filter,
+    runner_layout,
+    train_rllib,
+)
+from auv_fmu_gym.train import validation_spec
+
+# 4 envs on 2 runners, 128 steps each: 512-step updates; a validation pass every 1024 steps on 2 scenarios.
+TINY = """
+version = 2
+[tiny]
+description = "RLlib smoke test"
+n_envs = 4
+[tiny.validation]
+conditions = ["random-calm"]
+freq = 1024
+limit = 2
+score = "tracking"
+[tiny.timesteps]
+PathFollowing = 2048
+CrossTrack = 2048
+VerticalTrack = 2048
+[tiny.ppo]
+learning_rate = 3e-4
+n_steps = 128
+batch_size = 256
+n_epochs = 2
+gamma = 0.99
+[tiny.policy]
+pi = [16, 16]
+vf = [16, 16]
+activation = "tanh"
+log_std_init = -0.5
+[tiny.normalize]
+obs = true
+reward = true
+[tiny.env]
+path = "random"
+current = "training"
+n_waypoints = 3
+max_steps = 200
+reward = "metres"
+"""
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    """One local Ray for the module: 2 CPUs, so two env runners at 0.5 CPU and the driver's learner fit."""
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    yield
+    ray.shutdown()
+
+
+@pytest.fixture(scope="module")
+def preset(tmp_path_factory):
+    path = tmp_path_factory.mktemp("config") / "ppo.toml"
+    path.write_text(TINY)
+    return load_preset("tiny", path)
+
+
+@pytest.fixture(scope="module")
+def run(local_ray, preset, fmu_path, tmp_path_factory):
+    out = tmp_path_factory.mktemp("rllib") / "CrossTrack-tiny-rllib-seed0"
+    reports = []
+    summary = train_rllib(
+        "CrossTrack", preset, out, fmu_path, env_runners=2, progress=False, report=lambda f, c: reports.append(f)
+    )
+    return out, summary, reports
+
+
+def read_csv(path: Path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_the_layout_spreads_n_envs_over_the_runners():
+    assert runner_layout(10, 2) == (5, 10)
+    assert runner_layout(10, 3) == (4, 12)  # rounded up: every runner steps as many envs
+    assert runner_layout(10, 0) == (10, 10)  # the driver samples
+    with pytest.raises(ValueError, match="env-runners"):
+        runner_layout(10, -1)
+
+
+def test_the_run_folder_is_the_sb3_one(run):
+    out, summary, reports = run
+    document = json.loads((out / "run.json").read_text())
+    assert document == summary
+    assert document["backend"] == "rllib" and document["env_runners"] == 2 and document["n_envs"] == 4
+    assert document["timesteps"] >= 2048
+    progress = read_csv(out / "progress.csv")
+    steps = [int(r["time/total_timesteps"]) for r in progress]
+    assert steps == sorted(steps) and steps[0] == 512 and steps[-1] == document["timesteps"]
+    scored = [r for r in progress if r["validation/score"]]
+    assert [int(r["time/total_timesteps"]) for r in scored] == [1024, 2048]
+    validation = read_csv(out / "validation.csv")
+    assert [int(r["timesteps"]) for r in validation] == [1024, 2048]
+    assert [float(r["score"]) for r in validation] == [float(r["validation/score"]) for r in scored]
+    assert document["validation_score"] == max(float(r["score"]) for r in validation)
+    assert [r["timesteps"] for r in reports] == [1024, 2048]
+    assert all(r["rms_e"] > 0 for r in reports)
+    # episodes of 200 steps finished: the env runners' monitor files and the episode return RLlib logged
+    monitors = list((out / "monitor").glob("*.monitor.csv"))
+    assert len(monitors) == 4
+    assert sum(len(p.read_text().splitlines()) - 2 for p in monitors) >= 4
+    assert any(r["rollout/ep_rew_mean"] for r in progress)
+    assert int(progress[-1]["fault_tolerance/healthy_env_runners"]) == 2
+    assert list(out.glob("RLlib_0/events.out.tfevents.*"))
+    for folder in ("best_checkpoint", "final_checkpoint", f"{CHECKPOINT}/algorithm"):
+        assert (out / folder / "rllib_checkpoint.json").is_file()
+    assert json.loads((out / CHECKPOINT / "state.json").read_text())["num_timesteps"] == document["timesteps"]
+    assert not list(out.glob("*.new")) and not list(out.glob("*.old")) and not (out / "candidate_checkpoint").exists()
+
+
+def test_export_matches_rllibs_deterministic_action(run, fmu_path, tmp_path):
+    out, _, _ = run
+    assert main(["--fmu", fmu_path, "export", str(out), str(tmp_path / "ct"), "--format", "both"]) == 0
+    policy = NumpyPolicy.load(tmp_path / "ct.json")
+    assert policy.document["metadata"]["backend"] == "rllib"
+    assert policy.document["observation"]["normalization"] is not None
+    module, normalization = load_checkpoint(out / "best_checkpoint")
+    obs_filter = load_filter(out / "best_checkpoint", module.observation_space)
+    rng = np.random.default_rng(1)
+    mean, std = np.array(normalization["mean"]), np.sqrt(normalization["var"])
+    # around the observations the runs saw, out to 4 standard deviations (some beyond the filter's clip)
+    obs = (mean + std * rng.normal(0.0, 1.5, (4000, len(mean)))).astype(np.float32)
+    expected = deterministic_action(module, obs_filter, obs)
+    np.testing.assert_allclose(policy.action(obs), expected, rtol=0, atol=1e-6)
+    assert np.ptp(expected) > 1e-2  # a policy that answers, not a constant
+    import onnxruntime
+
+    session = onnxruntime.InferenceSession(str(tmp_path / "ct.onnx"))
+    (name,) = [i.name for i in session.get_inputs()]
+    onnx_inputs = session.run(None, {name: obs})[0]  # float32 in: the default precision of `export`
+    np.testing.assert_allclose(onnx_inputs, policy.inputs(obs), rtol=0, atol=1e-6)
+
+
+def test_the_exported_policy_flies_as_it_was_scored(run, fmu_path, preset, tmp_path):
+    """The runtime flies the exported best checkpoint on the validation scenarios: the score the run recorded."""
+    from auv_fmu_gym.export import save
+    from auv_fmu_gym.train import validation_score
+
+    out, summary, _ = run
+    module, normalization = load_checkpoint(out / "best_checkpoint")
+    save(export_module(module, normalization, "CrossTrack", load_model(fmu_path).description), tmp_path / "p.json")
+    rows = suite.fly_suite(
+        [validation_spec("CrossTrack", tmp_path / "p.json")],
+        split="validation",
+        conditions=["random-calm"],
+        limit=2,
+        fmu=fmu_path,
+        threads=2,
+    )["rows"]
+    assert all(r["error"] is None and r["steps"] > 100 for r in rows)
+    assert validation_score("CrossTrack", rows, "tracking") == summary["validation_score"]
+
+
+def test_resume_continues_the_checkpoint(run, preset, fmu_path, tmp_path):
+    out, summary, _ = run
+    copy = tmp_path / "resumed"
+    shutil.copytree(out, copy)
+    resumed = train_rllib(
+        "CrossTrack", preset, copy, fmu_path, timesteps=3072, env_runners=2, progress=False, folder="resume"
+    )
+    assert resumed["resumed_from"] == summary["timesteps"] and resumed["timesteps"] >= 3072
+    steps = [int(r["time/total_timesteps"]) for r in read_csv(copy / "progress.csv")]
+    assert steps[0] == summary["timesteps"] + 512
+    assert (copy / f"progress.before-{summary['timesteps']}.csv").is_file()
+    assert [int(r["timesteps"]) for r in read_csv(copy / "validation.csv")] == [1024, 2048, 3072]
+    with pytest.raises(ValueError, match="nothing to resume"):
+        train_rllib("CrossTrack", preset, copy, fmu_path, timesteps=3072, progress=False, folder="resume")
+
+
+def env_runner_pids() -> list[int]:
+    """The processes of RLlib's env runners (Ray titles its actor processes ray::CLASS)."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
+            except OSError:
+                continue
+            if cmdline.startswith(b"ray::SingleAgentEnvRunner"):
+                pids.append(int(entry))
+    return pids
+
+
+def test_a_killed_env_runner_is_replaced_and_training_goes_on(local_ray, preset, fmu_path, tmp_path):
+    out = tmp_path / "killed"
+    killed = []
+
+    def kill_one_after_the_first_update():
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not killed:
+            progress = out / "progress.csv"
+            if progress.is_file() and len(progress.read_text().splitlines()) >= 2:
+                pids = env_runner_pids()
+                if pids:
+                    os.kill(pids[0], signal.SIGKILL)
+                    killed.append(pids[0])
+            time.sleep(0.05)
+
+    killer = threading.Thread(target=kill_one_after_the_first_update)
+    killer.start()
+    try:
+        summary = train_rllib("CrossTrack", preset, out, fmu_path, timesteps=4096, env_runners=2, progress=False)
+    finally:
+        killer.join()
+    assert killed, "no env runner was found to kill"
+    assert summary["timesteps"] >= 4096
+    progress = read_csv(out / "progress.csv")
+    assert max(int(r["fault_tolerance/env_runner_restarts"] or 0) for r in progress) >= 1
+    assert int(progress[-1]["fault_tolerance/healthy_env_runners"]) == 2
+    # everything written is whole: the run, the logs and both checkpoints export
+    assert json.loads((out / "run.json").read_text())["timesteps"] == summary["timesteps"]
+    assert [int(r["timesteps"]) for r in read_csv(out / "validation.csv")] == [1024, 2048, 3072, 4096]
+    description = load_model(fmu_path).description
+    for folder in ("best_checkpoint", "final_checkpoint"):
+        NumpyPolicy(export_module(*load_checkpoint(out / folder), "CrossTrack", description))
+
+
+def test_an_fmu_that_refuses_its_set_up_says_why(local_ray, preset, fmu_path, tmp_path, capsys):
+    bad = dict(preset, env=dict(preset["env"], parameters={"internal_step": 5.0}))
+    with pytest.raises(RuntimeError, match=r"internal_step = 5 refused: above its maximum 0\.1"):
+        train_rllib("CrossTrack", bad, tmp_path / "bad", fmu_path, timesteps=512, progress=False)
+    config = tmp_path / "bad.toml"
+    config.write_text(TINY.replace('reward = "metres"', 'reward = "metres"\nparameters = { internal_step = 5.0 }'))
+    capsys.readouterr()
+    argv = ["train", "ct", "--backend", "rllib", "--preset", "tiny", "--config", str(config), "--no-progress"]
+    assert main(["--fmu", fmu_path, *argv, "--out", str(tmp_path / "cli")]) == 1
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert "internal_step = 5 refused" in line
+
+
+def test_the_cli_refuses_what_rllib_runs_do_not_take(fmu_path, capsys):
+    cases = [
+        (["train", "ct", "--env-runners", "2"], "--env-runners is for --backend rllib"),
+        (["train", "ct", "--backend", "rllib", "--seeds", "0-1"], "one agent and seed per command"),
+        (["train", "ct", "--backend", "rllib", "--jobs", "2"], "--jobs is for several SB3 trainings"),
+    ]
+    for argv, message in cases:
+        assert main(["--fmu", fmu_path, *argv]) == 2
+        assert message in capsys.readouterr().err

@@ -1,0 +1,157 @@
+"""Ray Tune sweeps (`auv-fmu-gym sweep`): the sweep file's checks, a two-trial grid on SB3, Optuna with ASHA on
+RLlib trials, and a trial killed in the middle that restarts from its last checkpoint through `--resume`."""
+
+import csv
+import json
+import os
+import signal
+import threading
+import time
+from pathlib import Path
+
+import pytest
+import ray
+from test_rllib import TINY
+
+from auv_fmu_gym.cli import main
+from auv_fmu_gym.sweep import apply, load_sweep, run_sweep
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    yield
+    ray.shutdown()
+
+
+@pytest.fixture(scope="module")
+def folder(tmp_path_factory):
+    d = tmp_path_factory.mktemp("sweep")
+    (d / "tiny.toml").write_text(TINY)
+    return d
+
+
+def sweep_file(folder: Path, name: str, sweep: str, space: str, extra: str = "") -> Path:
+    path = folder / f"{name}.toml"
+    path.write_text(f'version = 1\n[sweep]\nagent = "ct"\npreset = "tiny"\nconfig = "tiny.toml"\n{sweep}\n'
+                    f"[space]\n{space}\n{extra}")  # fmt: skip
+    return path
+
+
+def rows_of(path: Path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_the_sweep_file_is_checked(folder):
+    cases = [
+        ('backend = "tf"', "seed = [0]", "backend 'tf'"),
+        ('search = "bayes"', "seed = [0]", "search 'bayes'"),
+        ("timestep = 10", "seed = [0]", "unknown key 'timestep' in [sweep]"),
+        ("", "", "an empty [space]"),
+        ("", '"ppo.learning_rat" = [1e-4]', "unknown key 'learning_rat' in [tiny.ppo]; did you mean 'learning_rate'"),
+        ("", '"ppo.learning_rate" = { normal = [0, 1] }', "must be a list or one of"),
+        ("", '"ppo.learning_rate" = { loguniform = [0.0, 1e-3] }', "loguniform needs low > 0"),
+        ("", '"optim.lr" = [1]', "'optim' is not a preset section"),
+    ]
+    for i, (sweep, space, message) in enumerate(cases):
+        with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("(", r"\(")):
+            load_sweep(sweep_file(folder, f"bad{i}", sweep, space))
+    sweep = load_sweep(sweep_file(folder, "good", "", '"env.reward" = ["metres", "paper"]\nseed = [0, 1]'))
+    assert sweep["agent"] == "CrossTrack" and sweep["backend"] == "sb3" and sweep["asha"] is None
+    from auv_fmu_gym.config import load_preset
+
+    preset = load_preset("tiny", folder / "tiny.toml")
+    changed = apply(preset, {"env.reward": "paper", "ppo.n_epochs": 3})
+    assert changed["env"]["reward"] == "paper" and changed["ppo"]["n_epochs"] == 3
+    assert preset["env"]["reward"] == "metres"  # a copy
+
+
+def test_a_two_trial_grid_on_sb3(local_ray, folder, fmu_path, capsys):
+    path = sweep_file(folder, "grid", 'backend = "sb3"\ntimesteps = 2048', "seed = [0, 1]")
+    out = folder / "grid-out"
+    assert main(["--fmu", fmu_path, "sweep", str(path), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "2 trials" in printed and "seed=0" in printed and "seed=1" in printed
+    summary = json.loads((out / "summary.json").read_text())
+    assert [r["status"] for r in summary] == ["completed", "completed"]
+    assert sorted(r["params"]["seed"] for r in summary) == [0, 1]
+    assert summary[0]["best_score"] >= summary[1]["best_score"]  # best first
+    for r in summary:
+        run = json.loads((Path(r["folder"]) / "run.json").read_text())
+        assert run["seed"] == r["params"]["seed"] and run["timesteps"] == r["timesteps"] == 2048
+        scores = [float(v["score"]) for v in rows_of(Path(r["folder"]) / "validation.csv")]
+        assert len(scores) == 2 and r["best_score"] == max(scores) == run["validation_score"]
+    assert len(rows_of(out / "summary.csv")) == 2
+    # the same folder again: refused, then replaced with --overwrite
+    assert main(["--fmu", fmu_path, "sweep", str(path), "--out", str(out)]) == 2
+    assert "not empty" in capsys.readouterr().err
+
+
+def test_optuna_and_asha_on_rllib_trials(local_ray, folder, fmu_path):
+    path = sweep_file(
+        folder,
+        "optuna",
+        'backend = "rllib"\nsearch = "optuna"\nsamples = 2\ntimesteps = 2048\nenv_runners = 2',
+        '"ppo.learning_rate" = { loguniform = [1e-4, 1e-3] }\nseed = [0, 1]',
+        "[asha]\ngrace_period = 1\nreduction_factor = 2\n",
+    )
+    rows = run_sweep(path, folder / "optuna-out", fmu_path)
+    assert len(rows) == 2
+    for r in rows:
+        assert r["status"] in ("completed", "stopped early (ASHA)"), r["status"]
+        assert 1e-4 <= r["params"]["ppo.learning_rate"] <= 1e-3 and r["params"]["seed"] in (0, 1)
+        assert r["best_score"] is not None
+        run = Path(r["folder"])
+        assert (run / "best_checkpoint" / "rllib_checkpoint.json").is_file()
+        if r["status"] == "completed":
+            assert json.loads((run / "run.json").read_text())["backend"] == "rllib"
+    # each trial's preset value reached the learner: RLlib logged the trial's learning rate
+    for r in rows:
+        logged = {float(p["train/learning_rate"]) for p in rows_of(Path(r["folder"]) / "progress.csv")}
+        assert len(logged) == 1 and logged.pop() == pytest.approx(r["params"]["ppo.learning_rate"], rel=1e-6)
+
+
+def trial_pids() -> list[int]:
+    """The processes of Tune's function trainables (Ray titles them ray::ImplicitFunc...)."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                if Path(f"/proc/{entry}/cmdline").read_bytes().startswith(b"ray::ImplicitFunc"):
+                    pids.append(int(entry))
+            except OSError:
+                continue
+    return pids
+
+
+def test_a_killed_trial_restarts_from_its_checkpoint(local_ray, folder, fmu_path):
+    path = sweep_file(folder, "killed", 'backend = "sb3"\ntimesteps = 3072\nmax_failures = 2', "seed = [3]")
+    out = folder / "killed-out"
+    killed = []
+
+    def kill_after_the_first_report():
+        deadline = time.monotonic() + 240
+        while time.monotonic() < deadline and not killed:
+            states = list(out.glob("trials/*/checkpoint/state.json"))
+            if states and json.loads(states[0].read_text())["num_timesteps"] >= 1024:
+                pids = trial_pids()
+                if pids:
+                    os.kill(pids[0], signal.SIGKILL)
+                    killed.append(pids[0])
+            time.sleep(0.05)
+
+    killer = threading.Thread(target=kill_after_the_first_report)
+    killer.start()
+    try:
+        (row,) = run_sweep(path, out, fmu_path)
+    finally:
+        killer.join()
+    assert killed, "no trial process was found to kill"
+    assert row["status"] == "completed" and row["restarts"] == 1 and row["timesteps"] == 3072
+    run_folder = Path(row["folder"])
+    run = json.loads((run_folder / "run.json").read_text())
+    assert run["resumed_from"] is not None and run["resumed_from"] >= 1024 and run["timesteps"] == 3072
+    # nothing logged twice or lost: one validation row per pass, in order
+    assert [int(v["timesteps"]) for v in rows_of(run_folder / "validation.csv")] == [1024, 2048, 3072]
+    assert (run_folder / "best_model.zip").is_file() and (run_folder / "final_model.zip").is_file()
