@@ -168,12 +168,12 @@ BENCH_ENV := AUV_FMU=$(CURDIR)/$(FMU)
 bench: fmu venv
 	$(BENCH_ENV) $(CARGO) bench --locked -p auv-fmu --bench step
 	$(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
-	$(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --ppo
+	$(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --ppo --rllib
 
 bench-smoke: fmu venv
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p auv-fmu --bench step
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
-	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench
+	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --rllib
 
 ## Train the committed agents and evaluate them beside the PID on the test split (about two hours on 2 cores):
 ## the cross-track agents with the `metres` preset (seeds 0-4), the pair chosen on the validation split by
