@@ -23,15 +23,21 @@ def default_config() -> Path:
     return Path(__file__).resolve().parents[2] / "configs" / "ppo.toml"
 
 
-def read_section(path: Path, version: int, name: str, kind: str, error=ValueError) -> dict[str, Any]:
-    """Table `name` of a versioned TOML file (its top-level `version` must be `version`); `kind` names the tables
-    in messages ("preset", "suite")."""
+def read_versioned(path: Path, version: int, error=ValueError) -> dict[str, Any]:
+    """A TOML file whose top-level `version` must be `version`."""
     try:
         document = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as err:
         raise error(f"{path}: {err}") from None
     if document.get("version") != version:
         raise error(f"{path}: version {document.get('version')!r}, this tool reads version {version}")
+    return document
+
+
+def read_section(path: Path, version: int, name: str, kind: str, error=ValueError) -> dict[str, Any]:
+    """Table `name` of a versioned TOML file (`read_versioned`); `kind` names the tables in messages ("preset",
+    "suite")."""
+    document = read_versioned(path, version, error)
     names = [k for k, v in document.items() if isinstance(v, dict)]
     if name not in names:
         raise error(f"{path}: no {kind} {name!r}; {kind}s: {', '.join(names)}")

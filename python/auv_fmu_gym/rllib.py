@@ -24,10 +24,11 @@ import numpy as np
 
 from . import ENV_IDS, provenance
 from .envs import ENVS
+from .train import CHECKPOINT
 
 _ENVS_MADE = itertools.count()
 ENV_NAME = "auv-fmu"  # the creator registered with Ray Tune's registry; the agent is in the env config
-CHECKPOINT = "checkpoint"  # the resumable state: checkpoint/algorithm (RLlib's) + checkpoint/state.json
+# The resumable state, CHECKPOINT/: RLlib's checkpoint in CHECKPOINT/algorithm, beside our state.json.
 BEST, FINAL = "best_checkpoint", "final_checkpoint"
 MODULE_PATH = ("learner_group", "learner", "rl_module", "default_policy")
 FILTER_PATH = ("env_runner", "env_to_module_connector", "MeanStdFilter")
@@ -386,20 +387,11 @@ def train_rllib(
     import torch
 
     from .fmu import load_model
-    from .train import Validator, prepare_folder
+    from .train import Validator, start_run
 
-    if agent not in ENVS:
-        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(ENVS)}")
     out = Path(out)
-    prepare_folder(out, folder)
-    resumed = folder == "resume"
-    state = json.loads((out / CHECKPOINT / "state.json").read_text()) if resumed else None
-    done = int(state["num_timesteps"]) if resumed else 0
-    total = int(timesteps if timesteps is not None else preset["timesteps"][agent])
-    if total < 1:
-        raise ValueError(f"--timesteps {total}: give at least 1")
-    if resumed and done >= total:
-        raise ValueError(f"{out}: its checkpoint is at {done} steps, the budget {total}: nothing to resume")
+    state, done, total = start_run(agent, preset, out, folder, timesteps)
+    resumed = state is not None
     description = load_model(fmu).description
     (out / "monitor").mkdir(exist_ok=True)
     validator = Validator(agent, out, fmu, preset, done if resumed else None)

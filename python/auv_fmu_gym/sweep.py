@@ -18,7 +18,6 @@ import json
 import math
 import os
 import shutil
-import tomllib
 from pathlib import Path
 from typing import Any
 
@@ -49,17 +48,12 @@ SUMMARY_FIELDS = ("trial", "status", "best_score", "last_score", "timesteps", "r
 def load_sweep(path: str | Path) -> dict[str, Any]:
     """The sweep of a sweep file, checked: every key known, the space's keys in the preset, the searches' rules."""
     from .cli import AGENT_ALIASES
-    from .config import load_preset
+    from .config import load_preset, read_versioned
 
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"sweep file not found: {path}")
-    try:
-        document = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise ValueError(f"{path}: {err}") from None
-    if document.get("version") != SWEEP_VERSION:
-        raise ValueError(f"{path}: version {document.get('version')!r}, this tool reads version {SWEEP_VERSION}")
+    document = read_versioned(path, SWEEP_VERSION)
     unknown = [k for k in document if k not in ("version", "sweep", "space", "asha")]
     if unknown:
         raise ValueError(f"{path}: unknown table {unknown[0]!r}; tables: sweep, space, asha")

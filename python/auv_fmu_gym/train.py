@@ -212,7 +212,15 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
     return Validation()
 
 
-RUN_MARKERS = ("run.json", "progress.csv", "validation.csv", "monitor.csv", "checkpoint", "best_model.zip")
+RUN_MARKERS = (
+    "run.json",
+    "progress.csv",
+    "validation.csv",
+    "monitor.csv",
+    "checkpoint",
+    "best_model.zip",
+    "best_checkpoint",
+)
 CHECKPOINT = "checkpoint"
 
 
@@ -380,6 +388,22 @@ def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
     return algorithm("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **ppo)
 
 
+def start_run(agent: str, preset: dict[str, Any], out: Path, folder: str, timesteps: int | None):
+    """The folder prepared for a run of either backend (`prepare_folder`), and (the checkpoint's state or None,
+    the step the run starts from, the budget), with the budget checked."""
+    if agent not in ENVS:
+        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(ENVS)}")
+    prepare_folder(out, folder)
+    state = json.loads((out / CHECKPOINT / "state.json").read_text()) if folder == "resume" else None
+    done = int(state["num_timesteps"]) if state is not None else 0
+    total = int(timesteps if timesteps is not None else preset["timesteps"][agent])
+    if total < 1:
+        raise ValueError(f"--timesteps {total}: give at least 1")
+    if state is not None and done >= total:
+        raise ValueError(f"{out}: its checkpoint is at {done} steps, the budget {total}: nothing to resume")
+    return state, done, total
+
+
 def train(
     agent: str,
     preset: dict[str, Any],
@@ -402,20 +426,11 @@ def train(
     from stable_baselines3.common.logger import configure
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-    if agent not in ENVS:
-        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(ENVS)}")
     torch.set_num_threads(1)
     out = Path(out)
-    prepare_folder(out, folder)
-    resumed = folder == "resume"
-    state = json.loads((out / CHECKPOINT / "state.json").read_text()) if resumed else None
-    done = int(state["num_timesteps"]) if resumed else 0  # the step the run continues from
-    total = int(timesteps if timesteps is not None else preset["timesteps"][agent])
-    if total < 1:
-        raise ValueError(f"--timesteps {total}: give at least 1")
+    state, done, total = start_run(agent, preset, out, folder, timesteps)
+    resumed = state is not None
     if resumed:
-        if done >= total:
-            raise ValueError(f"{out}: its checkpoint is at {done} steps, the budget {total}: nothing to resume")
         # SB3's CSV writers start their files anew: keep what the run logged before the checkpoint.
         for name in ("progress.csv", "monitor.csv"):
             if (out / name).is_file():

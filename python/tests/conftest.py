@@ -29,3 +29,14 @@ def tiny_e2e_model(fmu_path):
     sb3.learn(64)
     venv.close()
     return sb3
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    """A local Ray for a test module: 2 CPUs, so that two env runners at 0.5 CPU and the driver's learner (or two
+    one-CPU trials) fit, as on this project's machine."""
+    import ray
+
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    yield
+    ray.shutdown()

@@ -2,6 +2,7 @@
 run folder, the export against RLlib's own deterministic action, the exported policy in closed loop, resuming,
 an env runner killed in the middle of training, and an FMU that refuses its set-up."""
 
+import contextlib
 import csv
 import json
 import os
@@ -13,7 +14,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import ray
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main
@@ -67,14 +67,6 @@ n_waypoints = 3
 max_steps = 200
 reward = "metres"
 """
-
-
-@pytest.fixture(scope="module")
-def local_ray():
-    """One local Ray for the module: 2 CPUs, so two env runners at 0.5 CPU and the driver's learner fit."""
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
-    yield
-    ray.shutdown()
 
 
 @pytest.fixture(scope="module")
@@ -196,41 +188,66 @@ def test_resume_continues_the_checkpoint(run, preset, fmu_path, tmp_path):
         train_rllib("CrossTrack", preset, copy, fmu_path, timesteps=3072, progress=False, folder="resume")
 
 
-def env_runner_pids() -> list[int]:
-    """The processes of RLlib's env runners (Ray titles its actor processes ray::CLASS)."""
+def ray_processes(title: bytes) -> list[int]:
+    """This test process's descendants whose title starts with `title` (Ray titles its actor processes
+    ray::CLASS; a local Ray's workers are children of its raylet, a child of the process that started it), so
+    that another Ray on the machine is left alone."""
+
+    def parent(pid: int) -> int:
+        return int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
+
     pids = []
     for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
-            except OSError:
+        if not entry.isdigit():
+            continue
+        try:
+            if not Path(f"/proc/{entry}/cmdline").read_bytes().startswith(title):
                 continue
-            if cmdline.startswith(b"ray::SingleAgentEnvRunner"):
-                pids.append(int(entry))
+            pid = int(entry)
+            while pid > 1 and pid != os.getpid():
+                pid = parent(pid)
+        except (OSError, ValueError, IndexError):
+            continue
+        if pid == os.getpid():
+            pids.append(int(entry))
     return pids
 
 
-def test_a_killed_env_runner_is_replaced_and_training_goes_on(local_ray, preset, fmu_path, tmp_path):
-    out = tmp_path / "killed"
-    killed = []
+@contextlib.contextmanager
+def kill_once(title: bytes, when, timeout: float = 240.0):
+    """Runs the block while a thread SIGKILLs the first process titled `title` (`ray_processes`) once `when()`
+    holds; yields the list of the killed process ids (empty if nothing was killed)."""
+    killed: list[int] = []
+    stop = threading.Event()
 
-    def kill_one_after_the_first_update():
-        deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and not killed:
-            progress = out / "progress.csv"
-            if progress.is_file() and len(progress.read_text().splitlines()) >= 2:
-                pids = env_runner_pids()
+    def watch():
+        deadline = time.monotonic() + timeout
+        while not stop.is_set() and not killed and time.monotonic() < deadline:
+            if when():
+                pids = ray_processes(title)
                 if pids:
                     os.kill(pids[0], signal.SIGKILL)
                     killed.append(pids[0])
             time.sleep(0.05)
 
-    killer = threading.Thread(target=kill_one_after_the_first_update)
-    killer.start()
+    thread = threading.Thread(target=watch)
+    thread.start()
     try:
-        summary = train_rllib("CrossTrack", preset, out, fmu_path, timesteps=4096, env_runners=2, progress=False)
+        yield killed
     finally:
-        killer.join()
+        stop.set()
+        thread.join()
+
+
+def test_a_killed_env_runner_is_replaced_and_training_goes_on(local_ray, preset, fmu_path, tmp_path):
+    out = tmp_path / "killed"
+
+    def after_the_first_update() -> bool:
+        progress = out / "progress.csv"
+        return progress.is_file() and len(progress.read_text().splitlines()) >= 2
+
+    with kill_once(b"ray::SingleAgentEnvRunner", after_the_first_update) as killed:
+        summary = train_rllib("CrossTrack", preset, out, fmu_path, timesteps=4096, env_runners=2, progress=False)
     assert killed, "no env runner was found to kill"
     assert summary["timesteps"] >= 4096
     progress = read_csv(out / "progress.csv")

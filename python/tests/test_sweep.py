@@ -3,25 +3,13 @@ RLlib trials, and a trial killed in the middle that restarts from its last check
 
 import csv
 import json
-import os
-import signal
-import threading
-import time
 from pathlib import Path
 
 import pytest
-import ray
-from test_rllib import TINY
+from test_rllib import TINY, kill_once
 
 from auv_fmu_gym.cli import main
 from auv_fmu_gym.sweep import apply, load_sweep, run_sweep
-
-
-@pytest.fixture(scope="module")
-def local_ray():
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
-    yield
-    ray.shutdown()
 
 
 @pytest.fixture(scope="module")
@@ -112,41 +100,16 @@ def test_optuna_and_asha_on_rllib_trials(local_ray, folder, fmu_path):
         assert len(logged) == 1 and logged.pop() == pytest.approx(r["params"]["ppo.learning_rate"], rel=1e-6)
 
 
-def trial_pids() -> list[int]:
-    """The processes of Tune's function trainables (Ray titles them ray::ImplicitFunc...)."""
-    pids = []
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                if Path(f"/proc/{entry}/cmdline").read_bytes().startswith(b"ray::ImplicitFunc"):
-                    pids.append(int(entry))
-            except OSError:
-                continue
-    return pids
-
-
 def test_a_killed_trial_restarts_from_its_checkpoint(local_ray, folder, fmu_path):
     path = sweep_file(folder, "killed", 'backend = "sb3"\ntimesteps = 3072\nmax_failures = 2', "seed = [3]")
     out = folder / "killed-out"
-    killed = []
 
-    def kill_after_the_first_report():
-        deadline = time.monotonic() + 240
-        while time.monotonic() < deadline and not killed:
-            states = list(out.glob("trials/*/checkpoint/state.json"))
-            if states and json.loads(states[0].read_text())["num_timesteps"] >= 1024:
-                pids = trial_pids()
-                if pids:
-                    os.kill(pids[0], signal.SIGKILL)
-                    killed.append(pids[0])
-            time.sleep(0.05)
+    def after_the_first_report() -> bool:
+        states = list(out.glob("trials/*/checkpoint/state.json"))
+        return bool(states) and json.loads(states[0].read_text())["num_timesteps"] >= 1024
 
-    killer = threading.Thread(target=kill_after_the_first_report)
-    killer.start()
-    try:
+    with kill_once(b"ray::ImplicitFunc", after_the_first_report) as killed:  # Tune's function trainables
         (row,) = run_sweep(path, out, fmu_path)
-    finally:
-        killer.join()
     assert killed, "no trial process was found to kill"
     assert row["status"] == "completed" and row["restarts"] == 1 and row["timesteps"] == 3072
     run_folder = Path(row["folder"])
