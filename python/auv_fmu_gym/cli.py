@@ -138,7 +138,9 @@ def cmd_sweep(args) -> None:
     from .sweep import run_sweep, table
 
     out = Path(args.out or f"runs/sweeps/{Path(args.config).stem}")
-    rows = run_sweep(args.config, out, str(find_fmu(args.fmu)), address=args.address, overwrite=args.overwrite)
+    rows = run_sweep(
+        args.config, out, str(find_fmu(args.fmu)), address=args.address, overwrite=args.overwrite, resume=args.resume
+    )
     print(table(rows))
     print(f"{len(rows)} trials; the table: {out / 'summary.csv'}, the trials' run folders: {out / 'trials'}")
     failed = [r for r in rows if r["status"].startswith("error")]
@@ -338,7 +340,11 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("config", help="sweep file (TOML; examples in configs/sweeps/)")
     w.add_argument("--out", help="folder for the trials and the summary (default: runs/sweeps/CONFIG-NAME)")
     w.add_argument("--address", help="a running Ray cluster (default: a local Ray on this machine's cores)")
-    w.add_argument("--overwrite", action="store_true", help="replace the sweep in --out")
+    again = w.add_mutually_exclusive_group()
+    again.add_argument("--overwrite", action="store_true", help="replace the sweep in --out")
+    again.add_argument(
+        "--resume", action="store_true", help="continue the sweep in --out (its trials from their last checkpoints)"
+    )
     w.set_defaults(func=cmd_sweep)
 
     x = sub.add_parser("export", help="export a trained policy to JSON for the Rust runtime, or to ONNX")

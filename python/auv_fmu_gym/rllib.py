@@ -351,7 +351,7 @@ def _swap_in(new: Path, final: Path) -> None:
     shutil.rmtree(old, ignore_errors=True)
 
 
-def _init_ray(address: str | None) -> bool:
+def init_ray(address: str | None) -> bool:
     """Connect to the cluster at `address`, or start a local Ray sized to this machine; False when Ray was
     already running in this process (a Tune trial, a test), which is then left as it is."""
     import ray
@@ -399,7 +399,7 @@ def train_rllib(
     if resumed:
         validator.restore(state["validation"])
 
-    started_ray = _init_ray(address)
+    started_ray = init_ray(address)
     register()
     config = ppo_config(
         agent, preset, fmu, seed, env_runners, cpus_per_env_runner, str((out / "monitor").resolve()), total

@@ -16,7 +16,6 @@ import copy
 import csv
 import json
 import math
-import os
 import shutil
 from pathlib import Path
 from typing import Any
@@ -262,31 +261,45 @@ def passes(sweep: dict[str, Any]) -> int:
 
 
 def run_sweep(
-    path: str | Path, out: str | Path, fmu: str, address: str | None = None, overwrite: bool = False
+    path: str | Path,
+    out: str | Path,
+    fmu: str,
+    address: str | None = None,
+    overwrite: bool = False,
+    resume: bool = False,
 ) -> list[dict[str, Any]]:
-    """Run the sweep of file `path` into folder `out`; the summary rows, best first."""
+    """Run the sweep of file `path` into folder `out`; the summary rows, best first. `resume` continues a sweep
+    whose driver stopped (Tune's experiment state in OUT/tune; unfinished and errored trials go on from their
+    last checkpoints), provided the sweep file still says what OUT/sweep.json recorded."""
     import ray
     from ray import tune
 
+    from .rllib import init_ray
+
     sweep = load_sweep(path)
     out = Path(out).resolve()
-    if out.is_dir() and any(out.iterdir()):
+    recorded = out / "sweep.json"
+    if resume:
+        if not tune.Tuner.can_restore(str(out / "tune")):
+            raise ValueError(f"{out} holds no sweep to resume (no Tune experiment in {out / 'tune'})")
+        before = json.loads(recorded.read_text()) if recorded.is_file() else {}
+        changed = [k for k in sweep if k != "file" and before.get(k) != sweep[k]]
+        if changed:
+            raise ValueError(f"{path} is not the sweep {out} ran: {changed[0]} differs from {recorded}")
+    elif out.is_dir() and any(out.iterdir()):
         if not overwrite:
-            raise ValueError(f"{out} is not empty: pass --overwrite to replace the sweep in it")
-        if not (out / "sweep.json").is_file():
+            raise ValueError(
+                f"{out} is not empty: pass --overwrite to replace the sweep in it, --resume to continue it"
+            )
+        if not recorded.is_file():
             raise ValueError(f"{out} holds no sweep (no sweep.json): refusing to empty it")
         shutil.rmtree(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "sweep.json").write_text(json.dumps(sweep, indent=1) + "\n")
+    if not resume:
+        out.mkdir(parents=True, exist_ok=True)
+        recorded.write_text(json.dumps(sweep, indent=1) + "\n")
     fmu = str(Path(fmu).resolve())
 
-    started = False
-    if not ray.is_initialized():
-        if address:
-            ray.init(address=address, log_to_driver=False)
-        else:
-            ray.init(num_cpus=os.cpu_count() or 1, include_dashboard=False, log_to_driver=False)
-        started = True
+    started = init_ray(address)
     try:
         cpus = float(ray.cluster_resources().get("CPU", 1))
         fits = max(1, int(cpus // trial_cpus(sweep)))
@@ -294,18 +307,27 @@ def run_sweep(
         trainable = tune.with_resources(
             tune.with_parameters(run_trial, sweep=sweep, fmu=fmu, out=str(out)), trial_resources(sweep)
         )
-        tuner = tune.Tuner(
-            trainable,
-            param_space=param_space(sweep),
-            tune_config=tune_config(sweep, concurrency),
-            run_config=tune.RunConfig(
-                name="tune",
-                storage_path=str(out),
-                failure_config=tune.FailureConfig(max_failures=int(sweep["max_failures"])),
-                checkpoint_config=tune.CheckpointConfig(num_to_keep=2),
-                verbose=0,
-            ),
-        )
+        if resume:
+            tuner = tune.Tuner.restore(
+                str(out / "tune"),
+                trainable,
+                resume_unfinished=True,
+                resume_errored=True,
+                param_space=param_space(sweep),
+            )
+        else:
+            tuner = tune.Tuner(
+                trainable,
+                param_space=param_space(sweep),
+                tune_config=tune_config(sweep, concurrency),
+                run_config=tune.RunConfig(
+                    name="tune",
+                    storage_path=str(out),
+                    failure_config=tune.FailureConfig(max_failures=int(sweep["max_failures"])),
+                    checkpoint_config=tune.CheckpointConfig(num_to_keep=2),
+                    verbose=0,
+                ),
+            )
         results = tuner.fit()
     finally:
         if started:

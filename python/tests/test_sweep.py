@@ -1,8 +1,14 @@
 """Ray Tune sweeps (`auv-fmu-gym sweep`): the sweep file's checks, a two-trial grid on SB3, Optuna with ASHA on
-RLlib trials, and a trial killed in the middle that restarts from its last checkpoint through `--resume`."""
+RLlib trials, a trial killed in the middle that restarts from its last checkpoint through `--resume`, and a sweep
+whose driver died, resumed."""
 
 import csv
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -118,3 +124,32 @@ def test_a_killed_trial_restarts_from_its_checkpoint(local_ray, folder, fmu_path
     # nothing logged twice or lost: one validation row per pass, in order
     assert [int(v["timesteps"]) for v in rows_of(run_folder / "validation.csv")] == [1024, 2048, 3072]
     assert (run_folder / "best_model.zip").is_file() and (run_folder / "final_model.zip").is_file()
+
+
+def test_a_sweep_whose_driver_died_resumes(local_ray, folder, fmu_path, capsys):
+    """The sweep's driver (its own process and local Ray) killed once Tune has recorded a trial's checkpoint;
+    `sweep --resume` finishes every trial, the recorded one from its checkpoint."""
+    path = sweep_file(folder, "driver", 'backend = "sb3"\ntimesteps = 3072', "seed = [0, 1]")
+    out = folder / "driver-out"
+    argv = [sys.executable, "-m", "auv_fmu_gym.cli", "--fmu", fmu_path, "sweep", str(path), "--out", str(out)]
+    driver = subprocess.Popen(argv, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 240
+        while time.monotonic() < deadline and driver.poll() is None:
+            states = list((out / "tune").glob("experiment_state-*.json"))
+            if states and "checkpoint_0000" in states[0].read_text():
+                break
+            time.sleep(0.05)
+        assert driver.poll() is None, "the sweep ended before a checkpoint was recorded"
+    finally:
+        os.killpg(driver.pid, signal.SIGKILL)  # the driver, its Ray and the trials
+        driver.wait()
+    assert not (out / "summary.json").exists()
+    with pytest.raises(ValueError, match="is not the sweep"):
+        run_sweep(sweep_file(folder, "other", 'backend = "sb3"\ntimesteps = 4096', "seed = [0, 1]"), out, fmu_path,
+                  resume=True)  # fmt: skip
+    rows = run_sweep(path, out, fmu_path, resume=True)
+    assert sorted(r["params"]["seed"] for r in rows) == [0, 1]
+    assert [r["status"] for r in rows] == ["completed", "completed"] and sum(r["restarts"] for r in rows) >= 1
+    for r in rows:
+        assert [int(v["timesteps"]) for v in rows_of(Path(r["folder"]) / "validation.csv")] == [1024, 2048, 3072]
