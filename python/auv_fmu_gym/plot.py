@@ -106,19 +106,27 @@ def _ssa(a):
 
 
 def reward_figure(run: str | Path, out: str | Path) -> Path:
-    """Episode reward against time steps from a training folder's monitor.csv (all environments together)."""
+    """Episode reward against time steps from a training folder's monitor.csv (all environments together), or,
+    for an RLlib run, from its env runners' monitor/*.monitor.csv merged in time order (SB3's `load_results`)."""
     plt = _pyplot()
     run = Path(run)
     monitor = run / "monitor.csv"
-    if not monitor.is_file():
-        raise FileNotFoundError(f"no monitor.csv in {run}")
-    with open(monitor) as f:
-        f.readline()  # the JSON header line of SB3's monitor files
-        rows = list(csv.DictReader(f))
-    if not rows:
+    if monitor.is_file():
+        with open(monitor) as f:
+            f.readline()  # the JSON header line of SB3's monitor files
+            rows = list(csv.DictReader(f))
+        lengths = np.array([float(r["l"]) for r in rows])
+        rewards = np.array([float(r["r"]) for r in rows])
+    elif list((run / "monitor").glob("*.monitor.csv")):
+        from stable_baselines3.common.monitor import load_results
+
+        monitor = run / "monitor"
+        frame = load_results(str(monitor))
+        lengths, rewards = frame["l"].to_numpy(float), frame["r"].to_numpy(float)
+    else:
+        raise FileNotFoundError(f"no monitor.csv (SB3) or monitor/*.monitor.csv (RLlib) in {run}")
+    if not len(rewards):
         raise ValueError(f"{monitor} holds no finished episode")
-    lengths = np.array([float(r["l"]) for r in rows])
-    rewards = np.array([float(r["r"]) for r in rows])
     steps = np.cumsum(lengths)
     fig, ax = plt.subplots(figsize=(9, 4))
     ax.plot(steps, rewards, ".", alpha=0.3, markersize=3, label="episode")

@@ -283,3 +283,16 @@ def test_the_cli_refuses_what_rllib_runs_do_not_take(fmu_path, capsys):
     for argv, message in cases:
         assert main(["--fmu", fmu_path, *argv]) == 2
         assert message in capsys.readouterr().err
+
+
+def test_the_learning_curve_of_an_rllib_run(run, tmp_path):
+    """`plot --run` reads the env runners' monitor files of an RLlib run (merged in time order)."""
+    from stable_baselines3.common.monitor import load_results
+
+    from auv_fmu_gym.plot import reward_figure
+
+    out, _, _ = run
+    episodes = load_results(str(out / "monitor"))
+    assert len(episodes) >= 4 and (episodes["l"] <= 200).all()
+    figure = reward_figure(out, tmp_path)
+    assert figure.is_file() and figure.stat().st_size > 10_000
