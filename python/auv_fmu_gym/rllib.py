@@ -48,13 +48,14 @@ DIFFERENCES = {
 }
 
 
-def _require_ray():
+def require_ray() -> None:
+    """Ray RLlib and Tune importable, or a one-line reason naming the extra to install."""
     try:
         import ray  # noqa: F401
         from ray.rllib.algorithms.ppo import PPOConfig  # noqa: F401
     except ModuleNotFoundError as err:
         raise RuntimeError(
-            f"the rllib backend needs Ray ({err.name} is missing): pip install -e './python[ray]'"
+            f"this needs Ray RLlib and Tune ({err.name} is missing): pip install -e './python[ray]'"
         ) from None
 
 
@@ -106,7 +107,7 @@ def ppo_config(
     total_timesteps: int | None = None,
 ):
     """RLlib's PPOConfig for a preset of configs/ppo.toml (new API stack, one local learner)."""
-    _require_ray()
+    require_ray()
     from ray.rllib.algorithms.ppo import PPOConfig
     from ray.rllib.core.rl_module.default_model_config import DefaultModelConfig
 
@@ -242,7 +243,7 @@ def load_filter(path: str | Path, observation_space):
 def load_checkpoint(path: str | Path):
     """(the PPO RLModule, its observation normalization as the policy file states it, or None) of an RLlib
     checkpoint folder (Algorithm.save_to_path) or of a run's checkpoint/ folder."""
-    _require_ray()
+    require_ray()
     from ray.rllib.core.rl_module.rl_module import RLModule
 
     module_path, _ = _checkpoint_parts(Path(path))
@@ -382,7 +383,7 @@ def train_rllib(
     """Train `agent` with RLlib's PPO; the run folder as `train.train` writes it (`folder` new, overwrite or
     resume). `report(figures, checkpoint_folder)`, if given, is called after every validation pass, once the
     checkpoint that holds the state at that pass is written (Tune's trials report through it)."""
-    _require_ray()
+    require_ray()
     import ray
     import torch
 

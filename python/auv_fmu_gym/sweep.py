@@ -271,10 +271,11 @@ def run_sweep(
     """Run the sweep of file `path` into folder `out`; the summary rows, best first. `resume` continues a sweep
     whose driver stopped (Tune's experiment state in OUT/tune; unfinished and errored trials go on from their
     last checkpoints), provided the sweep file still says what OUT/sweep.json recorded."""
+    from .rllib import init_ray, require_ray
+
+    require_ray()
     import ray
     from ray import tune
-
-    from .rllib import init_ray
 
     sweep = load_sweep(path)
     out = Path(out).resolve()
@@ -325,7 +326,7 @@ def run_sweep(
                     storage_path=str(out),
                     failure_config=tune.FailureConfig(max_failures=int(sweep["max_failures"])),
                     checkpoint_config=tune.CheckpointConfig(num_to_keep=2),
-                    verbose=0,
+                    verbose=1,  # Tune's status table now and then: a sweep runs for hours
                 ),
             )
         results = tuner.fit()
