@@ -6,6 +6,7 @@ import contextlib
 import csv
 import json
 import os
+import re
 import shutil
 import signal
 import threading
@@ -119,6 +120,10 @@ def test_the_run_folder_is_the_sb3_one(run):
     # episodes of 200 steps finished: the env runners' monitor files and the episode return RLlib logged
     monitors = list((out / "monitor").glob("*.monitor.csv"))
     assert len(monitors) == 4
+    # each env runner built its own two environments, in its own process (the driver's probe env writes none)
+    owners = {re.fullmatch(r"runner(\d+)-pid(\d+)-env\d+\.monitor\.csv", p.name).groups() for p in monitors}
+    assert {w for w, _ in owners} == {"1", "2"} and len({pid for _, pid in owners}) == 2
+    assert str(os.getpid()) not in {pid for _, pid in owners}
     assert sum(len(p.read_text().splitlines()) - 2 for p in monitors) >= 4
     assert any(r["rollout/ep_rew_mean"] for r in progress)
     assert int(progress[-1]["fault_tolerance/healthy_env_runners"]) == 2
@@ -296,3 +301,18 @@ def test_the_learning_curve_of_an_rllib_run(run, tmp_path):
     assert len(episodes) >= 4 and (episodes["l"] <= 200).all()
     figure = reward_figure(out, tmp_path)
     assert figure.is_file() and figure.stat().st_size > 10_000
+
+
+def test_what_the_env_runners_receive_is_paths_and_numbers(preset, fmu_path):
+    """The algorithm config shipped to the env runners pickles (nothing FMI-related in it: ctypes handles do
+    not pickle) and carries the FMU as an absolute path."""
+    import cloudpickle
+
+    from auv_fmu_gym.rllib import ppo_config
+
+    config = ppo_config("CrossTrack", preset, fmu_path, 0, 2)
+    assert len(cloudpickle.dumps(config)) < 200_000
+    env = config.env_config["env"]
+    assert Path(env["fmu"]).is_absolute() and Path(env["fmu"]).is_file()
+    assert config.env_config["agent"] == "CrossTrack" and config.num_envs_per_env_runner == 2
+    assert config.train_batch_size_per_learner == 512 and config.minibatch_size == 256 and config.num_epochs == 2
