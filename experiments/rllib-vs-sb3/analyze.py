@@ -1,9 +1,10 @@
-"""Issue 14: RLlib's PPO against SB3's on the same preset (`metres`, the cross-track agent, 1M steps, seeds 0-2).
+"""Issue 14: RLlib's PPO against SB3's on the same preset (`metres`, the cross-track agent, 1M steps, seeds 0-4).
 
-Usage: python experiments/rllib-vs-sb3/analyze.py --sweep runs/sweeps/ct-rllib (after run.sh's sweep).
+Usage: python experiments/rllib-vs-sb3/analyze.py --sweep runs/sweeps/ct-rllib --sweep runs/sweeps/ct-rllib-seeds-3-4
+(after run.sh's sweeps).
 
 1. The RLlib trials' best checkpoints (chosen by each run on the validation split, as SB3's were) exported to
-   policies/ct-rllib-seedK.json; the SB3 agents of experiments/metres-pairs (ct-seedK.json, K = 0-2, exported for
+   policies/ct-rllib-seedK.json; the SB3 agents of experiments/metres-pairs (ct-seedK.json, K = 0-4, exported for
    an earlier GUID of the same vehicle) copied to policies/ct-sb3-seedK.json and restamped to the current FMU.
 2. The test split (random-calm, random-gauss-markov, random-constant-0.5; 100 random 12-waypoint paths each) and the
    test path, every agent on the rudder with the PID elevator, beside the PID.
@@ -27,7 +28,7 @@ from auv_fmu_gym.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
-SEEDS = (0, 1, 2)
+SEEDS = (0, 1, 2, 3, 4)
 CONDITIONS = ["test-path-calm", "test-path-current", "random-calm", "random-gauss-markov", "random-constant-0.5"]
 RANDOM = ["random-calm", "random-gauss-markov", "random-constant-0.5"]
 METRICS = ("rms_e", "fin_rms")
@@ -39,10 +40,10 @@ EVIDENCE = (
 )
 
 
-def export_rllib(sweep: Path) -> dict[int, dict]:
+def export_rllib(sweeps: list[Path]) -> dict[int, dict]:
     """policies/ct-rllib-seedK.json from each completed trial's best checkpoint; seed -> the trial's run.json."""
     runs = {}
-    for row in json.loads((sweep / "summary.json").read_text()):
+    for row in [r for sweep in sweeps for r in json.loads((sweep / "summary.json").read_text())]:
         if row["status"] != "completed":
             raise SystemExit(f"trial {row['trial']} did not complete: {row['status']}")
         seed = int(row["params"]["seed"])
@@ -90,7 +91,7 @@ def backend_difference(a: np.ndarray, b: np.ndarray, reps: int = 5000, seed: int
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--sweep", type=Path, default=ROOT / "runs/sweeps/ct-rllib")
+    p.add_argument("--sweep", type=Path, action="append", required=True, help="a sweep's folder (repeatable)")
     args = p.parse_args()
     (HERE / "policies").mkdir(exist_ok=True)
     rllib_runs, sb3_runs = export_rllib(args.sweep), copy_sb3()
@@ -102,7 +103,7 @@ def main() -> None:
     groups = {(g["controller"], g["condition"]): g for g in document["statistics"]}
 
     report = [
-        "# RLlib's PPO against SB3's: the cross-track agent, `metres` preset, 1M steps, seeds 0-2 (analyze.py)",
+        "# RLlib's PPO against SB3's: the cross-track agent, `metres` preset, 1M steps, seeds 0-4 (analyze.py)",
         "",
         "Each run chose its best checkpoint on the validation split; everything below is the test split.",
         "",

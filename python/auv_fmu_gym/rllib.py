@@ -13,8 +13,10 @@ from __future__ import annotations
 import csv
 import itertools
 import json
+import logging
 import math
 import os
+import re
 import shutil
 import time
 from pathlib import Path
@@ -352,6 +354,45 @@ def _swap_in(new: Path, final: Path) -> None:
     shutil.rmtree(old, ignore_errors=True)
 
 
+# The last line of a traceback that says what failed in an env runner: our FMU driver's errors (FmuError), a missing
+# FMU, a set-up our environments refuse.
+_REASON = re.compile(r"^(?:auv_fmu_gym\.[\w.]*Error|FileNotFoundError|ValueError): .+$", re.M)
+
+
+class EnvRunnerErrors(logging.Handler):
+    """Collects the errors RLlib logs about its env runners (an env runner's exception reaches the driver only as
+    RLlib's log line, and its build then fails with an IndexError of its own); appends them to `log` and gives the
+    FMU's message, the last error line of the last record that has one."""
+
+    def __init__(self, log: Path):
+        super().__init__(level=logging.ERROR)
+        self.log = log
+        self.reason: str | None = None
+
+    def emit(self, record: logging.LogRecord) -> None:
+        text = record.getMessage()
+        found = _REASON.findall(text)
+        if found:
+            self.reason = found[-1].strip()
+        with open(self.log, "a") as f:
+            f.write(f"{time.strftime('%Y-%m-%dT%H:%M:%S')} {text}\n")
+
+    def __enter__(self) -> EnvRunnerErrors:
+        logging.getLogger("ray.rllib").addHandler(self)
+        return self
+
+    def __exit__(self, kind, err, tb) -> None:
+        logging.getLogger("ray.rllib").removeHandler(self)
+        if err is not None and self.reason is not None and not isinstance(err, KeyboardInterrupt):
+            raise RuntimeError(f"an env runner failed: {self.reason}") from err
+
+
+def build_algo(config, errors_log: Path):
+    """`config.build_algo()`, with an env runner's failure reported by its own message (`EnvRunnerErrors`)."""
+    with EnvRunnerErrors(errors_log):
+        return config.build_algo()
+
+
 def init_ray(address: str | None) -> bool:
     """Connect to the cluster at `address`, or start a local Ray sized to this machine; False when Ray was
     already running in this process (a Tune trial, a test), which is then left as it is."""
@@ -413,8 +454,9 @@ def train_rllib(
         raise RuntimeError(f"the env runners' environment cannot start: {err}") from err
     algo = None
     writer = None
+    errors = EnvRunnerErrors(out / "env_runners.log")  # what RLlib logs about failed env runners, kept in the run
     try:
-        algo = config.build_algo()
+        algo = build_algo(config, errors.log)
         if resumed:
             algo.restore_from_path(str((out / CHECKPOINT / "algorithm").resolve()))
         else:
@@ -439,7 +481,8 @@ def train_rllib(
         steps, iterations, started = done, 0, time.perf_counter()
         last_checkpoint = done
         while steps < total:
-            result = algo.train()
+            with errors:
+                result = algo.train()
             iterations += 1
             sampled = int(result["env_runners"].get("num_env_steps_sampled", 0) or 0)
             steps += sampled

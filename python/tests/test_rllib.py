@@ -258,6 +258,7 @@ def test_a_killed_env_runner_is_replaced_and_training_goes_on(local_ray, preset,
     progress = read_csv(out / "progress.csv")
     assert max(int(r["fault_tolerance/env_runner_restarts"] or 0) for r in progress) >= 1
     assert int(progress[-1]["fault_tolerance/healthy_env_runners"]) == 2
+    assert "out of service" in (out / "env_runners.log").read_text()  # RLlib's word on the lost runner, kept
     # everything written is whole: the run, the logs and both checkpoints export
     assert json.loads((out / "run.json").read_text())["timesteps"] == summary["timesteps"]
     assert [int(r["timesteps"]) for r in read_csv(out / "validation.csv")] == [1024, 2048, 3072, 4096]
@@ -316,3 +317,17 @@ def test_what_the_env_runners_receive_is_paths_and_numbers(preset, fmu_path):
     assert Path(env["fmu"]).is_absolute() and Path(env["fmu"]).is_file()
     assert config.env_config["agent"] == "CrossTrack" and config.num_envs_per_env_runner == 2
     assert config.train_batch_size_per_learner == 512 and config.minibatch_size == 256 and config.num_epochs == 2
+
+
+def test_an_env_runner_whose_fmu_fails_reports_the_fmus_message(local_ray, preset, fmu_path, tmp_path):
+    """The env runners alone fail (their FMU path does not exist; the driver's is fine): the build fails with the
+    runner's own message, and RLlib's log lines about it are kept beside the run."""
+    from auv_fmu_gym.rllib import build_algo, ppo_config, register
+
+    register()
+    config = ppo_config("CrossTrack", preset, fmu_path, 0, 1)
+    config.env_config["env"]["fmu"] = str(tmp_path / "gone.fmu")
+    log = tmp_path / "env_runners.log"
+    with pytest.raises(RuntimeError, match=r"an env runner failed: FileNotFoundError: FMU not found: .*gone\.fmu"):
+        build_algo(config, log)
+    assert "gone.fmu" in log.read_text()
