@@ -378,6 +378,7 @@ class EnvRunnerErrors(logging.Handler):
             f.write(f"{time.strftime('%Y-%m-%dT%H:%M:%S')} {text}\n")
 
     def __enter__(self) -> EnvRunnerErrors:
+        self.reason = None  # only what is logged inside this block explains an error raised in it
         logging.getLogger("ray.rllib").addHandler(self)
         return self
 
