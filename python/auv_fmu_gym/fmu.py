@@ -34,6 +34,16 @@ DEFAULT_FMU = "target/fmu/auv_fmu.fmu"
 STATUS = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
 
 
+def callbacks(logger) -> fmi2CallbackFunctions:
+    """FMPy's fmi2CallbackFunctions with `logger(env, instance_name, status, category, message)` and C's
+    calloc/free; the caller keeps the result alive as long as the instance it is passed to."""
+    functions = fmi2CallbackFunctions()
+    functions.logger = fmi2CallbackLoggerTYPE(logger)
+    functions.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    functions.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    return functions
+
+
 class FmuError(RuntimeError):
     """An FMI call that did not return fmi2OK or fmi2Warning, with the FMU's last log messages."""
 
@@ -195,10 +205,7 @@ class FmuInstance:
             modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=instance_name,
         )
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._logger)
-        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        self._callbacks = callbacks(self._logger)
         try:
             self._slave.instantiate(callbacks=self._callbacks)
         except BaseException:

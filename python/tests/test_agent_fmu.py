@@ -11,19 +11,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import (
-    FMU2Slave,
-    calloc,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    free,
-)
+from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 from test_fmutool import fmutool_check, problems
 
 from auv_fmu_gym.export import NumpyPolicy
+from auv_fmu_gym.fmu import callbacks
 
 ROOT = Path(__file__).resolve().parents[2]
 AGENTS = ("cross_track", "vertical_track", "path_following")
@@ -58,13 +51,10 @@ class Loaded:
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        callbacks = fmi2CallbackFunctions()
-        callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, inst, status, cat, msg: self.log.append(msg.decode()))
-        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self._callbacks = callbacks  # kept alive while the instance lives
+        # kept alive while the instance lives
+        self._callbacks = callbacks(lambda env, inst, status, cat, msg: self.log.append(msg.decode()))
         try:
-            self.slave.instantiate(callbacks=callbacks)
+            self.slave.instantiate(callbacks=self._callbacks)
         except BaseException:
             shutil.rmtree(self.unzip, ignore_errors=True)
             raise

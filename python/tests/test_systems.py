@@ -17,18 +17,11 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Slave,
-    calloc,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    free,
-)
+from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
 from auv_fmu_gym import systems
+from auv_fmu_gym.fmu import callbacks
 from auv_fmu_gym.systems import Component, Connection, System, boolean, integer, real, string
 
 REPO = Path(__file__).resolve().parents[2]
@@ -87,12 +80,7 @@ class Controller:
             instanceName="c",
         )
         # The FMU passes its text as the format, '%' doubled: a plain callback reads it without a C shim.
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(
-            lambda env, name, status, cat, msg: self.log.append(msg.decode().replace("%%", "%"))
-        )
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        self.callbacks = callbacks(lambda env, name, status, cat, msg: self.log.append(msg.decode().replace("%%", "%")))
         self.fmu.instantiate(callbacks=self.callbacks)
         self.t = 0.0
 
