@@ -388,12 +388,6 @@ class EnvRunnerErrors(logging.Handler):
             raise RuntimeError(f"an env runner failed: {self.reason}") from err
 
 
-def build_algo(config, errors_log: Path):
-    """`config.build_algo()`, with an env runner's failure reported by its own message (`EnvRunnerErrors`)."""
-    with EnvRunnerErrors(errors_log):
-        return config.build_algo()
-
-
 def init_ray(address: str | None) -> bool:
     """Connect to the cluster at `address`, or start a local Ray sized to this machine; False when Ray was
     already running in this process (a Tune trial, a test), which is then left as it is."""
@@ -457,7 +451,8 @@ def train_rllib(
     writer = None
     errors = EnvRunnerErrors(out / "env_runners.log")  # what RLlib logs about failed env runners, kept in the run
     try:
-        algo = build_algo(config, errors.log)
+        with errors:
+            algo = config.build_algo()
         if resumed:
             algo.restore_from_path(str((out / CHECKPOINT / "algorithm").resolve()))
         else:
@@ -500,11 +495,9 @@ def train_rllib(
                 }
             )
             passed = validator.due(steps) or steps >= total
-            if passed:
-                figures.update(_validate(algo, validator, steps, agent, description, out))
             due_checkpoint = steps // checkpoint_freq > last_checkpoint // checkpoint_freq
-            if passed or due_checkpoint or steps >= total:
-                _save_checkpoint(algo, out, steps, validator)
+            if passed or due_checkpoint:
+                figures.update(_checkpoint(algo, out, steps, validator, (agent, description) if passed else None))
                 last_checkpoint = steps
             with open(progress_path, "a", newline="") as f:
                 csv.writer(f).writerow([_csv(figures.get(k)) for k in PROGRESS_FIELDS])
@@ -516,10 +509,7 @@ def train_rllib(
         if bar is not None:
             bar.close()
         wall = time.perf_counter() - started
-        final = out / f"{FINAL}.new"
-        shutil.rmtree(final, ignore_errors=True)
-        algo.save_to_path(str(final.resolve()))
-        _swap_in(final, out / FINAL)
+        _copy_in(out / CHECKPOINT / "algorithm", out / FINAL)  # the last pass's checkpoint is the final state
     finally:
         if writer is not None:
             writer.close()
@@ -567,28 +557,34 @@ def _progress_bar(total: int, done: int):
     return tqdm(total=total, initial=done, unit="step", desc="rllib ppo")
 
 
-def _validate(algo, validator, steps: int, agent: str, description, out: Path) -> dict[str, Any]:
-    """A validation pass on the algorithm as it stands, through the export path itself: an RLlib checkpoint,
-    exported; the checkpoint becomes best_checkpoint/ when the score is the best so far."""
-    candidate = out / "candidate_checkpoint"
-    shutil.rmtree(candidate, ignore_errors=True)
-    algo.save_to_path(str(candidate.resolve()))
-    module, normalization = load_checkpoint(candidate)
-    figures, best = validator.validate(steps, export_module(module, normalization, agent, description))
-    if best:
-        _swap_in(candidate, out / BEST)
-    else:
-        shutil.rmtree(candidate, ignore_errors=True)
-    return {f"validation/{k}": v for k, v in figures.items()}
-
-
-def _save_checkpoint(algo, out: Path, steps: int, validator) -> None:
+def _checkpoint(algo, out: Path, steps: int, validator, validate: tuple[str, Any] | None) -> dict[str, Any]:
+    """The resumable checkpoint of step `steps`, swapped in whole: RLlib's state saved once, and with `validate`
+    (agent, model description) a validation pass on it through the export path itself; the checkpoint is copied
+    to best_checkpoint/ when its score is the best so far, and state.json records the validation state after the
+    pass. The pass's figures, under `validation/`."""
     new = out / f"{CHECKPOINT}.new"
     shutil.rmtree(new, ignore_errors=True)
     new.mkdir()
-    algo.save_to_path(str((new / "algorithm").resolve()))
+    saved = new / "algorithm"
+    algo.save_to_path(str(saved.resolve()))
+    figures: dict[str, Any] = {}
+    if validate is not None:
+        agent, description = validate
+        module, normalization = load_checkpoint(saved)
+        figures, best = validator.validate(steps, export_module(module, normalization, agent, description))
+        if best:
+            _copy_in(saved, out / BEST)
     (new / "state.json").write_text(json.dumps({"num_timesteps": steps, "validation": validator.state()}) + "\n")
     _swap_in(new, out / CHECKPOINT)
+    return {f"validation/{k}": v for k, v in figures.items()}
+
+
+def _copy_in(source: Path, final: Path) -> None:
+    """Folder `source` copied to `final`, swapped in whole."""
+    new = final.with_name(final.name + ".new")
+    shutil.rmtree(new, ignore_errors=True)
+    shutil.copytree(source, new)
+    _swap_in(new, final)
 
 
 def is_rllib_run(path: str | Path) -> bool:
