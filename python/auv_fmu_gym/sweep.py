@@ -155,22 +155,23 @@ def param_space(sweep: dict[str, Any]) -> dict[str, Any]:
     return space
 
 
-def trial_resources(sweep: dict[str, Any]):
+def trial_bundles(sweep: dict[str, Any]) -> list[dict[str, float]]:
     """What one trial reserves: a CPU for SB3 (its envs step in the trial's process); for RLlib the learner's
-    CPU plus its env runners', in one placement group so that they are scheduled together."""
+    CPU plus one bundle per env runner, in one placement group so that they are scheduled together."""
+    if sweep["backend"] == "sb3":
+        return [{"CPU": 1.0}]
+    return [{"CPU": 1.0}] + [{"CPU": float(sweep["cpus_per_env_runner"])}] * int(sweep["env_runners"])
+
+
+def trial_resources(sweep: dict[str, Any]):
     from ray import tune
 
-    if sweep["backend"] == "sb3":
-        return {"cpu": 1}
-    return tune.PlacementGroupFactory(
-        [{"CPU": 1.0}] + [{"CPU": float(sweep["cpus_per_env_runner"])}] * int(sweep["env_runners"])
-    )
+    bundles = trial_bundles(sweep)
+    return {"cpu": bundles[0]["CPU"]} if len(bundles) == 1 else tune.PlacementGroupFactory(bundles)
 
 
 def trial_cpus(sweep: dict[str, Any]) -> float:
-    if sweep["backend"] == "sb3":
-        return 1.0
-    return 1.0 + float(sweep["cpus_per_env_runner"]) * int(sweep["env_runners"])
+    return sum(b["CPU"] for b in trial_bundles(sweep))
 
 
 def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str) -> None:
