@@ -139,7 +139,15 @@ valgrind:
 
 venv: $(VENV)/.installed
 
+# The environment takes about 7 GiB (PyPI's torch brings its CUDA libraries; Ray): on a full disk pip stops midway with
+# "No space left on device" (seen in CI), so the rule checks the free space first and says what it needs.
+VENV_NEEDS_GIB := 8
 $(VENV)/.installed: python/pyproject.toml
+	@free=$$(df -Pk . | awk 'NR == 2 { print int($$4 / 1048576) }'); \
+	if [ "$$free" -lt $(VENV_NEEDS_GIB) ]; then \
+		echo "make venv: the Python environment needs about $(VENV_NEEDS_GIB) GiB; $(CURDIR) has $$free GiB free" >&2; \
+		exit 1; \
+	fi
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e './python[dev,ray]'
