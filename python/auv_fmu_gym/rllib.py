@@ -73,14 +73,22 @@ def make_env(config) -> Any:
     if monitor and os.path.isdir(monitor):
         from stable_baselines3.common.monitor import Monitor
 
-        # RLlib's vector env passes the same context to each of a runner's envs: a counter tells them apart.
-        name = f"runner{getattr(config, 'worker_index', 0)}-pid{os.getpid()}-env{next(_ENVS_MADE)}"
+        # RLlib's vector env passes the same context to each of a runner's envs: a counter tells them apart. The
+        # Ray node (the first 8 hex digits of its id) says where each runner ran on a cluster.
+        name = f"runner{getattr(config, 'worker_index', 0)}-node{ray_node()}-pid{os.getpid()}-env{next(_ENVS_MADE)}"
         env = Monitor(env, os.path.join(monitor, name), info_keywords=("is_success",))
     if config.get("normalize_reward"):
         env = gym.wrappers.NormalizeReward(env, gamma=float(config["gamma"]))
         env = gym.wrappers.ClipReward(env, -10.0, 10.0)
     env.reset(seed=None)
     return env
+
+
+def ray_node() -> str:
+    """The first 8 hex digits of the Ray node this process runs on ("local" outside Ray)."""
+    import ray
+
+    return ray.get_runtime_context().get_node_id()[:8] if ray.is_initialized() else "local"
 
 
 def register() -> None:

@@ -1,5 +1,7 @@
 """Shared fixtures: the real FMU (from $AUV_FMU or target/fmu/auv_fmu.fmu, built by `make fmu`)."""
 
+import os
+
 import pytest
 
 from auv_fmu_gym.fmu import find_fmu, load_model
@@ -37,6 +39,7 @@ def local_ray():
     one-CPU trials) fit, as on this project's machine."""
     import ray
 
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")  # nothing to report to from a test
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     yield
     ray.shutdown()

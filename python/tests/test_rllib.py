@@ -27,6 +27,7 @@ from auv_fmu_gym.rllib import (
     export_module,
     load_checkpoint,
     load_filter,
+    ray_node,
     runner_layout,
     train_rllib,
 )
@@ -121,9 +122,12 @@ def test_the_run_folder_is_the_sb3_one(run):
     monitors = list((out / "monitor").glob("*.monitor.csv"))
     assert len(monitors) == 4
     # each env runner built its own two environments, in its own process (the driver's probe env writes none)
-    owners = {re.fullmatch(r"runner(\d+)-pid(\d+)-env\d+\.monitor\.csv", p.name).groups() for p in monitors}
-    assert {w for w, _ in owners} == {"1", "2"} and len({pid for _, pid in owners}) == 2
-    assert str(os.getpid()) not in {pid for _, pid in owners}
+    owners = {
+        re.fullmatch(r"runner(\d+)-node([0-9a-f]{8})-pid(\d+)-env\d+\.monitor\.csv", p.name).groups() for p in monitors
+    }
+    assert {w for w, _, _ in owners} == {"1", "2"} and len({pid for _, _, pid in owners}) == 2
+    assert str(os.getpid()) not in {pid for _, _, pid in owners}
+    assert {node for _, node, _ in owners} == {ray_node()}  # one local node
     assert sum(len(p.read_text().splitlines()) - 2 for p in monitors) >= 4
     assert any(r["rollout/ep_rew_mean"] for r in progress)
     assert int(progress[-1]["fault_tolerance/healthy_env_runners"]) == 2
