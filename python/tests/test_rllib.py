@@ -197,6 +197,26 @@ def test_resume_continues_the_checkpoint(run, preset, fmu_path, tmp_path):
         train_rllib("CrossTrack", preset, copy, fmu_path, timesteps=3072, progress=False, folder="resume")
 
 
+def test_a_linear_learning_rate_resumes_where_it_stopped(local_ray, preset, fmu_path, tmp_path):
+    """RLlib's schedule counts its own lifetime steps: they must come back with the checkpoint, or a resumed run
+    would start its learning rate again from the top. A run stopped at 1024 steps and resumed to 2048 updates with
+    the learning rates of a run that went to 2048 at once (as SB3's schedule does: progress over the whole budget)."""
+    linear = dict(preset, lr_schedule="linear")
+    straight, cut = tmp_path / "straight", tmp_path / "cut"
+    train_rllib("CrossTrack", linear, straight, fmu_path, timesteps=2048, env_runners=2, progress=False)
+    train_rllib("CrossTrack", linear, cut, fmu_path, timesteps=1024, env_runners=2, progress=False)
+    train_rllib("CrossTrack", linear, cut, fmu_path, timesteps=2048, env_runners=2, progress=False, folder="resume")
+
+    def rates(folder: Path) -> dict[int, float]:
+        rows = read_csv(folder / "progress.csv")
+        return {int(r["time/total_timesteps"]): float(r["train/learning_rate"]) for r in rows}
+
+    expected = rates(straight)
+    assert sorted(expected) == [512, 1024, 1536, 2048]
+    assert expected[512] > expected[1024] > expected[1536] > expected[2048] >= 0.0  # it does decay
+    assert rates(cut) == pytest.approx({k: expected[k] for k in (1536, 2048)}, rel=1e-9)
+
+
 def ray_processes(title: bytes) -> list[int]:
     """This test process's descendants whose title starts with `title` (Ray titles its actor processes
     ray::CLASS; a local Ray's workers are children of its raylet, a child of the process that started it), so
