@@ -41,7 +41,7 @@ SWEEP_KEYS = {
 ASHA_KEYS = ("grace_period", "reduction_factor")
 DISTRIBUTIONS = ("uniform", "loguniform", "randint", "choice")
 METRIC = "score"  # the validation score, higher is better
-SUMMARY_FIELDS = ("trial", "status", "best_score", "last_score", "timesteps", "restarts", "params", "folder")
+SUMMARY_FIELDS = ("trial", "status", "best_score", "last_score", "timesteps", "restarts", "node", "params", "folder")
 
 
 def load_sweep(path: str | Path) -> dict[str, Any]:
@@ -199,8 +199,10 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
     else:
         mode = "overwrite" if folder.is_dir() and any(folder.iterdir()) else "new"
 
+    from .rllib import ray_node
+
     def report(figures: dict[str, Any], checkpoint_folder: Path) -> None:
-        figures = {**figures, "run_folder": str(folder)}
+        figures = {**figures, "run_folder": str(folder), "node": ray_node()}
         tune.report(figures, checkpoint=tune.Checkpoint.from_directory(str(checkpoint_folder)))
 
     if sweep["backend"] == "sb3":
@@ -341,7 +343,7 @@ def run_sweep(
 
 def summarize(results) -> list[dict[str, Any]]:
     """A row per trial: status (completed, stopped early by ASHA, or error), best and last validation score,
-    steps, restarts (resumes from a checkpoint), the trial's values and its run folder; best first."""
+    steps, restarts (resumes from a checkpoint), its Ray node, the trial's values and its run folder; best first."""
     rows = []
     for result in results:
         frame = result.metrics_dataframe
@@ -362,6 +364,7 @@ def summarize(results) -> list[dict[str, Any]]:
                 "timesteps": metrics.get("timesteps"),
                 # each resume renames the progress log it continues
                 "restarts": len(list(folder.glob("progress.before-*.csv"))) if folder is not None else 0,
+                "node": metrics.get("node"),  # the Ray node of its last report (first 8 hex digits of the id)
                 "params": dict(result.config or {}),
                 "folder": str(folder) if folder is not None else None,
             }
@@ -391,10 +394,10 @@ def table(rows: list[dict[str, Any]]) -> str:
     def fmt(x):
         return "-" if x is None else f"{x:.4g}" if isinstance(x, float) else str(x)
 
-    header = ["trial", "status", "best score", "last score", "steps", "restarts", "values"]
+    header = ["trial", "status", "best score", "last score", "steps", "restarts", "node", "values"]
     body = [
         [r["trial"], r["status"], fmt(r["best_score"]), fmt(r["last_score"]), fmt(r["timesteps"]), str(r["restarts"]),
-         ", ".join(f"{k}={fmt(v)}" for k, v in r["params"].items())]
+         fmt(r["node"]), ", ".join(f"{k}={fmt(v)}" for k, v in r["params"].items())]
         for r in rows
     ]  # fmt: skip
     widths = [max(len(row[i]) for row in [header, *body]) for i in range(len(header))]

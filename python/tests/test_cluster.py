@@ -136,7 +136,7 @@ def test_an_rllib_run_spreads_its_env_runners_over_the_nodes(cluster, fmu_path, 
 
 
 def test_a_sweep_runs_its_trials_on_the_cluster(cluster, fmu_path, tmp_path):
-    address, _ = cluster
+    address, nodes = cluster
     (tmp_path / "ppo.toml").write_text(TINY)
     (tmp_path / "sweep.toml").write_text(
         'version = 1\n[sweep]\nagent = "ct"\npreset = "tiny"\nconfig = "ppo.toml"\ntimesteps = 1024\n'
@@ -146,5 +146,7 @@ def test_a_sweep_runs_its_trials_on_the_cluster(cluster, fmu_path, tmp_path):
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert sorted(t["params"]["seed"] for t in summary) == [0, 1]
     assert [t["status"] for t in summary] == ["completed", "completed"]
+    # two one-CPU trials at once on two one-CPU nodes: one on each
+    assert sorted(t["node"] for t in summary) == sorted(n[:8] for n in nodes)
     for trial in summary:
         assert json.loads((Path(trial["folder"]) / "run.json").read_text())["timesteps"] == 1024
