@@ -111,8 +111,11 @@ def test_a_killed_trial_restarts_from_its_checkpoint(local_ray, folder, fmu_path
     out = folder / "killed-out"
 
     def after_the_first_report() -> bool:
+        # The trial writes its checkpoint, then reports it: Tune's driver knows of the first checkpoint once the
+        # trial has written the second (killed on the first, the trial can die before its report reaches the
+        # driver, and Tune then restarts it from nothing: seen once in a fresh clone's `make test`).
         states = list(out.glob("trials/*/checkpoint/state.json"))
-        return bool(states) and json.loads(states[0].read_text())["num_timesteps"] >= 1024
+        return bool(states) and json.loads(states[0].read_text())["num_timesteps"] >= 2048
 
     with kill_once(b"ray::ImplicitFunc", after_the_first_report) as killed:  # Tune's function trainables
         (row,) = run_sweep(path, out, fmu_path)
