@@ -179,6 +179,7 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
     from ray import tune
 
     from .config import load_preset
+    from .rllib import ray_node
 
     preset = apply(load_preset(sweep["preset"], sweep["config"]), {k: v for k, v in config.items() if k != "seed"})
     if preset["env"].get("partner"):
@@ -198,8 +199,6 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
         mode = "resume"
     else:
         mode = "overwrite" if folder.is_dir() and any(folder.iterdir()) else "new"
-
-    from .rllib import ray_node
 
     def report(figures: dict[str, Any], checkpoint_folder: Path) -> None:
         figures = {**figures, "run_folder": str(folder), "node": ray_node()}
