@@ -26,7 +26,7 @@ import numpy as np
 
 from . import ENV_IDS, provenance
 from .envs import ENVS
-from .train import CHECKPOINT
+from .train import CHECKPOINT, linear_lr, swap_in
 
 _ENVS_MADE = itertools.count()
 ENV_NAME = "auv-fmu"  # the creator registered with Ray Tune's registry; the agent is in the env config
@@ -132,10 +132,8 @@ def ppo_config(
         env["partner"] = str(Path(env["partner"]).resolve())
     gamma = float(ppo.get("gamma", 0.99))
     lr: Any = float(ppo.get("learning_rate", 3e-4))
-    if preset.get("lr_schedule", "constant") == "linear":
+    if linear_lr(preset):
         lr = [[0, lr], [int(total_timesteps or preset["timesteps"][agent]), 0.0]]
-    elif preset.get("lr_schedule", "constant") != "constant":
-        raise ValueError(f"lr_schedule must be constant or linear, not {preset['lr_schedule']!r}")
 
     connector = None
     if norm.get("obs"):
@@ -350,16 +348,6 @@ def _number(x) -> float | None:
     except (TypeError, ValueError):
         return None
     return value if math.isfinite(value) else None
-
-
-def _swap_in(new: Path, final: Path) -> None:
-    """Replace folder `final` by `new` whole: a crash leaves the old one or the new one, never a mix."""
-    old = final.with_name(final.name + ".old")
-    shutil.rmtree(old, ignore_errors=True)
-    if final.exists():
-        final.rename(old)
-    new.rename(final)
-    shutil.rmtree(old, ignore_errors=True)
 
 
 # The last line of a traceback that says what failed in an env runner: our FMU driver's errors (FmuError), a missing
@@ -583,7 +571,7 @@ def _checkpoint(algo, out: Path, steps: int, validator, validate: tuple[str, Any
         if best:
             _copy_in(saved, out / BEST)
     (new / "state.json").write_text(json.dumps({"num_timesteps": steps, "validation": validator.state()}) + "\n")
-    _swap_in(new, out / CHECKPOINT)
+    swap_in(new, out / CHECKPOINT)
     return {f"validation/{k}": v for k, v in figures.items()}
 
 
@@ -592,7 +580,7 @@ def _copy_in(source: Path, final: Path) -> None:
     new = final.with_name(final.name + ".new")
     shutil.rmtree(new, ignore_errors=True)
     shutil.copytree(source, new)
-    _swap_in(new, final)
+    swap_in(new, final)
 
 
 def is_rllib_run(path: str | Path) -> bool:

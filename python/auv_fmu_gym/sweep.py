@@ -20,6 +20,8 @@ import shutil
 from pathlib import Path
 from typing import Any
 
+from .train import swap_in
+
 SWEEP_VERSION = 1
 SEARCHES = ("grid", "random", "optuna")
 BACKENDS = ("sb3", "rllib")
@@ -188,14 +190,12 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
     folder = Path(out) / "trials" / tune.get_context().get_trial_name()
     checkpoint = tune.get_checkpoint()
     if checkpoint is not None:  # a restart: the last reported checkpoint, resumed as `train --resume` resumes
-        from .rllib import _swap_in
-
         folder.mkdir(parents=True, exist_ok=True)
         restored = folder / "checkpoint.restored"
         shutil.rmtree(restored, ignore_errors=True)
         with checkpoint.as_directory() as d:
             shutil.copytree(d, restored)
-        _swap_in(restored, folder / "checkpoint")
+        swap_in(restored, folder / "checkpoint")
         mode = "resume"
     else:
         mode = "overwrite" if folder.is_dir() and any(folder.iterdir()) else "new"

@@ -290,7 +290,7 @@ def make_checkpoint_callback(out: Path, freq: int, validation, start: int = 0):
 
         def save(self) -> None:
             self.last = self.num_timesteps
-            new, old, final = out / f"{CHECKPOINT}.new", out / f"{CHECKPOINT}.old", out / CHECKPOINT
+            new = out / f"{CHECKPOINT}.new"
             shutil.rmtree(new, ignore_errors=True)
             new.mkdir()
             self.model.save(str(new / "model.zip"))
@@ -303,13 +303,19 @@ def make_checkpoint_callback(out: Path, freq: int, validation, start: int = 0):
                 "rng": _rng_state(self.model.get_env()),
             }
             (new / "state.json").write_text(json.dumps(state) + "\n")
-            shutil.rmtree(old, ignore_errors=True)
-            if final.exists():
-                final.rename(old)
-            new.rename(final)
-            shutil.rmtree(old, ignore_errors=True)
+            swap_in(new, out / CHECKPOINT)
 
     return Checkpoint()
+
+
+def swap_in(new: Path, final: Path) -> None:
+    """Replace folder `final` by `new` whole: a crash leaves the old one or the new one, never a mix."""
+    old = final.with_name(final.name + ".old")
+    shutil.rmtree(old, ignore_errors=True)
+    if final.exists():
+        final.rename(old)
+    new.rename(final)
+    shutil.rmtree(old, ignore_errors=True)
 
 
 def make_report_callback(report, validation, checkpoint, out: Path):
@@ -362,6 +368,14 @@ def env_seeds(seed: int, n_envs: int) -> list[int]:
     return [int(child.generate_state(1)[0]) for child in np.random.SeedSequence(seed).spawn(n_envs)]
 
 
+def linear_lr(preset: dict[str, Any]) -> bool:
+    """Whether the preset's learning rate falls linearly to 0 over the budget (`lr_schedule`, default constant)."""
+    schedule = preset.get("lr_schedule", "constant")
+    if schedule not in ("constant", "linear"):
+        raise ValueError(f"lr_schedule must be constant or linear, not {schedule!r}")
+    return schedule == "linear"
+
+
 def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
     """The preset's PPO on `venv`: `fast_ppo.LeanPPO` (SB3's PPO with a lean rollout path; its saved models are
     ordinary PPO zips) or SB3's `PPO`, by the preset's `ppo_impl` ("lean" or "sb3"), else $AUV_PPO_IMPL, else
@@ -379,11 +393,9 @@ def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
         "log_std_init": float(policy.get("log_std_init", 0.0)),
     }
     ppo = dict(preset["ppo"])
-    if preset.get("lr_schedule", "constant") == "linear":
+    if linear_lr(preset):
         start = float(ppo["learning_rate"])
         ppo["learning_rate"] = lambda progress_remaining: start * progress_remaining
-    elif preset.get("lr_schedule", "constant") != "constant":
-        raise ValueError(f"lr_schedule must be constant or linear, not {preset['lr_schedule']!r}")
     algorithm = LeanPPO if resolve_impl(preset.get("ppo_impl")) == "lean" else PPO
     return algorithm("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **ppo)
 
