@@ -238,7 +238,7 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
     from stable_baselines3.common.vec_env import VecMonitor
 
     from .config import load_preset
-    from .rllib import ppo_config, register
+    from .rllib import init_ray, ppo_config, register
     from .train import build_model, make_vec_env
 
     preset = load_preset("fast")
@@ -257,7 +257,7 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
     venv.close()
     torch.set_num_threads(os.cpu_count() or 1)
 
-    ray.init(num_cpus=os.cpu_count() or 1, include_dashboard=False, log_to_driver=False)
+    started = init_ray(None)  # a local Ray on this machine's cores, as `train --backend rllib` starts it
     try:
         register()
         for runners in RLLIB_RUNNERS:
@@ -279,7 +279,8 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
             detail = f"sampling {sampling / updates:.2f} s + learning {learning / updates:.2f} s per update"
             rows.append((f"RLlib PPO, {where}", rate, detail))
     finally:
-        ray.shutdown()
+        if started:
+            ray.shutdown()
     return rows
 
 

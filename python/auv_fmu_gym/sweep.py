@@ -20,7 +20,7 @@ import shutil
 from pathlib import Path
 from typing import Any
 
-from .train import swap_in
+from .train import CHECKPOINT, swap_in
 
 SWEEP_VERSION = 1
 SEARCHES = ("grid", "random", "optuna")
@@ -195,7 +195,7 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
         shutil.rmtree(restored, ignore_errors=True)
         with checkpoint.as_directory() as d:
             shutil.copytree(d, restored)
-        swap_in(restored, folder / "checkpoint")
+        swap_in(restored, folder / CHECKPOINT)
         mode = "resume"
     else:
         mode = "overwrite" if folder.is_dir() and any(folder.iterdir()) else "new"
