@@ -13,12 +13,9 @@ TARGET := x86_64-unknown-linux-gnu
 GLIBC_BASELINE := 2.17
 LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
-CARGO_ZIGBUILD_VERSION := 0.24.1
 CARGO_ABOUT_VERSION := 0.9.3
-# zig comes from PyPI (ziglang), pinned in python/pyproject.toml's dev extra.
-ZIGLANG := $(shell sed -n 's/.*"\(ziglang==[^"]*\)".*/\1/p' python/pyproject.toml)
 
-.PHONY: demo test fmu agents ssp guid bench train lint venv rust-test py-test clean runtime pid-tuned
+.PHONY: demo test fmu agents ssp guid bench train lint venv venv-demo rust-test py-test clean runtime pid-tuned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -28,7 +25,9 @@ CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+poli
 ## The main job: build the FMU, fly the test path on its autopilots through FMPy, then fly the trained
 ## PID-assisted pair, the end-to-end agent and the tuned PID beside the PID with the Rust policy runtime: on the test path, then
 ## on the standard suite's test split (402 scenarios each), with intervals and paired differences against the PID.
-demo: fmu venv runtime
+## Its set-up runs two jobs at once: pip downloads while cargo compiles the runtime (pip installs take turns on a lock).
+demo:
+	$(MAKE) -j2 --no-print-directory fmu venv-demo runtime
 	$(PY) examples/simulate_pid.py $(FMU)
 	$(RUNTIME) fly --fmu $(FMU) $(CONTROLLERS)
 	$(RUNTIME) suite --fmu $(FMU) --suite standard --split test --threads 2 $(CONTROLLERS) \
@@ -67,7 +66,7 @@ AGENT_DESCRIBE := target/release/agent-describe
 agents: $(AGENT_FMUS)
 
 $(AGENT_LIB): zig-tools FORCE
-	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild --release --locked -q -p agent-fmu --lib \
+	$(ZIGBUILD) --release --locked -q -p agent-fmu --lib \
 		--target $(TARGET).$(GLIBC_BASELINE)
 
 $(AGENT_DESCRIBE): FORCE
@@ -90,7 +89,7 @@ ssp: fmu agents venv
 	$(PY) -m auv_fmu_gym.systems agents --vehicle $(FMU) --agents target/agents --out target/ssp
 
 $(LIB): zig-tools FORCE
-	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild --release --locked -q -p auv-fmu \
+	$(ZIGBUILD) --release --locked -q -p auv-fmu \
 		--target $(TARGET).$(GLIBC_BASELINE)
 
 $(PACK): FORCE
@@ -99,15 +98,11 @@ $(PACK): FORCE
 .PHONY: zig-tools memcheck valgrind FORCE
 FORCE:
 
-## zig in .venv and cargo-zigbuild, each installed when missing or of another version.
-zig-tools: $(VENV)/.ziglang
-	@$(CARGO) install --list | grep -qx 'cargo-zigbuild v$(CARGO_ZIGBUILD_VERSION):' || \
-		$(CARGO) install --locked cargo-zigbuild --version $(CARGO_ZIGBUILD_VERSION)
+## zig and cargo-zigbuild come from PyPI (the build extra's lock): both land in .venv/bin, which the zigbuild rules
+## put first on PATH so that `cargo zigbuild` finds them.
+zig-tools: $(VENV)/.lock-build
 
-$(VENV)/.ziglang: python/pyproject.toml
-	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet '$(ZIGLANG)'
-	touch $@
+ZIGBUILD := PATH=$(CURDIR)/$(VENV)/bin:$$PATH CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild
 
 ## The full license texts of the crates linked into the library, regenerated from Cargo.lock by cargo-about (installed
 ## when missing or of another version; about.toml, templates in about/) into $(LICENSES): index.html for the reader,
@@ -137,28 +132,63 @@ memcheck: fmu valgrind
 valgrind:
 	@command -v valgrind >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y valgrind; }
 
-venv: $(VENV)/.installed
+# `ip netns` for python/tests/test_cluster.py's loopback-only network namespace
+.PHONY: iproute2
+iproute2:
+	@command -v ip >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y iproute2; }
 
-# The environment takes about 7 GiB (PyPI's torch brings its CUDA libraries; Ray): on a full disk pip stops midway with
-# "No space left on device" (seen in CI), so the rule checks the free space first and says what it needs.
+## The Python side in .venv, one install stamp per extra of python/pyproject.toml, each from its lock in python/locks/
+## (every package pinned with its hashes; pip refuses anything else). make demo installs build and demo (a few hundred
+## MB); everything else installs dev (all extras and the test tools) and the package itself, editable.
+EXTRAS := build demo train eval tune cosim ray onnx
+LOCKS := python/locks
+venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo
+venv: $(VENV)/.lock-dev $(VENV)/.package
+
+$(PY):
+	$(PYTHON) -m venv $(VENV)
+
+# pip installs into one environment take turns (flock), so that make -j may run them beside each other's prerequisites.
+PIP_INSTALL := flock $(VENV)/.pip-lock $(PY) -m pip install --quiet
+
+$(VENV)/.lock-%: $(LOCKS)/%.txt | $(PY)
+	$(PIP_INSTALL) --require-hashes -r $<
+	touch $@
+
+# dev holds about 7 GiB (PyPI's torch brings its CUDA libraries; Ray): on a full disk pip stops midway with "No space
+# left on device" (seen in CI), so the rule checks the free space first and says what it needs.
 VENV_NEEDS_GIB := 8
-$(VENV)/.installed: python/pyproject.toml
+$(VENV)/.lock-dev: $(LOCKS)/dev.txt | $(PY)
 	@free=$$(df -Pk . | awk 'NR == 2 { print int($$4 / 1048576) }'); \
 	if [ "$$free" -lt $(VENV_NEEDS_GIB) ]; then \
 		echo "make venv: the Python environment needs about $(VENV_NEEDS_GIB) GiB; $(CURDIR) has $$free GiB free" >&2; \
 		exit 1; \
 	fi
-	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e './python[dev,ray]'
+	$(PIP_INSTALL) --require-hashes -r $<
 	touch $@
+
+# The package itself, editable and without dependencies (the locks hold them), built by the locked setuptools.
+$(VENV)/.package: python/pyproject.toml $(VENV)/.lock-build-system
+	$(PIP_INSTALL) --no-deps --no-build-isolation -e ./python
+	touch $@
+
+## Resolve python/locks/ again after python/pyproject.toml changed: dev.txt from all extras, then each extra's lock
+## within dev.txt's versions, so that installing several extras in turn never changes a version. Versions already
+## locked stay unless pyproject.toml asks otherwise.
+.PHONY: lock venv-demo
+UV_COMPILE := $(VENV)/bin/uv pip compile --quiet --generate-hashes --python-version 3.11 \
+	--python-platform x86_64-manylinux_2_28 --custom-compile-command 'make lock'
+lock: $(VENV)/.lock-dev
+	$(UV_COMPILE) python/pyproject.toml --all-extras -o $(LOCKS)/dev.txt
+	for x in $(EXTRAS); do $(UV_COMPILE) python/pyproject.toml --extra $$x -c $(LOCKS)/dev.txt -o $(LOCKS)/$$x.txt; done
+	echo 'setuptools>=68' | $(UV_COMPILE) - -o $(LOCKS)/build-system.txt
 
 # cargo test rebuilds the rlib it links, not the cdylib the C-ABI tests load: build it first.
 rust-test:
 	$(CARGO) build --locked --workspace --release
 	$(CARGO) test --locked --workspace --release
 
-py-test: fmu agents venv runtime
+py-test: fmu agents venv runtime iproute2
 	AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents $(PY) -m pytest -q python/tests
 
 lint: venv
@@ -170,15 +200,23 @@ lint: venv
 ## The benchmarks measure the library shipped in $(FMU), extracted with crates/fmi-import, through an absolute
 ## path (cargo runs each bench in its package's folder). bench-smoke (part of make test) runs every bench once,
 ## briefly, with AUV_BENCH_SMOKE=1: it checks that they run, its figures are not measurements.
+## The bench's local Ray reads its authentication token from a file of the checkout's own (target/ray/auth_token),
+## so that make test keeps nothing in the home folder (Ray would write ~/.ray/auth_token; CI checks that HOME stays
+## empty).
 .PHONY: bench-smoke
-BENCH_ENV := AUV_FMU=$(CURDIR)/$(FMU)
+RAY_TOKEN := target/ray/auth_token
+BENCH_ENV := AUV_FMU=$(CURDIR)/$(FMU) RAY_AUTH_TOKEN_PATH=$(CURDIR)/$(RAY_TOKEN) RAY_USAGE_STATS_ENABLED=0
 
-bench: fmu venv
+$(RAY_TOKEN): | $(PY)
+	mkdir -p $(@D)
+	umask 077 && $(PY) -c 'import secrets; print(secrets.token_hex(32), end="")' > $@.tmp && mv $@.tmp $@
+
+bench: fmu venv $(RAY_TOKEN)
 	$(BENCH_ENV) $(CARGO) bench --locked -p auv-fmu --bench step
 	$(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
 	$(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --ppo --rllib
 
-bench-smoke: fmu venv
+bench-smoke: fmu venv $(RAY_TOKEN)
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p auv-fmu --bench step
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --rllib

@@ -24,7 +24,10 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import shutil
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -238,7 +241,7 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
     from stable_baselines3.common.vec_env import VecMonitor
 
     from .config import load_preset
-    from .rllib import init_ray, ppo_config, register
+    from .rllib import build_algo, init_ray, ppo_config, register
     from .train import build_model, make_vec_env
 
     preset = load_preset("fast")
@@ -258,10 +261,12 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
     torch.set_num_threads(os.cpu_count() or 1)
 
     started = init_ray(None)  # a local Ray on this machine's cores, as `train --backend rllib` starts it
+    scratch = tempfile.mkdtemp(prefix="auv-fmu-bench-")  # the algorithms' Trainable log folders (empty)
     try:
         register()
         for runners in RLLIB_RUNNERS:
-            algo = ppo_config("CrossTrack", preset, fmu, 0, runners, cpus_per_env_runner=0.5).build_algo()
+            config = ppo_config("CrossTrack", preset, fmu, 0, runners, cpus_per_env_runner=0.5)
+            algo = build_algo(config, Path(scratch) / "trainable")
             try:
                 algo.train()  # the first update pays for lazy set-up: not timed
                 steps, sampling, learning = 0, 0.0, 0.0
@@ -279,6 +284,7 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
             detail = f"sampling {sampling / updates:.2f} s + learning {learning / updates:.2f} s per update"
             rows.append((f"RLlib PPO, {where}", rate, detail))
     finally:
+        shutil.rmtree(scratch, ignore_errors=True)
         if started:
             ray.shutdown()
     return rows

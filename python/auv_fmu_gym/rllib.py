@@ -384,6 +384,21 @@ class EnvRunnerErrors(logging.Handler):
             raise RuntimeError(f"an env runner failed: {self.reason}") from err
 
 
+def build_algo(config: Any, logdir: Path) -> Any:
+    """`config.build_algo()` with the algorithm's Trainable log folder in `logdir`. Outside a Tune trial with storage,
+    Ray makes that folder as a new dated one under ~/ray_results for every algorithm (nothing here reads it) and offers
+    no setting for it: the module's default is swapped for the time of the build."""
+    from ray.tune.trainable import trainable
+
+    logdir.mkdir(parents=True, exist_ok=True)
+    default = trainable.DEFAULT_STORAGE_PATH
+    trainable.DEFAULT_STORAGE_PATH = str(logdir)
+    try:
+        return config.build_algo()
+    finally:
+        trainable.DEFAULT_STORAGE_PATH = default
+
+
 def init_ray(address: str | None) -> bool:
     """Connect to the cluster at `address`, or start a local Ray sized to this machine; False when Ray was
     already running in this process (a Tune trial, a test), which is then left as it is."""
@@ -392,7 +407,16 @@ def init_ray(address: str | None) -> bool:
     if ray.is_initialized():
         return False
     if address:
-        ray.init(address=address, log_to_driver=False)
+        from ray.exceptions import AuthenticationError
+
+        try:
+            ray.init(address=address, log_to_driver=False)
+        except AuthenticationError as err:
+            # Ray's own message is a paragraph; the user needs the one thing to do (README, "A cluster").
+            raise RuntimeError(
+                f"the Ray cluster at {address} needs its authentication token: put the head's token (`ray "
+                f"get-auth-token` there) in a file and set RAY_AUTH_TOKEN_PATH to it ({str(err).split('.')[0]})"
+            ) from err
     else:
         ray.init(num_cpus=os.cpu_count() or 1, include_dashboard=False, log_to_driver=False)
     return True
@@ -448,7 +472,7 @@ def train_rllib(
     errors = EnvRunnerErrors(out / "env_runners.log")  # what RLlib logs about failed env runners, kept in the run
     try:
         with errors:
-            algo = config.build_algo()
+            algo = build_algo(config, out / "trainable")
         if resumed:
             algo.restore_from_path(str((out / CHECKPOINT / "algorithm").resolve()))
         else:

@@ -1,10 +1,50 @@
-"""Shared fixtures: the real FMU (from $AUV_FMU or target/fmu/auv_fmu.fmu, built by `make fmu`)."""
+"""Shared fixtures: the real FMU (from $AUV_FMU or target/fmu/auv_fmu.fmu, built by `make fmu`).
 
+No test reads or writes the home folder (CI runs `make test` with an empty HOME and fails when anything lands in it):
+what the libraries under test would keep there lives in this run's own temporary folder, set here before any test
+module imports them, for this process and every process it starts.
+"""
+
+import atexit
 import os
+import secrets
+import shutil
+import tempfile
+from pathlib import Path
 
 import pytest
 
-from auv_fmu_gym.fmu import find_fmu, load_model
+from auv_fmu_gym.fmu import find_fmu, load_model  # FMPy and numpy: none of the libraries set up below
+
+STATE = Path(tempfile.mkdtemp(prefix="auv-fmu-tests-"))
+atexit.register(shutil.rmtree, STATE, ignore_errors=True)
+
+
+def ray_token(path: Path) -> Path:
+    """A Ray authentication token (64 hex digits, as `ray get-auth-token --generate` makes), readable only by us."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(secrets.token_hex(32))
+    path.chmod(0o600)
+    return path
+
+
+os.environ.update(
+    {
+        # Ray: a local ray.init() with token authentication (on by default) writes ~/.ray/auth_token when no token is
+        # found; a token file of our own is found instead. Its session folders go to this run's folder, not /tmp/ray.
+        "RAY_AUTH_TOKEN_PATH": str(ray_token(STATE / "ray" / "auth_token")),
+        "RAY_TMPDIR": str(STATE / "ray"),
+        "RAY_USAGE_STATS_ENABLED": "0",  # nothing to report to from a test
+        # matplotlib: its settings folder and font cache (~/.config/matplotlib, ~/.cache/matplotlib)
+        "MPLCONFIGDIR": str(STATE / "matplotlib"),
+        # the XDG base folders, for what follows them without a setting of its own: onnxruntime keeps a device id
+        # in ~/.cache/Microsoft/DeveloperTools/.onnxruntime (seen in CI's empty home)
+        "XDG_CACHE_HOME": str(STATE / "cache"),
+        "XDG_CONFIG_HOME": str(STATE / "config"),
+        "XDG_DATA_HOME": str(STATE / "data"),
+        "XDG_STATE_HOME": str(STATE / "state"),
+    }
+)
 
 
 @pytest.fixture(scope="session")
@@ -39,7 +79,6 @@ def local_ray():
     one-CPU trials) fit, as on this project's machine."""
     import ray
 
-    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")  # nothing to report to from a test
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     yield
     ray.shutdown()

@@ -346,7 +346,7 @@ def test_what_the_env_runners_receive_is_paths_and_numbers(preset, fmu_path):
 def test_an_env_runner_whose_fmu_fails_reports_the_fmus_message(local_ray, preset, fmu_path, tmp_path):
     """The env runners alone fail (their FMU path does not exist; the driver's is fine): the build fails with the
     runner's own message, and RLlib's log lines about it are kept beside the run."""
-    from auv_fmu_gym.rllib import EnvRunnerErrors, ppo_config, register
+    from auv_fmu_gym.rllib import EnvRunnerErrors, build_algo, ppo_config, register
 
     register()
     config = ppo_config("CrossTrack", preset, fmu_path, 0, 1)
@@ -354,5 +354,5 @@ def test_an_env_runner_whose_fmu_fails_reports_the_fmus_message(local_ray, prese
     log = tmp_path / "env_runners.log"
     with pytest.raises(RuntimeError, match=r"an env runner failed: FileNotFoundError: FMU not found: .*gone\.fmu"):
         with EnvRunnerErrors(log):
-            config.build_algo()
+            build_algo(config, tmp_path / "trainable")
     assert "gone.fmu" in log.read_text()
