@@ -178,9 +178,14 @@ $(VENV)/.package: python/pyproject.toml $(VENV)/.lock-build-system
 .PHONY: lock venv-demo
 UV_COMPILE := $(VENV)/bin/uv pip compile --quiet --generate-hashes --python-version 3.11 \
 	--python-platform x86_64-manylinux_2_28 --custom-compile-command 'make lock'
+# The build tools' lock holds them alone, without the package's own dependencies: make demo can then start linking
+# while pip is still installing FMPy.
+EXTRA_OF = $(PY) -c 'import sys, tomllib; print(*tomllib.load(open(sys.argv[1], "rb"))["project"]["optional-dependencies"][sys.argv[2]], sep="\n")'
 lock: $(VENV)/.lock-dev
 	$(UV_COMPILE) python/pyproject.toml --all-extras -o $(LOCKS)/dev.txt
-	for x in $(EXTRAS); do $(UV_COMPILE) python/pyproject.toml --extra $$x -c $(LOCKS)/dev.txt -o $(LOCKS)/$$x.txt; done
+	for x in $(filter-out build,$(EXTRAS)); do \
+		$(UV_COMPILE) python/pyproject.toml --extra $$x -c $(LOCKS)/dev.txt -o $(LOCKS)/$$x.txt; done
+	$(EXTRA_OF) python/pyproject.toml build | $(UV_COMPILE) - -c $(LOCKS)/dev.txt -o $(LOCKS)/build.txt
 	echo 'setuptools>=68' | $(UV_COMPILE) - -o $(LOCKS)/build-system.txt
 
 # cargo test rebuilds the rlib it links, not the cdylib the C-ABI tests load: build it first.

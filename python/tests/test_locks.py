@@ -11,6 +11,8 @@ import pytest
 PYTHON = Path(__file__).resolve().parents[1]
 PROJECT = tomllib.loads((PYTHON / "pyproject.toml").read_text())["project"]
 EXTRAS = {name: deps for name, deps in PROJECT["optional-dependencies"].items() if name != "dev"}
+# Tools the Makefile runs rather than imports: their lock holds them alone, without the package's dependencies
+TOOLS = {"build"}
 
 
 def canonical(name: str) -> str:
@@ -41,7 +43,7 @@ def test_each_extras_lock_pins_what_it_asks_for(extra):
         name, version = wanted(requirement)
         assert locked.get(name) == version, f"{extra}.txt has {name} {locked.get(name)}, pyproject.toml {version}"
     for base in PROJECT["dependencies"]:
-        assert canonical(base) in locked, f"{extra}.txt lacks the package's own dependency {base}"
+        assert (canonical(base) in locked) != (extra in TOOLS), f"{extra}.txt and the package's dependency {base}"
 
 
 def test_every_lock_agrees_with_dev():
