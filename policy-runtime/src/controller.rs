@@ -181,6 +181,20 @@ impl Controller {
     }
 }
 
+/// The controllers of `specs` (the grammar of [`Spec`]), loaded; two with one label are refused.
+pub fn load_all(specs: &[String]) -> Result<Vec<Controller>, String> {
+    let list: Vec<Controller> = specs
+        .iter()
+        .map(|s| Spec::parse(s).and_then(|spec| spec.load()))
+        .collect::<Result<_, _>>()?;
+    for (i, c) in list.iter().enumerate() {
+        if list[..i].iter().any(|d| d.label == c.label) {
+            return Err(format!("two controllers are labelled {:?}", c.label));
+        }
+    }
+    Ok(list)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

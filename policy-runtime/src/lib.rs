@@ -1,6 +1,7 @@
 //! The policy runtime: runs agents exported by `auv-fmu-gym export` in closed loop with the `auv_fmu` FMU,
 //! through its FMI 2.0 C API (no Python), on the scenarios of a suite, and reports metrics and statistics.
 //!
+//! - [`session`]: the FMU session below them all: the extracted archive, status checks, initialization;
 //! - [`suite`]: the suites file and the one expansion of a scenario into FMU parameter values;
 //! - [`controller`]: the controller grammar (`pid`, `LABEL=A.json[+B.json]`);
 //! - [`closed_loop`]: one scenario flown by one controller on one FMU instance;
@@ -18,5 +19,6 @@ pub use auv_policy as policy;
 pub mod report;
 pub mod rng;
 pub mod runner;
+pub mod session;
 pub mod stats;
 pub mod suite;

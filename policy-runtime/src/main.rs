@@ -3,13 +3,14 @@
 
 use clap::{Args, Parser, Subcommand};
 use policy_runtime::closed_loop::{Row, Sample, Transfer, Worker};
-use policy_runtime::controller::{Controller, Spec};
-use policy_runtime::report::{self, write_atomically, ControllerInfo};
-use policy_runtime::stats::{statistics, Bootstrap};
-use policy_runtime::suite::{self, Scenario, Suites};
+use policy_runtime::controller::{self, Spec};
+use policy_runtime::report::{self, write_atomically};
+use policy_runtime::session::Extracted;
+use policy_runtime::stats::Bootstrap;
+use policy_runtime::suite::{self, Scenario};
 use serde_json::{json, Value};
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Standard output that a closed pipe (`| head`) ends quietly instead of panicking as `print!` does.
@@ -83,6 +84,16 @@ struct StatsOptions {
     bootstrap_seed: u64,
 }
 
+impl StatsOptions {
+    fn bootstrap(&self) -> Bootstrap {
+        Bootstrap {
+            resamples: self.resamples.max(1),
+            seed: self.bootstrap_seed,
+            ..Bootstrap::default()
+        }
+    }
+}
+
 #[derive(Args)]
 struct SuiteArgs {
     #[command(flatten)]
@@ -143,109 +154,6 @@ struct StatsArgs {
     quiet: bool,
 }
 
-/// An extracted FMU, removed again when dropped.
-struct Extracted {
-    fmu: fmi_import::Fmu,
-}
-
-impl Extracted {
-    fn open(path: &Path) -> Result<Extracted, String> {
-        let dir = std::env::temp_dir().join(format!("auv-policy-run-{}", std::process::id()));
-        // A folder of this name can only be left over by a killed run whose process id this one reuses.
-        let _ = std::fs::remove_dir_all(&dir);
-        let fmu = fmi_import::Fmu::extract(path, &dir).inspect_err(|_| {
-            let _ = std::fs::remove_dir_all(&dir);
-        })?;
-        Ok(Extracted { fmu })
-    }
-}
-
-impl Drop for Extracted {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.fmu.dir);
-    }
-}
-
-fn load_suite(common: &Common) -> Result<(Suites, String), String> {
-    let file = match &common.suites {
-        Some(f) => f.clone(),
-        None => suite::default_file()
-            .ok_or("no configs/scenarios.toml here or in a parent folder: pass --suites FILE")?,
-    };
-    let suites = Suites::load(&file)?;
-    let s = suites.get(&common.suite)?;
-    s.split(&common.split)?;
-    for c in &common.conditions {
-        s.condition(c)?;
-    }
-    Ok((suites, common.suite.clone()))
-}
-
-fn controllers(specs: &[String]) -> Result<Vec<Controller>, String> {
-    let list: Vec<Controller> = specs
-        .iter()
-        .map(|s| Spec::parse(s).and_then(|spec| spec.load()))
-        .collect::<Result<_, _>>()?;
-    for (i, c) in list.iter().enumerate() {
-        if list[..i].iter().any(|d| d.label == c.label) {
-            return Err(format!("two controllers are labelled {:?}", c.label));
-        }
-    }
-    Ok(list)
-}
-
-fn controllers_info(list: &[Controller]) -> Value {
-    json!(list.iter().map(ControllerInfo::from).collect::<Vec<_>>())
-}
-
-fn head(
-    suites: &Suites,
-    name: &str,
-    split: &str,
-    fmu: &Path,
-    guid: &str,
-    transfer: Transfer,
-) -> Value {
-    let s = &suites.suites[name];
-    let mut head = json!({
-        "suite": {"name": name, "file": suites.file.display().to_string(), "version": suites.version,
-                  "description": s.description},
-        "split": split,
-        "fmu": {"file": fmu.display().to_string(), "guid": guid},
-    });
-    // Only a run in the non-default mode says so: the default documents stay as they were.
-    if transfer != Transfer::Ordered {
-        head["transfer"] = json!(transfer.as_str());
-    }
-    head
-}
-
-fn with_stats(
-    mut head: Value,
-    rows: &[Row],
-    o: &StatsOptions,
-) -> (Value, Vec<policy_runtime::stats::Group>) {
-    let baseline = o.baseline.clone().or_else(|| {
-        rows.iter()
-            .any(|r| r.controller == policy_runtime::controller::PID)
-            .then(|| policy_runtime::controller::PID.to_owned())
-    });
-    let b = Bootstrap {
-        resamples: o.resamples.max(1),
-        seed: o.bootstrap_seed,
-        ..Bootstrap::default()
-    };
-    let groups = statistics(rows, baseline.as_deref(), &b);
-    if let Value::Object(h) = &mut head {
-        h.insert("baseline".into(), json!(baseline));
-        h.insert(
-            "bootstrap".into(),
-            serde_json::to_value(b).unwrap_or_default(),
-        );
-    }
-    (report::document(head, rows, &groups), groups)
-}
-
 fn emit(doc: &Value, path: Option<&PathBuf>) -> Result<(), String> {
     let text = serde_json::to_string_pretty(doc).map_err(|e| e.to_string())? + "\n";
     match path {
@@ -258,7 +166,11 @@ fn emit(doc: &Value, path: Option<&PathBuf>) -> Result<(), String> {
 }
 
 fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
-    let (suites, name) = load_suite(&a.common)?;
+    let c = &a.common;
+    let (suites, name) = (
+        suite::select(c.suites.as_deref(), &c.suite, &c.split, &c.conditions)?,
+        c.suite.clone(),
+    );
     let s = &suites.suites[&name];
     if !a.expand && a.controllers.is_empty() {
         return Err(
@@ -275,7 +187,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
             a.stats.baseline.unwrap_or_default()
         ));
     }
-    let list = controllers(&a.controllers)?;
+    let list = controller::load_all(&a.controllers)?;
     let ex = Extracted::open(&a.common.fmu)?;
     let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
     let mut expander = Worker::new(&ex.fmu, &lib, "expand")?;
@@ -288,7 +200,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         &mut expander.inst,
     )?;
     drop(expander);
-    let head = head(
+    let head = report::head(
         &suites,
         &name,
         &a.common.split,
@@ -304,7 +216,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         return emit(&doc, a.json.as_ref());
     }
     let started = std::time::Instant::now();
-    let rows = policy_runtime::runner::fly_all_with(
+    let rows = policy_runtime::runner::fly_all(
         &ex.fmu,
         &lib,
         &list,
@@ -315,8 +227,9 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
     let wall = started.elapsed().as_secs_f64();
     let steps: usize = rows.iter().map(|r| r.steps).sum();
     let mut head = head;
-    head["controllers"] = controllers_info(&list);
-    let (doc, groups) = with_stats(head, &rows, &a.stats);
+    head["controllers"] = report::controllers(&list);
+    let (doc, groups) =
+        report::with_statistics(head, &rows, a.stats.baseline.clone(), a.stats.bootstrap());
     if let Some(p) = &a.json {
         emit(&doc, Some(p))?;
     }
@@ -355,9 +268,15 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
     if common.conditions.is_empty() {
         common.conditions = vec!["test-path-calm".into(), "test-path-current".into()];
     }
-    let (suites, name) = load_suite(&common)?;
+    let suites = suite::select(
+        common.suites.as_deref(),
+        &common.suite,
+        &common.split,
+        &common.conditions,
+    )?;
+    let name = common.suite.clone();
     let s = &suites.suites[&name];
-    let mut list = controllers(&a.controllers)?;
+    let mut list = controller::load_all(&a.controllers)?;
     let ex = Extracted::open(&common.fmu)?;
     let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
     let mut worker = Worker::new(&ex.fmu, &lib, "fly")?;
@@ -422,7 +341,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
         write_atomically(p, &csv)?;
     }
     if let Some(p) = &a.json {
-        let mut head = head(
+        let mut head = report::head(
             &suites,
             &name,
             &common.split,
@@ -430,7 +349,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
             &ex.fmu.model_description.guid,
             common.transfer,
         );
-        head["controllers"] = controllers_info(&list);
+        head["controllers"] = report::controllers(&list);
         emit(&report::document(head, &rows, &[]), Some(p))?;
     }
     Ok(())
@@ -464,7 +383,8 @@ fn cmd_stats(a: StatsArgs) -> Result<(), String> {
         obj.remove("format");
         obj.remove("version");
     }
-    let (out, groups) = with_stats(doc, &rows, &a.stats);
+    let (out, groups) =
+        report::with_statistics(doc, &rows, a.stats.baseline.clone(), a.stats.bootstrap());
     emit(&out, a.json.as_ref())?;
     if !a.quiet && a.json.is_some() {
         say(&report::table(&groups));

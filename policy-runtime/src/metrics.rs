@@ -109,7 +109,7 @@ impl Signals {
     }
 
     pub fn read(&mut self, inst: &mut Instance) -> Result<Step<'_>, String> {
-        crate::closed_loop::check(
+        crate::session::check(
             inst.get_real(&self.vrs, &mut self.values),
             "reading the outputs",
             inst,

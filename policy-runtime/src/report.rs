@@ -5,10 +5,11 @@
 //! [{label, files, agents, description, autopilots}], baseline, bootstrap: {resamples, seed, confidence}, rows:
 //! [Row], statistics: [Group]}`.
 
-use crate::closed_loop::Row;
-use crate::controller::Controller;
+use crate::closed_loop::{Row, Transfer};
+use crate::controller::{Controller, PID};
 use crate::metrics::Metrics;
-use crate::stats::Group;
+use crate::stats::{statistics, Bootstrap, Group};
+use crate::suite::Suites;
 use serde::Serialize;
 use serde_json::{json, Value};
 use std::path::Path;
@@ -175,4 +176,56 @@ pub fn table(groups: &[Group]) -> String {
         ));
     }
     out
+}
+
+/// The controllers as the document lists them.
+pub fn controllers(list: &[Controller]) -> Value {
+    json!(list.iter().map(ControllerInfo::from).collect::<Vec<_>>())
+}
+
+/// The document's head: the suite, the split, the FMU, and the transfer when it is not the default.
+pub fn head(
+    suites: &Suites,
+    name: &str,
+    split: &str,
+    fmu: &Path,
+    guid: &str,
+    transfer: Transfer,
+) -> Value {
+    let s = &suites.suites[name];
+    let mut head = json!({
+        "suite": {"name": name, "file": suites.file.display().to_string(), "version": suites.version,
+                  "description": s.description},
+        "split": split,
+        "fmu": {"file": fmu.display().to_string(), "guid": guid},
+    });
+    // Only a run in the non-default mode says so: the default documents stay as they were.
+    if transfer != Transfer::Ordered {
+        head["transfer"] = json!(transfer.as_str());
+    }
+    head
+}
+
+/// The document of `rows` under `head`, with their statistics against `baseline` (default: the PID when it flew),
+/// and the statistics' groups for the console table.
+pub fn with_statistics(
+    mut head: Value,
+    rows: &[Row],
+    baseline: Option<String>,
+    b: Bootstrap,
+) -> (Value, Vec<Group>) {
+    let baseline = baseline.or_else(|| {
+        rows.iter()
+            .any(|r| r.controller == PID)
+            .then(|| PID.to_owned())
+    });
+    let groups = statistics(rows, baseline.as_deref(), &b);
+    if let Value::Object(h) = &mut head {
+        h.insert("baseline".into(), json!(baseline));
+        h.insert(
+            "bootstrap".into(),
+            serde_json::to_value(b).unwrap_or_default(),
+        );
+    }
+    (document(head, rows, &groups), groups)
 }

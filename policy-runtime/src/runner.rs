@@ -9,19 +9,9 @@ use fmi_import::{Fmu, Library};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-/// Every controller on every scenario: rows ordered by controller, then scenario.
+/// Every controller on every scenario, the commands transferred as `transfer` says: rows ordered by controller,
+/// then scenario.
 pub fn fly_all(
-    fmu: &Fmu,
-    lib: &Library,
-    controllers: &[Controller],
-    scenarios: &[Scenario],
-    threads: usize,
-) -> Result<Vec<Row>, String> {
-    fly_all_with(fmu, lib, controllers, scenarios, threads, Transfer::Ordered)
-}
-
-/// [`fly_all`] with the commands transferred as `transfer` says.
-pub fn fly_all_with(
     fmu: &Fmu,
     lib: &Library,
     controllers: &[Controller],

@@ -442,12 +442,12 @@ fn resolve_path(
     inst: &mut Instance,
     parameters: &BTreeMap<String, Value>,
 ) -> Result<ResolvedPath, String> {
-    crate::closed_loop::initialize(fmu, inst, parameters)?;
+    crate::session::initialize(fmu, inst, parameters)?;
     let (code, strings) = inst.get_string(&[fmu.vr("path")?]);
     let path = strings.into_iter().next().unwrap_or_default();
     let mut reals = [0.0; 2];
     let code = code.max(inst.get_real(&[fmu.vr("path_length")?, fmu.vr("u_d")?], &mut reals));
-    crate::closed_loop::check(code, "reading the path", inst)?;
+    crate::session::check(code, "reading the path", inst)?;
     let first: Vec<f64> = path
         .split(';')
         .next()
@@ -467,6 +467,27 @@ fn resolve_path(
         length: reals[0],
         u_d: reals[1],
     })
+}
+
+/// The suites file (`file`, or [`default_file`]) with `name`'s split and conditions checked to exist.
+pub fn select(
+    file: Option<&Path>,
+    name: &str,
+    split: &str,
+    conditions: &[String],
+) -> Result<Suites, String> {
+    let file = match file {
+        Some(f) => f.to_path_buf(),
+        None => default_file()
+            .ok_or("no configs/scenarios.toml here or in a parent folder: pass --suites FILE")?,
+    };
+    let suites = Suites::load(&file)?;
+    let s = suites.get(name)?;
+    s.split(split)?;
+    for c in conditions {
+        s.condition(c)?;
+    }
+    Ok(suites)
 }
 
 #[cfg(test)]

@@ -3,11 +3,10 @@
 
 mod common;
 
-use common::{agent, packaged, proportional_rudder, root, standard, with_fmu};
+use common::{agent, fly_all, packaged, proportional_rudder, root, standard, with_fmu};
 use fmi_import::{Fmu, Library};
 use policy_runtime::closed_loop::Worker;
 use policy_runtime::controller::{Controller, PID};
-use policy_runtime::runner::fly_all;
 use policy_runtime::suite::{expand, expand_all, Scenario};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
