@@ -68,12 +68,16 @@ class Validator:
     """The validation passes of a run, whichever library trains it: every `validation_freq` steps (and at the
     end) the policy as it stands, exported, flies the validation scenarios of the conditions the preset trains in
     with the runtime; the score goes to validation.csv and the best one is remembered (the caller keeps the best
-    model: SB3 a zip, RLlib a checkpoint)."""
+    model: SB3 a zip, RLlib a checkpoint). The scenarios are those of the suite whose train split the environments
+    draw their seeds from (the preset's `env.seed_suite` in `env.suites_file`), so that another suite validates on
+    its own validation split."""
 
     def __init__(self, agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed_at: int | None = None):
         validation = preset["validation"]
         self.agent, self.out, self.fmu = agent, out, fmu
         self.partner = preset["env"].get("partner")
+        self.suite = preset["env"].get("seed_suite", "standard")
+        self.suites_file = preset["env"].get("suites_file")
         self.conditions = list(validation["conditions"])
         self.freq = int(validation["freq"])
         self.limit = validation.get("limit")
@@ -116,6 +120,8 @@ class Validator:
         try:
             flown = suite.fly_suite(
                 [validation_spec(self.agent, policy, self.partner)],
+                suite=self.suite,
+                suites_file=self.suites_file,
                 split="validation",
                 conditions=self.conditions,
                 limit=self.limit,
@@ -152,7 +158,8 @@ class Validator:
 
     def summary(self) -> dict[str, Any]:
         return {
-            "suite": "standard",
+            "suite": self.suite,
+            **({"suites_file": str(self.suites_file)} if self.suites_file is not None else {}),
             "split": "validation",
             "conditions": self.conditions,
             "limit": self.limit,

@@ -403,3 +403,37 @@ def test_jobs_start_longest_budget_first(tmp_path):
     assert [j.agent for j in done] == ["CrossTrack", "PathFollowing", "VerticalTrack"], "reported as given"
     assert order.read_text().split() == ["PathFollowing", "CrossTrack", "VerticalTrack"], "started longest first"
     assert all(j.code == 0 for j in done)
+
+
+def test_validation_flies_the_suite_the_preset_trains_on(trained, tmp_path, fmu_path):
+    """A preset whose environments draw from another suite (`env.seed_suite` in `env.suites_file`) validates on that
+    suite's validation split, and run.json says which: here a copy of `standard` named `other` whose validation
+    seeds are elsewhere, so that its scores differ from standard's and equal a flight of `other` itself."""
+    from auv_fmu_gym import suite
+    from auv_fmu_gym.train import Validator, validation_score, validation_spec
+
+    text = suite.default_suites_file().read_text().replace("[standard", "[other")
+    text = text.replace("first = 100_000, last = 199_999", "first = 300_000, last = 399_999")
+    suites = tmp_path / "suites.toml"
+    suites.write_text(text)
+    policy = tmp_path / "ct.json"
+    assert main(["--fmu", fmu_path, "export", str(trained), str(policy)]) == 0
+    document = json.loads(policy.read_text())
+    preset = {"env": {}, "validation": {"conditions": ["random-gauss-markov"], "freq": 256, "limit": 2}}
+    scores = {}
+    for name, env in (("standard", {}), ("other", {"seed_suite": "other", "suites_file": str(suites)})):
+        out = tmp_path / name
+        out.mkdir()
+        validator = Validator("CrossTrack", out, fmu_path, dict(preset, env=env))
+        figures, _ = validator.validate(256, document)
+        scores[name] = figures["score"]
+        summary = validator.summary()
+        assert summary["suite"] == name and summary.get("suites_file") == env.get("suites_file")
+    assert scores["other"] != scores["standard"]
+    flown = suite.fly_suite(
+        [validation_spec("CrossTrack", policy)], suite="other", suites_file=suites, split="validation",
+        conditions=["random-gauss-markov"], limit=2, fmu=fmu_path,
+    )  # fmt: skip
+    assert validation_score("CrossTrack", flown["rows"]) == scores["other"]
+    assert {r["suite"] for r in flown["rows"]} == {"other"}
+    assert all(300_000 <= r["seed"] <= 399_999 for r in flown["rows"])
