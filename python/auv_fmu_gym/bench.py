@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from .envs import CrossTrackEnv, PathFollowingEnv
+from .files import repository_root
 from .fmu import FmuInstance, find_fmu, load_model
 from .reference_model import LauvEuler
 
@@ -321,7 +322,7 @@ def eval_rates(fmu, smoke: bool = False) -> list[tuple[str, float]]:
 
     torch.set_num_threads(1)
     fmu = str(find_fmu(fmu))
-    policy = suite.repository_root() / "policies" / "cross_track.json"
+    policy = repository_root() / "policies" / "cross_track.json"
     document = json.loads(policy.read_text())
     limit = 1 if smoke else 3
     where = {"split": "validation", "conditions": ["random-calm"], "limit": limit, "fmu": fmu}

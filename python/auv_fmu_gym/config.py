@@ -6,6 +6,8 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
+from .files import repository_root
+
 CONFIG_VERSION = 2
 SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
 # The keys each part of a preset may hold; [ppo] and [env] are checked against the signatures they are passed to.
@@ -20,7 +22,7 @@ SECTION_KEYS = {
 
 def default_config() -> Path:
     """configs/ppo.toml of the source tree this package is installed from (editable install)."""
-    return Path(__file__).resolve().parents[2] / "configs" / "ppo.toml"
+    return repository_root() / "configs" / "ppo.toml"
 
 
 def read_versioned(path: Path, version: int, error=ValueError) -> dict[str, Any]:

@@ -591,7 +591,7 @@ def print_table(document: dict[str, Any]) -> None:
 
 def write(document: dict[str, Any], json_path: str | Path | None, markdown_path: str | Path | None) -> None:
     """The document as JSON (NaN as null) and/or its markdown report, each written whole or not at all."""
-    from .export import save_text
+    from .files import save_text
 
     for path, text in ((json_path, lambda: suites.dumps(document)), (markdown_path, lambda: markdown(document))):
         if path:

@@ -15,6 +15,8 @@ from typing import Any
 
 import numpy as np
 
+from .files import save_text
+
 FORMAT = "auv-fmu-policy"
 FORMAT_VERSION = 2  # 2: action.offset (every action box is [-1, 1]; thrust n = 0.5 a + 0.5)
 READABLE_VERSIONS = (1, 2)
@@ -190,18 +192,6 @@ def dumps(document: dict[str, Any]) -> str:
 def save(document: dict[str, Any], path: str | Path) -> None:
     """Write `document` to `path`, complete or not at all."""
     save_text(path, dumps(document))
-
-
-def save_text(path: str | Path, text: str) -> None:
-    """Write `text` to `path`, complete or not at all (a temporary file beside it, then renamed)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.partial")
-    try:
-        tmp.write_text(text)
-        tmp.replace(path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def restamp(document: dict[str, Any], description, evidence: str) -> dict[str, Any]:

@@ -11,6 +11,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from .files import repository_root
+
 PACKAGES = ("gymnasium", "stable-baselines3", "torch", "numpy", "fmpy", "auv-fmu-gym")
 
 
@@ -24,7 +26,7 @@ def _git(root: Path, *args: str) -> str | None:
 
 def source(root: Path | None = None) -> dict[str, Any]:
     """The git commit of the source tree and whether it had uncommitted changes (None outside a checkout)."""
-    root = root or Path(__file__).resolve().parents[2]
+    root = root or repository_root()
     commit = _git(root, "rev-parse", "HEAD")
     status = _git(root, "status", "--porcelain", "--untracked-files=no")
     return {"commit": commit, "dirty": bool(status) if status is not None else None}

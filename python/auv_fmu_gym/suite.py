@@ -16,6 +16,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from .files import repository_root
+
 RUNTIME_ENV = "AUV_POLICY_RUN"
 SUITES_VERSION = 1
 SEED_MAX = 2**31 - 1
@@ -27,11 +29,6 @@ DOCUMENT_VERSION = 1  # of both formats
 
 class SuiteError(ValueError):
     """A refusal of the policy runtime (its one-line reason) or a malformed suites file."""
-
-
-def repository_root() -> Path:
-    """The source tree this package is installed from (editable install), as config.default_config() finds it."""
-    return Path(__file__).resolve().parents[2]
 
 
 def default_suites_file() -> Path:

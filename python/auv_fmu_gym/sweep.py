@@ -218,7 +218,7 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
 
 
 def _absolute(path: str) -> Path:
-    from .suite import repository_root
+    from .files import repository_root
 
     p = Path(path)
     return p if p.is_absolute() else (repository_root() / p).resolve()
@@ -376,7 +376,7 @@ def write_summary(rows: list[dict[str, Any]], out: Path) -> None:
     """OUT/summary.json and OUT/summary.csv (the values as JSON in one column), each complete or absent."""
     import io
 
-    from .export import save_text
+    from .files import save_text
 
     save_text(out / "summary.json", json.dumps(rows, indent=1) + "\n")
     buffer = io.StringIO()

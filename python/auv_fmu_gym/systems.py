@@ -41,6 +41,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .files import repository_root
+
 OSP_NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -55,8 +57,7 @@ GENERATION_TOOL = "auv_fmu_gym.systems"
 ZIP_DATE = (1980, 1, 1, 0, 0, 0)
 ZIP_MODE = 0o100644 << 16
 
-REPO = Path(__file__).resolve().parents[2]
-HEADING_CONTROLLER_SRC = REPO / "tests" / "systems" / "heading_controller"
+HEADING_CONTROLLER_SRC = repository_root() / "tests" / "systems" / "heading_controller"
 
 
 @dataclass(frozen=True)

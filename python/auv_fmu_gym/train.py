@@ -98,7 +98,7 @@ class Validator:
             with open(self.log, newline="") as f:
                 kept = list(csv.reader(f))[1:]
             kept = [r for r in kept if r and int(r[0]) <= resumed_at]
-        from .export import save_text
+        from .files import save_text
 
         text = io.StringIO()
         csv.writer(text).writerows([VALIDATION_FIELDS, *kept])

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from . import suite
+from .files import save_text
 
 FORMAT, VERSION = "auv-fmu-pid-gains", 1
 # (name, low, high): log-uniform ranges about a decade either side of the paper's gains.
@@ -75,16 +76,6 @@ def read_gains(path: str | Path) -> dict[str, float] | None:
 
 def gains_document(gains: dict[str, float], description: dict[str, Any]) -> dict[str, Any]:
     return {"format": FORMAT, "version": VERSION, "description": description, "gains": gains}
-
-
-def write_atomically(path: Path, text: str) -> None:
-    """`path` holds `text` entirely or is untouched (a temporary file beside it, renamed)."""
-    import os
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def score(rows: list[dict[str, Any]]) -> tuple[float, bool]:
@@ -185,6 +176,6 @@ def tune_pid(
     for t in study.trials:
         values = ",".join(f"{t.params[name]:.6g}" if name in t.params else "" for name, _, _ in SEARCH)
         lines.append(f"{t.number},{t.state.name},{'' if t.value is None else f'{t.value:.6f}'},{values}")
-    write_atomically(out.with_suffix(".trials.csv"), "\n".join(lines) + "\n")
-    write_atomically(out, json.dumps(document, indent=1) + "\n")
+    save_text(out.with_suffix(".trials.csv"), "\n".join(lines) + "\n")
+    save_text(out, json.dumps(document, indent=1) + "\n")
     return document
