@@ -8,15 +8,14 @@ import os
 import sys
 from pathlib import Path
 
+from .agents import ALIASES
 from .envs import ENVS
-
-AGENT_ALIASES = {"e2e": "PathFollowing", "ct": "CrossTrack", "vt": "VerticalTrack", **{name: name for name in ENVS}}
 
 
 def _agent(text: str) -> str:
-    if text not in AGENT_ALIASES:
-        raise argparse.ArgumentTypeError(f"unknown agent {text!r}; one of {', '.join(AGENT_ALIASES)}")
-    return AGENT_ALIASES[text]
+    if text not in ALIASES:
+        raise argparse.ArgumentTypeError(f"unknown agent {text!r}; one of {', '.join(ALIASES)}")
+    return ALIASES[text]
 
 
 def _agents(names: list[str]) -> list[str]:

@@ -44,10 +44,10 @@ from gymnasium import spaces
 from gymnasium.error import ResetNeeded
 
 from . import MAX_EPISODE_STEPS, rewards
+from .agents import AGENTS, FIN_MAX, SWITCHES
 from .fmu import FmuInstance, load_model
 from .suite import train_range
 
-FIN_MAX = math.pi / 6  # rad per unit of normalized fin command
 PATHS = ("random", "test")
 CURRENTS = ("none", "training", "test")
 STARTS = ("random", "waypoint")
@@ -360,13 +360,9 @@ class AuvFmuEnv(gym.Env):
 class PathFollowingEnv(AuvFmuEnv):
     """End-to-end: the agent drives thrust, rudder and elevator; 11 observations; the paper's Eq. (PF_reward)."""
 
-    obs_prefix = "obs_e2e"
-    action_inputs = ("n", "delta_r", "delta_s")
-    autopilots: ClassVar[dict[str, bool]] = {
-        "autopilot.surge": False,
-        "autopilot.rudder": False,
-        "autopilot.elevator": False,
-    }
+    obs_prefix = AGENTS["PathFollowing"]["observation"]
+    action_inputs = AGENTS["PathFollowing"]["inputs"]
+    autopilots: ClassVar[dict[str, bool]] = AGENTS["PathFollowing"]["autopilots"]
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
@@ -463,14 +459,10 @@ class _OneFinEnv(AuvFmuEnv):
 class CrossTrackEnv(_OneFinEnv):
     """PID-assisted cross-track agent: rudder; elevator by the FMU's PID, thrust by its PI; Gaussian reward."""
 
-    obs_prefix = "obs_ct"
-    action_inputs = ("delta_r",)
-    other_fin = ("delta_s", "autopilot.elevator")
-    autopilots: ClassVar[dict[str, bool]] = {
-        "autopilot.surge": True,
-        "autopilot.rudder": False,
-        "autopilot.elevator": True,
-    }
+    obs_prefix = AGENTS["CrossTrack"]["observation"]
+    action_inputs = AGENTS["CrossTrack"]["inputs"]
+    other_fin = ("delta_s", SWITCHES["delta_s"])
+    autopilots: ClassVar[dict[str, bool]] = AGENTS["CrossTrack"]["autopilots"]
 
     reward_functions: ClassVar[dict[str, Any]] = {
         "paper": rewards.cross_track,
@@ -481,14 +473,10 @@ class CrossTrackEnv(_OneFinEnv):
 class VerticalTrackEnv(_OneFinEnv):
     """PID-assisted vertical-track agent: elevator; rudder by the FMU's PID, thrust by its PI; quadratic reward."""
 
-    obs_prefix = "obs_vt"
-    action_inputs = ("delta_s",)
-    other_fin = ("delta_r", "autopilot.rudder")
-    autopilots: ClassVar[dict[str, bool]] = {
-        "autopilot.surge": True,
-        "autopilot.rudder": True,
-        "autopilot.elevator": False,
-    }
+    obs_prefix = AGENTS["VerticalTrack"]["observation"]
+    action_inputs = AGENTS["VerticalTrack"]["inputs"]
+    other_fin = ("delta_r", SWITCHES["delta_r"])
+    autopilots: ClassVar[dict[str, bool]] = AGENTS["VerticalTrack"]["autopilots"]
 
     reward_functions: ClassVar[dict[str, Any]] = {
         "paper": rewards.vertical_track,

@@ -26,15 +26,13 @@ import numpy as np
 
 from . import rewards
 from . import suite as suites
+from .agents import FIN_MAX, SWITCHES, autopilots
 from .envs import parse_waypoints
 from .export import FORMAT as POLICY_FORMAT
 from .export import NumpyPolicy
 from .fmu import FmuError, FmuInstance, find_fmu, load_model
 
-FIN_MAX = math.pi / 6
 PID = "pid"
-# The autopilot switch of each actuator input (policy-runtime/src/controller.rs).
-SWITCHES = {"n": "autopilot.surge", "delta_r": "autopilot.rudder", "delta_s": "autopilot.elevator"}
 AUTOPILOT_NAMES = {"n": "PI surge", "delta_r": "PID rudder", "delta_s": "PID elevator"}
 STATE = ["x", "y", "z", "phi", "theta", "psi", "u_r", "v_r", "w_r", "p", "q", "r"]
 GUIDANCE = ["e", "h", "s", "chi", "upsilon", "chi_d", "upsilon_d"]
@@ -183,8 +181,7 @@ class Controller:
 
     @property
     def autopilots(self) -> dict[str, bool]:
-        driven = set(self.driven)
-        return {switch: input_ not in driven for input_, switch in SWITCHES.items()}
+        return autopilots(self.driven)
 
     @property
     def description(self) -> str:

@@ -9,39 +9,17 @@ action is the Gaussian mean, clipped to the action bounds, then scaled to the FM
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from .agents import AGENTS
 from .files import save_text
 
 FORMAT = "auv-fmu-policy"
 FORMAT_VERSION = 2  # 2: action.offset (every action box is [-1, 1]; thrust n = 0.5 a + 0.5)
 READABLE_VERSIONS = (1, 2)
-FIN_MAX = math.pi / 6
-
-# What each agent reads and drives, and the autopilots it expects to be running.
-AGENTS: dict[str, dict[str, Any]] = {
-    "PathFollowing": {
-        "observation": "obs_e2e",
-        # (input, scale, offset, unit): input = clip(a, -1, 1) * scale + offset
-        "actions": [("n", 0.5, 0.5, "1"), ("delta_r", FIN_MAX, 0.0, "rad"), ("delta_s", FIN_MAX, 0.0, "rad")],
-        "autopilots": {"autopilot.surge": False, "autopilot.rudder": False, "autopilot.elevator": False},
-    },
-    "CrossTrack": {
-        "observation": "obs_ct",
-        "actions": [("delta_r", FIN_MAX, 0.0, "rad")],
-        "autopilots": {"autopilot.surge": True, "autopilot.rudder": False, "autopilot.elevator": True},
-    },
-    "VerticalTrack": {
-        "observation": "obs_vt",
-        "actions": [("delta_s", FIN_MAX, 0.0, "rad")],
-        "autopilots": {"autopilot.surge": True, "autopilot.rudder": True, "autopilot.elevator": False},
-    },
-}
-
 ACTIVATIONS = {"Tanh": "tanh", "ReLU": "relu", "Identity": "identity", "ELU": "elu", "LeakyReLU": "leaky_relu"}
 
 

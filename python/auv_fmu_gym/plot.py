@@ -11,7 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from .evaluate import FIN_MAX, Trajectory
+from .agents import FIN_MAX
+from .evaluate import Trajectory
 
 
 def _pyplot():

@@ -11,6 +11,8 @@ import math
 
 import numpy as np
 
+from .agents import FIN_MAX
+
 # Rigid body (MODEL.md section 2)
 m = 18.0  # kg
 g = 9.81  # m/s^2
@@ -56,7 +58,6 @@ N_urf = M_uqf = x_fin * Y_urf
 # Actuators (MODEL.md section 4)
 Y_uudr, N_uudr, Z_uuds, M_uuds = 19.2, -7.68, -19.2, -7.68
 THRUST_MAX = 14.0  # N at n = 1
-FIN_MAX = math.pi / 6  # rad
 FIN_TIME_CONSTANT = 0.2  # s
 
 

@@ -48,7 +48,7 @@ SUMMARY_FIELDS = ("trial", "status", "best_score", "last_score", "timesteps", "r
 
 def load_sweep(path: str | Path) -> dict[str, Any]:
     """The sweep of a sweep file, checked: every key known, the space's keys in the preset, the searches' rules."""
-    from .cli import AGENT_ALIASES
+    from .agents import ALIASES
     from .config import load_preset, read_versioned
 
     path = Path(path)
@@ -65,9 +65,9 @@ def load_sweep(path: str | Path) -> dict[str, Any]:
         if key not in SWEEP_KEYS:
             raise ValueError(f"{path}: unknown key {key!r} in [sweep]; known: {', '.join(SWEEP_KEYS)}")
     sweep = {k: table.get(k, default) for k, default in SWEEP_KEYS.items()}
-    if sweep["agent"] not in AGENT_ALIASES:
-        raise ValueError(f"{path}: [sweep] agent {sweep['agent']!r}; one of {', '.join(AGENT_ALIASES)}")
-    sweep["agent"] = AGENT_ALIASES[sweep["agent"]]
+    if sweep["agent"] not in ALIASES:
+        raise ValueError(f"{path}: [sweep] agent {sweep['agent']!r}; one of {', '.join(ALIASES)}")
+    sweep["agent"] = ALIASES[sweep["agent"]]
     if sweep["backend"] not in BACKENDS:
         raise ValueError(f"{path}: [sweep] backend {sweep['backend']!r}; one of {', '.join(BACKENDS)}")
     if sweep["search"] not in SEARCHES:
