@@ -3,10 +3,11 @@
 
 mod common;
 
-use common::{agent, fly_all, packaged, proportional_rudder, root, standard, with_fmu};
+use common::{agent, packaged, proportional_rudder, root, standard, with_fmu};
 use fmi_import::{Fmu, Library};
-use policy_runtime::closed_loop::Worker;
+use policy_runtime::closed_loop::{Transfer, Worker};
 use policy_runtime::controller::{Controller, PID};
+use policy_runtime::runner::fly_all;
 use policy_runtime::suite::{expand, expand_all, Scenario};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -142,7 +143,15 @@ fn an_explicit_waypoint_string_flies_the_generated_path_bitwise() {
         from_seed.max_steps = 400;
         let mut explicit = s.clone();
         explicit.max_steps = 400;
-        let rows = fly_all(fmu, lib, &[Controller::pid()], &[from_seed, explicit], 1).unwrap();
+        let rows = fly_all(
+            fmu,
+            lib,
+            &[Controller::pid()],
+            &[from_seed, explicit],
+            1,
+            Transfer::Ordered,
+        )
+        .unwrap();
         assert_eq!(rows[0].steps, 400);
         assert_eq!(
             serde_json::to_string(&rows[0].metrics).unwrap(),
@@ -161,7 +170,7 @@ fn the_pid_baseline_flies_the_test_path() {
             "test",
             1,
         );
-        let rows = fly_all(fmu, lib, &[Controller::pid()], &s, 1).unwrap();
+        let rows = fly_all(fmu, lib, &[Controller::pid()], &s, 1, Transfer::Ordered).unwrap();
         let (calm, current) = (&rows[0], &rows[1]);
         assert!(
             calm.completed && (1000..1150).contains(&calm.steps),
@@ -201,7 +210,7 @@ fn an_agent_drives_its_fin_and_the_autopilot_lets_go() {
         let steer = agent("p", proportional_rudder(guid, 3.0, 2.0));
         assert!(!steer.autopilots()["autopilot.rudder"]);
         let mut s = scenarios(fmu, lib, &["test-path-calm"], "test", 1);
-        let rows = fly_all(fmu, lib, &[steer], &s, 1).unwrap();
+        let rows = fly_all(fmu, lib, &[steer], &s, 1, Transfer::Ordered).unwrap();
         assert!(
             rows[0].completed,
             "a proportional rudder on e and chi~ follows the path: {:?}",
@@ -239,8 +248,8 @@ fn rows_are_bitwise_the_same_for_any_thread_count() {
             Controller::pid(),
             agent("p", proportional_rudder(guid, 3.0, 2.0)),
         ];
-        let one = fly_all(fmu, lib, &controllers, &s, 1).unwrap();
-        let three = fly_all(fmu, lib, &controllers, &s, 3).unwrap();
+        let one = fly_all(fmu, lib, &controllers, &s, 1, Transfer::Ordered).unwrap();
+        let three = fly_all(fmu, lib, &controllers, &s, 3, Transfer::Ordered).unwrap();
         assert_eq!(one.len(), 2 * s.len());
         assert_eq!(
             serde_json::to_string(&one).unwrap(),
@@ -264,7 +273,7 @@ fn a_refused_scenario_is_reported_and_the_suite_goes_on() {
             .insert("waypoints".into(), "0,0,0; 1,2".into());
         s.insert(0, diverging);
         s.insert(1, bad);
-        let rows = fly_all(fmu, lib, &[Controller::pid()], &s, 1).unwrap();
+        let rows = fly_all(fmu, lib, &[Controller::pid()], &s, 1, Transfer::Ordered).unwrap();
         let e0 = rows[0].error.as_deref().unwrap_or_default();
         assert!(e0.contains("fmi2DoStep") && !rows[0].completed, "{e0}");
         let e1 = rows[1].error.as_deref().unwrap_or_default();
@@ -281,7 +290,7 @@ fn a_policy_for_another_fmu_is_refused() {
     with_fmu(|fmu, lib| {
         let s = scenarios(fmu, lib, &["test-path-calm"], "test", 1);
         let other = agent("x", proportional_rudder("{another}", 1.0, 1.0));
-        let err = fly_all(fmu, lib, &[other], &s, 1).unwrap_err();
+        let err = fly_all(fmu, lib, &[other], &s, 1, Transfer::Ordered).unwrap_err();
         assert!(err.contains("exported for the FMU {another}"), "{err}");
     });
 }
@@ -345,7 +354,15 @@ fn gains_files_retune_the_autopilots_and_bad_ones_are_refused() {
             tuned.autopilots().values().all(|on| *on),
             "a gains file drives nothing"
         );
-        let rows = fly_all(fmu, lib, &[Controller::pid(), tuned], &s, 1).unwrap();
+        let rows = fly_all(
+            fmu,
+            lib,
+            &[Controller::pid(), tuned],
+            &s,
+            1,
+            Transfer::Ordered,
+        )
+        .unwrap();
         let (pid, tuned) = rows.split_at(2);
         for (a, b) in pid.iter().zip(tuned) {
             assert!(a.error.is_none() && b.error.is_none());

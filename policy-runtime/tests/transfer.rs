@@ -4,11 +4,11 @@
 
 mod common;
 
-use common::{agent, fly_all, proportional_rudder, standard, with_fmu};
+use common::{agent, proportional_rudder, standard, with_fmu};
 use fmi_import::{Fmu, Library};
 use policy_runtime::closed_loop::{Sample, Transfer, Worker};
 use policy_runtime::controller::Controller;
-use policy_runtime::runner;
+use policy_runtime::runner::fly_all;
 use policy_runtime::session::initialize;
 use policy_runtime::suite::{expand_all, Scenario};
 
@@ -115,16 +115,16 @@ fn the_mode_changes_nothing_without_an_agent_and_parses_from_its_name() {
     with_fmu(|fmu, lib| {
         let s = vec![test_path(fmu, lib, 300)];
         let pid = [Controller::pid()];
-        let a = fly_all(fmu, lib, &pid, &s, 1).unwrap();
-        let b = runner::fly_all(fmu, lib, &pid, &s, 1, Transfer::Delayed).unwrap();
+        let a = fly_all(fmu, lib, &pid, &s, 1, Transfer::Ordered).unwrap();
+        let b = fly_all(fmu, lib, &pid, &s, 1, Transfer::Delayed).unwrap();
         assert_eq!(
             serde_json::to_string(&a).unwrap(),
             serde_json::to_string(&b).unwrap()
         );
         // an agent's rows in the ordered transfer do not depend on the thread count
         let agent = [steering(&fmu.model_description.guid)];
-        let c = fly_all(fmu, lib, &agent, &s, 1).unwrap();
-        let d = runner::fly_all(fmu, lib, &agent, &s, 2, Transfer::Ordered).unwrap();
+        let c = fly_all(fmu, lib, &agent, &s, 1, Transfer::Ordered).unwrap();
+        let d = fly_all(fmu, lib, &agent, &s, 2, Transfer::Ordered).unwrap();
         assert_eq!(
             serde_json::to_string(&c).unwrap(),
             serde_json::to_string(&d).unwrap()

@@ -4,11 +4,9 @@
 #![allow(dead_code)]
 
 use fmi_import::{Fmu, Library};
-use policy_runtime::closed_loop::{Row, Transfer};
 use policy_runtime::controller::Controller;
 use policy_runtime::policy::Policy;
-use policy_runtime::runner;
-use policy_runtime::suite::{Scenario, Suite, Suites};
+use policy_runtime::suite::{Suite, Suites};
 use std::path::PathBuf;
 
 pub fn root() -> PathBuf {
@@ -80,16 +78,4 @@ pub fn agent(label: &str, p: Policy) -> Controller {
         policies: vec![p],
         gains: Default::default(),
     }
-}
-
-/// Every controller on every scenario in the runtime's own (ordered) transfer.
-#[allow(dead_code)] // not every test crate that includes this module flies suites
-pub fn fly_all(
-    fmu: &Fmu,
-    lib: &Library,
-    controllers: &[Controller],
-    scenarios: &[Scenario],
-    threads: usize,
-) -> Result<Vec<Row>, String> {
-    runner::fly_all(fmu, lib, controllers, scenarios, threads, Transfer::Ordered)
 }
