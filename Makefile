@@ -254,7 +254,7 @@ train: fmu venv runtime
 		policies/training/$$(basename $$r)/; done
 
 ## The tuned-PID baseline: Optuna over the rudder and elevator PID gains on the train split's first 20 scenarios per
-## condition (calm, Gauss-Markov), the best 5 trials selected on the validation split (auv_fmu_gym/tune.py).
+## condition (calm, Gauss-Markov), the best 5 trials selected on the validation split (auv_fmu_gym/pid_search.py).
 pid-tuned: fmu venv runtime
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym tune-pid policies/pid_tuned.json --trials 150 --scenarios 20 --top 5
 

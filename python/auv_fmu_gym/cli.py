@@ -412,9 +412,9 @@ def parser() -> argparse.ArgumentParser:
 
 
 def cmd_tune_pid(args) -> None:
-    from .tune import tune_pid
+    from .pid_search import search_gains
 
-    d = tune_pid(
+    d = search_gains(
         args.out,
         trials=args.trials,
         scenarios=args.scenarios,

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 from typing import Any
 
-from .files import repository_root
+from .files import read_section, repository_root
 
 CONFIG_VERSION = 2
 SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
@@ -23,27 +22,6 @@ SECTION_KEYS = {
 def default_config() -> Path:
     """configs/ppo.toml of the source tree this package is installed from (editable install)."""
     return repository_root() / "configs" / "ppo.toml"
-
-
-def read_versioned(path: Path, version: int, error=ValueError) -> dict[str, Any]:
-    """A TOML file whose top-level `version` must be `version`."""
-    try:
-        document = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise error(f"{path}: {err}") from None
-    if document.get("version") != version:
-        raise error(f"{path}: version {document.get('version')!r}, this tool reads version {version}")
-    return document
-
-
-def read_section(path: Path, version: int, name: str, kind: str, error=ValueError) -> dict[str, Any]:
-    """Table `name` of a versioned TOML file (`read_versioned`); `kind` names the tables in messages ("preset",
-    "suite")."""
-    document = read_versioned(path, version, error)
-    names = [k for k, v in document.items() if isinstance(v, dict)]
-    if name not in names:
-        raise error(f"{path}: no {kind} {name!r}; {kind}s: {', '.join(names)}")
-    return document[name]
 
 
 def load_preset(name: str, path: str | Path | None = None) -> dict[str, Any]:

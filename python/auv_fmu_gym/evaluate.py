@@ -152,7 +152,7 @@ class Controller:
 
     @classmethod
     def parse(cls, text: str, fmu: str | os.PathLike | None = None) -> Controller:
-        from .tune import read_gains
+        from .pid_search import read_gains
 
         label, files = parse_spec(text)
         policies, gains, gains_file = [], None, None

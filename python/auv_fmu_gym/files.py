@@ -1,9 +1,11 @@
-"""The basics every layer may use and that use nothing of the package: where the source tree is, and writing a file
-complete or not at all."""
+"""The basics every layer may use and that use nothing of the package: where the source tree is, writing a file
+complete or not at all, and reading a versioned TOML file (presets, suites, sweeps)."""
 
 from __future__ import annotations
 
+import tomllib
 from pathlib import Path
+from typing import Any
 
 
 def repository_root() -> Path:
@@ -21,3 +23,24 @@ def save_text(path: str | Path, text: str) -> None:
         tmp.replace(path)
     finally:
         tmp.unlink(missing_ok=True)
+
+
+def read_versioned(path: Path, version: int, error=ValueError) -> dict[str, Any]:
+    """A TOML file whose top-level `version` must be `version`."""
+    try:
+        document = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as err:
+        raise error(f"{path}: {err}") from None
+    if document.get("version") != version:
+        raise error(f"{path}: version {document.get('version')!r}, this tool reads version {version}")
+    return document
+
+
+def read_section(path: Path, version: int, name: str, kind: str, error=ValueError) -> dict[str, Any]:
+    """Table `name` of a versioned TOML file (`read_versioned`); `kind` names the tables in messages ("preset",
+    "suite")."""
+    document = read_versioned(path, version, error)
+    names = [k for k, v in document.items() if isinstance(v, dict)]
+    if name not in names:
+        raise error(f"{path}: no {kind} {name!r}; {kind}s: {', '.join(names)}")
+    return document[name]

@@ -2,7 +2,7 @@
 
 `train_rllib` writes the run folder `train` writes (progress.csv with the validation score, TensorBoard events,
 monitor files, run.json, validation.csv, a checkpoint to resume, the best checkpoint by validation score), and
-`load_checkpoint` + `export_checkpoint` turn an RLlib checkpoint into the policy file the runtime, `eval` and the
+`load_checkpoint` + `export_module` turn an RLlib checkpoint into the policy file the runtime, `eval` and the
 agent FMUs take. Each env runner builds its own FMU instances from the path in its env config (nothing FMI-related
 is pickled). A preset maps to RLlib's PPO one to one where the libraries allow (`ppo_config`; what differs is in
 the README's table and in `DIFFERENCES`).
@@ -288,22 +288,6 @@ def export_module(module, normalization, agent: str, description, metadata: dict
         )
     layers = dense_layers([*encoder.net.mlp, *head.mlp])
     return policy_document(agent, description, layers, normalization, module.action_space, metadata)
-
-
-def deterministic_action(module, obs_filter, obs: np.ndarray) -> np.ndarray:
-    """RLlib's deterministic action for raw observations: RLlib's filter (`load_filter`, or None), the module's
-    inference pass, the action distribution's deterministic sample (the mean), clipped to the action box as the
-    env runner clips (`clip_actions=True`)."""
-    import torch
-
-    x = np.asarray(obs)
-    if obs_filter is not None:
-        x = np.stack([obs_filter(row, update=False) for row in x])
-    with torch.no_grad():
-        out = module.forward_inference({"obs": torch.as_tensor(x, dtype=torch.float32)})
-        dist = module.get_inference_action_dist_cls().from_logits(out["action_dist_inputs"])
-        action = dist.to_deterministic().sample().numpy().astype(np.float64)
-    return np.clip(action, module.action_space.low, module.action_space.high)
 
 
 PROGRESS_FIELDS = (

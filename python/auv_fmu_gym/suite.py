@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from .files import repository_root
+from .files import read_section, repository_root
 
 RUNTIME_ENV = "AUV_POLICY_RUN"
 SUITES_VERSION = 1
@@ -58,8 +58,6 @@ def _suites_file(suites_file: str | os.PathLike | None) -> Path:
 
 def train_range(suite: str = "standard", suites_file: str | os.PathLike | None = None) -> tuple[int, int]:
     """(first, last) of the suite's `train` split: the seeds that training may draw, both ends included."""
-    from .config import read_section
-
     path = _suites_file(suites_file)
     split = read_section(path, SUITES_VERSION, suite, "suite", SuiteError).get("splits", {}).get("train")
     if not isinstance(split, dict):

@@ -49,7 +49,8 @@ SUMMARY_FIELDS = ("trial", "status", "best_score", "last_score", "timesteps", "r
 def load_sweep(path: str | Path) -> dict[str, Any]:
     """The sweep of a sweep file, checked: every key known, the space's keys in the preset, the searches' rules."""
     from .agents import ALIASES
-    from .config import load_preset, read_versioned
+    from .config import load_preset
+    from .files import read_versioned
 
     path = Path(path)
     if not path.is_file():

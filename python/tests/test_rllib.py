@@ -23,7 +23,6 @@ from auv_fmu_gym.export import NumpyPolicy
 from auv_fmu_gym.fmu import load_model
 from auv_fmu_gym.rllib import (
     CHECKPOINT,
-    deterministic_action,
     export_module,
     load_checkpoint,
     load_filter,
@@ -32,6 +31,23 @@ from auv_fmu_gym.rllib import (
     train_rllib,
 )
 from auv_fmu_gym.train import validation_spec
+
+
+def deterministic_action(module, obs_filter, obs: np.ndarray) -> np.ndarray:
+    """RLlib's deterministic action for raw observations: RLlib's filter (`load_filter`, or None), the module's
+    inference pass, the action distribution's deterministic sample (the mean), clipped to the action box as the
+    env runner clips (`clip_actions=True`)."""
+    import torch
+
+    x = np.asarray(obs)
+    if obs_filter is not None:
+        x = np.stack([obs_filter(row, update=False) for row in x])
+    with torch.no_grad():
+        out = module.forward_inference({"obs": torch.as_tensor(x, dtype=torch.float32)})
+        dist = module.get_inference_action_dist_cls().from_logits(out["action_dist_inputs"])
+        action = dist.to_deterministic().sample().numpy().astype(np.float64)
+    return np.clip(action, module.action_space.low, module.action_space.high)
+
 
 # 4 envs on 2 runners, 128 steps each: 512-step updates; a validation pass every 1024 steps on 2 scenarios.
 TINY = """

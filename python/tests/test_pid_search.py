@@ -7,7 +7,7 @@ import pytest
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.tune import SEARCH, paper_gains, score
+from auv_fmu_gym.pid_search import SEARCH, paper_gains, score
 
 
 def test_score_is_the_mean_track_error_and_flags_incomplete_scenarios():
@@ -17,7 +17,7 @@ def test_score_is_the_mean_track_error_and_flags_incomplete_scenarios():
     assert score([{"rms_e": None, "rms_h": None, "completed": False, "error": "refused"}])[1] is False
 
 
-def test_tune_pid_writes_gains_that_the_runtime_flies(tmp_path, fmu_path, capsys):
+def test_the_pid_search_writes_gains_that_the_runtime_flies(tmp_path, fmu_path, capsys):
     out = tmp_path / "pid_tuned.json"
     args = ["--fmu", fmu_path, "tune-pid", str(out), "--trials", "3", "--scenarios", "2", "--top", "2"]
     assert main([*args, "--no-progress", "--threads", "1"]) == 0

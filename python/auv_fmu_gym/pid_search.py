@@ -1,7 +1,7 @@
 """A tuned PID baseline: Optuna over the rudder and elevator autopilot gains, on the train split.
 
 The paper's PID gains (MODEL.md section 9) are untuned, so an agent that beats them may only beat a weak
-baseline. `tune_pid` searches the six gains of the rudder and elevator PIDs (the surge PI holds the speed, which
+baseline. `search_gains` searches the six gains of the rudder and elevator PIDs (the surge PI holds the speed, which
 the track errors do not score) with Optuna's TPE sampler:
 
 - each trial flies, with the runtime, the first `scenarios` scenarios of the suite's **train** split in each of
@@ -85,7 +85,7 @@ def score(rows: list[dict[str, Any]]) -> tuple[float, bool]:
     return (sum(values) / len(values) if values else math.inf), ok and len(values) == len(rows)
 
 
-def fly(
+def fly_gains(
     gains: dict[str, float],
     split: str,
     conditions,
@@ -102,7 +102,7 @@ def fly(
     return score(document["rows"])
 
 
-def tune_pid(
+def search_gains(
     out: str | Path,
     trials: int = 150,
     scenarios: int = 20,
@@ -133,7 +133,7 @@ def tune_pid(
 
         def objective(trial) -> float:
             gains = {name: trial.suggest_float(name, low, high, log=True) for name, low, high in SEARCH}
-            value, ok = fly(gains, "train", conditions, scenarios, fmu, threads, tmp)
+            value, ok = fly_gains(gains, "train", conditions, scenarios, fmu, threads, tmp)
             if not ok:
                 raise optuna.TrialPruned("a train scenario was not completed")
             return value
@@ -145,9 +145,9 @@ def tune_pid(
         best = sorted(done, key=lambda t: t.value)[:top]
         validated = []
         for t in best:
-            value, ok = fly(dict(t.params), "validation", conditions, None, fmu, threads, tmp)
+            value, ok = fly_gains(dict(t.params), "validation", conditions, None, fmu, threads, tmp)
             validated.append((value if ok else math.inf, t))
-        paper_validation, paper_ok = fly(paper, "validation", conditions, None, fmu, threads, tmp)
+        paper_validation, paper_ok = fly_gains(paper, "validation", conditions, None, fmu, threads, tmp)
     value, chosen = min(validated, key=lambda vt: vt[0])
     if not math.isfinite(value):
         raise RuntimeError(f"none of the {len(best)} best trials completed every validation scenario")
