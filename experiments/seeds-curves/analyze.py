@@ -3,7 +3,7 @@ needs to reach the PID's validation score, for every (preset, agent) with severa
 
 Usage: python experiments/seeds-curves/analyze.py [OUT_DIR]
 
-The PID's validation score is the same figure the runs select on (train.validation_score), computed from the PID
+The PID's validation score is the same figure the runs select on (run.validation_score), computed from the PID
 flown by the runtime on the same validation scenarios: the agent's own paper return (the `fast` preset) or minus
 its driven axis' RMS track error (`metres`, `metres-calm`).
 """
@@ -15,8 +15,8 @@ from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.config import load_preset
+from auv_fmu_gym.run import validation_score
 from auv_fmu_gym.seeds import band, read_validation, steps_to_reach, write_report
-from auv_fmu_gym.train import validation_score
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]

@@ -152,7 +152,8 @@ def cmd_sweep(args) -> None:
 def cmd_export(args) -> None:
     import datetime
 
-    from .export import export_run, save
+    from .backends import export_run
+    from .export import save
     from .fmu import find_fmu, load_model
 
     run_json = Path(args.run) / "run.json"

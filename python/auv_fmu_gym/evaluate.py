@@ -106,7 +106,7 @@ def load_policy(path: str | os.PathLike, fmu: str | os.PathLike | None = None) -
     """An exported policy (.json), or a training folder's best model (SB3 or RLlib) exported in memory."""
     p = Path(path)
     if p.is_dir():
-        from .export import export_run
+        from .backends import export_run
 
         run_json = p / "run.json"
         agent = json.loads(run_json.read_text()).get("agent") if run_json.is_file() else None

@@ -144,23 +144,6 @@ def export_policy(
     return policy_document(agent, model_description, layers, normalization, policy.action_space, metadata)
 
 
-def export_run(folder: str | Path, which: str, agent: str, model_description, metadata=None) -> dict[str, Any]:
-    """The policy document of a training folder of either backend (`which`: its best or final model): SB3's zip
-    and VecNormalize, or RLlib's checkpoint (the folder may also be an RLlib checkpoint itself)."""
-    from .rllib import is_rllib_run
-
-    if is_rllib_run(folder):
-        from .rllib import export_module, load_checkpoint, run_checkpoint
-
-        checkpoint = run_checkpoint(folder, which)
-        metadata = dict(metadata or {}, backend="rllib", checkpoint=str(checkpoint))
-        return export_module(*load_checkpoint(checkpoint), agent, model_description, metadata)
-    from .train import load_run
-
-    model, vec_normalize = load_run(folder, which)
-    return export_policy(model, agent, model_description, vec_normalize, metadata)
-
-
 def dumps(document: dict[str, Any]) -> str:
     """The text `save` writes: compact JSON, the layers and the action on lines of their own."""
     text = json.dumps(document, separators=(",", ":"))

@@ -26,7 +26,7 @@ import numpy as np
 
 from . import ENV_IDS, provenance
 from .envs import ENVS
-from .train import CHECKPOINT, linear_lr, swap_in
+from .run import CHECKPOINT, linear_lr, swap_in
 
 _ENVS_MADE = itertools.count()
 ENV_NAME = "auv-fmu"  # the creator registered with Ray Tune's registry; the agent is in the env config
@@ -428,7 +428,7 @@ def train_rllib(
     import torch
 
     from .fmu import load_model
-    from .train import Validator, start_run
+    from .run import Validator, start_run
 
     out = Path(out)
     state, done, total = start_run(agent, preset, out, folder, timesteps)

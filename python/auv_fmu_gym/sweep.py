@@ -20,7 +20,7 @@ import shutil
 from pathlib import Path
 from typing import Any
 
-from .train import CHECKPOINT, swap_in
+from .run import CHECKPOINT, swap_in
 
 SWEEP_VERSION = 1
 SEARCHES = ("grid", "random", "optuna")

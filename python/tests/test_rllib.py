@@ -30,7 +30,7 @@ from auv_fmu_gym.rllib import (
     runner_layout,
     train_rllib,
 )
-from auv_fmu_gym.train import validation_spec
+from auv_fmu_gym.run import validation_spec
 
 
 def deterministic_action(module, obs_filter, obs: np.ndarray) -> np.ndarray:
@@ -180,7 +180,7 @@ def test_export_matches_rllibs_deterministic_action(run, fmu_path, tmp_path):
 def test_the_exported_policy_flies_as_it_was_scored(run, fmu_path, preset, tmp_path):
     """The runtime flies the exported best checkpoint on the validation scenarios: the score the run recorded."""
     from auv_fmu_gym.export import save
-    from auv_fmu_gym.train import validation_score
+    from auv_fmu_gym.run import validation_score
 
     out, summary, _ = run
     module, normalization = load_checkpoint(out / "best_checkpoint")

@@ -270,7 +270,7 @@ def test_presets_of_the_versioned_config():
 
 
 def test_validation_scores():
-    from auv_fmu_gym.train import validation_score
+    from auv_fmu_gym.run import validation_score
 
     rows = [
         {"rms_e": 0.5, "rms_h": 0.25, "ct_return": -2.0, "error": None},
@@ -289,7 +289,7 @@ def test_validation_scores():
 def test_validation_spec_flies_a_co_training_partner_in_the_pair():
     from pathlib import Path
 
-    from auv_fmu_gym.train import validation_spec
+    from auv_fmu_gym.run import validation_spec
 
     policy = Path("runs/x/validation_policy.json")
     assert validation_spec("VerticalTrack", policy) == "agent=runs/x/validation_policy.json"
@@ -410,7 +410,7 @@ def test_validation_flies_the_suite_the_preset_trains_on(trained, tmp_path, fmu_
     suite's validation split, and run.json says which: here a copy of `standard` named `other` whose validation
     seeds are elsewhere, so that its scores differ from standard's and equal a flight of `other` itself."""
     from auv_fmu_gym import suite
-    from auv_fmu_gym.train import Validator, validation_score, validation_spec
+    from auv_fmu_gym.run import Validator, validation_score, validation_spec
 
     text = suite.default_suites_file().read_text().replace("[standard", "[other")
     text = text.replace("first = 100_000, last = 199_999", "first = 300_000, last = 399_999")
