@@ -25,10 +25,10 @@ CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+poli
 ## The main job: build the FMU, fly the test path on its autopilots through FMPy, then fly the trained
 ## PID-assisted pair, the end-to-end agent and the tuned PID beside the PID with the Rust policy runtime: on the test path, then
 ## on the standard suite's test split (402 scenarios each), with intervals and paired differences against the PID.
-## Its set-up overlaps pip with cargo: three jobs, so that the library's zig link starts as soon as zig is installed,
+## Its set-up overlaps pip with cargo: four jobs, so that the library's zig link starts as soon as zig is installed,
 ## while cargo compiles the runtime and pip installs FMPy (pip installs take turns on a lock).
 demo:
-	$(MAKE) -j3 --no-print-directory fmu venv-demo runtime
+	$(MAKE) -j4 --no-print-directory fmu venv-demo runtime
 	$(PY) examples/simulate_pid.py $(FMU)
 	$(RUNTIME) fly --fmu $(FMU) $(CONTROLLERS)
 	$(RUNTIME) suite --fmu $(FMU) --suite standard --split test --threads 2 $(CONTROLLERS) \
