@@ -144,6 +144,8 @@ iproute2:
 EXTRAS := build demo train eval tune cosim ray onnx
 LOCKS := python/locks
 venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo
+# zig first: the library's link waits for it, FMPy only the flights
+$(VENV)/.lock-demo: | $(VENV)/.lock-build
 venv: $(VENV)/.lock-dev $(VENV)/.package
 
 $(PY):
