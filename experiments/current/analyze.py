@@ -54,7 +54,7 @@ def main(out: Path) -> None:
             controllers.append(f"{method}{k}={ct}+{vt}")
             labels[method].append(f"{method}{k}")
     document = suite.fly_suite(controllers, split="test", conditions=CONDITIONS, threads=2, baseline="pid")
-    (out / "statistics.json").write_text(suite.dumps({k: v for k, v in document.items() if k != "rows"}))
+    (out / "statistics.json").write_text(suite.strict_json({k: v for k, v in document.items() if k != "rows"}))
     rows = document["rows"]
 
     lines = [

@@ -86,12 +86,13 @@ def main(out: Path) -> None:
     rows = document["rows"]
     against_tuned = suite.statistics(document, baseline="pid-tuned")
     kept = {k: v for k, v in document.items() if k != "rows"}
-    (out / "statistics.json").write_text(suite.dumps(kept | {"chosen_pair": chosen[2]}))
+    (out / "statistics.json").write_text(suite.strict_json(kept | {"chosen_pair": chosen[2]}))
     ct_file, vt_file = (str(Path(f).resolve().relative_to(ROOT)) for f in chosen[2].split("=", 1)[1].split("+"))
     (out / "chosen.json").write_text(
         json.dumps({"pair": chosen[0], "cross_track": ct_file, "vertical_track": vt_file}, indent=1) + "\n"
     )
-    (out / "statistics-vs-tuned.json").write_text(suite.dumps({k: v for k, v in against_tuned.items() if k != "rows"}))
+    vs_tuned = {k: v for k, v in against_tuned.items() if k != "rows"}
+    (out / "statistics-vs-tuned.json").write_text(suite.strict_json(vs_tuned))
 
     # 3. Tables.
     groups = {(g["controller"], g["condition"]): g for g in document["statistics"]}

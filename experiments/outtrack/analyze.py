@@ -64,7 +64,7 @@ def main(out: Path) -> None:
     pairs = [p for ps in methods.values() for p in ps]
     validation = suite.fly_suite(["pid"] + [s for _, s in pairs], split="validation", conditions=SELECT_ON, threads=2)
     vrows = validation["rows"]
-    (out / "validation.json").write_text(suite.dumps({k: v for k, v in validation.items() if k != "statistics"}))
+    (out / "validation.json").write_text(suite.strict_json({k: v for k, v in validation.items() if k != "statistics"}))
     head = " | ".join(f"RMS e {c} | RMS h {c}" for c in SELECT_ON)
     lines = [f"| pair | mean RMS e + h (m) | all completed | {head} |", "|---" * (3 + 2 * len(SELECT_ON)) + "|"]
     chosen = None
@@ -82,7 +82,7 @@ def main(out: Path) -> None:
     document = suite.fly_suite(["pid"] + [s for _, s in pairs], split="test", conditions=TEST_CONDITIONS, threads=2)
     rows = document["rows"]
     (out / "statistics.json").write_text(
-        suite.dumps({k: v for k, v in document.items() if k != "rows"} | {"chosen_pair": chosen[2]})
+        suite.strict_json({k: v for k, v in document.items() if k != "rows"} | {"chosen_pair": chosen[2]})
     )
     vt_file = str(Path(chosen[2].split("+", 1)[1]).resolve().relative_to(ROOT))
     (out / "chosen.json").write_text(

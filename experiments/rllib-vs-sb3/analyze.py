@@ -99,7 +99,7 @@ def main() -> None:
     specs = ["pid"] + [f"{b}-{k}=" + str(HERE / "policies" / f"ct-{b}-seed{k}.json") for b in labels for k in SEEDS]
     document = suite.fly_suite(specs, split="test", conditions=CONDITIONS, threads=2)
     rows = document["rows"]
-    (HERE / "statistics.json").write_text(suite.dumps({k: v for k, v in document.items() if k != "rows"}))
+    (HERE / "statistics.json").write_text(suite.strict_json({k: v for k, v in document.items() if k != "rows"}))
     groups = {(g["controller"], g["condition"]): g for g in document["statistics"]}
 
     report = [

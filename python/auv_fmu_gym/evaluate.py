@@ -590,6 +590,6 @@ def write(document: dict[str, Any], json_path: str | Path | None, markdown_path:
     """The document as JSON (NaN as null) and/or its markdown report, each written whole or not at all."""
     from .files import save_text
 
-    for path, text in ((json_path, lambda: suites.dumps(document)), (markdown_path, lambda: markdown(document))):
+    for path, text in ((json_path, lambda: suites.strict_json(document)), (markdown_path, lambda: markdown(document))):
         if path:
             save_text(path, text())

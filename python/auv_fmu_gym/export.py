@@ -144,7 +144,7 @@ def export_policy(
     return policy_document(agent, model_description, layers, normalization, policy.action_space, metadata)
 
 
-def dumps(document: dict[str, Any]) -> str:
+def policy_text(document: dict[str, Any]) -> str:
     """The text `save` writes: compact JSON, the layers and the action on lines of their own."""
     text = json.dumps(document, separators=(",", ":"))
     return text.replace(',"layers":', ',\n"layers":').replace(',"action":', ',\n"action":') + "\n"
@@ -152,7 +152,7 @@ def dumps(document: dict[str, Any]) -> str:
 
 def save(document: dict[str, Any], path: str | Path) -> None:
     """Write `document` to `path`, complete or not at all."""
-    save_text(path, dumps(document))
+    save_text(path, policy_text(document))
 
 
 def restamp(document: dict[str, Any], description, evidence: str) -> dict[str, Any]:

@@ -32,7 +32,7 @@ import numpy as np
 import onnx
 from onnx import TensorProto, helper, numpy_helper
 
-from .export import FORMAT, READABLE_VERSIONS, dumps
+from .export import FORMAT, READABLE_VERSIONS, policy_text
 
 OPSET = 17  # onnxruntime >= 1.13, tract and most other readers implement it; every op used here exists in it
 IR_VERSION = 8  # the IR version of opset 17 (onnx 1.12); the helper's default would be the newest
@@ -174,7 +174,7 @@ def _props(document: dict[str, Any], precision: str) -> dict[str, str]:
     return {
         "format": FORMAT,
         "format_version": str(document["version"]),
-        "document_sha256": hashlib.sha256(dumps(document).encode()).hexdigest(),
+        "document_sha256": hashlib.sha256(policy_text(document).encode()).hexdigest(),
         "agent": document["agent"],
         "fmu.modelName": document["fmu"]["modelName"],
         "fmu.guid": document["fmu"]["guid"],

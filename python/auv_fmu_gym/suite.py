@@ -172,7 +172,7 @@ def statistics(document: dict[str, Any], baseline: str | None = None) -> dict[st
     """`auv-policy-run stats`: the document with the statistics of its rows (NaN metrics written as null)."""
     with tempfile.TemporaryDirectory(prefix="auv-fmu-stats-") as tmp:
         rows, out = Path(tmp) / "rows.json", Path(tmp) / "stats.json"
-        rows.write_text(dumps(document))
+        rows.write_text(strict_json(document))
         args = ["stats", "--rows", str(rows), "--json", str(out), "--quiet"]
         if baseline is not None:
             args += ["--baseline", baseline]
@@ -191,6 +191,7 @@ def _no_nan(value):
     return value
 
 
-def dumps(document: dict[str, Any], indent: int | None = 1) -> str:
-    """A document as strict JSON (NaN and infinities as null)."""
+def strict_json(document: dict[str, Any], indent: int | None = 1) -> str:
+    """A document as strict JSON, NaN and infinities as null (the runtime's documents; export.policy_text is the
+    policy file's own layout)."""
     return json.dumps(_no_nan(document), indent=indent, allow_nan=False) + "\n"

@@ -224,7 +224,7 @@ def test_bad_input_is_one_line_and_exit_2(fmu_path, tmp_path, capsys):
 
 
 def test_nan_metrics_are_written_as_null():
-    text = suite.dumps({"rows": [{"rms_e": math.nan, "steps": 0, "x": [math.inf, 1.0]}]})
+    text = suite.strict_json({"rows": [{"rms_e": math.nan, "steps": 0, "x": [math.inf, 1.0]}]})
     assert json.loads(text) == {"rows": [{"rms_e": None, "steps": 0, "x": [None, 1.0]}]}
 
 
