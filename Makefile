@@ -154,19 +154,17 @@ $(PY):
 # pip installs into one environment take turns (flock), so that make -j may run them beside each other's prerequisites.
 PIP_INSTALL := flock $(VENV)/.pip-lock $(PY) -m pip install --quiet
 
-$(VENV)/.lock-%: $(LOCKS)/%.txt | $(PY)
-	$(PIP_INSTALL) --require-hashes -r $<
-	touch $@
-
 # dev holds about 7 GiB (PyPI's torch brings its CUDA libraries; Ray): on a full disk pip stops midway with "No space
-# left on device" (seen in CI), so the rule checks the free space first and says what it needs.
+# left on device" (seen in CI), so its install checks the free space first and says what it needs.
 VENV_NEEDS_GIB := 8
-$(VENV)/.lock-dev: $(LOCKS)/dev.txt | $(PY)
-	@free=$$(df -Pk . | awk 'NR == 2 { print int($$4 / 1048576) }'); \
+CHECK_DISK = free=$$(df -Pk . | awk 'NR == 2 { print int($$4 / 1048576) }'); \
 	if [ "$$free" -lt $(VENV_NEEDS_GIB) ]; then \
 		echo "make venv: the Python environment needs about $(VENV_NEEDS_GIB) GiB; $(CURDIR) has $$free GiB free" >&2; \
 		exit 1; \
 	fi
+
+$(VENV)/.lock-%: $(LOCKS)/%.txt | $(PY)
+	$(if $(filter dev,$*),@$(CHECK_DISK))
 	$(PIP_INSTALL) --require-hashes -r $<
 	touch $@
 
@@ -178,7 +176,7 @@ $(VENV)/.package: python/pyproject.toml $(VENV)/.lock-build-system
 ## Resolve python/locks/ again after python/pyproject.toml changed: dev.txt from all extras, then each extra's lock
 ## within dev.txt's versions, so that installing several extras in turn never changes a version. Versions already
 ## locked stay unless pyproject.toml asks otherwise.
-.PHONY: lock venv-demo
+.PHONY: lock
 UV_COMPILE := $(VENV)/bin/uv pip compile --quiet --generate-hashes --python-version 3.11 \
 	--python-platform x86_64-manylinux_2_28 --custom-compile-command 'make lock'
 # The build tools' lock holds them alone, without the package's own dependencies: make demo can then start linking
