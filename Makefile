@@ -82,12 +82,12 @@ target/agents/%.fmu: policies/%.json $(AGENT_LIB) $(AGENT_DESCRIBE) $(PACK)
 		--notes target/agents/$*/notes.html --resource target/agents/$*/policy.json \
 		$(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
 
-## The closed loops as co-simulation systems (auv_fmu_gym.systems): target/ssp/auv_agents.ssp (the vehicle, the
+## The closed loops as co-simulation systems (auv_fmu_gym.cosim): target/ssp/auv_agents.ssp (the vehicle, the
 ## cross-track and vertical-track agent FMUs, the connections and the autopilot switches the agents declare) and
 ## target/ssp/auv_end_to_end.ssp, and the same systems as OSP folders (target/ssp/NAME/OspSystemStructure.xml with
 ## the FMUs beside it). Refuses agents trained for another vehicle GUID. examples/systems/README.md: how to run them.
 ssp: fmu agents venv
-	$(PY) -m auv_fmu_gym.systems agents --vehicle $(FMU) --agents target/agents --out target/ssp
+	$(PY) -m auv_fmu_gym.cosim agents --vehicle $(FMU) --agents target/agents --out target/ssp
 
 $(LIB): zig-tools FORCE
 	$(ZIGBUILD) --release --locked -q -p auv-fmu \
@@ -202,6 +202,7 @@ lint: venv
 	$(CARGO) clippy --workspace --all-targets --locked -- -D warnings
 	$(VENV)/bin/ruff check --config python/pyproject.toml python examples experiments
 	$(VENV)/bin/ruff format --check --config python/pyproject.toml python examples experiments
+	$(VENV)/bin/lint-imports --no-cache python/pyproject.toml
 
 ## The benchmarks measure the library shipped in $(FMU), extracted with crates/fmi-import, through an absolute
 ## path (cargo runs each bench in its package's folder). bench-smoke (part of make test) runs every bench once,
@@ -254,7 +255,7 @@ train: fmu venv runtime
 		policies/training/$$(basename $$r)/; done
 
 ## The tuned-PID baseline: Optuna over the rudder and elevator PID gains on the train split's first 20 scenarios per
-## condition (calm, Gauss-Markov), the best 5 trials selected on the validation split (auv_fmu_gym/pid_search.py).
+## condition (calm, Gauss-Markov), the best 5 trials selected on the validation split (auv_fmu_gym/evaluation/pid_search.py).
 pid-tuned: fmu venv runtime
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym tune-pid policies/pid_tuned.json --trials 150 --scenarios 20 --top 5
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main as cli
-from auv_fmu_gym.seeds import fmt, iqm, paired_matrix, write_report
+from auv_fmu_gym.evaluation.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]

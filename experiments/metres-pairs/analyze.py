@@ -26,8 +26,8 @@ import sys
 from pathlib import Path
 
 from auv_fmu_gym import suite
-from auv_fmu_gym.pid_search import score
-from auv_fmu_gym.seeds import fmt, iqm, paired_matrix, write_report
+from auv_fmu_gym.evaluation.pid_search import score
+from auv_fmu_gym.evaluation.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from auv_fmu_gym import suite
-from auv_fmu_gym.seeds import fmt, iqm, paired_matrix, write_report
+from auv_fmu_gym.evaluation.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]

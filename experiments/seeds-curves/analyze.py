@@ -14,9 +14,9 @@ import sys
 from pathlib import Path
 
 from auv_fmu_gym import suite
-from auv_fmu_gym.config import load_preset
-from auv_fmu_gym.run import validation_score
-from auv_fmu_gym.seeds import band, read_validation, steps_to_reach, write_report
+from auv_fmu_gym.evaluation.seeds import band, read_validation, steps_to_reach, write_report
+from auv_fmu_gym.training.presets import load_preset
+from auv_fmu_gym.training.run import validation_score
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]

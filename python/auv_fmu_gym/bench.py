@@ -31,10 +31,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .envs import CrossTrackEnv, PathFollowingEnv
-from .files import repository_root
-from .fmu import FmuInstance, find_fmu, load_model
-from .reference_model import LauvEuler
+from auv_fmu_gym.basics.files import repository_root
+from auv_fmu_gym.envs import CrossTrackEnv, PathFollowingEnv
+from auv_fmu_gym.fmu import FmuInstance, find_fmu, load_model
+from auv_fmu_gym.fmu.reference_model import LauvEuler
 
 STEPS = 20_000
 SMOKE_STEPS = 200
@@ -205,8 +205,8 @@ def ppo_rate(fmu, agent: str = "CrossTrack", impl: str = "lean", rollouts: int =
     import torch
     from stable_baselines3.common.vec_env import VecMonitor
 
-    from .config import load_preset
-    from .train import build_model, make_vec_env
+    from auv_fmu_gym.training.presets import load_preset
+    from auv_fmu_gym.training.sb3 import build_model, make_vec_env
 
     torch.set_num_threads(1)
     preset = dict(load_preset("paper"), ppo_impl=impl)
@@ -241,9 +241,9 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
     import torch
     from stable_baselines3.common.vec_env import VecMonitor
 
-    from .config import load_preset
-    from .rllib import build_algo, init_ray, ppo_config, register
-    from .train import build_model, make_vec_env
+    from auv_fmu_gym.training.presets import load_preset
+    from auv_fmu_gym.training.rllib import build_algo, init_ray, ppo_config, register
+    from auv_fmu_gym.training.sb3 import build_model, make_vec_env
 
     preset = load_preset("fast")
     updates = 1 if smoke else 3
@@ -292,7 +292,7 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
 
 
 def sb3_model(document: dict, env):
-    """An SB3 PPO whose actor carries the weights of an exported policy (the reverse of export.export_policy)."""
+    """An SB3 PPO whose actor carries the weights of an exported policy (the reverse of training.sb3.export_policy)."""
     import torch
     from stable_baselines3 import PPO
 
@@ -317,8 +317,8 @@ def eval_rates(fmu, smoke: bool = False) -> list[tuple[str, float]]:
 
     import torch
 
-    from . import suite
-    from .fmu import find_fmu
+    from auv_fmu_gym import suite
+    from auv_fmu_gym.fmu import find_fmu
 
     torch.set_num_threads(1)
     fmu = str(find_fmu(fmu))

@@ -8,8 +8,8 @@ import os
 import sys
 from pathlib import Path
 
-from .agents import ALIASES
-from .envs import ENVS
+from auv_fmu_gym.basics.agents import ALIASES
+from auv_fmu_gym.envs import ENVS
 
 
 def _agent(text: str) -> str:
@@ -29,10 +29,10 @@ def _agents(names: list[str]) -> list[str]:
 
 
 def cmd_train(args) -> None:
-    from .config import load_preset
-    from .fmu import find_fmu
-    from .jobs import Job, command, parse_seeds, run_all
-    from .train import train
+    from auv_fmu_gym.fmu import find_fmu
+    from auv_fmu_gym.training.jobs import Job, command, parse_seeds, run_all
+    from auv_fmu_gym.training.presets import load_preset
+    from auv_fmu_gym.training.sb3 import train
 
     preset = load_preset(args.preset, args.config)
     agents = _agents(args.agent)
@@ -61,7 +61,7 @@ def cmd_train(args) -> None:
             )
         if args.jobs is not None:
             raise ValueError("--jobs is for several SB3 trainings; RLlib spreads one over --env-runners")
-        from .rllib import train_rllib
+        from auv_fmu_gym.training.rllib import train_rllib
 
         out = Path(args.out or f"runs/{agents[0]}-{args.preset}-rllib-seed{seeds[0]}")
         summary = train_rllib(
@@ -133,8 +133,8 @@ def cmd_train(args) -> None:
 
 
 def cmd_sweep(args) -> None:
-    from .fmu import find_fmu
-    from .sweep import run_sweep, table
+    from auv_fmu_gym.fmu import find_fmu
+    from auv_fmu_gym.training.sweep import run_sweep, table
 
     out = Path(args.out or f"runs/sweeps/{Path(args.config).stem}")
     rows = run_sweep(
@@ -152,9 +152,9 @@ def cmd_sweep(args) -> None:
 def cmd_export(args) -> None:
     import datetime
 
-    from .backends import export_run
-    from .export import save
-    from .fmu import find_fmu, load_model
+    from auv_fmu_gym.export.policy import save
+    from auv_fmu_gym.fmu import find_fmu, load_model
+    from auv_fmu_gym.training.backends import export_run
 
     run_json = Path(args.run) / "run.json"
     run = json.loads(run_json.read_text()) if run_json.is_file() else {}
@@ -170,7 +170,7 @@ def cmd_export(args) -> None:
         metadata["training_env"] = run["preset_values"]["env"]
     if "provenance" in run:
         metadata["provenance"] = run["provenance"]
-    from . import provenance
+    from auv_fmu_gym.training import provenance
 
     metadata["export_provenance"] = provenance.collect(find_fmu(args.fmu))
     metadata.update(model=args.which, exported=datetime.date.today().isoformat())
@@ -179,7 +179,7 @@ def cmd_export(args) -> None:
     written = []
     if args.format in ("onnx", "both"):  # built first: nothing is written if it cannot be
         try:
-            from .onnx_export import save_onnx, to_onnx
+            from auv_fmu_gym.export.onnx_export import save_onnx, to_onnx
         except ModuleNotFoundError as err:
             raise RuntimeError(f"ONNX export needs {err.name}: pip install -e './python[dev]'") from None
         onnx_model = to_onnx(document)
@@ -193,8 +193,8 @@ def cmd_export(args) -> None:
 
 
 def cmd_restamp(args) -> None:
-    from .export import restamp, save
-    from .fmu import load_model
+    from auv_fmu_gym.export.policy import restamp, save
+    from auv_fmu_gym.fmu import load_model
 
     description = load_model(args.fmu).description
     documents = [json.loads(Path(p).read_text()) for p in args.policy]
@@ -208,7 +208,7 @@ def cmd_restamp(args) -> None:
 
 
 def cmd_eval(args) -> None:
-    from .evaluate import evaluate_suite, print_table, write
+    from auv_fmu_gym.evaluation.evaluate import evaluate_suite, print_table, write
 
     document = evaluate_suite(
         args.controller,
@@ -235,10 +235,10 @@ def _progress(done: int, total: int) -> None:
 
 
 def cmd_plot(args) -> None:
-    from .evaluate import TEST_PATH_CONDITIONS, fly, parse_controllers
-    from .fmu import find_fmu
-    from .plot import eval_figures, reward_figure, trajectory_figures
-    from .suite import expand
+    from auv_fmu_gym.evaluation.evaluate import TEST_PATH_CONDITIONS, fly, parse_controllers
+    from auv_fmu_gym.evaluation.plot import eval_figures, reward_figure, trajectory_figures
+    from auv_fmu_gym.fmu import find_fmu
+    from auv_fmu_gym.suite import expand
 
     files = []
     if args.controller:
@@ -261,7 +261,7 @@ def cmd_plot(args) -> None:
 
 
 def _eval_document(path: str) -> dict:
-    from .suite import EVAL_FORMAT
+    from auv_fmu_gym.suite import EVAL_FORMAT
 
     p = Path(path)
     if not p.is_file():
@@ -413,7 +413,7 @@ def parser() -> argparse.ArgumentParser:
 
 
 def cmd_tune_pid(args) -> None:
-    from .pid_search import search_gains
+    from auv_fmu_gym.evaluation.pid_search import search_gains
 
     d = search_gains(
         args.out,

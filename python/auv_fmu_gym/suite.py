@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from .files import read_section, repository_root
+from auv_fmu_gym.basics.files import read_section, repository_root
 
 RUNTIME_ENV = "AUV_POLICY_RUN"
 SUITES_VERSION = 1
@@ -87,10 +87,10 @@ def _common(
     suites_file: str | os.PathLike | None,
     limit: int | None = None,
 ) -> list[str]:
-    from .fmu import find_fmu
+    from auv_fmu_gym.fmu import find_fmu
 
     if split == "train":
-        # Its first scenarios are what tuning (tune.py) flies; an evaluation never does.
+        # Its first scenarios are what the PID search (evaluation.pid_search) flies; an evaluation never does.
         if limit is None:
             raise SuiteError("the train split is what training draws from: evaluate on test or validation")
     elif split not in EVAL_SPLITS:

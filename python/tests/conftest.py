@@ -60,7 +60,7 @@ def model(fmu_path):
 @pytest.fixture(scope="session")
 def tiny_e2e_model(fmu_path):
     """A briefly trained end-to-end (PathFollowing) PPO model without VecNormalize, for export tests."""
-    from auv_fmu_gym.train import build_model, make_vec_env
+    from auv_fmu_gym.training.sb3 import build_model, make_vec_env
 
     preset = {
         "ppo": {"n_steps": 32, "batch_size": 32, "n_epochs": 1},

@@ -15,7 +15,7 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 from test_fmutool import fmutool_check, problems
 
-from auv_fmu_gym.export import NumpyPolicy
+from auv_fmu_gym.export.policy import NumpyPolicy
 from auv_fmu_gym.fmu import callbacks
 
 ROOT = Path(__file__).resolve().parents[2]

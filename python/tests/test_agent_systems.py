@@ -1,5 +1,5 @@
 """The closed loops as co-simulation systems (issue 13, `make ssp`): the vehicle FMU flown by the agent FMUs of
-`make agents`, written by auv_fmu_gym.systems as SSP archives and OSP folders, flown on the test path (the
+`make agents`, written by auv_fmu_gym.cosim as SSP archives and OSP folders, flown on the test path (the
 vehicle's defaults) in libcosim from the OSP file and from the SSP, in Ecos from the SSP and in FMPy, and compared
 with the Rust runtime's closed loop (`auv-policy-run fly --csv`).
 
@@ -24,8 +24,9 @@ import numpy as np
 import pytest
 from test_systems import libcosim_quiet, ssd_schema_errors
 
-from auv_fmu_gym import systems
-from auv_fmu_gym.export import NumpyPolicy
+from auv_fmu_gym.cosim import agents as cosim_agents
+from auv_fmu_gym.cosim import masters, structure
+from auv_fmu_gym.export.policy import NumpyPolicy
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
@@ -59,7 +60,7 @@ def built(fmu_path, tmp_path_factory):
         with zipfile.ZipFile(agents / f"{name}.fmu") as z:
             (policies / f"{name}.json").write_bytes(z.read("resources/policy.json"))
     out = folder / "ssp"
-    written = systems.write_agent_systems(vehicle, agents, out)
+    written = cosim_agents.write_agent_systems(vehicle, agents, out)
     tmp = tmp_path_factory.mktemp("tmpdir")
     return {"vehicle": vehicle, "agents": agents, "policies": policies, "out": out, "written": written, "tmp": tmp}
 
@@ -87,15 +88,15 @@ def test_make_ssp_writes_both_systems_in_both_formats(built):
             ["OspSystemStructure.xml", "auv_fmu.fmu", *(f"{a}.fmu" for a in agents)]
         )
         # The OSP file reads back as the system written, which its FMUs agree with.
-        system = systems.system_from_osp(out / name)
-        expected = systems.agent_systems(built["vehicle"], built["agents"])[name]
+        system = structure.system_from_osp(out / name)
+        expected = cosim_agents.agent_systems(built["vehicle"], built["agents"])[name]
         assert system.connections == expected.connections
         assert [(c.name, c.file_name, c.parameters) for c in system.components] == [
             (c.name, c.file_name, c.parameters) for c in expected.components
         ]
-        assert systems.check_against_fmus(system) == []
+        assert structure.check_against_fmus(system) == []
         # The SSP carries the same connections and parameter values.
-        ns = systems.SSP_PREFIXES
+        ns = structure.SSP_PREFIXES
         root = ET.fromstring(ssd)
         ssp_connections = [
             (f"{c.get('startElement')}.{c.get('startConnector')}", f"{c.get('endElement')}.{c.get('endConnector')}")
@@ -110,8 +111,8 @@ def test_make_ssp_writes_both_systems_in_both_formats(built):
 
 
 def test_connections_and_switches_come_from_the_agent_fmus(built):
-    pair = systems.system_from_osp(built["out"] / "auv_agents")
-    e2e = systems.system_from_osp(built["out"] / "auv_end_to_end")
+    pair = structure.system_from_osp(built["out"] / "auv_agents")
+    e2e = structure.system_from_osp(built["out"] / "auv_end_to_end")
     # Each agent drives its fins: those autopilots are off; the surge PI stays on beside the pair.
     assert {k: v.value for k, v in pair.component("vehicle").parameters.items()} == {
         "autopilot.elevator": False,
@@ -125,7 +126,7 @@ def test_connections_and_switches_come_from_the_agent_fmus(built):
     }
     for system in (pair, e2e):
         for c in system.components[1:]:
-            info = systems.agent_info(c.fmu)
+            info = cosim_agents.agent_info(c.fmu)
             ins = [(x.start, x.end) for x in system.connections if x.end.startswith(f"{c.name}.")]
             assert ins == [(f"vehicle.{v}", f"{c.name}.{v}") for v in info.inputs]
             outs = [(x.start, x.end) for x in system.connections if x.start.startswith(f"{c.name}.")]
@@ -133,9 +134,9 @@ def test_connections_and_switches_come_from_the_agent_fmus(built):
     assert len(pair.connections) == 16 + 1 + 16 + 1
     assert [c.name for c in pair.components] == ["vehicle", "cross_track", "vertical_track"]
     # The switch values are read from the annotations, not assumed: a changed annotation changes the system.
-    info = systems.agent_info(built["agents"] / "cross_track.fmu")
+    info = cosim_agents.agent_info(built["agents"] / "cross_track.fmu")
     assert info.vehicle_parameters["autopilot.rudder"].value is False
-    assert info.vehicle_guid == systems.fmu_guid(built["vehicle"])
+    assert info.vehicle_guid == cosim_agents.fmu_guid(built["vehicle"])
 
 
 def with_vehicle_guid(agent: Path, out: Path, guid: str) -> Path:
@@ -156,21 +157,21 @@ def test_the_writer_refuses_an_agent_trained_for_another_vehicle(built, tmp_path
     shutil.copytree(built["agents"], agents)
     stale = "{00000000-1111-2222-3333-444444444444}"
     with_vehicle_guid(built["agents"] / "vertical_track.fmu", agents / "vertical_track.fmu", stale)
-    vehicle_guid = systems.fmu_guid(built["vehicle"])
-    with pytest.raises(systems.GuidMismatch) as refused:
-        systems.write_agent_systems(built["vehicle"], agents, tmp_path / "ssp")
+    vehicle_guid = cosim_agents.fmu_guid(built["vehicle"])
+    with pytest.raises(cosim_agents.GuidMismatch) as refused:
+        cosim_agents.write_agent_systems(built["vehicle"], agents, tmp_path / "ssp")
     message = str(refused.value)
     assert "agent vertical_track" in message and stale in message and vehicle_guid in message, message
     assert not (tmp_path / "ssp" / "auv_agents.ssp").exists()
     # The end-to-end system alone is fine.
-    system = systems.agent_system("e2e", built["vehicle"], {"path_following": agents / "path_following.fmu"})
+    system = cosim_agents.agent_system("e2e", built["vehicle"], {"path_following": agents / "path_following.fmu"})
     assert [c.name for c in system.components] == ["vehicle", "path_following"]
     # The entry point of `make ssp` says the same on one line and fails.
     run = subprocess.run(
         [
             sys.executable,
             "-m",
-            "auv_fmu_gym.systems",
+            "auv_fmu_gym.cosim",
             "agents",
             "--vehicle",
             str(built["vehicle"]),
@@ -185,7 +186,7 @@ def test_the_writer_refuses_an_agent_trained_for_another_vehicle(built, tmp_path
     assert run.returncode != 0
     assert "agent vertical_track" in run.stderr and stale in run.stderr and vehicle_guid in run.stderr, run.stderr
     with pytest.raises(ValueError, match="no VendorAnnotations"):
-        systems.agent_info(built["vehicle"])
+        cosim_agents.agent_info(built["vehicle"])
 
 
 # ---- the trajectories ----
@@ -222,7 +223,7 @@ def run_libcosim(execution, n: int, extra=()) -> tuple[np.ndarray, np.ndarray]:
 
 def run_ecos(ssp: Path, tmp: Path, n: int, extra=()) -> tuple[np.ndarray, np.ndarray]:
     """x, y, z, e, h per step, and `extra` (an input reads as the value just transferred, for the next step)."""
-    sim = systems.ecos_simulation(ssp, STEP, tmp)
+    sim = masters.ecos_simulation(ssp, STEP, tmp)
     assert sim.init(parameter_set="initial")
     rows, extras = [], []
     for _ in range(n):
@@ -244,10 +245,10 @@ def flown(request, built):
     n = len(ref["delayed"])
     osp, ssp = built["out"] / name / "OspSystemStructure.xml", built["out"] / f"{name}.ssp"
     libcosim_quiet()
-    system = systems.system_from_osp(osp)
+    system = structure.system_from_osp(osp)
     routes = {
-        "FMPy ordered": np.array(systems.fly_fmpy(system, len(ref["ordered"]), stop_at_path_end=False)),
-        "FMPy jacobi": np.array(systems.fly_fmpy(system, n, transfer="jacobi", stop_at_path_end=False)),
+        "FMPy ordered": np.array(masters.fly_fmpy(system, len(ref["ordered"]), stop_at_path_end=False)),
+        "FMPy jacobi": np.array(masters.fly_fmpy(system, n, transfer="jacobi", stop_at_path_end=False)),
         "libcosim OSP": run_libcosim(CosimExecution.from_osp_config_file(str(osp)), n)[0],
         "libcosim SSP": run_libcosim(CosimExecution.from_ssp_file(str(ssp)), n)[0],
         "Ecos SSP": run_ecos(ssp, built["tmp"], n)[0],

@@ -1,4 +1,4 @@
-"""auv_fmu_gym.agents, the one home of the agents' facts, against the parts that hold them on their own side: the
+"""auv_fmu_gym.basics.agents, the one home of the agents' facts, against the parts that hold them on their own side: the
 FMU's fin clamp, the runtime's autopilot switches (what it says flies), and the environments and policy files that
 read the table."""
 
@@ -7,9 +7,9 @@ import math
 
 import pytest
 
-from auv_fmu_gym import agents
+from auv_fmu_gym.basics import agents
+from auv_fmu_gym.basics.files import repository_root
 from auv_fmu_gym.envs import ENVS
-from auv_fmu_gym.files import repository_root
 from auv_fmu_gym.fmu import FmuInstance
 from auv_fmu_gym.suite import fly_suite
 

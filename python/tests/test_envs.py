@@ -354,7 +354,7 @@ def test_a_partner_policy_flies_the_other_fin(fmu_path):
     computed from its observation before each step (as auv-policy-run flies the pair), the rudder PID off."""
     from pathlib import Path
 
-    from auv_fmu_gym.export import NumpyPolicy
+    from auv_fmu_gym.export.policy import NumpyPolicy
 
     root = Path(auv_fmu_gym.__file__).resolve().parents[2]
     ct = root / "policies/cross_track.json"

@@ -1,4 +1,4 @@
-"""LeanPPO (fast_ppo.py) against stock SB3 PPO: the same rollout, the same update, loadable by PPO.load.
+"""LeanPPO (training/lean_ppo.py) against stock SB3 PPO: the same rollout, the same update, loadable by PPO.load.
 
 Both models are built with the same seed on identical environment stacks (stock: DummyVecEnv + VecMonitor; lean:
 LeanVecEnv + VecMonitor; optionally VecNormalize over either) and run `learn` for one rollout, which ends
@@ -15,8 +15,8 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor, VecNormalize
 
 from auv_fmu_gym.envs import ENVS
-from auv_fmu_gym.fast_ppo import LeanPPO, LeanVecEnv, NumpyActorCritic, resolve_impl
-from auv_fmu_gym.train import build_model, make_vec_env
+from auv_fmu_gym.training.lean_ppo import LeanPPO, LeanVecEnv, NumpyActorCritic, resolve_impl
+from auv_fmu_gym.training.sb3 import build_model, make_vec_env
 
 N_ENVS, N_STEPS = 3, 64
 # Short episodes so that the rollout holds truncations (terminal-value bootstrap) and automatic resets.

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from auv_fmu_gym.fmu import FmuError, FmuInstance, parse_choices
-from auv_fmu_gym.reference_model import LauvEuler
+from auv_fmu_gym.fmu.reference_model import LauvEuler
 
 # The golden files of ../shared/spec/golden, copied into the repository so that a clone is self-contained.
 GOLDEN = Path(__file__).resolve().parents[2] / "tests" / "golden"
@@ -85,7 +85,7 @@ def test_fmu_euler_matches_the_golden_fin_lag_trajectory(model):
 
 
 def test_reference_model_reproduces_golden_dynamics():
-    from auv_fmu_gym import reference_model as rm
+    from auv_fmu_gym.fmu import reference_model as rm
 
     golden = json.loads((GOLDEN / "dynamics.json").read_text())
     np.testing.assert_allclose(np.linalg.inv(rm.mass_matrix()), golden["M_inv"], atol=1e-12)
@@ -96,7 +96,7 @@ def test_reference_model_reproduces_golden_dynamics():
 
 def test_observations_follow_model_md_section_8(fmu_path):
     """The FMU's observation vectors, recomputed from its raw outputs along a PID run in the test current."""
-    from auv_fmu_gym.evaluate import Controller, fly
+    from auv_fmu_gym.evaluation.evaluate import Controller, fly
 
     tr = fly(Controller("PID"), "current", fmu_path, max_steps=400)
 

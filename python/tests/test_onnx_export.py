@@ -15,9 +15,9 @@ import torch
 from test_training import TINY
 
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.export import NumpyPolicy, export_policy
-from auv_fmu_gym.onnx_export import IR_VERSION, OPSET, PRECISIONS, metadata_of, to_onnx
-from auv_fmu_gym.train import load_run
+from auv_fmu_gym.export.onnx_export import IR_VERSION, OPSET, PRECISIONS, metadata_of, to_onnx
+from auv_fmu_gym.export.policy import NumpyPolicy
+from auv_fmu_gym.training.sb3 import export_policy, load_run
 
 
 def _session(model: onnx.ModelProto) -> ort.InferenceSession:

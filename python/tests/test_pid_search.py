@@ -7,7 +7,7 @@ import pytest
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.pid_search import SEARCH, paper_gains, score
+from auv_fmu_gym.evaluation.pid_search import SEARCH, paper_gains, score
 
 
 def test_score_is_the_mean_track_error_and_flags_incomplete_scenarios():

@@ -12,7 +12,9 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from auv_fmu_gym.export import NumpyPolicy
+from auv_fmu_gym.basics.agents import FIN_MAX, autopilots
+from auv_fmu_gym.envs import rewards
+from auv_fmu_gym.export.policy import NumpyPolicy
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
@@ -34,11 +36,15 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
         fmu.instantiate()
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
-        driven = {a for p in policies for a in p.action_variables}
-        switch = {"n": "autopilot.surge", "delta_r": "autopilot.rudder", "delta_s": "autopilot.elevator"}
-        fmu.setBoolean([vr[switch[a]] for a in driven], [False] * len(driven))
+        switches = autopilots({a for p in policies for a in p.action_variables})
+        fmu.setBoolean([vr[name] for name in switches], list(switches.values()))
         fmu.exitInitializationMode()
         t, e2, h2, steps, complete = 0.0, 0.0, 0.0, 0, False
+        # The runtime's metrics on the fins and the PID-assisted rewards (metrics.rs), here from the Python homes of
+        # the fin limit and the rewards: the fin commands in units of FIN_MAX, the observations after the step.
+        ct = [vr[f"obs_ct[{i}]"] for i in range(1, 17)]
+        vt = [vr[f"obs_vt[{i}]"] for i in range(1, 17)]
+        fin2, ct_return, vt_return = 0.0, 0.0, 0.0
         while steps < max_steps:
             for p in policies:
                 obs = np.array(fmu.getReal([vr[n] for n in p.observation_variables]))
@@ -47,8 +53,12 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
             fmu.doStep(t, 0.1)
             t += 0.1
             steps += 1
-            e, h = fmu.getReal([vr["e"], vr["h"]])
+            e, h, delta_r, delta_s = fmu.getReal([vr["e"], vr["h"], vr["delta_r_cmd"], vr["delta_s_cmd"]])
             e2, h2 = e2 + e * e, h2 + h * h
+            rudder, elevator = delta_r / FIN_MAX, delta_s / FIN_MAX
+            fin2 += rudder * rudder + elevator * elevator
+            ct_return += rewards.cross_track(fmu.getReal(ct), rudder)
+            vt_return += rewards.vertical_track(fmu.getReal(vt), elevator)
             if fmu.getBoolean([vr["path_complete"]])[0]:
                 complete = True
                 break
@@ -56,7 +66,15 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
         fmu.freeInstance()
     finally:
         shutil.rmtree(unzip, ignore_errors=True)
-    return {"steps": steps, "complete": complete, "rms_e": math.sqrt(e2 / steps), "rms_h": math.sqrt(h2 / steps)}
+    return {
+        "steps": steps,
+        "complete": complete,
+        "rms_e": math.sqrt(e2 / steps),
+        "rms_h": math.sqrt(h2 / steps),
+        "fin_rms": math.sqrt(fin2 / (2 * steps)),
+        "ct_return": ct_return,
+        "vt_return": vt_return,
+    }
 
 
 @pytest.mark.parametrize("policy", POLICIES, ids=lambda p: p.stem)
@@ -78,6 +96,8 @@ def test_rust_runtime_matches_the_python_closed_loop(fmu_path, policy, tmp_path)
     assert rust["steps"] == py["steps"] and rust["completed"] == py["complete"]
     assert rust["rms_e"] == pytest.approx(py["rms_e"], rel=1e-9, abs=1e-12)
     assert rust["rms_h"] == pytest.approx(py["rms_h"], rel=1e-9, abs=1e-12)
+    for figure in ("fin_rms", "ct_return", "vt_return"):
+        assert rust[figure] == pytest.approx(py[figure], rel=1e-9, abs=1e-12), figure
 
 
 def test_runtime_cli_refuses_bad_input_with_one_line(fmu_path, tmp_path):
@@ -112,7 +132,7 @@ def test_committed_policies_fit_the_current_fmu_and_runtime(fmu_path, policy):
 
 def test_restamp_moves_a_policy_to_a_new_guid_only_with_its_variables_and_evidence(fmu_path, tmp_path):
     from auv_fmu_gym.cli import main
-    from auv_fmu_gym.export import restamp
+    from auv_fmu_gym.export.policy import restamp
 
     md = read_model_description(fmu_path)
     document = json.loads((ROOT / "policies" / "cross_track.json").read_text())

@@ -5,8 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from auv_fmu_gym import rewards
-from auv_fmu_gym.envs import CrossTrackEnv, PathFollowingEnv, VerticalTrackEnv
+from auv_fmu_gym.envs import CrossTrackEnv, PathFollowingEnv, VerticalTrackEnv, rewards
 
 
 def test_end_to_end_reward_by_hand():

@@ -18,10 +18,10 @@ import pytest
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.config import load_preset
-from auv_fmu_gym.export import NumpyPolicy
+from auv_fmu_gym.export.policy import NumpyPolicy
 from auv_fmu_gym.fmu import load_model
-from auv_fmu_gym.rllib import (
+from auv_fmu_gym.training.presets import load_preset
+from auv_fmu_gym.training.rllib import (
     CHECKPOINT,
     export_module,
     load_checkpoint,
@@ -30,7 +30,7 @@ from auv_fmu_gym.rllib import (
     runner_layout,
     train_rllib,
 )
-from auv_fmu_gym.run import validation_spec
+from auv_fmu_gym.training.run import validation_spec
 
 
 def deterministic_action(module, obs_filter, obs: np.ndarray) -> np.ndarray:
@@ -179,8 +179,8 @@ def test_export_matches_rllibs_deterministic_action(run, fmu_path, tmp_path):
 
 def test_the_exported_policy_flies_as_it_was_scored(run, fmu_path, preset, tmp_path):
     """The runtime flies the exported best checkpoint on the validation scenarios: the score the run recorded."""
-    from auv_fmu_gym.export import save
-    from auv_fmu_gym.run import validation_score
+    from auv_fmu_gym.export.policy import save
+    from auv_fmu_gym.training.run import validation_score
 
     out, summary, _ = run
     module, normalization = load_checkpoint(out / "best_checkpoint")
@@ -335,7 +335,7 @@ def test_the_learning_curve_of_an_rllib_run(run, tmp_path):
     """`plot --run` reads the env runners' monitor files of an RLlib run (merged in time order)."""
     from stable_baselines3.common.monitor import load_results
 
-    from auv_fmu_gym.plot import reward_figure
+    from auv_fmu_gym.evaluation.plot import reward_figure
 
     out, _, _ = run
     episodes = load_results(str(out / "monitor"))
@@ -349,7 +349,7 @@ def test_what_the_env_runners_receive_is_paths_and_numbers(preset, fmu_path):
     not pickle) and carries the FMU as an absolute path."""
     import cloudpickle
 
-    from auv_fmu_gym.rllib import ppo_config
+    from auv_fmu_gym.training.rllib import ppo_config
 
     config = ppo_config("CrossTrack", preset, fmu_path, 0, 2)
     assert len(cloudpickle.dumps(config)) < 200_000
@@ -362,7 +362,7 @@ def test_what_the_env_runners_receive_is_paths_and_numbers(preset, fmu_path):
 def test_an_env_runner_whose_fmu_fails_reports_the_fmus_message(local_ray, preset, fmu_path, tmp_path):
     """The env runners alone fail (their FMU path does not exist; the driver's is fine): the build fails with the
     runner's own message, and RLlib's log lines about it are kept beside the run."""
-    from auv_fmu_gym.rllib import EnvRunnerErrors, build_algo, ppo_config, register
+    from auv_fmu_gym.training.rllib import EnvRunnerErrors, build_algo, ppo_config, register
 
     register()
     config = ppo_config("CrossTrack", preset, fmu_path, 0, 1)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from auv_fmu_gym.seeds import band, iqm, paired_matrix, steps_to_reach
+from auv_fmu_gym.evaluation.seeds import band, iqm, paired_matrix, steps_to_reach
 
 
 def test_paired_matrix_pairs_each_seed_with_the_baseline_on_the_same_scenario():
@@ -51,7 +51,7 @@ def test_band_and_steps_to_reach():
 def test_write_report_writes_markdown_and_figures(tmp_path):
     import json
 
-    from auv_fmu_gym.seeds import write_report
+    from auv_fmu_gym.evaluation.seeds import write_report
 
     text = write_report(tmp_path, ["| a |", "|---|"], {"x": 1.5}, "seeds.json")
     assert text == "| a |\n|---|\n" == (tmp_path / "results.md").read_text()

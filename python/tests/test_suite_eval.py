@@ -10,7 +10,7 @@ import pytest
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.evaluate import (
+from auv_fmu_gym.evaluation.evaluate import (
     BACKENDS,
     METRICS,
     SCENARIO_FIELDS,
@@ -19,7 +19,7 @@ from auv_fmu_gym.evaluate import (
     evaluate_suite,
     parse_spec,
 )
-from auv_fmu_gym.pid_search import read_gains
+from auv_fmu_gym.evaluation.pid_search import read_gains
 
 ROOT = Path(__file__).resolve().parents[2]
 CT, VT, E2E = (str(ROOT / "policies" / f) for f in ("cross_track.json", "vertical_track.json", "path_following.json"))
@@ -229,7 +229,7 @@ def test_nan_metrics_are_written_as_null():
 
 
 def test_controllers_held_in_memory_fly_on_either_backend(fmu_path):
-    from auv_fmu_gym.export import NumpyPolicy
+    from auv_fmu_gym.export.policy import NumpyPolicy
 
     held = Controller("ct", [NumpyPolicy.load(CT)])
     docs = [evaluate_suite([held], conditions=["test-path-calm"], fmu=fmu_path, backend=b) for b in BACKENDS]

@@ -15,7 +15,7 @@ import pytest
 from test_rllib import TINY, kill_once
 
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.sweep import apply, load_sweep, run_sweep
+from auv_fmu_gym.training.sweep import apply, load_sweep, run_sweep
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +53,7 @@ def test_the_sweep_file_is_checked(folder):
             load_sweep(sweep_file(folder, f"bad{i}", sweep, space))
     sweep = load_sweep(sweep_file(folder, "good", "", '"env.reward" = ["metres", "paper"]\nseed = [0, 1]'))
     assert sweep["agent"] == "CrossTrack" and sweep["backend"] == "sb3" and sweep["asha"] is None
-    from auv_fmu_gym.config import load_preset
+    from auv_fmu_gym.training.presets import load_preset
 
     preset = load_preset("tiny", folder / "tiny.toml")
     changed = apply(preset, {"env.reward": "paper", "ppo.n_epochs": 3})

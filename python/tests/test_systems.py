@@ -1,5 +1,5 @@
 """The example co-simulation systems (examples/systems): the vehicle steered by a heading controller FMU built from C
-(tests/systems/heading_controller), written by auv_fmu_gym.systems for libcosim (OspSystemStructure.xml) and SSP.
+(tests/systems/heading_controller), written by auv_fmu_gym.cosim for libcosim (OspSystemStructure.xml) and SSP.
 
 The system runs in libcosim from the OSP file and from the .ssp, in Ecos from the .ssp, and in a plain FMPy loop
 that does what both masters do (measured here, and read in their sources): every FMU steps from the same
@@ -20,9 +20,9 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from auv_fmu_gym import systems
+from auv_fmu_gym.cosim import examples, masters, structure
+from auv_fmu_gym.cosim.structure import Component, Connection, System, boolean, integer, real, string
 from auv_fmu_gym.fmu import callbacks
-from auv_fmu_gym.systems import Component, Connection, System, boolean, integer, real, string
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLES = REPO / "examples" / "systems"
@@ -37,10 +37,10 @@ def built(fmu_path, tmp_path_factory):
     formats beside them."""
     folder = tmp_path_factory.mktemp("systems")
     vehicle = Path(shutil.copyfile(fmu_path, folder / "auv_fmu.fmu"))
-    controller = systems.build_c_fmu(systems.HEADING_CONTROLLER_SRC, folder)
-    system = systems.heading_example(vehicle, controller)
-    osp = systems.write_osp(system, folder)
-    ssp = systems.write_ssp(system, folder / "system.ssp")
+    controller = examples.build_c_fmu(examples.HEADING_CONTROLLER_SRC, folder)
+    system = examples.heading_example(vehicle, controller)
+    osp = structure.write_osp(system, folder)
+    ssp = structure.write_ssp(system, folder / "system.ssp")
     tmp = tmp_path_factory.mktemp("tmpdir")
     return {"system": system, "osp": osp, "ssp": ssp, "vehicle": vehicle, "controller": controller, "tmp": tmp}
 
@@ -145,10 +145,10 @@ def test_controller_refuses_wrong_calls_and_recovers_on_reset(built):
 
 
 def test_committed_examples_are_current():
-    """examples/systems holds what `python -m auv_fmu_gym.systems examples/systems` writes now."""
-    for name, data in systems.example_files().items():
+    """examples/systems holds what `python -m auv_fmu_gym.cosim examples/systems` writes now."""
+    for name, data in examples.example_files().items():
         committed = (EXAMPLES / name).read_bytes()
-        assert committed == data, f"{EXAMPLES / name} is stale: run `python -m auv_fmu_gym.systems examples/systems`"
+        assert committed == data, f"{EXAMPLES / name} is stale: run `python -m auv_fmu_gym.cosim examples/systems`"
 
 
 def ssd_schema_errors(ssd: bytes) -> list[str]:
@@ -162,11 +162,11 @@ def ssd_schema_errors(ssd: bytes) -> list[str]:
 
 
 def test_example_ssd_is_valid_ssp_1_0():
-    assert ssd_schema_errors(systems.example_files()["SystemStructure.ssd"]) == []
+    assert ssd_schema_errors(examples.example_files()["SystemStructure.ssd"]) == []
 
 
 def test_example_matches_the_fmus(built):
-    assert systems.check_against_fmus(built["system"]) == []
+    assert structure.check_against_fmus(built["system"]) == []
 
 
 def test_check_against_fmus_finds_misspelt_names_and_wrong_types(built):
@@ -178,7 +178,7 @@ def test_check_against_fmus_finds_misspelt_names_and_wrong_types(built):
         ),
         connections=(Connection("controller.delta_r", "vehicle.delta_s_typo"), Connection("vehicle.psi", "vehicle.x")),
     )
-    problems = systems.check_against_fmus(bad)
+    problems = structure.check_against_fmus(bad)
     assert any("autopilot.ruder" in p for p in problems)
     assert any("u_d" in p and "Integer" in p for p in problems)
     assert any("delta_s_typo" in p for p in problems)
@@ -186,12 +186,12 @@ def test_check_against_fmus_finds_misspelt_names_and_wrong_types(built):
 
 
 def test_ssp_archive_is_deterministic(built, tmp_path):
-    a = systems.write_ssp(built["system"], tmp_path / "a.ssp").read_bytes()
-    b = systems.write_ssp(built["system"], tmp_path / "b.ssp").read_bytes()
+    a = structure.write_ssp(built["system"], tmp_path / "a.ssp").read_bytes()
+    b = structure.write_ssp(built["system"], tmp_path / "b.ssp").read_bytes()
     assert a == b
     with zipfile.ZipFile(tmp_path / "a.ssp") as z:
         assert z.namelist() == ["SystemStructure.ssd", "resources/auv_fmu.fmu", "resources/heading_controller.fmu"]
-        assert {i.date_time for i in z.infolist()} == {systems.ZIP_DATE}
+        assert {i.date_time for i in z.infolist()} == {structure.ZIP_DATE}
 
 
 def test_writer_is_general():
@@ -211,8 +211,8 @@ def test_writer_is_general():
         base_step=0.1,
         stop_time=20.0,
     )
-    osp = ET.fromstring(systems.osp_xml(system))
-    ns = {"o": systems.OSP_NS}
+    osp = ET.fromstring(structure.osp_xml(system))
+    ns = {"o": structure.OSP_NS}
     sims = osp.findall("o:Simulators/o:Simulator", ns)
     assert [s.get("source") for s in sims] == ["auv_fmu.fmu", "agent.fmu", "agent.fmu"]
     assert sims[1].get("stepSize") == "0.2"
@@ -227,13 +227,13 @@ def test_writer_is_general():
     assert values[("agent_b", "on")] == ("Boolean", "false")
     assert values[("vehicle", "waypoints")] == ("String", "0,0,0; 10,0,0")
 
-    ssd_bytes = systems.ssd_xml(system)
+    ssd_bytes = structure.ssd_xml(system)
     assert ssd_schema_errors(ssd_bytes) == []
     # libcosim and Ecos read the prefixes literally.
     for prefix in ("ssd:System", "ssc:Annotation", "ssv:ParameterSet", "osp:FixedStepAlgorithm", "osp:StepSizeHint"):
         assert f"<{prefix}".encode() in ssd_bytes
     ssd = ET.fromstring(ssd_bytes)
-    ns = {k: v for k, v in systems.SSP_PREFIXES.items()}
+    ns = {k: v for k, v in structure.SSP_PREFIXES.items()}
     comps = ssd.findall("ssd:System/ssd:Elements/ssd:Component", ns)
     assert [c.get("source") for c in comps] == ["resources/auv_fmu.fmu", "resources/agent.fmu", "resources/agent.fmu"]
     kinds = {c.get("name"): {k.get("name"): k.get("kind") for k in c.findall("ssd:Connectors/*", ns)} for c in comps}
@@ -279,7 +279,7 @@ def libcosim_quiet():
 
 def run_ecos(ssp, tmp, parameter_set="initial", n=N_STEPS):
     """Ecos leaves the extracted archive (ecos_ssp_*) in the temporary folder: point TMPDIR at a pytest one."""
-    sim = systems.ecos_simulation(ssp, STEP, tmp)
+    sim = masters.ecos_simulation(ssp, STEP, tmp)
     assert sim.init(parameter_set=parameter_set)
     rows = []
     for _ in range(n):
@@ -394,7 +394,7 @@ def test_libcosim_sets_the_choices_integrator_and_current_model(built, tmp_path)
         folder.mkdir()
         vehicle = Path(shutil.copyfile(built["vehicle"], folder / "auv_fmu.fmu"))
         controller = Path(shutil.copyfile(built["controller"], folder / "heading_controller.fmu"))
-        base = systems.heading_example(vehicle, controller)
+        base = examples.heading_example(vehicle, controller)
         parameters = {**base.component("vehicle").parameters, **choices}
         system = System(
             base.name,
@@ -403,8 +403,8 @@ def test_libcosim_sets_the_choices_integrator_and_current_model(built, tmp_path)
             base_step=base.base_step,
             stop_time=base.stop_time,
         )
-        assert systems.check_against_fmus(system) == []
-        osp = systems.write_osp(system, folder, copy_fmus=False)
+        assert structure.check_against_fmus(system) == []
+        osp = structure.write_osp(system, folder, copy_fmus=False)
         runs[label] = run_libcosim(CosimExecution.from_osp_config_file(str(osp)), n=n)
         np.testing.assert_allclose(runs[label], run_fmpy(system, n=n), rtol=0, atol=1e-9, err_msg=label)
     for label in ("euler", "gauss_markov"):

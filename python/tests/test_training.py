@@ -8,8 +8,8 @@ import pytest
 from stable_baselines3.common.vec_env import VecNormalize
 
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.export import NumpyPolicy, export_policy
-from auv_fmu_gym.train import load_run, make_vec_env
+from auv_fmu_gym.export.policy import NumpyPolicy
+from auv_fmu_gym.training.sb3 import export_policy, load_run, make_vec_env
 
 TINY = """
 version = 2
@@ -245,7 +245,7 @@ def test_cli_errors_are_one_line_and_nonzero(capsys, fmu_path, tmp_path):
 
 
 def test_presets_of_the_versioned_config():
-    from auv_fmu_gym.config import load_preset
+    from auv_fmu_gym.training.presets import load_preset
 
     paper = load_preset("paper")
     fast = load_preset("fast")
@@ -270,7 +270,7 @@ def test_presets_of_the_versioned_config():
 
 
 def test_validation_scores():
-    from auv_fmu_gym.run import validation_score
+    from auv_fmu_gym.training.run import validation_score
 
     rows = [
         {"rms_e": 0.5, "rms_h": 0.25, "ct_return": -2.0, "error": None},
@@ -289,7 +289,7 @@ def test_validation_scores():
 def test_validation_spec_flies_a_co_training_partner_in_the_pair():
     from pathlib import Path
 
-    from auv_fmu_gym.run import validation_spec
+    from auv_fmu_gym.training.run import validation_spec
 
     policy = Path("runs/x/validation_policy.json")
     assert validation_spec("VerticalTrack", policy) == "agent=runs/x/validation_policy.json"
@@ -360,7 +360,7 @@ def test_a_used_run_folder_is_refused_overwritten_or_resumed(tmp_path, fmu_path,
 
 
 def test_unknown_preset_keys_are_refused_with_a_suggestion(tmp_path):
-    from auv_fmu_gym.config import load_preset
+    from auv_fmu_gym.training.presets import load_preset
 
     for text, expected in (
         (TINY.replace('description = "smoke test"', 'description = "x"\nlr_schedul = "linear"'), "'lr_schedule'"),
@@ -393,7 +393,7 @@ def test_runs_with_neighbouring_seeds_share_no_training_episode(fmu_path):
 def test_jobs_start_longest_budget_first(tmp_path):
     import sys
 
-    from auv_fmu_gym.jobs import Job, run_all
+    from auv_fmu_gym.training.jobs import Job, run_all
 
     order = tmp_path / "order.txt"
     jobs = [Job("CrossTrack", 0, tmp_path / "a", 10), Job("PathFollowing", 0, tmp_path / "b", 30)]
@@ -410,7 +410,7 @@ def test_validation_flies_the_suite_the_preset_trains_on(trained, tmp_path, fmu_
     suite's validation split, and run.json says which: here a copy of `standard` named `other` whose validation
     seeds are elsewhere, so that its scores differ from standard's and equal a flight of `other` itself."""
     from auv_fmu_gym import suite
-    from auv_fmu_gym.run import Validator, validation_score, validation_spec
+    from auv_fmu_gym.training.run import Validator, validation_score, validation_spec
 
     text = suite.default_suites_file().read_text().replace("[standard", "[other")
     text = text.replace("first = 100_000, last = 199_999", "first = 300_000, last = 399_999")

@@ -1,6 +1,6 @@
 /*
  * heading_controller: a PD heading controller as an FMI 2.0 co-simulation FMU, the external controller of the
- * example systems (examples/systems). Built by auv_fmu_gym.systems.build_c_fmu with the FMI headers from FMPy.
+ * example systems (examples/systems). Built by auv_fmu_gym.cosim.examples.build_c_fmu with the FMI headers from FMPy.
  *
  * Sign convention of the vehicle: a positive rudder turns it to port, i.e. reduces psi. Hence
  *     delta_r = clamp(-kp * ssa(psi_d - psi) + kd * r, -pi/6, pi/6).

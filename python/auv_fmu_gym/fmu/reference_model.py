@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from .agents import FIN_MAX
+from auv_fmu_gym.basics.agents import FIN_MAX
 
 # Rigid body (MODEL.md section 2)
 m = 18.0  # kg

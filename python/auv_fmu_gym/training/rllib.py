@@ -24,9 +24,10 @@ from typing import Any
 
 import numpy as np
 
-from . import ENV_IDS, provenance
-from .envs import ENVS
-from .run import CHECKPOINT, linear_lr, swap_in
+from auv_fmu_gym.basics.registry import ENV_IDS
+from auv_fmu_gym.envs import ENVS
+from auv_fmu_gym.training import provenance
+from auv_fmu_gym.training.run import CHECKPOINT, linear_lr, swap_in
 
 _ENVS_MADE = itertools.count()
 ENV_NAME = "auv-fmu"  # the creator registered with Ray Tune's registry; the agent is in the env config
@@ -277,7 +278,8 @@ def load_checkpoint(path: str | Path):
 def export_module(module, normalization, agent: str, description, metadata: dict[str, Any] | None = None):
     """The policy file's document for RLlib's PPO module: the actor encoder and the pi head's mean (the log std
     of the free-log-std head is not part of the deterministic action)."""
-    from .export import dense_layers, policy_document
+    from auv_fmu_gym.export.policy import policy_document
+    from auv_fmu_gym.training.torch_layers import dense_layers
 
     encoder = getattr(getattr(module, "encoder", None), "actor_encoder", None)
     head = getattr(getattr(module, "pi", None), "net", None)
@@ -427,8 +429,8 @@ def train_rllib(
     import ray
     import torch
 
-    from .fmu import load_model
-    from .run import Validator, start_run
+    from auv_fmu_gym.fmu import load_model
+    from auv_fmu_gym.training.run import Validator, start_run
 
     out = Path(out)
     state, done, total = start_run(agent, preset, out, folder, timesteps)

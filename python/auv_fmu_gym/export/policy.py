@@ -1,4 +1,6 @@
-"""Export a trained SB3 PPO policy to a versioned JSON file for the Rust policy runtime, and evaluate it in numpy.
+"""The policy file: a versioned JSON document of a trained policy for the Rust policy runtime and the agent FMUs,
+its numpy evaluation and its atomic save. It knows no training library: each backend turns its model into
+`policy_document`'s arguments (`training.sb3.export_policy`, `training.rllib.export_module`).
 
 The file holds everything needed to act without Python: the FMU variables to read (names from the model
 description), the observation normalization (SB3's `VecNormalize`: float64, `(obs - mean) / sqrt(var + eps)`,
@@ -14,44 +16,12 @@ from typing import Any
 
 import numpy as np
 
-from .agents import AGENTS
-from .files import save_text
+from auv_fmu_gym.basics.agents import AGENTS
+from auv_fmu_gym.basics.files import save_text
 
 FORMAT = "auv-fmu-policy"
 FORMAT_VERSION = 2  # 2: action.offset (every action box is [-1, 1]; thrust n = 0.5 a + 0.5)
 READABLE_VERSIONS = (1, 2)
-ACTIVATIONS = {"Tanh": "tanh", "ReLU": "relu", "Identity": "identity", "ELU": "elu", "LeakyReLU": "leaky_relu"}
-
-
-def _float32_list(tensor) -> list:
-    """A float32 tensor as nested lists of the shortest decimals that read back to the same float32 values."""
-    values = tensor.detach().cpu().numpy().astype(np.float32)
-    return np.vectorize(lambda x: float(f"{x:.9g}"), otypes=[object])(values).tolist()
-
-
-def dense_layers(modules) -> list[dict[str, Any]]:
-    """The dense layers of an MLP given as its modules in order (Linear, activation, ..., Linear): SB3's policy net
-    and action head, RLlib's actor encoder and pi head."""
-    import torch.nn as nn
-
-    layers: list[dict[str, Any]] = []
-    for module in modules:
-        if isinstance(module, nn.Linear):
-            layers.append(
-                {
-                    "weights": _float32_list(module.weight),
-                    "bias": _float32_list(module.bias),
-                    "activation": "identity",
-                }
-            )
-        else:
-            name = ACTIVATIONS.get(type(module).__name__)
-            if name is None or not layers or layers[-1]["activation"] != "identity":
-                raise ValueError(f"cannot export policy layer {type(module).__name__}")
-            layers[-1]["activation"] = name
-    if not layers or layers[-1]["activation"] != "identity":
-        raise ValueError("the policy network must end with a Linear layer (the Gaussian mean)")
-    return layers
 
 
 def observation_variables(agent: str, model_description, n_obs: int) -> list[str]:
@@ -114,34 +84,6 @@ def policy_document(
         "autopilots": spec["autopilots"],
         "metadata": metadata or {},
     }
-
-
-def export_policy(
-    model, agent: str, model_description, vec_normalize=None, metadata: dict[str, Any] | None = None
-) -> dict[str, Any]:
-    """The JSON document for an SB3 PPO `model` of `agent`; `vec_normalize` is the training VecNormalize, if any."""
-    import torch.nn as nn
-
-    if agent not in AGENTS:
-        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(AGENTS)}")
-    policy = model.policy
-    extractor = getattr(policy, "pi_features_extractor", policy.features_extractor)
-    if not isinstance(getattr(extractor, "flatten", None), nn.Flatten) or policy.squash_output:
-        raise ValueError("only an MlpPolicy with a flat observation and no squashing can be exported")
-    n_obs = policy.observation_space.shape[0]
-    observation_variables(agent, model_description, n_obs)  # the FMU's count first: the clearer message
-
-    normalization = None
-    if vec_normalize is not None and vec_normalize.norm_obs:
-        rms = vec_normalize.obs_rms
-        normalization = {
-            "mean": np.asarray(rms.mean, np.float64).tolist(),
-            "var": np.asarray(rms.var, np.float64).tolist(),
-            "epsilon": float(vec_normalize.epsilon),
-            "clip": float(vec_normalize.clip_obs),
-        }
-    layers = dense_layers([*policy.mlp_extractor.policy_net, policy.action_net])
-    return policy_document(agent, model_description, layers, normalization, policy.action_space, metadata)
 
 
 def policy_text(document: dict[str, Any]) -> str:

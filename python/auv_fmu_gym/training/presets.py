@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from .files import read_section, repository_root
+from auv_fmu_gym.basics.files import read_section, repository_root
 
 CONFIG_VERSION = 2
 SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
@@ -47,7 +47,7 @@ def _allowed(section: str) -> tuple[str, ...]:
         taken = ("self", "policy", "env", "seed", "device", "policy_kwargs", "verbose", "_init_setup_model")
         return tuple(p for p in inspect.signature(PPO.__init__).parameters if p not in taken)
     if section == "env":
-        from .envs import AuvFmuEnv
+        from auv_fmu_gym.envs import AuvFmuEnv
 
         return tuple(p for p in inspect.signature(AuvFmuEnv.__init__).parameters if p not in ("self", "fmu"))
     return SECTION_KEYS[section]

@@ -12,9 +12,42 @@ from typing import Any
 
 import numpy as np
 
-from . import ENV_IDS, provenance
-from .envs import ENVS
-from .run import CHECKPOINT, Validator, linear_lr, start_run, swap_in
+from auv_fmu_gym.basics.agents import AGENTS
+from auv_fmu_gym.basics.registry import ENV_IDS
+from auv_fmu_gym.envs import ENVS
+from auv_fmu_gym.training import provenance
+from auv_fmu_gym.training.run import CHECKPOINT, Validator, linear_lr, start_run, swap_in
+
+
+def export_policy(
+    model, agent: str, model_description, vec_normalize=None, metadata: dict[str, Any] | None = None
+) -> dict[str, Any]:
+    """The JSON document for an SB3 PPO `model` of `agent`; `vec_normalize` is the training VecNormalize, if any."""
+    import torch.nn as nn
+
+    from auv_fmu_gym.export.policy import observation_variables, policy_document
+    from auv_fmu_gym.training.torch_layers import dense_layers
+
+    if agent not in AGENTS:
+        raise ValueError(f"unknown agent {agent!r}; one of {', '.join(AGENTS)}")
+    policy = model.policy
+    extractor = getattr(policy, "pi_features_extractor", policy.features_extractor)
+    if not isinstance(getattr(extractor, "flatten", None), nn.Flatten) or policy.squash_output:
+        raise ValueError("only an MlpPolicy with a flat observation and no squashing can be exported")
+    n_obs = policy.observation_space.shape[0]
+    observation_variables(agent, model_description, n_obs)  # the FMU's count first: the clearer message
+
+    normalization = None
+    if vec_normalize is not None and vec_normalize.norm_obs:
+        rms = vec_normalize.obs_rms
+        normalization = {
+            "mean": np.asarray(rms.mean, np.float64).tolist(),
+            "var": np.asarray(rms.var, np.float64).tolist(),
+            "epsilon": float(vec_normalize.epsilon),
+            "clip": float(vec_normalize.clip_obs),
+        }
+    layers = dense_layers([*policy.mlp_extractor.policy_net, policy.action_net])
+    return policy_document(agent, model_description, layers, normalization, policy.action_space, metadata)
 
 
 def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed_at: int | None = None):
@@ -22,8 +55,7 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
     and its statistics kept as best_model.zip and best_vecnormalize.pkl, the figures in SB3's logger."""
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from .export import export_policy
-    from .fmu import load_model
+    from auv_fmu_gym.fmu import load_model
 
     description = load_model(fmu).description
 
@@ -160,7 +192,7 @@ def make_vec_env(agent: str, n_envs: int, seed: int, env_kwargs: dict[str, Any],
     lean PPO implementation, SB3's `DummyVecEnv` for "sb3" (`impl`, else $AUV_PPO_IMPL, else lean)."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from .fast_ppo import LeanVecEnv, resolve_impl
+    from auv_fmu_gym.training.lean_ppo import LeanVecEnv, resolve_impl
 
     cls = ENVS[agent]
     vec_env = LeanVecEnv if resolve_impl(impl) == "lean" else DummyVecEnv
@@ -183,7 +215,7 @@ def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
     import torch
     from stable_baselines3 import PPO
 
-    from .fast_ppo import LeanPPO, resolve_impl
+    from auv_fmu_gym.training.lean_ppo import LeanPPO, resolve_impl
 
     policy = preset["policy"]
     activation = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[policy.get("activation", "tanh")]

@@ -4,6 +4,7 @@ the episode reward against time steps of a training run, and the distributions o
 from __future__ import annotations
 
 import csv
+import json
 import math
 import re
 from pathlib import Path
@@ -11,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from .agents import FIN_MAX
-from .evaluate import Trajectory
+from auv_fmu_gym.basics.agents import FIN_MAX
+from auv_fmu_gym.evaluation.evaluate import Trajectory
 
 
 def _pyplot():
@@ -106,26 +107,34 @@ def _ssa(a):
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
+def _monitor_rows(path: Path) -> list[tuple[float, dict[str, str]]]:
+    """The episodes of one monitor file of SB3's `Monitor` (a JSON header line with `t_start`, then r, l, t), each
+    with its wall-clock end time (t_start + t), by which the files of several env runners merge."""
+    with open(path) as f:
+        header = f.readline()
+        if not header.startswith("#"):
+            raise ValueError(f"{path}: not a monitor file (no JSON header line)")
+        t_start = float(json.loads(header[1:]).get("t_start", 0.0))
+        return [(t_start + float(row["t"]), row) for row in csv.DictReader(f)]
+
+
 def reward_figure(run: str | Path, out: str | Path) -> Path:
     """Episode reward against time steps from a training folder's monitor.csv (all environments together), or,
-    for an RLlib run, from its env runners' monitor/*.monitor.csv merged in time order (SB3's `load_results`)."""
+    for an RLlib run, from its env runners' monitor/*.monitor.csv merged in time order (as SB3's `load_results`
+    merges them)."""
     plt = _pyplot()
     run = Path(run)
     monitor = run / "monitor.csv"
     if monitor.is_file():
-        with open(monitor) as f:
-            f.readline()  # the JSON header line of SB3's monitor files
-            rows = list(csv.DictReader(f))
-        lengths = np.array([float(r["l"]) for r in rows])
-        rewards = np.array([float(r["r"]) for r in rows])
+        rows = [row for _, row in _monitor_rows(monitor)]
     elif list((run / "monitor").glob("*.monitor.csv")):
-        from stable_baselines3.common.monitor import load_results
-
         monitor = run / "monitor"
-        frame = load_results(str(monitor))
-        lengths, rewards = frame["l"].to_numpy(float), frame["r"].to_numpy(float)
+        merged = [entry for path in sorted(monitor.glob("*.monitor.csv")) for entry in _monitor_rows(path)]
+        rows = [row for _, row in sorted(merged, key=lambda entry: entry[0])]
     else:
         raise FileNotFoundError(f"no monitor.csv (SB3) or monitor/*.monitor.csv (RLlib) in {run}")
+    lengths = np.array([float(r["l"]) for r in rows])
+    rewards = np.array([float(r["r"]) for r in rows])
     if not len(rewards):
         raise ValueError(f"{monitor} holds no finished episode")
     steps = np.cumsum(lengths)

@@ -24,8 +24,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from . import suite
-from .files import save_text
+from auv_fmu_gym import suite
+from auv_fmu_gym.basics.files import save_text
 
 FORMAT, VERSION = "auv-fmu-pid-gains", 1
 # (name, low, high): log-uniform ranges about a decade either side of the paper's gains.
@@ -42,7 +42,7 @@ CONDITIONS = ("random-calm", "random-gauss-markov")
 
 def paper_gains(fmu: str | None = None) -> dict[str, float]:
     """The FMU's default gains (the paper's), from its model description."""
-    from .fmu import load_model
+    from auv_fmu_gym.fmu import load_model
 
     model = load_model(fmu)
     return {name: float(model.variable(name).start) for name, _, _ in SEARCH}
@@ -117,7 +117,7 @@ def search_gains(
     returns the file's document."""
     import optuna
 
-    from .fmu import find_fmu, load_model
+    from auv_fmu_gym.fmu import find_fmu, load_model
 
     if trials < 1 or scenarios < 1 or top < 1:
         raise ValueError("--trials, --scenarios and --top must each be at least 1")

@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from .files import repository_root
+from auv_fmu_gym.basics.files import repository_root
 
 PACKAGES = ("gymnasium", "stable-baselines3", "torch", "numpy", "fmpy", "auv-fmu-gym")
 
@@ -33,7 +33,7 @@ def source(root: Path | None = None) -> dict[str, Any]:
 
 
 def fmu(path: str | Path) -> dict[str, Any]:
-    from .fmu import load_model
+    from auv_fmu_gym.fmu import load_model
 
     digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()
     description = load_model(path).description

@@ -43,10 +43,11 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.error import ResetNeeded
 
-from . import MAX_EPISODE_STEPS, rewards
-from .agents import AGENTS, FIN_MAX, SWITCHES
-from .fmu import FmuInstance, load_model
-from .suite import train_range
+from auv_fmu_gym.basics.agents import AGENTS, FIN_MAX, SWITCHES
+from auv_fmu_gym.basics.registry import MAX_EPISODE_STEPS
+from auv_fmu_gym.envs import rewards
+from auv_fmu_gym.fmu import FmuInstance, load_model
+from auv_fmu_gym.suite import train_range
 
 PATHS = ("random", "test")
 CURRENTS = ("none", "training", "test")
@@ -318,35 +319,11 @@ class AuvFmuEnv(gym.Env):
 
     def _frame(self) -> np.ndarray:
         if self._figure is None:
-            from matplotlib.backends.backend_agg import FigureCanvasAgg
-            from matplotlib.figure import Figure
+            from auv_fmu_gym.envs.render import TrackFigure
 
-            dpi = 80
-            figure = Figure(figsize=(RENDER_SIZE[0] / dpi, RENDER_SIZE[1] / dpi), dpi=dpi)
-            FigureCanvasAgg(figure)
-            figure.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.95)
-            self._figure = figure
-            self._axes = figure.add_subplot(projection="3d")
-        ax = self._axes
-        ax.cla()
-        wp = np.array(self._waypoints).reshape(-1, 3)
-        track = np.array(self._track)
-        ax.plot(wp[:, 0], wp[:, 1], wp[:, 2], "--o", color="tab:gray", markersize=3, linewidth=1, label="path")
-        ax.plot(track[:, 0], track[:, 1], track[:, 2], color="tab:blue", linewidth=1.5, label="vehicle")
-        ax.scatter(*track[-1], color="tab:red", s=20)
-        points = np.vstack([wp, track])
-        low, high = points.min(axis=0), points.max(axis=0)
-        centre, half = (low + high) / 2, max(float((high - low).max()) / 2, 1.0)
-        ax.set_xlim(centre[0] - half, centre[0] + half)
-        ax.set_ylim(centre[1] - half, centre[1] + half)
-        ax.set_zlim(centre[2] + half, centre[2] - half)  # depth grows downwards
-        ax.set_xlabel("north (m)")
-        ax.set_ylabel("east (m)")
-        ax.set_zlabel("depth (m)")
-        ax.set_title(f"{type(self).__name__}: step {self.steps}, t = {self.fmu.time:.1f} s", fontsize=9)
-        ax.legend(loc="upper left", fontsize=8)
-        self._figure.canvas.draw()
-        return np.asarray(self._figure.canvas.buffer_rgba())[:, :, :3].copy()
+            self._figure = TrackFigure(RENDER_SIZE)
+        title = f"{type(self).__name__}: step {self.steps}, t = {self.fmu.time:.1f} s"
+        return self._figure.draw(self._waypoints, self._track, title)
 
     def close(self):
         """Free the FMU instance; later calls raise RuntimeError (a second close does nothing)."""
@@ -413,7 +390,7 @@ class _OneFinEnv(AuvFmuEnv):
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
 
     def _take_partner(self, partner: str, extra_outputs: tuple[str, ...]) -> tuple[str, ...]:
-        from .export import NumpyPolicy
+        from auv_fmu_gym.export.policy import NumpyPolicy
 
         policy = NumpyPolicy.load(partner)
         fin, switch = self.other_fin

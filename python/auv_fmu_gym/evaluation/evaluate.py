@@ -24,13 +24,12 @@ from typing import Any
 
 import numpy as np
 
-from . import rewards
-from . import suite as suites
-from .agents import FIN_MAX, SWITCHES, autopilots
-from .envs import parse_waypoints
-from .export import FORMAT as POLICY_FORMAT
-from .export import NumpyPolicy
-from .fmu import FmuError, FmuInstance, find_fmu, load_model
+from auv_fmu_gym import suite as suites
+from auv_fmu_gym.basics.agents import FIN_MAX, SWITCHES, autopilots
+from auv_fmu_gym.envs import parse_waypoints, rewards
+from auv_fmu_gym.export.policy import FORMAT as POLICY_FORMAT
+from auv_fmu_gym.export.policy import NumpyPolicy
+from auv_fmu_gym.fmu import FmuError, FmuInstance, find_fmu, load_model
 
 PID = "pid"
 AUTOPILOT_NAMES = {"n": "PI surge", "delta_r": "PID rudder", "delta_s": "PID elevator"}
@@ -106,7 +105,7 @@ def load_policy(path: str | os.PathLike, fmu: str | os.PathLike | None = None) -
     """An exported policy (.json), or a training folder's best model (SB3 or RLlib) exported in memory."""
     p = Path(path)
     if p.is_dir():
-        from .backends import export_run
+        from auv_fmu_gym.training.backends import export_run
 
         run_json = p / "run.json"
         agent = json.loads(run_json.read_text()).get("agent") if run_json.is_file() else None
@@ -152,7 +151,7 @@ class Controller:
 
     @classmethod
     def parse(cls, text: str, fmu: str | os.PathLike | None = None) -> Controller:
-        from .pid_search import read_gains
+        from auv_fmu_gym.evaluation.pid_search import read_gains
 
         label, files = parse_spec(text)
         policies, gains, gains_file = [], None, None
@@ -588,7 +587,7 @@ def print_table(document: dict[str, Any]) -> None:
 
 def write(document: dict[str, Any], json_path: str | Path | None, markdown_path: str | Path | None) -> None:
     """The document as JSON (NaN as null) and/or its markdown report, each written whole or not at all."""
-    from .files import save_text
+    from auv_fmu_gym.basics.files import save_text
 
     for path, text in ((json_path, lambda: suites.strict_json(document)), (markdown_path, lambda: markdown(document))):
         if path:

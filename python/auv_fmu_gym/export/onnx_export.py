@@ -1,6 +1,6 @@
-"""The exported policy as an ONNX model, built from the same JSON document `export.export_policy` produces.
+"""The exported policy as an ONNX model, built from the policy file's document (`export.policy`).
 
-Nothing is taken from the SB3 model itself: the graph is the document's formulas, so the JSON file and the ONNX
+Nothing is taken from the trained model itself: the graph is the document's formulas, so the JSON file and the ONNX
 model of one export cannot disagree. Built with `onnx.helper` (no torch exporter), opset `OPSET`, IR `IR_VERSION`:
 
     obs (float32 [batch, n_obs])
@@ -32,7 +32,7 @@ import numpy as np
 import onnx
 from onnx import TensorProto, helper, numpy_helper
 
-from .export import FORMAT, READABLE_VERSIONS, policy_text
+from auv_fmu_gym.export.policy import FORMAT, READABLE_VERSIONS, policy_text
 
 OPSET = 17  # onnxruntime >= 1.13, tract and most other readers implement it; every op used here exists in it
 IR_VERSION = 8  # the IR version of opset 17 (onnx 1.12); the helper's default would be the newest

@@ -1,5 +1,6 @@
-"""The one place that dispatches over the training backends, above both (train.py for SB3, rllib.py for RLlib) and
-above the policy file (export.py), which knows neither: the policy document of a run folder of either backend."""
+"""The one place that dispatches over the training backends, above both (`sb3` for Stable-Baselines3, `rllib` for
+RLlib) and above the policy file (`export.policy`), which knows neither: the policy document of a run folder of
+either backend."""
 
 from __future__ import annotations
 
@@ -10,16 +11,15 @@ from typing import Any
 def export_run(folder: str | Path, which: str, agent: str, model_description, metadata=None) -> dict[str, Any]:
     """The policy document of a training folder of either backend (`which`: its best or final model): SB3's zip
     and VecNormalize, or RLlib's checkpoint (the folder may also be an RLlib checkpoint itself)."""
-    from .rllib import is_rllib_run
+    from auv_fmu_gym.training.rllib import is_rllib_run
 
     if is_rllib_run(folder):
-        from .rllib import export_module, load_checkpoint, run_checkpoint
+        from auv_fmu_gym.training.rllib import export_module, load_checkpoint, run_checkpoint
 
         checkpoint = run_checkpoint(folder, which)
         metadata = dict(metadata or {}, backend="rllib", checkpoint=str(checkpoint))
         return export_module(*load_checkpoint(checkpoint), agent, model_description, metadata)
-    from .export import export_policy
-    from .train import load_run
+    from auv_fmu_gym.training.sb3 import export_policy, load_run
 
     model, vec_normalize = load_run(folder, which)
     return export_policy(model, agent, model_description, vec_normalize, metadata)

@@ -1,4 +1,4 @@
-"""A training run whichever backend trains it (SB3 in train.py, RLlib in rllib.py): the validation passes and their
+"""A training run whichever backend trains it (SB3 in `sb3`, RLlib in `rllib`): the validation passes and their
 score, the run folder (new, overwritten or resumed), the checkpoint folder swapped in whole, the learning-rate
 schedule, and the budget."""
 
@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from .envs import ENVS
+from auv_fmu_gym.envs import ENVS
 
 # The agent's own paper reward, summed over an episode: the validation score is its mean over the scenarios.
 OWN_RETURN = {"PathFollowing": "e2e_return", "CrossTrack": "ct_return", "VerticalTrack": "vt_return"}
@@ -97,7 +97,7 @@ class Validator:
             with open(self.log, newline="") as f:
                 kept = list(csv.reader(f))[1:]
             kept = [r for r in kept if r and int(r[0]) <= resumed_at]
-        from .files import save_text
+        from auv_fmu_gym.basics.files import save_text
 
         text = io.StringIO()
         csv.writer(text).writerows([VALIDATION_FIELDS, *kept])
@@ -109,8 +109,8 @@ class Validator:
 
     def validate(self, timesteps: int, document: dict[str, Any]) -> tuple[dict[str, float], bool]:
         """Fly the exported policy `document`; (its figures, whether it is the best so far)."""
-        from . import suite
-        from .export import save
+        from auv_fmu_gym import suite
+        from auv_fmu_gym.export.policy import save
 
         started = time.perf_counter()
         self.last = timesteps

@@ -20,7 +20,7 @@ import shutil
 from pathlib import Path
 from typing import Any
 
-from .run import CHECKPOINT, swap_in
+from auv_fmu_gym.training.run import CHECKPOINT, swap_in
 
 SWEEP_VERSION = 1
 SEARCHES = ("grid", "random", "optuna")
@@ -48,9 +48,9 @@ SUMMARY_FIELDS = ("trial", "status", "best_score", "last_score", "timesteps", "r
 
 def load_sweep(path: str | Path) -> dict[str, Any]:
     """The sweep of a sweep file, checked: every key known, the space's keys in the preset, the searches' rules."""
-    from .agents import ALIASES
-    from .config import load_preset
-    from .files import read_versioned
+    from auv_fmu_gym.basics.agents import ALIASES
+    from auv_fmu_gym.basics.files import read_versioned
+    from auv_fmu_gym.training.presets import load_preset
 
     path = Path(path)
     if not path.is_file():
@@ -126,7 +126,7 @@ def _example(value):
 
 def apply(preset: dict[str, Any], overrides: dict[str, Any], where: str | Path = "sweep") -> dict[str, Any]:
     """A copy of `preset` with `SECTION.KEY` (or top-level `KEY`) values replaced, checked as a preset is."""
-    from .config import SECTIONS, check_keys
+    from auv_fmu_gym.training.presets import SECTIONS, check_keys
 
     out = copy.deepcopy(preset)
     for key, value in overrides.items():
@@ -181,8 +181,8 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
     """One trial (a Tune function trainable): the preset with the trial's values, trained into its folder."""
     from ray import tune
 
-    from .config import load_preset
-    from .rllib import ray_node
+    from auv_fmu_gym.training.presets import load_preset
+    from auv_fmu_gym.training.rllib import ray_node
 
     preset = apply(load_preset(sweep["preset"], sweep["config"]), {k: v for k, v in config.items() if k != "seed"})
     if preset["env"].get("partner"):
@@ -206,12 +206,12 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
         tune.report(figures, checkpoint=tune.Checkpoint.from_directory(str(checkpoint_folder)))
 
     if sweep["backend"] == "sb3":
-        from .train import train
+        from auv_fmu_gym.training.sb3 import train
 
         train(sweep["agent"], preset, folder, fmu=fmu, seed=seed, timesteps=sweep["timesteps"], progress=False,
               folder=mode, report=report)  # fmt: skip
     else:
-        from .rllib import train_rllib
+        from auv_fmu_gym.training.rllib import train_rllib
 
         train_rllib(sweep["agent"], preset, folder, fmu, seed=seed, timesteps=sweep["timesteps"],
                     env_runners=sweep["env_runners"], cpus_per_env_runner=sweep["cpus_per_env_runner"],
@@ -219,7 +219,7 @@ def run_trial(config: dict[str, Any], sweep: dict[str, Any], fmu: str, out: str)
 
 
 def _absolute(path: str) -> Path:
-    from .files import repository_root
+    from auv_fmu_gym.basics.files import repository_root
 
     p = Path(path)
     return p if p.is_absolute() else (repository_root() / p).resolve()
@@ -256,7 +256,7 @@ def tune_config(sweep: dict[str, Any], concurrency: int):
 
 def passes(sweep: dict[str, Any]) -> int:
     """The validation passes of a full trial (its reports)."""
-    from .config import load_preset
+    from auv_fmu_gym.training.presets import load_preset
 
     preset = load_preset(sweep["preset"], sweep["config"])
     total = int(sweep["timesteps"] or preset["timesteps"][sweep["agent"]])
@@ -274,7 +274,7 @@ def run_sweep(
     """Run the sweep of file `path` into folder `out`; the summary rows, best first. `resume` continues a sweep
     whose driver stopped (Tune's experiment state in OUT/tune; unfinished and errored trials go on from their
     last checkpoints), provided the sweep file still says what OUT/sweep.json recorded."""
-    from .rllib import init_ray, require_ray
+    from auv_fmu_gym.training.rllib import init_ray, require_ray
 
     require_ray()
     import ray
@@ -377,7 +377,7 @@ def write_summary(rows: list[dict[str, Any]], out: Path) -> None:
     """OUT/summary.json and OUT/summary.csv (the values as JSON in one column), each complete or absent."""
     import io
 
-    from .files import save_text
+    from auv_fmu_gym.basics.files import save_text
 
     save_text(out / "summary.json", json.dumps(rows, indent=1) + "\n")
     buffer = io.StringIO()

@@ -7,10 +7,19 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
+# What marks the top of the source tree: the Cargo workspace beside the Python package.
+_ROOT_MARKERS = ("Cargo.toml", "python/pyproject.toml")
+
 
 def repository_root() -> Path:
-    """The source tree this package is installed from (an editable install): configs/, policies/, tests/."""
-    return Path(__file__).resolve().parents[2]
+    """The source tree this package is installed from (an editable install): configs/, policies/, tests/. The first
+    folder above this file that holds the Cargo workspace and the Python project, so that no module depends on how
+    deep it sits; outside a checkout, the folder above the package's own (where a checkout would have it)."""
+    here = Path(__file__).resolve()
+    for folder in here.parents:
+        if all((folder / marker).is_file() for marker in _ROOT_MARKERS):
+            return folder
+    return here.parents[3]
 
 
 def save_text(path: str | Path, text: str) -> None:

@@ -1,0 +1,20 @@
+"""The Gymnasium ids of the environments and the one step cap that the registry and the environments share."""
+
+from __future__ import annotations
+
+NAMESPACE = "auv_fmu"
+ENV_IDS = {
+    "PathFollowing": f"{NAMESPACE}/PathFollowing-v0",
+    "CrossTrack": f"{NAMESPACE}/CrossTrack-v0",
+    "VerticalTrack": f"{NAMESPACE}/VerticalTrack-v0",
+}
+MAX_EPISODE_STEPS = 10_000  # the registry's max_episode_steps and the environments' max_steps default
+
+
+def register() -> None:
+    """Registers every id (once) with its entry point in `auv_fmu_gym.envs`, which gym.make imports on demand."""
+    import gymnasium as gym
+
+    for name, env_id in ENV_IDS.items():
+        if env_id not in gym.registry:
+            gym.register(id=env_id, entry_point=f"auv_fmu_gym.envs:{name}Env", max_episode_steps=MAX_EPISODE_STEPS)

@@ -1,0 +1,165 @@
+"""The closed loops of the trained agents as systems: the vehicle flown by the agent FMUs of `make agents`.
+
+`agent_system` puts the vehicle beside agent FMUs, each agent's inputs from the vehicle's outputs of the same names
+and its commands back, and sets the vehicle's autopilot switches that the agents' VendorAnnotations declare;
+`write_agent_systems` writes `auv_agents` (cross-track + vertical-track) and `auv_end_to_end` as `.ssp` archives and
+OSP folders (`make ssp`), refusing an agent trained for another vehicle GUID (`GuidMismatch`).
+"""
+
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ET
+import zipfile
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+from auv_fmu_gym.cosim.structure import (
+    Component,
+    Connection,
+    System,
+    Value,
+    boolean,
+    check_against_fmus,
+    typed,
+    write_osp,
+    write_ssp,
+)
+
+AGENT_TOOL = "auv-fmu"
+VEHICLE = "vehicle"
+# The agent systems `make ssp` writes: system name -> the agent FMUs (by file stem) that fly the vehicle.
+AGENT_SYSTEMS = {
+    "auv_agents": ("cross_track", "vertical_track"),
+    "auv_end_to_end": ("path_following",),
+}
+AGENT_SYSTEM_DESCRIPTIONS = {
+    "auv_agents": "auv_fmu flown by the trained cross-track (rudder) and vertical-track (elevator) agent FMUs",
+    "auv_end_to_end": "auv_fmu flown by the trained end-to-end agent FMU (propeller, rudder and elevator)",
+}
+# The vehicle's default experiment: the test path takes about 107 s at 1.5 m/s.
+AGENT_STOP_TIME = 110.0
+
+
+class GuidMismatch(ValueError):
+    """An agent FMU trained for another vehicle than the one it is put beside."""
+
+
+@dataclass(frozen=True)
+class AgentInfo:
+    """What an agent FMU's model description declares: its GUID, the vehicle it was trained with (GUID and the
+    vehicle's switches, `VendorAnnotations/Tool[@name='auv-fmu']/Agent`), its inputs and its outputs."""
+
+    fmu: Path
+    guid: str
+    vehicle_guid: str
+    vehicle_parameters: dict[str, Value]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+
+
+def _model_description(fmu: str | os.PathLike) -> ET.Element:
+    with zipfile.ZipFile(fmu) as z:
+        return ET.fromstring(z.read("modelDescription.xml"))
+
+
+def fmu_guid(fmu: str | os.PathLike) -> str:
+    return _model_description(fmu).get("guid", "")
+
+
+def agent_info(fmu: str | os.PathLike) -> AgentInfo:
+    """Reads an agent FMU's model description; a ValueError when it is no agent FMU of `make agents`."""
+    root = _model_description(fmu)
+    agent = root.find(f"VendorAnnotations/Tool[@name='{AGENT_TOOL}']/Agent")
+    if agent is None or not agent.get("vehicleGuid"):
+        raise ValueError(f"{fmu}: no VendorAnnotations/Tool[@name='{AGENT_TOOL}']/Agent with a vehicleGuid")
+    parameters = {}
+    for p in agent.findall("VehicleParameter"):
+        name, text = p.get("name"), p.get("value")
+        if text not in ("true", "false"):
+            raise ValueError(f"{fmu}: vehicle parameter {name} = {text!r}, expected true or false")
+        parameters[name] = boolean(text == "true")
+    variables = root.findall("ModelVariables/ScalarVariable")
+    return AgentInfo(
+        fmu=Path(fmu),
+        guid=root.get("guid", ""),
+        vehicle_guid=agent.get("vehicleGuid"),
+        vehicle_parameters=parameters,
+        inputs=tuple(v.get("name") for v in variables if v.get("causality") == "input"),
+        outputs=tuple(v.get("name") for v in variables if v.get("causality") == "output"),
+    )
+
+
+def agent_system(
+    name: str,
+    vehicle_fmu: str | os.PathLike,
+    agent_fmus: Mapping[str, str | os.PathLike],
+    *,
+    stop_time: float | None = AGENT_STOP_TIME,
+    base_step: float = 0.1,
+    vehicle_parameters: Mapping[str, Value | float | int | bool | str] | None = None,
+    description: str = "",
+) -> System:
+    """The vehicle (component `vehicle`) flown by the agent FMUs `{component name: file}`: each agent input from
+    the vehicle output of the same name, each agent output to the vehicle input of the same name. The vehicle's
+    parameters are the switches the agents declare, a switch off when any agent turns it off (the autopilots the
+    agents drive), then `vehicle_parameters`. Refuses (GuidMismatch) an agent trained for another vehicle GUID."""
+    vehicle_guid = fmu_guid(vehicle_fmu)
+    switches: dict[str, Value] = {}
+    connections = []
+    components = []
+    for component, fmu in agent_fmus.items():
+        info = agent_info(fmu)
+        if info.vehicle_guid != vehicle_guid:
+            raise GuidMismatch(
+                f"agent {component} ({fmu}) was trained for the vehicle GUID {info.vehicle_guid}, but the vehicle "
+                f"FMU {vehicle_fmu} has the GUID {vehicle_guid}: rebuild the agents for this vehicle "
+                "(`make agents` from policies exported for it) or use the vehicle they were trained with"
+            )
+        for switch, on in info.vehicle_parameters.items():
+            switches[switch] = boolean(switches.get(switch, boolean(True)).value and on.value)
+        connections += [Connection(f"{VEHICLE}.{v}", f"{component}.{v}") for v in info.inputs]
+        connections += [Connection(f"{component}.{v}", f"{VEHICLE}.{v}") for v in info.outputs]
+        components.append(Component(component, fmu))
+    parameters = dict(sorted(switches.items()))
+    parameters.update({k: typed(v) for k, v in (vehicle_parameters or {}).items()})
+    return System(
+        name=name,
+        description=description,
+        components=(Component(VEHICLE, vehicle_fmu, parameters), *components),
+        connections=connections,
+        base_step=base_step,
+        stop_time=stop_time,
+    )
+
+
+def agent_systems(vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike) -> dict[str, System]:
+    """`auv_agents` and `auv_end_to_end` from the agent FMUs of `make agents` in `agents_dir`."""
+    agents_dir = Path(agents_dir)
+    out = {}
+    for name, agents in AGENT_SYSTEMS.items():
+        fmus = {}
+        for agent in agents:
+            fmu = agents_dir / f"{agent}.fmu"
+            if not fmu.is_file():
+                raise FileNotFoundError(f"{fmu} is missing: run `make agents`")
+            fmus[agent] = fmu
+        out[name] = agent_system(name, vehicle_fmu, fmus, description=AGENT_SYSTEM_DESCRIPTIONS[name])
+    return out
+
+
+def write_agent_systems(
+    vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike, out: str | os.PathLike
+) -> list[Path]:
+    """`out/NAME.ssp` and `out/NAME/OspSystemStructure.xml` (the FMUs beside it) for each of `agent_systems`,
+    after checking each system against its FMUs' model descriptions."""
+    out = Path(out)
+    written = []
+    for name, system in agent_systems(vehicle_fmu, agents_dir).items():
+        problems = check_against_fmus(system)
+        if problems:
+            raise ValueError(f"{name}: " + "; ".join(problems))
+        written.append(write_ssp(system, out / f"{name}.ssp"))
+        written.append(write_osp(system, out / name))
+    return written

@@ -1,0 +1,26 @@
+"""The vehicle: the FMU through FMPy (`driver`, the one way into the vehicle from Python) and the numpy reference
+model of the same physics (`reference_model`, a test oracle and a bench peer, never used for training)."""
+
+from auv_fmu_gym.fmu.driver import (
+    DEFAULT_FMU,
+    FMU_ENV,
+    FmuError,
+    FmuInstance,
+    FmuModel,
+    callbacks,
+    find_fmu,
+    load_model,
+    parse_choices,
+)
+
+__all__ = [
+    "DEFAULT_FMU",
+    "FMU_ENV",
+    "FmuError",
+    "FmuInstance",
+    "FmuModel",
+    "callbacks",
+    "find_fmu",
+    "load_model",
+    "parse_choices",
+]
