@@ -4,10 +4,11 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - the Gymnasium environment's `step` (FMU rk4, h = 0.01, plus observation and reward),
 - the bare set/step/get loop on the same FMU, with FMPy's list API and with our preallocated raw ctypes calls,
 - `fmi2Reset` + initialization (a new random episode), against a new instance,
-- a straightforward numpy implementation of the same LAUV model (`reference_model.LauvEuler`: matrices built
+- a straightforward numpy implementation of the same LAUV model (`fmu.reference_model.LauvEuler`: matrices built
   each step, one explicit Euler step of h = 0.1 s). It is not the authors' environment, which is not run here.
 - optionally PPO training with the paper's settings (10 environments, 1 torch thread) for the cross-track and the
-  end-to-end agent: stock SB3 PPO on a DummyVecEnv against `fast_ppo.LeanPPO` on a `LeanVecEnv`, with the ratio.
+  end-to-end agent: stock SB3 PPO on a DummyVecEnv against `training.lean_ppo.LeanPPO` on a `LeanVecEnv`,
+  with the ratio.
 - evaluation on the same suite scenarios (the validation split's random-calm paths, the committed cross-track agent
   with the PID elevator): the Rust runtime with 1 and 2 threads (the whole command, process start included)
   against the Python loop a user would write (Gymnasium env + SB3 `predict(deterministic=True)`).

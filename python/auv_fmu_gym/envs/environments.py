@@ -73,9 +73,19 @@ class AuvFmuEnv(gym.Env):
     """Common machinery; subclasses fix the observation, the actuators the agent drives and the reward."""
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
+    # What the agent reads, drives and leaves to the FMU's autopilots: from `basics.agents`, by the `agent` keyword
+    # of the class statement (`__init_subclass__`).
+    agent: ClassVar[str] = ""
     obs_prefix: ClassVar[str] = ""
     action_inputs: ClassVar[tuple[str, ...]] = ()
     autopilots: ClassVar[dict[str, bool]] = {}
+
+    def __init_subclass__(cls, agent: str | None = None, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if agent is not None:
+            spec = AGENTS[agent]
+            cls.agent, cls.obs_prefix, cls.action_inputs = agent, spec["observation"], spec["inputs"]
+            cls.autopilots = spec["autopilots"]
 
     def __init__(
         self,
@@ -334,12 +344,8 @@ class AuvFmuEnv(gym.Env):
         self._figure = None
 
 
-class PathFollowingEnv(AuvFmuEnv):
+class PathFollowingEnv(AuvFmuEnv, agent="PathFollowing"):
     """End-to-end: the agent drives thrust, rudder and elevator; 11 observations; the paper's Eq. (PF_reward)."""
-
-    obs_prefix = AGENTS["PathFollowing"]["observation"]
-    action_inputs = AGENTS["PathFollowing"]["inputs"]
-    autopilots: ClassVar[dict[str, bool]] = AGENTS["PathFollowing"]["autopilots"]
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
@@ -377,13 +383,18 @@ class _OneFinEnv(AuvFmuEnv):
 
     `partner` (an `AuvFmuEnv` argument): an exported policy file (`auv-fmu-export`, the other PID-assisted
     agent) that flies the other fin instead of the FMU's PID, as the pair flies in `auv-policy-run` (co-training):
-    at every step its input is computed in numpy (`export.NumpyPolicy`) from its observation before the step, the
+    at every step its input is computed in numpy (`export.policy.NumpyPolicy`) from its observation before the step, the
     same instant as the agent's own, and written with the agent's action. The reward is the agent's own.
     """
 
     one_fin = True
     # The other fin: (its input, its autopilot switch), what a partner policy must drive.
     other_fin: ClassVar[tuple[str, str]] = ("", "")
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        (other,) = (fin for fin in ("delta_r", "delta_s") if fin not in cls.action_inputs)
+        cls.other_fin = (other, SWITCHES[other])
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
@@ -433,13 +444,8 @@ class _OneFinEnv(AuvFmuEnv):
         return c
 
 
-class CrossTrackEnv(_OneFinEnv):
+class CrossTrackEnv(_OneFinEnv, agent="CrossTrack"):
     """PID-assisted cross-track agent: rudder; elevator by the FMU's PID, thrust by its PI; Gaussian reward."""
-
-    obs_prefix = AGENTS["CrossTrack"]["observation"]
-    action_inputs = AGENTS["CrossTrack"]["inputs"]
-    other_fin = ("delta_s", SWITCHES["delta_s"])
-    autopilots: ClassVar[dict[str, bool]] = AGENTS["CrossTrack"]["autopilots"]
 
     reward_functions: ClassVar[dict[str, Any]] = {
         "paper": rewards.cross_track,
@@ -447,13 +453,8 @@ class CrossTrackEnv(_OneFinEnv):
     }
 
 
-class VerticalTrackEnv(_OneFinEnv):
+class VerticalTrackEnv(_OneFinEnv, agent="VerticalTrack"):
     """PID-assisted vertical-track agent: elevator; rudder by the FMU's PID, thrust by its PI; quadratic reward."""
-
-    obs_prefix = AGENTS["VerticalTrack"]["observation"]
-    action_inputs = AGENTS["VerticalTrack"]["inputs"]
-    other_fin = ("delta_r", SWITCHES["delta_r"])
-    autopilots: ClassVar[dict[str, bool]] = AGENTS["VerticalTrack"]["autopilots"]
 
     reward_functions: ClassVar[dict[str, Any]] = {
         "paper": rewards.vertical_track,
@@ -464,8 +465,4 @@ class VerticalTrackEnv(_OneFinEnv):
     }
 
 
-ENVS = {
-    "PathFollowing": PathFollowingEnv,
-    "CrossTrack": CrossTrackEnv,
-    "VerticalTrack": VerticalTrackEnv,
-}
+ENVS = {cls.agent: cls for cls in (PathFollowingEnv, CrossTrackEnv, VerticalTrackEnv)}

@@ -17,7 +17,7 @@ as `NumpyPolicy` and the Rust runtime do (float32 weights, float64 arithmetic).
 
 The model's metadata_props carry the document's agent, FMU name, GUID and FMI version, the observation and action
 variable names and units, the autopilots the agent expects, the export metadata (JSON-encoded), and the sha256 of
-the JSON text `export.save` writes for the same document.
+the JSON text `export.policy.save` writes for the same document.
 """
 
 from __future__ import annotations

@@ -422,7 +422,7 @@ def train_rllib(
     folder: str = "new",
     report=None,
 ) -> dict[str, Any]:
-    """Train `agent` with RLlib's PPO; the run folder as `train.train` writes it (`folder` new, overwrite or
+    """Train `agent` with RLlib's PPO; the run folder as `sb3.train` writes it (`folder` new, overwrite or
     resume). `report(figures, checkpoint_folder)`, if given, is called after every validation pass, once the
     checkpoint that holds the state at that pass is written (Tune's trials report through it)."""
     require_ray()

@@ -209,7 +209,7 @@ def env_seeds(seed: int, n_envs: int) -> list[int]:
 
 
 def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
-    """The preset's PPO on `venv`: `fast_ppo.LeanPPO` (SB3's PPO with a lean rollout path; its saved models are
+    """The preset's PPO on `venv`: `lean_ppo.LeanPPO` (SB3's PPO with a lean rollout path; its saved models are
     ordinary PPO zips) or SB3's `PPO`, by the preset's `ppo_impl` ("lean" or "sb3"), else $AUV_PPO_IMPL, else
     lean."""
     import torch

@@ -5,7 +5,7 @@ concurrency), a `[space]` table (the searched keys: `seed`, or `SECTION.KEY` of 
 `ppo.learning_rate` or `env.reward`; a list is a grid axis, or a choice for random and Optuna searches; a table
 `{ uniform = [a, b] }`, `{ loguniform = [a, b] }`, `{ randint = [a, b] }` (b excluded) or `{ choice = [...] }` a
 distribution) and optionally `[asha]` (early stopping on the validation score). Each trial is a function trainable
-that runs `train.train` (SB3) or `rllib.train_rllib` into `OUT/trials/TRIAL` and reports after every validation
+that runs `sb3.train` (SB3) or `rllib.train_rllib` into `OUT/trials/TRIAL` and reports after every validation
 pass with the checkpoint of that pass; a trial that dies restarts from its last checkpoint through the same
 `--resume` path. The table of every trial goes to `OUT/summary.csv` and `OUT/summary.json`.
 """
