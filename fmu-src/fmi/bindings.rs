@@ -2,10 +2,12 @@
 //! outputs written back. Everything else in the FMI layer is generic over the generated table.
 
 use super::variables::{boolean, enums, integer, real, string, REAL_START};
-use crate::model::actuators::Commands;
+use crate::model::actuators::{ActuatorConfig, Commands};
 use crate::model::autopilot::{AutopilotSettings, Gains};
 use crate::model::current::{CurrentConfig, CurrentKind};
 use crate::model::integrator::Integrator;
+use crate::model::lauv::LauvParams;
+use crate::model::sensors::SensorConfig;
 use crate::model::simulator::{
     Config, ConfigError, ExternalSetpoints, Inputs, PathSource, Setpoints, Simulator, Tunables,
 };
@@ -146,7 +148,6 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
         path,
         start: START.map(|i| v.real[i]),
         align_to_path: v.boolean[boolean::START_ALIGN_TO_PATH],
-        fin_time_constant: v.real[real::FIN_TIME_CONSTANT],
         current: CurrentConfig {
             kind,
             seed: seed(v.integer[integer::CURRENT_SEED]),
@@ -160,6 +161,12 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
         },
         stop_at_path_end: v.boolean[boolean::STOP_AT_PATH_END],
         tunables: tunables(v),
+        vehicle: LauvParams::default(),
+        sensors: SensorConfig::default(),
+        actuators: ActuatorConfig {
+            fin_time_constant: v.real[real::FIN_TIME_CONSTANT],
+            ..ActuatorConfig::default()
+        },
     })
 }
 
@@ -214,6 +221,7 @@ pub fn inputs(v: &Values) -> Inputs {
             chi_d: r[real::CHI_D_CMD],
             upsilon_d: r[real::UPSILON_D_CMD],
         },
+        residual: [0.0, 0.0],
     }
 }
 

@@ -131,8 +131,16 @@ impl Autopilots {
         }
     }
 
-    /// The commands in effect: the autopilot's for the actuators it drives, the inputs for the others.
-    pub fn select(&self, settings: &AutopilotSettings, inputs: &Commands) -> Commands {
+    /// The commands in effect: the autopilot's for the actuators it drives, plus the fin `residual` (rudder,
+    /// elevator) on the fins it drives, and the inputs for the others; clamped into range.
+    pub fn select(
+        &self,
+        settings: &AutopilotSettings,
+        inputs: &Commands,
+        residual: [f64; 2],
+    ) -> Commands {
+        // A zero residual leaves the autopilot's command as it is, bit for bit (-0.0 + 0.0 would be +0.0).
+        let plus = |command: f64, r: f64| if r != 0.0 { command + r } else { command };
         Commands {
             n: if settings.surge {
                 self.output.n
@@ -140,12 +148,12 @@ impl Autopilots {
                 inputs.n
             },
             rudder: if settings.rudder {
-                self.output.rudder
+                plus(self.output.rudder, residual[0])
             } else {
                 inputs.rudder
             },
             elevator: if settings.elevator {
-                self.output.elevator
+                plus(self.output.elevator, residual[1])
             } else {
                 inputs.elevator
             },
@@ -217,8 +225,34 @@ mod tests {
                 rudder: 3.0,
                 elevator: 0.0,
             },
+            [0.0, 0.0],
         );
         assert_eq!(c.rudder, FIN_MAX);
         assert_eq!(c.n, ap.output.n);
+    }
+
+    #[test]
+    fn a_residual_moves_the_autopilots_fin_by_itself_until_saturation_and_only_there() {
+        let mut ap = Autopilots::default();
+        let s = AutopilotSettings::default();
+        let g = Guidance {
+            chi_d: 0.05,
+            upsilon_d: -0.02,
+            ..Guidance::default()
+        };
+        ap.tick(&s, 1.0, &g);
+        let inputs = Commands::default();
+        let plain = ap.select(&s, &inputs, [0.0, 0.0]);
+        let moved = ap.select(&s, &inputs, [0.1, -0.05]);
+        assert_eq!(moved.rudder, ap.output.rudder + 0.1);
+        assert_eq!(moved.elevator, ap.output.elevator - 0.05);
+        assert_eq!(plain.rudder, ap.output.rudder);
+        assert_eq!(moved.n, plain.n);
+        // Beyond the fin limit, the clamp holds it at the limit.
+        assert_eq!(ap.select(&s, &inputs, [2.0, -2.0]).rudder, FIN_MAX);
+        assert_eq!(ap.select(&s, &inputs, [2.0, -2.0]).elevator, -FIN_MAX);
+        // A fin on its input ignores the residual.
+        let off = AutopilotSettings { rudder: false, ..s };
+        assert_eq!(ap.select(&off, &inputs, [0.3, 0.0]).rudder, 0.0);
     }
 }

@@ -15,7 +15,11 @@ pub mod mass;
 pub mod observation;
 pub mod path;
 pub mod restoring;
+pub mod sensors;
 pub mod simulator;
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod uncertainty_tests;

@@ -1,14 +1,16 @@
 //! The whole model of one FMU instance in plain Rust: vehicle, integrator, guidance, current and autopilots on
 //! their 0.1 s clock. The FMI layer only moves numbers in and out of it.
 
-use super::actuators::Commands;
+use super::actuators::{ActuatorConfig, Commands, DelayLine};
 use super::autopilot::{AutopilotSettings, Autopilots, TICK};
 use super::current::{Current, CurrentConfig};
 use super::dynamics::{ground_velocity, Lauv, State};
 use super::guidance::{end_reached, Guidance};
 use super::integrator::{partition, Integrator, Plant};
+use super::lauv::LauvParams;
 use super::observation::{ObservationInputs, Observations};
 use super::path::{Path, PathError};
+use super::sensors::{SensorConfig, Sensors};
 use nalgebra::{Vector2, Vector3};
 use std::fmt;
 
@@ -31,8 +33,13 @@ pub struct Config {
     pub start: [f64; 12],
     /// Replace the initial theta and psi by the first segment's elevation and azimuth.
     pub align_to_path: bool,
-    pub fin_time_constant: f64,
     pub current: CurrentConfig,
+    /// The vehicle's physics (the paper's LAUV by default).
+    pub vehicle: LauvParams,
+    /// What the sensors add to the truth (nothing by default).
+    pub sensors: SensorConfig,
+    /// The actuators' dynamics (the fin lag only, by default).
+    pub actuators: ActuatorConfig,
     pub stop_at_path_end: bool,
     pub tunables: Tunables,
 }
@@ -70,8 +77,10 @@ impl Default for Config {
             path: PathSource::Waypoints(super::path::TEST_PATH.into()),
             start: [0.0; 12],
             align_to_path: true,
-            fin_time_constant: 0.2,
             current: CurrentConfig::default(),
+            vehicle: LauvParams::default(),
+            sensors: SensorConfig::default(),
+            actuators: ActuatorConfig::default(),
             stop_at_path_end: false,
             tunables: Tunables {
                 lookahead: 3.0,
@@ -111,12 +120,9 @@ impl Config {
         };
         positive("internal_step", self.internal_step)?;
         positive("lookahead", self.tunables.lookahead)?;
-        if !(self.fin_time_constant.is_finite() && self.fin_time_constant >= 0.0) {
-            return Err(ConfigError(format!(
-                "fin_time_constant must be >= 0, got {}",
-                self.fin_time_constant
-            )));
-        }
+        self.vehicle.validate().map_err(ConfigError)?;
+        self.sensors.validate().map_err(ConfigError)?;
+        self.actuators.validate().map_err(ConfigError)?;
         if let Some(i) = self.start.iter().position(|v| !v.is_finite()) {
             return Err(ConfigError(format!(
                 "start state component {} is not finite",
@@ -155,6 +161,8 @@ pub struct Inputs {
     pub commands: Commands,
     pub current: Vector3<f64>,
     pub setpoints: Setpoints,
+    /// Added to the rudder and elevator autopilots' commands, rad (a residual policy's correction).
+    pub residual: [f64; 2],
 }
 
 /// How a step ended.
@@ -169,8 +177,10 @@ pub enum StepEnd {
 }
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(from = "Saved")]
 pub struct Simulator {
-    #[serde(skip)]
+    /// Built from `config.vehicle`, and rebuilt from it when a serialized state is read.
+    #[serde(skip_serializing)]
     lauv: Lauv,
     config: Config,
     path: Path,
@@ -187,12 +197,41 @@ struct Motion {
     ticks: u64,
     autopilots: Autopilots,
     current: Current,
+    sensors: Sensors,
+    /// The commands in effect, after the transport delay.
     applied: Commands,
+    /// The commands of the last `actuators.delay` ticks, on their way to the actuators.
+    delay: DelayLine,
     current_total: Vector3<f64>,
+    /// Guidance from the true state: what the scoring outputs, the segment and the end of the path follow.
     guidance: Guidance,
+    /// Guidance from the measured state: what the autopilots, the line-of-sight targets and the observations see
+    /// (the truth's, copied, with exact sensors).
+    control: Guidance,
     /// The setpoint inputs held over the current communication step.
     setpoints: Setpoints,
     path_complete: bool,
+}
+
+/// A serialized simulator: everything but the vehicle's constant matrices, which come back from the config.
+#[derive(serde::Deserialize)]
+struct Saved {
+    config: Config,
+    path: Path,
+    start_time: f64,
+    m: Motion,
+}
+
+impl From<Saved> for Simulator {
+    fn from(s: Saved) -> Simulator {
+        Simulator {
+            lauv: Lauv::new(s.config.vehicle.clone()),
+            config: s.config,
+            path: s.path,
+            start_time: s.start_time,
+            m: s.m,
+        }
+    }
 }
 
 impl Simulator {
@@ -205,19 +244,23 @@ impl Simulator {
             x[5] = path.azimuth(0);
         }
         let mut sim = Simulator {
-            lauv: Lauv::default(),
+            lauv: Lauv::new(config.vehicle.clone()),
             m: Motion {
                 current: Current::new(config.current),
+                sensors: Sensors::new(config.sensors),
                 plant: Plant {
                     x,
                     fins: Vector2::zeros(),
+                    thrust: 0.0,
                 },
                 time: start_time,
                 ticks: 0,
                 autopilots: Autopilots::default(),
                 applied: Commands::default(),
+                delay: DelayLine::default(),
                 current_total: Vector3::zeros(),
                 guidance: Guidance::default(),
+                control: Guidance::default(),
                 setpoints: inputs.setpoints,
                 path_complete: false,
             },
@@ -246,12 +289,21 @@ impl Simulator {
         self.start_time + k as f64 * TICK
     }
 
-    /// The commands and current in effect from now on.
+    /// The commands the autopilots and the inputs give now, before the transport delay.
+    fn selected(&self, inputs: &Inputs) -> Commands {
+        self.m.autopilots.select(
+            &self.config.tunables.autopilot,
+            &inputs.commands,
+            inputs.residual,
+        )
+    }
+
+    /// The commands and current in effect from now on. Without a transport delay a command takes effect at the
+    /// communication point it is set at; with one, commands go through the delay line at the ticks only.
     fn refresh(&mut self, inputs: &Inputs) {
-        self.m.applied = self
-            .m
-            .autopilots
-            .select(&self.config.tunables.autopilot, &inputs.commands);
+        if self.config.actuators.delay == 0 {
+            self.m.applied = self.selected(inputs);
+        }
         self.m.current_total = inputs.current + self.m.current.velocity();
         self.m.setpoints = inputs.setpoints;
         // The tick at the start of a step sees the setpoints set at this communication point.
@@ -262,11 +314,16 @@ impl Simulator {
     fn apply_setpoints(&mut self) {
         let external = self.config.tunables.external;
         if external.course {
-            self.m.guidance.chi_d = self.m.setpoints.chi_d;
+            self.m.control.chi_d = self.m.setpoints.chi_d;
         }
         if external.elevation {
-            self.m.guidance.upsilon_d = self.m.setpoints.upsilon_d;
+            self.m.control.upsilon_d = self.m.setpoints.upsilon_d;
         }
+    }
+
+    /// The state as the sensors report it.
+    fn measured(&self) -> State {
+        self.m.sensors.measure(&self.m.plant.x)
     }
 
     /// The surge speed the surge PI and the observations aim at.
@@ -282,14 +339,16 @@ impl Simulator {
         let x = &self.m.plant.x;
         let p = Vector3::new(x[0], x[1], x[2]);
         let p_dot = ground_velocity(x, &self.m.current_total);
-        self.m.guidance = Guidance::evaluate(
-            &self.path,
-            &p,
-            x[4],
-            x[5],
-            &p_dot,
-            self.config.tunables.lookahead,
-        );
+        let lookahead = self.config.tunables.lookahead;
+        self.m.guidance = Guidance::evaluate(&self.path, &p, x[4], x[5], &p_dot, lookahead);
+        self.m.control = if self.m.sensors.exact() {
+            self.m.guidance
+        } else {
+            let xm = self.measured();
+            let pm = Vector3::new(xm[0], xm[1], xm[2]);
+            let pm_dot = ground_velocity(&xm, &self.m.current_total);
+            Guidance::evaluate(&self.path, &pm, xm[4], xm[5], &pm_dot, lookahead)
+        };
         self.apply_setpoints();
         if !self.m.path_complete && self.m.guidance.at_end(&self.path, &p) {
             self.m.path_complete = true;
@@ -301,14 +360,24 @@ impl Simulator {
             u_d: self.desired_speed(),
             ..self.config.tunables.autopilot
         };
-        self.m
-            .autopilots
-            .tick(&settings, self.m.plant.x[6], &self.m.guidance);
+        if self.m.ticks > 0 {
+            // The measurement of this tick, and the controller-side guidance from it.
+            self.m.sensors.tick(TICK);
+            if !self.m.sensors.exact() {
+                self.update_guidance();
+            }
+        }
+        let u_r = self.measured()[6];
+        self.m.autopilots.tick(&settings, u_r, &self.m.control);
         if self.m.ticks > 0 {
             self.m.current.tick(TICK);
         }
         self.m.ticks += 1;
         self.refresh(inputs);
+        let delay = self.config.actuators.delay;
+        if delay > 0 {
+            self.m.applied = self.m.delay.push(self.selected(inputs), delay);
+        }
     }
 
     /// One internal step; true when it completed the path and the run is to stop there.
@@ -320,7 +389,7 @@ impl Simulator {
             &self.m.applied,
             &self.m.current_total,
             h,
-            self.config.fin_time_constant,
+            &self.config.actuators,
         );
         self.latch_path_end();
         self.config.stop_at_path_end && self.m.path_complete && !was_complete
@@ -397,21 +466,31 @@ impl Simulator {
 
     pub fn outputs(&self) -> Outputs {
         let x = self.m.plant.x;
+        let measured = self.measured();
         let observations = Observations::new(&ObservationInputs {
-            x: &x,
-            guidance: &self.m.guidance,
+            x: &measured,
+            guidance: &self.m.control,
             u_d: self.desired_speed(),
             n: self.m.applied.n,
             rudder: self.m.plant.fins[0],
             elevator: self.m.plant.fins[1],
         });
+        // The scoring outputs are the truth's; the line-of-sight targets are what the controllers aim at.
+        let guidance = Guidance {
+            chi_d: self.m.control.chi_d,
+            upsilon_d: self.m.control.upsilon_d,
+            ..self.m.guidance
+        };
         Outputs {
             state: x.into(),
+            measured: measured.into(),
             rudder: self.m.plant.fins[0],
             elevator: self.m.plant.fins[1],
+            thrust: self.m.plant.thrust,
             applied: self.m.applied,
+            autopilot: self.m.autopilots.output,
             current_total: self.m.current_total.into(),
-            guidance: self.m.guidance,
+            guidance,
             path_complete: self.m.path_complete,
             observations,
         }
@@ -422,9 +501,16 @@ impl Simulator {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outputs {
     pub state: [f64; 12],
+    /// The state as the sensors report it.
+    pub measured: [f64; 12],
     pub rudder: f64,
     pub elevator: f64,
+    /// The thrust in effect after the thrust lag, a fraction of `thrust_max`.
+    pub thrust: f64,
+    /// The commands in effect (after the residuals, the clamp and the transport delay).
     pub applied: Commands,
+    /// The autopilots' own commands, before the residuals (held while an autopilot is switched off).
+    pub autopilot: Commands,
     pub current_total: [f64; 3],
     pub guidance: Guidance,
     pub path_complete: bool,

@@ -1,6 +1,6 @@
 //! Golden values and physical invariants of the whole model.
 
-use super::actuators::{Commands, FIN_MAX};
+use super::actuators::{ActuatorConfig, Commands, FIN_MAX};
 use super::dynamics::{Lauv, State};
 use super::gnc::rzyx;
 use super::integrator::{Integrator, Plant};
@@ -8,6 +8,14 @@ use super::path::Path;
 use super::simulator::{Config, Inputs, PathSource, Simulator, StepEnd};
 use nalgebra::{Vector2, Vector3, Vector6};
 use serde_json::Value;
+
+/// Ideal actuators but for a fin lag of `fin_time_constant` s.
+fn lag(fin_time_constant: f64) -> ActuatorConfig {
+    ActuatorConfig {
+        fin_time_constant,
+        ..ActuatorConfig::default()
+    }
+}
 
 fn golden(name: &str) -> Value {
     let path = format!("{}/tests/golden/{name}", env!("CARGO_MANIFEST_DIR"));
@@ -57,13 +65,14 @@ fn golden_state_derivatives_and_euler_steps() {
         let mut plant = Plant {
             x,
             fins: Vector2::zeros(),
+            thrust: 0.0,
         };
         let cmd = Commands {
             n: tau[0] / lauv.params.thrust_max,
             rudder: tau[1],
             elevator: tau[2],
         };
-        plant.step(&lauv, Integrator::Euler, &cmd, &v_ned, 0.1, 0.0);
+        plant.step(&lauv, Integrator::Euler, &cmd, &v_ned, 0.1, &lag(0.0));
         assert_close(
             plant.x.as_slice(),
             &vec_of(&case["euler_next"]),
@@ -143,10 +152,11 @@ fn run(integrator: Integrator, h: f64, seconds: f64, cmd: Commands, x0: State) -
     let mut plant = Plant {
         x: x0,
         fins: Vector2::zeros(),
+        thrust: 0.0,
     };
     let steps = (seconds / h).round() as usize;
     for _ in 0..steps {
-        plant.step(&lauv, integrator, &cmd, &Vector3::zeros(), h, 0.2);
+        plant.step(&lauv, integrator, &cmd, &Vector3::zeros(), h, &lag(0.2));
     }
     plant
 }
@@ -399,6 +409,7 @@ fn a_step_that_is_not_a_multiple_ends_with_an_exact_partial_step() {
     let mut plant = Plant {
         x: State::from_column_slice(&config.start),
         fins: Vector2::zeros(),
+        thrust: 0.0,
     };
     for h in [0.1, 0.2 - 0.1, 0.25 - 0.2] {
         plant.step(
@@ -407,7 +418,7 @@ fn a_step_that_is_not_a_multiple_ends_with_an_exact_partial_step() {
             &inputs.commands,
             &Vector3::zeros(),
             h,
-            0.2,
+            &lag(0.2),
         );
     }
     assert_eq!(sim.outputs().state, <[f64; 12]>::from(plant.x));
