@@ -109,5 +109,37 @@ fn main() {
             outputs.len()
         );
         println!("    fmi2GetReal of 1 value (one FFI call):  {get_one:>10.1} ns");
+        if integrator == 1 {
+            // The same step with the uncertain parts on: sensor noise and bias (a second guidance evaluation and
+            // 24 normal draws per tick), the thrust lag, the fin rate limit and a delay of 2 ticks.
+            let mut noisy =
+                Instance::new(lib, "bench-uncertain", &md.guid, false).expect("instantiate");
+            let reals = [
+                "sensor.noise.position",
+                "sensor.noise.attitude",
+                "sensor.noise.velocity",
+                "sensor.noise.rate",
+                "sensor.bias.velocity",
+                "actuator.thrust_time_constant",
+                "actuator.fin_rate_limit",
+            ];
+            let code = noisy.initialize(0.0, None, |i| {
+                i.set_real(
+                    &reals.map(vr),
+                    &[0.2, 0.0087, 0.02, 0.0035, 0.001, 0.5, 0.5],
+                )
+                .max(i.set_integer(&[vr("actuator.delay")], &[2]))
+            });
+            assert_eq!(code, status::OK);
+            let mut t3 = 0.0;
+            let uncertain = time_ns(15, 2_000, || {
+                assert_eq!(noisy.do_step(t3, 0.1), status::OK);
+                t3 += 0.1;
+            });
+            println!(
+                "    fmi2DoStep(0.1), noise, lags, rate limit and delay on: {uncertain:>10.1} ns = {:.3} x the nominal one",
+                uncertain / ffi
+            );
+        }
     }
 }

@@ -102,6 +102,7 @@ calls! {
     GetBoolean => "fmi2GetBoolean",
     GetString => "fmi2GetString",
     SetRealInput => "fmi2SetReal",
+    SetRealFixed => "fmi2SetReal",
     SetIntegerFixed => "fmi2SetInteger",
     SetBooleanTunable => "fmi2SetBoolean",
     SetStringFixed => "fmi2SetString",
@@ -151,7 +152,7 @@ fn allowed(call: Call) -> &'static [State] {
         GetReal | GetInteger | GetBoolean | GetString => GET,
         // 2.1.7: inputs and tunable parameters until and while stepping; fixed ones until initialization ends.
         SetRealInput | SetBooleanTunable => &[Instantiated, InitializationMode, StepComplete],
-        SetIntegerFixed | SetStringFixed => &[Instantiated, InitializationMode],
+        SetRealFixed | SetIntegerFixed | SetStringFixed => &[Instantiated, InitializationMode],
         // 2.1.8: FMU states in every state but fatal.
         GetFmuState | SetFmuState | FreeFmuState | SerializedSize | Serialize | DeSerialize => ALL,
         // 4.2.2: fmi2DoStep from stepComplete.
@@ -199,6 +200,8 @@ fn make(inst: &mut Instance, call: Call, saved: FmuState, bytes: &[u8]) -> i32 {
                 (f.fmi2GetString)(c, [vr("path")].as_ptr(), 1, &mut s)
             }
             SetRealInput => (f.fmi2SetReal)(c, [vr("n")].as_ptr(), 1, [0.5].as_ptr()),
+            // A vehicle parameter: fixed, so settable until initialization ends.
+            SetRealFixed => (f.fmi2SetReal)(c, [vr("vehicle.m")].as_ptr(), 1, [20.0].as_ptr()),
             SetIntegerFixed => (f.fmi2SetInteger)(c, [vr("path_seed")].as_ptr(), 1, [3].as_ptr()),
             SetBooleanTunable => {
                 (f.fmi2SetBoolean)(c, [vr("autopilot.rudder")].as_ptr(), 1, [1].as_ptr())
@@ -338,7 +341,8 @@ fn every_function_in_every_state_answers_as_the_standard_says() {
                     "{call:?} in {state:?}: the log line names the function: {line:?}"
                 );
                 let fixed_after_init =
-                    matches!(call, SetIntegerFixed | SetStringFixed) && state == StepComplete;
+                    matches!(call, SetRealFixed | SetIntegerFixed | SetStringFixed)
+                        && state == StepComplete;
                 if fixed_after_init {
                     // The function is legal here; the variable is not settable any more.
                     assert!(line.message.contains("fixed parameter"), "{line:?}");
@@ -365,7 +369,7 @@ fn every_function_in_every_state_answers_as_the_standard_says() {
         }
     }
     assert_eq!(tried, STATES.len() * CALLS.len());
-    assert_eq!(tried, 180);
+    assert_eq!(tried, 186);
     drop(twin);
 }
 

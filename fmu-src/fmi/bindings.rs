@@ -1,12 +1,14 @@
 //! The one place that names variables: model configuration from the parameter values, inputs, and the
 //! outputs written back. Everything else in the FMI layer is generic over the generated table.
 
-use super::variables::{boolean, enums, integer, real, string, REAL_START};
+use super::variables::{
+    boolean, enums, integer, real, string, BOOLEAN_START, INTEGER_START, REAL_START,
+};
 use crate::model::actuators::{ActuatorConfig, Commands};
 use crate::model::autopilot::{AutopilotSettings, Gains};
 use crate::model::current::{CurrentConfig, CurrentKind};
 use crate::model::integrator::Integrator;
-use crate::model::lauv::LauvParams;
+use crate::model::lauv::{LauvParams, FIELDS};
 use crate::model::sensors::SensorConfig;
 use crate::model::simulator::{
     Config, ConfigError, ExternalSetpoints, Inputs, PathSource, Setpoints, Simulator, Tunables,
@@ -29,6 +31,40 @@ const START: [usize; 12] = [
     real::START_R,
 ];
 
+/// The measured state, in the state's order.
+const MEASURED: [usize; 12] = [
+    real::MEASURED_X,
+    real::MEASURED_Y,
+    real::MEASURED_Z,
+    real::MEASURED_PHI,
+    real::MEASURED_THETA,
+    real::MEASURED_PSI,
+    real::MEASURED_U_R,
+    real::MEASURED_V_R,
+    real::MEASURED_W_R,
+    real::MEASURED_P,
+    real::MEASURED_Q,
+    real::MEASURED_R,
+];
+
+/// `vehicle.NAME` of `lauv::FIELDS[i]` sits at `VEHICLE + i` of the Real store: the model description lists them
+/// in the table's order (`fmi::tests` checks every name).
+pub const VEHICLE: usize = real::VEHICLE_M;
+
+/// The sensors' groups in `sensors::GROUPS` order.
+const SENSOR_NOISE: [usize; 4] = [
+    real::SENSOR_NOISE_POSITION,
+    real::SENSOR_NOISE_ATTITUDE,
+    real::SENSOR_NOISE_VELOCITY,
+    real::SENSOR_NOISE_RATE,
+];
+const SENSOR_BIAS: [usize; 4] = [
+    real::SENSOR_BIAS_POSITION,
+    real::SENSOR_BIAS_ATTITUDE,
+    real::SENSOR_BIAS_VELOCITY,
+    real::SENSOR_BIAS_RATE,
+];
+
 const STATE: [usize; 12] = [
     real::X,
     real::Y,
@@ -46,7 +82,7 @@ const STATE: [usize; 12] = [
 
 /// The inputs that a switch can make the model ignore: `(input, its name, switch, its name, the switch value that
 /// ignores the input, what then drives that loop)`.
-const IGNORABLE: [(usize, &str, usize, &str, bool, &str); 6] = [
+const IGNORABLE: [(usize, &str, usize, &str, bool, &str); 8] = [
     (
         real::N,
         "n",
@@ -95,10 +131,26 @@ const IGNORABLE: [(usize, &str, usize, &str, bool, &str); 6] = [
         false,
         "the elevation setpoint is the line-of-sight elevation",
     ),
+    (
+        real::DELTA_R_RESIDUAL,
+        "delta_r_residual",
+        boolean::AUTOPILOT_RUDDER,
+        "autopilot.rudder",
+        false,
+        "the rudder follows the input delta_r, which has no autopilot command to correct",
+    ),
+    (
+        real::DELTA_S_RESIDUAL,
+        "delta_s_residual",
+        boolean::AUTOPILOT_ELEVATOR,
+        "autopilot.elevator",
+        false,
+        "the elevator follows the input delta_s, which has no autopilot command to correct",
+    ),
 ];
 
 /// The inputs set away from their start value that the switches make the model ignore, as `(slot, message)`:
-/// `slot` numbers the input (0..6) so that a caller can warn once per input.
+/// `slot` numbers the input (0..8) so that a caller can warn once per input.
 pub fn ignored_inputs(v: &Values) -> impl Iterator<Item = (usize, String)> + '_ {
     IGNORABLE.iter().enumerate().filter_map(|(slot, &(input, name, switch, switch_name, ignoring, instead))| {
         let value = v.real[input];
@@ -161,13 +213,122 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
         },
         stop_at_path_end: v.boolean[boolean::STOP_AT_PATH_END],
         tunables: tunables(v),
-        vehicle: LauvParams::default(),
-        sensors: SensorConfig::default(),
+        vehicle: vehicle(v),
+        sensors: SensorConfig {
+            noise: SENSOR_NOISE.map(|i| v.real[i]),
+            bias: SENSOR_BIAS.map(|i| v.real[i]),
+            seed: seed(v.integer[integer::SENSOR_SEED]),
+        },
         actuators: ActuatorConfig {
             fin_time_constant: v.real[real::FIN_TIME_CONSTANT],
-            ..ActuatorConfig::default()
+            thrust_time_constant: v.real[real::ACTUATOR_THRUST_TIME_CONSTANT],
+            fin_rate_limit: v.real[real::ACTUATOR_FIN_RATE_LIMIT],
+            delay: {
+                let d = v.integer[integer::ACTUATOR_DELAY];
+                usize::try_from(d)
+                    .map_err(|_| ConfigError(format!("actuator.delay must be >= 0, got {d}")))?
+            },
         },
     })
+}
+
+/// The vehicle's parameters, `vehicle.*`.
+pub fn vehicle(v: &Values) -> LauvParams {
+    let mut p = LauvParams::default();
+    for (i, field) in FIELDS.iter().enumerate() {
+        (field.set)(&mut p, v.real[VEHICLE + i]);
+    }
+    p
+}
+
+/// The settings that another setting overrides, set away from their start value: `(setting, message)`, warned at
+/// `fmi2ExitInitializationMode` (a randomized `start.psi` that `start.align_to_path` replaces would otherwise have
+/// no effect and no message).
+pub fn overridden(v: &Values) -> Vec<String> {
+    let mut found = Vec::new();
+    let set_real = |i: usize| v.real[i].to_bits() != REAL_START[i].to_bits();
+    let set_integer = |i: usize| v.integer[i] != INTEGER_START[i];
+    let set_boolean = |i: usize| v.boolean[i] != BOOLEAN_START[i];
+    if v.boolean[boolean::START_ALIGN_TO_PATH] {
+        for (i, name, angle) in [
+            (real::START_THETA, "start.theta", "elevation"),
+            (real::START_PSI, "start.psi", "azimuth"),
+        ] {
+            if set_real(i) {
+                found.push(format!(
+                    "{name} = {} has no effect: start.align_to_path (true) replaces it by the first segment's {angle}; \
+                     set start.align_to_path = false to use it",
+                    v.real[i]
+                ));
+            }
+        }
+    }
+    if !v.string[string::WAYPOINTS].trim().is_empty() {
+        for (i, name) in [
+            (integer::PATH_SEED, "path_seed"),
+            (integer::N_WAYPOINTS, "n_waypoints"),
+        ] {
+            if set_integer(i) {
+                found.push(format!(
+                    "{name} = {} has no effect: waypoints is given, so no random path is drawn; set waypoints = \"\" \
+                     for a random path",
+                    v.integer[i]
+                ));
+            }
+        }
+    }
+    let model = v.integer[integer::CURRENT_MODEL];
+    let drawn = v.boolean[boolean::CURRENT_RANDOMIZE];
+    let current_reals = [
+        (real::CURRENT_V_MIN, "current.V_min"),
+        (real::CURRENT_V_MAX, "current.V_max"),
+        (real::CURRENT_MU, "current.mu"),
+        (real::CURRENT_V0, "current.V0"),
+        (real::CURRENT_ALPHA, "current.alpha"),
+        (real::CURRENT_BETA, "current.beta"),
+    ];
+    if model == enums::CURRENT_MODEL_INPUT_ONLY {
+        let mut set: Vec<String> = current_reals
+            .iter()
+            .filter(|(i, _)| set_real(*i))
+            .map(|(i, name)| format!("{name} = {}", v.real[*i]))
+            .collect();
+        if set_integer(integer::CURRENT_SEED) {
+            set.push(format!(
+                "current.seed = {}",
+                v.integer[integer::CURRENT_SEED]
+            ));
+        }
+        if set_boolean(boolean::CURRENT_RANDOMIZE) {
+            set.push(format!("current.randomize = {drawn}"));
+        }
+        for s in set {
+            found.push(format!(
+                "{s} has no effect: current.model is input_only (no built-in current); set current.model to use it"
+            ));
+        }
+    } else if drawn {
+        for (i, name) in &current_reals[3..] {
+            if set_real(*i) {
+                found.push(format!(
+                    "{name} = {} has no effect: current.randomize (true) draws it from current.seed; set \
+                     current.randomize = false to use it",
+                    v.real[*i]
+                ));
+            }
+        }
+    }
+    let exact = SENSOR_NOISE
+        .iter()
+        .chain(&SENSOR_BIAS)
+        .all(|i| v.real[*i] == 0.0);
+    if exact && set_integer(integer::SENSOR_SEED) {
+        found.push(format!(
+            "sensor.seed = {} has no effect: every sensor.noise.* and sensor.bias.* is 0 (exact sensors)",
+            v.integer[integer::SENSOR_SEED]
+        ));
+    }
+    found
 }
 
 pub fn tunables(v: &Values) -> Tunables {
@@ -221,7 +382,7 @@ pub fn inputs(v: &Values) -> Inputs {
             chi_d: r[real::CHI_D_CMD],
             upsilon_d: r[real::UPSILON_D_CMD],
         },
-        residual: [0.0, 0.0],
+        residual: [r[real::DELTA_R_RESIDUAL], r[real::DELTA_S_RESIDUAL]],
     }
 }
 
@@ -232,8 +393,14 @@ pub fn write_outputs(sim: &Simulator, v: &mut Values) {
     for (i, idx) in STATE.iter().enumerate() {
         r[*idx] = o.state[i];
     }
+    for (i, idx) in MEASURED.iter().enumerate() {
+        r[*idx] = o.measured[i];
+    }
     r[real::RUDDER] = o.rudder;
     r[real::ELEVATOR] = o.elevator;
+    r[real::THRUST] = o.thrust;
+    r[real::DELTA_R_AUTOPILOT] = o.autopilot.rudder;
+    r[real::DELTA_S_AUTOPILOT] = o.autopilot.elevator;
     r[real::N_CMD] = o.applied.n;
     r[real::DELTA_R_CMD] = o.applied.rudder;
     r[real::DELTA_S_CMD] = o.applied.elevator;
@@ -262,7 +429,24 @@ pub fn write_outputs(sim: &Simulator, v: &mut Values) {
     v.boolean[boolean::PATH_COMPLETE] = o.path_complete;
 }
 
-/// The `path` calculated parameter (formatted once per run, not per step).
-pub fn write_path(sim: &Simulator, v: &mut Values) {
+/// The calculated parameters that do not change in a run, written once per run rather than per step: the
+/// `path` string (formatted from the whole path) and the vehicle's derived terms.
+pub fn write_constants(sim: &Simulator, v: &mut Values) {
     v.string[string::PATH] = sim.path().format();
+    let p = &sim.config().vehicle;
+    let r = &mut v.real;
+    r[real::VEHICLE_WEIGHT] = p.weight();
+    r[real::VEHICLE_BUOYANCY] = p.buoyancy();
+    let arrays: [(&[usize], &[f64]); 5] = [
+        (&real::VEHICLE_INERTIA, &p.inertia()),
+        (&real::VEHICLE_ADDED_MASS, &p.added_mass()),
+        (&real::VEHICLE_BODY_LIFT, &p.body_lift()),
+        (&real::VEHICLE_FIN_LIFT, &p.fin_lift()),
+        (&real::VEHICLE_FIN_CONTROL, &p.fin_control()),
+    ];
+    for (indices, values) in arrays {
+        for (i, x) in indices.iter().zip(values) {
+            r[*i] = *x;
+        }
+    }
 }

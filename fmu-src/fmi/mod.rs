@@ -65,7 +65,7 @@ impl Model for Vehicle {
     fn write_outputs(&self, _: &Context, values: &mut Values) {
         bindings::write_outputs(&self.sim, values);
         if !self.path_written.replace(true) {
-            bindings::write_path(&self.sim, values);
+            bindings::write_constants(&self.sim, values);
         }
     }
 
@@ -111,6 +111,10 @@ impl Model for Vehicle {
             StepEnd::Complete if warnings.is_empty() => Ok(Stepped::Complete),
             StepEnd::Complete => Ok(Stepped::Warning(warnings)),
         }
+    }
+
+    fn initialization_warnings(&self, _: &Context, values: &Values) -> Vec<String> {
+        bindings::overridden(values)
     }
 
     fn describe(&self) -> String {

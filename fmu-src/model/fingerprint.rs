@@ -1,13 +1,16 @@
 //! The behaviour fingerprint: the model flown through a fixed set of runs that exercise every part of it (both
 //! integrators, the autopilots, the guidance and its observations, the fin lag, all current models, the random
-//! path generator), with every output at every step written out at full precision. The FMU's GUID is derived
+//! path generator, a perturbed vehicle, sensor noise and bias, the actuators' lags, rate limit and delay, and
+//! residuals), with every output at every step written out at full precision. The FMU's GUID is derived
 //! from it and the model description (`auv-fmu-guid`), so that a change of behaviour changes the GUID and an
 //! agent trained on another behaviour is refused. Float results are those of this platform's libm (x86_64 glibc
 //! for the shipped GUID).
 
-use super::actuators::Commands;
+use super::actuators::{ActuatorConfig, Commands};
 use super::current::{CurrentConfig, CurrentKind};
 use super::integrator::Integrator;
+use super::lauv::{LauvParams, FIELDS};
+use super::sensors::SensorConfig;
 use super::simulator::{Config, Inputs, PathSource, Simulator};
 use nalgebra::Vector3;
 use std::fmt::Write as _;
@@ -21,11 +24,15 @@ fn record(out: &mut String, sim: &Simulator) {
         o.applied.n,
         o.applied.rudder,
         o.applied.elevator,
+        o.thrust,
+        o.autopilot.rudder,
+        o.autopilot.elevator,
     ];
     let guidance = [g.s, g.e, g.h, g.chi, g.upsilon, g.chi_d, g.upsilon_d];
     let values = o
         .state
         .iter()
+        .chain(&o.measured)
         .chain(&fins)
         .chain(&o.current_total)
         .chain(&guidance)
@@ -92,6 +99,41 @@ pub fn behaviour() -> String {
             ..Inputs::default()
         };
         sim.step(if k % 3 == 0 { 0.05 } else { 0.15 }, &inputs);
+        record(&mut out, &sim);
+    }
+    // The uncertain parts: a perturbed vehicle, noisy and biased sensors, lagged, rate-limited and delayed
+    // actuators, residuals on the autopilots.
+    let mut vehicle = LauvParams::default();
+    for (k, field) in FIELDS.iter().enumerate() {
+        let factor = 1.0 + 0.2 * ((k as f64) * 0.7).sin();
+        let value = (field.get)(&vehicle) * factor;
+        (field.set)(&mut vehicle, value);
+    }
+    let config = Config {
+        vehicle,
+        sensors: SensorConfig {
+            noise: [0.2, 0.01, 0.02, 0.004],
+            bias: [0.01, 0.001, 0.002, 0.0005],
+            seed: 5,
+        },
+        actuators: ActuatorConfig {
+            fin_time_constant: 0.2,
+            thrust_time_constant: 0.5,
+            fin_rate_limit: 0.6,
+            delay: 2,
+        },
+        ..Config::default()
+    };
+    let mut sim = Simulator::new(config, 0.0, &Inputs::default()).expect("uncertain config");
+    for k in 0..600 {
+        let inputs = Inputs {
+            residual: [
+                0.05 * (k as f64 * 0.04).sin(),
+                -0.04 * (k as f64 * 0.06).cos(),
+            ],
+            ..Inputs::default()
+        };
+        sim.step(0.1, &inputs);
         record(&mut out, &sim);
     }
     out

@@ -281,6 +281,10 @@ impl Simulator {
         &self.path
     }
 
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
     pub fn set_tunables(&mut self, tunables: Tunables) {
         self.config.tunables = tunables;
     }

@@ -193,18 +193,37 @@ def cmd_export(args) -> None:
 
 
 def cmd_restamp(args) -> None:
+    from auv_fmu_gym.basics.files import save_text
+    from auv_fmu_gym.evaluation.pid_search import FORMAT as GAINS_FORMAT
+    from auv_fmu_gym.evaluation.pid_search import restamp_gains
     from auv_fmu_gym.export.policy import restamp, save
     from auv_fmu_gym.fmu import load_model
 
     description = load_model(args.fmu).description
     documents = [json.loads(Path(p).read_text()) for p in args.policy]
-    stamped = [restamp(d, description, args.evidence) for d in documents]  # every check before any write
+
+    def stamp(document):
+        if document.get("format") == GAINS_FORMAT:
+            return restamp_gains(document, description, args.evidence)
+        return restamp(document, description, args.evidence)
+
+    def guid(document):
+        return (
+            document["description"].get("fmu_guid")
+            if document.get("format") == GAINS_FORMAT
+            else document["fmu"]["guid"]
+        )
+
+    stamped = [stamp(d) for d in documents]  # every check before any write
     for path, before, after in zip(args.policy, documents, stamped, strict=True):
         if after is before:
             print(f"{path}: already for the FMU {description.guid}")
+            continue
+        if after.get("format") == GAINS_FORMAT:
+            save_text(path, json.dumps(after, indent=1) + "\n")
         else:
             save(after, path)
-            print(f"{path}: {before['fmu']['guid']} -> {description.guid}")
+        print(f"{path}: {guid(before)} -> {description.guid}")
 
 
 def cmd_eval(args) -> None:
@@ -364,7 +383,7 @@ def parser() -> argparse.ArgumentParser:
         "restamp",
         help="move exported policies to the current FMU's GUID after an interface change that kept the behaviour",
     )
-    r.add_argument("policy", nargs="+", help="exported policy files, rewritten in place")
+    r.add_argument("policy", nargs="+", help="exported policy files or PID gains files, rewritten in place")
     r.add_argument("--evidence", required=True, help="how the behaviour was shown unchanged (recorded in the file)")
     r.set_defaults(func=cmd_restamp)
 

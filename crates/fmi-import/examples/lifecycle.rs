@@ -85,6 +85,25 @@ fn initialize(
         inst.set_real(&[vr("internal_step")?, vr("start.u_r")?], &[0.02, 1.0]),
         status::OK,
     )?;
+    // The uncertain parts on, so that their state (the sensors' stream, the delay line, the thrust lag) goes
+    // through every call below, saved states and their serialization included.
+    check(
+        "fmi2SetReal(vehicle.m, sensor.noise.position, actuator.thrust_time_constant)",
+        inst.set_real(
+            &[
+                vr("vehicle.m")?,
+                vr("sensor.noise.position")?,
+                vr("actuator.thrust_time_constant")?,
+            ],
+            &[20.0, 0.1, 0.3],
+        ),
+        status::OK,
+    )?;
+    check(
+        "fmi2SetInteger(actuator.delay, sensor.seed)",
+        inst.set_integer(&[vr("actuator.delay")?, vr("sensor.seed")?], &[2, seed]),
+        status::OK,
+    )?;
     check(
         "fmi2SetBoolean(current.randomize)",
         inst.set_boolean(&[vr("current.randomize")?], &[true]),

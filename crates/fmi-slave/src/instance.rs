@@ -122,6 +122,12 @@ pub trait Model:
         String::new()
     }
 
+    /// What to warn about when initialization ends, one message each (for example a set value that another
+    /// setting overrides); any makes `fmi2ExitInitializationMode` return `fmi2Warning`.
+    fn initialization_warnings(&self, _context: &Self::Context, _values: &Values) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Outputs that depend directly on inputs are computed when read after a set, in every state (the agent's
     /// commands); otherwise only in initialization mode, from the parameters set so far.
     const DIRECT_FEEDTHROUGH: bool = false;
@@ -319,7 +325,19 @@ impl<M: Model> Instance<M> {
         self.terminated = false;
         let described = self.model.as_ref().map(M::describe).unwrap_or_default();
         self.log_event(&format!("initialized at t = {}{described}", self.time));
-        Ok(fmi2Status::OK)
+        let warnings = self
+            .model
+            .as_ref()
+            .map(|m| m.initialization_warnings(&self.context, &self.values))
+            .unwrap_or_default();
+        for w in &warnings {
+            self.warn(&format!("fmi2ExitInitializationMode: {w}"));
+        }
+        Ok(if warnings.is_empty() {
+            fmi2Status::OK
+        } else {
+            fmi2Status::Warning
+        })
     }
 
     pub fn terminate(&mut self) -> Outcome {

@@ -78,6 +78,27 @@ def gains_document(gains: dict[str, float], description: dict[str, Any]) -> dict
     return {"format": FORMAT, "version": VERSION, "description": description, "gains": gains}
 
 
+def restamp_gains(document: dict[str, Any], model_description, evidence: str) -> dict[str, Any]:
+    """The gains `document` for the FMU of `model_description`, whose GUID has changed with the gains' behaviour
+    shown unchanged (`evidence`, recorded in `description.restamped` with the old GUID); every gain must still be
+    a parameter of that FMU. The runtime does not check a gains file's GUID: this keeps its record true."""
+    if not evidence.strip():
+        raise ValueError("restamp needs the evidence that the FMU's behaviour is unchanged")
+    names = {v.name for v in model_description.modelVariables}
+    missing = [n for n in document.get("gains", {}) if n not in names]
+    if missing:
+        raise ValueError(f"the FMU {model_description.guid} lacks the gains {', '.join(missing)}")
+    old = document.get("description", {}).get("fmu_guid")
+    if old == model_description.guid:
+        return document
+    out = json.loads(json.dumps(document))
+    out["description"].setdefault("restamped", []).append(
+        {"from": old, "to": model_description.guid, "evidence": evidence.strip()}
+    )
+    out["description"]["fmu_guid"] = model_description.guid
+    return out
+
+
 def score(rows: list[dict[str, Any]]) -> tuple[float, bool]:
     """(mean RMS e + RMS h over the rows in m, whether every scenario completed without a refusal)."""
     ok = all(r.get("error") is None and r.get("completed") for r in rows)

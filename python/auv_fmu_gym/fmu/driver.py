@@ -255,6 +255,12 @@ class FmuInstance:
         self._log.append(f"[{STATUS[status] if 0 <= status < len(STATUS) else status}] {text}")
         del self._log[:-20]
 
+    @property
+    def messages(self) -> list[str]:
+        """The FMU's last log messages since the last `reset` (at most 20), as `[status] text`: warnings
+        such as a setting that another overrides, or an input that a switch makes the model ignore."""
+        return list(self._log)
+
     def _check(self, status: int, call: str) -> None:
         if status > 1:
             last = "; ".join(self._log[-3:]) or "no log message"
