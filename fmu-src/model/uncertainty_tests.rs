@@ -328,3 +328,54 @@ fn defaults_are_the_nominal_vehicle_bit_for_bit() {
     let b = fly(named, &Inputs::default(), 20.0);
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
 }
+
+#[test]
+fn the_true_position_drives_the_segment_and_the_end_of_the_path() {
+    // Position noise of 2 m: the line-of-sight targets follow the measured position, but the segment output and
+    // path_complete follow the truth at every step (they score and end the run).
+    let noisy = Config {
+        sensors: SensorConfig {
+            noise: [2.0, 0.0, 0.0, 0.0],
+            bias: [0.0; 4],
+            seed: 4,
+        },
+        ..Config::default()
+    };
+    let inputs = Inputs::default();
+    let mut sim = Simulator::new(noisy, 0.0, &inputs).unwrap();
+    let (mut measured_elsewhere, mut was_at_end) = (0, false);
+    for _ in 0..1500 {
+        sim.step(0.1, &inputs);
+        let o = sim.outputs();
+        let truth = nalgebra::Vector3::new(o.state[0], o.state[1], o.state[2]);
+        let c = sim.path().closest(&truth);
+        assert_eq!(o.guidance.segment, c.segment);
+        let at_end = super::guidance::end_reached(sim.path(), c.s, c.segment, &truth);
+        // The end latches within the step in which the truth reaches it, never before (a measured position
+        // near the end while the vehicle is not would latch it early).
+        assert!(
+            !was_at_end,
+            "the truth was at the end a step before path_complete"
+        );
+        if o.path_complete {
+            assert!(
+                at_end,
+                "path_complete with the true position away from the end"
+            );
+            break;
+        }
+        was_at_end = at_end;
+        let seen = nalgebra::Vector3::new(o.measured[0], o.measured[1], o.measured[2]);
+        if sim.path().closest(&seen).segment != c.segment {
+            measured_elsewhere += 1;
+        }
+    }
+    assert!(
+        sim.outputs().path_complete,
+        "the noisy vehicle still completes the test path"
+    );
+    assert!(
+        measured_elsewhere > 0,
+        "the noise put the measured position on another segment at times"
+    );
+}

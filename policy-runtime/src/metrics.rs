@@ -7,6 +7,10 @@ use serde::{Deserialize, Serialize};
 
 pub const FIN_MAX: f64 = std::f64::consts::PI / 6.0;
 
+/// The start transient ends at the first step with the vehicle within this distance of the path in both planes
+/// (|e| and |h|), m: what follows is how well a controller holds the path, what precedes how it gets there.
+pub const SETTLE_BAND: f64 = 0.5;
+
 /// The figures of one run. Sums run over the steps flown (the initial state excluded).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
@@ -47,6 +51,28 @@ pub struct Metrics {
     pub ct_return: f64,
     #[serde(deserialize_with = "number_or_nan")]
     pub vt_return: f64,
+    /// Time from the start to the first step within `SETTLE_BAND` of the path in both planes, s; NaN (null) when
+    /// the run never got there, and then every step is transient. (Documents of version 1 lack the split: NaN.)
+    #[serde(default = "nan", deserialize_with = "number_or_nan")]
+    pub settle_time: f64,
+    /// RMS e and h over the steps before settling; NaN when the run starts within the band.
+    #[serde(default = "nan", deserialize_with = "number_or_nan")]
+    pub rms_e_transient: f64,
+    #[serde(default = "nan", deserialize_with = "number_or_nan")]
+    pub rms_h_transient: f64,
+    /// RMS and largest e and h from the settling step on; NaN when the run never settles.
+    #[serde(default = "nan", deserialize_with = "number_or_nan")]
+    pub rms_e_steady: f64,
+    #[serde(default = "nan", deserialize_with = "number_or_nan")]
+    pub rms_h_steady: f64,
+    #[serde(default = "nan", deserialize_with = "number_or_nan")]
+    pub max_e_steady: f64,
+    #[serde(default = "nan", deserialize_with = "number_or_nan")]
+    pub max_h_steady: f64,
+}
+
+fn nan() -> f64 {
+    f64::NAN
 }
 
 /// JSON has no NaN: serde_json writes it as null, and this reads null back as NaN.
@@ -158,6 +184,11 @@ pub struct Accumulator {
     n: usize,
     e2: f64,
     h2: f64,
+    /// The step (from 1) at which the run first came within `SETTLE_BAND` of the path.
+    settled_at: Option<usize>,
+    /// Sums of e^2 and h^2 and the step count before settling (transient) and from it on (steady).
+    transient: (f64, f64, usize),
+    steady: (f64, f64, usize),
     m: Metrics,
     surge2: f64,
     fin2: f64,
@@ -172,6 +203,9 @@ impl Accumulator {
             n: 0,
             e2: 0.0,
             h2: 0.0,
+            settled_at: None,
+            transient: (0.0, 0.0, 0),
+            steady: (0.0, 0.0, 0),
             m: Metrics::default(),
             surge2: 0.0,
             fin2: 0.0,
@@ -185,6 +219,19 @@ impl Accumulator {
         self.n += 1;
         self.e2 += s.e * s.e;
         self.h2 += s.h * s.h;
+        if self.settled_at.is_none() && s.e.abs() <= SETTLE_BAND && s.h.abs() <= SETTLE_BAND {
+            self.settled_at = Some(self.n);
+        }
+        let part = if self.settled_at.is_some() {
+            m.max_e_steady = m.max_e_steady.max(s.e.abs());
+            m.max_h_steady = m.max_h_steady.max(s.h.abs());
+            &mut self.steady
+        } else {
+            &mut self.transient
+        };
+        part.0 += s.e * s.e;
+        part.1 += s.h * s.h;
+        part.2 += 1;
         m.max_e = m.max_e.max(s.e.abs());
         m.max_h = m.max_h.max(s.h.abs());
         m.iae_e += s.e.abs();
@@ -225,6 +272,13 @@ impl Accumulator {
                 e2e_return: f64::NAN,
                 ct_return: f64::NAN,
                 vt_return: f64::NAN,
+                settle_time: f64::NAN,
+                rms_e_transient: f64::NAN,
+                rms_h_transient: f64::NAN,
+                rms_e_steady: f64::NAN,
+                rms_h_steady: f64::NAN,
+                max_e_steady: f64::NAN,
+                max_h_steady: f64::NAN,
             };
         }
         m.rms_e = (self.e2 / n).sqrt();
@@ -236,6 +290,19 @@ impl Accumulator {
         m.rms_surge_error = (self.surge2 / n).sqrt();
         m.mean_thrust = self.thrust / n;
         m.fin_rms = (self.fin2 / (2.0 * n)).sqrt();
+        let rms = |(e2, h2, k): (f64, f64, usize)| {
+            if k == 0 {
+                (f64::NAN, f64::NAN)
+            } else {
+                ((e2 / k as f64).sqrt(), (h2 / k as f64).sqrt())
+            }
+        };
+        (m.rms_e_transient, m.rms_h_transient) = rms(self.transient);
+        (m.rms_e_steady, m.rms_h_steady) = rms(self.steady);
+        m.settle_time = self.settled_at.map_or(f64::NAN, |k| k as f64 * self.dt);
+        if self.settled_at.is_none() {
+            (m.max_e_steady, m.max_h_steady) = (f64::NAN, f64::NAN);
+        }
         m
     }
 }
@@ -243,6 +310,82 @@ impl Accumulator {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn step(e: f64, h: f64) -> Step<'static> {
+        static OBS: [f64; 16] = [0.0; 16];
+        Step {
+            e,
+            h,
+            u_r: 1.5,
+            u_d: 1.5,
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            delta_r: 0.0,
+            delta_s: 0.0,
+            n: 0.6,
+            obs_e2e: &OBS[..11],
+            obs_ct: &OBS,
+            obs_vt: &OBS,
+        }
+    }
+
+    #[test]
+    fn the_start_transient_ends_at_the_first_step_within_the_band_in_both_planes() {
+        let mut a = Accumulator::new(0.1);
+        // e gets within 0.5 m at step 2, h only at step 4: the transient is steps 1-3.
+        for (e, h) in [
+            (3.0, 2.0),
+            (0.4, 1.0),
+            (0.3, 0.6),
+            (0.2, 0.5),
+            (-0.7, 0.1),
+            (0.1, 0.0),
+        ] {
+            a.add(step(e, h));
+        }
+        let m = a.finish();
+        assert!((m.settle_time - 0.4).abs() < 1e-15, "{}", m.settle_time);
+        let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+        assert_eq!(m.rms_e_transient, rms(&[3.0, 0.4, 0.3]));
+        assert_eq!(m.rms_h_transient, rms(&[2.0, 1.0, 0.6]));
+        // Leaving the band again is still steady: the transient ends once.
+        assert_eq!(m.rms_e_steady, rms(&[0.2, -0.7, 0.1]));
+        assert_eq!(m.rms_h_steady, rms(&[0.5, 0.1, 0.0]));
+        assert_eq!((m.max_e_steady, m.max_h_steady), (0.7, 0.5));
+        assert_eq!(m.rms_e, rms(&[3.0, 0.4, 0.3, 0.2, -0.7, 0.1]));
+    }
+
+    #[test]
+    fn a_run_that_never_settles_is_all_transient_and_one_that_starts_settled_has_none() {
+        let mut never = Accumulator::new(0.1);
+        for e in [3.0, 2.0, 1.0, 0.6] {
+            never.add(step(e, 0.0));
+        }
+        let m = never.finish();
+        assert!(m.settle_time.is_nan() && m.rms_e_steady.is_nan() && m.max_h_steady.is_nan());
+        assert_eq!(m.rms_e_transient, m.rms_e);
+        let mut on = Accumulator::new(0.1);
+        for e in [0.1, 0.9, 0.2] {
+            on.add(step(e, 0.0));
+        }
+        let m = on.finish();
+        assert!((m.settle_time - 0.1).abs() < 1e-15);
+        assert!(m.rms_e_transient.is_nan());
+        assert_eq!(m.rms_e_steady, m.rms_e);
+    }
+
+    #[test]
+    fn a_version_1_row_reads_with_the_split_unknown() {
+        let old = serde_json::json!({
+            "rms_e": 0.5, "max_e": 1.0, "iae_e": 2.0, "mean_e": 0.0, "rms_h": 0.2, "max_h": 0.4, "iae_h": 1.0,
+            "mean_h": 0.0, "rms_surge_error": 0.1, "mean_thrust": 0.6, "fin_rms": 0.1, "fin_variation": 1.0,
+            "e2e_return": -1.0, "ct_return": -1.0, "vt_return": -1.0
+        });
+        let m: Metrics = serde_json::from_value(old).unwrap();
+        assert_eq!(m.rms_e, 0.5);
+        assert!(m.settle_time.is_nan() && m.rms_e_steady.is_nan());
+    }
 
     #[test]
     fn rewards_are_zero_on_the_path_and_negative_off_it() {

@@ -1,6 +1,6 @@
 //! The evaluation document (`"format": "auv-fmu-eval"`), its CSV form and its console table.
 //!
-//! Schema, version 1 (docs/EVALUATION.md describes every field):
+//! Schema, version 2 (docs/EVALUATION.md describes every field):
 //! `{format, version, suite: {name, file, version, description}, split, fmu: {file, guid}, controllers:
 //! [{label, files, agents, description, autopilots}], baseline, bootstrap: {resamples, seed, confidence}, rows:
 //! [Row], statistics: [Group]}`.
@@ -15,7 +15,9 @@ use serde_json::{json, Value};
 use std::path::Path;
 
 pub const FORMAT: &str = "auv-fmu-eval";
-pub const VERSION: u32 = 1;
+/// 2: the start transient apart from the rest (`settle_time`, `*_transient`, `*_steady` in the rows; `n` in
+/// every summary, `settled` per group); version 1 documents still read (their split is unknown: null).
+pub const VERSION: u32 = 2;
 
 #[derive(Serialize)]
 pub struct ControllerInfo {

@@ -17,8 +17,10 @@ pub enum Better {
 
 type Extract = fn(&Row) -> f64;
 
-/// The metrics summarized, with the direction in which each improves.
-pub const SUMMARIZED: [(&str, Better, Extract); 17] = [
+/// The metrics summarized, with the direction in which each improves. A metric that is not defined for a run
+/// (NaN: the steady part of a run that never settled, the transient of one that started on the path) is left out
+/// of that metric's summary, whose `n` says how many runs it covers.
+pub const SUMMARIZED: [(&str, Better, Extract); 24] = [
     ("rms_e", Better::Lower, |r| r.metrics.rms_e),
     ("max_e", Better::Lower, |r| r.metrics.max_e),
     ("iae_e", Better::Lower, |r| r.metrics.iae_e),
@@ -39,6 +41,18 @@ pub const SUMMARIZED: [(&str, Better, Extract); 17] = [
     ("vt_return", Better::Higher, |r| r.metrics.vt_return),
     ("steps", Better::Lower, |r| r.steps as f64),
     ("mean_thrust", Better::Neither, |r| r.metrics.mean_thrust),
+    // The start transient apart from the rest (metrics::SETTLE_BAND).
+    ("settle_time", Better::Lower, |r| r.metrics.settle_time),
+    ("rms_e_transient", Better::Lower, |r| {
+        r.metrics.rms_e_transient
+    }),
+    ("rms_h_transient", Better::Lower, |r| {
+        r.metrics.rms_h_transient
+    }),
+    ("rms_e_steady", Better::Lower, |r| r.metrics.rms_e_steady),
+    ("rms_h_steady", Better::Lower, |r| r.metrics.rms_h_steady),
+    ("max_e_steady", Better::Lower, |r| r.metrics.max_e_steady),
+    ("max_h_steady", Better::Lower, |r| r.metrics.max_h_steady),
 ];
 
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -60,6 +74,8 @@ impl Default for Bootstrap {
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
+    /// Runs summarized: those for which the metric is defined.
+    pub n: usize,
     pub mean: f64,
     pub ci_low: f64,
     pub ci_high: f64,
@@ -70,6 +86,8 @@ pub struct Summary {
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Paired {
+    /// Scenarios paired: those for which the metric is defined for both.
+    pub n: usize,
     /// Share of scenarios where the controller is better than the baseline (ties count half).
     pub win_rate: Option<f64>,
     /// Mean of (controller - baseline), with its interval.
@@ -98,6 +116,8 @@ pub struct Group {
     /// Scenarios the FMU refused (a step or the set-up); their metrics are left out of the summaries.
     pub errors: usize,
     pub success_rate: f64,
+    /// Runs that came within `metrics::SETTLE_BAND` of the path (the others are all transient).
+    pub settled: usize,
     pub metrics: BTreeMap<String, Summary>,
     pub paired: Option<PairedGroup>,
 }
@@ -148,6 +168,7 @@ pub fn summarize(x: &[f64], better: Better, b: &Bootstrap, tag: &str) -> Summary
         Better::Neither => x.iter().copied().max_by(|a, c| a.abs().total_cmp(&c.abs())),
     };
     Summary {
+        n: x.len(),
         mean: if x.is_empty() { f64::NAN } else { mean(x) },
         ci_low,
         ci_high,
@@ -177,6 +198,7 @@ pub fn pair(ours: &[f64], base: &[f64], better: Better, b: &Bootstrap, tag: &str
     };
     let (ci_low, ci_high) = bootstrap_mean(&d, b, tag);
     Paired {
+        n: d.len(),
         win_rate,
         mean_diff: if d.is_empty() { f64::NAN } else { mean(&d) },
         ci_low,
@@ -213,7 +235,7 @@ pub fn statistics(rows: &[Row], baseline: Option<&str>, b: &Bootstrap) -> Vec<Gr
             let metrics = SUMMARIZED
                 .iter()
                 .map(|(name, better, get)| {
-                    let x: Vec<f64> = ok.iter().map(|r| get(r)).collect();
+                    let x: Vec<f64> = ok.iter().map(|r| get(r)).filter(|v| !v.is_nan()).collect();
                     let tag = format!("{c}/{cond}/{name}");
                     (name.to_string(), summarize(&x, *better, b, &tag))
                 })
@@ -238,8 +260,13 @@ pub fn statistics(rows: &[Row], baseline: Option<&str>, b: &Bootstrap) -> Vec<Gr
                 let metrics = SUMMARIZED
                     .iter()
                     .map(|(name, better, get)| {
-                        let ours: Vec<f64> = both.iter().map(|(r, _)| get(r)).collect();
-                        let base_values: Vec<f64> = both.iter().map(|(_, p)| get(p)).collect();
+                        let defined: Vec<(f64, f64)> = both
+                            .iter()
+                            .map(|(r, p)| (get(r), get(p)))
+                            .filter(|(a, c)| !a.is_nan() && !c.is_nan())
+                            .collect();
+                        let ours: Vec<f64> = defined.iter().map(|(a, _)| *a).collect();
+                        let base_values: Vec<f64> = defined.iter().map(|(_, c)| *c).collect();
                         let tag = format!("{c}-{base}/{cond}/{name}");
                         (
                             name.to_string(),
@@ -260,6 +287,10 @@ pub fn statistics(rows: &[Row], baseline: Option<&str>, b: &Bootstrap) -> Vec<Gr
                 completed,
                 errors: group.len() - ok.len(),
                 success_rate: completed as f64 / group.len().max(1) as f64,
+                settled: ok
+                    .iter()
+                    .filter(|r| !r.metrics.settle_time.is_nan())
+                    .count(),
                 metrics,
                 paired,
             }

@@ -24,7 +24,7 @@ SEED_MAX = 2**31 - 1
 EVAL_SPLITS = ("test", "validation")
 SCENARIOS_FORMAT = "auv-fmu-scenarios"
 EVAL_FORMAT = "auv-fmu-eval"
-DOCUMENT_VERSION = 1  # of both formats
+DOCUMENT_VERSION = 2  # of both formats (2: the start transient apart from the rest)
 
 
 class SuiteError(ValueError):

@@ -45,9 +45,15 @@ def documents(fmu_path):
     return py, rt
 
 
+def _undefined(x) -> bool:
+    """null in a document, NaN in memory: a figure not defined for the run (the steady part of one that never
+    settled, the transient of one that started on the path)."""
+    return x is None or (isinstance(x, float) and math.isnan(x))
+
+
 def _close(a, b) -> bool:
-    if a is None or b is None:
-        return a is b
+    if _undefined(a) or _undefined(b):
+        return _undefined(a) and _undefined(b)
     return abs(a - b) <= max(REL * abs(b), ABS)
 
 
@@ -64,7 +70,17 @@ def test_the_backends_agree_on_every_row(documents):
         assert set(a) == set(b), where
         for m in METRICS:
             assert _close(a[m], b[m]), f"{where}: {m} {a[m]} (python) vs {b[m]} (runtime)"
-            worst = max(worst, abs(a[m] - b[m]) / max(abs(b[m]), ABS))
+            if not _undefined(b[m]):
+                worst = max(worst, abs(a[m] - b[m]) / max(abs(b[m]), ABS))
+        # Every run here settles; the test path starts on the path (no transient), the random paths 5 m off it,
+        # and there the two parts make up the whole.
+        assert not _undefined(b["settle_time"]), where
+        if "test-path" in b["condition"]:
+            assert b["settle_time"] == b["step"] and _undefined(b["rms_e_transient"]), where
+        else:
+            n_t = round(b["settle_time"] / b["step"]) - 1
+            whole = (b["rms_e_transient"] ** 2 * n_t + b["rms_e_steady"] ** 2 * (b["steps"] - n_t)) / b["steps"]
+            assert n_t > 0 and whole == pytest.approx(b["rms_e"] ** 2, rel=1e-9), where
     print(f"largest relative difference between the backends: {worst:.1e}")
     # The statistics come from the runtime in both cases: the same numbers to rounding.
     for g, h in zip(py["statistics"], rt["statistics"], strict=True):

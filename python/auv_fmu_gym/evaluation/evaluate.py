@@ -53,7 +53,16 @@ METRICS = (
     "e2e_return",
     "ct_return",
     "vt_return",
+    "settle_time",
+    "rms_e_transient",
+    "rms_h_transient",
+    "rms_e_steady",
+    "rms_h_steady",
+    "max_e_steady",
+    "max_h_steady",
 )
+# The start transient ends at the first step within this distance of the path in both planes, m (metrics.rs).
+SETTLE_BAND = 0.5
 SCENARIO_FIELDS = (
     "suite",
     "condition",
@@ -353,7 +362,9 @@ def fly(
 
 def metrics(tr: Trajectory) -> dict[str, Any]:
     """The runtime's figures of a run: sums over the steps flown (the initial state excluded); with no step
-    flown every figure is NaN. Also `steps` and `completed`."""
+    flown every figure is NaN. The start transient lasts until the first step within `SETTLE_BAND` of the path in
+    both planes (its figures NaN when the run starts there, the steady ones when it never gets there). Also
+    `steps` and `completed`."""
     n = tr.steps
     if n == 0:
         return {**dict.fromkeys(METRICS, math.nan), "steps": 0, "completed": tr.completed}
@@ -362,6 +373,12 @@ def metrics(tr: Trajectory) -> dict[str, Any]:
     e, h = after[:, col["e"]], after[:, col["h"]]
     surge_error = tr.u_d - after[:, col["u_r"]]
     r, el = after[:, col["delta_r_cmd"]] / FIN_MAX, after[:, col["delta_s_cmd"]] / FIN_MAX
+    inside = np.flatnonzero((np.abs(e) <= SETTLE_BAND) & (np.abs(h) <= SETTLE_BAND))
+    settled = int(inside[0]) if len(inside) else n  # steps before settling: the transient
+
+    def rms(x):
+        return float(np.sqrt(np.mean(x**2))) if len(x) else math.nan
+
     e2e = after[:, [col[f"obs_e2e[{i}]"] for i in range(1, 12)]].tolist()
     ct = after[:, [col[f"obs_ct[{i}]"] for i in range(1, 17)]].tolist()
     vt = after[:, [col[f"obs_vt[{i}]"] for i in range(1, 17)]].tolist()
@@ -381,6 +398,13 @@ def metrics(tr: Trajectory) -> dict[str, Any]:
         "e2e_return": float(sum(rewards.end_to_end(o) for o in e2e)),
         "ct_return": float(sum(rewards.cross_track(o, d) for o, d in zip(ct, r.tolist(), strict=True))),
         "vt_return": float(sum(rewards.vertical_track(o, d) for o, d in zip(vt, el.tolist(), strict=True))),
+        "settle_time": (settled + 1) * tr.step if settled < n else math.nan,
+        "rms_e_transient": rms(e[:settled]),
+        "rms_h_transient": rms(h[:settled]),
+        "rms_e_steady": rms(e[settled:]),
+        "rms_h_steady": rms(h[settled:]),
+        "max_e_steady": float(np.abs(e[settled:]).max()) if settled < n else math.nan,
+        "max_h_steady": float(np.abs(h[settled:]).max()) if settled < n else math.nan,
         "steps": n,
         "completed": tr.completed,
     }
