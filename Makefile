@@ -24,7 +24,7 @@ CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+poli
 
 ## The main job: build the FMU, fly the test path on its autopilots through FMPy, then fly the trained
 ## PID-assisted pair, the end-to-end agent and the tuned PID beside the PID with the Rust policy runtime: on the test path, then
-## on the standard suite's test split (402 scenarios each), with intervals and paired differences against the PID.
+## on the standard suite's test split (602 scenarios each), with intervals and paired differences against the PID.
 ## Its set-up overlaps pip with cargo: four jobs, so that the library's zig link starts as soon as zig is installed,
 ## while cargo compiles the runtime and pip installs FMPy (pip installs take turns on a lock).
 demo:

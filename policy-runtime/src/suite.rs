@@ -46,6 +46,10 @@ pub struct Condition {
     pub current: String,
     #[serde(default)]
     pub current_speed: Option<f64>,
+    /// The suite's `start_radius` for this condition (0: every run starts on the first waypoint, so that steady
+    /// tracking is measured apart from the recovery from a start offset).
+    #[serde(default)]
+    pub start_radius: Option<f64>,
 }
 
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -198,6 +202,13 @@ impl Suite {
                     ))
                 }
             }
+            if let Some(r) = c.start_radius {
+                if !(r.is_finite() && r >= 0.0) || c.path != "random" {
+                    return Err(format!(
+                        "{at}: start_radius must be >= 0, on a random path (the test path starts on its first waypoint)"
+                    ));
+                }
+            }
             match (c.current.as_str(), c.current_speed) {
                 ("calm" | "test" | "gauss-markov", None) => {}
                 ("constant", Some(v)) if v.is_finite() && v >= 0.0 => {}
@@ -328,8 +339,11 @@ pub fn expand(
     let mut start = resolved.first_waypoint;
     if condition.path == "random" {
         let offset = SplitMix64::new(seed as u64, "start").in_unit_ball();
-        for k in 0..3 {
-            start[k] += suite.start_radius * offset[k];
+        let radius = condition.start_radius.unwrap_or(suite.start_radius);
+        if radius > 0.0 {
+            for k in 0..3 {
+                start[k] += radius * offset[k];
+            }
         }
     }
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {
@@ -518,6 +532,8 @@ mod tests {
                 "test-path-current",
                 "random-calm",
                 "random-gauss-markov",
+                "random-calm-on-path",
+                "random-gauss-markov-on-path",
                 "random-constant-0.5",
                 "random-constant-1.0"
             ]

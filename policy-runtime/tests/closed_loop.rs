@@ -49,11 +49,11 @@ fn expanded_scenarios_have_the_suites_properties() {
     with_fmu(|fmu, lib| {
         let suite = standard();
         let test = scenarios(fmu, lib, &[], "test", 100);
-        assert_eq!(test.len(), 2 + 4 * 100);
+        assert_eq!(test.len(), 2 + 6 * 100);
         let validation = scenarios(fmu, lib, &[], "validation", 100);
         assert_eq!(
             validation.len(),
-            4 * 10,
+            6 * 10,
             "the test path is in the test split only"
         );
         let range = |s: &str| {
@@ -107,6 +107,27 @@ fn expanded_scenarios_have_the_suites_properties() {
             for k in ["waypoints", "start.x", "start.y", "start.z"] {
                 assert_eq!(a[k], b[k]);
             }
+            // The on-path twin flies the same path (and current) from its first waypoint exactly.
+            let on = &by("random-calm-on-path", i).parameters;
+            assert_eq!(on["waypoints"], a["waypoints"]);
+            let first: Vec<f64> = a["waypoints"]
+                .as_str()
+                .unwrap()
+                .split(';')
+                .next()
+                .unwrap()
+                .split(',')
+                .map(|x| x.trim().parse().unwrap())
+                .collect();
+            for (k, axis) in ["start.x", "start.y", "start.z"].iter().enumerate() {
+                assert_eq!(on[*axis].as_f64().unwrap(), first[k], "{axis}");
+            }
+            assert_ne!(on["start.x"], a["start.x"]);
+            let gm = &by("random-gauss-markov-on-path", i).parameters;
+            assert_eq!(
+                gm["current.seed"],
+                by("random-gauss-markov", i).parameters["current.seed"]
+            );
         }
         // Scenarios differ from one another.
         let mut paths: Vec<&str> = test

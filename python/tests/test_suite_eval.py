@@ -31,6 +31,8 @@ CONDITIONS = [
     "test-path-current",
     "random-calm",
     "random-gauss-markov",
+    "random-calm-on-path",
+    "random-gauss-markov-on-path",
     "random-constant-0.5",
     "random-constant-1.0",
 ]
@@ -75,7 +77,7 @@ def test_the_backends_agree_on_every_row(documents):
         # Every run here settles; the test path starts on the path (no transient), the random paths 5 m off it,
         # and there the two parts make up the whole.
         assert not _undefined(b["settle_time"]), where
-        if "test-path" in b["condition"]:
+        if "test-path" in b["condition"] or b["condition"].endswith("-on-path"):
             assert b["settle_time"] == b["step"] and _undefined(b["rms_e_transient"]), where
         else:
             n_t = round(b["settle_time"] / b["step"]) - 1
