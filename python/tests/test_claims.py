@@ -1,0 +1,103 @@
+"""The numbers the README quotes from the committed evaluation document are the numbers in that document: the
+headline table (every mean, interval and paired difference, to the printed digits) and the sentences about the
+committed pair, including its pairing against the tuned PID, which the runtime recomputes from the rows."""
+
+import json
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+README = (ROOT / "README.md").read_text()
+EVAL = json.loads((ROOT / "policies" / "eval.json").read_text())
+RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
+# The README's names for the document's controller labels.
+LABELS = {
+    "paper's PID": "pid",
+    "tuned PID": "pid-tuned",
+    "CT agent + PID elevator": "ct",
+    "CT + VT agents (the pair)": "pair",
+    "end-to-end agent": "e2e",
+}
+NUMBER = r"[+-]?\d+\.\d+"
+
+
+def group(statistics, controller: str, condition: str) -> dict:
+    (found,) = [g for g in statistics if g["controller"] == controller and g["condition"] == condition]
+    return found
+
+
+def interval(summary: dict, signed: bool = False, key: str = "mean") -> str:
+    f = "{:+.3f}" if signed else "{:.3f}"
+    return f"{f.format(summary[key])} [{f.format(summary['ci_low'])}, {f.format(summary['ci_high'])}]"
+
+
+def table_rows() -> list[list[str]]:
+    start = README.index("On the standard suite's test split (`policies/eval.md`")
+    lines = README[start:].splitlines()
+    first = next(i for i, line in enumerate(lines) if line.startswith("| controller"))
+    rows = []
+    for line in lines[first + 2 :]:
+        if not line.startswith("|"):
+            break
+        rows.append([c.strip() for c in line.strip().strip("|").split("|")])
+    return rows
+
+
+def test_the_headline_table_is_the_documents():
+    rows = table_rows()
+    assert len(rows) == 10
+    for name, condition, rms_e, rms_h, d_e, d_h, offset in rows:
+        g = group(EVAL["statistics"], LABELS[name], condition)
+        where = f"README row {name} / {condition}"
+        assert rms_e == interval(g["metrics"]["rms_e"]), where
+        assert rms_h == interval(g["metrics"]["rms_h"]), where
+        assert offset == f"{g['metrics']['abs_mean_h']['mean']:.3f}", where
+        if g["paired"] is None:
+            assert d_e == d_h == "", where
+        else:
+            assert g["paired"]["baseline"] == "pid"
+            assert d_e == interval(g["paired"]["metrics"]["rms_e"], True, "mean_diff"), where
+            assert d_h == interval(g["paired"]["metrics"]["rms_h"], True, "mean_diff"), where
+
+
+def quoted(sentence_start: str, count: int) -> list[str]:
+    """The first `count` numbers of the README text that starts with `sentence_start` (line breaks ignored)."""
+    text = " ".join(README.split())
+    at = text.index(sentence_start)
+    return re.findall(NUMBER, text[at:])[:count]
+
+
+def test_the_sentences_about_the_committed_pair_are_the_documents():
+    calm = group(EVAL["statistics"], "pair", "random-calm")["paired"]["metrics"]
+    gm = group(EVAL["statistics"], "pair", "random-gauss-markov")["paired"]["metrics"]
+    path = group(EVAL["statistics"], "pair", "test-path-calm")["paired"]["metrics"]
+    expected = []
+    for m in (calm["rms_e"], calm["rms_h"], gm["rms_e"], gm["rms_h"]):
+        expected += [f"{m[k]:+.3f}" for k in ("mean_diff", "ci_low", "ci_high")]
+    expected += [f"{path['rms_e']['mean_diff']:+.3f}", f"{path['rms_h']['mean_diff']:+.3f}"]
+    assert quoted("every one completed: RMS e", 14) == expected
+
+
+def test_the_pair_against_the_tuned_pid_is_what_the_runtime_computes(tmp_path):
+    assert RUNTIME.exists(), f"{RUNTIME} not built: run `make runtime`"
+    out = tmp_path / "tuned.json"
+    stats = [str(RUNTIME), "stats", "--rows", str(ROOT / "policies" / "eval.json"), "--baseline", "pid-tuned"]
+    subprocess.run([*stats, "--json", str(out), "--quiet"], check=True, capture_output=True)
+    statistics = json.loads(out.read_text())["statistics"]
+    expected = []
+    for condition in ("random-calm", "random-gauss-markov"):
+        m = group(statistics, "pair", condition)["paired"]["metrics"]
+        for name in ("rms_e", "rms_h"):
+            expected += [f"{m[name][k]:+.3f}" for k in ("mean_diff", "ci_low", "ci_high")]
+    fin = group(statistics, "pair", "random-calm")["paired"]["metrics"]["fin_rms"]["mean_diff"]
+    got = quoted("paired on the same scenarios, RMS e", 13)
+    assert got[:12] == expected
+    assert got[12] == f"{-fin:.3f}", "the fin RMS the pair saves against the tuned PID"
+
+
+@pytest.mark.parametrize("name", sorted(LABELS))
+def test_every_label_of_the_table_flew(name):
+    assert any(g["controller"] == LABELS[name] for g in EVAL["statistics"])
