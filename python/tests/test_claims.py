@@ -98,6 +98,21 @@ def test_the_pair_against_the_tuned_pid_is_what_the_runtime_computes(tmp_path):
     assert got[12] == f"{-fin:.3f}", "the fin RMS the pair saves against the tuned PID"
 
 
+def test_where_the_margins_come_from_is_the_documents():
+    def paired(condition, name):
+        m = group(EVAL["statistics"], "pair", condition)["paired"]["metrics"][name]
+        return [f"{m[k]:+.3f}" for k in ("mean_diff", "ci_low", "ci_high")]
+
+    def mean(controller, name):
+        return f"{group(EVAL['statistics'], controller, 'random-calm')['metrics'][name]['mean']:.3f}"
+
+    expected = ["0.5"]
+    expected += paired("random-calm", "rms_e_steady") + paired("random-gauss-markov", "rms_e_steady")
+    expected += paired("random-calm-on-path", "rms_e_steady") + paired("random-calm", "rms_e_transient")
+    expected += [mean("pid-tuned", "rms_e_steady"), mean("pair", "rms_e_steady")]
+    assert quoted("Where the pair's margins come from", len(expected)) == expected
+
+
 @pytest.mark.parametrize("name", sorted(LABELS))
 def test_every_label_of_the_table_flew(name):
     assert any(g["controller"] == LABELS[name] for g in EVAL["statistics"])
