@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from auv_fmu_gym.evaluation import seeds
 from auv_fmu_gym.evaluation.seeds import band, iqm, paired_matrix, steps_to_reach
 
 
@@ -56,3 +57,34 @@ def test_write_report_writes_markdown_and_figures(tmp_path):
     text = write_report(tmp_path, ["| a |", "|---|"], {"x": 1.5}, "seeds.json")
     assert text == "| a |\n|---|\n" == (tmp_path / "results.md").read_text()
     assert json.loads((tmp_path / "seeds.json").read_text()) == {"x": 1.5}
+
+
+def test_the_two_level_interval_holds_the_spread_between_seeds():
+    """Five seeds whose means differ by far more than their scenarios spread: rliable's stratified interval stays
+    about as narrow as one seed's, the two-level one covers the seeds' spread; the IQM point is rliable's."""
+    rng = np.random.default_rng(1)
+    offsets = np.array([-0.02, -0.01, 0.0, 0.01, 0.02])
+    matrix = offsets[:, None] + rng.normal(0.0, 0.002, (5, 100))
+    stratified = seeds.iqm(matrix, reps=2000)
+    two = seeds.two_level(matrix, reps=2000)
+    assert two["iqm"] == pytest.approx(stratified["iqm"], abs=1e-12)
+    assert two["seeds"] == 5 and len(two["per_seed"]) == 5
+    narrow = stratified["ci_high"] - stratified["ci_low"]
+    wide = two["ci_high"] - two["ci_low"]
+    assert wide > 5 * narrow, (narrow, wide)
+    assert two["ci_low"] < -0.005 and two["ci_high"] > 0.005
+    # Identical seeds: the two intervals agree to the scenarios' own spread.
+    same = np.tile(rng.normal(0.0, 0.01, 100), (5, 1))
+    assert seeds.two_level(same, reps=2000)["ci_high"] - seeds.two_level(same, reps=2000)["ci_low"] < 0.01
+    # Deterministic for a seed.
+    assert seeds.two_level(matrix, reps=500, seed=3) == seeds.two_level(matrix, reps=500, seed=3)
+
+
+def test_fewer_than_five_seeds_give_the_per_seed_values_and_no_interval():
+    matrix = np.array([[0.1, 0.2, 0.3, 0.4], [1.0, 1.0, 1.0, 1.0], [-0.5, -0.5, 0.5, 0.5]])
+    out = seeds.two_level(matrix, statistic="mean")
+    assert out["ci_low"] is None and out["ci_high"] is None and "fewer than 5" in out["method"]
+    assert out["per_seed"] == pytest.approx([0.25, 1.0, 0.0])
+    assert seeds.fmt({**out, "iqm": out["mean"]}) == "+0.417 (seeds: +0.250, +1.000, +0.000)"
+    with pytest.raises(ValueError, match="iqm or mean"):
+        seeds.two_level(matrix, statistic="median")

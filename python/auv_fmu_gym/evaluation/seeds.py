@@ -4,8 +4,10 @@ curves as the median with an interquartile band, and the steps each seed needs t
 A claim about an agent is a figure over several seeds on scenarios it was neither trained nor selected on. Here
 the unit of the statistics is (seed, scenario): for each seed's controller and each test scenario, the paired
 difference of a metric against the baseline flown on the same scenario. `iqm` reports the interquartile mean of
-those differences over every seed and scenario, and rliable's stratified bootstrap (runs resampled within each
-scenario) gives its 95% interval: the spread of the seeds is in the interval, not hidden behind one seed.
+those differences over every seed and scenario. Two intervals: rliable's stratified bootstrap (`iqm`: runs
+resampled within each scenario), which the experiments so far published, and the two-level bootstrap
+(`two_level`: seeds, then scenarios within each seed), which a claim about a method needs: it holds the spread
+between training seeds, and it refuses to give an interval for fewer than five seeds.
 """
 
 from __future__ import annotations
@@ -18,6 +20,8 @@ from typing import Any
 import numpy as np
 
 BOOTSTRAP_REPS = 5000
+# Fewer seeds than this give no interval about a method: 3 seeds have only 10 distinct resamples of seeds.
+MIN_SEEDS = 5
 
 
 def paired_matrix(
@@ -55,6 +59,47 @@ def iqm(matrix: np.ndarray, reps: int = BOOTSTRAP_REPS, seed: int = 0) -> dict[s
     }
 
 
+def _iqm(values: np.ndarray) -> float:
+    """The mean of the middle half (rliable's `aggregate_iqm`: the 25% trimmed mean of every value)."""
+    v = np.sort(np.ravel(values))
+    n = v.size
+    cut = int(np.floor(0.25 * n))
+    return float(v[cut : n - cut].mean()) if n - 2 * cut > 0 else float(v.mean())
+
+
+def two_level(
+    matrix: np.ndarray, statistic: str = "iqm", reps: int = BOOTSTRAP_REPS, seed: int = 0, min_seeds: int = MIN_SEEDS
+) -> dict[str, Any]:
+    """A (seeds, scenarios) matrix's IQM (or mean) with a two-level bootstrap 95% interval: each resample draws
+    the seeds with replacement, then, within each seed drawn, its scenarios with replacement, so the interval holds
+    the spread between training seeds as well as between scenarios (rliable's default resamples runs within fixed
+    scenarios and, with few seeds, is about as narrow as one seed's). With fewer than `min_seeds` seeds there is no
+    interval: the per-seed values are reported instead."""
+    if statistic not in ("iqm", "mean"):
+        raise ValueError(f"statistic {statistic!r}: iqm or mean")
+    f = _iqm if statistic == "iqm" else (lambda x: float(np.mean(x)))
+    matrix = np.asarray(matrix, float)
+    seeds, scenarios = matrix.shape
+    out: dict[str, Any] = {
+        statistic: f(matrix),
+        "per_seed": [f(row) for row in matrix],
+        "seeds": seeds,
+        "scenarios": scenarios,
+        "method": f"two-level bootstrap ({reps} resamples: seeds, then scenarios within each seed)",
+    }
+    if seeds < min_seeds:
+        out.update(ci_low=None, ci_high=None, method=f"no interval: {seeds} seeds, fewer than {min_seeds}")
+        return out
+    rng = np.random.default_rng(seed)
+    values = np.empty(reps)
+    for k in range(reps):
+        chosen = rng.integers(0, seeds, seeds)
+        picks = rng.integers(0, scenarios, (seeds, scenarios))
+        values[k] = f(matrix[chosen[:, None], picks])
+    out["ci_low"], out["ci_high"] = (float(q) for q in np.percentile(values, [2.5, 97.5]))
+    return out
+
+
 def read_validation(run: str | Path) -> tuple[np.ndarray, np.ndarray]:
     """(timesteps, score) of a run's validation.csv."""
     with open(Path(run) / "validation.csv", newline="") as f:
@@ -86,8 +131,12 @@ def steps_to_reach(timesteps: np.ndarray, scores: np.ndarray, target: float) -> 
     return float(timesteps[hit[0]]) if hit.size else None
 
 
-def fmt(x: dict[str, float], digits: int = 3) -> str:
-    return f"{x['iqm']:+.{digits}f} [{x['ci_low']:+.{digits}f}, {x['ci_high']:+.{digits}f}]"
+def fmt(x: dict[str, Any], digits: int = 3) -> str:
+    """`iqm [low, high]`; without an interval (too few seeds), the per-seed values."""
+    point = x["iqm"] if "iqm" in x else x["mean"]
+    if x.get("ci_low") is None:
+        return f"{point:+.{digits}f} (seeds: {', '.join(f'{v:+.{digits}f}' for v in x['per_seed'])})"
+    return f"{point:+.{digits}f} [{x['ci_low']:+.{digits}f}, {x['ci_high']:+.{digits}f}]"
 
 
 def write_report(out: str | Path, lines: list[str], summary: dict[str, Any], summary_name: str = "summary.json") -> str:
