@@ -134,7 +134,7 @@ pub fn csv(rows: &[Row]) -> String {
 /// differences against the baseline.
 pub fn table(groups: &[Group]) -> String {
     let mut out = format!(
-        "{:<16} {:<20} {:>5} {:>7} {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
+        "{:<16} {:<27} {:>5} {:>7} {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
         "controller",
         "condition",
         "n",
@@ -164,7 +164,7 @@ pub fn table(groups: &[Group]) -> String {
             None => Default::default(),
         };
         out.push_str(&format!(
-            "{:<16} {:<20} {:>5} {:>6.0}% {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
+            "{:<16} {:<27} {:>5} {:>6.0}% {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
             g.controller,
             g.condition,
             g.scenarios,
