@@ -58,21 +58,24 @@ def test_reset_reuses_the_instance_and_recovers_from_a_bad_path(model):
     inst.close()
 
 
+# The authors' stepping in open loop: Euler at 0.1 s, the autopilots off, from 1 m/s along x (what the numpy
+# reference model steps).
+OPEN_LOOP_EULER = {
+    "integrator": "euler",
+    "internal_step": 0.1,
+    "autopilot.surge": False,
+    "autopilot.rudder": False,
+    "autopilot.elevator": False,
+    "start.u_r": 1.0,
+    "start.align_to_path": False,
+}
+
+
 def test_fmu_euler_matches_the_golden_fin_lag_trajectory(model):
     golden = json.loads((GOLDEN / "fin_lag_trajectory.json").read_text())
     state = ["x", "y", "z", "phi", "theta", "psi", "u_r", "v_r", "w_r", "p", "q", "r"]
     inst = FmuInstance(model, ["n", "delta_r", "delta_s"], state, [])
-    inst.reset(
-        {
-            "integrator": "euler",
-            "internal_step": 0.1,
-            "autopilot.surge": False,
-            "autopilot.rudder": False,
-            "autopilot.elevator": False,
-            "start.u_r": 1.0,
-            "start.align_to_path": False,
-        }
-    )
+    inst.reset(OPEN_LOOP_EULER)
     reference = LauvEuler()
     reference.state[6] = 1.0
     for step in golden["steps"]:

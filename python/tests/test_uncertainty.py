@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_fmu_driver import OPEN_LOOP_EULER
 
 from auv_fmu_gym.fmu import FmuError, FmuInstance
 from auv_fmu_gym.fmu.reference_model import PAPER, LauvEuler, Vehicle
@@ -32,17 +33,7 @@ def test_a_perturbed_vehicle_agrees_step_for_step_with_the_numpy_reference_model
     """Euler at the authors' step, the autopilots off, the same commands: two independent implementations of the
     same perturbed physics (Rust through FMI, numpy as the authors write it)."""
     inst = FmuInstance(model, ["n", "delta_r", "delta_s"], STATE, [])
-    parameters = {
-        "integrator": "euler",
-        "internal_step": 0.1,
-        "autopilot.surge": False,
-        "autopilot.rudder": False,
-        "autopilot.elevator": False,
-        "start.u_r": 1.0,
-        "start.align_to_path": False,
-        **{f"vehicle.{k}": v for k, v in PERTURBED.items()},
-    }
-    inst.reset(parameters)
+    inst.reset({**OPEN_LOOP_EULER, **{f"vehicle.{k}": v for k, v in PERTURBED.items()}})
     reference = LauvEuler(vehicle=Vehicle(**PERTURBED))
     nominal = LauvEuler()
     reference.state[6] = nominal.state[6] = 1.0
