@@ -54,6 +54,20 @@ METHODS = {
         )
         for i in range(3)
     ],
+    # docs/RESULTS.md section 7: the same preset on RLlib
+    "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)": [
+        (f"ct-rllib-s{i}", policy(f"experiments/rllib-vs-sb3/policies/ct-rllib-seed{i}.json")) for i in range(5)
+    ],
+    # README and docs/RESULTS.md section 3: the pairs trained with the paper's reward
+    "paper-reward pairs, fast preset (experiments/fast-seeds)": [
+        (
+            f"paper-s{i}",
+            policy(f"experiments/fast-seeds/policies/ct-seed{i}.json")
+            + "+"
+            + policy(f"experiments/fast-seeds/policies/vt-seed{i}.json"),
+        )
+        for i in range(5)
+    ],
     # README: "End to end, over five seeds"
     "end-to-end agents, fast preset (experiments/e2e-seeds)": [
         (f"e2e-s{i}", policy(f"experiments/e2e-seeds/policies/e2e-seed{i}.json")) for i in range(5)
@@ -81,6 +95,27 @@ CLAIMS = [
     ),
     ("metres-gaussian-co 2M pairs (experiments/outtrack)", "random-calm", "rms_h", "-0.011 [-0.012, -0.010]"),
     ("metres-gaussian-co 2M pairs (experiments/outtrack)", "random-gauss-markov", "rms_h", "-0.010 [-0.010, -0.009]"),
+    (
+        "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)",
+        "random-calm",
+        "rms_e",
+        "-0.072 [-0.073, -0.071]",
+    ),
+    (
+        "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)",
+        "random-gauss-markov",
+        "rms_e",
+        "-0.054 [-0.055, -0.052]",
+    ),
+    (
+        "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)",
+        "random-constant-0.5",
+        "rms_e",
+        "-0.065 [-0.065, -0.064]",
+    ),
+    ("paper-reward pairs, fast preset (experiments/fast-seeds)", "random-calm", "rms_e", "+0.206 [+0.190, +0.221]"),
+    ("paper-reward pairs, fast preset (experiments/fast-seeds)", "random-calm", "rms_h", "+0.406 [+0.385, +0.428]"),
+    ("paper-reward pairs, fast preset (experiments/fast-seeds)", "random-calm", "fin_rms", "-0.007 [-0.008, -0.005]"),
     ("end-to-end agents, fast preset (experiments/e2e-seeds)", "random-calm", "rms_e", "+0.036 [+0.030, +0.043]"),
     (
         "end-to-end agents, fast preset (experiments/e2e-seeds)",
