@@ -37,6 +37,11 @@ def test_iqm_is_the_mean_of_the_middle_half_with_an_interval_around_it():
     assert r["ci_low"] < r["iqm"] < r["ci_high"] and r["ci_high"] < 1.2
     assert (r["runs"], r["tasks"]) == (5, 100)
     assert iqm(-m, reps=500)["ci_high"] < 0
+    # Reproducible for a seed (rliable's own bootstrap ignores its random_state), and the global stream left alone.
+    state = np.random.get_state()[1].copy()  # noqa: NPY002
+    assert iqm(m, reps=300, seed=4) == iqm(m, reps=300, seed=4)
+    assert iqm(m, reps=300, seed=4) != iqm(m, reps=300, seed=5)
+    np.testing.assert_array_equal(np.random.get_state()[1], state)  # noqa: NPY002
 
 
 def test_band_and_steps_to_reach():

@@ -44,12 +44,19 @@ def iqm(matrix: np.ndarray, reps: int = BOOTSTRAP_REPS, seed: int = 0) -> dict[s
     from rliable import library as rly
     from rliable import metrics
 
-    point, interval = rly.get_interval_estimates(
-        {"x": matrix},
-        lambda x: np.array([metrics.aggregate_iqm(x)]),
-        reps=reps,
-        random_state=np.random.RandomState(seed),  # the arch bootstrap rliable wraps takes a RandomState
-    )
+    # rliable 1.2's StratifiedBootstrap draws its indices from numpy's global generator (`np.random.choice` in
+    # `update_indices`), whatever `random_state` says: seed that for the call, and give its state back after.
+    saved = np.random.get_state()  # noqa: NPY002 (the legacy global stream is what rliable draws from)
+    np.random.seed(seed)  # noqa: NPY002
+    try:
+        point, interval = rly.get_interval_estimates(
+            {"x": matrix},
+            lambda x: np.array([metrics.aggregate_iqm(x)]),
+            reps=reps,
+            random_state=np.random.RandomState(seed),  # the arch bootstrap rliable wraps takes a RandomState
+        )
+    finally:
+        np.random.set_state(saved)  # noqa: NPY002
     return {
         "iqm": float(point["x"][0]),
         "ci_low": float(interval["x"][0][0]),
