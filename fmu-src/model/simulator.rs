@@ -345,18 +345,24 @@ impl Simulator {
         let p_dot = ground_velocity(x, &self.m.current_total);
         let lookahead = self.config.tunables.lookahead;
         self.m.guidance = Guidance::evaluate(&self.path, &p, x[4], x[5], &p_dot, lookahead);
+        self.update_control();
+        if !self.m.path_complete && self.m.guidance.at_end(&self.path, &p) {
+            self.m.path_complete = true;
+        }
+    }
+
+    /// The controller side's guidance: the truth's with exact sensors, else evaluated from the measured state.
+    fn update_control(&mut self) {
         self.m.control = if self.m.sensors.exact() {
             self.m.guidance
         } else {
             let xm = self.measured();
             let pm = Vector3::new(xm[0], xm[1], xm[2]);
             let pm_dot = ground_velocity(&xm, &self.m.current_total);
+            let lookahead = self.config.tunables.lookahead;
             Guidance::evaluate(&self.path, &pm, xm[4], xm[5], &pm_dot, lookahead)
         };
         self.apply_setpoints();
-        if !self.m.path_complete && self.m.guidance.at_end(&self.path, &p) {
-            self.m.path_complete = true;
-        }
     }
 
     fn tick(&mut self, inputs: &Inputs) {
@@ -365,10 +371,11 @@ impl Simulator {
             ..self.config.tunables.autopilot
         };
         if self.m.ticks > 0 {
-            // The measurement of this tick, and the controller-side guidance from it.
+            // The measurement of this tick, and the controller-side guidance from it (the truth's guidance is
+            // already that of this instant: the segment that ends at a tick evaluates it).
             self.m.sensors.tick(TICK);
             if !self.m.sensors.exact() {
-                self.update_guidance();
+                self.update_control();
             }
         }
         let u_r = self.measured()[6];
