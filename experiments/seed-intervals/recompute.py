@@ -39,13 +39,18 @@ def policy(path: str) -> str:
     return str(ROOT / path)
 
 
+# The methods, by the name the results table gives them.
+SB3_CT = "metres cross-track agents + PID elevator (experiments/metres-pairs)"
+CO2M = "metres-gaussian-co 2M pairs (experiments/outtrack)"
+RLLIB_CT = "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)"
+PAPER = "paper-reward pairs, fast preset (experiments/fast-seeds)"
+E2E = "end-to-end agents, fast preset (experiments/e2e-seeds)"
+
 METHODS = {
     # README: "The cross-track agents trained with the track error in metres out-track the paper's PID, over seeds"
-    "metres cross-track agents + PID elevator (experiments/metres-pairs)": [
-        (f"ct-s{i}", policy(f"experiments/metres-pairs/policies/ct-seed{i}.json")) for i in range(5)
-    ],
+    SB3_CT: [(f"ct-s{i}", policy(f"experiments/metres-pairs/policies/ct-seed{i}.json")) for i in range(5)],
     # README: "Over the three seeds of its method" (the committed pair's, metres-gaussian-co at 2M steps)
-    "metres-gaussian-co 2M pairs (experiments/outtrack)": [
+    CO2M: [
         (
             f"co2m-s{i}",
             policy("experiments/outtrack/policies/ct.json")
@@ -55,11 +60,11 @@ METHODS = {
         for i in range(3)
     ],
     # docs/RESULTS.md section 7: the same preset on RLlib
-    "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)": [
+    RLLIB_CT: [
         (f"ct-rllib-s{i}", policy(f"experiments/rllib-vs-sb3/policies/ct-rllib-seed{i}.json")) for i in range(5)
     ],
     # README and docs/RESULTS.md section 3: the pairs trained with the paper's reward
-    "paper-reward pairs, fast preset (experiments/fast-seeds)": [
+    PAPER: [
         (
             f"paper-s{i}",
             policy(f"experiments/fast-seeds/policies/ct-seed{i}.json")
@@ -69,56 +74,54 @@ METHODS = {
         for i in range(5)
     ],
     # README: "End to end, over five seeds"
-    "end-to-end agents, fast preset (experiments/e2e-seeds)": [
-        (f"e2e-s{i}", policy(f"experiments/e2e-seeds/policies/e2e-seed{i}.json")) for i in range(5)
-    ],
+    E2E: [(f"e2e-s{i}", policy(f"experiments/e2e-seeds/policies/e2e-seed{i}.json")) for i in range(5)],
 }
 # (method, condition, metric, the interval the README publishes)
 CLAIMS = [
     (
-        "metres cross-track agents + PID elevator (experiments/metres-pairs)",
+        SB3_CT,
         "random-calm",
         "rms_e",
         "-0.058 [-0.060, -0.056]",
     ),
     (
-        "metres cross-track agents + PID elevator (experiments/metres-pairs)",
+        SB3_CT,
         "random-gauss-markov",
         "rms_e",
         "-0.034 [-0.037, -0.031]",
     ),
     (
-        "metres cross-track agents + PID elevator (experiments/metres-pairs)",
+        SB3_CT,
         "random-constant-0.5",
         "rms_e",
         "-0.044 [-0.047, -0.041]",
     ),
-    ("metres-gaussian-co 2M pairs (experiments/outtrack)", "random-calm", "rms_h", "-0.011 [-0.012, -0.010]"),
-    ("metres-gaussian-co 2M pairs (experiments/outtrack)", "random-gauss-markov", "rms_h", "-0.010 [-0.010, -0.009]"),
+    (CO2M, "random-calm", "rms_h", "-0.011 [-0.012, -0.010]"),
+    (CO2M, "random-gauss-markov", "rms_h", "-0.010 [-0.010, -0.009]"),
     (
-        "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)",
+        RLLIB_CT,
         "random-calm",
         "rms_e",
         "-0.072 [-0.073, -0.071]",
     ),
     (
-        "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)",
+        RLLIB_CT,
         "random-gauss-markov",
         "rms_e",
         "-0.054 [-0.055, -0.052]",
     ),
     (
-        "metres cross-track agents on RLlib + PID elevator (experiments/rllib-vs-sb3)",
+        RLLIB_CT,
         "random-constant-0.5",
         "rms_e",
         "-0.065 [-0.065, -0.064]",
     ),
-    ("paper-reward pairs, fast preset (experiments/fast-seeds)", "random-calm", "rms_e", "+0.206 [+0.190, +0.221]"),
-    ("paper-reward pairs, fast preset (experiments/fast-seeds)", "random-calm", "rms_h", "+0.406 [+0.385, +0.428]"),
-    ("paper-reward pairs, fast preset (experiments/fast-seeds)", "random-calm", "fin_rms", "-0.007 [-0.008, -0.005]"),
-    ("end-to-end agents, fast preset (experiments/e2e-seeds)", "random-calm", "rms_e", "+0.036 [+0.030, +0.043]"),
+    (PAPER, "random-calm", "rms_e", "+0.206 [+0.190, +0.221]"),
+    (PAPER, "random-calm", "rms_h", "+0.406 [+0.385, +0.428]"),
+    (PAPER, "random-calm", "fin_rms", "-0.007 [-0.008, -0.005]"),
+    (E2E, "random-calm", "rms_e", "+0.036 [+0.030, +0.043]"),
     (
-        "end-to-end agents, fast preset (experiments/e2e-seeds)",
+        E2E,
         "random-gauss-markov",
         "rms_e",
         "+0.071 [+0.064, +0.078]",
