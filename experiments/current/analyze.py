@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from auv_fmu_gym import suite
+from auv_fmu_gym.evaluation import sealed
 from auv_fmu_gym.evaluation.seeds import fmt, iqm, write_report
 
 HERE = Path(__file__).resolve().parent
@@ -53,6 +54,7 @@ def main(out: Path) -> None:
             ct, vt = export(preset, "CrossTrack", k), export(preset, "VerticalTrack", k)
             controllers.append(f"{method}{k}={ct}+{vt}")
             labels[method].append(f"{method}{k}")
+    sealed.meet(HERE, "calm-trained and current-trained pairs", controllers[1:], sealed.CHECKPOINTS)
     document = suite.fly_suite(controllers, split="test", conditions=CONDITIONS, threads=2, baseline="pid")
     (out / "statistics.json").write_text(suite.strict_json({k: v for k, v in document.items() if k != "rows"}))
     rows = document["rows"]

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main as cli
+from auv_fmu_gym.evaluation import sealed
 from auv_fmu_gym.evaluation.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
@@ -29,6 +30,7 @@ def main() -> None:
             raise SystemExit(f"export of seed {k} failed")
         controllers.append(f"e2e{k}={out}")
         labels.append(f"e2e{k}")
+    sealed.meet(HERE, "e2e fast seeds", controllers[2:], sealed.CHECKPOINTS)  # not the baselines
     document = suite.fly_suite(controllers, split="test", conditions=CONDITIONS, threads=2, baseline="pid")
     rows = document["rows"]
     lines = [

@@ -25,6 +25,7 @@ for s in "${SEEDS[@]}"; do
         controllers+=(--controller "$short-seed$s=$HERE/policies/$short-seed$s.json")
     done
 done
+$GYM seal "$HERE" --method "fast pairs" "${controllers[@]:2}"  # not the PID
 target/release/auv-policy-run suite --fmu "$AUV_FMU" --suite standard --split test --threads 2 \
     --condition random-calm --condition random-gauss-markov "${controllers[@]}" --json "$HERE/eval-full.json"
 .venv/bin/python "$HERE/summarize.py" "$HERE/eval-full.json" "$HERE"

@@ -1,6 +1,10 @@
 """PID-assisted pairs (cross-track + vertical-track agents + the PI surge) against the paper's PID and a tuned PID.
 
-Usage: python experiments/metres-pairs/analyze.py OUT_DIR (after run.sh has trained and exported the agents).
+Usage: python experiments/metres-pairs/analyze.py --stage validation|test [--out OUT_DIR] (after run.sh has trained
+and exported the agents). The test split is sealed (auv_fmu_gym.evaluation.sealed): `--stage validation` flies only
+the validation split and writes the choice (chosen.json, validation.md); `--stage test` reads it, records each
+method's meeting with the test split in test-flights.json (refused if a method met it before with other files),
+and only then flies it.
 
 Methods (pairs of seed k: the cross-track agent of seed k with the vertical-track agent of seed k):
 - `metres`: both agents of the `metres` preset (seeds 0-4);
@@ -9,11 +13,11 @@ Methods (pairs of seed k: the cross-track agent of seed k with the vertical-trac
   ablation: the same preset but for the reward and the selection score);
 - `metres-ct`: the metres cross-track agents alone, the PID on the elevator.
 
-1. Selection, on the validation split only: every metres and smooth pair flies random-calm and
+1. Selection (`--stage validation`), on the validation split only: every metres and smooth pair flies random-calm and
    random-gauss-markov; the pair with the lowest mean RMS e + RMS h (every scenario completed) is the one that
    `policies/` commits.
-2. The test split: the PID, the tuned PID and every pair, on the test path (calm, current) and 100 random
-   12-waypoint paths in calm water, the Gauss-Markov current and a 0.5 m/s constant current.
+2. The test split (`--stage test`): the PID, the tuned PID and every pair, on the test path (calm, current) and 100
+   random 12-waypoint paths in calm water, the Gauss-Markov current and a 0.5 m/s constant current.
 3. Statistics: per pair the paired differences against the PID (and the tuned PID) with their 95% bootstrap
    intervals over the scenarios; per method, the interquartile mean of the paired differences over
    (seed, scenario) with rliable's stratified-bootstrap 95% interval.
@@ -21,12 +25,11 @@ Methods (pairs of seed k: the cross-track agent of seed k with the vertical-trac
 
 from __future__ import annotations
 
-import json
-import sys
+import argparse
 from pathlib import Path
 
 from auv_fmu_gym import suite
-from auv_fmu_gym.evaluation.pid_search import score
+from auv_fmu_gym.evaluation import sealed
 from auv_fmu_gym.evaluation.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
@@ -63,22 +66,18 @@ def pairs(method: str) -> list[tuple[str, str]]:
     return out
 
 
-def main(out: Path) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    tuned = ROOT / "policies/pid_tuned.json"
-    methods = {m: pairs(m) for m in METHODS}
-    methods = {m: p for m, p in methods.items() if p}
+def methods_of() -> dict[str, list[tuple[str, str]]]:
+    return {m: p for m, p in ((m, pairs(m)) for m in METHODS) if p}
 
-    # 1. Selection on validation.
-    candidates = [p for m in SELECTABLE for p in methods.get(m, [])]
-    validation = suite.fly_suite([spec for _, spec in candidates], split="validation", conditions=SELECT_ON, threads=2)
-    chosen, lines = None, ["| pair | validation mean RMS e + h (m) | all completed |", "|---|---|---|"]
-    for label, spec in candidates:
-        value, ok = score([r for r in validation["rows"] if r["controller"] == label])
-        lines.append(f"| {label} | {value:.3f} | {'yes' if ok else 'no'} |")
-        if ok and (chosen is None or value < chosen[1]):
-            chosen = (label, value, spec)
-    selection = "\n".join(lines)
+
+def main(out: Path) -> None:
+    """Stage 2: the test split, once the choice is fixed (chosen.json) and each method's meeting recorded."""
+    tuned = ROOT / "policies/pid_tuned.json"
+    methods = methods_of()
+    choice, selection = sealed.chosen(out)
+    chosen = next((label, spec) for m in SELECTABLE for label, spec in methods.get(m, []) if label == choice["pair"])
+    for method, p in methods.items():
+        sealed.meet(out, method, [spec for _, spec in p], f"validation split, {sealed.CHOICE}: {choice['chosen_on']}")
 
     # 2. The test split.
     controllers = ["pid", f"pid-tuned={tuned}"] + [spec for p in methods.values() for _, spec in p]
@@ -86,11 +85,7 @@ def main(out: Path) -> None:
     rows = document["rows"]
     against_tuned = suite.statistics(document, baseline="pid-tuned")
     kept = {k: v for k, v in document.items() if k != "rows"}
-    (out / "statistics.json").write_text(suite.strict_json(kept | {"chosen_pair": chosen[2]}))
-    ct_file, vt_file = (str(Path(f).resolve().relative_to(ROOT)) for f in chosen[2].split("=", 1)[1].split("+"))
-    (out / "chosen.json").write_text(
-        json.dumps({"pair": chosen[0], "cross_track": ct_file, "vertical_track": vt_file}, indent=1) + "\n"
-    )
+    (out / "statistics.json").write_text(suite.strict_json(kept | {"chosen_pair": chosen[1]}))
     vs_tuned = {k: v for k, v in against_tuned.items() if k != "rows"}
     (out / "statistics-vs-tuned.json").write_text(suite.strict_json(vs_tuned))
 
@@ -103,8 +98,6 @@ def main(out: Path) -> None:
         "## Selection (validation split, random-calm and random-gauss-markov, 10 paths each)",
         "",
         selection,
-        "",
-        f"Chosen: {chosen[0]} ({chosen[2].split('=', 1)[1]}).",
         "",
         "## Test split: each controller's mean (95% bootstrap interval over the scenarios)",
         "",
@@ -165,4 +158,14 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]) if len(sys.argv) > 1 else HERE)
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--stage", choices=["validation", "test"], required=True)
+    parser.add_argument("--out", type=Path, default=HERE)
+    args = parser.parse_args()
+    args.out.mkdir(parents=True, exist_ok=True)
+    if args.stage == "validation":
+        candidates = [p for m in SELECTABLE for p in methods_of().get(m, [])]
+        sealed.choose(args.out, candidates, SELECT_ON, roles=("cross_track", "vertical_track"))
+        print((args.out / "validation.md").read_text())
+    else:
+        main(args.out)

@@ -35,4 +35,5 @@ for run in runs/VerticalTrack-metres-smooth-seed*; do
     mkdir -p "$HERE/training/$(basename "$run")"
     cp "$run"/{run.json,validation.csv} "$run"/progress*.csv "$HERE/training/$(basename "$run")/"  # resumed: two CSVs
 done
-.venv/bin/python "$HERE/analyze.py" "$HERE"
+.venv/bin/python "$HERE/analyze.py" --stage validation
+.venv/bin/python "$HERE/analyze.py" --stage test

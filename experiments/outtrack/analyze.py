@@ -1,33 +1,34 @@
 """Issue 12, "Out-track the PID": vertical-track agents of the new presets paired with the committed cross-track
 agent, selected on the validation split, reported on the test split against the PID.
 
-Usage: python experiments/outtrack/analyze.py [OUT_DIR] (after run.sh has exported the agents to
-experiments/outtrack/policies/; $AUV_FMU the FMU they were exported for).
+Usage: python experiments/outtrack/analyze.py --stage validation|test [--out OUT_DIR] (after run.sh has exported
+the agents to experiments/outtrack/policies/; $AUV_FMU the FMU they were exported for).
+
+The test split is sealed (auv_fmu_gym.evaluation.sealed): `--stage validation` flies only the validation split and
+writes the choice (chosen.json, validation.md); `--stage test` reads that choice, records each method's meeting with
+the test split in test-flights.json (refused if a method met it before with other files), and only then flies it.
 
 Pairs: the committed cross-track agent (`policies/cross_track.json` at the start of this experiment, copied to
 policies/ct.json: `metres` seed 0) with each vertical-track agent `policies/vt-METHOD-seedK.json`; `committed`
 is the committed pair (policies/vertical_track.json copied to policies/vt-committed.json, `metres-smooth` seed 0).
 
-1. Selection, on the validation split only (random-calm and random-gauss-markov, 10 paths each): the pair with
-   the lowest mean RMS e + RMS h with every scenario completed (experiments/metres-pairs' rule). The validation
-   table also gives each pair's mean RMS e and RMS h per condition beside the PID's.
-2. The test split: the PID, the committed pair and every pair on the test path (calm, current) and the 100 random
-   12-waypoint paths of random-calm, random-gauss-markov and random-constant-0.5.
+1. Selection (`--stage validation`), on the validation split only (random-calm and random-gauss-markov, 10 paths
+   each): the pair with the lowest mean RMS e + RMS h with every scenario completed (experiments/metres-pairs'
+   rule). The validation table also gives each pair's mean RMS e and RMS h per condition beside the PID's.
+2. The test split (`--stage test`): the PID, the committed pair and every pair on the test path (calm, current)
+   and the 100 random 12-waypoint paths of random-calm, random-gauss-markov and random-constant-0.5.
 3. Statistics: per pair the paired differences against the PID with the runtime's 95% bootstrap intervals over
    the scenarios; per method the interquartile mean over (seed, scenario) with rliable's stratified bootstrap.
 """
 
 from __future__ import annotations
 
-import json
+import argparse
 import re
-import sys
 from pathlib import Path
 
-import numpy as np
-
 from auv_fmu_gym import suite
-from auv_fmu_gym.evaluation.pid_search import score
+from auv_fmu_gym.evaluation import sealed
 from auv_fmu_gym.evaluation.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
@@ -52,42 +53,20 @@ def candidates() -> dict[str, list[tuple[str, str]]]:
     return methods
 
 
-def mean_of(rows, controller, condition, metric) -> float:
-    return float(np.mean([r[metric] for r in rows if r["controller"] == controller and r["condition"] == condition]))
-
-
 def main(out: Path) -> None:
-    out.mkdir(parents=True, exist_ok=True)
+    """Stage 2: the test split, once the choice is fixed (chosen.json) and each method's meeting recorded."""
     methods = candidates()
-
-    # 1. Selection on validation.
     pairs = [p for ps in methods.values() for p in ps]
-    validation = suite.fly_suite(["pid"] + [s for _, s in pairs], split="validation", conditions=SELECT_ON, threads=2)
-    vrows = validation["rows"]
-    (out / "validation.json").write_text(suite.strict_json({k: v for k, v in validation.items() if k != "statistics"}))
-    head = " | ".join(f"RMS e {c} | RMS h {c}" for c in SELECT_ON)
-    lines = [f"| pair | mean RMS e + h (m) | all completed | {head} |", "|---" * (3 + 2 * len(SELECT_ON)) + "|"]
-    chosen = None
-    for label, spec in [("pid", "pid"), *pairs]:
-        value, ok = score([r for r in vrows if r["controller"] == label])
-        cells = " | ".join(
-            f"{mean_of(vrows, label, c, 'rms_e'):.3f} | {mean_of(vrows, label, c, 'rms_h'):.3f}" for c in SELECT_ON
-        )
-        lines.append(f"| {label} | {value:.3f} | {'yes' if ok else 'no'} | {cells} |")
-        if label != "pid" and ok and (chosen is None or value < chosen[1]):
-            chosen = (label, value, spec)
-    selection = "\n".join(lines)
+    choice, selection = sealed.chosen(out)
+    chosen = next((label, spec) for label, spec in pairs if label == choice["pair"])
+    for method, ps in methods.items():
+        sealed.meet(out, method, [s for _, s in ps], f"validation split, {sealed.CHOICE}: {choice['chosen_on']}")
 
     # 2. The test split.
     document = suite.fly_suite(["pid"] + [s for _, s in pairs], split="test", conditions=TEST_CONDITIONS, threads=2)
     rows = document["rows"]
     (out / "statistics.json").write_text(
-        suite.strict_json({k: v for k, v in document.items() if k != "rows"} | {"chosen_pair": chosen[2]})
-    )
-    vt_file = str(Path(chosen[2].split("+", 1)[1]).resolve().relative_to(ROOT))
-    (out / "chosen.json").write_text(
-        json.dumps({"pair": chosen[0], "cross_track": str(CT.relative_to(ROOT)), "vertical_track": vt_file}, indent=1)
-        + "\n"
+        suite.strict_json({k: v for k, v in document.items() if k != "rows"} | {"chosen_pair": chosen[1]})
     )
 
     # 3. Tables.
@@ -103,8 +82,6 @@ def main(out: Path) -> None:
         "## Selection (validation split, random-calm and random-gauss-markov, 10 paths each)",
         "",
         selection,
-        "",
-        f"Chosen: {chosen[0]} (validation mean RMS e + h {chosen[1]:.3f} m).",
         "",
         "## Test split: each pair minus the PID on the same scenarios, mean [95% interval over the scenarios]",
         "",
@@ -141,4 +118,14 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]) if len(sys.argv) > 1 else HERE)
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--stage", choices=["validation", "test"], required=True)
+    parser.add_argument("--out", type=Path, default=HERE)
+    args = parser.parse_args()
+    args.out.mkdir(parents=True, exist_ok=True)
+    if args.stage == "validation":
+        pairs = [p for ps in candidates().values() for p in ps]
+        sealed.choose(args.out, pairs, SELECT_ON, roles=("cross_track", "vertical_track"))
+        print((args.out / "validation.md").read_text())
+    else:
+        main(args.out)

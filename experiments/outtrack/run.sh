@@ -53,7 +53,8 @@ for s in 0 1 2; do
     keep "$run" "vt-gaussian-wide-seed$s" "VerticalTrack-metres-gaussian-wide-seed$s"
 done
 # Selection on validation, every pair on the test split, the statistics (results.md, seeds.json, chosen.json).
-.venv/bin/python "$HERE/analyze.py" "$HERE"
+.venv/bin/python "$HERE/analyze.py" --stage validation
+.venv/bin/python "$HERE/analyze.py" --stage test
 # The chosen pair and the PID through the runtime's own table (test-chosen.txt, test-chosen.json).
 read -r CTF VTF < <(.venv/bin/python -c "import json; c = json.load(open('$HERE/chosen.json')); print(c['cross_track'], c['vertical_track'])")
 target/release/auv-policy-run suite --fmu "$AUV_FMU" --suite standard --split test --threads 2 --controller pid \

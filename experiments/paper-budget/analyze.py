@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from auv_fmu_gym import suite
+from auv_fmu_gym.evaluation import sealed
 from auv_fmu_gym.evaluation.seeds import read_progress, read_validation
 
 HERE = Path(__file__).resolve().parent
@@ -94,6 +95,7 @@ def main() -> None:
         f"ct={p['CrossTrack']}",
         f"vt={p['VerticalTrack']}",
     ]
+    sealed.meet(HERE, "paper-budget agents", controllers[1:], sealed.CHECKPOINTS)
     document = suite.fly_suite(controllers, split="test", conditions=CONDITIONS, threads=2, baseline="pid")
     (HERE / "statistics.json").write_text(suite.strict_json({k: v for k, v in document.items() if k != "rows"}))
     groups = {(g["controller"], g["condition"]): g for g in document["statistics"]}

@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from auv_fmu_gym import suite
+from auv_fmu_gym.evaluation import sealed
 from auv_fmu_gym.evaluation.seeds import fmt, iqm, paired_matrix, write_report
 
 HERE = Path(__file__).resolve().parent
@@ -97,6 +98,7 @@ def main() -> None:
     rllib_runs, sb3_runs = export_rllib(args.sweep), copy_sb3()
     labels = {b: [f"{b}-{k}" for k in SEEDS] for b in ("sb3", "rllib")}
     specs = ["pid"] + [f"{b}-{k}=" + str(HERE / "policies" / f"ct-{b}-seed{k}.json") for b in labels for k in SEEDS]
+    sealed.meet(HERE, "RLlib and SB3 metres cross-track agents", specs[1:], sealed.CHECKPOINTS)
     document = suite.fly_suite(specs, split="test", conditions=CONDITIONS, threads=2)
     rows = document["rows"]
     (HERE / "statistics.json").write_text(suite.strict_json({k: v for k, v in document.items() if k != "rows"}))

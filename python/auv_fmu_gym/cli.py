@@ -226,6 +226,16 @@ def cmd_restamp(args) -> None:
         print(f"{path}: {guid(before)} -> {description.guid}")
 
 
+def cmd_seal(args) -> None:
+    from auv_fmu_gym.evaluation import sealed
+
+    record = sealed.meet(args.folder, args.method, args.controller, args.chosen_on or sealed.CHECKPOINTS)
+    repeat = f", a repeat of commit {record['repeat_of'][:12]}" if "repeat_of" in record else ""
+    print(
+        f"{args.method}: meets the test split at commit {record['commit'][:12]}{repeat} ({args.folder}/{sealed.LEDGER})"
+    )
+
+
 def cmd_eval(args) -> None:
     from auv_fmu_gym.evaluation.evaluate import evaluate_suite, print_table, write
 
@@ -388,6 +398,20 @@ def parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_restamp)
 
     controller_help = "`pid` or `LABEL=A.json[+B.json]` (A, B: exported policies or training folders); repeatable"
+
+    m = sub.add_parser(
+        "seal",
+        help="record that a method meets the sealed test split (once; refused if it met it with other files)",
+    )
+    m.add_argument("folder", type=Path, help="the experiment's folder (its test-flights.json)")
+    m.add_argument("--method", required=True, help="the method's name in the experiment")
+    m.add_argument(
+        "--chosen-on",
+        help="how its choice was made on the validation split (default: each run's best checkpoint by its own "
+        "validation score, every seed reported)",
+    )
+    m.add_argument("--controller", action="append", required=True, metavar="SPEC", help=controller_help)
+    m.set_defaults(func=cmd_seal)
 
     def scenarios(e, conditions_help):
         e.add_argument("--suite", default="standard", help="suite of the suites file (default: standard)")

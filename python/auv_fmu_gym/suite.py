@@ -153,15 +153,19 @@ def fly_suite(
     suites_file: str | os.PathLike | None = None,
     threads: int = 1,
     baseline: str | None = None,
+    transfer: str | None = None,
 ) -> dict[str, Any]:
     """`auv-policy-run suite`: every controller SPEC on every scenario; the `auv-fmu-eval` document. The train
-    split flies only with a `limit` (its first scenarios: tuning on train)."""
+    split flies only with a `limit` (its first scenarios: tuning on train). `transfer` is the runtime's
+    `--transfer` (ordered, the default, or delayed: a Jacobi master's order)."""
     args = ["suite", *_common(suite, split, conditions, fmu, suites_file, limit), *_limit(limit)]
     for spec in controllers:
         args += ["--controller", spec]
     args += ["--threads", str(max(1, int(threads))), "--quiet"]
     if baseline is not None:
         args += ["--baseline", baseline]
+    if transfer is not None:
+        args += ["--transfer", transfer]
     with tempfile.TemporaryDirectory(prefix="auv-fmu-eval-") as tmp:
         out = Path(tmp) / "eval.json"
         run([*args, "--json", str(out)])

@@ -116,3 +116,27 @@ def test_where_the_margins_come_from_is_the_documents():
 @pytest.mark.parametrize("name", sorted(LABELS))
 def test_every_label_of_the_table_flew(name):
     assert any(g["controller"] == LABELS[name] for g in EVAL["statistics"])
+
+
+def test_the_delay_costs_in_the_systems_readme_are_the_experiments():
+    """examples/systems/README.md's table of a Jacobi master's cost is experiments/delay-cost's summary."""
+    text = (ROOT / "examples" / "systems" / "README.md").read_text()
+    summary = json.loads((ROOT / "experiments" / "delay-cost" / "summary.json").read_text())
+    rows = {
+        (c[0], c[1]): c
+        for c in ([x.strip() for x in line.strip().strip("|").split("|")] for line in text.splitlines())
+        if len(c) == 9 and c[0] in ("pair", "e2e")
+    }
+    assert len(rows) == len(summary["cells"]) == 6
+    for cell in summary["cells"]:
+        name, condition = cell["controller"], cell["condition"]
+        _, _, e, d_e, better_e, h, d_h, better_h, ratio = rows[(name, condition)]
+        for level, diff, better, metric in ((e, d_e, better_e, "rms_e"), (h, d_h, better_h, "rms_h")):
+            d = cell["delayed_minus_ordered"][metric]
+            assert level == f"{cell['ordered'][metric]:.3f}", (name, condition, metric)
+            if condition.startswith("test-path"):  # one scenario: no interval, no share
+                assert (diff, better) == (f"{d['mean_diff']:+.4f}", ""), (name, condition, metric)
+            else:
+                assert diff == f"{d['mean_diff']:+.4f} [{d['ci_low']:+.4f}, {d['ci_high']:+.4f}]", (name, metric)
+                assert better == f"{100 * d['win_rate']:.0f}%", (name, condition, metric)
+        assert ratio == f"{cell['delayed_minus_ordered']['fin_variation']['ratio_of_means']:.2f}", (name, condition)
