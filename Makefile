@@ -15,7 +15,7 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo test fmu agents ssp guid bench train lint venv venv-demo rust-test py-test clean runtime pid-tuned
+.PHONY: demo test fmu agents ssp guid bench train lint venv venv-demo rust-test py-test clean runtime pid-tuned pid-robust
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -258,6 +258,13 @@ train: fmu venv runtime
 ## condition (calm, Gauss-Markov), the best 5 trials selected on the validation split (auv_fmu_gym/evaluation/pid_search.py).
 pid-tuned: fmu venv runtime
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym tune-pid policies/pid_tuned.json --trials 150 --scenarios 20 --top 5
+
+## The robust-tuned PID: the same search scored on the robust suite's uncertain conditions (a vehicle, sensors and
+## actuators drawn per scenario), so that the classical answer to a wrong model gets the same effort as the agents.
+pid-robust: fmu venv runtime
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym tune-pid policies/pid_robust.json --suite robust \
+		--condition mismatch-30 --condition sensor-noise --condition actuators --condition all \
+		--trials 150 --scenarios 10 --top 5 --no-progress
 
 clean:
 	rm -rf target $(VENV)

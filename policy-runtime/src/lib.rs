@@ -3,6 +3,7 @@
 //!
 //! - [`session`]: the FMU session below them all: the extracted archive, status checks, initialization;
 //! - [`suite`]: the suites file and the one expansion of a scenario into FMU parameter values;
+//! - [`uncertainty`]: a condition's vehicle, sensor and actuator distributions, drawn by that expansion;
 //! - [`controller`]: the controller grammar (`pid`, `LABEL=A.json[+B.json]`);
 //! - [`closed_loop`]: one scenario flown by one controller on one FMU instance;
 //! - [`metrics`]: the figures of a run, with the paper's rewards;
@@ -22,3 +23,4 @@ pub mod runner;
 pub mod session;
 pub mod stats;
 pub mod suite;
+pub mod uncertainty;

@@ -212,6 +212,11 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         let mut doc = head;
         doc["format"] = json!("auv-fmu-scenarios");
         doc["version"] = json!(report::VERSION);
+        // The suite's definitions as the runtime resolved them (each condition's uncertainty with its includes,
+        // the coefficient groups): what other samplers (the training environments') draw from.
+        doc["suite"]["groups"] = json!(s.groups);
+        doc["suite"]["conditions"] =
+            serde_json::to_value(&s.conditions).map_err(|e| e.to_string())?;
         doc["scenarios"] = serde_json::to_value(&scenarios).map_err(|e| e.to_string())?;
         return emit(&doc, a.json.as_ref());
     }

@@ -1,6 +1,6 @@
 //! The evaluation document (`"format": "auv-fmu-eval"`), its CSV form and its console table.
 //!
-//! Schema, version 2 (docs/EVALUATION.md describes every field):
+//! Schema, version 3 (docs/EVALUATION.md describes every field):
 //! `{format, version, suite: {name, file, version, description}, split, fmu: {file, guid}, controllers:
 //! [{label, files, agents, description, autopilots}], baseline, bootstrap: {resamples, seed, confidence}, rows:
 //! [Row], statistics: [Group]}`.
@@ -16,8 +16,10 @@ use std::path::Path;
 
 pub const FORMAT: &str = "auv-fmu-eval";
 /// 2: the start transient apart from the rest (`settle_time`, `*_transient`, `*_steady` in the rows; `n` in
-/// every summary, `settled` per group); version 1 documents still read (their split is unknown: null).
-pub const VERSION: u32 = 2;
+/// every summary, `settled` per group); 3: suites file version 2, whose drawn vehicle, sensor and actuator values
+/// are in each row's `parameters`, with `factors` (each perturbed coefficient's factor on the nominal vehicle).
+/// Version 1 and 2 documents still read (a version 1 document's split is unknown: null).
+pub const VERSION: u32 = 3;
 
 #[derive(Serialize)]
 pub struct ControllerInfo {

@@ -6,13 +6,16 @@
 //! evaluation scenarios; the Python side reads this expansion.
 
 use crate::rng::SplitMix64;
+use crate::uncertainty::Uncertainty;
 use fmi_import::{Fmu, Instance};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-pub const SUITES_VERSION: i64 = 1;
+/// The suites file's format: version 2 adds the vehicle, sensor and actuator distributions
+/// ([`crate::uncertainty`]); version 1 files still read.
+pub const SUITES_VERSION: i64 = 2;
 pub const SPLITS: [&str; 3] = ["train", "validation", "test"];
 
 /// The paper's test current: constant 0.75 m/s, alpha = pi/4, beta = pi/6.
@@ -50,6 +53,18 @@ pub struct Condition {
     /// tracking is measured apart from the recovery from a start offset).
     #[serde(default)]
     pub start_radius: Option<f64>,
+    /// Version 2: earlier conditions whose vehicle, sensor and actuator settings this one adds to its own.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub include: Vec<String>,
+    /// Version 2: the raw settings ([`crate::uncertainty`]), resolved into `uncertainty`.
+    #[serde(default, skip_serializing)]
+    pub vehicle: Option<toml::Value>,
+    #[serde(default, skip_serializing)]
+    pub sensor: Option<toml::Value>,
+    #[serde(default, skip_serializing)]
+    pub actuator: Option<toml::Value>,
+    #[serde(skip_deserializing, skip_serializing_if = "Uncertainty::is_empty")]
+    pub uncertainty: Uncertainty,
 }
 
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -62,6 +77,10 @@ pub struct Suite {
     pub cap_factor: f64,
     pub start_radius: f64,
     pub splits: BTreeMap<String, Split>,
+    /// Version 2: named groups of `vehicle.*` coefficients (names without the prefix) that a condition's
+    /// `vehicle` perturbations move.
+    #[serde(default)]
+    pub groups: BTreeMap<String, Vec<String>>,
     pub conditions: Vec<Condition>,
 }
 
@@ -102,9 +121,9 @@ impl Suites {
             Some(other) => return Err(format!("version {other:?} is not an integer")),
             None => return Err("no version key".into()),
         };
-        if version != SUITES_VERSION {
+        if !(1..=SUITES_VERSION).contains(&version) {
             return Err(format!(
-                "version {version}, this runtime reads version {SUITES_VERSION}"
+                "version {version}, this runtime reads versions 1 to {SUITES_VERSION}"
             ));
         }
         let mut suites = BTreeMap::new();
@@ -113,7 +132,10 @@ impl Suites {
                 .try_into()
                 .map_err(|e: toml::de::Error| format!("suite {name:?}: {}", e.message()))?;
             suite.name = name.clone();
-            suite.check().map_err(|e| format!("suite {name:?}: {e}"))?;
+            suite
+                .resolve(version)
+                .and_then(|()| suite.check())
+                .map_err(|e| format!("suite {name:?}: {e}"))?;
             suites.insert(name, suite);
         }
         if suites.is_empty() {
@@ -138,6 +160,44 @@ impl Suites {
 }
 
 impl Suite {
+    /// Resolves each condition's uncertainty (version 2 only) with its `include`s, in the conditions' order.
+    fn resolve(&mut self, version: i64) -> Result<(), String> {
+        for i in 0..self.conditions.len() {
+            let c = &mut self.conditions[i];
+            let at = format!("condition {:?}", c.name);
+            let raw = (c.vehicle.take(), c.sensor.take(), c.actuator.take());
+            let given =
+                raw.0.is_some() || raw.1.is_some() || raw.2.is_some() || !c.include.is_empty();
+            if version < 2 && (given || !self.groups.is_empty()) {
+                return Err(format!(
+                    "{at}: groups, include, vehicle, sensor and actuator need version 2 of the suites file"
+                ));
+            }
+            let mut u = Uncertainty::parse(raw.0, raw.1, raw.2, &self.groups)
+                .map_err(|e| format!("{at}: {e}"))?;
+            for name in self.conditions[i].include.clone() {
+                let Some(other) = self.conditions[..i].iter().find(|d| d.name == name) else {
+                    return Err(format!(
+                        "{at}: include {name:?} is no earlier condition of the suite"
+                    ));
+                };
+                u.include(&other.uncertainty, &name)
+                    .map_err(|e| format!("{at}: {e}"))?;
+            }
+            // with its includes, a condition still moves each coefficient once
+            u.check(&self.groups).map_err(|e| format!("{at}: {e}"))?;
+            self.conditions[i].uncertainty = u;
+        }
+        for (g, names) in &self.groups {
+            if names.is_empty() || names.iter().any(|n| n.is_empty() || n.contains('.')) {
+                return Err(format!(
+                    "group {g:?}: a list of vehicle coefficient names (without `vehicle.`)"
+                ));
+            }
+        }
+        Ok(())
+    }
+
     fn check(&self) -> Result<(), String> {
         let positive = |x: f64| x.is_finite() && x > 0.0;
         let radius_ok = self.start_radius.is_finite() && self.start_radius.is_sign_positive();
@@ -291,6 +351,10 @@ pub struct Scenario {
     pub max_steps: usize,
     pub path_length: f64,
     pub u_d: f64,
+    /// Each perturbed `vehicle.*` coefficient's factor on the nominal vehicle (its value is in `parameters`);
+    /// empty, and absent from the JSON, for a nominal vehicle.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub factors: BTreeMap<String, f64>,
 }
 
 /// The integer of item `item` of the choice `name` (an Integer whose description lists its items).
@@ -391,6 +455,9 @@ pub fn expand(
         choice_item(fmu, "current.model", model)?.into(),
     );
     p.extend(values.into_iter().map(|(k, v)| (k.to_owned(), v)));
+    let drawn = condition.uncertainty.draw(seed, &suite.groups, fmu)?;
+    p.extend(drawn.values);
+    let factors = drawn.factors;
 
     let max_steps =
         (suite.cap_factor * resolved.length / resolved.u_d / suite.step).ceil() as usize;
@@ -407,6 +474,7 @@ pub fn expand(
         max_steps,
         path_length: resolved.length,
         u_d: resolved.u_d,
+        factors,
     })
 }
 
@@ -573,10 +641,89 @@ mod tests {
     }
 
     #[test]
+    fn the_robust_suite_resolves_its_includes() {
+        let s = Suites::parse(&standard_text(), Path::new("scenarios.toml")).unwrap();
+        let robust = s.get("robust").unwrap();
+        let all = &robust.condition("all").unwrap().uncertainty;
+        let parts: Vec<&Uncertainty> = ["mismatch-30", "sensor-noise", "actuators"]
+            .iter()
+            .map(|n| &robust.condition(n).unwrap().uncertainty)
+            .collect();
+        assert_eq!(all.vehicle, parts[0].vehicle);
+        assert_eq!(all.sensor, parts[1].sensor);
+        assert_eq!(all.actuator, parts[2].actuator);
+        assert_eq!(all, &robust.condition("all-on-path").unwrap().uncertainty);
+        assert!(robust.condition("nominal").unwrap().uncertainty.is_empty());
+        assert!(s
+            .get("standard")
+            .unwrap()
+            .conditions
+            .iter()
+            .all(|c| c.uncertainty.is_empty()));
+        // A version 1 file without the new keys still reads.
+        let v1 = standard_text();
+        let v1 = &v1[..v1.find("\n[robust]").unwrap()].replace("version = 2", "version = 1");
+        assert_eq!(Suites::parse(v1, Path::new("v1.toml")).unwrap().version, 1);
+    }
+
+    #[test]
     fn bad_files_are_refused_with_a_located_reason() {
         let file = Path::new("s.toml");
         let cases = [
-            ("version = 2\n[a]\n", "version 2"),
+            ("version = 3\n[a]\n", "version 3"),
+            (
+                &standard_text().replace("version = 2", "version = 1"),
+                "need version 2 of the suites file",
+            ),
+            (
+                &standard_text().replace(
+                    "\"lift\", \"thrust\"], p = 0.1",
+                    "\"lift\", \"thrusters\"], p = 0.1",
+                ),
+                "no group \"thrusters\"",
+            ),
+            (
+                &standard_text().replace("p = 0.3 }]", "p = -0.3 }]"),
+                "p = -0.3 must be >= 0",
+            ),
+            (
+                &standard_text().replace(
+                    "include = [\"mismatch-30\", \"sensor-noise\", \"actuators\"]\n\n",
+                    "include = [\"mismatch-30\", \"mismatch-10\"]\n\n",
+                ),
+                "is perturbed twice",
+            ),
+            (
+                &standard_text().replacen(
+                    "include = [\"mismatch-30\", \"sensor-noise\", \"actuators\"]",
+                    "include = [\"all-on-path\"]",
+                    1,
+                ),
+                "include \"all-on-path\" is no earlier condition",
+            ),
+            (
+                &standard_text()
+                    .replace("fin_rate_limit = [0.5, 1.5]", "fin_rate_limit = [1.5, 0.5]"),
+                "actuator.fin_rate_limit: finite, and a range's low at most its high",
+            ),
+            (
+                &standard_text().replace("delay = 1 }", "delay = \"one\" }"),
+                "actuator.delay: a number or a range",
+            ),
+            (
+                &standard_text().replace(
+                    "current = \"gauss-markov\"\ninclude",
+                    "current = \"gauss-markov\"\nactuator = { delay = 2 }\ninclude",
+                ),
+                "actuator.delay is set here and by the included \"actuators\"",
+            ),
+            (
+                &standard_text().replace(
+                    "thrust = [\"thrust_max\"]",
+                    "thrust = [\"vehicle.thrust_max\"]",
+                ),
+                "group \"thrust\": a list of vehicle coefficient names",
+            ),
             ("[a]\n", "no version"),
             ("version = 1\n[a\n", "line 2"),
             (

@@ -19,22 +19,42 @@ fn scenarios(
     split: &str,
     limit: usize,
 ) -> Vec<Scenario> {
-    let mut w = Worker::new(fmu, lib, "expand").unwrap();
-    let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
-    expand_all(&standard(), &names, split, Some(limit), fmu, &mut w.inst).unwrap()
+    scenarios_of(&standard(), fmu, lib, conditions, split, limit)
 }
 
-fn golden_path() -> PathBuf {
-    root().join("policy-runtime/tests/golden/expansion_standard.json")
+fn scenarios_of(
+    suite: &policy_runtime::suite::Suite,
+    fmu: &Fmu,
+    lib: &Library,
+    conditions: &[&str],
+    split: &str,
+    limit: usize,
+) -> Vec<Scenario> {
+    let mut w = Worker::new(fmu, lib, "expand").unwrap();
+    let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
+    expand_all(suite, &names, split, Some(limit), fmu, &mut w.inst).unwrap()
+}
+
+fn golden_path(suite: &str) -> PathBuf {
+    root().join(format!(
+        "policy-runtime/tests/golden/expansion_{suite}.json"
+    ))
 }
 
 #[test]
 fn the_expansion_matches_its_golden_file() {
+    for name in ["standard", "robust"] {
+        the_expansion_of_a_suite_matches_its_golden_file(name);
+    }
+}
+
+fn the_expansion_of_a_suite_matches_its_golden_file(name: &str) {
     with_fmu(|fmu, lib| {
-        let mut all = scenarios(fmu, lib, &[], "test", 2);
-        all.extend(scenarios(fmu, lib, &[], "validation", 2));
+        let s = common::suite(name);
+        let mut all = scenarios_of(&s, fmu, lib, &[], "test", 2);
+        all.extend(scenarios_of(&s, fmu, lib, &[], "validation", 2));
         let got = serde_json::to_value(&all).unwrap();
-        let path = golden_path();
+        let path = golden_path(name);
         if std::env::var_os("AUV_UPDATE_GOLDEN").is_some() {
             std::fs::write(&path, serde_json::to_string_pretty(&got).unwrap() + "\n").unwrap();
         }

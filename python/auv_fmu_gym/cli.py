@@ -449,6 +449,13 @@ def parser() -> argparse.ArgumentParser:
     u.add_argument("--scenarios", type=_positive, default=20, help="train scenarios per condition (default 20)")
     u.add_argument("--top", type=_positive, default=5, help="best trials flown on validation (default 5)")
     u.add_argument("--seed", type=int, default=0, help="the sampler's seed")
+    u.add_argument("--suite", default="standard", help="suite of configs/scenarios.toml (default: standard)")
+    u.add_argument(
+        "--condition",
+        action="append",
+        metavar="C",
+        help="a condition of the suite to score on (repeatable; default: random-calm, random-gauss-markov)",
+    )
     u.add_argument("--threads", type=_positive, default=2, help="worker threads of the runtime")
     u.add_argument("--no-progress", action="store_true", help="no progress bar")
     u.set_defaults(func=cmd_tune_pid)
@@ -456,13 +463,15 @@ def parser() -> argparse.ArgumentParser:
 
 
 def cmd_tune_pid(args) -> None:
-    from auv_fmu_gym.evaluation.pid_search import search_gains
+    from auv_fmu_gym.evaluation.pid_search import CONDITIONS, search_gains
 
     d = search_gains(
         args.out,
         trials=args.trials,
         scenarios=args.scenarios,
         top=args.top,
+        conditions=tuple(args.condition or CONDITIONS),
+        suite_name=args.suite,
         seed=args.seed,
         fmu=args.fmu,
         threads=args.threads,

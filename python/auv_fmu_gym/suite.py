@@ -19,12 +19,12 @@ from typing import Any
 from auv_fmu_gym.basics.files import read_section, repository_root
 
 RUNTIME_ENV = "AUV_POLICY_RUN"
-SUITES_VERSION = 1
+SUITES_VERSIONS = (1, 2)  # of configs/scenarios.toml's format (2: the vehicle, sensor and actuator distributions)
 SEED_MAX = 2**31 - 1
 EVAL_SPLITS = ("test", "validation")
 SCENARIOS_FORMAT = "auv-fmu-scenarios"
 EVAL_FORMAT = "auv-fmu-eval"
-DOCUMENT_VERSION = 2  # of both formats (2: the start transient apart from the rest)
+DOCUMENT_VERSION = 3  # of both formats (2: the start transient apart; 3: drawn values and `factors` in the rows)
 
 
 class SuiteError(ValueError):
@@ -59,7 +59,7 @@ def _suites_file(suites_file: str | os.PathLike | None) -> Path:
 def train_range(suite: str = "standard", suites_file: str | os.PathLike | None = None) -> tuple[int, int]:
     """(first, last) of the suite's `train` split: the seeds that training may draw, both ends included."""
     path = _suites_file(suites_file)
-    split = read_section(path, SUITES_VERSION, suite, "suite", SuiteError).get("splits", {}).get("train")
+    split = read_section(path, SUITES_VERSIONS, suite, "suite", SuiteError).get("splits", {}).get("train")
     if not isinstance(split, dict):
         raise SuiteError(f"{path}: suite {suite!r} has no [{suite}.splits] train range")
     first, last = split.get("first"), split.get("last")

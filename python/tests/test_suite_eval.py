@@ -168,8 +168,8 @@ def test_runtime_refusals_are_python_exceptions(fmu_path, monkeypatch, tmp_path)
 
 def test_train_range_checks_the_file(tmp_path):
     bad = tmp_path / "s.toml"
-    bad.write_text("version = 2\n[standard.splits]\ntrain = { first = 1, last = 2 }\n")
-    with pytest.raises(suite.SuiteError, match="version 2"):
+    bad.write_text("version = 3\n[standard.splits]\ntrain = { first = 1, last = 2 }\n")
+    with pytest.raises(suite.SuiteError, match="version 3, this tool reads version 1 or 2"):
         suite.train_range(suites_file=bad)
     bad.write_text("version = 1\n[standard.splits]\ntrain = { first = 5, last = 2 }\n")
     with pytest.raises(suite.SuiteError, match="first <= last"):
@@ -256,3 +256,23 @@ def test_controllers_held_in_memory_fly_on_either_backend(fmu_path):
     assert _close(a["rms_e"], b["rms_e"]) and docs[0]["baseline"] is None
     with pytest.raises(SpecError, match="without agents is `pid`"):
         evaluate_suite([Controller("PID")], fmu=fmu_path)
+
+
+def test_a_robust_row_replays_from_its_parameters(fmu_path):
+    """The robust suite's drawn vehicles, sensors and actuators are parameters of the rows: FMPy (the Python
+    backend) flying each row's parameters gives the runtime's rows, for every condition of the suite."""
+    specs = ["pid", f"pair={CT}+{VT}", f"tuned={TUNED}"]
+    kw = {"suite": "robust", "split": "validation", "limit": 1, "fmu": fmu_path}
+    py = evaluate_suite(specs, backend="python", **kw)
+    rt = evaluate_suite(specs, backend="runtime", threads=2, **kw)
+    assert len(py["rows"]) == len(rt["rows"]) == 3 * 8
+    drawn = 0
+    for a, b in zip(py["rows"], rt["rows"], strict=True):
+        where = f"{a['controller']} on {a['scenario']}"
+        assert a["parameters"] == b["parameters"] and a.get("factors") == b.get("factors"), where
+        assert (a["steps"], a["completed"], a["error"]) == (b["steps"], b["completed"], b["error"]), where
+        for m in METRICS:
+            assert _close(a[m], b[m]), f"{where}: {m} {a[m]} (python) vs {b[m]} (runtime)"
+        drawn += any(k.startswith(("vehicle.", "sensor.", "actuator.")) for k in b["parameters"])
+    assert drawn == 3 * 6  # every condition but the two nominal ones draws something
+    assert rt["version"] == suite.DOCUMENT_VERSION == 3 and rt["suite"]["version"] == 2

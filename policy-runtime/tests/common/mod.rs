@@ -28,9 +28,14 @@ pub fn packaged() -> PathBuf {
 }
 
 pub fn standard() -> Suite {
+    suite("standard")
+}
+
+/// A suite of the committed configs/scenarios.toml.
+pub fn suite(name: &str) -> Suite {
     Suites::load(&root().join("configs/scenarios.toml"))
         .unwrap()
-        .get("standard")
+        .get(name)
         .unwrap()
         .clone()
 }

@@ -34,18 +34,20 @@ def save_text(path: str | Path, text: str) -> None:
         tmp.unlink(missing_ok=True)
 
 
-def read_versioned(path: Path, version: int, error=ValueError) -> dict[str, Any]:
-    """A TOML file whose top-level `version` must be `version`."""
+def read_versioned(path: Path, version: int | tuple[int, ...], error=ValueError) -> dict[str, Any]:
+    """A TOML file whose top-level `version` must be `version` (or one of them)."""
     try:
         document = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as err:
         raise error(f"{path}: {err}") from None
-    if document.get("version") != version:
-        raise error(f"{path}: version {document.get('version')!r}, this tool reads version {version}")
+    versions = version if isinstance(version, tuple) else (version,)
+    if document.get("version") not in versions:
+        readable = " or ".join(str(v) for v in versions)
+        raise error(f"{path}: version {document.get('version')!r}, this tool reads version {readable}")
     return document
 
 
-def read_section(path: Path, version: int, name: str, kind: str, error=ValueError) -> dict[str, Any]:
+def read_section(path: Path, version: int | tuple[int, ...], name: str, kind: str, error=ValueError) -> dict[str, Any]:
     """Table `name` of a versioned TOML file (`read_versioned`); `kind` names the tables in messages ("preset",
     "suite")."""
     document = read_versioned(path, version, error)

@@ -46,6 +46,7 @@ from gymnasium.error import ResetNeeded
 from auv_fmu_gym.basics.agents import AGENTS, FIN_MAX, SWITCHES
 from auv_fmu_gym.basics.registry import MAX_EPISODE_STEPS
 from auv_fmu_gym.envs import rewards
+from auv_fmu_gym.envs.randomize import Randomizer
 from auv_fmu_gym.fmu import FmuInstance, load_model
 from auv_fmu_gym.suite import train_range
 
@@ -108,6 +109,7 @@ class AuvFmuEnv(gym.Env):
         reward: str = "paper",
         partner: str | None = None,
         fin_rate_weight: float | None = None,
+        randomize: dict[str, Any] | None = None,
     ):
         self.fmu = None  # so that close() works on an environment whose construction failed
         self.partner = None
@@ -153,6 +155,17 @@ class AuvFmuEnv(gym.Env):
             self.metadata = {**self.metadata, "render_fps": 1.0 / self.dt}
         # Training seeds: the suite's train split only, so that no evaluation scenario is ever trained on.
         self.seed_range = train_range(seed_suite, suites_file)
+        # Training under uncertainty: {"suite": S, "conditions": [..]} draws, per episode, one of the conditions and
+        # its vehicle, sensor and actuator values (envs/randomize.py; the preset's [PRESET.env.randomize]).
+        self.randomizer = None
+        if randomize is not None:
+            unknown = set(randomize) - {"suite", "conditions"}
+            if unknown or "conditions" not in randomize:
+                raise ValueError(f"randomize takes suite (default: seed_suite) and conditions, not {sorted(unknown)}")
+            self.randomizer = Randomizer(
+                self.model, randomize.get("suite", seed_suite), list(randomize["conditions"]), suites_file
+            )
+        self.episode_uncertainty: dict[str, Any] | None = None
 
         self.obs_names = self.model.names(self.obs_prefix)
         self.n_obs = len(self.obs_names)
@@ -228,6 +241,9 @@ class AuvFmuEnv(gym.Env):
             direction /= max(float(np.linalg.norm(direction)), 1e-12)
             p0 = p0 + direction * self.start_radius * float(rng.uniform()) ** (1.0 / 3.0)
         params["start.x"], params["start.y"], params["start.z"] = (float(p0[0]), float(p0[1]), float(p0[2]))
+        if self.randomizer is not None:
+            self.episode_uncertainty = self.randomizer.draw(rng)
+            params.update(self.episode_uncertainty["parameters"])
         if options:
             params.update(options.get("parameters", {}))
         self._needs_reset = True
@@ -245,6 +261,10 @@ class AuvFmuEnv(gym.Env):
             "parameters": params,
             "seeds": dict(self.episode_seeds),
         }
+        if self.episode_uncertainty is not None:
+            # the drawn condition, values and factors; `e` and `h` above are the truth, the observation is what
+            # the (perhaps noisy) sensors report
+            info["uncertainty"] = self.episode_uncertainty
         if self.render_mode is not None:
             self._waypoints = parse_waypoints(self.fmu.get(["path"])[0])
             self._track = [tuple(v[i] for i in self._ixyz)]

@@ -415,6 +415,8 @@ def row(tr: Trajectory) -> dict[str, Any]:
     controller, completed, steps, error and the metrics."""
     m = metrics(tr)
     out = {k: tr.scenario[k] for k in SCENARIO_FIELDS}
+    if tr.scenario.get("factors"):  # a drawn vehicle (suites file version 2): as the runtime's rows carry it
+        out["factors"] = tr.scenario["factors"]
     out.update(controller=tr.label, completed=m.pop("completed"), steps=m.pop("steps"), error=tr.error)
     out.update(m)
     return out

@@ -114,11 +114,18 @@ def fly_gains(
     fmu: str | None,
     threads: int,
     tmp: Path,
+    suite_name: str = "standard",
 ) -> tuple[float, bool]:
     path = tmp / "gains.json"
     path.write_text(json.dumps(gains_document(gains, {"trial": True})))
     document = suite.fly_suite(
-        [f"tuned={path}"], split=split, conditions=list(conditions), limit=limit, fmu=fmu, threads=threads
+        [f"tuned={path}"],
+        suite=suite_name,
+        split=split,
+        conditions=list(conditions),
+        limit=limit,
+        fmu=fmu,
+        threads=threads,
     )
     return score(document["rows"])
 
@@ -133,9 +140,12 @@ def search_gains(
     fmu: str | None = None,
     threads: int = 2,
     progress: bool = True,
+    suite_name: str = "standard",
 ) -> dict[str, Any]:
     """Searches, selects on validation and writes the gains file `out` (and `out` with .trials.csv: every trial);
-    returns the file's document."""
+    returns the file's document. `suite_name` and `conditions` name the scenarios: the `robust` suite's
+    conditions draw a vehicle, sensors and actuators per scenario, so a search over them tunes for the model's
+    uncertainty (the robust-tuned PID)."""
     import optuna
 
     from auv_fmu_gym.fmu import find_fmu, load_model
@@ -154,7 +164,7 @@ def search_gains(
 
         def objective(trial) -> float:
             gains = {name: trial.suggest_float(name, low, high, log=True) for name, low, high in SEARCH}
-            value, ok = fly_gains(gains, "train", conditions, scenarios, fmu, threads, tmp)
+            value, ok = fly_gains(gains, "train", conditions, scenarios, fmu, threads, tmp, suite_name)
             if not ok:
                 raise optuna.TrialPruned("a train scenario was not completed")
             return value
@@ -166,9 +176,9 @@ def search_gains(
         best = sorted(done, key=lambda t: t.value)[:top]
         validated = []
         for t in best:
-            value, ok = fly_gains(dict(t.params), "validation", conditions, None, fmu, threads, tmp)
+            value, ok = fly_gains(dict(t.params), "validation", conditions, None, fmu, threads, tmp, suite_name)
             validated.append((value if ok else math.inf, t))
-        paper_validation, paper_ok = fly_gains(paper, "validation", conditions, None, fmu, threads, tmp)
+        paper_validation, paper_ok = fly_gains(paper, "validation", conditions, None, fmu, threads, tmp, suite_name)
     value, chosen = min(validated, key=lambda vt: vt[0])
     if not math.isfinite(value):
         raise RuntimeError(f"none of the {len(best)} best trials completed every validation scenario")
@@ -177,6 +187,7 @@ def search_gains(
         "created": started.isoformat(timespec="seconds"),
         "fmu_guid": load_model(fmu).description.guid,
         "objective": "mean RMS e + RMS h (m) over the scenarios; a trial with a scenario not completed is pruned",
+        "suite": suite_name,
         "conditions": list(conditions),
         "train_scenarios_per_condition": scenarios,
         "trials": trials,
@@ -184,6 +195,7 @@ def search_gains(
         "sampler": f"optuna {optuna.__version__} TPESampler(seed={seed}), the paper's gains as trial 0",
         "search": {name: [low, high, "log"] for name, low, high in SEARCH},
         "selection": f"the best of the {len(best)} best train trials on the validation split",
+        "wall_seconds": round((datetime.datetime.now(datetime.UTC) - started).total_seconds(), 1),
         "chosen_trial": chosen.number,
         "train_score": chosen.value,
         "validation_score": value,
