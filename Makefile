@@ -20,7 +20,8 @@ CARGO_ABOUT_VERSION := 0.9.3
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
 CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+policies/vertical_track.json \
-	--controller e2e=policies/path_following.json --controller pid-tuned=policies/pid_tuned.json
+	--controller e2e=policies/path_following.json --controller pid-tuned=policies/pid_tuned.json \
+	--controller pid-robust=policies/pid_robust.json
 
 ## The main job: build the FMU, fly the test path on its autopilots through FMPy, then fly the trained
 ## PID-assisted pair, the end-to-end agent and the tuned PID beside the PID with the Rust policy runtime: on the test path, then
