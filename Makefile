@@ -60,7 +60,8 @@ $(FMU): $(LIB) $(PACK) modelDescription/modelDescription.xml modelDescription/do
 ## target/agents/NAME.fmu, with one library (built by zig against the same glibc baseline as the vehicle's) that
 ## reads its policy from resources/policy.json, and a model description that agent-describe derives from the
 ## policy file.
-AGENT_POLICIES := policies/cross_track.json policies/vertical_track.json policies/path_following.json
+AGENT_POLICIES := policies/cross_track.json policies/vertical_track.json policies/path_following.json \
+	policies/residual_rudder.json policies/residual_elevator.json
 AGENT_FMUS := $(patsubst policies/%.json,target/agents/%.fmu,$(AGENT_POLICIES))
 AGENT_LIB := target/$(TARGET)/release/libauv_agent.so
 AGENT_DESCRIBE := target/release/agent-describe

@@ -3,25 +3,35 @@ mass and hydrodynamic coefficients are each drawn within +-P% of the paper's LAU
 
     python examples/monte_carlo.py target/fmu/auv_fmu.fmu [--runs 20] [--spread 30] [--seed 0]
 
-Every `vehicle.*` parameter of the mass and hydrodynamic groups (mass, the inertia and added-mass scales, the
-damping, the lift coefficients, the thrust per unit command) is multiplied by exp(U(-ln(1 + p), ln(1 + p)))
-independently, its sign kept; gravity, density, sizes and positions stay. The FMU is extracted once and each run is
-a plain `fmpy.simulate_fmu` with the draws as start values, as any FMI tool would set them.
+Every `vehicle.*` coefficient that the robust suite's mismatch conditions move (configs/scenarios.toml: the groups
+mass, hydrostatics, damping, lift and thrust of `[robust.groups]`, the one list) is multiplied by
+exp(U(-ln(1 + p), ln(1 + p))) independently, its sign kept; gravity, density, sizes and positions stay. The FMU is
+extracted once and each run is a plain `fmpy.simulate_fmu` with the draws as start values, as any FMI tool would
+set them.
 """
 
 import argparse
 import math
 import shutil
 import sys
+import tomllib
+from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
 
-# The groups a Monte Carlo varies: masses and hydrodynamic coefficients (not the geometry, the water or gravity).
-VARIED = (
-    "m inertia_scale added_mass_scale x_u y_v y_r z_w z_q k_p m_w m_q n_v n_r x_uu y_vv y_rr z_ww z_qq k_pp m_ww m_qq "
-    "n_vv n_rr c_lb c_lf thrust_max"
-).split()
+SUITES = Path(__file__).resolve().parents[1] / "configs" / "scenarios.toml"
+
+
+def varied(condition: str = "mismatch-30") -> list[str]:
+    """The coefficients a robust-suite mismatch condition moves: masses and hydrodynamic coefficients (not the
+    geometry, the water or gravity)."""
+    robust = tomllib.loads(SUITES.read_text())["robust"]
+    (spec,) = [c for c in robust["conditions"] if c["name"] == condition]
+    return [name for p in spec["vehicle"] for group in p["groups"] for name in robust["groups"][group]]
+
+
+VARIED = varied()
 OUTPUTS = ["e", "h", "u_r", "path_complete"]
 
 

@@ -1,6 +1,6 @@
-"""The robust suite's validation split flown by the paper's PID, the nominal-tuned PID, the robust-tuned PID and the
-committed pair (issue 23's table): each paired against the paper's PID on the same scenarios, the start transient
-apart from the rest.
+"""The robust suite's validation split flown by the paper's PID, the nominal-tuned PID, the robust-tuned PID, the
+committed pair and the residual agents on the robust-tuned PID (issue 23's table): each paired against the paper's
+PID on the same scenarios, the start transient apart from the rest.
 
 Usage: python experiments/robust-validation/run.py [OUT_DIR]
 
@@ -26,6 +26,10 @@ CONTROLLERS = {
     "pid-tuned": f"pid-tuned={ROOT}/policies/pid_tuned.json",
     "pid-robust": f"pid-robust={ROOT}/policies/pid_robust.json",
     "pair": f"pair={ROOT}/policies/cross_track.json+{ROOT}/policies/vertical_track.json",
+    # the residual agents on the robust-tuned PID (one seed, checkpoints chosen on this same validation split: an
+    # anecdote until the results issue flies them over seeds on the test split)
+    "residual": f"residual={ROOT}/policies/pid_robust.json+{ROOT}/policies/residual_rudder.json"
+    f"+{ROOT}/policies/residual_elevator.json",
 }
 METRICS = ("rms_e", "rms_h", "rms_e_transient", "rms_e_steady", "rms_h_transient", "rms_h_steady")
 

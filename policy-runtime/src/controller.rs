@@ -7,6 +7,11 @@
 //!
 //! An end-to-end agent drives every actuator and so stands alone; two agents may not share an actuator. One of
 //! the files may be autopilot gains (`gains`) instead of an agent: the autopilots fly with them.
+//!
+//! A **residual** agent acts on `delta_r_residual` or `delta_s_residual`: it corrects the fin's autopilot
+//! instead of replacing it, so that autopilot stays on, and the PID it corrects is the one the gains file beside
+//! it names (`LABEL=GAINS.json+RESIDUAL.json`; without one, the paper's gains). A fin cannot be both driven and
+//! corrected.
 
 use crate::gains;
 use crate::policy::Policy;
@@ -30,6 +35,12 @@ pub struct Controller {
     /// Autopilot gains that replace the FMU's defaults (empty: the FMU's, the paper's).
     pub gains: BTreeMap<String, f64>,
 }
+
+/// The residual inputs and the actuator each corrects.
+pub const RESIDUALS: [(&str, &str); 2] = [
+    ("delta_r_residual", "delta_r"),
+    ("delta_s_residual", "delta_s"),
+];
 
 /// A parsed but not yet loaded SPEC.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -96,19 +107,37 @@ impl Spec {
                 );
             }
         }
-        let mut driver: BTreeMap<&str, &str> = BTreeMap::new();
+        // actuator -> (agent, whether it corrects the autopilot rather than drives the actuator)
+        let mut driver: BTreeMap<&str, (&str, bool)> = BTreeMap::new();
         for p in &policies {
             for a in &p.action_variables {
-                if !SWITCHES.iter().any(|(input, _)| input == a) {
+                let (actuator, residual) = match RESIDUALS.iter().find(|(r, _)| r == a) {
+                    Some((_, actuator)) => (*actuator, true),
+                    None if SWITCHES.iter().any(|(input, _)| input == a) => (a.as_str(), false),
+                    None => {
+                        return Err(format!(
+                            "controller {:?}: the {} agent drives {a:?}, which is no actuator (n, delta_r, \
+                             delta_s) nor a residual (delta_r_residual, delta_s_residual)",
+                            self.label, p.agent
+                        ))
+                    }
+                };
+                if let Some((other, other_residual)) = driver.insert(actuator, (&p.agent, residual))
+                {
+                    if !(residual || other_residual) {
+                        return Err(format!(
+                            "controller {:?}: {actuator} is driven by both the {other} and the {} agent",
+                            self.label, p.agent
+                        ));
+                    }
+                    let how = |r: bool| if r { "corrected" } else { "driven" };
                     return Err(format!(
-                        "controller {:?}: the {} agent drives {a:?}, which is no actuator (n, delta_r, delta_s)",
-                        self.label, p.agent
-                    ));
-                }
-                if let Some(other) = driver.insert(a, &p.agent) {
-                    return Err(format!(
-                        "controller {:?}: {a} is driven by both the {other} and the {} agent",
-                        self.label, p.agent
+                        "controller {:?}: {actuator} is {} by the {other} agent and {} by the {} agent \
+                         (a residual needs the fin's autopilot on)",
+                        self.label,
+                        how(other_residual),
+                        how(residual),
+                        p.agent
                     ));
                 }
             }
@@ -132,7 +161,8 @@ impl Controller {
         }
     }
 
-    /// The autopilot switches: an actuator that an agent drives is taken off its autopilot.
+    /// The autopilot switches: an actuator that an agent drives is taken off its autopilot (one that a residual
+    /// agent corrects keeps it: the residual inputs act on top of it).
     pub fn autopilots(&self) -> BTreeMap<String, bool> {
         SWITCHES
             .iter()
@@ -162,7 +192,17 @@ impl Controller {
         let mut parts: Vec<String> = self
             .policies
             .iter()
-            .map(|p| format!("{} agent", p.agent))
+            .map(|p| {
+                let residual = p
+                    .action_variables
+                    .iter()
+                    .any(|a| RESIDUALS.iter().any(|(r, _)| r == a));
+                format!(
+                    "{} {}",
+                    p.agent,
+                    if residual { "residual agent" } else { "agent" }
+                )
+            })
             .collect();
         let on = self.autopilots();
         for ((_, switch), name) in SWITCHES

@@ -194,8 +194,8 @@ def cmd_export(args) -> None:
 
 def cmd_restamp(args) -> None:
     from auv_fmu_gym.basics.files import save_text
-    from auv_fmu_gym.evaluation.pid_search import FORMAT as GAINS_FORMAT
-    from auv_fmu_gym.evaluation.pid_search import restamp_gains
+    from auv_fmu_gym.export.gains import FORMAT as GAINS_FORMAT
+    from auv_fmu_gym.export.gains import restamp_gains
     from auv_fmu_gym.export.policy import restamp, save
     from auv_fmu_gym.fmu import load_model
 

@@ -12,6 +12,7 @@ that moves values in the runtime's order matches its default `ordered` loop.
 """
 
 import csv
+import json
 import os
 import shutil
 import subprocess
@@ -30,13 +31,15 @@ from auv_fmu_gym.export.policy import NumpyPolicy
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
-AGENTS = ("cross_track", "vertical_track", "path_following")
+AGENTS = ("cross_track", "vertical_track", "path_following", "residual_rudder", "residual_elevator")
+GAINS = ROOT / "policies" / "pid_robust.json"
 FLOWN = ("x", "y", "z", "e", "h")
 STEP = 0.1
-# system -> (the runtime's controller label, the agents)
+# system -> (the runtime's controller label, the agents); the residual system flies on the robust-tuned PID's gains
 CASES = {
     "auv_agents": ("pair", ("cross_track", "vertical_track")),
     "auv_end_to_end": ("e2e", ("path_following",)),
+    "auv_residual": ("residual", ("residual_rudder", "residual_elevator")),
 }
 
 
@@ -75,6 +78,8 @@ def test_make_ssp_writes_both_systems_in_both_formats(built):
         "auv_agents/OspSystemStructure.xml",
         "auv_end_to_end.ssp",
         "auv_end_to_end/OspSystemStructure.xml",
+        "auv_residual.ssp",
+        "auv_residual/OspSystemStructure.xml",
     ]
     for name, (_, agents) in CASES.items():
         with zipfile.ZipFile(out / f"{name}.ssp") as z:
@@ -133,6 +138,16 @@ def test_connections_and_switches_come_from_the_agent_fmus(built):
             assert outs == [(f"{c.name}.{v}", f"vehicle.{v}") for v in info.outputs]
     assert len(pair.connections) == 16 + 1 + 16 + 1
     assert [c.name for c in pair.components] == ["vehicle", "cross_track", "vertical_track"]
+    # The residual agents correct the autopilots, which stay on with the robust-tuned PID's gains; each agent reads
+    # the one-fin observation and its autopilot's command, and writes its residual input.
+    residual = structure.system_from_osp(built["out"] / "auv_residual")
+    vehicle = {k: v.value for k, v in residual.component("vehicle").parameters.items()}
+    gains = json.loads(GAINS.read_text())["gains"]
+    assert vehicle == {"autopilot.elevator": True, "autopilot.rudder": True, "autopilot.surge": True, **gains}
+    outs = sorted(x.end for x in residual.connections if x.end.startswith("vehicle."))
+    assert outs == ["vehicle.delta_r_residual", "vehicle.delta_s_residual"]
+    ins = {x.start for x in residual.connections if x.start.startswith("vehicle.")}
+    assert {"vehicle.delta_r_autopilot", "vehicle.delta_s_autopilot"} <= ins
     # The switch values are read from the annotations, not assumed: a changed annotation changes the system.
     info = cosim_agents.agent_info(built["agents"] / "cross_track.fmu")
     assert info.vehicle_parameters["autopilot.rudder"].value is False
@@ -195,7 +210,8 @@ def test_the_writer_refuses_an_agent_trained_for_another_vehicle(built, tmp_path
 def runtime(built, system: str, transfer: str) -> np.ndarray:
     """The runtime's closed loop on the test path (calm), until the path is complete: x, y, z, e, h per step."""
     label, agents = CASES[system]
-    controller = f"{label}=" + "+".join(str(built["policies"] / f"{a}.json") for a in agents)
+    files = ([str(GAINS)] if system == "auv_residual" else []) + [str(built["policies"] / f"{a}.json") for a in agents]
+    controller = f"{label}=" + "+".join(files)
     vehicle, out = built["vehicle"], built["tmp"] / f"runtime-{label}-{transfer}.csv"
     args = [str(RUNTIME), "fly", "--fmu", str(vehicle), "--controller", controller, "--condition", "test-path-calm"]
     run = subprocess.run([*args, "--transfer", transfer, "--csv", str(out)], capture_output=True, text=True, cwd=ROOT)
@@ -235,7 +251,7 @@ def run_ecos(ssp: Path, tmp: Path, n: int, extra=()) -> tuple[np.ndarray, np.nda
     return np.array(rows), np.array(extras)
 
 
-@pytest.fixture(scope="module", params=list(CASES), ids=["pair", "e2e"])
+@pytest.fixture(scope="module", params=list(CASES), ids=["pair", "e2e", "residual"])
 def flown(request, built):
     """Every route's trajectory of one system on the test path, as long as the runtime's of the same mode."""
     from libcosimpy.CosimExecution import CosimExecution

@@ -34,7 +34,14 @@ def test_the_environments_read_the_table():
         "autopilot.rudder": False,
         "autopilot.elevator": True,
     }
-    assert {agents.ALIASES[a] for a in ("e2e", "ct", "vt")} == set(agents.AGENTS)
+    assert {agents.ALIASES[a] for a in ("e2e", "ct", "vt", "rr", "re")} == set(agents.AGENTS)
+    # a residual agent keeps every autopilot on and reads its autopilot's command after the one-fin observation
+    for name, fin in (("ResidualRudder", "delta_r"), ("ResidualElevator", "delta_s")):
+        spec = agents.AGENTS[name]
+        assert all(spec["autopilots"].values()) and spec["corrects"] == fin
+        assert spec["inputs"] == (f"{fin}_residual",) and spec["extra"] == (f"{fin}_autopilot",)
+        assert agents.RESIDUALS[f"{fin}_residual"] == fin
+        assert ENVS[name].obs_extra == spec["extra"]
 
 
 def test_the_runtime_switches_the_autopilots_the_table_says(tmp_path, fmu_path):

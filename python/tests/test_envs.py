@@ -32,7 +32,10 @@ def test_check_env(fmu_path, agent, render_mode):
 def test_registered_ids_make_the_right_env(fmu_path, agent):
     env = gym.make(f"auv_fmu/{agent}-v0", fmu=fmu_path)
     assert isinstance(env.unwrapped, ENVS[agent])
-    assert env.observation_space.shape == ({"PathFollowing": 11}.get(agent, 16),)
+    # the residual agents read the one-fin observation and their autopilot's command
+    assert env.observation_space.shape == (
+        {"PathFollowing": 11, "ResidualRudder": 17, "ResidualElevator": 17}.get(agent, 16),
+    )
     env.close()
 
 

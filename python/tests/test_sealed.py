@@ -80,7 +80,7 @@ def test_a_restamp_is_not_a_new_controller_and_any_other_change_is(tmp_path):
     """The digest leaves out the FMU stamp (the GUID and the restamp history) of policies and gains files."""
     from types import SimpleNamespace
 
-    from auv_fmu_gym.evaluation.pid_search import restamp_gains
+    from auv_fmu_gym.export.gains import restamp_gains
     from auv_fmu_gym.export.policy import restamp
     from auv_fmu_gym.fmu import load_model
 

@@ -19,7 +19,7 @@ from auv_fmu_gym.evaluation.evaluate import (
     evaluate_suite,
     parse_spec,
 )
-from auv_fmu_gym.evaluation.pid_search import read_gains
+from auv_fmu_gym.export.gains import read_gains
 
 ROOT = Path(__file__).resolve().parents[2]
 CT, VT, E2E = (str(ROOT / "policies" / f) for f in ("cross_track.json", "vertical_track.json", "path_following.json"))

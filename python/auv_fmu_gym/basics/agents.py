@@ -1,6 +1,10 @@
-"""The three agents as every layer needs them, in one place: what each reads (its observation vector), what it drives
+"""The agents as every layer needs them, in one place: what each reads (its observation vector), what it drives
 (its actions and their scaling to the FMU's inputs), and which autopilots stay on beside it; the fin limit; the
-names the command line takes. It imports nothing of the package."""
+names the command line takes. It imports nothing of the package.
+
+The residual agents correct a fin's autopilot instead of replacing it: they act on `delta_r_residual` or
+`delta_s_residual` (added to the autopilot's command, policy-runtime/src/controller.rs's RESIDUALS), keep every
+autopilot on, and read the one-fin agent's observation plus the autopilot's own command."""
 
 from __future__ import annotations
 
@@ -11,8 +15,15 @@ from typing import Any
 # against the FMU by python/tests/test_agents.py) and the runtime's (policy-runtime/src/metrics.rs)
 FIN_MAX = math.pi / 6
 
+# rad per unit of residual action by default: a correction of up to 10 degrees on the autopilot's command
+RESIDUAL_SCALE = math.radians(10.0)
+
 # The autopilot switch of each actuator input (as policy-runtime/src/controller.rs's SWITCHES)
 SWITCHES = {"n": "autopilot.surge", "delta_r": "autopilot.rudder", "delta_s": "autopilot.elevator"}
+
+
+# The residual inputs and the fin each corrects (as policy-runtime/src/controller.rs's RESIDUALS)
+RESIDUALS = {"delta_r_residual": "delta_r", "delta_s_residual": "delta_s"}
 
 
 def autopilots(driven) -> dict[str, bool]:
@@ -36,10 +47,40 @@ AGENTS: dict[str, dict[str, Any]] = {
         "observation": "obs_vt",
         "actions": [("delta_s", FIN_MAX, 0.0, "rad")],
     },
+    "ResidualRudder": {
+        "observation": "obs_ct",
+        "extra": ("delta_r_autopilot",),
+        "actions": [("delta_r_residual", RESIDUAL_SCALE, 0.0, "rad")],
+        "corrects": "delta_r",
+    },
+    "ResidualElevator": {
+        "observation": "obs_vt",
+        "extra": ("delta_s_autopilot",),
+        "actions": [("delta_s_residual", RESIDUAL_SCALE, 0.0, "rad")],
+        "corrects": "delta_s",
+    },
 }
 for _spec in AGENTS.values():
+    _spec.setdefault("extra", ())
     _spec["inputs"] = tuple(a[0] for a in _spec["actions"])
     _spec["autopilots"] = autopilots(_spec["inputs"])
 
+
+def action_scales(agent: str, residual_scale: float | None = None) -> list[float]:
+    """The rad (or thrust fraction) per unit of each action: the table's, or for a residual agent the preset's
+    `residual_scale` when it gives one (the env's keyword of that name)."""
+    spec = AGENTS[agent]
+    if residual_scale is not None and "corrects" not in spec:
+        raise ValueError(f"residual_scale is for the residual agents, not {agent}")
+    return [residual_scale if residual_scale is not None else a[1] for a in spec["actions"]]
+
+
 # The agent names the command line and the sweep files take
-ALIASES = {"e2e": "PathFollowing", "ct": "CrossTrack", "vt": "VerticalTrack", **{name: name for name in AGENTS}}
+ALIASES = {
+    "e2e": "PathFollowing",
+    "ct": "CrossTrack",
+    "vt": "VerticalTrack",
+    "rr": "ResidualRudder",
+    "re": "ResidualElevator",
+    **{name: name for name in AGENTS},
+}

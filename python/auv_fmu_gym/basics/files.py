@@ -22,6 +22,13 @@ def repository_root() -> Path:
     return here.parents[3]
 
 
+def in_tree(path: str | Path) -> Path:
+    """A file that a preset names relative to the source tree (`gains = "policies/pid_robust.json"`), when it is
+    not found from the current folder."""
+    found = Path(path)
+    return found if found.is_absolute() or found.exists() else repository_root() / found
+
+
 def save_text(path: str | Path, text: str) -> None:
     """Write `text` to `path`, complete or not at all (a temporary file beside it, then renamed)."""
     path = Path(path)

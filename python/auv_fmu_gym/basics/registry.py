@@ -7,6 +7,8 @@ ENV_IDS = {
     "PathFollowing": f"{NAMESPACE}/PathFollowing-v0",
     "CrossTrack": f"{NAMESPACE}/CrossTrack-v0",
     "VerticalTrack": f"{NAMESPACE}/VerticalTrack-v0",
+    "ResidualRudder": f"{NAMESPACE}/ResidualRudder-v0",
+    "ResidualElevator": f"{NAMESPACE}/ResidualElevator-v0",
 }
 MAX_EPISODE_STEPS = 10_000  # the registry's max_episode_steps and the environments' max_steps default
 

@@ -2,8 +2,9 @@
 
 `agent_system` puts the vehicle beside agent FMUs, each agent's inputs from the vehicle's outputs of the same names
 and its commands back, and sets the vehicle's autopilot switches that the agents' VendorAnnotations declare;
-`write_agent_systems` writes `auv_agents` (cross-track + vertical-track) and `auv_end_to_end` as `.ssp` archives and
-OSP folders (`make ssp`), refusing an agent trained for another vehicle GUID (`GuidMismatch`).
+`write_agent_systems` writes `auv_agents` (cross-track + vertical-track), `auv_end_to_end` and `auv_residual` (the
+residual agents on the robust-tuned PID, whose gains the vehicle's parameters carry) as `.ssp` archives and OSP
+folders (`make ssp`), refusing an agent trained for another vehicle GUID (`GuidMismatch`).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+from auv_fmu_gym.basics.files import in_tree
 from auv_fmu_gym.cosim.structure import (
     Component,
     Connection,
@@ -26,6 +28,7 @@ from auv_fmu_gym.cosim.structure import (
     write_osp,
     write_ssp,
 )
+from auv_fmu_gym.export.gains import read_gains
 
 AGENT_TOOL = "auv-fmu"
 VEHICLE = "vehicle"
@@ -33,11 +36,16 @@ VEHICLE = "vehicle"
 AGENT_SYSTEMS = {
     "auv_agents": ("cross_track", "vertical_track"),
     "auv_end_to_end": ("path_following",),
+    "auv_residual": ("residual_rudder", "residual_elevator"),
 }
 AGENT_SYSTEM_DESCRIPTIONS = {
     "auv_agents": "auv_fmu flown by the trained cross-track (rudder) and vertical-track (elevator) agent FMUs",
     "auv_end_to_end": "auv_fmu flown by the trained end-to-end agent FMU (propeller, rudder and elevator)",
+    "auv_residual": "auv_fmu on its robust-tuned PID autopilots, corrected by the trained residual agent FMUs "
+    "(delta_r_residual, delta_s_residual)",
 }
+# The PID a system's residual agents correct: the vehicle's autopilot gains, from a gains file of the source tree.
+AGENT_SYSTEM_GAINS = {"auv_residual": "policies/pid_robust.json"}
 # The vehicle's default experiment: the test path takes about 107 s at 1.5 m/s.
 AGENT_STOP_TIME = 110.0
 
@@ -135,7 +143,8 @@ def agent_system(
 
 
 def agent_systems(vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike) -> dict[str, System]:
-    """`auv_agents` and `auv_end_to_end` from the agent FMUs of `make agents` in `agents_dir`."""
+    """`auv_agents`, `auv_end_to_end` and `auv_residual` (on the gains of `AGENT_SYSTEM_GAINS`) from the agent FMUs
+    of `make agents` in `agents_dir`."""
     agents_dir = Path(agents_dir)
     out = {}
     for name, agents in AGENT_SYSTEMS.items():
@@ -145,7 +154,10 @@ def agent_systems(vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike)
             if not fmu.is_file():
                 raise FileNotFoundError(f"{fmu} is missing: run `make agents`")
             fmus[agent] = fmu
-        out[name] = agent_system(name, vehicle_fmu, fmus, description=AGENT_SYSTEM_DESCRIPTIONS[name])
+        gains = read_gains(in_tree(AGENT_SYSTEM_GAINS[name])) if name in AGENT_SYSTEM_GAINS else None
+        out[name] = agent_system(
+            name, vehicle_fmu, fmus, vehicle_parameters=gains, description=AGENT_SYSTEM_DESCRIPTIONS[name]
+        )
     return out
 
 

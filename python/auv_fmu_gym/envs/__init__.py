@@ -1,4 +1,5 @@
-"""The Gymnasium environments (`environments`), their rewards (`rewards`) and their optional picture (`render`).
+"""The Gymnasium environments (`environments`), their rewards (`rewards`), their optional picture (`render`) and the
+per-episode draws of training under uncertainty (`randomize`).
 
 The registered entry points (`auv_fmu_gym.envs:CrossTrackEnv`, ...) name the classes re-exported here.
 """
@@ -8,8 +9,19 @@ from auv_fmu_gym.envs.environments import (
     AuvFmuEnv,
     CrossTrackEnv,
     PathFollowingEnv,
+    ResidualElevatorEnv,
+    ResidualRudderEnv,
     VerticalTrackEnv,
     parse_waypoints,
 )
 
-__all__ = ["ENVS", "AuvFmuEnv", "CrossTrackEnv", "PathFollowingEnv", "VerticalTrackEnv", "parse_waypoints"]
+__all__ = [
+    "ENVS",
+    "AuvFmuEnv",
+    "CrossTrackEnv",
+    "PathFollowingEnv",
+    "ResidualElevatorEnv",
+    "ResidualRudderEnv",
+    "VerticalTrackEnv",
+    "parse_waypoints",
+]

@@ -1,4 +1,5 @@
-"""Gymnasium environments over the FMU: end-to-end path following and the two PID-assisted agents.
+"""Gymnasium environments over the FMU: end-to-end path following, the two PID-assisted agents, and the two residual
+agents (a correction on top of a fin's autopilot, whose gains a gains file may set).
 
 Each environment owns one FMU instance for its whole life. `reset` draws the episode (random path seed, start
 within 5 m of the first waypoint, current seed) from the environment's `np_random` and hands it to the FMU as
@@ -18,6 +19,13 @@ Conventions:
 - `fin_rate_weight`: the weight of the `-smooth` variants' fin-rate cost (default `rewards.FIN_RATE_WEIGHT`).
 - `partner` (the PID-assisted environments): an exported policy of the other agent flies the other fin instead
   of the FMU's PID (co-training; `_OneFinEnv`).
+- `gains`: an `auv-fmu-pid-gains` file (`auv-fmu-gym tune-pid`) whose gains the FMU's autopilots fly with (the PID a
+  residual agent corrects, or the other fin's PID beside a one-fin agent).
+- `residual_scale` (the residual environments): rad per unit of the residual action (default
+  `basics.agents.RESIDUAL_SCALE`, 10 degrees); the observation is the one-fin agent's plus the autopilot's own
+  command (`delta_r_autopilot` or `delta_s_autopilot`, in rad).
+- `randomize`: training under uncertainty, {"suite", "conditions"} (envs/randomize.py); `info["uncertainty"]` at
+  reset holds the condition drawn, its parameter values and the vehicle's factors.
 - `info` holds `e`, `h` (m) and `segment` at every step and at reset; `is_success` (the path completed) when
   the episode ends; at reset also `parameters` (the dict handed to the FMU) and `seeds` (path and current seeds).
 - Episode ends: `terminated` at the end of the path or when the episode's reward falls below `min_reward`;
@@ -43,10 +51,12 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.error import ResetNeeded
 
-from auv_fmu_gym.basics.agents import AGENTS, FIN_MAX, SWITCHES
+from auv_fmu_gym.basics.agents import AGENTS, FIN_MAX, SWITCHES, action_scales
+from auv_fmu_gym.basics.files import in_tree
 from auv_fmu_gym.basics.registry import MAX_EPISODE_STEPS
 from auv_fmu_gym.envs import rewards
 from auv_fmu_gym.envs.randomize import Randomizer
+from auv_fmu_gym.export.gains import read_gains
 from auv_fmu_gym.fmu import FmuInstance, load_model
 from auv_fmu_gym.suite import train_range
 
@@ -78,6 +88,7 @@ class AuvFmuEnv(gym.Env):
     # of the class statement (`__init_subclass__`).
     agent: ClassVar[str] = ""
     obs_prefix: ClassVar[str] = ""
+    obs_extra: ClassVar[tuple[str, ...]] = ()
     action_inputs: ClassVar[tuple[str, ...]] = ()
     autopilots: ClassVar[dict[str, bool]] = {}
 
@@ -86,6 +97,7 @@ class AuvFmuEnv(gym.Env):
         if agent is not None:
             spec = AGENTS[agent]
             cls.agent, cls.obs_prefix, cls.action_inputs = agent, spec["observation"], spec["inputs"]
+            cls.obs_extra = spec["extra"]
             cls.autopilots = spec["autopilots"]
 
     def __init__(
@@ -110,6 +122,8 @@ class AuvFmuEnv(gym.Env):
         partner: str | None = None,
         fin_rate_weight: float | None = None,
         randomize: dict[str, Any] | None = None,
+        gains: str | None = None,
+        residual_scale: float | None = None,
     ):
         self.fmu = None  # so that close() works on an environment whose construction failed
         self.partner = None
@@ -167,7 +181,9 @@ class AuvFmuEnv(gym.Env):
             )
         self.episode_uncertainty: dict[str, Any] | None = None
 
-        self.obs_names = self.model.names(self.obs_prefix)
+        self.obs_names = self.model.names(self.obs_prefix) + list(self.obs_extra)
+        # rad per unit of action of a residual agent (basics.agents.action_scales refuses it for the others)
+        (self.action_scale, *_) = action_scales(self.agent, residual_scale) if self.agent else (None,)
         self.n_obs = len(self.obs_names)
         outputs = self.obs_names + list(extra_outputs)
         wanted = ["e", "h"] + (["x", "y", "z"] if render_mode is not None else [])
@@ -201,6 +217,12 @@ class AuvFmuEnv(gym.Env):
             fixed["n_waypoints"] = self.n_waypoints
         elif path != "test":
             fixed["waypoints"] = path
+        if gains is not None:
+            gains = str(in_tree(gains))
+            tuned = read_gains(gains)
+            if tuned is None:
+                raise ValueError(f"gains {gains}: not an auv-fmu-pid-gains file")
+            fixed.update(tuned)
         fixed.update(parameters or {})
         self._fixed = fixed
         self._first_waypoint = self._find_first_waypoint()
@@ -485,4 +507,46 @@ class VerticalTrackEnv(_OneFinEnv, agent="VerticalTrack"):
     }
 
 
-ENVS = {cls.agent: cls for cls in (PathFollowingEnv, CrossTrackEnv, VerticalTrackEnv)}
+class _ResidualEnv(AuvFmuEnv):
+    """A correction on top of a fin's autopilot: the action (in [-1, 1], x `residual_scale` rad) is written to the
+    residual input, every autopilot stays on (with the gains of `gains`, if given), and the observation carries the
+    autopilot's own command. The reward is the one-fin agent's of that fin, with the residual as its command term
+    (so that the cost of acting is the cost of departing from the PID)."""
+
+    one_fin = True
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
+
+    def _apply(self, action) -> float:
+        try:  # the fast path: a float array of shape (1,)
+            (c,) = action.tolist()
+        except (AttributeError, TypeError, ValueError):
+            c = None
+        if type(c) is not float:
+            c = self._action(action, (1,))[0]
+        if not -1.0 <= c <= 1.0:
+            if not math.isfinite(c):
+                self._refuse_action(action)
+            c = -1.0 if c < -1.0 else 1.0
+        self._u[0] = c * self.action_scale
+        return c
+
+
+class ResidualRudderEnv(_ResidualEnv, agent="ResidualRudder"):
+    """A residual on the rudder's PID (delta_r_residual); the cross-track agent's observation and reward."""
+
+    reward_functions: ClassVar[dict[str, Any]] = CrossTrackEnv.reward_functions
+
+
+class ResidualElevatorEnv(_ResidualEnv, agent="ResidualElevator"):
+    """A residual on the elevator's PID (delta_s_residual); the vertical-track agent's observation and reward."""
+
+    reward_functions: ClassVar[dict[str, Any]] = VerticalTrackEnv.reward_functions
+
+
+ENVS = {
+    cls.agent: cls
+    for cls in (PathFollowingEnv, CrossTrackEnv, VerticalTrackEnv, ResidualRudderEnv, ResidualElevatorEnv)
+}

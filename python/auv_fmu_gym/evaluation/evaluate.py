@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from auv_fmu_gym import suite as suites
-from auv_fmu_gym.basics.agents import FIN_MAX, SWITCHES, autopilots
+from auv_fmu_gym.basics.agents import FIN_MAX, RESIDUALS, SWITCHES, autopilots
 from auv_fmu_gym.envs import parse_waypoints, rewards
 from auv_fmu_gym.export.policy import FORMAT as POLICY_FORMAT
 from auv_fmu_gym.export.policy import NumpyPolicy
@@ -144,23 +144,34 @@ class Controller:
     gains_file: str | None = None
 
     def __post_init__(self):
-        driver: dict[str, str] = {}
+        # actuator -> (agent, whether it corrects the autopilot rather than drives the actuator), as the runtime's
+        driver: dict[str, tuple[str, bool]] = {}
         for p in self.policies:
             for a in p.action_variables:
-                if a not in SWITCHES:
+                residual = a in RESIDUALS
+                if not residual and a not in SWITCHES:
                     raise SpecError(
-                        f"controller {self.label!r}: the {p.agent} agent drives {a!r}, "
-                        "which is no actuator (n, delta_r, delta_s)"
+                        f"controller {self.label!r}: the {p.agent} agent drives {a!r}, which is no actuator "
+                        "(n, delta_r, delta_s) nor a residual (delta_r_residual, delta_s_residual)"
                     )
-                if a in driver:
+                actuator = RESIDUALS.get(a, a)
+                if actuator in driver:
+                    other, other_residual = driver[actuator]
+                    if not (residual or other_residual):
+                        raise SpecError(
+                            f"controller {self.label!r}: {actuator} is driven by both the {other} and the {p.agent} "
+                            "agent"
+                        )
+                    how = {True: "corrected", False: "driven"}
                     raise SpecError(
-                        f"controller {self.label!r}: {a} is driven by both the {driver[a]} and the {p.agent} agent"
+                        f"controller {self.label!r}: {actuator} is {how[other_residual]} by the {other} agent and "
+                        f"{how[residual]} by the {p.agent} agent (a residual needs the fin's autopilot on)"
                     )
-                driver[a] = p.agent
+                driver[actuator] = (p.agent, residual)
 
     @classmethod
     def parse(cls, text: str, fmu: str | os.PathLike | None = None) -> Controller:
-        from auv_fmu_gym.evaluation.pid_search import read_gains
+        from auv_fmu_gym.export.gains import read_gains
 
         label, files = parse_spec(text)
         policies, gains, gains_file = [], None, None
@@ -184,8 +195,9 @@ class Controller:
 
     @property
     def driven(self) -> list[str]:
-        """The actuator inputs the agents write, in the agents' order."""
-        return [a for p in self.policies for a in p.action_variables]
+        """The actuator inputs the agents write, in the agents' order (a residual agent's fin stays on its
+        autopilot)."""
+        return [a for p in self.policies for a in p.action_variables if a not in RESIDUALS]
 
     @property
     def autopilots(self) -> dict[str, bool]:
@@ -195,7 +207,10 @@ class Controller:
     def description(self) -> str:
         """What flies, as the runtime says it: "CrossTrack agent + VerticalTrack agent + PI surge"."""
         on = self.autopilots
-        parts = [f"{p.agent} agent" for p in self.policies]
+        parts = [
+            f"{p.agent} {'residual agent' if set(p.action_variables) & set(RESIDUALS) else 'agent'}"
+            for p in self.policies
+        ]
         parts += [AUTOPILOT_NAMES[i] for i, switch in SWITCHES.items() if on[switch]]
         return " + ".join(parts) + (" (tuned gains)" if self.gains else "")
 
@@ -271,11 +286,13 @@ def _signal_names(model, controller: Controller) -> list[str]:
 
 
 def open_instance(controller: Controller, fmu: str | os.PathLike | None = None) -> FmuInstance:
-    """An FMU instance for `controller`'s flights: its agents' actuators as inputs, every signal as output."""
+    """An FMU instance for `controller`'s flights: what its agents write (actuators, residuals) as inputs, every
+    signal as output."""
     model = load_model(fmu)
     controller.check_fmu(model.description.guid)
+    written = [a for p in controller.policies for a in p.action_variables]
     return FmuInstance(
-        model, controller.driven, _signal_names(model, controller), ["path_complete"], instance_name=controller.label
+        model, written, _signal_names(model, controller), ["path_complete"], instance_name=controller.label
     )
 
 

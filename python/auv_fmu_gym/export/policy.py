@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from auv_fmu_gym.basics.agents import AGENTS
+from auv_fmu_gym.basics.agents import AGENTS, action_scales
 from auv_fmu_gym.basics.files import save_text
 
 FORMAT = "auv-fmu-policy"
@@ -25,15 +25,20 @@ READABLE_VERSIONS = (1, 2)
 
 
 def observation_variables(agent: str, model_description, n_obs: int) -> list[str]:
-    """The FMU variables an agent reads, in order; their number must be the policy's input size."""
+    """The FMU variables an agent reads, in order (its observation vector, then a residual agent's autopilot
+    command); their number must be the policy's input size."""
     spec = AGENTS[agent]
     variables = {v.name for v in model_description.modelVariables}
     names = sorted(
         (n for n in variables if n.startswith(spec["observation"] + "[")),
         key=lambda n: int(n[len(spec["observation"]) + 1 : -1]),
     )
+    missing = [n for n in spec["extra"] if n not in variables]
+    if missing:
+        raise ValueError(f"the FMU has no {', '.join(missing)}, which the {agent} agent reads")
+    names += list(spec["extra"])
     if len(names) != n_obs:
-        raise ValueError(f"the FMU has {len(names)} {spec['observation']} variables, the policy {n_obs} inputs")
+        raise ValueError(f"the FMU has {len(names)} {agent} observation variables, the policy {n_obs} inputs")
     return names
 
 
@@ -44,9 +49,11 @@ def policy_document(
     normalization: dict[str, Any] | None,
     action_space,
     metadata: dict[str, Any] | None = None,
+    residual_scale: float | None = None,
 ) -> dict[str, Any]:
     """The JSON document of a Gaussian MLP policy of `agent`, whichever library trained it: `layers` from
-    `dense_layers`, `normalization` {mean, var, epsilon, clip} or None, `action_space` the agent's action Box."""
+    `dense_layers`, `normalization` {mean, var, epsilon, clip} or None, `action_space` the agent's action Box;
+    `residual_scale` a residual agent's rad per unit of action (its preset's, else the table's)."""
     if agent not in AGENTS:
         raise ValueError(f"unknown agent {agent!r}; one of {', '.join(AGENTS)}")
     spec = AGENTS[agent]
@@ -76,7 +83,7 @@ def policy_document(
             "variables": [name for name, _, _, _ in spec["actions"]],
             "low": np.asarray(action_space.low, np.float64).tolist(),
             "high": np.asarray(action_space.high, np.float64).tolist(),
-            "scale": [scale for _, scale, _, _ in spec["actions"]],
+            "scale": action_scales(agent, residual_scale),
             "offset": [offset for _, _, offset, _ in spec["actions"]],
             "units": [unit for _, _, _, unit in spec["actions"]],
             "formula": "input = clip(network(obs), low, high) * scale + offset (network: the Gaussian mean)",

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from auv_fmu_gym.basics.agents import AGENTS
 from auv_fmu_gym.basics.files import read_section, repository_root
 
 CONFIG_VERSION = 2
@@ -12,7 +13,7 @@ SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
 # The keys each part of a preset may hold; [ppo] and [env] are checked against the signatures they are passed to.
 TOP_KEYS = ("description", "n_envs", "lr_schedule", "ppo_impl", "checkpoint_freq", *SECTIONS)
 SECTION_KEYS = {
-    "timesteps": ("PathFollowing", "CrossTrack", "VerticalTrack"),
+    "timesteps": tuple(AGENTS),
     "policy": ("pi", "vf", "activation", "log_std_init"),
     "normalize": ("obs", "reward"),
     "validation": ("conditions", "freq", "limit", "threads", "score"),

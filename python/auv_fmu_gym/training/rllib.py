@@ -275,7 +275,14 @@ def load_checkpoint(path: str | Path):
     }
 
 
-def export_module(module, normalization, agent: str, description, metadata: dict[str, Any] | None = None):
+def export_module(
+    module,
+    normalization,
+    agent: str,
+    description,
+    metadata: dict[str, Any] | None = None,
+    residual_scale: float | None = None,
+):
     """The policy file's document for RLlib's PPO module: the actor encoder and the pi head's mean (the log std
     of the free-log-std head is not part of the deterministic action)."""
     from auv_fmu_gym.export.policy import policy_document
@@ -289,7 +296,7 @@ def export_module(module, normalization, agent: str, description, metadata: dict
             "pi head (vf_share_layers=False, free_log_std=True) is what `train --backend rllib` builds"
         )
     layers = dense_layers([*encoder.net.mlp, *head.mlp])
-    return policy_document(agent, description, layers, normalization, module.action_space, metadata)
+    return policy_document(agent, description, layers, normalization, module.action_space, metadata, residual_scale)
 
 
 PROGRESS_FIELDS = (
@@ -577,7 +584,8 @@ def _checkpoint(algo, out: Path, steps: int, validator, validate: tuple[str, Any
     if validate is not None:
         agent, description = validate
         module, normalization = load_checkpoint(saved)
-        figures, best = validator.validate(steps, export_module(module, normalization, agent, description))
+        document = export_module(module, normalization, agent, description, residual_scale=validator.residual_scale)
+        figures, best = validator.validate(steps, document)
         if best:
             _copy_in(saved, out / BEST)
     (new / "state.json").write_text(json.dumps({"num_timesteps": steps, "validation": validator.state()}) + "\n")

@@ -14,15 +14,29 @@ from typing import Any
 
 import numpy as np
 
+from auv_fmu_gym.basics.files import in_tree
 from auv_fmu_gym.envs import ENVS
 
 # The agent's own paper reward, summed over an episode: the validation score is its mean over the scenarios.
-OWN_RETURN = {"PathFollowing": "e2e_return", "CrossTrack": "ct_return", "VerticalTrack": "vt_return"}
+# A residual agent's own return is the one-fin agent's of its fin (it is rewarded as that agent is).
+OWN_RETURN = {
+    "PathFollowing": "e2e_return",
+    "CrossTrack": "ct_return",
+    "VerticalTrack": "vt_return",
+    "ResidualRudder": "ct_return",
+    "ResidualElevator": "vt_return",
+}
 VALIDATION_FIELDS = ("timesteps", "score", "rms_e", "rms_h", "success_rate", "seconds")
 
 
 # The track errors each agent drives, whose RMS (m) the `tracking` score averages.
-DRIVEN_ERRORS = {"PathFollowing": ("rms_e", "rms_h"), "CrossTrack": ("rms_e",), "VerticalTrack": ("rms_h",)}
+DRIVEN_ERRORS = {
+    "PathFollowing": ("rms_e", "rms_h"),
+    "CrossTrack": ("rms_e",),
+    "VerticalTrack": ("rms_h",),
+    "ResidualRudder": ("rms_e",),
+    "ResidualElevator": ("rms_h",),
+}
 SCORES = ("return", "tracking")
 
 
@@ -54,9 +68,14 @@ def score_description(agent: str, score: str) -> str:
     return f"minus the mean {' + '.join(DRIVEN_ERRORS[agent])} (m) over the scenarios"
 
 
-def validation_spec(agent: str, policy: Path, partner: str | None = None) -> str:
+def validation_spec(agent: str, policy: Path, partner: str | None = None, gains: str | None = None) -> str:
     """The runtime's controller for a validation pass: the agent alone (the PID on the other fin), or with a
-    co-training partner (the preset's `env.partner`) the pair as it trained, cross-track file first."""
+    co-training partner (the preset's `env.partner`) the pair as it trained, cross-track file first; with the
+    preset's `env.gains`, the autopilots fly those gains (the PID a residual agent corrects) as in training."""
+    if gains is not None:
+        if partner is not None:
+            raise ValueError("env.gains and env.partner together: a partner flies the other fin, not a PID")
+        return f"agent={gains}+{policy}"
     if partner is None:
         return f"agent={policy}"
     ct, vt = (policy, partner) if agent == "CrossTrack" else (partner, policy)
@@ -75,7 +94,11 @@ class Validator:
         validation = preset["validation"]
         self.agent, self.out, self.fmu = agent, out, fmu
         self.partner = preset["env"].get("partner")
+        gains = preset["env"].get("gains")
+        self.gains = None if gains is None else str(in_tree(gains))
         self.suite = preset["env"].get("seed_suite", "standard")
+        # a residual agent's action scale, which its exported policy must carry
+        self.residual_scale = preset["env"].get("residual_scale")
         self.suites_file = preset["env"].get("suites_file")
         self.conditions = list(validation["conditions"])
         self.freq = int(validation["freq"])
@@ -118,7 +141,7 @@ class Validator:
         save(document, policy)
         try:
             flown = suite.fly_suite(
-                [validation_spec(self.agent, policy, self.partner)],
+                [validation_spec(self.agent, policy, self.partner, self.gains)],
                 suite=self.suite,
                 suites_file=self.suites_file,
                 split="validation",

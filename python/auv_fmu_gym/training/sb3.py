@@ -20,9 +20,15 @@ from auv_fmu_gym.training.run import CHECKPOINT, Validator, linear_lr, start_run
 
 
 def export_policy(
-    model, agent: str, model_description, vec_normalize=None, metadata: dict[str, Any] | None = None
+    model,
+    agent: str,
+    model_description,
+    vec_normalize=None,
+    metadata: dict[str, Any] | None = None,
+    residual_scale: float | None = None,
 ) -> dict[str, Any]:
-    """The JSON document for an SB3 PPO `model` of `agent`; `vec_normalize` is the training VecNormalize, if any."""
+    """The JSON document for an SB3 PPO `model` of `agent`; `vec_normalize` is the training VecNormalize, if any;
+    `residual_scale` a residual agent's preset value (`env.residual_scale`)."""
     import torch.nn as nn
 
     from auv_fmu_gym.export.policy import observation_variables, policy_document
@@ -47,7 +53,9 @@ def export_policy(
             "clip": float(vec_normalize.clip_obs),
         }
     layers = dense_layers([*policy.mlp_extractor.policy_net, policy.action_net])
-    return policy_document(agent, model_description, layers, normalization, policy.action_space, metadata)
+    return policy_document(
+        agent, model_description, layers, normalization, policy.action_space, metadata, residual_scale
+    )
 
 
 def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed_at: int | None = None):
@@ -75,7 +83,9 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
 
         def validate(self) -> None:
             normalize = self.model.get_vec_normalize_env()
-            document = export_policy(self.model, agent, description, normalize)
+            document = export_policy(
+                self.model, agent, description, normalize, residual_scale=self.validator.residual_scale
+            )
             figures, best = self.validator.validate(self.num_timesteps, document)
             if best:
                 self.model.save(str(out / "best_model.zip"))
