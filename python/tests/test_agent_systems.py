@@ -324,3 +324,17 @@ def test_the_masters_apply_a_direct_feedthrough_command_one_step_late(built):
     np.testing.assert_allclose(ec[1:, 0], command["ec"][:-1], rtol=0, atol=1e-12)
     # The first two steps both apply the command from the initial observation (propagated in initialization).
     assert lc[0, 0] == lc[1, 0] == ec[0, 0]
+
+
+def test_fmpy_simulate_ssp_still_ignores_the_switches(built, capfd):
+    """The README and examples/systems/README.md tell FMPy users that `fmpy.ssp.simulate_ssp` ignores the SSD's
+    inline parameter bindings (the vehicle keeps its autopilots, the agents' commands are ignored, only the vehicle's
+    warnings say so): if this fails, FMPy applies them now, and both documents must say so."""
+    from fmpy.ssp.simulation import simulate_ssp
+
+    result = simulate_ssp(str(built["out"] / "auv_agents.ssp"), stop_time=1.0, step_size=0.1)
+    out = capfd.readouterr().out
+    assert "is ignored: the course autopilot drives the rudder while autopilot.rudder is true" in out, out
+    assert "is ignored: the elevation autopilot drives the elevator while autopilot.elevator is true" in out, out
+    # the agents did command the fins: it is the vehicle that ignored them
+    assert np.abs(result["cross_track.delta_r"][1:]).max() > 0

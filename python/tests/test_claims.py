@@ -140,3 +140,23 @@ def test_the_delay_costs_in_the_systems_readme_are_the_experiments():
                 assert diff == f"{d['mean_diff']:+.4f} [{d['ci_low']:+.4f}, {d['ci_high']:+.4f}]", (name, metric)
                 assert better == f"{100 * d['win_rate']:.0f}%", (name, condition, metric)
         assert ratio == f"{cell['delayed_minus_ordered']['fin_variation']['ratio_of_means']:.2f}", (name, condition)
+
+
+def test_the_readme_quotes_the_delay_costs_of_the_experiment():
+    summary = json.loads((ROOT / "experiments" / "delay-cost" / "summary.json").read_text())
+    cells = {(c["controller"], c["condition"]): c for c in summary["cells"]}
+
+    def d(controller, metric):
+        x = cells[(controller, "random-calm")]["delayed_minus_ordered"][metric]
+        return x
+
+    pair_e, pair_h, e2e_e = d("pair", "rms_e"), d("pair", "rms_h"), d("e2e", "rms_e")
+    ratio = d("e2e", "fin_variation")["ratio_of_means"]
+    text = " ".join(README.split())
+    expected = (
+        f"the committed pair loses {pair_e['mean_diff']:+.4f} m [{pair_e['ci_low']:+.4f}, {pair_e['ci_high']:+.4f}] "
+        f"RMS e and {pair_h['mean_diff']:+.4f} m [{pair_h['ci_low']:+.4f}, {pair_h['ci_high']:+.4f}] RMS h; the "
+        f"end-to-end agent, trained without the delay, {e2e_e['mean_diff']:+.4f} m RMS e and its fins chatter (fin "
+        f"variation x{ratio:.2f})"
+    )
+    assert expected in text, expected

@@ -236,3 +236,22 @@ def test_a_bad_format_is_a_one_line_usage_error(capsys, tmp_path):
     assert exit_info.value.code == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "--format" in err and "invalid choice: 'tflite'" in err
+
+
+def test_a_residual_policy_exports_with_its_residual_input_and_scale(model):
+    """The committed residual agent: its ONNX graph gives the numpy policy's residual inputs, and its metadata name
+    the residual input and the autopilots it keeps on."""
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "policies" / "residual_rudder.json"
+    document = json.loads(path.read_text())
+    onnx_model = to_onnx(document)
+    obs = _observations(200, 17, seed=3)
+    inputs, _ = _run(onnx_model, obs)
+    policy = NumpyPolicy.load(path)
+    want = np.array([policy.inputs(o) for o in obs.astype(np.float64)])
+    np.testing.assert_allclose(inputs, want, rtol=1e-5, atol=1e-6)
+    meta = metadata_of(onnx_model)
+    assert json.loads(meta["action.variables"]) == ["delta_r_residual"]
+    assert json.loads(meta["observation.variables"]) == [*model.names("obs_ct"), "delta_r_autopilot"]
+    assert all(json.loads(meta["autopilots"]).values())
