@@ -338,3 +338,31 @@ def test_fmpy_simulate_ssp_still_ignores_the_switches(built, capfd):
     assert "is ignored: the elevation autopilot drives the elevator while autopilot.elevator is true" in out, out
     # the agents did command the fins: it is the vehicle that ignored them
     assert np.abs(result["cross_track.delta_r"][1:]).max() > 0
+
+
+def test_a_monte_carlo_over_the_vehicle_in_fmpy_and_libcosim(built):
+    """examples/systems/monte_carlo.py: robust-suite vehicles in the residual system, each parameter set flown by
+    FMPy's loop and by libcosim from an OSP folder: the masters agree to 1e-9, and the drawn vehicles fly
+    differently from the nominal one (the parameter sets reach the vehicle in both)."""
+    run = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "examples" / "systems" / "monte_carlo.py"),
+            str(built["out"] / "auv_residual"),
+            "--runs",
+            "2",
+            "--steps",
+            "300",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
+    assert run.returncode == 0, run.stdout + run.stderr
+    rows = [line.split() for line in run.stdout.splitlines()[1:-1]]
+    figures = {(r[0], r[1]): (float(r[2]), float(r[3])) for r in rows}
+    assert set(figures) == {(n, m) for n in ("nominal", "mismatch-30/0", "mismatch-30/1") for m in ("fmpy", "libcosim")}
+    for n in ("mismatch-30/0", "mismatch-30/1"):
+        assert figures[(n, "fmpy")] == figures[(n, "libcosim")]
+        assert figures[(n, "fmpy")] != figures[("nominal", "fmpy")], n
+    assert "largest difference between FMPy and libcosim over 3 runs" in run.stdout
