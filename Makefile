@@ -15,7 +15,7 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo test fmu agents ssp guid bench train lint venv venv-demo rust-test py-test clean runtime pid-tuned pid-robust
+.PHONY: demo test fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -190,13 +190,22 @@ lock: $(VENV)/.lock-dev
 		$(UV_COMPILE) python/pyproject.toml --extra $$x -c $(LOCKS)/dev.txt -o $(LOCKS)/$$x.txt; done
 	$(EXTRA_OF) python/pyproject.toml build | $(UV_COMPILE) - -c $(LOCKS)/dev.txt -o $(LOCKS)/build.txt
 	echo 'setuptools>=68' | $(UV_COMPILE) - -o $(LOCKS)/build-system.txt
+	$(UV_COMPILE) examples/fmugym/requirements.in -o $(LOCKS)/fmugym.txt
 
 # cargo test rebuilds the rlib it links, not the cdylib the C-ABI tests load: build it first.
 rust-test:
 	$(CARGO) build --locked --workspace --release
 	$(CARGO) test --locked --workspace --release
 
-py-test: fmu agents venv runtime iproute2
+## FMUGym (examples/fmugym) pins gymnasium below 0.30: an environment of its own, from its lock.
+VENV_FMUGYM := .venv-fmugym
+venv-fmugym: $(VENV_FMUGYM)/.lock
+$(VENV_FMUGYM)/.lock: $(LOCKS)/fmugym.txt
+	$(PYTHON) -m venv $(VENV_FMUGYM)
+	$(VENV_FMUGYM)/bin/python -m pip install --quiet --require-hashes -r $<
+	touch $@
+
+py-test: fmu agents venv runtime iproute2 venv-fmugym
 	AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents $(PY) -m pytest -q python/tests
 
 lint: venv
@@ -269,4 +278,4 @@ pid-robust: fmu venv runtime
 		--trials 150 --scenarios 10 --top 5 --no-progress
 
 clean:
-	rm -rf target $(VENV)
+	rm -rf target $(VENV) $(VENV_FMUGYM)
