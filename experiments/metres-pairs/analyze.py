@@ -25,7 +25,6 @@ Methods (pairs of seed k: the cross-track agent of seed k with the vertical-trac
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 from auv_fmu_gym import suite
@@ -158,14 +157,11 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--stage", choices=["validation", "test"], required=True)
-    parser.add_argument("--out", type=Path, default=HERE)
-    args = parser.parse_args()
-    args.out.mkdir(parents=True, exist_ok=True)
-    if args.stage == "validation":
-        candidates = [p for m in SELECTABLE for p in methods_of().get(m, [])]
-        sealed.choose(args.out, candidates, SELECT_ON, roles=("cross_track", "vertical_track"))
-        print((args.out / "validation.md").read_text())
-    else:
-        main(args.out)
+    sealed.stages(
+        __doc__.splitlines()[0],
+        HERE,
+        lambda: [p for m in SELECTABLE for p in methods_of().get(m, [])],
+        SELECT_ON,
+        main,
+        roles=("cross_track", "vertical_track"),
+    )

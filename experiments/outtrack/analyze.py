@@ -23,7 +23,6 @@ is the committed pair (policies/vertical_track.json copied to policies/vt-commit
 
 from __future__ import annotations
 
-import argparse
 import re
 from pathlib import Path
 
@@ -118,14 +117,11 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--stage", choices=["validation", "test"], required=True)
-    parser.add_argument("--out", type=Path, default=HERE)
-    args = parser.parse_args()
-    args.out.mkdir(parents=True, exist_ok=True)
-    if args.stage == "validation":
-        pairs = [p for ps in candidates().values() for p in ps]
-        sealed.choose(args.out, pairs, SELECT_ON, roles=("cross_track", "vertical_track"))
-        print((args.out / "validation.md").read_text())
-    else:
-        main(args.out)
+    sealed.stages(
+        __doc__.splitlines()[0],
+        HERE,
+        lambda: [p for ps in candidates().values() for p in ps],
+        SELECT_ON,
+        main,
+        roles=("cross_track", "vertical_track"),
+    )

@@ -347,6 +347,20 @@ class AuvFmuEnv(gym.Env):
             )
         return array.tolist()
 
+    def _one_command(self, action) -> float:
+        """A one-entry action as a float clipped to [-1, 1] (the one-fin and residual agents' `_apply`)."""
+        try:  # the fast path: a float array of shape (1,) (anything else goes through _action's checks)
+            (c,) = action.tolist()
+        except (AttributeError, TypeError, ValueError):
+            c = None
+        if type(c) is not float:
+            c = self._action(action, (1,))[0]
+        if not -1.0 <= c <= 1.0:
+            if not math.isfinite(c):
+                self._refuse_action(action)
+            c = -1.0 if c < -1.0 else 1.0
+        return c
+
     def _refuse_action(self, action):
         raise ValueError(
             f"{type(self).__name__}: action {np.asarray(action).tolist()} refused: every entry must be a finite "
@@ -470,16 +484,7 @@ class _OneFinEnv(AuvFmuEnv):
         self._u[1] = a * float(p.scale[0]) + float(p.offset[0])
 
     def _apply(self, action) -> float:
-        try:  # the fast path: a float array of shape (1,) (anything else goes through _action's checks)
-            (c,) = action.tolist()
-        except (AttributeError, TypeError, ValueError):
-            c = None
-        if type(c) is not float:
-            c = self._action(action, (1,))[0]
-        if not -1.0 <= c <= 1.0:
-            if not math.isfinite(c):
-                self._refuse_action(action)
-            c = -1.0 if c < -1.0 else 1.0
+        c = self._one_command(action)
         self._u[0] = c * FIN_MAX
         if self.partner is not None:
             self._fly_partner()
@@ -520,16 +525,7 @@ class _ResidualEnv(AuvFmuEnv):
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
 
     def _apply(self, action) -> float:
-        try:  # the fast path: a float array of shape (1,)
-            (c,) = action.tolist()
-        except (AttributeError, TypeError, ValueError):
-            c = None
-        if type(c) is not float:
-            c = self._action(action, (1,))[0]
-        if not -1.0 <= c <= 1.0:
-            if not math.isfinite(c):
-                self._refuse_action(action)
-            c = -1.0 if c < -1.0 else 1.0
+        c = self._one_command(action)
         self._u[0] = c * self.action_scale
         return c
 

@@ -17,6 +17,7 @@ import datetime
 import hashlib
 import json
 import subprocess
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -192,3 +193,32 @@ def chosen(out: str | Path) -> tuple[dict[str, Any], str]:
     if not (out / CHOICE).is_file() or not (out / "validation.md").is_file():
         raise SealError(f"{out / CHOICE}: no choice yet; make it on the validation split first (--stage validation)")
     return json.loads((out / CHOICE).read_text()), (out / "validation.md").read_text().strip()
+
+
+def stages(
+    description: str,
+    default_out: Path,
+    candidates: Callable[[], list[tuple[str, str]]],
+    conditions: list[str],
+    test: Callable[[Path], None],
+    roles: tuple[str, ...] = (),
+    argv: list[str] | None = None,
+) -> None:
+    """An analysis script's command line: `--stage validation` makes the choice among `candidates()` (`choose`)
+    and prints its table; `--stage test` runs `test(out)`, which reads the choice (`chosen`) and records each
+    method's meeting (`meet`) before it flies the test split."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--stage", choices=["validation", "test"], required=True)
+    parser.add_argument("--out", type=Path, default=default_out)
+    args = parser.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    try:
+        if args.stage == "validation":
+            choose(args.out, candidates(), conditions, roles=roles)
+            print((args.out / "validation.md").read_text())
+        else:
+            test(args.out)
+    except SealError as err:  # a refusal is one line, not a traceback
+        raise SystemExit(f"{parser.prog}: {err}") from None
