@@ -156,12 +156,15 @@ def main(out: Path) -> None:
     print(text)
 
 
-if __name__ == "__main__":
-    sealed.stages(
-        __doc__.splitlines()[0],
-        HERE,
-        lambda: [p for m in SELECTABLE for p in methods_of().get(m, [])],
+def select(out: Path) -> None:
+    """Stage 1: the choice on the validation split (`sealed.choose`)."""
+    sealed.choose(
+        out,
+        [p for m in SELECTABLE for p in methods_of().get(m, [])],
         SELECT_ON,
-        main,
         roles=("cross_track", "vertical_track"),
     )
+
+
+if __name__ == "__main__":
+    sealed.stages(__doc__.splitlines()[0], HERE, select, main)

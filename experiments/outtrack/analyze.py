@@ -116,12 +116,12 @@ def main(out: Path) -> None:
     print(write_report(out, report, summary, "seeds.json"))
 
 
-if __name__ == "__main__":
-    sealed.stages(
-        __doc__.splitlines()[0],
-        HERE,
-        lambda: [p for ps in candidates().values() for p in ps],
-        SELECT_ON,
-        main,
-        roles=("cross_track", "vertical_track"),
+def select(out: Path) -> None:
+    """Stage 1: the choice on the validation split (`sealed.choose`)."""
+    sealed.choose(
+        out, [p for ps in candidates().values() for p in ps], SELECT_ON, roles=("cross_track", "vertical_track")
     )
+
+
+if __name__ == "__main__":
+    sealed.stages(__doc__.splitlines()[0], HERE, select, main)

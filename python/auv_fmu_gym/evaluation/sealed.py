@@ -198,15 +198,14 @@ def chosen(out: str | Path) -> tuple[dict[str, Any], str]:
 def stages(
     description: str,
     default_out: Path,
-    candidates: Callable[[], list[tuple[str, str]]],
-    conditions: list[str],
+    select: Callable[[Path], None],
     test: Callable[[Path], None],
-    roles: tuple[str, ...] = (),
     argv: list[str] | None = None,
 ) -> None:
-    """An analysis script's command line: `--stage validation` makes the choice among `candidates()` (`choose`)
-    and prints its table; `--stage test` runs `test(out)`, which reads the choice (`chosen`) and records each
-    method's meeting (`meet`) before it flies the test split."""
+    """An analysis script's command line: `--stage validation` runs `select(out)`, which makes the choice on the
+    validation split (`choose`, or several) and writes chosen.json and validation.md, and prints the table;
+    `--stage test` runs `test(out)`, which reads the choice (`chosen`) and records each method's meeting (`meet`)
+    before it flies the test split. A refusal is one line."""
     import argparse
 
     parser = argparse.ArgumentParser(description=description)
@@ -216,9 +215,9 @@ def stages(
     args.out.mkdir(parents=True, exist_ok=True)
     try:
         if args.stage == "validation":
-            choose(args.out, candidates(), conditions, roles=roles)
+            select(args.out)
             print((args.out / "validation.md").read_text())
         else:
             test(args.out)
-    except SealError as err:  # a refusal is one line, not a traceback
+    except SealError as err:
         raise SystemExit(f"{parser.prog}: {err}") from None

@@ -1,0 +1,147 @@
+"""Issue 25, "Robust control results": learned controllers against the robust-tuned PID where the model is wrong.
+
+Usage: python experiments/robust-control/analyze.py --stage validation|test [--out OUT_DIR] (after run.sh).
+
+1. `--stage validation` (the validation split only): for each method, the seed whose controller has the lowest mean
+   RMS e + RMS h over the robust suite's validation scenarios of `nominal`, `mismatch-30` and `all` (every scenario
+   completed; `sealed.choose`, one folder per method under choice/), and the method whose chosen controller scores
+   lowest (choice/methods.md). Nothing else is chosen: every seed of every method is reported.
+2. `--stage test` (once the choice is fixed): each method's meeting with the robust test split recorded
+   (test-flights.json), then the test split flown by the three PIDs and every seed of every method. Per method, the
+   interquartile mean over (seed, scenario) of (controller - baseline) with the two-level bootstrap (seeds, then
+   scenarios; `evaluation.seeds.two_level`; per-seed values below five seeds), for the whole run and the steady
+   part, fin use beside; per chosen controller, the runtime's paired intervals over the scenarios. The target
+   (issue 25): a method whose seed-level interval is at most 0 against the robust-tuned PID for RMS e and RMS h in
+   mismatch-30 and in all, and at most +0.01 m against the nominal-tuned PID in nominal, whole and steady.
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import time
+from pathlib import Path
+
+from auv_fmu_gym import suite
+from auv_fmu_gym.evaluation import sealed
+from auv_fmu_gym.evaluation.seeds import fmt, paired_matrix, two_level, write_report
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+POLICIES = HERE / "policies"
+GAINS = ROOT / "policies" / "pid_robust.json"
+SEEDS = range(5)
+SELECT_ON = ["nominal", "mismatch-30", "all"]
+BASELINES = {
+    "pid": "pid",
+    "pid-tuned": f"pid-tuned={ROOT / 'policies' / 'pid_tuned.json'}",
+    "pid-robust": f"pid-robust={GAINS}",
+}
+METRICS = ("rms_e", "rms_h", "rms_e_steady", "rms_h_steady", "fin_rms")
+# (condition, baseline, bound): the target's cells
+TARGET = [("mismatch-30", "pid-robust", 0.0), ("all", "pid-robust", 0.0), ("nominal", "pid-tuned", 0.01)]
+
+
+def _policy(name: str) -> Path:
+    return POLICIES / f"{name}.json"
+
+
+def methods() -> dict[str, list[tuple[str, str]]]:
+    """method -> [(label, controller spec)] for every seed whose files exist."""
+    out: dict[str, list[tuple[str, str]]] = {"residual": [], "randomized-pair": []}
+    for k in SEEDS:
+        rr, re = (
+            _policy(f"ResidualRudder-residual-robust-seed{k}"),
+            _policy(f"ResidualElevator-residual-robust-seed{k}"),
+        )
+        if rr.is_file() and re.is_file():
+            out["residual"].append((f"residual-s{k}", f"residual-s{k}={GAINS}+{rr}+{re}"))
+        ct, vt = _policy(f"CrossTrack-metres-robust-seed{k}"), _policy(f"VerticalTrack-metres-gaussian-robust-seed{k}")
+        if ct.is_file() and vt.is_file():
+            out["randomized-pair"].append((f"rpair-s{k}", f"rpair-s{k}={ct}+{vt}"))
+    # The no-randomization ablation: the committed nominal pair's method (metres-gaussian-co at 2M, 3 seeds).
+    ot = ROOT / "experiments" / "outtrack" / "policies"
+    out["nominal-pair"] = [
+        (f"npair-s{k}", f"npair-s{k}={ot / 'ct.json'}+{ot / f'vt-gaussian-co2m-seed{k}.json'}") for k in range(3)
+    ]
+    return {m: c for m, c in out.items() if c}
+
+
+def choose(out: Path) -> None:
+    """Stage 1: the best seed of each method, then the best method, on the validation split only."""
+    lines = ["| method | seeds | chosen | validation mean RMS e + h (m) |", "|---|---|---|---|"]
+    chosen = {}
+    for method, candidates in methods().items():
+        choice = sealed.choose(out / "choice" / method, candidates, SELECT_ON)
+        chosen[method] = choice
+        lines.append(f"| {method} | {len(candidates)} | {choice['pair']} | {choice['validation_score']:.4f} |")
+    best = min(chosen, key=lambda m: chosen[m]["validation_score"])
+    lines += ["", f"Best method on validation: {best} ({chosen[best]['pair']})."]
+    (out / "choice").mkdir(parents=True, exist_ok=True)
+    (out / "choice" / "methods.md").write_text("\n".join(lines) + "\n")
+    (out / "choice" / "methods.json").write_text(json.dumps({"best": best, "chosen": chosen}, indent=1) + "\n")
+    # the stage-two contract of sealed.stages: a choice and its table at the top of `out`
+    (out / sealed.CHOICE).write_text(json.dumps({"best": best, "chosen": chosen}, indent=1) + "\n")
+    (out / "validation.md").write_text("\n".join(lines) + "\n")
+
+
+def main(out: Path) -> None:
+    """Stage 2: the robust test split, once per method."""
+    choice, selection = sealed.chosen(out)
+    all_methods = methods()
+    for method, candidates in all_methods.items():
+        pick = choice["chosen"][method]["pair"]
+        sealed.meet(
+            out, method, [s for _, s in candidates], f"validation split, choice/{method}: {pick} among the seeds"
+        )
+    specs = list(BASELINES.values()) + [s for c in all_methods.values() for _, s in c]
+    started = time.time()
+    document = suite.fly_suite(specs, suite="robust", split="test", threads=2, baseline="pid-robust")
+    seconds = time.time() - started
+    rows = document["rows"]
+    with gzip.open(out / "rows.json.gz", "wt") as f:
+        slim = [{k: v for k, v in r.items() if k != "parameters"} for r in rows]
+        f.write(suite.strict_json({k: document[k] for k in ("suite", "split", "fmu", "controllers")} | {"rows": slim}))
+    (out / "statistics.json").write_text(suite.strict_json({k: v for k, v in document.items() if k != "rows"}))
+    vs_tuned = suite.statistics(document, baseline="pid-tuned")
+    (out / "statistics-vs-tuned.json").write_text(suite.strict_json({k: v for k, v in vs_tuned.items() if k != "rows"}))
+
+    lines = [
+        "# Robust control: learned controllers against the robust-tuned PID (analyze.py)",
+        "",
+        "## Choice (validation split only)",
+        "",
+        selection,
+        "",
+        f"## Test split of the robust suite ({len(rows)} rows, {seconds:.0f} s on 2 threads), each method once",
+        "",
+        "IQM over (seed, scenario) of controller - baseline, two-level bootstrap 95% (per-seed values below 5 seeds).",
+        "",
+        "| method | seeds | condition | baseline | " + " | ".join(f"d {m}" for m in METRICS) + " | target met |",
+        "|---" * (5 + len(METRICS)) + "|",
+    ]
+    summary: dict = {"seconds": seconds, "best": choice["best"], "methods": {}}
+    conditions = list(dict.fromkeys(r["condition"] for r in rows))
+    for method, candidates in all_methods.items():
+        labels = [label for label, _ in candidates]
+        summary["methods"][method] = {}
+        for condition in conditions:
+            for baseline in ("pid-robust", "pid-tuned", "pid"):
+                figures = {m: two_level(paired_matrix(rows, labels, baseline, condition, m)) for m in METRICS}
+                summary["methods"][method][f"{condition}/{baseline}"] = figures
+                bound = next((b for c, base, b in TARGET if c == condition and base == baseline), None)
+                met = ""
+                if bound is not None:
+                    highs = [figures[m].get("ci_high") for m in ("rms_e", "rms_h", "rms_e_steady", "rms_h_steady")]
+                    met = "no interval" if any(h is None for h in highs) else ("yes" if max(highs) <= bound else "no")
+                if baseline == "pid-robust" or bound is not None:
+                    lines.append(
+                        f"| {method} | {len(labels)} | {condition} | {baseline} | "
+                        + " | ".join(fmt(figures[m]) for m in METRICS)
+                        + f" | {met} |"
+                    )
+    print(write_report(out, lines, summary, "summary.json"))
+
+
+if __name__ == "__main__":
+    sealed.stages(__doc__.splitlines()[0], HERE, choose, main)
