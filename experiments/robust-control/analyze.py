@@ -72,7 +72,7 @@ def choose(out: Path) -> None:
     lines = ["| method | seeds | chosen | validation mean RMS e + h (m) |", "|---|---|---|---|"]
     chosen = {}
     for method, candidates in methods().items():
-        choice = sealed.choose(out / "choice" / method, candidates, SELECT_ON)
+        choice = sealed.choose(out / "choice" / method, candidates, SELECT_ON, suite_name="robust")
         chosen[method] = choice
         lines.append(f"| {method} | {len(candidates)} | {choice['pair']} | {choice['validation_score']:.4f} |")
     best = min(chosen, key=lambda m: chosen[m]["validation_score"])
@@ -140,6 +140,42 @@ def main(out: Path) -> None:
                         + " | ".join(fmt(figures[m]) for m in METRICS)
                         + f" | {met} |"
                     )
+    # The chosen controller of each method on its own: the runtime's paired intervals over the 100 scenarios.
+    groups = {
+        base: {(g["controller"], g["condition"]): g for g in doc["statistics"]}
+        for base, doc in (("pid-robust", document), ("pid-tuned", vs_tuned))
+    }
+    lines += [
+        "",
+        "## The chosen controller of each method: paired against the baseline over the 100 test scenarios (95%)",
+        "",
+        "| controller | condition | baseline | completed | " + " | ".join(f"d {m}" for m in METRICS) + " |",
+        "|---" * (4 + len(METRICS)) + "|",
+    ]
+    for method in all_methods:
+        pick = choice["chosen"][method]["pair"]
+        for condition, baseline, _ in TARGET:
+            g = groups[baseline][(pick, condition)]
+            cells = []
+            for m in METRICS:
+                d = g["paired"]["metrics"][m]
+                defined = d["mean_diff"] is not None and d["ci_low"] is not None
+                cells.append(f"{d['mean_diff']:+.3f} [{d['ci_low']:+.3f}, {d['ci_high']:+.3f}]" if defined else "-")
+            lines.append(
+                f"| {pick} ({method}) | {condition} | {baseline} | {g['completed']}/{g['scenarios']} | "
+                + " | ".join(cells)
+                + " |"
+            )
+    levels = {(g["controller"], g["condition"]): g["metrics"] for g in document["statistics"]}
+    lines += ["", "## Levels: mean RMS e, RMS h (m) and fin RMS per controller and condition", ""]
+    lines += ["| controller | " + " | ".join(conditions) + " |", "|---" * (1 + len(conditions)) + "|"]
+    for label in [*BASELINES, *(choice["chosen"][m]["pair"] for m in all_methods)]:
+        cells = [
+            f"{levels[(label, c)]['rms_e']['mean']:.3f}, {levels[(label, c)]['rms_h']['mean']:.3f}, "
+            f"{levels[(label, c)]['fin_rms']['mean']:.3f}"
+            for c in conditions
+        ]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
     print(write_report(out, lines, summary, "summary.json"))
 
 

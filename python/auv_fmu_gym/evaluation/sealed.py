@@ -138,16 +138,21 @@ def choose(
     conditions: list[str],
     roles: tuple[str, ...] = (),
     threads: int = 2,
+    suite_name: str = "standard",
 ) -> dict[str, Any]:
     """Stage one of an experiment: flies the PID and every candidate (label, controller spec) on the validation
-    split's `conditions` only, and chooses the candidate with the lowest mean RMS e + RMS h over them with every
-    scenario completed (`pid_search.score`, the rule of every selection here). Writes validation.json (the rows),
-    validation.md (the table) and chosen.json (the label, the spec's files, under `roles` if given, the score, the
-    commit and the date) to `out`, and returns the choice."""
+    split's `conditions` of `suite_name` only, and chooses the candidate with the lowest mean RMS e + RMS h over
+    them with every scenario completed (`pid_search.score`, the rule of every selection here). Writes
+    validation.json (the rows), validation.md (the table) and chosen.json (the label, the spec's files, under
+    `roles` if given, the score, the commit and the date) to `out`, and returns the choice."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     document = suite.fly_suite(
-        ["pid"] + [s for _, s in candidates], split="validation", conditions=conditions, threads=threads
+        ["pid"] + [s for _, s in candidates],
+        suite=suite_name,
+        split="validation",
+        conditions=conditions,
+        threads=threads,
     )
     rows = document["rows"]
     save_text(out / "validation.json", suite.strict_json({k: v for k, v in document.items() if k != "statistics"}))
