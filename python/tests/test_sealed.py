@@ -54,7 +54,16 @@ EXPERIMENTS = sealed.repository_root() / "experiments"
 
 @pytest.mark.parametrize(
     "experiment",
-    ["outtrack", "metres-pairs", "e2e-seeds", "current", "paper-budget", "rllib-vs-sb3", "fast-seeds", "robust-control"],
+    [
+        "outtrack",
+        "metres-pairs",
+        "e2e-seeds",
+        "current",
+        "paper-budget",
+        "rllib-vs-sb3",
+        "fast-seeds",
+        "robust-control",
+    ],
 )
 def test_every_experiment_that_flew_the_test_split_records_it(experiment):
     """Each experiment with test figures has its meetings on record, and the files it flew are the files committed
