@@ -1,0 +1,99 @@
+"""The figures of docs/RESULTS.md section 8, from what analyze.py and run.sh committed (nothing is chosen here).
+
+Usage: python experiments/robust-control/figures.py [OUT_DIR]
+
+- validation_curves.png: each learned agent's validation score over its 5 seeds (median and interquartile band),
+  beside the robust-tuned PID's score on the same validation scenarios (experiments/robust-validation's rows);
+- test_CONDITION.png for mismatch-30, all and nominal: the distributions of RMS e and RMS h per controller on the
+  robust test split, and each chosen controller's per-scenario difference against the robust-tuned PID (the rows
+  of the one test flight, rows.json.gz);
+- all_3d.png (and the time series beside it): the first test scenario of `all` flown again by the robust-tuned PID
+  and the chosen residual controller (the same files that met the test split; a picture, not a new measurement).
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import sys
+from pathlib import Path
+
+from auv_fmu_gym import suite
+from auv_fmu_gym.evaluation.evaluate import Controller, fly
+from auv_fmu_gym.evaluation.plot import eval_figures, trajectory_figures
+from auv_fmu_gym.evaluation.seeds import band, read_validation
+from auv_fmu_gym.training.presets import load_preset
+from auv_fmu_gym.training.run import validation_score
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+AGENTS = [
+    ("ResidualRudder", "residual-robust"),
+    ("ResidualElevator", "residual-robust"),
+    ("CrossTrack", "metres-robust"),
+    ("VerticalTrack", "metres-gaussian-robust"),
+]
+SHOWN = ["pid-robust", "pid-tuned", "pid", "residual-s0", "rpair-s1", "npair-s2"]
+
+
+def curves(out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    pid_rows = json.loads((ROOT / "experiments" / "robust-validation" / "eval.json").read_text())["rows"]
+    fig, axes = plt.subplots(1, len(AGENTS), figsize=(4.2 * len(AGENTS), 3.6), squeeze=False)
+    for ax, (agent, preset) in zip(axes[0], AGENTS, strict=True):
+        runs = sorted((HERE / "training").glob(f"{agent}-{preset}-seed*"))
+        conditions = load_preset(preset)["validation"]["conditions"]
+        rows = [r for r in pid_rows if r["controller"] == "pid-robust" and r["condition"] in conditions]
+        pid = validation_score(agent, rows, "tracking")
+        b = band([read_validation(r) for r in runs])
+        ax.fill_between(b["x"] / 1e6, b["q25"], b["q75"], alpha=0.3, color="tab:blue", label="interquartile")
+        ax.plot(b["x"] / 1e6, b["median"], color="tab:blue", label=f"median of {len(runs)} seeds")
+        ax.axhline(pid, color="tab:red", linestyle="--", label="robust-tuned PID")
+        # the first passes can be far worse: the y-range of the last three quarters of the steps
+        tail = slice(len(b["x"]) // 4, None)
+        low, high = min(float(b["q25"][tail].min()), pid), max(float(b["q75"][tail].max()), pid)
+        pad = 0.1 * (high - low or 1.0)
+        ax.set_ylim(low - pad, high + pad)
+        ax.set_title(f"{agent}, {preset}", fontsize=9)
+        ax.set_xlabel("time steps (millions)")
+        ax.set_ylabel("validation score (minus RMS track error, m)")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "validation_curves.png", dpi=110)
+    plt.close(fig)
+
+
+def distributions(out: Path) -> list[Path]:
+    with gzip.open(HERE / "rows.json.gz", "rt") as f:
+        document = json.load(f)
+    rows = [
+        r for r in document["rows"] if r["controller"] in SHOWN and r["condition"] in ("mismatch-30", "all", "nominal")
+    ]
+    return eval_figures({**document, "rows": rows, "baseline": "pid-robust"}, out, stem="test")
+
+
+def trajectory(out: Path) -> list[Path]:
+    (scenario,) = suite.expand("robust", "test", ["all"], limit=1)
+    gains = ROOT / "policies" / "pid_robust.json"
+    policies = HERE / "policies"
+    residual = (
+        f"residual-s0={gains}+{policies / 'ResidualRudder-residual-robust-seed0.json'}"
+        f"+{policies / 'ResidualElevator-residual-robust-seed0.json'}"
+    )
+    trs = [fly(Controller.parse(spec), scenario) for spec in (f"pid-robust={gains}", residual)]
+    return trajectory_figures(trs, out, "all")
+
+
+def main(out: Path) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    curves(out)
+    written = [out / "validation_curves.png", *distributions(out), *trajectory(out)]
+    print("\n".join(str(p) for p in written))
+
+
+if __name__ == "__main__":
+    main(Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "figures")
