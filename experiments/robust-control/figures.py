@@ -20,8 +20,8 @@ from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation.evaluate import Controller, fly
-from auv_fmu_gym.evaluation.plot import eval_figures, trajectory_figures
-from auv_fmu_gym.evaluation.seeds import band, read_validation
+from auv_fmu_gym.evaluation.plot import eval_figures, seed_band_panel, trajectory_figures
+from auv_fmu_gym.evaluation.seeds import read_validation
 from auv_fmu_gym.training.presets import load_preset
 from auv_fmu_gym.training.run import validation_score
 
@@ -49,19 +49,9 @@ def curves(out: Path) -> None:
         conditions = load_preset(preset)["validation"]["conditions"]
         rows = [r for r in pid_rows if r["controller"] == "pid-robust" and r["condition"] in conditions]
         pid = validation_score(agent, rows, "tracking")
-        b = band([read_validation(r) for r in runs])
-        ax.fill_between(b["x"] / 1e6, b["q25"], b["q75"], alpha=0.3, color="tab:blue", label="interquartile")
-        ax.plot(b["x"] / 1e6, b["median"], color="tab:blue", label=f"median of {len(runs)} seeds")
-        ax.axhline(pid, color="tab:red", linestyle="--", label="robust-tuned PID")
-        # the first passes can be far worse: the y-range of the last three quarters of the steps
-        tail = slice(len(b["x"]) // 4, None)
-        low, high = min(float(b["q25"][tail].min()), pid), max(float(b["q75"][tail].max()), pid)
-        pad = 0.1 * (high - low or 1.0)
-        ax.set_ylim(low - pad, high + pad)
-        ax.set_title(f"{agent}, {preset}", fontsize=9)
-        ax.set_xlabel("time steps (millions)")
-        ax.set_ylabel("validation score (minus RMS track error, m)")
-        ax.legend(fontsize=7)
+        curves = [read_validation(r) for r in runs]
+        ylabel = "validation score (minus RMS track error, m)"
+        seed_band_panel(ax, curves, pid, "robust-tuned PID", f"{agent}, {preset}", ylabel)
     fig.tight_layout()
     fig.savefig(out / "validation_curves.png", dpi=110)
     plt.close(fig)

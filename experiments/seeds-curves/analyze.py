@@ -14,7 +14,8 @@ import sys
 from pathlib import Path
 
 from auv_fmu_gym import suite
-from auv_fmu_gym.evaluation.seeds import band, read_validation, steps_to_reach, write_report
+from auv_fmu_gym.evaluation.plot import seed_band_panel
+from auv_fmu_gym.evaluation.seeds import read_validation, steps_to_reach, write_report
 from auv_fmu_gym.training.presets import load_preset
 from auv_fmu_gym.training.run import validation_score
 
@@ -61,20 +62,7 @@ def main(out: Path) -> None:
         curves = [read_validation(r) for r in runs]
         reach = [steps_to_reach(x, y, pid) for x, y in curves]
         best = sorted(max(y) for _, y in curves)
-        b = band(curves)
-        ax.fill_between(b["x"] / 1e6, b["q25"], b["q75"], alpha=0.3, color="tab:blue", label="interquartile")
-        ax.plot(b["x"] / 1e6, b["median"], color="tab:blue", label=f"median of {len(runs)} seeds")
-        ax.axhline(pid, color="tab:red", linestyle="--", label="PID")
-        ax.set_title(f"{agent}, {preset_name}", fontsize=9)
-        ax.set_xlabel("time steps (millions)")
-        ax.set_ylabel(f"validation score ({kind})")
-        # The first passes can be hundreds of times worse: show the last three quarters of the steps.
-        tail = slice(len(b["x"]) // 4, None)
-        low = min(float(b["q25"][tail].min()), pid)
-        high = max(float(b["q75"][tail].max()), pid)
-        pad = 0.1 * (high - low or 1.0)
-        ax.set_ylim(low - pad, high + pad)
-        ax.legend(fontsize=7)
+        seed_band_panel(ax, curves, pid, "PID", f"{agent}, {preset_name}", f"validation score ({kind})")
         steps = ", ".join("-" if s is None else f"{s / 1e6:.2f}M" for s in reach)
         n_reach = sum(s is not None for s in reach)
         median = best[len(best) // 2] if len(best) % 2 else (best[len(best) // 2 - 1] + best[len(best) // 2]) / 2

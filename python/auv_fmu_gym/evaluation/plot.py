@@ -214,3 +214,24 @@ def eval_figures(document: dict[str, Any], out: str | Path, stem: str = "eval") 
     if not files:
         raise ValueError("the evaluation document has no rows to draw")
     return files
+
+
+def seed_band_panel(ax, curves, reference: float, reference_label: str, title: str, ylabel: str) -> None:
+    """One panel of validation curves over seeds (`curves`: (timesteps, score) per seed): the median and the
+    interquartile band (`seeds.band`) beside a baseline's score on the same scenarios. The first passes can be
+    hundreds of times worse, so the y-range is that of the last three quarters of the steps."""
+    from auv_fmu_gym.evaluation.seeds import band
+
+    b = band(curves)
+    ax.fill_between(b["x"] / 1e6, b["q25"], b["q75"], alpha=0.3, color="tab:blue", label="interquartile")
+    ax.plot(b["x"] / 1e6, b["median"], color="tab:blue", label=f"median of {len(curves)} seeds")
+    ax.axhline(reference, color="tab:red", linestyle="--", label=reference_label)
+    ax.set_title(title, fontsize=9)
+    ax.set_xlabel("time steps (millions)")
+    ax.set_ylabel(ylabel)
+    tail = slice(len(b["x"]) // 4, None)
+    low = min(float(b["q25"][tail].min()), reference)
+    high = max(float(b["q75"][tail].max()), reference)
+    pad = 0.1 * (high - low or 1.0)
+    ax.set_ylim(low - pad, high + pad)
+    ax.legend(fontsize=7)
