@@ -14,13 +14,13 @@ suite's test split like `make demo` (the test split's seal covers choices, docs/
 from __future__ import annotations
 
 import gzip
-import subprocess
 import sys
 import time
 from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation.seeds import write_report
+from auv_fmu_gym.training import provenance
 
 ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
@@ -34,9 +34,7 @@ METRICS = ("rms_e", "rms_h", "rms_e_steady", "rms_h_steady", "fin_rms", "fin_var
 
 def main(out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
-    commit = subprocess.run(
-        ["git", "-C", str(ROOT), "rev-parse", "HEAD"], check=True, capture_output=True, text=True
-    ).stdout.strip()
+    commit = provenance.source()["commit"]
     specs = [f"{label}={spec}" for label, spec in CONTROLLERS.items()]
     documents, seconds = {}, {}
     for transfer in ("ordered", "delayed"):

@@ -11,13 +11,13 @@ controller stands, not yet by how much.
 
 from __future__ import annotations
 
-import subprocess
 import sys
 import time
 from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation.seeds import write_report
+from auv_fmu_gym.training import provenance
 
 ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
@@ -45,9 +45,7 @@ def cell(group: dict, metric: str) -> str:
 
 def main(out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
-    commit = subprocess.run(
-        ["git", "-C", str(ROOT), "rev-parse", "HEAD"], check=True, capture_output=True, text=True
-    ).stdout.strip()
+    commit = provenance.source()["commit"]
     started = time.time()
     document = suite.fly_suite(
         list(CONTROLLERS.values()), suite="robust", split="validation", threads=2, baseline="pid"

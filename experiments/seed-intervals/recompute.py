@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import gzip
 import json
-import subprocess
 import sys
 import tempfile
 import time
@@ -38,6 +37,7 @@ from auv_fmu_gym.evaluation.seeds import (
 )
 from auv_fmu_gym.export.policy import restamp, save
 from auv_fmu_gym.fmu import load_model
+from auv_fmu_gym.training import provenance
 
 ROOT = Path(__file__).resolve().parents[2]
 CONDITIONS = [
@@ -294,9 +294,7 @@ def stamped(spec: str, folder: Path, description) -> str:
 
 def main(out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
-    commit = subprocess.run(
-        ["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True
-    ).stdout.strip()
+    commit = provenance.source()["commit"]
     description = load_model().description
     with tempfile.TemporaryDirectory(prefix="seed-intervals-") as tmp:
         specs = ["pid", TUNED_SPEC] + [

@@ -16,7 +16,6 @@ from __future__ import annotations
 import datetime
 import hashlib
 import json
-import subprocess
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -25,6 +24,7 @@ import numpy as np
 
 from .. import suite
 from ..basics.files import repository_root, save_text
+from ..training import provenance
 from .pid_search import score
 
 LEDGER = "test-flights.json"
@@ -83,10 +83,7 @@ def fingerprint(specs: list[str]) -> dict[str, str]:
 
 
 def _commit() -> str:
-    done = subprocess.run(
-        ["git", "-C", str(repository_root()), "rev-parse", "HEAD"], check=False, capture_output=True, text=True
-    )
-    return done.stdout.strip() or "unknown"
+    return provenance.source()["commit"] or "unknown"
 
 
 def read(folder: str | Path) -> dict[str, Any]:
