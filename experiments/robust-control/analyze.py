@@ -64,6 +64,12 @@ def methods() -> dict[str, list[tuple[str, str]]]:
     out["nominal-pair"] = [
         (f"npair-s{k}", f"npair-s{k}={ot / 'ct.json'}+{ot / f'vt-gaussian-co2m-seed{k}.json'}") for k in range(3)
     ]
+    # The end-to-end agent with domain randomization (`e2e-robust`, `fast`'s end-to-end settings). Its nominal
+    # ablation (experiments/e2e-seeds) is stamped for an earlier vehicle GUID and is not flown here.
+    for k in SEEDS:
+        e2e = _policy(f"PathFollowing-e2e-robust-seed{k}")
+        if e2e.is_file():
+            out.setdefault("randomized-e2e", []).append((f"re2e-s{k}", f"re2e-s{k}={e2e}"))
     return {m: c for m, c in out.items() if c}
 
 

@@ -13,6 +13,7 @@ between training seeds, and it refuses to give an interval for fewer than five s
 from __future__ import annotations
 
 import csv
+import gzip
 import json
 from pathlib import Path
 from typing import Any
@@ -115,8 +116,11 @@ def read_validation(run: str | Path) -> tuple[np.ndarray, np.ndarray]:
 
 
 def read_progress(run: str | Path, column: str = "rollout/ep_rew_mean") -> tuple[np.ndarray, np.ndarray]:
-    """(timesteps, column) of a run's progress.csv, the rows where the column is logged."""
-    with open(Path(run) / "progress.csv", newline="") as f:
+    """(timesteps, column) of a run's progress.csv, the rows where the column is logged; a committed training log
+    (progress.csv.gz beside run.json, as the experiments keep them) is read the same way."""
+    plain = Path(run) / "progress.csv"
+    opener = (lambda: open(plain, newline="")) if plain.is_file() else (lambda: gzip.open(f"{plain}.gz", "rt"))
+    with opener() as f:
         rows = [r for r in csv.DictReader(f) if r.get(column) not in (None, "")]
     return np.array([float(r["time/total_timesteps"]) for r in rows]), np.array([float(r[column]) for r in rows])
 
