@@ -15,17 +15,25 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo test fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust
+.PHONY: demo test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
 CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+policies/vertical_track.json \
 	--controller e2e=policies/path_following.json --controller pid-tuned=policies/pid_tuned.json \
 	--controller pid-robust=policies/pid_robust.json
+# Where the model is wrong (docs/RESULTS.md section 8): the two tuned PIDs, the committed pair and the committed
+# residual agents on the robust-tuned PID, paired against the robust-tuned PID on the robust suite's test split in
+# the conditions of issue 25's target (the nominal vehicle, 30% coefficient mismatch, everything uncertain at once).
+ROBUST_CONTROLLERS := --controller pid-robust=policies/pid_robust.json --controller pid-tuned=policies/pid_tuned.json \
+	--controller pair=policies/cross_track.json+policies/vertical_track.json \
+	--controller residual=policies/pid_robust.json+policies/residual_rudder.json+policies/residual_elevator.json
 
 ## The main job: build the FMU, fly the test path on its autopilots through FMPy, then fly the trained
 ## PID-assisted pair, the end-to-end agent and the tuned PID beside the PID with the Rust policy runtime: on the test path, then
-## on the standard suite's test split (602 scenarios each), with intervals and paired differences against the PID.
+## on the standard suite's test split (602 scenarios each), with intervals and paired differences against the PID;
+## then, where the model is wrong, the robust suite's test split in three conditions (300 scenarios each) against
+## the robust-tuned PID.
 ## Its set-up overlaps pip with cargo: four jobs, so that the library's zig link starts as soon as zig is installed,
 ## while cargo compiles the runtime and pip installs FMPy (pip installs take turns on a lock).
 demo:
@@ -34,6 +42,8 @@ demo:
 	$(RUNTIME) fly --fmu $(FMU) $(CONTROLLERS)
 	$(RUNTIME) suite --fmu $(FMU) --suite standard --split test --threads 2 $(CONTROLLERS) \
 		--json target/eval/standard-test.json
+	$(RUNTIME) suite --fmu $(FMU) --suite robust --split test --condition nominal --condition mismatch-30 \
+		--condition all --threads 2 $(ROBUST_CONTROLLERS) --baseline pid-robust --json target/eval/robust-test.json
 
 ## The Rust policy runtime (policy-runtime/): runs exported agents in closed loop through the FMU's C API.
 runtime:
@@ -91,6 +101,28 @@ target/agents/%.fmu: policies/%.json $(AGENT_LIB) $(AGENT_DESCRIBE) $(PACK)
 ssp: fmu agents venv
 	$(PY) -m auv_fmu_gym.cosim agents --vehicle $(FMU) --agents target/agents --out target/ssp
 
+## One wheel under dist/ that installs with pip and needs no Rust: the Python package with, in
+## auv_fmu_gym/_bundled/, the FMU (byte for byte $(FMU)), the agent FMUs, configs/, the committed policies and
+## gains files, and auv-policy-run linked by zig against glibc $(GLIBC_BASELINE) like the FMU (the command on the
+## user's path is the package's entry point that execs it). setuptools builds it from a staged copy of python/
+## (target/wheel/src), so that nothing built lands in the source tree; python/setup.py gives the platform tag.
+WHEEL_RUNTIME := target/$(TARGET)/release/auv-policy-run
+WHEEL_SRC := target/wheel/src
+WHEEL_POLICIES := $(AGENT_POLICIES) policies/pid_tuned.json policies/pid_robust.json
+WHEEL_VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' python/pyproject.toml)
+WHEEL_FILE := $(CURDIR)/dist/auv_fmu_gym-$(WHEEL_VERSION)-py3-none-manylinux_2_17_x86_64.whl
+.PHONY: wheel
+wheel: $(FMU) $(AGENT_FMUS) zig-tools $(VENV)/.lock-build-system
+	$(ZIGBUILD) --release --locked -q -p policy-runtime --bin auv-policy-run --target $(TARGET).$(GLIBC_BASELINE)
+	rm -rf $(WHEEL_SRC) dist && mkdir -p $(WHEEL_SRC) dist
+	cp -rL python/pyproject.toml python/setup.py python/README.md python/LICENSE python/auv_fmu_gym $(WHEEL_SRC)/
+	find $(WHEEL_SRC) -name __pycache__ -prune -exec rm -rf {} +
+	b=$(WHEEL_SRC)/auv_fmu_gym/_bundled && mkdir -p $$b/fmu $$b/agents $$b/bin $$b/policies && \
+		cp $(FMU) $$b/fmu/ && cp $(AGENT_FMUS) $$b/agents/ && cp $(WHEEL_RUNTIME) $$b/bin/ && \
+		cp -r configs $$b/ && cp $(WHEEL_POLICIES) $$b/policies/
+	$(PY) -m pip wheel --quiet --no-deps --no-build-isolation -w dist $(WHEEL_SRC)
+	@ls -l dist/*.whl
+
 $(LIB): zig-tools FORCE
 	$(ZIGBUILD) --release --locked -q -p auv-fmu \
 		--target $(TARGET).$(GLIBC_BASELINE)
@@ -143,7 +175,7 @@ iproute2:
 ## The Python side in .venv, one install stamp per extra of python/pyproject.toml, each from its lock in python/locks/
 ## (every package pinned with its hashes; pip refuses anything else). make demo installs build and demo (a few hundred
 ## MB); everything else installs dev (all extras and the test tools) and the package itself, editable.
-EXTRAS := build demo train eval tune cosim ray onnx
+EXTRAS := build demo train eval tune cosim ray onnx wheel
 LOCKS := python/locks
 venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo
 # zig first: the library's link waits for it, FMPy only the flights
@@ -181,14 +213,15 @@ $(VENV)/.package: python/pyproject.toml $(VENV)/.lock-build-system
 .PHONY: lock
 UV_COMPILE := $(VENV)/bin/uv pip compile --quiet --generate-hashes --python-version 3.11 \
 	--python-platform x86_64-manylinux_2_28 --custom-compile-command 'make lock'
-# The build tools' lock holds them alone, without the package's own dependencies: make demo can then start linking
+# The tools' locks (build, wheel) hold them alone, without the package's own dependencies: make demo can then start linking
 # while pip is still installing FMPy.
 EXTRA_OF = $(PY) -c 'import sys, tomllib; print(*tomllib.load(open(sys.argv[1], "rb"))["project"]["optional-dependencies"][sys.argv[2]], sep="\n")'
 lock: $(VENV)/.lock-dev
 	$(UV_COMPILE) python/pyproject.toml --all-extras -o $(LOCKS)/dev.txt
-	for x in $(filter-out build,$(EXTRAS)); do \
+	for x in $(filter-out build wheel,$(EXTRAS)); do \
 		$(UV_COMPILE) python/pyproject.toml --extra $$x -c $(LOCKS)/dev.txt -o $(LOCKS)/$$x.txt; done
-	$(EXTRA_OF) python/pyproject.toml build | $(UV_COMPILE) - -c $(LOCKS)/dev.txt -o $(LOCKS)/build.txt
+	for x in build wheel; do \
+		$(EXTRA_OF) python/pyproject.toml $$x | $(UV_COMPILE) - -c $(LOCKS)/dev.txt -o $(LOCKS)/$$x.txt; done
 	echo 'setuptools>=68' | $(UV_COMPILE) - -o $(LOCKS)/build-system.txt
 	$(UV_COMPILE) examples/fmugym/requirements.in -o $(LOCKS)/fmugym.txt
 
@@ -205,8 +238,8 @@ $(VENV_FMUGYM)/.lock: $(LOCKS)/fmugym.txt
 	$(VENV_FMUGYM)/bin/python -m pip install --quiet --require-hashes -r $<
 	touch $@
 
-py-test: fmu agents venv runtime iproute2 venv-fmugym
-	AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents $(PY) -m pytest -q python/tests
+py-test: fmu agents venv runtime iproute2 venv-fmugym wheel
+	AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents AUV_WHEEL=$(WHEEL_FILE) $(PY) -m pytest -q python/tests
 
 lint: venv
 	$(CARGO) fmt --all --check

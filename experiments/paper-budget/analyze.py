@@ -191,7 +191,10 @@ def main() -> None:
             )
     lines += ["", "## The paper's claims, seed by seed", "", *claims(marks, levels)]
     lines += ["", "## Test split: IQM over the scenarios of (agent - PID), per seed (m)", ""]
-    lines += ["| agent | condition | d RMS e (per seed) | d RMS h (per seed) | completed (per seed) |", "|---|---|---|---|---|"]
+    lines += [
+        "| agent | condition | d RMS e (per seed) | d RMS h (per seed) | completed (per seed) |",
+        "|---|---|---|---|---|",
+    ]
     summary: dict = {"landmarks": {f"{a}/seed{k}": m for (a, k), m in marks.items()}, "paired": {}}
     for short in ("e2e", "pair", "ct", "vt"):
         labels = [f"{short}-s{k}" for k in SEEDS]
@@ -207,7 +210,9 @@ def main() -> None:
     lines += ["| controller | " + " | ".join(CONDITIONS) + " |", "|---" * (1 + len(CONDITIONS)) + "|"]
     for label in controllers:
         name = label.split("=")[0]
-        cells = [f"{levels[(name, c)]['rms_e']['mean']:.3f}, {levels[(name, c)]['rms_h']['mean']:.3f}" for c in CONDITIONS]
+        cells = [
+            f"{levels[(name, c)]['rms_e']['mean']:.3f}, {levels[(name, c)]['rms_h']['mean']:.3f}" for c in CONDITIONS
+        ]
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     (HERE / "landmarks.json").write_text(json.dumps(summary["landmarks"], indent=1) + "\n")
     (HERE / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")

@@ -73,6 +73,14 @@ impl Spec {
         if files.iter().any(|f| f.as_os_str().is_empty()) {
             return Err(format!("controller {text:?}: an empty policy file name"));
         }
+        // `policies/cross_track.json` names the bundled file when the current folder has none (an installed wheel)
+        let files = files
+            .into_iter()
+            .map(|f| match f.is_relative() && !f.exists() {
+                true => crate::locate::in_bundle(&f).unwrap_or(f),
+                false => f,
+            })
+            .collect();
         Ok(Spec {
             label: label.into(),
             files,

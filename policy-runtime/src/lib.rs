@@ -1,6 +1,7 @@
 //! The policy runtime: runs agents exported by `auv-fmu-gym export` in closed loop with the `auv_fmu` FMU,
 //! through its FMI 2.0 C API (no Python), on the scenarios of a suite, and reports metrics and statistics.
 //!
+//! - [`locate`]: where the FMU and the suites file are when none is named (a checkout, else the bundle);
 //! - [`session`]: the FMU session below them all: the extracted archive, status checks, initialization;
 //! - [`suite`]: the suites file and the one expansion of a scenario into FMU parameter values;
 //! - [`uncertainty`]: a condition's vehicle, sensor and actuator distributions, drawn by that expansion;
@@ -14,6 +15,7 @@
 pub mod closed_loop;
 pub mod controller;
 pub mod gains;
+pub mod locate;
 pub mod metrics;
 /// The network code, shared with the agent FMUs (crates/auv-policy).
 pub use auv_policy as policy;

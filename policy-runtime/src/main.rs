@@ -4,6 +4,7 @@
 use clap::{Args, Parser, Subcommand};
 use policy_runtime::closed_loop::{Row, Sample, Transfer, Worker};
 use policy_runtime::controller::{self, Spec};
+use policy_runtime::locate;
 use policy_runtime::report::{self, write_atomically};
 use policy_runtime::session::Extracted;
 use policy_runtime::stats::Bootstrap;
@@ -53,10 +54,10 @@ enum Command {
 
 #[derive(Args)]
 struct Common {
-    /// The FMU.
+    /// The FMU (default: $AUV_FMU, else target/fmu/auv_fmu.fmu here or in a parent folder, else the bundled one).
     #[arg(long)]
-    fmu: PathBuf,
-    /// The suites file (default: configs/scenarios.toml here or in a parent folder).
+    fmu: Option<PathBuf>,
+    /// The suites file (default: configs/scenarios.toml here or in a parent folder, else the bundled one).
     #[arg(long)]
     suites: Option<PathBuf>,
     #[arg(long, default_value = "standard")]
@@ -188,7 +189,8 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         ));
     }
     let list = controller::load_all(&a.controllers)?;
-    let ex = Extracted::open(&a.common.fmu)?;
+    let fmu = locate::fmu(a.common.fmu.as_deref())?;
+    let ex = Extracted::open(&fmu)?;
     let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
     let mut expander = Worker::new(&ex.fmu, &lib, "expand")?;
     let scenarios = suite::expand_all(
@@ -204,7 +206,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         &suites,
         &name,
         &a.common.split,
-        &a.common.fmu,
+        &fmu,
         &ex.fmu.model_description.guid,
         a.common.transfer,
     );
@@ -282,7 +284,8 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
     let name = common.suite.clone();
     let s = &suites.suites[&name];
     let mut list = controller::load_all(&a.controllers)?;
-    let ex = Extracted::open(&common.fmu)?;
+    let fmu = locate::fmu(common.fmu.as_deref())?;
+    let ex = Extracted::open(&fmu)?;
     let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
     let mut worker = Worker::new(&ex.fmu, &lib, "fly")?;
     worker.transfer = common.transfer;
@@ -350,7 +353,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
             &suites,
             &name,
             &common.split,
-            &common.fmu,
+            &fmu,
             &ex.fmu.model_description.guid,
             common.transfer,
         );

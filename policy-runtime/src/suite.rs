@@ -92,12 +92,10 @@ pub struct Suites {
     pub suites: BTreeMap<String, Suite>,
 }
 
-/// `configs/scenarios.toml` in the current folder or the nearest parent that has one.
+/// `configs/scenarios.toml` in the current folder or the nearest parent that has one, else the bundled one
+/// ([`crate::locate::suites`]).
 pub fn default_file() -> Option<PathBuf> {
-    let here = std::env::current_dir().ok()?;
-    here.ancestors()
-        .map(|d| d.join("configs").join("scenarios.toml"))
-        .find(|p| p.is_file())
+    crate::locate::suites()
 }
 
 impl Suites {
@@ -561,7 +559,7 @@ pub fn select(
     let file = match file {
         Some(f) => f.to_path_buf(),
         None => default_file()
-            .ok_or("no configs/scenarios.toml here or in a parent folder: pass --suites FILE")?,
+            .ok_or("no configs/scenarios.toml here, in a parent folder or bundled: pass --suites FILE")?,
     };
     let suites = Suites::load(&file)?;
     let s = suites.get(name)?;

@@ -12,11 +12,12 @@ import json
 import math
 import os
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 from typing import Any
 
-from auv_fmu_gym.basics.files import read_section, repository_root
+from auv_fmu_gym.basics.files import data_file, read_section
 
 RUNTIME_ENV = "AUV_POLICY_RUN"
 SUITES_VERSIONS = (1, 2)  # of configs/scenarios.toml's format (2: the vehicle, sensor and actuator distributions)
@@ -32,21 +33,34 @@ class SuiteError(ValueError):
 
 
 def default_suites_file() -> Path:
-    return repository_root() / "configs" / "scenarios.toml"
+    return data_file("configs/scenarios.toml")
 
 
 def find_runtime() -> Path:
-    """$AUV_POLICY_RUN, else target/release/auv-policy-run of the source tree."""
+    """$AUV_POLICY_RUN, else target/release/auv-policy-run of the source tree, else the wheel's."""
     path = os.environ.get(RUNTIME_ENV)
     if path:
         found = Path(path).expanduser().resolve()
         if not found.is_file():
             raise FileNotFoundError(f"${RUNTIME_ENV} = {path}: no such file")
         return found
-    found = repository_root() / "target" / "release" / "auv-policy-run"
+    found = data_file("target/release/auv-policy-run")
     if not found.is_file():
         raise FileNotFoundError(f"the policy runtime {found} is not built: run `make runtime` (or set ${RUNTIME_ENV})")
     return found
+
+
+def runtime_command() -> None:
+    """The `auv-policy-run` command of an installed package: the policy runtime (`find_runtime`: the bundled binary
+    of a wheel) in this process's place, with the same arguments; it finds the bundled FMU, suites and policies
+    beside itself (policy-runtime/src/locate.rs)."""
+    try:
+        binary = find_runtime()
+    except FileNotFoundError as err:
+        sys.exit(f"auv-policy-run: {err}")
+    if binary == Path(sys.argv[0]).resolve():
+        sys.exit(f"auv-policy-run: ${RUNTIME_ENV} names this command, not the runtime binary")
+    os.execv(binary, [str(binary), *sys.argv[1:]])
 
 
 def _suites_file(suites_file: str | os.PathLike | None) -> Path:

@@ -12,7 +12,7 @@ PYTHON = Path(__file__).resolve().parents[1]
 PROJECT = tomllib.loads((PYTHON / "pyproject.toml").read_text())["project"]
 EXTRAS = {name: deps for name, deps in PROJECT["optional-dependencies"].items() if name != "dev"}
 # Tools the Makefile runs rather than imports: their lock holds them alone, without the package's dependencies
-TOOLS = {"build"}
+TOOLS = {"build", "wheel"}
 
 
 def canonical(name: str) -> str:

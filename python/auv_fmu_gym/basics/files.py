@@ -1,5 +1,6 @@
-"""The basics every layer may use and that use nothing of the package: where the source tree is, writing a file
-complete or not at all, and reading a versioned TOML file (presets, suites, sweeps)."""
+"""The basics every layer may use and that use nothing of the package: where the source tree (or the wheel's
+bundled copy of its data) is, writing a file complete or not at all, and reading a versioned TOML file (presets,
+suites, sweeps)."""
 
 from __future__ import annotations
 
@@ -11,22 +12,64 @@ from typing import Any
 _ROOT_MARKERS = ("Cargo.toml", "python/pyproject.toml")
 
 
-def repository_root() -> Path:
-    """The source tree this package is installed from (an editable install): configs/, policies/, tests/. The first
-    folder above this file that holds the Cargo workspace and the Python project, so that no module depends on how
-    deep it sits; outside a checkout, the folder above the package's own (where a checkout would have it)."""
+# The wheel's copy of the data a checkout keeps at its top (make wheel): configs/, policies/, fmu/auv_fmu.fmu,
+# agents/*.fmu and bin/auv-policy-run, inside the package.
+BUNDLE = "_bundled"
+# Where the bundle keeps what a checkout builds under target/ (the policy runtime looks for the same names beside
+# its executable: policy-runtime/src/locate.rs).
+_BUNDLED_AS = {
+    "target/fmu/auv_fmu.fmu": "fmu/auv_fmu.fmu",
+    "target/release/auv-policy-run": "bin/auv-policy-run",
+    "target/agents": "agents",
+}
+
+
+def checkout() -> Path | None:
+    """The source tree this package is installed from (an editable install), or None for an installed wheel: the
+    first folder above this file that holds the Cargo workspace and the Python project."""
     here = Path(__file__).resolve()
     for folder in here.parents:
         if all((folder / marker).is_file() for marker in _ROOT_MARKERS):
             return folder
-    return here.parents[3]
+    return None
+
+
+def repository_root() -> Path:
+    """The source tree (configs/, policies/, tests/; `checkout`), so that no module depends on how deep it sits;
+    outside a checkout, the folder above the package's own (where a checkout would have it)."""
+    return checkout() or Path(__file__).resolve().parents[3]
+
+
+def bundle() -> Path | None:
+    """The wheel's bundled data (`BUNDLE`), or None when the package runs from a checkout without one."""
+    folder = Path(__file__).resolve().parents[1] / BUNDLE
+    return folder if folder.is_dir() else None
+
+
+def data_file(relative: str | Path) -> Path:
+    """A file of the project named as a checkout has it (`configs/ppo.toml`, `policies/pid_robust.json`,
+    `target/fmu/auv_fmu.fmu`): the checkout's when the package runs from one, else the wheel's bundled copy; when
+    neither has it, the checkout's path (for the error message)."""
+    relative = Path(relative)
+    tree = checkout()
+    if tree is not None and (tree / relative).exists():
+        return tree / relative
+    bundled = bundle()
+    if bundled is not None:
+        text = relative.as_posix()
+        for there, here in _BUNDLED_AS.items():
+            if text == there or text.startswith(there + "/"):
+                text = here + text[len(there) :]
+        if (bundled / text).exists():
+            return bundled / text
+    return repository_root() / relative
 
 
 def in_tree(path: str | Path) -> Path:
     """A file that a preset names relative to the source tree (`gains = "policies/pid_robust.json"`), when it is
-    not found from the current folder."""
+    not found from the current folder (`data_file`: the checkout's or the bundled one)."""
     found = Path(path)
-    return found if found.is_absolute() or found.exists() else repository_root() / found
+    return found if found.is_absolute() or found.exists() else data_file(found)
 
 
 def save_text(path: str | Path, text: str) -> None:

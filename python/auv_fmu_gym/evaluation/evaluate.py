@@ -26,6 +26,7 @@ import numpy as np
 
 from auv_fmu_gym import suite as suites
 from auv_fmu_gym.basics.agents import FIN_MAX, RESIDUALS, SWITCHES, autopilots
+from auv_fmu_gym.basics.files import in_tree
 from auv_fmu_gym.envs import parse_waypoints, rewards
 from auv_fmu_gym.export.policy import FORMAT as POLICY_FORMAT
 from auv_fmu_gym.export.policy import NumpyPolicy
@@ -107,7 +108,8 @@ def parse_spec(text: str) -> tuple[str, list[str]]:
     paths = [f.strip() for f in files.split("+")]
     if any(not f for f in paths):
         raise SpecError(f"controller {text!r}: an empty policy file name")
-    return label, paths
+    # `policies/cross_track.json` outside the current folder: the checkout's, or an installed wheel's bundled file
+    return label, [str(in_tree(f)) if in_tree(f).exists() else f for f in paths]
 
 
 def load_policy(path: str | os.PathLike, fmu: str | os.PathLike | None = None) -> NumpyPolicy:
@@ -616,9 +618,18 @@ def markdown(document: dict[str, Any]) -> str:
 
 
 def print_table(document: dict[str, Any]) -> None:
-    from rich.console import Console
-    from rich.table import Table
-
+    """The report as a table on the console: rich's (the train extra has it), else plain aligned columns (the bare
+    install: the environments, FMPy and the runtime)."""
+    try:
+        from rich.console import Console
+        from rich.table import Table
+    except ModuleNotFoundError:
+        rows = [list(REPORT_HEADER), *report_rows(document)]
+        widths = [max(len(r[i]) for r in rows) for i in range(len(REPORT_HEADER))]
+        for r in rows:
+            cells = zip(r, widths, strict=True)
+            print("  ".join(c.ljust(w) if i < 2 else c.rjust(w) for i, (c, w) in enumerate(cells)))
+        return
     s = document.get("suite", {})
     table = Table(title=f"suite {s.get('name')}, split {document.get('split')}, baseline {document.get('baseline')}")
     for i, title in enumerate(REPORT_HEADER):

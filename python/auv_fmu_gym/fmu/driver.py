@@ -29,6 +29,8 @@ from fmpy.fmi2 import (
 )
 from fmpy.model_description import ModelDescription, ModelVariable
 
+from auv_fmu_gym.basics.files import data_file
+
 FMU_ENV = "AUV_FMU"
 DEFAULT_FMU = "target/fmu/auv_fmu.fmu"
 STATUS = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
@@ -49,7 +51,8 @@ class FmuError(RuntimeError):
 
 
 def find_fmu(path: str | os.PathLike | None = None) -> Path:
-    """The FMU to use: `path`, else $AUV_FMU, else target/fmu/auv_fmu.fmu here or in a parent folder."""
+    """The FMU to use: `path`, else $AUV_FMU, else target/fmu/auv_fmu.fmu here or in a parent folder, else that of
+    the source tree this package runs from, else the one an installed wheel bundles."""
     if path is None:
         path = os.environ.get(FMU_ENV)
     if path is not None:
@@ -61,6 +64,9 @@ def find_fmu(path: str | os.PathLike | None = None) -> Path:
     for folder in (here, *here.parents):
         if (folder / DEFAULT_FMU).is_file():
             return folder / DEFAULT_FMU
+    installed = data_file(DEFAULT_FMU)  # the checkout's, or the copy an installed wheel bundles
+    if installed.is_file():
+        return installed
     raise FileNotFoundError(f"FMU not found: set ${FMU_ENV} or build {DEFAULT_FMU} with `make fmu`")
 
 

@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from auv_fmu_gym.basics.agents import AGENTS
-from auv_fmu_gym.basics.files import read_section, repository_root
+from auv_fmu_gym.basics.files import data_file, read_section
 
 CONFIG_VERSION = 2
 SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
@@ -21,8 +21,8 @@ SECTION_KEYS = {
 
 
 def default_config() -> Path:
-    """configs/ppo.toml of the source tree this package is installed from (editable install)."""
-    return repository_root() / "configs" / "ppo.toml"
+    """configs/ppo.toml of the source tree this package is installed from (editable install), else the wheel's."""
+    return data_file("configs/ppo.toml")
 
 
 def load_preset(name: str, path: str | Path | None = None) -> dict[str, Any]:

@@ -1,0 +1,207 @@
+"""The wheel of `make wheel`, installed as a user would: into a new virtual environment in a temporary folder, the
+repository neither on sys.path nor the working directory, nothing of the checkout in the environment's variables.
+Then every registered environment through gym.make and Gymnasium's checker, the bundled runtime and policies on
+the validation split, `auv-fmu-gym eval`, FMPy on the bundled FMU by its resource path, and with `[train]` a short
+training run. Besides: the wheel's metadata (twine), its platform tag (auditwheel) and contents
+(check-wheel-contents), and the bundled files byte for byte those of the checkout.
+
+`make test` builds the wheel first and names it in $AUV_WHEEL; the versions installed are those of
+python/locks/dev.txt (as constraints, from pip's cache or PyPI)."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+import zipfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+WHEEL = os.environ.get("AUV_WHEEL")
+pytestmark = pytest.mark.skipif(not WHEEL, reason="$AUV_WHEEL unset (make test builds the wheel and sets it)")
+BUNDLE = "auv_fmu_gym/_bundled"
+TOOLS = Path(sys.executable).parent  # twine, auditwheel, check-wheel-contents (the wheel extra, in .venv)
+
+
+def wheel() -> Path:
+    path = Path(WHEEL).resolve()
+    assert path.is_file(), f"$AUV_WHEEL = {WHEEL}: no such file (make wheel)"
+    return path
+
+
+def user_env(home: Path) -> dict[str, str]:
+    """The environment of a user's shell: none of the checkout's variables, an empty home."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("AUV_", "PYTHON", "VIRTUAL_ENV"))}
+    env["HOME"] = str(home)
+    return env
+
+
+def run(args, cwd: Path, env: dict[str, str], timeout: float = 900) -> subprocess.CompletedProcess:
+    done = subprocess.run([str(a) for a in args], cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
+    assert done.returncode == 0, f"{' '.join(map(str, args))}: exit {done.returncode}\n{done.stdout}\n{done.stderr}"
+    return done
+
+
+@pytest.fixture(scope="module")
+def installed(tmp_path_factory):
+    """(venv, folder, env): the wheel installed in a new environment, with the seconds pip took."""
+    folder = tmp_path_factory.mktemp("user")
+    (folder / "home").mkdir()
+    env = user_env(folder / "home")
+    env["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"
+    # pip's cache: where the checkout's installs left it (the empty home has none)
+    env["PIP_CACHE_DIR"] = os.environ.get("PIP_CACHE_DIR") or str(Path.home() / ".cache" / "pip")
+    pins = re.findall(r"^([A-Za-z0-9][A-Za-z0-9._-]*==\S+)", (ROOT / "python/locks/dev.txt").read_text(), re.M)
+    (folder / "constraints.txt").write_text("\n".join(pins) + "\n")
+    run([sys.executable, "-m", "venv", folder / "venv"], folder, env)
+    started = time.time()
+    run([folder / "venv/bin/pip", "install", "--quiet", wheel(), "-c", folder / "constraints.txt"], folder, env)
+    env["INSTALL_SECONDS"] = f"{time.time() - started:.1f}"
+    return folder / "venv", folder, env
+
+
+def test_the_metadata_the_tag_and_the_contents_pass_the_standard_checks():
+    run([TOOLS / "twine", "check", "--strict", wheel()], ROOT, dict(os.environ))
+    shown = run([TOOLS / "auditwheel", "show", wheel()], ROOT, dict(os.environ)).stdout
+    assert "manylinux_2_17_x86_64" in " ".join(shown.split()), shown
+    assert wheel().name.endswith("-py3-none-manylinux_2_17_x86_64.whl")
+    run([TOOLS / "check-wheel-contents", wheel()], ROOT, dict(os.environ))
+
+
+def test_the_bundle_holds_the_checkouts_files_byte_for_byte():
+    fmu = Path(os.environ.get("AUV_FMU", ROOT / "target/fmu/auv_fmu.fmu"))
+    with zipfile.ZipFile(wheel()) as z:
+        names = set(z.namelist())
+        assert z.read(f"{BUNDLE}/fmu/auv_fmu.fmu") == fmu.read_bytes()
+        for policy in ("cross_track", "vertical_track", "path_following", "residual_rudder", "residual_elevator"):
+            assert z.read(f"{BUNDLE}/policies/{policy}.json") == (ROOT / "policies" / f"{policy}.json").read_bytes()
+            assert f"{BUNDLE}/agents/{policy}.fmu" in names
+        for gains in ("pid_tuned", "pid_robust"):
+            assert z.read(f"{BUNDLE}/policies/{gains}.json") == (ROOT / "policies" / f"{gains}.json").read_bytes()
+        for config in ("ppo.toml", "scenarios.toml"):
+            assert z.read(f"{BUNDLE}/configs/{config}") == (ROOT / "configs" / config).read_bytes()
+        binary = z.getinfo(f"{BUNDLE}/bin/auv-policy-run")
+        assert (binary.external_attr >> 16) & 0o111, "the runtime must keep its executable bit"
+        assert not [n for n in names if "__pycache__" in n or n.endswith(".pyc")]
+
+
+def test_every_environment_makes_and_checks_outside_a_checkout(installed):
+    venv, folder, env = installed
+    script = """
+import json, sys
+import gymnasium as gym
+from gymnasium.utils.env_checker import check_env
+import auv_fmu_gym
+from auv_fmu_gym.basics.files import bundle, checkout
+from auv_fmu_gym.basics.registry import ENV_IDS
+from auv_fmu_gym.fmu.driver import find_fmu
+assert checkout() is None and bundle() is not None, (checkout(), bundle())
+out = {"package": auv_fmu_gym.__file__, "fmu": str(find_fmu()), "path": sys.path, "checked": []}
+for env_id in ENV_IDS.values():
+    env = gym.make(env_id)
+    check_env(env.unwrapped, skip_render_check=True)
+    obs, info = env.reset(seed=1)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+    env.close()
+    out["checked"].append(env_id)
+print(json.dumps(out))
+"""
+    done = run([venv / "bin/python", "-c", script], folder, env)
+    out = json.loads(done.stdout.strip().splitlines()[-1])
+    assert out["checked"] == [
+        "auv_fmu/PathFollowing-v0",
+        "auv_fmu/CrossTrack-v0",
+        "auv_fmu/VerticalTrack-v0",
+        "auv_fmu/ResidualRudder-v0",
+        "auv_fmu/ResidualElevator-v0",
+    ]
+    assert out["package"].startswith(str(venv)), out["package"]
+    assert out["fmu"].startswith(str(venv)) and out["fmu"].endswith(f"{BUNDLE}/fmu/auv_fmu.fmu"), out["fmu"]
+    assert not [p for p in out["path"] if p and Path(p).resolve().is_relative_to(ROOT)], out["path"]
+
+
+def test_the_bundled_runtime_flies_the_bundled_pair_on_the_validation_split(installed):
+    venv, folder, env = installed
+    pair = "pair=policies/cross_track.json+policies/vertical_track.json"
+    args = [venv / "bin/auv-policy-run", "suite", "--split", "validation", "--controller", "pid", "--controller", pair]
+    done = run([*args, "--threads", "2", "--json", folder / "validation.json"], folder, env)
+    document = json.loads((folder / "validation.json").read_text())
+    assert document["suite"]["name"] == "standard" and document["split"] == "validation"
+    assert document["suite"]["file"].endswith(f"{BUNDLE}/configs/scenarios.toml"), document["suite"]
+    assert document["fmu"]["file"].endswith(f"{BUNDLE}/fmu/auv_fmu.fmu")
+    flown = {r["controller"] for r in document["rows"] if r.get("error") is None}
+    assert flown == {"pid", "pair"}, done.stdout
+    assert all(
+        f.endswith(f"{BUNDLE}/policies/cross_track.json") or f.endswith("vertical_track.json")
+        for c in document["controllers"]
+        if c["label"] == "pair"
+        for f in c["files"]
+    )
+
+
+def test_auv_fmu_gym_eval_and_fmpy_use_the_bundled_files(installed):
+    venv, folder, env = installed
+    pair = "pair=policies/cross_track.json+policies/vertical_track.json"
+    done = run(
+        [
+            venv / "bin/auv-fmu-gym",
+            "eval",
+            "--controller",
+            "pid",
+            "--controller",
+            pair,
+            "--split",
+            "validation",
+            "--condition",
+            "random-calm",
+            "--limit",
+            "3",
+            "--json",
+            folder / "eval.json",
+        ],
+        folder,
+        env,
+    )
+    rows = json.loads((folder / "eval.json").read_text())["rows"]
+    assert len(rows) == 6 and all(r.get("error") is None for r in rows), done.stdout
+    script = """
+from importlib.resources import as_file, files
+from fmpy import simulate_fmu
+with as_file(files("auv_fmu_gym") / "_bundled" / "fmu" / "auv_fmu.fmu") as fmu:
+    result = simulate_fmu(str(fmu), stop_time=10.0, output_interval=0.1, step_size=0.1, output=["x", "u_r"])
+print(len(result), float(result["u_r"][-1]), float(result["x"][-1]))
+"""
+    # from rest on the autopilots: 10 s at 0.1 s, the surge PI near its 1.5 m/s setpoint, moving north
+    steps, u, x = run([venv / "bin/python", "-c", script], folder, env).stdout.split()
+    assert int(steps) == 101 and 1.3 < float(u) < 1.7 and 5.0 < float(x) < 20.0, (steps, u, x)
+
+
+def test_with_train_a_short_training_run(installed):
+    venv, folder, env = installed
+    started = time.time()
+    run([venv / "bin/pip", "install", "--quiet", f"{wheel()}[train]", "-c", folder / "constraints.txt"], folder, env)
+    seconds = time.time() - started
+    run(
+        [
+            venv / "bin/auv-fmu-gym",
+            "train",
+            "ct",
+            "--preset",
+            "fast",
+            "--timesteps",
+            "2048",
+            "--out",
+            folder / "run",
+            "--no-progress",
+        ],
+        folder,
+        env,
+    )
+    run_json = json.loads((folder / "run" / "run.json").read_text())
+    assert run_json["timesteps"] >= 2048
+    print(f"\nwheel {wheel().stat().st_size / 1e6:.1f} MB; install {env['INSTALL_SECONDS']} s; [train] {seconds:.0f} s")
