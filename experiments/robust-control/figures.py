@@ -32,8 +32,15 @@ AGENTS = [
     ("ResidualElevator", "residual-robust"),
     ("CrossTrack", "metres-robust"),
     ("VerticalTrack", "metres-gaussian-robust"),
+    ("PathFollowing", "e2e-robust"),
 ]
-SHOWN = ["pid-robust", "pid-tuned", "pid", "residual-s0", "rpair-s1", "npair-s2"]
+BASELINES = ["pid-robust", "pid-tuned", "pid"]
+
+
+def shown() -> list[str]:
+    """The baselines and each method's controller chosen on validation (chosen.json)."""
+    chosen = json.loads((HERE / "chosen.json").read_text())["chosen"]
+    return BASELINES + [c["pair"] for c in chosen.values()]
 
 
 def curves(out: Path) -> None:
@@ -61,7 +68,7 @@ def distributions(out: Path) -> list[Path]:
     with gzip.open(HERE / "rows.json.gz", "rt") as f:
         document = json.load(f)
     rows = [
-        r for r in document["rows"] if r["controller"] in SHOWN and r["condition"] in ("mismatch-30", "all", "nominal")
+        r for r in document["rows"] if r["controller"] in shown() and r["condition"] in ("mismatch-30", "all", "nominal")
     ]
     return eval_figures({**document, "rows": rows, "baseline": "pid-robust"}, out, stem="test")
 

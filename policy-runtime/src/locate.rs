@@ -68,7 +68,10 @@ mod tests {
         std::fs::write(root.join(rel), "version = 2\n").unwrap();
         assert_eq!(bundled(&exe, rel), Some(root.join(rel)));
         // an executable one level deeper (a checkout's target/release/) does not see it
-        assert_eq!(bundled(&bin.join("release").join("auv-policy-run"), rel), None);
+        assert_eq!(
+            bundled(&bin.join("release").join("auv-policy-run"), rel),
+            None
+        );
         std::fs::remove_dir_all(&root).unwrap();
     }
 

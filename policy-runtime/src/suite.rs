@@ -558,8 +558,9 @@ pub fn select(
 ) -> Result<Suites, String> {
     let file = match file {
         Some(f) => f.to_path_buf(),
-        None => default_file()
-            .ok_or("no configs/scenarios.toml here, in a parent folder or bundled: pass --suites FILE")?,
+        None => default_file().ok_or(
+            "no configs/scenarios.toml here, in a parent folder or bundled: pass --suites FILE",
+        )?,
     };
     let suites = Suites::load(&file)?;
     let s = suites.get(name)?;

@@ -630,3 +630,82 @@ fn the_suite_command_writes_rows_statistics_and_csv() {
     assert!(Path::new(&json).exists());
     std::fs::remove_dir_all(dir).ok();
 }
+
+/// An installed wheel's layout (`BUNDLE/bin/auv-policy-run` beside `configs/`, `fmu/` and `policies/`): run from a
+/// folder outside any checkout, the binary finds the bundled suites, FMU and policy files by itself; a lone copy
+/// of the binary says what it misses in one line.
+#[test]
+fn a_bundled_runtime_finds_its_fmu_suites_and_policies_beside_itself() {
+    let base = std::env::temp_dir().join(format!("runtime-bundle-{}", std::process::id()));
+    let (bundle, elsewhere) = (base.join("bundle"), base.join("elsewhere"));
+    for d in ["bin", "configs", "fmu", "policies"] {
+        std::fs::create_dir_all(bundle.join(d)).unwrap();
+    }
+    std::fs::create_dir_all(&elsewhere).unwrap();
+    let exe = bundle.join("bin/auv-policy-run");
+    std::fs::copy(env!("CARGO_BIN_EXE_auv-policy-run"), &exe).unwrap();
+    let run = |args: &[&str]| {
+        std::process::Command::new(&exe)
+            .args(args)
+            .current_dir(&elsewhere)
+            .env_remove("AUV_FMU")
+            .output()
+            .unwrap()
+    };
+    let args = [
+        "suite",
+        "--condition",
+        "random-calm",
+        "--limit",
+        "1",
+        "--controller",
+        "pid",
+        "--controller",
+        "pair=policies/cross_track.json+policies/vertical_track.json",
+    ];
+    let out = run(&args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("no FMU: pass --fmu FILE"), "{err}");
+    std::fs::copy(packaged(), bundle.join("fmu/auv_fmu.fmu")).unwrap();
+    let err = String::from_utf8_lossy(&run(&args).stderr).to_string();
+    assert!(
+        err.contains("no configs/scenarios.toml here, in a parent folder or bundled"),
+        "{err}"
+    );
+    std::fs::copy(
+        root().join("configs/scenarios.toml"),
+        bundle.join("configs/scenarios.toml"),
+    )
+    .unwrap();
+    let err = String::from_utf8_lossy(&run(&args).stderr).to_string();
+    assert!(err.contains("policies/cross_track.json"), "{err}");
+    for p in ["cross_track.json", "vertical_track.json"] {
+        std::fs::copy(
+            root().join("policies").join(p),
+            bundle.join("policies").join(p),
+        )
+        .unwrap();
+    }
+    let out = run(&[&args[..], &["--json", "eval.json"]].concat());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: Value =
+        serde_json::from_str(&std::fs::read_to_string(elsewhere.join("eval.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        doc["fmu"]["file"],
+        bundle.join("fmu/auv_fmu.fmu").to_str().unwrap()
+    );
+    assert_eq!(
+        doc["suite"]["file"],
+        bundle.join("configs/scenarios.toml").to_str().unwrap()
+    );
+    let rows = doc["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    assert!(rows.iter().all(|r| r["error"].is_null()), "{rows:?}");
+    std::fs::remove_dir_all(base).ok();
+}

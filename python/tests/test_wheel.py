@@ -23,7 +23,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 WHEEL = os.environ.get("AUV_WHEEL")
-pytestmark = pytest.mark.skipif(not WHEEL, reason="$AUV_WHEEL unset (make test builds the wheel and sets it)")
+needs_wheel = pytest.mark.skipif(not WHEEL, reason="$AUV_WHEEL unset (make test builds the wheel and sets it)")
 BUNDLE = "auv_fmu_gym/_bundled"
 TOOLS = Path(sys.executable).parent  # twine, auditwheel, check-wheel-contents (the wheel extra, in .venv)
 
@@ -65,6 +65,7 @@ def installed(tmp_path_factory):
     return folder / "venv", folder, env
 
 
+@needs_wheel
 def test_the_metadata_the_tag_and_the_contents_pass_the_standard_checks():
     run([TOOLS / "twine", "check", "--strict", wheel()], ROOT, dict(os.environ))
     shown = run([TOOLS / "auditwheel", "show", wheel()], ROOT, dict(os.environ)).stdout
@@ -73,6 +74,7 @@ def test_the_metadata_the_tag_and_the_contents_pass_the_standard_checks():
     run([TOOLS / "check-wheel-contents", wheel()], ROOT, dict(os.environ))
 
 
+@needs_wheel
 def test_the_bundle_holds_the_checkouts_files_byte_for_byte():
     fmu = Path(os.environ.get("AUV_FMU", ROOT / "target/fmu/auv_fmu.fmu"))
     with zipfile.ZipFile(wheel()) as z:
@@ -90,6 +92,7 @@ def test_the_bundle_holds_the_checkouts_files_byte_for_byte():
         assert not [n for n in names if "__pycache__" in n or n.endswith(".pyc")]
 
 
+@needs_wheel
 def test_every_environment_makes_and_checks_outside_a_checkout(installed):
     venv, folder, env = installed
     script = """
@@ -125,6 +128,7 @@ print(json.dumps(out))
     assert not [p for p in out["path"] if p and Path(p).resolve().is_relative_to(ROOT)], out["path"]
 
 
+@needs_wheel
 def test_the_bundled_runtime_flies_the_bundled_pair_on_the_validation_split(installed):
     venv, folder, env = installed
     pair = "pair=policies/cross_track.json+policies/vertical_track.json"
@@ -144,6 +148,7 @@ def test_the_bundled_runtime_flies_the_bundled_pair_on_the_validation_split(inst
     )
 
 
+@needs_wheel
 def test_auv_fmu_gym_eval_and_fmpy_use_the_bundled_files(installed):
     venv, folder, env = installed
     pair = "pair=policies/cross_track.json+policies/vertical_track.json"
@@ -181,6 +186,7 @@ print(len(result), float(result["u_r"][-1]), float(result["x"][-1]))
     assert int(steps) == 101 and 1.3 < float(u) < 1.7 and 5.0 < float(x) < 20.0, (steps, u, x)
 
 
+@needs_wheel
 def test_with_train_a_short_training_run(installed):
     venv, folder, env = installed
     started = time.time()
@@ -205,3 +211,23 @@ def test_with_train_a_short_training_run(installed):
     run_json = json.loads((folder / "run" / "run.json").read_text())
     assert run_json["timesteps"] >= 2048
     print(f"\nwheel {wheel().stat().st_size / 1e6:.1f} MB; install {env['INSTALL_SECONDS']} s; [train] {seconds:.0f} s")
+
+
+def test_data_file_prefers_the_checkout_then_maps_target_paths_into_the_bundle(tmp_path, monkeypatch):
+    """The one mapping from a checkout's names to a wheel's (no wheel needed: a fake bundle and no checkout)."""
+    from auv_fmu_gym.basics import files
+
+    assert files.data_file("configs/ppo.toml") == ROOT / "configs/ppo.toml"  # this checkout
+    bundle = tmp_path / "_bundled"
+    for relative in ("configs/ppo.toml", "fmu/auv_fmu.fmu", "bin/auv-policy-run", "agents/cross_track.fmu"):
+        (bundle / relative).parent.mkdir(parents=True, exist_ok=True)
+        (bundle / relative).write_text("x")
+    monkeypatch.setattr(files, "checkout", lambda: None)
+    monkeypatch.setattr(files, "bundle", lambda: bundle)
+    assert files.data_file("configs/ppo.toml") == bundle / "configs/ppo.toml"
+    assert files.data_file("target/fmu/auv_fmu.fmu") == bundle / "fmu/auv_fmu.fmu"
+    assert files.data_file("target/release/auv-policy-run") == bundle / "bin/auv-policy-run"
+    assert files.data_file("target/agents/cross_track.fmu") == bundle / "agents/cross_track.fmu"
+    # absent from both: the checkout's name, for the message
+    assert files.data_file("policies/missing.json").name == "missing.json"
+    assert not files.data_file("policies/missing.json").is_relative_to(bundle)
