@@ -124,12 +124,14 @@ def claims(marks: dict, levels: dict) -> list[str]:
     def e2e(k: int) -> str:
         m = marks[("PathFollowing", k)]
         unlearns = m["peak_step"] <= 12e6 and m["drop_after_peak_share"] > UNLEARN_FALL
-        return f"peak {millions(m['peak_step'])}, fall after it {m['drop_after_peak_share']:.0%} ({'yes' if unlearns else 'no'})"
+        verdict = "yes" if unlearns else "no"
+        return f"peak {millions(m['peak_step'])}, fall after it {m['drop_after_peak_share']:.0%} ({verdict})"
 
     def ct(k: int) -> str:
         m = marks[("CrossTrack", k)]
         dips = m["dip_5_7M_share"] > DIP_FALL
-        return f"fall in 5-7M {m['dip_5_7M_share']:.0%} ({'dip' if dips else 'no dip'}), saturated {millions(m['saturated_step'])}"
+        verdict = "dip" if dips else "no dip"
+        return f"fall in 5-7M {m['dip_5_7M_share']:.0%} ({verdict}), saturated {millions(m['saturated_step'])}"
 
     def vt(k: int) -> str:
         return f"saturated {millions(marks[('VerticalTrack', k)]['saturated_step'])}"
@@ -144,7 +146,8 @@ def claims(marks: dict, levels: dict) -> list[str]:
 
     def pair(k: int) -> str:
         calm, cur = levels[(f"pair-s{k}", "test-path-calm")], levels[(f"pair-s{k}", "test-path-current")]
-        return f"RMS h {calm['rms_h']['mean']:.3f} calm, {cur['rms_h']['mean']:.3f} current (mean h {cur['mean_h']['mean']:+.2f})"
+        offset = cur["mean_h"]["mean"]
+        return f"RMS h {calm['rms_h']['mean']:.3f} calm, {cur['rms_h']['mean']:.3f} current (mean h {offset:+.2f})"
 
     pid_calm, pid_cur = levels[("pid", "test-path-calm")], levels[("pid", "test-path-current")]
     return [
@@ -154,8 +157,8 @@ def claims(marks: dict, levels: dict) -> list[str]:
         f"| the cross-track agent dips at 6M and saturates at 10M | {per_seed(ct)} |",
         f"| the vertical-track agent saturates near 5M | {per_seed(vt)} |",
         f"| PID assistance cuts the learning time by at least 66% | {per_seed(cut)} |",
-        "| the combined agents follow the test path very well; under the current a slight vertical offset "
-        f"(PID: RMS h {pid_calm['rms_h']['mean']:.3f} calm, {pid_cur['rms_h']['mean']:.3f} current) | {per_seed(pair)} |",
+        "| the combined agents follow the test path very well; under the current a slight vertical offset (PID: "
+        f"RMS h {pid_calm['rms_h']['mean']:.3f} calm, {pid_cur['rms_h']['mean']:.3f} current) | {per_seed(pair)} |",
     ]
 
 

@@ -68,7 +68,9 @@ def distributions(out: Path) -> list[Path]:
     with gzip.open(HERE / "rows.json.gz", "rt") as f:
         document = json.load(f)
     rows = [
-        r for r in document["rows"] if r["controller"] in shown() and r["condition"] in ("mismatch-30", "all", "nominal")
+        r
+        for r in document["rows"]
+        if r["controller"] in shown() and r["condition"] in ("mismatch-30", "all", "nominal")
     ]
     return eval_figures({**document, "rows": rows, "baseline": "pid-robust"}, out, stem="test")
 
