@@ -663,12 +663,10 @@ fn a_bundled_runtime_finds_its_fmu_suites_and_policies_beside_itself() {
         "--controller",
         "pair=policies/cross_track.json+policies/vertical_track.json",
     ];
+    // what it misses, in the order it reads: the suites, the policy files, the FMU
     let out = run(&args);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("no FMU: pass --fmu FILE"), "{err}");
-    std::fs::copy(packaged(), bundle.join("fmu/auv_fmu.fmu")).unwrap();
-    let err = String::from_utf8_lossy(&run(&args).stderr).to_string();
     assert!(
         err.contains("no configs/scenarios.toml here, in a parent folder or bundled"),
         "{err}"
@@ -687,6 +685,9 @@ fn a_bundled_runtime_finds_its_fmu_suites_and_policies_beside_itself() {
         )
         .unwrap();
     }
+    let err = String::from_utf8_lossy(&run(&args).stderr).to_string();
+    assert!(err.contains("no FMU: pass --fmu FILE"), "{err}");
+    std::fs::copy(packaged(), bundle.join("fmu/auv_fmu.fmu")).unwrap();
     let out = run(&[&args[..], &["--json", "eval.json"]].concat());
     assert!(
         out.status.success(),

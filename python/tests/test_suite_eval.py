@@ -161,7 +161,8 @@ def test_runtime_refusals_are_python_exceptions(fmu_path, monkeypatch, tmp_path)
     with pytest.raises(FileNotFoundError, match="AUV_POLICY_RUN"):
         suite.find_runtime()
     monkeypatch.delenv(suite.RUNTIME_ENV)
-    monkeypatch.setattr(suite, "repository_root", lambda: tmp_path)
+    # neither a checkout's build nor a wheel's bundled binary
+    monkeypatch.setattr(suite, "data_file", lambda relative: tmp_path / relative)
     with pytest.raises(FileNotFoundError, match="make runtime"):
         suite.find_runtime()
 
