@@ -76,9 +76,12 @@ impl Spec {
         // `policies/cross_track.json` names the bundled file when the current folder has none (an installed wheel)
         let files = files
             .into_iter()
-            .map(|f| match f.is_relative() && !f.exists() {
-                true => crate::locate::in_bundle(&f).unwrap_or(f),
-                false => f,
+            .map(|f| {
+                if f.is_relative() && !f.exists() {
+                    crate::locate::in_bundle(&f).unwrap_or(f)
+                } else {
+                    f
+                }
             })
             .collect();
         Ok(Spec {

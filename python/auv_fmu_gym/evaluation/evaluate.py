@@ -109,7 +109,8 @@ def parse_spec(text: str) -> tuple[str, list[str]]:
     if any(not f for f in paths):
         raise SpecError(f"controller {text!r}: an empty policy file name")
     # `policies/cross_track.json` outside the current folder: the checkout's, or an installed wheel's bundled file
-    return label, [str(in_tree(f)) if in_tree(f).exists() else f for f in paths]
+    found = [in_tree(f) for f in paths]
+    return label, [str(g) if g.exists() else f for f, g in zip(paths, found, strict=True)]
 
 
 def load_policy(path: str | os.PathLike, fmu: str | os.PathLike | None = None) -> NumpyPolicy:
