@@ -180,7 +180,7 @@ LOCKS := python/locks
 venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo
 # zig first: the library's link waits for it, FMPy only the flights
 $(VENV)/.lock-demo: | $(VENV)/.lock-build
-venv: $(VENV)/.lock-dev $(VENV)/.package
+venv: $(VENV)/.lock-dev $(VENV)/.package $(VENV)/.native
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -200,6 +200,21 @@ CHECK_DISK = free=$$(df -Pk . | awk 'NR == 2 { print int($$4 / 1048576) }'); \
 $(VENV)/.lock-%: $(LOCKS)/%.txt | $(PY)
 	$(if $(filter dev,$*),@$(CHECK_DISK))
 	$(PIP_INSTALL) --require-hashes -r $<
+	touch $@
+
+## The native vector environment (crates/native-env: N FMU instances stepped per call from Python, PyO3): maturin
+## builds it as a wheel of its own (auv-fmu-native, the module auv_fmu_native) into target/native, and pip installs it
+## into .venv; presets choose it with `vector = "native"`. Part of `make venv`; the FMPy environments never need it.
+NATIVE_WHEELS := target/native
+NATIVE_SOURCES := Cargo.lock crates/native-env/Cargo.toml crates/native-env/pyproject.toml \
+	$(wildcard crates/native-env/src/*.rs crates/fmi-import/src/*.rs crates/fmi-import/csrc/*)
+.PHONY: native
+native: $(VENV)/.native
+
+$(VENV)/.native: $(NATIVE_SOURCES) $(VENV)/.lock-build $(VENV)/.lock-dev
+	rm -rf $(NATIVE_WHEELS)
+	$(VENV)/bin/maturin build --quiet --release --locked -m crates/native-env/Cargo.toml -i $(PY) -o $(NATIVE_WHEELS)
+	$(PIP_INSTALL) --no-deps --force-reinstall $(NATIVE_WHEELS)/auv_fmu_native-*.whl
 	touch $@
 
 # The package itself, editable and without dependencies (the locks hold them), built by the locked setuptools.
@@ -244,6 +259,7 @@ py-test: fmu agents venv runtime iproute2 venv-fmugym wheel
 lint: venv
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --workspace --all-targets --locked -- -D warnings
+	PYO3_PYTHON=$(CURDIR)/$(PY) $(CARGO) clippy -p auv-fmu-native --features python --all-targets --locked -- -D warnings
 	$(VENV)/bin/ruff check --config python/pyproject.toml python examples experiments
 	$(VENV)/bin/ruff format --check --config python/pyproject.toml python examples experiments
 	$(VENV)/bin/lint-imports --no-cache python/pyproject.toml

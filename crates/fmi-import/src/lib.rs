@@ -506,6 +506,14 @@ impl<'a> Instance<'a> {
         s
     }
 
+    /// fmi2GetBoolean into the FMI's own `fmi2Boolean` (C int) buffer, without a copy.
+    pub fn get_boolean_raw(&mut self, vrs: &[u32], out: &mut [c_int]) -> i32 {
+        assert_eq!(vrs.len(), out.len());
+        unsafe {
+            (self.f().fmi2GetBoolean)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        }
+    }
+
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> i32 {
         let raw: Vec<c_int> = values.iter().map(|b| *b as c_int).collect();
         unsafe { (self.f().fmi2SetBoolean)(self.component, vrs.as_ptr(), vrs.len(), raw.as_ptr()) }

@@ -188,9 +188,7 @@ class AuvFmuEnv(gym.Env):
         outputs = self.obs_names + list(extra_outputs)
         wanted = ["e", "h"] + (["x", "y", "z"] if render_mode is not None else [])
         outputs += [name for name in wanted if name not in outputs]
-        self.fmu = FmuInstance(
-            self.model, list(self.action_inputs), outputs, ["path_complete"], int_outputs=["segment"]
-        )
+        self.fmu = self._open_instance(list(self.action_inputs), outputs, ["path_complete"], ["segment"])
         self.observation_space = spaces.Box(-1.0, 1.0, (self.n_obs,), np.float32)
         # What step reads: the ctypes buffers behind the FMU instance's numpy views.
         self._u, self._values, self._fmu_step = self.fmu._in_val, self.fmu._out_val, self.fmu.step
@@ -233,6 +231,11 @@ class AuvFmuEnv(gym.Env):
         self._track: list[tuple[float, float, float]] = []  # positions so far, when rendering
         self._waypoints: list[tuple[float, float, float]] = []
         self._figure = None
+
+    def _open_instance(self, inputs: list[str], outputs: list[str], bools: list[str], ints: list[str]):
+        """The environment's FMU instance: an FMPy one (`FmuInstance`); the native vector environment's subclasses
+        return a row of its batch instead (`fmu.native.NativeInstance`, the same interface)."""
+        return FmuInstance(self.model, inputs, outputs, bools, int_outputs=ints)
 
     def _find_first_waypoint(self) -> np.ndarray:
         """The first waypoint of the path in use: the origin for random paths, else read from the FMU's `path`."""

@@ -136,6 +136,28 @@ class FmuModel:
             raise ValueError(f"{name} has no item {item!r}; items: {', '.join(items)}")
         return items[item]
 
+    def group(self, values: dict[str, float | int | bool | str]) -> dict[str, tuple[list[int], list, list[str]]]:
+        """Values by name as the FMU takes them: per type (in the order of first appearance), the value
+        references, the values converted (Real float, Integer int or a choice's item by name, Boolean bool, String
+        str) and the names, for one set call per type."""
+        groups: dict[str, tuple[list[int], list, list[str]]] = {}
+        for name, value in values.items():
+            var = self.variable(name)
+            kind = var.type
+            if kind == "String":
+                value = str(value)
+            elif kind == "Boolean":
+                value = bool(value)
+            elif kind == "Integer":
+                value = self.choice_value(name, value) if isinstance(value, str) else int(value)
+            else:
+                value = float(value)
+            vrs, vals, names = groups.setdefault(kind, ([], [], []))
+            vrs.append(var.valueReference)
+            vals.append(value)
+            names.append(name)
+        return groups
+
     def names(self, prefix: str) -> list[str]:
         """The names `prefix[1]`, `prefix[2]`, ... in index order."""
         found = [v.name for v in self.description.modelVariables if v.name.startswith(prefix + "[")]
@@ -310,27 +332,16 @@ class FmuInstance:
     def set(self, values: dict[str, float | int | bool | str]) -> None:
         """Set variables by name (choices by item name or integer), grouped into one call per type."""
         self._usable("set variables")
-        groups: dict[str, tuple[list[int], list]] = {}
-        for name, value in values.items():
-            var = self.model.variable(name)
-            kind = var.type
-            if kind == "String":
-                value = str(value).encode("utf-8")
-            elif kind == "Boolean":
-                value = int(bool(value))
-            elif kind == "Integer":
-                value = self.model.choice_value(name, value) if isinstance(value, str) else int(value)
-            else:
-                value = float(value)
-            vrs, vals = groups.setdefault(kind, ([], []))
-            vrs.append(var.valueReference)
-            vals.append(value)
+        groups = self.model.group(values)
         self._fresh = False
-        for kind, (vrs, vals) in groups.items():
+        for kind, (vrs, vals, names) in groups.items():
             n = len(vrs)
+            if kind == "String":
+                vals = [v.encode("utf-8") for v in vals]
+            elif kind == "Boolean":
+                vals = [int(v) for v in vals]
             status = self._fn[_SETTERS[kind]](self._c, (ctypes.c_uint * n)(*vrs), n, (_CTYPES[kind] * n)(*vals))
             if status > 1:
-                names = [k for k in values if self.model.variable(k).type == kind]
                 self._check(status, f"{_SETTERS[kind]}({', '.join(names)})")
 
     def get(self, names: list[str]) -> list:

@@ -93,7 +93,10 @@ def run_all(jobs: list[Job], argv_of, parallel: int, progress: bool = True, poll
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     pending, running = sorted(jobs, key=lambda j: -j.total), []
+    # A native vector environment's threads: the cores per job (one each when two jobs share two cores).
+    threads = str(max(1, (os.cpu_count() or 1) // max(1, parallel)))
     env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    env.setdefault("AUV_VECTOR_THREADS", threads)
     with Progress(
         TextColumn("{task.description:28s}"),
         BarColumn(),

@@ -11,7 +11,16 @@ from auv_fmu_gym.basics.files import data_file, read_section
 CONFIG_VERSION = 2
 SECTIONS = ("timesteps", "ppo", "policy", "normalize", "env", "validation")
 # The keys each part of a preset may hold; [ppo] and [env] are checked against the signatures they are passed to.
-TOP_KEYS = ("description", "n_envs", "lr_schedule", "ppo_impl", "checkpoint_freq", *SECTIONS)
+TOP_KEYS = (
+    "description",
+    "n_envs",
+    "lr_schedule",
+    "ppo_impl",
+    "vector",
+    "vector_threads",
+    "checkpoint_freq",
+    *SECTIONS,
+)
 SECTION_KEYS = {
     "timesteps": tuple(AGENTS),
     "policy": ("pi", "vf", "activation", "log_std_init"),

@@ -197,16 +197,30 @@ def make_report_callback(report, validation, checkpoint, out: Path):
     return Report()
 
 
-def make_vec_env(agent: str, n_envs: int, seed: int, env_kwargs: dict[str, Any], impl: str | None = None):
-    """n_envs environments, each with its own FMU instance, stepped in this process: a `LeanVecEnv` for the
-    lean PPO implementation, SB3's `DummyVecEnv` for "sb3" (`impl`, else $AUV_PPO_IMPL, else lean)."""
+def make_vec_env(
+    agent: str,
+    n_envs: int,
+    seed: int,
+    env_kwargs: dict[str, Any],
+    impl: str | None = None,
+    vector: str | None = None,
+    threads: int | None = None,
+):
+    """n_envs environments stepped in this process. `vector` "fmpy" (the default): each with its own FMPy FMU
+    instance, in a `LeanVecEnv` for the lean PPO implementation, SB3's `DummyVecEnv` for "sb3" (`impl`, else
+    $AUV_PPO_IMPL, else lean); "native": one native batch of n_envs instances (`native_vec.NativeVecEnv`, the same
+    numbers bitwise) over `threads` threads (else $AUV_VECTOR_THREADS, else 1)."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     from auv_fmu_gym.training.lean_ppo import LeanVecEnv, resolve_impl
+    from auv_fmu_gym.training.native_vec import NativeVecEnv, resolve_vector, vector_threads
 
-    cls = ENVS[agent]
-    vec_env = LeanVecEnv if resolve_impl(impl) == "lean" else DummyVecEnv
-    venv = vec_env([lambda: cls(**env_kwargs) for _ in range(n_envs)])
+    if resolve_vector(vector) == "native":
+        venv = NativeVecEnv(agent, n_envs, env_kwargs, vector_threads(threads))
+    else:
+        cls = ENVS[agent]
+        vec_env = LeanVecEnv if resolve_impl(impl) == "lean" else DummyVecEnv
+        venv = vec_env([lambda: cls(**env_kwargs) for _ in range(n_envs)])
     # SB3's venv.seed(seed) gives env i the seed seed + i, so runs with seeds 0 and 1 would share 9 of their 10
     # episode streams. Independent streams per run and env instead (the VecEnv's next reset consumes them).
     venv._seeds = env_seeds(seed, n_envs)
@@ -277,7 +291,15 @@ def train(
     env_kwargs = dict(preset["env"], fmu=fmu)
 
     venv = VecMonitor(
-        make_vec_env(agent, n_envs, seed, env_kwargs, impl=preset.get("ppo_impl")),
+        make_vec_env(
+            agent,
+            n_envs,
+            seed,
+            env_kwargs,
+            impl=preset.get("ppo_impl"),
+            vector=preset.get("vector"),
+            threads=preset.get("vector_threads"),
+        ),
         filename=str(out / "monitor.csv"),
         info_keywords=("is_success",),
     )

@@ -1,0 +1,177 @@
+//! The environments' rewards, term by term in the order of `auv_fmu_gym/envs/rewards.py`, so that every reward is
+//! bitwise the Python one: the same IEEE operations in the same order (`-k * x * x` is `((-k) * x) * x` there,
+//! `w * a * a` is `(w * a) * a`), and `exp` is the C library's, which CPython's `math.exp` calls too. The numbers
+//! (weights, widths, indices, scales) are not repeated here: Python hands them over from `rewards.py`
+//! (`auv_fmu_gym.fmu.native`), and python/tests/test_native.py compares every variant bitwise.
+
+/// `(index, weight)` of one observation term.
+pub type Term = (usize, f64);
+
+/// One reward variant with its constants.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Reward {
+    /// `rewards.end_to_end` (and `_metres`): `sum alpha[k] |obs[k]|` over `terms` in their order, plus, with
+    /// `metres = Some((scale_minus_one, e, h))`, `scale_minus_one * (alpha[e] |obs[e]| + alpha[h] |obs[h]|)`.
+    EndToEnd {
+        terms: Vec<Term>,
+        metres: Option<(f64, Term, Term)>,
+    },
+    /// `rewards._gaussian(obs[angle], obs[track] * scale, command)` (`cross_track`, `vertical_track_gaussian_metres`),
+    /// plus `wide = Some((weight, width))`: `weight * (1 - exp(-width * h * h))` with `h = obs[track] * scale`.
+    Gaussian {
+        angle: usize,
+        track: usize,
+        scale: f64,
+        weights: [f64; 3],
+        width: f64,
+        wide: Option<(f64, f64)>,
+    },
+    /// `rewards.vertical_track`: `w1 a a + w2 h h + w3 c c` with `h = obs[track] * scale`, plus
+    /// `gauss = Some((weight, width))` (`vertical_track_metres_gauss`).
+    Quadratic {
+        angle: usize,
+        track: usize,
+        scale: f64,
+        weights: [f64; 3],
+        gauss: Option<(f64, f64)>,
+    },
+}
+
+impl Reward {
+    /// The largest observation index the reward reads (the caller checks it against the output row).
+    pub fn max_index(&self) -> usize {
+        match self {
+            Reward::EndToEnd { terms, metres } => {
+                let m = terms.iter().map(|(i, _)| *i).max().unwrap_or(0);
+                metres.map_or(m, |(_, (e, _), (h, _))| m.max(e).max(h))
+            }
+            Reward::Gaussian { angle, track, .. } | Reward::Quadratic { angle, track, .. } => {
+                (*angle).max(*track)
+            }
+        }
+    }
+
+    /// The reward for the outputs after the step (`obs` first) and the clamped command the step applied.
+    #[inline]
+    pub fn eval(&self, obs: &[f64], command: f64) -> f64 {
+        match self {
+            Reward::EndToEnd { terms, metres } => {
+                let mut sum = 0.0;
+                for (k, &(i, a)) in terms.iter().enumerate() {
+                    // Python's sum starts with the first term, not with 0.0 + it (the same value unless -0.0).
+                    sum = if k == 0 {
+                        a * obs[i].abs()
+                    } else {
+                        sum + a * obs[i].abs()
+                    };
+                }
+                match metres {
+                    None => sum,
+                    Some((s, (e, ae), (h, ah))) => {
+                        sum + s * (ae * obs[*e].abs() + ah * obs[*h].abs())
+                    }
+                }
+            }
+            Reward::Gaussian {
+                angle,
+                track,
+                scale,
+                weights,
+                width,
+                wide,
+            } => {
+                let t = obs[*track] * scale;
+                let r = gaussian(obs[*angle], t, command, weights, *width);
+                match wide {
+                    None => r,
+                    Some((w, k)) => r + w * (1.0 - (-k * t * t).exp()),
+                }
+            }
+            Reward::Quadratic {
+                angle,
+                track,
+                scale,
+                weights,
+                gauss,
+            } => {
+                let [w1, w2, w3] = *weights;
+                let a = obs[*angle];
+                let h = obs[*track] * scale;
+                let r = w1 * a * a + w2 * h * h + w3 * command * command;
+                match gauss {
+                    None => r,
+                    Some((w, k)) => r + w * (1.0 - (-k * h * h).exp()),
+                }
+            }
+        }
+    }
+}
+
+/// `rewards._gaussian`.
+#[inline]
+fn gaussian(angle: f64, track: f64, command: f64, weights: &[f64; 3], k: f64) -> f64 {
+    let [w1, w2, w3] = *weights;
+    w1 * (1.0 - (-k * angle * angle).exp())
+        + w2 * (1.0 - (-k * track * track).exp())
+        + w3 * (1.0 - (-k * command * command).exp())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CT: [f64; 3] = [-0.02, -0.05, -0.01];
+
+    #[test]
+    fn the_gaussian_reward_is_zero_on_the_path_and_falls_with_every_error() {
+        let r = Reward::Gaussian {
+            angle: 0,
+            track: 1,
+            scale: 25.0,
+            weights: CT,
+            width: 5.0,
+            wide: None,
+        };
+        assert_eq!(r.eval(&[0.0, 0.0], 0.0), 0.0);
+        let base = r.eval(&[0.01, 0.0], 0.0);
+        assert!(base < 0.0);
+        // the same error of either sign costs the same; more error costs more
+        assert_eq!(base, r.eval(&[-0.01, 0.0], 0.0));
+        assert!(r.eval(&[0.02, 0.0], 0.0) < base);
+        // 1 m of track error (0.04 normalized, x 25): w2 (1 - exp(-5))
+        let e = r.eval(&[0.0, 0.04], 0.0);
+        assert!((e - (-0.05 * (1.0 - (-5.0f64).exp()))).abs() < 1e-12, "{e}");
+        // saturates at the sum of the weights
+        assert!((r.eval(&[10.0, 10.0], 10.0) - CT.iter().sum::<f64>()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_quadratic_reward_is_the_weighted_squares() {
+        let r = Reward::Quadratic {
+            angle: 0,
+            track: 1,
+            scale: 1.0,
+            weights: [-0.02, -0.05, -0.01],
+            gauss: None,
+        };
+        let got = r.eval(&[0.5, -0.2], 0.3);
+        let want = -0.02 * 0.25 - 0.05 * 0.04 - 0.01 * 0.09;
+        assert!((got - want).abs() < 1e-15, "{got} vs {want}");
+    }
+
+    #[test]
+    fn the_end_to_end_reward_sums_absolute_values_and_metres_adds_the_track_terms() {
+        let terms = vec![(0, -1.0), (2, -2.0)];
+        let paper = Reward::EndToEnd {
+            terms: terms.clone(),
+            metres: None,
+        };
+        assert_eq!(paper.eval(&[-1.0, 100.0, 0.5], 0.0), -2.0);
+        let metres = Reward::EndToEnd {
+            terms,
+            metres: Some((24.0, (0, -1.0), (2, -2.0))),
+        };
+        assert_eq!(metres.eval(&[-1.0, 100.0, 0.5], 0.0), -2.0 + 24.0 * -2.0);
+        assert_eq!(metres.max_index(), 2);
+    }
+}

@@ -1,0 +1,240 @@
+"""The environments on the native batch: N environments of one class whose FMU instances are rows of one
+`auv_fmu_native.Batch` (fmu/native.py), stepped together in Rust.
+
+Each of the N environments is a real environment of its class (a subclass that only opens its FMU instance from
+the batch): `reset` is the class's own, so the episode draws (paths, starts, currents, randomized vehicles and
+sensors), `info["parameters"]`, `info["seeds"]`, `info["uncertainty"]`, the generator states a resume restores,
+`env_method` and `set_attr` are those of the FMPy environments, stream for stream. `NativeEnvs.step` replaces the N
+Python `step`s by one call: the action checks here, a partner's fin (numpy, per environment, as the FMPy
+environment computes it), then the batch maps the actions to the inputs, steps every instance (over threads if
+asked), and computes the rewards and the episode ends with the environments' definitions (crates/native-env
+src/reward.rs: `rewards.py` term by term, its constants handed over by `_reward`). python/tests/test_native.py
+checks that observations, rewards, ends and infos are bitwise those of the FMPy environments.
+
+Not covered: `render_mode` (a frame needs the per-step track the batched step does not keep). During vector
+steps the episode counters live in the batch (`NativeEnvs.episode_state`), not in the environments' `steps` and
+`episode_reward`.
+
+`NativeVectorEnv` is the Gymnasium `VectorEnv` over it (autoreset in the same step, `final_obs` and `final_info`
+in the infos); the SB3 `VecEnv` is `training.native_vec.NativeVecEnv`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from auv_fmu_gym.basics.agents import FIN_MAX
+from auv_fmu_gym.envs import rewards
+from auv_fmu_gym.envs.environments import ENVS, AuvFmuEnv, PathFollowingEnv
+from auv_fmu_gym.fmu import load_model
+from auv_fmu_gym.fmu.native import NativeInstances
+
+_CLASSES: dict[type, type] = {}
+
+
+def native_class(cls: type[AuvFmuEnv]) -> type[AuvFmuEnv]:
+    """`cls` with its FMU instance opened from the batch passed as `instances` (one subclass per class)."""
+    if cls not in _CLASSES:
+
+        def __init__(self, *, instances: NativeInstances, **kwargs):
+            self._instances = instances
+            if kwargs.get("render_mode") is not None:
+                raise ValueError("the native vector environment does not render (render_mode must be None)")
+            cls.__init__(self, **kwargs)
+
+        def _open_instance(self, inputs, outputs, bools, ints):
+            return self._instances.open(inputs, outputs, bools, ints)
+
+        _CLASSES[cls] = type(
+            cls.__name__,
+            (cls,),
+            {"__init__": __init__, "_open_instance": _open_instance, "__module__": __name__, "native": True},
+        )
+    return _CLASSES[cls]
+
+
+def _reward(batch, env: AuvFmuEnv) -> None:
+    """Hand the batch the reward of `env` (its function and constants from `rewards`); refuses one it lacks."""
+    fn = env._reward
+    paper_e2e, metres_e2e = PathFollowingEnv.reward_functions["paper"], PathFollowingEnv.reward_functions["metres"]
+    a = rewards.E2E_ALPHA
+    # end_to_end's terms, in its order (phi, then p, q, r, u~, chi~, upsilon~, e, h; theta and psi weigh nothing)
+    terms = [(i, a[i]) for i in (0, 3, 4, 5, 6, 7, 8, 9, 10)]
+    scale = rewards.TRACK_SCALE
+    ct, vt = (rewards.CT_CHI_ERR, rewards.CT_E), (rewards.CT_UPSILON_ERR, rewards.CT_H)
+    gauss = (list(rewards.CT_WEIGHTS), rewards.GAUSSIAN_WIDTH)
+    if fn is paper_e2e:
+        batch.reward_end_to_end(terms)
+    elif fn is metres_e2e:
+        batch.reward_end_to_end(terms, (scale - 1.0, (9, a[9]), (10, a[10])))
+    elif fn is rewards.cross_track:
+        batch.reward_gaussian(*ct, 1.0, *gauss)
+    elif fn is rewards.cross_track_metres:
+        batch.reward_gaussian(*ct, scale, *gauss)
+    elif fn is rewards.vertical_track:
+        batch.reward_quadratic(*vt, 1.0, list(rewards.VT_WEIGHTS))
+    elif fn is rewards.vertical_track_metres:
+        batch.reward_quadratic(*vt, scale, list(rewards.VT_WEIGHTS))
+    elif fn is rewards.vertical_track_metres_gauss:
+        batch.reward_quadratic(*vt, scale, list(rewards.VT_WEIGHTS), (rewards.VT_GAUSS_WEIGHT, rewards.GAUSSIAN_WIDTH))
+    elif fn is rewards.vertical_track_gaussian_metres:
+        batch.reward_gaussian(*vt, scale, *gauss)
+    elif fn is rewards.vertical_track_gaussian_wide_metres:
+        batch.reward_gaussian(*vt, scale, *gauss, (rewards.VT_WIDE_WEIGHT, rewards.VT_WIDE_WIDTH))
+    else:
+        raise ValueError(
+            f"the native vector environment has no twin of {type(env).__name__}'s reward {env.reward_variant!r} "
+            "(crates/native-env/src/reward.rs)"
+        )
+
+
+class NativeEnvs:
+    """`n_envs` environments of `agent` (`envs.ENVS`) with `env_kwargs`, on one batch of `threads` threads.
+
+    `step(actions)` steps all of them (no reset): afterwards `obs` (n, n_obs) float32, `rewards` float64,
+    `terminated` and `truncated` hold the results, `e`, `h` and `segment` the infos' values. The caller resets
+    the environments whose episodes ended (`envs[i].reset()`, which writes the new observation into the batch's
+    rows; `observation(i)` reads it)."""
+
+    def __init__(self, agent: str, n_envs: int, env_kwargs: dict[str, Any], threads: int = 1):
+        if agent not in ENVS:
+            raise ValueError(f"unknown agent {agent!r}; one of {', '.join(ENVS)}")
+        self.agent = agent
+        self.instances = NativeInstances(load_model(env_kwargs.get("fmu")), n_envs, threads)
+        cls = native_class(ENVS[agent])
+        self.env_fns = [lambda: cls(instances=self.instances, **env_kwargs) for _ in range(n_envs)]
+        self.envs: list[AuvFmuEnv] = []
+
+    def attach(self, envs: list[AuvFmuEnv]) -> None:
+        """The environments made by `env_fns` (in order): the batch is configured from the first."""
+        if len(envs) != self.instances.n or any(e._instances is not self.instances for e in envs):
+            raise ValueError("attach the environments made by this NativeEnvs' env_fns, all of them, in order")
+        self.envs = envs
+        env = envs[0]
+        batch = self.instances.batch
+        _reward(batch, env)
+        if isinstance(env, PathFollowingEnv):
+            action, scale = "end_to_end", FIN_MAX
+        else:
+            action = "one_fin"
+            scale = env.action_scale if env.action_scale is not None else FIN_MAX
+        batch.configure(
+            action,
+            scale,
+            env.dt,
+            env.max_steps,
+            env.min_reward,
+            env.n_obs,
+            0,
+            env.fin_rate_weight if env._smooth else None,
+        )
+        self.instances.observe(env.n_obs)
+        self.width = int(np.prod(env.action_space.shape))
+        self.partners = [e for e in envs if e.partner is not None]
+        i = self.instances.io[1]
+        self._ie, self._ih = i.index("e"), i.index("h")
+        self.obs, self.rewards = self.instances.obs, self.instances.rewards
+        self.terminated, self.truncated = self.instances.terminated, self.instances.truncated
+
+    def step(self, actions) -> None:
+        """Every environment one step with `actions` (n, action dims); ValueError for a wrong shape or a NaN or
+        infinite entry, before anything reaches an FMU."""
+        n = len(self.envs)
+        try:
+            a = np.asarray(actions, dtype=np.float64)
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"actions {actions!r} are not an array of numbers: {err}") from None
+        if a.shape != (n, self.width):
+            a = a.reshape(n, self.width) if a.size == n * self.width and a.ndim > 1 else a
+            if a.shape != (n, self.width):
+                raise ValueError(f"actions of shape {a.shape} refused: {n} environments x {self.width} expected")
+        if not np.isfinite(a).all():
+            i = int(np.flatnonzero(~np.isfinite(a).all(axis=1))[0])
+            self.envs[i]._refuse_action(a[i])
+        for env in self.partners:
+            env._fly_partner()
+        self.instances.batch.step(np.ascontiguousarray(a))
+
+    @property
+    def e(self) -> list[float]:
+        return self.instances.outputs[:, self._ie].tolist()
+
+    @property
+    def h(self) -> list[float]:
+        return self.instances.outputs[:, self._ih].tolist()
+
+    @property
+    def segment(self) -> list[int]:
+        return self.instances.ints[:, 0].tolist()
+
+    def observation(self, i: int) -> np.ndarray:
+        """Environment i's observation now, as its `reset` returns it (a new float32 array)."""
+        return self.envs[i]._obs.astype(np.float32)
+
+    def episode_state(self, i: int) -> tuple[int, float]:
+        """(steps, return) of environment i's episode."""
+        steps, total, _ = self.instances.batch.episode_state(i)
+        return steps, total
+
+    def close(self) -> None:
+        for env in self.envs:
+            env.close()
+        self.instances.batch = None
+
+
+class NativeVectorEnv(gym.vector.VectorEnv):
+    """A Gymnasium `VectorEnv` of `num_envs` environments of `agent` on the native batch (`NativeEnvs`), with
+    autoreset in the same step: a finished episode's last observation and info are `infos["final_obs"]` and
+    `infos["final_info"]`, the returned observation is the new episode's first. `reset(seed=s)` seeds env i with
+    s + i, as Gymnasium's vector environments do."""
+
+    metadata: dict[str, Any] = {"autoreset_mode": gym.vector.AutoresetMode.SAME_STEP}  # noqa: RUF012
+
+    def __init__(self, agent: str, num_envs: int, threads: int = 1, **env_kwargs):
+        self._native = NativeEnvs(agent, num_envs, env_kwargs, threads)
+        self.envs = [fn() for fn in self._native.env_fns]
+        self._native.attach(self.envs)
+        self.num_envs = num_envs
+        self.single_observation_space = self.envs[0].observation_space
+        self.single_action_space = self.envs[0].action_space
+        self.observation_space = gym.vector.utils.batch_space(self.single_observation_space, num_envs)
+        self.action_space = gym.vector.utils.batch_space(self.single_action_space, num_envs)
+
+    def reset(self, *, seed=None, options=None):
+        seeds = [None] * self.num_envs if seed is None else [seed + i for i in range(self.num_envs)]
+        obs = np.empty((self.num_envs, *self.single_observation_space.shape), np.float32)
+        infos: dict[str, Any] = {}
+        for i, env in enumerate(self.envs):
+            obs[i], info = env.reset(seed=seeds[i], options=options)
+            infos = self._add_info(infos, info, i)
+        return obs, infos
+
+    def step(self, actions):
+        native = self._native
+        native.step(actions)
+        obs = native.obs.copy()
+        rewards = native.rewards.copy()
+        terminated, truncated = native.terminated.copy(), native.truncated.copy()
+        infos: dict[str, Any] = {"e": np.array(native.e), "h": np.array(native.h)}
+        infos["segment"] = np.array(native.segment, dtype=np.int32)
+        ended = np.flatnonzero(terminated | truncated)
+        if len(ended):
+            final_obs = np.full(self.num_envs, None, dtype=object)
+            final_info: dict[str, Any] = {}
+            success = np.zeros(self.num_envs, bool)
+            for i in ended:
+                final_obs[i] = obs[i].copy()
+                success[i] = bool(terminated[i] and self.envs[i]._done[0])
+                last = {"e": float(infos["e"][i]), "h": float(infos["h"][i]), "segment": int(infos["segment"][i])}
+                final_info = self._add_info(final_info, {**last, "is_success": success[i]}, int(i))
+                obs[i], reset_info = self.envs[i].reset()
+                infos = self._add_info(infos, reset_info, int(i))
+            infos["final_obs"], infos["_final_obs"] = final_obs, terminated | truncated
+            infos["final_info"], infos["_final_info"] = final_info, terminated | truncated
+        return obs, rewards, terminated, truncated, infos
+
+    def close_extras(self, **kwargs):
+        self._native.close()
