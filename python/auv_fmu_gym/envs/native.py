@@ -113,7 +113,23 @@ class NativeEnvs:
         if len(envs) != self.instances.n or any(e._instances is not self.instances for e in envs):
             raise ValueError("attach the environments made by this NativeEnvs' env_fns, all of them, in order")
         self.envs = envs
+        self.configure()
+
+    # What the batch takes from the environments: one value for all of them.
+    SHARED = ("dt", "max_steps", "min_reward", "reward_variant", "fin_rate_weight", "action_scale")
+
+    def configure(self) -> None:
+        """Hand the batch the environments' episode definition (again after `set_attr` or `env_method` may have
+        changed it); ValueError when they differ, since one batch steps them all alike."""
+        envs = self.envs
         env = envs[0]
+        for name in self.SHARED:
+            values = {repr(getattr(e, name)) for e in envs}
+            if len(values) > 1:
+                raise ValueError(
+                    f"the native vector environment steps every environment alike, but their {name} differ: "
+                    f"{', '.join(sorted(values))}"
+                )
         batch = self.instances.batch
         _reward(batch, env)
         if isinstance(env, PathFollowingEnv):
@@ -218,22 +234,16 @@ class NativeVectorEnv(gym.vector.VectorEnv):
         obs = native.obs.copy()
         rewards = native.rewards.copy()
         terminated, truncated = native.terminated.copy(), native.truncated.copy()
-        infos: dict[str, Any] = {"e": np.array(native.e), "h": np.array(native.h)}
-        infos["segment"] = np.array(native.segment, dtype=np.int32)
-        ended = np.flatnonzero(terminated | truncated)
-        if len(ended):
-            final_obs = np.full(self.num_envs, None, dtype=object)
-            final_info: dict[str, Any] = {}
-            success = np.zeros(self.num_envs, bool)
-            for i in ended:
-                final_obs[i] = obs[i].copy()
-                success[i] = bool(terminated[i] and self.envs[i]._done[0])
-                last = {"e": float(infos["e"][i]), "h": float(infos["h"][i]), "segment": int(infos["segment"][i])}
-                final_info = self._add_info(final_info, {**last, "is_success": success[i]}, int(i))
-                obs[i], reset_info = self.envs[i].reset()
-                infos = self._add_info(infos, reset_info, int(i))
-            infos["final_obs"], infos["_final_obs"] = final_obs, terminated | truncated
-            infos["final_info"], infos["_final_info"] = final_info, terminated | truncated
+        e, h, segment = native.e, native.h, native.segment
+        # Infos as Gymnasium's SyncVectorEnv builds them in SAME_STEP mode, from the environments' own infos.
+        infos: dict[str, Any] = {}
+        for i in range(self.num_envs):
+            info = {"e": e[i], "h": h[i], "segment": segment[i]}
+            if terminated[i] or truncated[i]:
+                info["is_success"] = bool(terminated[i]) and bool(self.envs[i]._done[0])
+                infos = self._add_info(infos, {"final_obs": obs[i].copy(), "final_info": info}, i)
+                obs[i], info = self.envs[i].reset()
+            infos = self._add_info(infos, info, i)
         return obs, rewards, terminated, truncated, infos
 
     def close_extras(self, **kwargs):

@@ -82,6 +82,15 @@ class NativeVecEnv(DummyVecEnv):
             return [self.native.episode_state(i)[which] for i in self._get_indices(indices)]
         return super().get_attr(attr_name, indices)
 
+    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
+        super().set_attr(attr_name, value, indices)
+        self.native.configure()
+
+    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
+        result = super().env_method(method_name, *method_args, indices=indices, **method_kwargs)
+        self.native.configure()
+        return result
+
     def close(self) -> None:
         super().close()
         self.native.close()
