@@ -6,9 +6,12 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - `fmi2Reset` + initialization (a new random episode), against a new instance,
 - a straightforward numpy implementation of the same LAUV model (`fmu.reference_model.LauvEuler`: matrices built
   each step, one explicit Euler step of h = 0.1 s). It is not the authors' environment, which is not run here.
+- the vector environments' step as a rollout calls it (10 environments, the paper preset's episodes, resets
+  included): `LeanVecEnv` over the FMPy environments against the native batch (crates/native-env) with 1 and 2
+  threads, with the ratios.
 - optionally PPO training with the paper's settings (10 environments, 1 torch thread) for the cross-track and the
-  end-to-end agent: stock SB3 PPO on a DummyVecEnv against `training.lean_ppo.LeanPPO` on a `LeanVecEnv`,
-  with the ratio.
+  end-to-end agent: stock SB3 PPO on a DummyVecEnv against `training.lean_ppo.LeanPPO` on a `LeanVecEnv` and on
+  the native vector environment (1 and 2 threads), with the ratios to LeanPPO on LeanVecEnv.
 - evaluation on the same suite scenarios (the validation split's random-calm paths, the committed cross-track agent
   with the PID elevator): the Rust runtime with 1 and 2 threads (the whole command, process start included)
   against the Python loop a user would write (Gymnasium env + SB3 `predict(deterministic=True)`).
@@ -196,13 +199,56 @@ def numpy_rate(n: int, repeat: int = 3) -> float:
 
 
 PPO_AGENTS = ("CrossTrack", "PathFollowing")
-PPO_IMPLS = (("sb3", "SB3 PPO, DummyVecEnv"), ("lean", "LeanPPO, LeanVecEnv"))
+# (PPO implementation, vector environment, its threads): the columns of the PPO table.
+PPO_IMPLS = (
+    (("sb3", "fmpy", 1), "SB3 PPO, DummyVecEnv"),
+    (("lean", "fmpy", 1), "LeanPPO, LeanVecEnv"),
+    (("lean", "native", 1), "LeanPPO, native, 1 thr"),
+    (("lean", "native", 2), "LeanPPO, native, 2 thr"),
+)
+VECTORS = (("fmpy", 1, "LeanVecEnv over FMPy environments"), ("native", 1, "native, 1 thread"))
+VECTORS += (("native", 2, "native, 2 threads"),)
 
 
-def ppo_rate(fmu, agent: str = "CrossTrack", impl: str = "lean", rollouts: int = 2, smoke: bool = False) -> float:
+def vector_rate(fmu, agent: str, vector: str, threads: int, n: int, n_envs: int = 10, repeat: int = 3) -> float:
+    """Environment steps per second of a vector environment's `step` as a rollout calls it (the paper preset's
+    episodes: 12 random waypoints, its step cap and reward floor; resets where episodes end, infos built), with a
+    constant action. `vector` "fmpy" is LeanVecEnv over the FMPy environments, "native" the native batch. Best of
+    `repeat` rounds of n // n_envs vector steps, each from the same seeds."""
+    from auv_fmu_gym.training.presets import load_preset
+    from auv_fmu_gym.training.sb3 import make_vec_env
+
+    env = dict(load_preset("paper")["env"], fmu=fmu)
+    venv = make_vec_env(agent, n_envs, 0, env, vector=vector, threads=threads)
+    action = np.full((n_envs, venv.action_space.shape[0]), 0.1, np.float32)
+    if agent == "PathFollowing":
+        action[:, 0] = 0.2  # thrust n = (a + 1) / 2 = 0.6
+    rounds = max(n // n_envs, 1)
+    best = float("inf")
+    for _ in range(repeat):
+        venv.seed(1)
+        venv.reset()
+        t = time.perf_counter()
+        for _ in range(rounds):
+            venv.step(action)
+        best = min(best, time.perf_counter() - t)
+    venv.close()
+    return rounds * n_envs / best
+
+
+def ppo_rate(
+    fmu,
+    agent: str = "CrossTrack",
+    impl: str = "lean",
+    rollouts: int = 2,
+    smoke: bool = False,
+    vector: str = "fmpy",
+    threads: int = 1,
+) -> float:
     """Environment steps per second absorbed by `learn()` with the paper's preset, as `train` builds it
-    (make_vec_env + VecMonitor, build_model) with PPO implementation `impl` ("sb3" or "lean"); `rollouts`
-    rollouts and as many updates. With `smoke`, one rollout of 2 environments x 64 steps, batch 64, one epoch."""
+    (make_vec_env + VecMonitor, build_model) with PPO implementation `impl` ("sb3" or "lean") on the vector
+    environment `vector` ("fmpy" or "native", with `threads`); `rollouts` rollouts and as many updates. With
+    `smoke`, one rollout of 2 environments x 64 steps, batch 64, one epoch."""
     import torch
     from stable_baselines3.common.vec_env import VecMonitor
 
@@ -214,7 +260,8 @@ def ppo_rate(fmu, agent: str = "CrossTrack", impl: str = "lean", rollouts: int =
     if smoke:
         rollouts = 1
         preset = dict(preset, n_envs=2, ppo=dict(preset["ppo"], n_steps=64, batch_size=64, n_epochs=1))
-    venv = VecMonitor(make_vec_env(agent, preset["n_envs"], 0, dict(preset["env"], fmu=fmu), impl=impl))
+    env = dict(preset["env"], fmu=fmu)
+    venv = VecMonitor(make_vec_env(agent, preset["n_envs"], 0, env, impl=impl, vector=vector, threads=threads))
     model = build_model(agent, preset, venv, 0)
     steps = rollouts * preset["n_envs"] * preset["ppo"]["n_steps"]
     t = time.perf_counter()
@@ -224,9 +271,13 @@ def ppo_rate(fmu, agent: str = "CrossTrack", impl: str = "lean", rollouts: int =
     return rate
 
 
-def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, str], float]:
-    """ppo_rate for every (agent, implementation) of PPO_AGENTS x PPO_IMPLS."""
-    return {(agent, impl): ppo_rate(fmu, agent, impl, smoke=smoke) for agent in PPO_AGENTS for impl, _ in PPO_IMPLS}
+def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, tuple[str, str, int]], float]:
+    """ppo_rate for every (agent, column) of PPO_AGENTS x PPO_IMPLS."""
+    return {
+        (agent, column): ppo_rate(fmu, agent, column[0], smoke=smoke, vector=column[1], threads=column[2])
+        for agent in PPO_AGENTS
+        for column, _ in PPO_IMPLS
+    }
 
 
 RLLIB_RUNNERS = (0, 1, 2)
@@ -412,16 +463,34 @@ def main(argv: list[str] | None = None) -> None:
         f"{'new episode: new instance (instantiate + free)':56s} {'':10s} {instance * 1e6:9.2f}"
         f"   ({instance / reset:.0f}x the reset)"
     )
+    vectors = {
+        (agent, v, k): vector_rate(args.fmu, agent, v, k, n, repeat=repeat)
+        for agent in PPO_AGENTS
+        for v, k, _ in VECTORS
+    }
+    print(f"\nVector environments, 10 envs, paper preset's episodes, rk4 ({how}): env steps/s of venv.step")
+    print(f"{'':16s}" + "".join(f" {label:>34s}" for *_, label in VECTORS))
+    for agent in PPO_AGENTS:
+        base = vectors[agent, "fmpy", 1]
+        cells = "".join(
+            f" {vectors[agent, v, k]:10.0f} {1e6 / vectors[agent, v, k]:6.2f} us {vectors[agent, v, k] / base:6.2f}x"
+            + " " * 6
+            for v, k, _ in VECTORS
+        )
+        print(f"{agent:16s}{cells}")
+    print("  (us: per env step; x: against LeanVecEnv over FMPy in this run)")
     if args.ppo:
         rates = ppo_rates(args.fmu, args.smoke)
         what = (
             "smoke: 1 rollout of 2 envs x 64 steps" if args.smoke else "2 rollouts of 10 envs x 6144 steps, 2 updates"
         )
         print(f"\nPPO training, paper preset ({what}; 1 torch thread): env steps/s of learn()")
-        print(f"{'':16s}" + "".join(f" {label:>24s}" for _, label in PPO_IMPLS) + f" {'lean / SB3':>11s}")
+        print(f"{'':16s}" + "".join(f" {label:>24s}" for _, label in PPO_IMPLS) + f" {'x LeanVecEnv':>13s}")
+        lean = PPO_IMPLS[1][0]
         for agent in PPO_AGENTS:
-            cells = "".join(f" {rates[agent, impl]:24.0f}" for impl, _ in PPO_IMPLS)
-            print(f"{agent:16s}{cells} {rates[agent, 'lean'] / rates[agent, 'sb3']:10.2f}x")
+            cells = "".join(f" {rates[agent, column]:24.0f}" for column, _ in PPO_IMPLS)
+            ratios = " ".join(f"{rates[agent, column] / rates[agent, lean]:.2f}x" for column, _ in PPO_IMPLS)
+            print(f"{agent:16s}{cells}   {ratios}")
     if args.rllib:
         try:
             import ray  # noqa: F401

@@ -8,9 +8,10 @@
 //! end (path complete, the return below the floor, the step cap), in the environments' order of checks.
 //! The episode draws (paths, starts, currents, vehicles) stay in Python: [`Batch::reset`] takes the parameters.
 //!
-//! With more than one thread the instances are split into contiguous chunks on a rayon pool of the batch's own;
-//! each instance writes only its own rows.
+//! With more than one thread the instances are split into contiguous chunks, one per thread of the batch's own
+//! [`Pool`]; each instance writes only its own rows.
 
+use crate::pool::Pool;
 use crate::reward::Reward;
 use fmi_import::{status, Fmu, Instance, Library, LogRecord};
 use std::ffi::c_int;
@@ -219,7 +220,7 @@ pub struct Batch {
     slots: Vec<Slot>,
     io: Io,
     episode: Option<Episode>,
-    pool: Option<rayon::ThreadPool>,
+    pool: Option<Pool>,
     lib: Option<Box<Library>>,
     dir: PathBuf,
 }
@@ -284,12 +285,7 @@ impl Batch {
             });
         }
         if threads > 1 {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .thread_name(|i| format!("auv-fmu-native-{i}"))
-                .build()
-                .map_err(|e| format!("cannot start {threads} threads: {e}"))?;
-            batch.pool = Some(pool);
+            batch.pool = Some(Pool::new(threads)?);
         }
         Ok(batch)
     }
@@ -307,7 +303,7 @@ impl Batch {
     }
 
     pub fn threads(&self) -> usize {
-        self.pool.as_ref().map_or(1, |p| p.current_num_threads())
+        self.pool.as_ref().map_or(1, Pool::threads)
     }
 
     /// What the episodes are; checked against the buffers' widths.
@@ -489,16 +485,22 @@ impl Batch {
                 .filter_map(|(i, s)| one(i, s).err().map(|e| (i, e)))
                 .collect(),
             Some(pool) => {
-                use rayon::prelude::*;
-                let chunk = n.div_ceil(pool.current_num_threads());
-                pool.install(|| {
-                    self.slots
-                        .par_iter_mut()
-                        .enumerate()
-                        .with_min_len(chunk)
-                        .filter_map(|(i, s)| one(i, s).err().map(|e| (i, e)))
-                        .collect()
-                })
+                let chunk = n.div_ceil(pool.threads());
+                let mut failed: Vec<Option<String>> = vec![None; n];
+                let (slots, out) = (Shared(self.slots.as_mut_ptr()), Shared(failed.as_mut_ptr()));
+                pool.run(&|part| {
+                    for i in part * chunk..((part + 1) * chunk).min(n) {
+                        // SAFETY: the parts' index ranges are disjoint; slot i and failed[i] are this part's.
+                        let (slot, result) =
+                            unsafe { (&mut slots.row(i, 1)[0], &mut out.row(i, 1)[0]) };
+                        *result = one(i, slot).err();
+                    }
+                });
+                failed
+                    .into_iter()
+                    .enumerate()
+                    .filter_map(|(i, e)| e.map(|e| (i, e)))
+                    .collect()
             }
         };
         if errors.is_empty() {

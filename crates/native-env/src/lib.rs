@@ -8,6 +8,7 @@
 //! here ([`reward`]) are theirs term by term, bitwise.
 
 pub mod batch;
+pub mod pool;
 pub mod reward;
 
 #[cfg(feature = "python")]
