@@ -161,7 +161,8 @@ def test_gymnasium_vector_env_equals_gymnasium_sync_vector_env(fmu_path):
     import gymnasium as gym
 
     kwargs = {"fmu": fmu_path, "n_waypoints": 3, "max_steps": 200, "current": "training"}
-    native = NativeVectorEnv("CrossTrack", 3, **kwargs)
+    native = gym.make_vec("auv_fmu/CrossTrack-v0", 3, vectorization_mode="vector_entry_point", **kwargs)
+    assert isinstance(native, NativeVectorEnv)
     sync = gym.vector.SyncVectorEnv(
         [lambda: ENVS["CrossTrack"](**kwargs) for _ in range(3)], autoreset_mode=gym.vector.AutoresetMode.SAME_STEP
     )
@@ -249,6 +250,8 @@ def test_refusals(fmu_path):
     env.reset()
     env.fmu.step(0.1)
     venv.close()
+    with pytest.raises(ValueError, match="name the agent"):
+        NativeVectorEnv(2, fmu=fmu_path)
     with pytest.raises(ValueError, match="render"):
         NativeEnvs("CrossTrack", 1, dict(kwargs, render_mode="rgb_array")).env_fns[0]()
     with pytest.raises(ValueError, match="vector must be one of"):

@@ -14,9 +14,15 @@ MAX_EPISODE_STEPS = 10_000  # the registry's max_episode_steps and the environme
 
 
 def register() -> None:
-    """Registers every id (once) with its entry point in `auv_fmu_gym.envs`, which gym.make imports on demand."""
+    """Registers every id (once) with its entry point in `auv_fmu_gym.envs`, which gym.make imports on demand, and
+    its vector entry point, the native batch (`envs.native`, for gym.make_vec's "vector_entry_point" mode)."""
     import gymnasium as gym
 
     for name, env_id in ENV_IDS.items():
         if env_id not in gym.registry:
-            gym.register(id=env_id, entry_point=f"auv_fmu_gym.envs:{name}Env", max_episode_steps=MAX_EPISODE_STEPS)
+            gym.register(
+                id=env_id,
+                entry_point=f"auv_fmu_gym.envs:{name}Env",
+                vector_entry_point=f"auv_fmu_gym.envs.native:{name}VectorEnv",
+                max_episode_steps=MAX_EPISODE_STEPS,
+            )

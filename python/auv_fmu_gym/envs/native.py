@@ -16,7 +16,8 @@ steps the episode counters live in the batch (`NativeEnvs.episode_state`), not i
 `episode_reward`.
 
 `NativeVectorEnv` is the Gymnasium `VectorEnv` over it (autoreset in the same step, `final_obs` and `final_info`
-in the infos); the SB3 `VecEnv` is `training.native_vec.NativeVecEnv`.
+in the infos), also the registry's vector entry point of every id (`gym.make_vec(id, n,
+vectorization_mode="vector_entry_point", fmu=...)`); the SB3 `VecEnv` is `training.native_vec.NativeVecEnv`.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import gymnasium as gym
 import numpy as np
 
 from auv_fmu_gym.basics.agents import FIN_MAX
+from auv_fmu_gym.basics.registry import MAX_EPISODE_STEPS
 from auv_fmu_gym.envs import rewards
 from auv_fmu_gym.envs.environments import ENVS, AuvFmuEnv, PathFollowingEnv
 from auv_fmu_gym.fmu import load_model
@@ -208,8 +210,24 @@ class NativeVectorEnv(gym.vector.VectorEnv):
     s + i, as Gymnasium's vector environments do."""
 
     metadata: dict[str, Any] = {"autoreset_mode": gym.vector.AutoresetMode.SAME_STEP}  # noqa: RUF012
+    agent: str | None = None  # the per-agent subclasses' (the registry's vector entry points)
 
-    def __init__(self, agent: str, num_envs: int, threads: int = 1, **env_kwargs):
+    def __init__(
+        self,
+        num_envs: int,
+        agent: str | None = None,
+        threads: int = 1,
+        max_episode_steps: int | None = None,
+        **env_kwargs,
+    ):
+        agent = agent or self.agent
+        if agent is None:
+            raise ValueError(f"name the agent: one of {', '.join(ENVS)}")
+        if max_episode_steps is not None:
+            # gym.make_vec passes the registry's cap: the environments' own step cap takes it (the lower of the two
+            # ends an episode, as gym.make's TimeLimit over an environment's max_steps does)
+            cap = env_kwargs.get("max_steps", MAX_EPISODE_STEPS)
+            env_kwargs["max_steps"] = min(int(cap), int(max_episode_steps))
         self._native = NativeEnvs(agent, num_envs, env_kwargs, threads)
         self.envs = [fn() for fn in self._native.env_fns]
         self._native.attach(self.envs)
@@ -247,4 +265,29 @@ class NativeVectorEnv(gym.vector.VectorEnv):
         return obs, rewards, terminated, truncated, infos
 
     def close_extras(self, **kwargs):
-        self._native.close()
+        native = getattr(self, "_native", None)  # None when the construction failed
+        if native is not None:
+            native.close()
+            self._native = None
+
+
+# The registry's vector entry points: gym.make_vec("auv_fmu/CrossTrack-v0", n, vectorization_mode="vector_entry_point")
+# builds the native batch.
+class PathFollowingVectorEnv(NativeVectorEnv):
+    agent = "PathFollowing"
+
+
+class CrossTrackVectorEnv(NativeVectorEnv):
+    agent = "CrossTrack"
+
+
+class VerticalTrackVectorEnv(NativeVectorEnv):
+    agent = "VerticalTrack"
+
+
+class ResidualRudderVectorEnv(NativeVectorEnv):
+    agent = "ResidualRudder"
+
+
+class ResidualElevatorVectorEnv(NativeVectorEnv):
+    agent = "ResidualElevator"
