@@ -510,29 +510,31 @@ impl Batch {
         }
     }
 
-    /// `get` of one instance (parameters and occasional reads).
-    pub fn get_real(&mut self, i: usize, vrs: &[u32]) -> Result<Vec<f64>, String> {
+    /// One typed get of instance `i` (parameters and occasional reads).
+    fn get<T: Clone + Default>(
+        &mut self,
+        i: usize,
+        vrs: &[u32],
+        call: &str,
+        get: impl FnOnce(&mut Instance<'static>, &[u32], &mut [T]) -> i32,
+    ) -> Result<Vec<T>, String> {
         let slot = self.slot(i)?;
-        let mut out = vec![0.0; vrs.len()];
-        let code = slot.inst.get_real(vrs, &mut out);
-        slot.check(code, "fmi2GetReal")?;
+        let mut out = vec![T::default(); vrs.len()];
+        let code = get(&mut slot.inst, vrs, &mut out);
+        slot.check(code, call)?;
         Ok(out)
+    }
+
+    pub fn get_real(&mut self, i: usize, vrs: &[u32]) -> Result<Vec<f64>, String> {
+        self.get(i, vrs, "fmi2GetReal", Instance::get_real)
     }
 
     pub fn get_integer(&mut self, i: usize, vrs: &[u32]) -> Result<Vec<i32>, String> {
-        let slot = self.slot(i)?;
-        let mut out = vec![0; vrs.len()];
-        let code = slot.inst.get_integer(vrs, &mut out);
-        slot.check(code, "fmi2GetInteger")?;
-        Ok(out)
+        self.get(i, vrs, "fmi2GetInteger", Instance::get_integer)
     }
 
     pub fn get_boolean(&mut self, i: usize, vrs: &[u32]) -> Result<Vec<bool>, String> {
-        let slot = self.slot(i)?;
-        let mut out = vec![false; vrs.len()];
-        let code = slot.inst.get_boolean(vrs, &mut out);
-        slot.check(code, "fmi2GetBoolean")?;
-        Ok(out)
+        self.get(i, vrs, "fmi2GetBoolean", Instance::get_boolean)
     }
 
     pub fn get_string(&mut self, i: usize, vrs: &[u32]) -> Result<Vec<String>, String> {
