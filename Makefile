@@ -104,15 +104,16 @@ ssp: fmu agents venv
 ## One wheel under dist/ that installs with pip and needs no Rust: the Python package with, in
 ## auv_fmu_gym/_bundled/, the FMU (byte for byte $(FMU)), the agent FMUs, configs/, the committed policies and
 ## gains files, and auv-policy-run linked by zig against glibc $(GLIBC_BASELINE) like the FMU (the command on the
-## user's path is the package's entry point that execs it). setuptools builds it from a staged copy of python/
+## user's path is the package's entry point that execs it); beside it the native vector environment's extension
+## (the module auv_fmu_native of make native's wheel). setuptools builds it from a staged copy of python/
 ## (target/wheel/src), so that nothing built lands in the source tree; python/setup.py gives the platform tag.
 WHEEL_RUNTIME := target/$(TARGET)/release/auv-policy-run
 WHEEL_SRC := target/wheel/src
 WHEEL_POLICIES := $(AGENT_POLICIES) policies/pid_tuned.json policies/pid_robust.json
 WHEEL_VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' python/pyproject.toml)
-WHEEL_FILE := $(CURDIR)/dist/auv_fmu_gym-$(WHEEL_VERSION)-py3-none-manylinux_2_17_x86_64.whl
+WHEEL_FILE := $(CURDIR)/dist/auv_fmu_gym-$(WHEEL_VERSION)-cp311-abi3-manylinux_2_17_x86_64.whl
 .PHONY: wheel
-wheel: $(FMU) $(AGENT_FMUS) zig-tools $(VENV)/.lock-build-system
+wheel: $(FMU) $(AGENT_FMUS) zig-tools $(VENV)/.lock-build-system $(VENV)/.native
 	$(ZIGBUILD) --release --locked -q -p policy-runtime --bin auv-policy-run --target $(TARGET).$(GLIBC_BASELINE)
 	rm -rf $(WHEEL_SRC) dist && mkdir -p $(WHEEL_SRC) dist
 	cp -rL python/pyproject.toml python/setup.py python/README.md python/LICENSE python/auv_fmu_gym $(WHEEL_SRC)/
@@ -120,6 +121,8 @@ wheel: $(FMU) $(AGENT_FMUS) zig-tools $(VENV)/.lock-build-system
 	b=$(WHEEL_SRC)/auv_fmu_gym/_bundled && mkdir -p $$b/fmu $$b/agents $$b/bin $$b/policies && \
 		cp $(FMU) $$b/fmu/ && cp $(AGENT_FMUS) $$b/agents/ && cp $(WHEEL_RUNTIME) $$b/bin/ && \
 		cp -r configs $$b/ && cp $(WHEEL_POLICIES) $$b/policies/
+	$(PY) -m zipfile -e $(NATIVE_WHEELS)/auv_fmu_native-*.whl $(WHEEL_SRC)/native-wheel && \
+		mv $(WHEEL_SRC)/native-wheel/auv_fmu_native $(WHEEL_SRC)/ && rm -rf $(WHEEL_SRC)/native-wheel
 	$(PY) -m pip wheel --quiet --no-deps --no-build-isolation -w dist $(WHEEL_SRC)
 	@ls -l dist/*.whl
 
@@ -211,9 +214,12 @@ NATIVE_SOURCES := Cargo.lock crates/native-env/Cargo.toml crates/native-env/pypr
 .PHONY: native
 native: $(VENV)/.native
 
+# Linked by zig against glibc $(GLIBC_BASELINE) like the FMU (maturin --zig), for CPython's stable ABI from 3.11: the
+# same extension goes into make wheel's one wheel.
 $(VENV)/.native: $(NATIVE_SOURCES) $(VENV)/.lock-build $(VENV)/.lock-dev
 	rm -rf $(NATIVE_WHEELS)
-	$(VENV)/bin/maturin build --quiet --release --locked -m crates/native-env/Cargo.toml -i $(PY) -o $(NATIVE_WHEELS)
+	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(VENV)/bin/maturin build --quiet --release --locked --zig \
+		--compatibility manylinux_$(subst .,_,$(GLIBC_BASELINE)) -m crates/native-env/Cargo.toml -i $(PY) -o $(NATIVE_WHEELS)
 	$(PIP_INSTALL) --no-deps --force-reinstall $(NATIVE_WHEELS)/auv_fmu_native-*.whl
 	touch $@
 

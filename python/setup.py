@@ -1,7 +1,8 @@
 """The wheel's platform tag. The metadata is pyproject.toml's; this file only says that a wheel holding the bundled
-binaries (auv_fmu_gym/_bundled, copied in by `make wheel`) is a Linux x86-64 wheel for any Python 3: the FMU and
-auv-policy-run are linked by zig against glibc 2.17 and use no Python ABI, hence py3-none-manylinux_2_17_x86_64. A
-build without the bundle (an editable install in a checkout) stays py3-none-any."""
+binaries (auv_fmu_gym/_bundled and the native extension auv_fmu_native, copied in by `make wheel`) is a Linux x86-64
+wheel: the FMU, auv-policy-run and the extension are linked by zig against glibc 2.17, and the extension uses
+CPython's stable ABI from 3.11 (PyO3's abi3-py311), hence cp311-abi3-manylinux_2_17_x86_64 (any CPython from 3.11).
+A build without the bundle (an editable install in a checkout) stays py3-none-any."""
 
 from pathlib import Path
 
@@ -22,7 +23,7 @@ class WithBinaries(Distribution):
 
 class PlatformWheel(bdist_wheel):
     def get_tag(self):
-        return "py3", "none", f"manylinux_{GLIBC_BASELINE}_x86_64"
+        return "cp311", "abi3", f"manylinux_{GLIBC_BASELINE}_x86_64"
 
 
 bundled = (Path(__file__).resolve().parent / "auv_fmu_gym" / "_bundled").is_dir()

@@ -18,11 +18,13 @@ def _agent(text: str) -> str:
     return ALIASES[text]
 
 
-def _agents(names: list[str]) -> list[str]:
-    """Agent names and aliases, `all` for the three agents, in order, without repeats."""
+def _agents(names: list[str], budgets: dict | None = None) -> list[str]:
+    """Agent names and aliases, `all` for every agent with a budget in `budgets` (a preset's timesteps: the paper's
+    three), in order, without repeats."""
     agents: list[str] = []
     for name in names:
-        for agent in ENVS if name == "all" else [_agent(name)]:
+        every = [a for a in ENVS if budgets is None or a in budgets]
+        for agent in every if name == "all" else [_agent(name)]:
             if agent not in agents:
                 agents.append(agent)
     return agents
@@ -35,7 +37,11 @@ def cmd_train(args) -> None:
     from auv_fmu_gym.training.sb3 import train
 
     preset = load_preset(args.preset, args.config)
-    agents = _agents(args.agent)
+    agents = _agents(args.agent, preset["timesteps"])
+    if args.timesteps is None:
+        unbudgeted = [a for a in agents if a not in preset["timesteps"]]
+        if unbudgeted:
+            raise ValueError(f"preset {args.preset!r} has no budget for {unbudgeted[0]}: pass --timesteps")
     seeds = parse_seeds(args.seeds) if args.seeds is not None else [args.seed]
     fmu = str(find_fmu(args.fmu))
     if args.timesteps is not None and args.timesteps < 1:

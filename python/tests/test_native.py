@@ -125,6 +125,7 @@ def test_native_vec_env_equals_lean_vec_env_over_fmpy_bitwise(fmu_path, agent):
         finally:
             native.close()
             fmpy.close()
+    print(f"\n{agent}: {len(CASES[agent]) * N_ENVS * STEPS} steps bitwise equal; episode ends {ends}")
     assert sum(ends.values()) > 50 and sum(v > 0 for v in ends.values()) >= 2, ends
 
 

@@ -60,7 +60,13 @@ def installed(tmp_path_factory):
     (folder / "constraints.txt").write_text("\n".join(pins) + "\n")
     run([sys.executable, "-m", "venv", folder / "venv"], folder, env)
     started = time.time()
-    run([folder / "venv/bin/pip", "install", "--quiet", wheel(), "-c", folder / "constraints.txt"], folder, env)
+    # --no-compile: no bytecode for the thousands of modules of torch and the rest (Python compiles what it imports);
+    # what is tested is what pip installs, in a fraction of the time.
+    run(
+        [folder / "venv/bin/pip", "install", "--quiet", "--no-compile", wheel(), "-c", folder / "constraints.txt"],
+        folder,
+        env,
+    )
     env["INSTALL_SECONDS"] = f"{time.time() - started:.1f}"
     return folder / "venv", folder, env
 
@@ -70,7 +76,7 @@ def test_the_metadata_the_tag_and_the_contents_pass_the_standard_checks():
     run([TOOLS / "twine", "check", "--strict", wheel()], ROOT, dict(os.environ))
     shown = run([TOOLS / "auditwheel", "show", wheel()], ROOT, dict(os.environ)).stdout
     assert "manylinux_2_17_x86_64" in " ".join(shown.split()), shown
-    assert wheel().name.endswith("-py3-none-manylinux_2_17_x86_64.whl")
+    assert wheel().name.endswith("-cp311-abi3-manylinux_2_17_x86_64.whl")
     run([TOOLS / "check-wheel-contents", wheel()], ROOT, dict(os.environ))
 
 
@@ -109,8 +115,15 @@ for env_id in ENV_IDS.values():
     env = gym.make(env_id)
     check_env(env.unwrapped, skip_render_check=True)
     obs, info = env.reset(seed=1)
-    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+    action = env.action_space.sample()
+    obs, reward, terminated, truncated, info = env.step(action)
     env.close()
+    # the bundled native extension (auv_fmu_native): the same first step, bitwise
+    vec = gym.make_vec(env_id, 1, vectorization_mode="vector_entry_point")
+    vec.reset(seed=1)
+    vobs, vreward, *_ = vec.step(action[None])
+    vec.close()
+    assert vobs[0].tobytes() == obs.tobytes() and float(vreward[0]).hex() == float(reward).hex(), env_id
     out["checked"].append(env_id)
 print(json.dumps(out))
 """
@@ -190,7 +203,11 @@ print(len(result), float(result["u_r"][-1]), float(result["x"][-1]))
 def test_with_train_a_short_training_run(installed):
     venv, folder, env = installed
     started = time.time()
-    run([venv / "bin/pip", "install", "--quiet", f"{wheel()}[train]", "-c", folder / "constraints.txt"], folder, env)
+    run(
+        [venv / "bin/pip", "install", "--quiet", "--no-compile", f"{wheel()}[train]", "-c", folder / "constraints.txt"],
+        folder,
+        env,
+    )
     seconds = time.time() - started
     run(
         [
@@ -206,7 +223,7 @@ def test_with_train_a_short_training_run(installed):
             "--no-progress",
         ],
         folder,
-        env,
+        dict(env, AUV_VECTOR="native"),  # on the bundled native vector environment
     )
     run_json = json.loads((folder / "run" / "run.json").read_text())
     assert run_json["timesteps"] >= 2048
