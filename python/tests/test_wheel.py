@@ -77,7 +77,12 @@ def test_the_metadata_the_tag_and_the_contents_pass_the_standard_checks():
     shown = run([TOOLS / "auditwheel", "show", wheel()], ROOT, dict(os.environ)).stdout
     assert "manylinux_2_17_x86_64" in " ".join(shown.split()), shown
     assert wheel().name.endswith("-cp311-abi3-manylinux_2_17_x86_64.whl")
-    run([TOOLS / "check-wheel-contents", wheel()], ROOT, dict(os.environ))
+    # W009 (more than one top-level package) is by design: the native extension is the module auv_fmu_native beside
+    # auv_fmu_gym, the same module a checkout installs on its own (make native); every other check stays on.
+    run([TOOLS / "check-wheel-contents", "--ignore", "W009", wheel()], ROOT, dict(os.environ))
+    with zipfile.ZipFile(wheel()) as z:
+        tops = sorted({n.split("/")[0] for n in z.namelist() if not n.split("/")[0].endswith(".dist-info")})
+    assert tops == ["auv_fmu_gym", "auv_fmu_native"], tops
 
 
 @needs_wheel
