@@ -221,6 +221,19 @@ def test_first_lean_ppo_update_is_the_same_on_both(fmu_path):
         assert torch.equal(a, b)
 
 
+def test_train_with_the_preset_key_records_the_vector_environment(fmu_path, tmp_path):
+    """`vector = "native"` in a preset trains on the batch, and run.json says so (with its threads)."""
+    from auv_fmu_gym.training.presets import load_preset
+    from auv_fmu_gym.training.sb3 import train
+
+    preset = dict(load_preset("fast"), vector="native", vector_threads=2, n_envs=2)
+    preset["ppo"] = dict(preset["ppo"], n_steps=256, batch_size=256, n_epochs=1)
+    preset["validation"] = dict(preset["validation"], limit=1)
+    summary = train("CrossTrack", preset, tmp_path / "run", fmu=fmu_path, timesteps=512, progress=False)
+    assert summary["vector"] == "NativeVecEnv" and summary["vector_threads"] == 2
+    assert summary["timesteps"] >= 512
+
+
 def test_refusals(fmu_path):
     from auv_fmu_gym.training.native_vec import NativeVecEnv, resolve_vector, vector_threads
 

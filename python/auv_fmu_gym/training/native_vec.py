@@ -54,6 +54,11 @@ class NativeVecEnv(DummyVecEnv):
         self.native.attach([env.unwrapped for env in self.envs])
         self._complete = self.native.instances.bools[:, 0]  # path_complete, read after each step
 
+    @property
+    def threads(self) -> int:
+        """The batch's threads."""
+        return self.native.instances.threads
+
     def step_wait(self):
         native = self.native
         native.step(self.actions)

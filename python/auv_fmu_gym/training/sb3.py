@@ -363,6 +363,9 @@ def train(
         "validation": selection,
         "n_envs": n_envs,
         "ppo_impl": type(model).__name__,
+        # which vector environment stepped the run (the numbers do not depend on it, the wall time does)
+        "vector": type(venv.unwrapped).__name__,
+        "vector_threads": getattr(venv.unwrapped, "threads", 1),
         "versions": {"stable_baselines3": stable_baselines3.__version__, "torch": torch.__version__},
         "provenance": provenance.collect(fmu),
         "preset_values": {k: preset[k] for k in ("ppo", "policy", "normalize", "env", "validation")},
