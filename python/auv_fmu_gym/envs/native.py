@@ -99,7 +99,7 @@ class NativeEnvs:
     `step(actions)` steps all of them (no reset): afterwards `obs` (n, n_obs) float32, `rewards` float64,
     `terminated` and `truncated` hold the results, `e`, `h` and `segment` the infos' values. The caller resets
     the environments whose episodes ended (`envs[i].reset()`, which writes the new observation into the batch's
-    rows; `observation(i)` reads it)."""
+    rows)."""
 
     def __init__(self, agent: str, n_envs: int, env_kwargs: dict[str, Any], threads: int = 1):
         if agent not in ENVS:
@@ -188,9 +188,9 @@ class NativeEnvs:
     def segment(self) -> list[int]:
         return self.instances.ints[:, 0].tolist()
 
-    def observation(self, i: int) -> np.ndarray:
-        """Environment i's observation now, as its `reset` returns it (a new float32 array)."""
-        return self.envs[i]._obs.astype(np.float32)
+    def success(self, i: int) -> bool:
+        """Whether environment i's episode ended this step by completing its path (`info["is_success"]`)."""
+        return bool(self.terminated[i]) and bool(self.instances.bools[i, 0])
 
     def episode_state(self, i: int) -> tuple[int, float]:
         """(steps, return) of environment i's episode."""
@@ -258,7 +258,7 @@ class NativeVectorEnv(gym.vector.VectorEnv):
         for i in range(self.num_envs):
             info = {"e": e[i], "h": h[i], "segment": segment[i]}
             if terminated[i] or truncated[i]:
-                info["is_success"] = bool(terminated[i]) and bool(self.envs[i]._done[0])
+                info["is_success"] = native.success(i)
                 infos = self._add_info(infos, {"final_obs": obs[i].copy(), "final_info": info}, i)
                 obs[i], info = self.envs[i].reset()
             infos = self._add_info(infos, info, i)

@@ -52,7 +52,6 @@ class NativeVecEnv(DummyVecEnv):
         self.native = NativeEnvs(agent, n_envs, env_kwargs, threads)
         super().__init__(self.native.env_fns)
         self.native.attach([env.unwrapped for env in self.envs])
-        self._complete = self.native.instances.bools[:, 0]  # path_complete, read after each step
 
     @property
     def threads(self) -> int:
@@ -74,7 +73,7 @@ class NativeVecEnv(DummyVecEnv):
             for i in np.flatnonzero(dones).tolist():
                 term = bool(terminated[i])
                 info = {"e": e[i], "h": h[i], "segment": segment[i]}
-                info["is_success"] = term and bool(self._complete[i])
+                info["is_success"] = native.success(i)
                 info["TimeLimit.truncated"] = bool(truncated[i]) and not term
                 info["terminal_observation"] = obs[i].copy()
                 infos[i] = info
