@@ -49,8 +49,15 @@ demo:
 runtime:
 	$(CARGO) build --release --locked -q -p policy-runtime
 
-## Everything a newcomer needs, then every test suite.
-test: fmu agents venv rust-test py-test memcheck bench-smoke
+## Everything a newcomer needs, then every test suite. The set-up runs three jobs at a time, so that pip's installs
+## (7 GiB of dev: disk, one core) overlap cargo's compiles (both cores; cargo calls take turns on the target folder);
+## the suites then run one after the other, each with the machine to itself.
+test:
+	$(MAKE) -j3 --no-print-directory test-setup
+	$(MAKE) --no-print-directory rust-test py-test memcheck bench-smoke
+
+.PHONY: test-setup rust-build bench-build
+test-setup: fmu agents venv runtime venv-fmugym wheel rust-build bench-build
 
 ## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation and the license texts of the
 ## linked crates). The library is linked by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
@@ -247,8 +254,10 @@ lock: $(VENV)/.lock-dev
 	$(UV_COMPILE) examples/fmugym/requirements.in -o $(LOCKS)/fmugym.txt
 
 # cargo test rebuilds the rlib it links, not the cdylib the C-ABI tests load: build it first.
-rust-test:
+rust-build:
 	$(CARGO) build --locked --workspace --release
+
+rust-test: rust-build
 	$(CARGO) test --locked --workspace --release
 
 ## FMUGym (examples/fmugym) pins gymnasium below 0.30: an environment of its own, from its lock.
@@ -289,7 +298,12 @@ bench: fmu venv $(RAY_TOKEN)
 	$(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
 	$(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --ppo --rllib
 
-bench-smoke: fmu venv $(RAY_TOKEN)
+# The benches compiled (bench-smoke and make bench run them; make test compiles them in its set-up).
+bench-build:
+	$(CARGO) bench --locked --no-run -q -p auv-fmu --bench step
+	$(CARGO) bench --locked --no-run -q -p policy-runtime --bench closed_loop
+
+bench-smoke: fmu venv $(RAY_TOKEN) bench-build
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p auv-fmu --bench step
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --rllib

@@ -6,7 +6,8 @@ training run. Besides: the wheel's metadata (twine), its platform tag (auditwhee
 (check-wheel-contents), and the bundled files byte for byte those of the checkout.
 
 `make test` builds the wheel first and names it in $AUV_WHEEL; the versions installed are those of
-python/locks/dev.txt (as constraints, from pip's cache or PyPI)."""
+python/locks/dev.txt (as constraints, from pip's cache or PyPI). The `[train]` install finds torch and its CUDA
+libraries already there, linked from .venv (`link_torch`): the same locked wheels, not unpacked a second time."""
 
 from __future__ import annotations
 
@@ -204,9 +205,40 @@ print(len(result), float(result["u_r"][-1]), float(result["x"][-1]))
     assert int(steps) == 101 and 1.3 < float(u) < 1.7 and 5.0 < float(x) < 20.0, (steps, u, x)
 
 
+# torch's own distribution and the CUDA libraries and compiler it pulls (about 3.5 GB, 89 s of unpacking from pip's
+# cache on this machine, most of the [train] install).
+LINKED = re.compile(r"(torch|triton|nvidia-.*|cuda-.*)")
+
+
+def link_torch(venv: Path, folder: Path) -> list[str]:
+    """Make .venv's torch and its CUDA distributions (the versions of python/locks/dev.txt, the same wheels pip would
+    unpack) visible to `venv` through a path file: a folder of links to their files and metadata, after the
+    environment's own site-packages on sys.path. pip then finds them installed and installs the rest of `[train]`
+    (Stable-Baselines3, TensorBoard, torch's pure-Python dependencies) from the wheel's metadata as before."""
+    import importlib.metadata as metadata
+
+    links = folder / "linked"
+    links.mkdir()
+    names = []
+    for dist in metadata.distributions():
+        name = dist.metadata["Name"].lower()
+        if not LINKED.fullmatch(name) or not dist.files:
+            continue
+        names.append(name)
+        for top in {f.parts[0] for f in dist.files if f.parts[0] != ".."}:
+            source = Path(dist.locate_file(top))
+            if source.exists() and not (links / top).exists():
+                (links / top).symlink_to(source)
+    assert "torch" in names, "torch is not installed in .venv (make venv)"
+    (site,) = (venv / "lib").glob("python3.*/site-packages")
+    (site / "linked-torch.pth").write_text(f"{links}\n")
+    return names
+
+
 @needs_wheel
 def test_with_train_a_short_training_run(installed):
     venv, folder, env = installed
+    linked = link_torch(venv, folder)
     started = time.time()
     run(
         [venv / "bin/pip", "install", "--quiet", "--no-compile", f"{wheel()}[train]", "-c", folder / "constraints.txt"],
@@ -232,7 +264,18 @@ def test_with_train_a_short_training_run(installed):
     )
     run_json = json.loads((folder / "run" / "run.json").read_text())
     assert run_json["timesteps"] >= 2048
-    print(f"\nwheel {wheel().stat().st_size / 1e6:.1f} MB; install {env['INSTALL_SECONDS']} s; [train] {seconds:.0f} s")
+    # what the environment installed itself, and that torch is the linked one
+    where = run(
+        [venv / "bin/python", "-c", "import stable_baselines3, torch; print(stable_baselines3.__file__, torch.__file__)"],
+        folder,
+        env,
+    ).stdout.split()
+    assert where[0].startswith(str(venv)), where
+    assert where[1].startswith(str(folder / "linked")), where
+    print(
+        f"\nwheel {wheel().stat().st_size / 1e6:.1f} MB; install {env['INSTALL_SECONDS']} s; "
+        f"[train] {seconds:.0f} s beside {len(linked)} linked distributions"
+    )
 
 
 def test_data_file_prefers_the_checkout_then_maps_target_paths_into_the_bundle(tmp_path, monkeypatch):
