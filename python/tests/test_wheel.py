@@ -266,7 +266,7 @@ def test_with_train_a_short_training_run(installed):
     assert run_json["timesteps"] >= 2048
     # what the environment installed itself, and that torch is the linked one
     where = run(
-        [venv / "bin/python", "-c", "import stable_baselines3, torch; print(stable_baselines3.__file__, torch.__file__)"],
+        [venv / "bin/python", "-c", "import stable_baselines3 as sb3, torch; print(sb3.__file__, torch.__file__)"],
         folder,
         env,
     ).stdout.split()
