@@ -13,6 +13,7 @@ pub mod integrator;
 pub mod lauv;
 pub mod mass;
 pub mod observation;
+pub mod obstacles;
 pub mod path;
 pub mod restoring;
 pub mod sensors;

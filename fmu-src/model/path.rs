@@ -151,6 +151,24 @@ impl Path {
         Path::new(points).expect("generated segments are 50 m or longer")
     }
 
+    /// The collision-avoidance generator (MODEL.md section 11): from the origin, `n_waypoints - 1` segments of
+    /// 50 m, each `[c(az)c(el), s(az)c(el), -s(el)]` with azimuth and elevation each uniform in [-45, 45] degrees,
+    /// absolute (not relative to the segment before), drawn in that order.
+    pub fn random_colav(seed: u64, n_waypoints: usize) -> Path {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let limit = std::f64::consts::FRAC_PI_4;
+        let mut points = vec![Vector3::zeros()];
+        for _ in 1..n_waypoints.max(2) {
+            let az: f64 = rng.gen_range(-limit..=limit);
+            let el: f64 = rng.gen_range(-limit..=limit);
+            let last = *points.last().expect("not empty");
+            points.push(
+                last + Vector3::new(az.cos() * el.cos(), az.sin() * el.cos(), -el.sin()) * 50.0,
+            );
+        }
+        Path::new(points).expect("generated segments are 50 m long")
+    }
+
     pub fn test_path() -> Path {
         Path::parse(TEST_PATH).expect("the test path is valid")
     }
@@ -173,6 +191,17 @@ impl Path {
 
     pub fn elevation(&self, segment: usize) -> f64 {
         self.elevation[segment]
+    }
+
+    /// The point at arc length `s` along the path, `s` clamped to [0, length].
+    pub fn point_at(&self, s: f64) -> Vector3<f64> {
+        let k = self
+            .starts
+            .iter()
+            .rposition(|start| *start <= s)
+            .unwrap_or(0);
+        let t = ((s - self.starts[k]) / self.lengths[k]).clamp(0.0, 1.0);
+        self.waypoints[k] + (self.waypoints[k + 1] - self.waypoints[k]) * t
     }
 
     /// Exact projection onto every segment; the nearest wins, a later one only if nearer by more than 1e-12 m
