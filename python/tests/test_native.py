@@ -2,7 +2,7 @@
 and actions give bitwise the same observations, rewards, dones and infos, episode ends and resets included.
 
 The FMPy side is the reference: `LeanVecEnv` over the environments for SB3's VecEnv, Gymnasium's own
-`SyncVectorEnv` (autoreset in the same step) for the Gymnasium adapter."""
+`SyncVectorEnv` (autoreset in the same step and in the next) for the Gymnasium adapter."""
 
 from __future__ import annotations
 
@@ -156,28 +156,39 @@ def test_every_reward_variant_is_bitwise_the_pythons(fmu_path):
             fmpy.close()
 
 
-def test_gymnasium_vector_env_equals_gymnasium_sync_vector_env(fmu_path):
-    """The Gymnasium adapter against Gymnasium's SyncVectorEnv of the FMPy environments, autoreset in the same
-    step: the same observations, rewards, ends and infos (final observations and infos included)."""
+@pytest.mark.parametrize("mode", ["SameStep", "NextStep"])
+def test_gymnasium_vector_env_equals_gymnasium_sync_vector_env(fmu_path, mode):
+    """The Gymnasium adapter against Gymnasium's SyncVectorEnv of the FMPy environments, in both autoreset modes:
+    the same observations, rewards, ends and infos (final observations and infos in the same step; in the next
+    step, the reset's observation and info, reward 0, the action ignored)."""
     import gymnasium as gym
 
     kwargs = {"fmu": fmu_path, "n_waypoints": 3, "max_steps": 200, "current": "training"}
-    native = gym.make_vec("auv_fmu/CrossTrack-v0", 3, vectorization_mode="vector_entry_point", **kwargs)
+    native = gym.make_vec(
+        "auv_fmu/CrossTrack-v0", 3, vectorization_mode="vector_entry_point", autoreset_mode=mode, **kwargs
+    )
     assert isinstance(native, NativeVectorEnv)
+    assert native.metadata["autoreset_mode"] == gym.vector.AutoresetMode(mode)
     sync = gym.vector.SyncVectorEnv(
-        [lambda: ENVS["CrossTrack"](**kwargs) for _ in range(3)], autoreset_mode=gym.vector.AutoresetMode.SAME_STEP
+        [lambda: ENVS["CrossTrack"](**kwargs) for _ in range(3)], autoreset_mode=gym.vector.AutoresetMode(mode)
     )
     assert native.single_observation_space == sync.single_observation_space
     assert native.action_space == sync.action_space
     got, want = native.reset(seed=3), sync.reset(seed=3)
     assert same(list(got), list(want))
     plan = actions(np.random.default_rng(2), 3, 1, 1500, False)
-    finals = 0
+    ends = 0
     for t in range(1500):
+        if mode == "NextStep" and t % 7 == 0:
+            plan[t][0] = np.nan  # an action the reset step ignores, unless environment 0 is stepped
+            if not native._autoreset[0]:
+                with pytest.raises(ValueError, match="nan"):
+                    native.step(plan[t])
+                plan[t][0] = 0.25
         got, want = native.step(plan[t]), sync.step(plan[t])
         assert same(list(got), list(want)), f"step {t}"
-        finals += int("final_obs" in got[4])
-    assert finals > 0
+        ends += int(np.sum(got[2] | got[3]))
+    assert ends > 3
     native.close()
     sync.close()
 

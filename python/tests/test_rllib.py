@@ -372,3 +372,33 @@ def test_an_env_runner_whose_fmu_fails_reports_the_fmus_message(local_ray, prese
         with EnvRunnerErrors(log):
             build_algo(config, tmp_path / "trainable")
     assert "gone.fmu" in log.read_text()
+
+
+def test_native_env_runners_train_as_the_fmpy_ones(local_ray, preset, fmu_path, tmp_path):
+    """vector = "native": an env runner's environments are one native batch (autoreset in the next step, as RLlib
+    expects; each environment with its own Monitor, NormalizeReward and ClipReward). Sampling in the driver from
+    one seed, the run is the FMPy run: the same episodes in the monitor files, the same validation scores and the
+    same module weights, bitwise."""
+    import torch
+
+    runs = {}
+    for vector in ("fmpy", "native"):
+        out = tmp_path / vector
+        train_rllib(
+            "CrossTrack", dict(preset, vector=vector), out, fmu_path, timesteps=1024, env_runners=0, progress=False
+        )
+        runs[vector] = out
+
+    def episodes(out: Path) -> list[list[str]]:
+        rows = []
+        for path in sorted((out / "monitor").glob("*.monitor.csv"), key=lambda p: int(p.name.split("-env")[1][:-12])):
+            rows += [[r["r"], r["l"], r["is_success"]] for r in csv.DictReader(path.read_text().splitlines()[1:])]
+        return rows
+
+    fmpy, native = episodes(runs["fmpy"]), episodes(runs["native"])
+    assert len(fmpy) >= 4 and fmpy == native  # one 200-step episode per env in 256 steps each
+    scores = [[r["timesteps"], r["score"]] for r in read_csv(runs["fmpy"] / "validation.csv")]
+    assert scores == [[r["timesteps"], r["score"]] for r in read_csv(runs["native"] / "validation.csv")]
+    weights = [load_checkpoint(runs[v] / "final_checkpoint")[0].state_dict() for v in ("fmpy", "native")]
+    assert weights[0].keys() == weights[1].keys()
+    assert all(torch.equal(torch.as_tensor(weights[0][k]), torch.as_tensor(weights[1][k])) for k in weights[0])

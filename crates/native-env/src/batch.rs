@@ -74,6 +74,9 @@ pub struct Buffers<'a> {
     pub rewards: &'a mut [f64],
     pub terminated: &'a mut [bool],
     pub truncated: &'a mut [bool],
+    /// Instances not to step this call (their rows untouched), or empty for none: an environment reset in this
+    /// step by a vector environment whose autoreset comes in the next step (Gymnasium's NEXT_STEP mode).
+    pub skip: &'a [bool],
 }
 
 struct Slot {
@@ -447,6 +450,13 @@ impl Batch {
                 format!("a buffer of {len} entries, {n} rows of {w} expected"),
             )]);
         }
+        if !b.skip.is_empty() && b.skip.len() != n {
+            return Err(vec![(
+                0,
+                format!("a skip mask of {} entries, {n} expected", b.skip.len()),
+            )]);
+        }
+        let skip = b.skip;
         let p = (
             Shared(b.actions.as_ptr() as *mut f64),
             Shared(b.inputs.as_mut_ptr()),
@@ -459,6 +469,9 @@ impl Batch {
             Shared(b.truncated.as_mut_ptr()),
         );
         let one = |i: usize, slot: &mut Slot| -> Result<(), String> {
+            if skip.get(i).copied().unwrap_or(false) {
+                return Ok(());
+            }
             // SAFETY: every buffer has n rows of its width (checked above); instance i touches row i only.
             unsafe {
                 step_one(

@@ -5,7 +5,9 @@
 
 use crate::batch::{Action, Batch as Core, Buffers, Episode, Io, Parameters};
 use crate::reward::{Reward, Term};
-use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{
+    PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
+};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -270,8 +272,15 @@ impl Batch {
             .map_err(value_error)
     }
 
-    /// Every instance one environment step with `actions` (n, action width), float64, finite (the caller checks).
-    fn step(&mut self, py: Python<'_>, actions: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
+    /// Every instance one environment step with `actions` (n, action width), float64, finite (the caller checks),
+    /// but those where `skip` (n booleans) is true: their rows stay as they are.
+    #[pyo3(signature = (actions, skip = None))]
+    fn step(
+        &mut self,
+        py: Python<'_>,
+        actions: PyReadonlyArray2<'_, f64>,
+        skip: Option<PyReadonlyArray1<'_, bool>>,
+    ) -> PyResult<()> {
         let b = self.bound()?;
         let (inputs, outputs, bools, ints) = (
             b.inputs.bind(py),
@@ -288,6 +297,12 @@ impl Batch {
         let actions = actions
             .as_slice()
             .map_err(|_| value_error("actions: a C-contiguous array expected".into()))?;
+        let skip = match &skip {
+            Some(mask) => mask
+                .as_slice()
+                .map_err(|_| value_error("skip: a C-contiguous array expected".into()))?,
+            None => &[],
+        };
         // SAFETY: the bound arrays were checked at bind; the GIL is held until allow_threads, which only the
         // batch's own threads run under, each on its own rows.
         let buffers = unsafe {
@@ -301,6 +316,7 @@ impl Batch {
                 rewards: slice(rewards),
                 terminated: slice(terminated),
                 truncated: slice(truncated),
+                skip,
             }
         };
         let core = &mut self.core;

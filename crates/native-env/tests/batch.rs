@@ -89,7 +89,9 @@ fn episode(seed: i32) -> Parameters {
     }
 }
 
-fn fly(threads: usize) -> Run {
+/// 50 steps of N instances; `skipped` (instance, steps) is not stepped in those steps. The trace, and each
+/// instance's time at the end.
+fn fly(threads: usize, skipped: Option<(usize, std::ops::Range<usize>)>) -> (Run, Vec<f64>) {
     let (mut b, w) = batch(threads, 50);
     let (mut inputs, mut outputs) = (vec![0.0; N * 3], vec![0.0; N * w]);
     let (mut bools, mut ints) = (vec![0; N], vec![0; N]);
@@ -121,6 +123,10 @@ fn fly(threads: usize) -> Run {
         let actions: Vec<f64> = (0..N * 3)
             .map(|k| ((t * 7 + k) % 5) as f64 * 0.3 - 0.5)
             .collect();
+        let skip: Vec<bool> = match &skipped {
+            Some((i, steps)) => (0..N).map(|k| k == *i && steps.contains(&t)).collect(),
+            None => vec![],
+        };
         b.step(Buffers {
             actions: &actions,
             inputs: &mut inputs,
@@ -131,6 +137,7 @@ fn fly(threads: usize) -> Run {
             rewards: &mut run.rewards,
             terminated: &mut run.terminated,
             truncated: &mut run.truncated,
+            skip: &skip,
         })
         .unwrap();
         trace.obs.extend(&run.obs);
@@ -138,12 +145,13 @@ fn fly(threads: usize) -> Run {
         trace.terminated.extend(&run.terminated);
         trace.truncated.extend(&run.truncated);
     }
-    trace
+    let times = (0..N).map(|i| b.time(i).unwrap()).collect();
+    (trace, times)
 }
 
 #[test]
 fn two_threads_give_the_same_numbers_and_the_step_cap_truncates() {
-    let (one, two) = (fly(1), fly(2));
+    let ((one, _), (two, _)) = (fly(1, None), fly(2, None));
     assert_eq!(one.obs, two.obs);
     assert_eq!(one.rewards, two.rewards);
     assert!(one.rewards.iter().all(|r| *r < 0.0 && r.is_finite()));
@@ -157,6 +165,32 @@ fn two_threads_give_the_same_numbers_and_the_step_cap_truncates() {
     assert!(one.truncated[last.clone()].iter().all(|t| *t));
     assert!(!one.truncated[..49 * N].iter().any(|t| *t));
     assert!(!one.terminated.iter().any(|t| *t));
+}
+
+#[test]
+fn a_skipped_instance_is_not_stepped_and_its_rows_stay() {
+    let ((all, t_all), (some, t_some)) = (fly(1, None), fly(2, Some((1, 10..20))));
+    // instance 1 stood still for 10 of the 50 steps; the others did not notice
+    assert!((t_all[1] - 5.0).abs() < 1e-9 && (t_some[1] - 4.0).abs() < 1e-9);
+    for i in [0, 2, 3] {
+        assert_eq!(t_all[i], t_some[i]);
+        for t in 0..50 {
+            let (row, rows) = (t * N + i, (t * N + i) * 11..(t * N + i + 1) * 11);
+            assert_eq!(all.obs[rows.clone()], some.obs[rows]);
+            assert_eq!(all.rewards[row], some.rewards[row]);
+        }
+    }
+    // during the skipped steps its rows hold what its step before them wrote
+    for t in 10..20 {
+        let rows = |t: usize| (t * N + 1) * 11..(t * N + 2) * 11;
+        assert_eq!(some.obs[rows(t)], some.obs[rows(9)]);
+        assert_eq!(some.rewards[t * N + 1], some.rewards[9 * N + 1]);
+    }
+    assert_eq!(all.obs[..10 * N * 11], some.obs[..10 * N * 11]);
+    assert_ne!(
+        all.obs[(30 * N + 1) * 11..(30 * N + 2) * 11],
+        some.obs[(30 * N + 1) * 11..(30 * N + 2) * 11]
+    );
 }
 
 #[test]

@@ -16,8 +16,9 @@ steps the episode counters live in the batch (`NativeEnvs.episode_state`), not i
 `episode_reward`.
 
 `NativeVectorEnv` is the Gymnasium `VectorEnv` over it (autoreset in the same step, `final_obs` and `final_info`
-in the infos), also the registry's vector entry point of every id (`gym.make_vec(id, n,
-vectorization_mode="vector_entry_point", fmu=...)`); the SB3 `VecEnv` is `training.native_vec.NativeVecEnv`.
+in the infos, or in the next step as RLlib's env runners expect), also the registry's vector entry point of every
+id (`gym.make_vec(id, n, vectorization_mode="vector_entry_point", fmu=...)`); the SB3 `VecEnv` is
+`training.native_vec.NativeVecEnv`.
 """
 
 from __future__ import annotations
@@ -157,9 +158,19 @@ class NativeEnvs:
         self.obs, self.rewards = self.instances.obs, self.instances.rewards
         self.terminated, self.truncated = self.instances.terminated, self.instances.truncated
 
-    def step(self, actions) -> None:
-        """Every environment one step with `actions` (n, action dims); ValueError for a wrong shape or a NaN or
-        infinite entry, before anything reaches an FMU."""
+    def step(self, actions, skip: np.ndarray | None = None) -> None:
+        """Every environment one step with `actions` (n, action dims), but those where `skip` (n booleans) is true:
+        their rows stay as they are and their actions are not looked at. ValueError (`checked`) before anything
+        reaches an FMU."""
+        a = self.checked(actions, skip)
+        for env in self.partners:
+            if skip is None or not skip[self.envs.index(env)]:
+                env._fly_partner()
+        self.instances.batch.step(a, skip)
+
+    def checked(self, actions, skip: np.ndarray | None = None) -> np.ndarray:
+        """`actions` as the batch takes them (n, action dims, float64, C order; zeros where `skip`), or
+        ValueError for a wrong shape or a NaN or infinite entry."""
         n = len(self.envs)
         try:
             a = np.asarray(actions, dtype=np.float64)
@@ -169,12 +180,12 @@ class NativeEnvs:
             a = a.reshape(n, self.width) if a.size == n * self.width and a.ndim > 1 else a
             if a.shape != (n, self.width):
                 raise ValueError(f"actions of shape {a.shape} refused: {n} environments x {self.width} expected")
+        if skip is not None:
+            a = np.where(skip[:, None], 0.0, a)
         if not np.isfinite(a).all():
             i = int(np.flatnonzero(~np.isfinite(a).all(axis=1))[0])
             self.envs[i]._refuse_action(a[i])
-        for env in self.partners:
-            env._fly_partner()
-        self.instances.batch.step(np.ascontiguousarray(a))
+        return np.ascontiguousarray(a)
 
     @property
     def e(self) -> list[float]:
@@ -204,13 +215,18 @@ class NativeEnvs:
 
 
 class NativeVectorEnv(gym.vector.VectorEnv):
-    """A Gymnasium `VectorEnv` of `num_envs` environments of `agent` on the native batch (`NativeEnvs`), with
-    autoreset in the same step: a finished episode's last observation and info are `infos["final_obs"]` and
-    `infos["final_info"]`, the returned observation is the new episode's first. `reset(seed=s)` seeds env i with
-    s + i, as Gymnasium's vector environments do."""
+    """A Gymnasium `VectorEnv` of `num_envs` environments of `agent` on the native batch (`NativeEnvs`).
+    `reset(seed=s)` seeds env i with s + i, as Gymnasium's vector environments do.
+
+    `autoreset_mode` as Gymnasium's `SyncVectorEnv` has it: SAME_STEP (the default here) returns a finished
+    episode's last observation and info as `infos["final_obs"]` and `infos["final_info"]` and the new episode's first
+    observation in its place; NEXT_STEP (Gymnasium's default, what RLlib's env runners expect) returns the last
+    observation and resets in the next step, whose action for that environment is ignored (reward 0, not done,
+    the reset's info)."""
 
     metadata: dict[str, Any] = {"autoreset_mode": gym.vector.AutoresetMode.SAME_STEP}  # noqa: RUF012
     agent: str | None = None  # the per-agent subclasses' (the registry's vector entry points)
+    MODES = (gym.vector.AutoresetMode.SAME_STEP, gym.vector.AutoresetMode.NEXT_STEP)
 
     def __init__(
         self,
@@ -218,11 +234,21 @@ class NativeVectorEnv(gym.vector.VectorEnv):
         agent: str | None = None,
         threads: int = 1,
         max_episode_steps: int | None = None,
+        autoreset_mode: gym.vector.AutoresetMode | str = gym.vector.AutoresetMode.SAME_STEP,
         **env_kwargs,
     ):
         agent = agent or self.agent
         if agent is None:
             raise ValueError(f"name the agent: one of {', '.join(ENVS)}")
+        try:
+            mode = gym.vector.AutoresetMode(autoreset_mode)
+        except ValueError:
+            mode = None
+        if mode not in self.MODES:
+            raise ValueError(f"autoreset_mode {autoreset_mode!r} refused: {' or '.join(m.value for m in self.MODES)}")
+        self.metadata = {**type(self).metadata, "autoreset_mode": mode}
+        self._next_step = mode == gym.vector.AutoresetMode.NEXT_STEP
+        self._autoreset = np.zeros(num_envs, dtype=bool)
         if max_episode_steps is not None:
             # gym.make_vec passes the registry's cap: the environments' own step cap takes it (the lower of the two
             # ends an episode, as gym.make's TimeLimit over an environment's max_steps does)
@@ -244,24 +270,37 @@ class NativeVectorEnv(gym.vector.VectorEnv):
         for i, env in enumerate(self.envs):
             obs[i], info = env.reset(seed=seeds[i], options=options)
             infos = self._add_info(infos, info, i)
+        self._autoreset[:] = False
         return obs, infos
 
     def step(self, actions):
         native = self._native
-        native.step(actions)
+        skip = self._autoreset.copy() if self._autoreset.any() else None
+        actions = native.checked(actions, skip)  # a refused action changes nothing
+        # NEXT_STEP: the environments that ended in the last step start their next episode now, unstepped.
+        resets = {int(i): self.envs[i].reset() for i in np.flatnonzero(self._autoreset)}
+        native.step(actions, skip)
         obs = native.obs.copy()
         rewards = native.rewards.copy()
         terminated, truncated = native.terminated.copy(), native.truncated.copy()
         e, h, segment = native.e, native.h, native.segment
-        # Infos as Gymnasium's SyncVectorEnv builds them in SAME_STEP mode, from the environments' own infos.
+        # Infos as Gymnasium's SyncVectorEnv builds them, from the environments' own infos.
         infos: dict[str, Any] = {}
         for i in range(self.num_envs):
+            if i in resets:
+                obs[i], info = resets[i]
+                rewards[i], terminated[i], truncated[i] = 0.0, False, False
+                infos = self._add_info(infos, info, i)
+                continue
             info = {"e": e[i], "h": h[i], "segment": segment[i]}
             if terminated[i] or truncated[i]:
                 info["is_success"] = native.success(i)
-                infos = self._add_info(infos, {"final_obs": obs[i].copy(), "final_info": info}, i)
-                obs[i], info = self.envs[i].reset()
+                if not self._next_step:
+                    infos = self._add_info(infos, {"final_obs": obs[i].copy(), "final_info": info}, i)
+                    obs[i], info = self.envs[i].reset()
             infos = self._add_info(infos, info, i)
+        if self._next_step:
+            self._autoreset = terminated | truncated
         return obs, rewards, terminated, truncated, infos
 
     def close_extras(self, **kwargs):

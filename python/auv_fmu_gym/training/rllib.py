@@ -22,6 +22,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 
 from auv_fmu_gym.basics.registry import ENV_IDS
@@ -64,12 +65,21 @@ def require_ray() -> None:
 
 def make_env(config) -> Any:
     """The env creator each env runner calls: the agent's environment on its own FMU instance, wrapped as the
-    preset asks (reward normalization; SB3's Monitor when the run folder is reachable from this node). The first
+    preset asks (`wrap`). With `num_envs` in the config (RLlib's "vector_entry_point" mode, the preset's
+    `vector = "native"`): `num_envs` environments on one native batch, each wrapped alike (`PerEnv`). The first
     reset happens here, so that an FMU that refuses its set-up fails the runner with the FMU's own message."""
-    import gymnasium as gym
+    if "num_envs" in config:
+        env = native_vector_env(config)
+    else:
+        env = wrap(ENVS[config["agent"]](**config["env"]), config)
+    env.reset(seed=None)
+    return env
 
-    agent = config["agent"]
-    env = ENVS[agent](**config["env"])
+
+def wrap(env, config) -> Any:
+    """One environment's wrappers, as the preset asks: SB3's Monitor when the run folder is reachable from this
+    node, then reward normalization (Gymnasium's NormalizeReward, statistics of this environment's own, and
+    ClipReward)."""
     monitor = config.get("monitor")
     if monitor and os.path.isdir(monitor):
         from stable_baselines3.common.monitor import Monitor
@@ -81,8 +91,75 @@ def make_env(config) -> Any:
     if config.get("normalize_reward"):
         env = gym.wrappers.NormalizeReward(env, gamma=float(config["gamma"]))
         env = gym.wrappers.ClipReward(env, -10.0, 10.0)
-    env.reset(seed=None)
     return env
+
+
+def native_vector_env(config) -> Any:
+    """`num_envs` environments of the agent on one native batch (`envs.native.NativeVectorEnv`, autoreset in the
+    next step, as RLlib's env runner expects), each with `wrap`'s wrappers."""
+    from auv_fmu_gym.envs.native import NativeVectorEnv
+
+    vector = NativeVectorEnv(
+        int(config["num_envs"]),
+        agent=config["agent"],
+        threads=int(config.get("vector_threads", 1)),
+        autoreset_mode="NextStep",
+        **config["env"],
+    )
+    return PerEnv(vector, lambda env: wrap(env, config))
+
+
+class _Row(gym.Env):
+    """One environment of a vector environment as a single environment's wrappers see it: `step` and `reset`
+    return what the vector environment returned for it (`result`)."""
+
+    metadata: dict[str, Any] = {}  # noqa: RUF012
+
+    def __init__(self, observation_space, action_space):
+        self.observation_space, self.action_space = observation_space, action_space
+        self.result: tuple = ()
+
+    def step(self, action):
+        return self.result
+
+    def reset(self, *, seed=None, options=None):
+        return self.result
+
+
+class PerEnv(gym.vector.VectorWrapper):
+    """`env` (a Gymnasium VectorEnv in NEXT_STEP autoreset mode) with `wrappers(single_env)` applied to each of its
+    environments: each environment's results pass through a chain of single-environment wrappers of its own
+    (Monitor, NormalizeReward, ClipReward), so that the rewards and the monitor files are those of the same wrappers
+    over separate environments, bitwise."""
+
+    def __init__(self, env, wrappers):
+        super().__init__(env)
+        self.rows = [_Row(env.single_observation_space, env.single_action_space) for _ in range(env.num_envs)]
+        self.chains = [wrappers(row) for row in self.rows]
+        self.ended = np.zeros(env.num_envs, dtype=bool)
+
+    def reset(self, *, seed=None, options=None):
+        obs, infos = self.env.reset(seed=seed, options=options)
+        for i, (row, chain) in enumerate(zip(self.rows, self.chains, strict=True)):
+            row.result = (obs[i], {})
+            chain.reset()
+        self.ended[:] = False
+        return obs, infos
+
+    def step(self, actions):
+        obs, rewards, terminated, truncated, infos = self.env.step(actions)
+        rewards = np.array(rewards, dtype=np.float64)
+        success, has = infos.get("is_success"), infos.get("_is_success")
+        for i, (row, chain) in enumerate(zip(self.rows, self.chains, strict=True)):
+            if self.ended[i]:  # NEXT_STEP's reset step: the chain starts its next episode, unstepped
+                row.result = (obs[i], {})
+                chain.reset()
+                continue
+            info = {"is_success": bool(success[i])} if has is not None and has[i] else {}
+            row.result = (obs[i], rewards[i], bool(terminated[i]), bool(truncated[i]), info)
+            rewards[i] = chain.step(actions[i])[1]
+        self.ended = np.logical_or(terminated, truncated)
+        return obs, rewards, terminated, truncated, infos
 
 
 def ray_node() -> str:
@@ -136,6 +213,9 @@ def ppo_config(
     if linear_lr(preset):
         lr = [[0, lr], [int(total_timesteps or preset["timesteps"][agent]), 0.0]]
 
+    from auv_fmu_gym.training.native_vec import resolve_vector, vector_threads
+
+    native = resolve_vector(preset.get("vector")) == "native"
     connector = None
     if norm.get("obs"):
 
@@ -154,6 +234,7 @@ def ppo_config(
                 "normalize_reward": bool(norm.get("reward")),
                 "gamma": gamma,
                 "monitor": monitor,
+                **({"vector_threads": vector_threads(preset.get("vector_threads"))} if native else {}),
             },
             # Our action boxes are [-1, 1]: the env receives clip(sample, -1, 1), as SB3's PPO clips its actions.
             normalize_actions=False,
@@ -165,6 +246,8 @@ def ppo_config(
             num_cpus_per_env_runner=cpus_per_env_runner,
             rollout_fragment_length=n_steps,
             env_to_module_connector=connector,
+            # native: each runner's envs are one native batch, built by the env creator (`make_env`)
+            gym_env_vectorize_mode="vector_entry_point" if native else "sync",
         )
         .training(
             lr=lr,
@@ -457,7 +540,8 @@ def train_rllib(
     # One env built here first: an FMU that refuses the preset's set-up says why in one line, instead of an env
     # runner dying in its constructor (RLlib then reports an IndexError of its own).
     try:
-        make_env(dict(config.env_config, monitor=None)).close()
+        native = config.gym_env_vectorize_mode == "vector_entry_point"
+        make_env(dict(config.env_config, monitor=None, **({"num_envs": 1} if native else {}))).close()
     except Exception as err:
         raise RuntimeError(f"the env runners' environment cannot start: {err}") from err
     algo = None
