@@ -44,6 +44,7 @@ fn main() {
     println!("auv-fmu step costs ({})", timing::method(15));
     println!("  the library shipped in {}", shipped.archive.display());
     println!("  equations of motion, one evaluation (the floor): {floor:>10.1} ns");
+    sonar(floor);
     for (name, integrator, h, evals) in [
         ("rk4, h = 0.01 s", 1, 0.01, 40.0),
         ("euler, h = 0.1 s", 2, 0.1, 1.0),
@@ -142,4 +143,23 @@ fn main() {
             );
         }
     }
+}
+
+/// One sonar update (225 exact rays) inside the closed dead end, where its spheres are near and ahead, beside the
+/// floor; the model's own code, not yet reached through the FMU.
+fn sonar(floor: f64) {
+    use auv_fmu::model::obstacles::{dead_end, Sonar, READINGS};
+    let (sonar, closed) = (Sonar::default(), dead_end(5.5));
+    let p = Vector3::new(25.0, 0.0, 0.0);
+    let mut out = [0.0; READINGS];
+    let mut tests = 0;
+    let ns = time_ns(15, 2_000, || {
+        tests = sonar.read(black_box(&p), 0.0, 0.0, black_box(&closed), &mut out);
+        black_box(&out);
+    });
+    println!(
+        "  sonar update, inside the closed dead end ({tests} ray-sphere tests of {}): {ns:>10.1} ns = {:>6.1} x floor",
+        closed.len() * READINGS,
+        ns / floor
+    );
 }

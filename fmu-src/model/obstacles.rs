@@ -12,6 +12,7 @@ use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use std::f64::consts::FRAC_PI_2;
 use std::fmt;
+use std::ops::Range;
 
 /// Rays per side of the sonar's grid.
 pub const RAYS: usize = 15;
@@ -247,6 +248,35 @@ pub fn draw(
     Ok(drawn)
 }
 
+/// The authors' dead end (MODEL.md section 11): spheres of `radius` centred at
+/// `(30 + 25 cos a cos b, 25 cos a sin b, -25 sin a)` for `a`, `b` each over 10 evenly spaced angles in [-90, 90]
+/// degrees, a cup opening toward the start; the 100 centres hold 82 distinct ones (ten coincide at each pole), and
+/// those are returned, in the authors' order of first appearance. Their radius is `25 (20 pi/180) / 2`; the closed
+/// dead end's is 5.5 m.
+pub fn dead_end(radius: f64) -> Vec<Sphere> {
+    let angle = |k: usize| (-90.0 + 20.0 * k as f64).to_radians();
+    let mut spheres: Vec<Sphere> = Vec::new();
+    for ka in 0..10 {
+        for kb in 0..10 {
+            let (a, b) = (angle(ka), angle(kb));
+            let centre = Vector3::new(
+                30.0 + 25.0 * a.cos() * b.cos(),
+                25.0 * a.cos() * b.sin(),
+                -25.0 * a.sin(),
+            );
+            if spheres.iter().all(|s| (s.centre - centre).norm() > 1e-9) {
+                spheres.push(Sphere { centre, radius });
+            }
+        }
+    }
+    spheres
+}
+
+/// The radius of the authors' dead-end spheres, `25 (20 pi/180) / 2` (about 4.36 m).
+pub fn dead_end_radius() -> f64 {
+    25.0 * 20f64.to_radians() / 2.0
+}
+
 /// The forward-looking sonar: [`RAYS`] x [`RAYS`] rays evenly spaced over the two spans, centred on the vehicle's
 /// heading and pitch (no roll), up to `range`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -299,65 +329,118 @@ pub fn hit(p: &Vector3<f64>, d: &Vector3<f64>, s: &Sphere) -> Option<f64> {
 impl Sonar {
     /// The closeness of every ray from `p` with heading `psi` and pitch `theta`: `1 - d/range` to the first
     /// sphere hit within range (1 inside a sphere), 0 for none, at index `RAYS * j + i` (row j from the lowest ray,
-    /// column i from port). `kept` is scratch space for the spheres that survive the culling.
+    /// column i from port). Each sphere is tried only on the rays of its angular box (`rays_of`); the number of
+    /// ray-sphere tests made is returned (the brute force makes 225 per sphere).
     pub fn read(
         &self,
         p: &Vector3<f64>,
         psi: f64,
         theta: f64,
         spheres: &[Sphere],
-        kept: &mut Vec<Sphere>,
         out: &mut [f64; READINGS],
-    ) {
-        out.fill(0.0);
-        kept.clear();
-        kept.extend(spheres.iter().filter(|s| self.may_see(p, psi, theta, s)));
-        if kept.is_empty() {
-            return;
-        }
-        for j in 0..RAYS {
-            let beta = theta + ray_angle(j, self.span_vertical);
-            for i in 0..RAYS {
-                let d = direction(psi + ray_angle(i, self.span_horizontal), beta);
-                let nearest = kept
-                    .iter()
-                    .filter_map(|s| hit(p, &d, s))
-                    .fold(f64::INFINITY, f64::min);
-                if nearest <= self.range {
-                    out[RAYS * j + i] = (1.0 - nearest / self.range).clamp(0.0, 1.0);
+    ) -> usize {
+        let mut nearest = [f64::INFINITY; READINGS];
+        let mut directions: Option<[Vector3<f64>; READINGS]> = None;
+        let mut tests = 0;
+        for s in spheres {
+            let Some((columns, rows)) = self.rays_of(p, psi, theta, s) else {
+                continue;
+            };
+            let d = directions.get_or_insert_with(|| self.directions(psi, theta));
+            tests += rows.len() * columns.len();
+            for j in rows {
+                for i in columns.clone() {
+                    let k = RAYS * j + i;
+                    if let Some(t) = hit(p, &d[k], s) {
+                        nearest[k] = nearest[k].min(t);
+                    }
                 }
             }
         }
+        for (o, t) in out.iter_mut().zip(nearest) {
+            *o = if t <= self.range {
+                (1.0 - t / self.range).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+        }
+        tests
     }
 
-    /// False only when no ray can reach `s` within range: it lies wholly beyond the range, or (when the fan's
-    /// elevations stay within +-90 degrees, so that they are the rays' true elevations) its angular extent lies
-    /// wholly above, below or beside the fan. Conservative: a sphere kept may still be missed by every ray.
-    fn may_see(&self, p: &Vector3<f64>, psi: f64, theta: f64, s: &Sphere) -> bool {
+    /// The unit direction of every ray, at index `RAYS * j + i`: [`direction`]'s products, from one sine and cosine
+    /// per row and per column.
+    fn directions(&self, psi: f64, theta: f64) -> [Vector3<f64>; READINGS] {
+        let trig = |base: f64, span: f64| {
+            let mut t = [(0.0, 0.0); RAYS];
+            for (k, v) in t.iter_mut().enumerate() {
+                *v = (base + ray_angle(k, span)).sin_cos();
+            }
+            t
+        };
+        let (columns, rows) = (
+            trig(psi, self.span_horizontal),
+            trig(theta, self.span_vertical),
+        );
+        let mut d = [Vector3::zeros(); READINGS];
+        for (j, (sin_b, cos_b)) in rows.iter().enumerate() {
+            for (i, (sin_a, cos_a)) in columns.iter().enumerate() {
+                d[RAYS * j + i] = Vector3::new(cos_a * cos_b, sin_a * cos_b, -sin_b);
+            }
+        }
+        d
+    }
+
+    /// The columns and rows of the rays that can reach `s` within range, or None for none: a sphere wholly
+    /// beyond the range, or (when the fan's elevations stay within +-90 degrees, so that they are the rays' true
+    /// elevations) whose angular extent lies wholly outside the fan, costs no ray. A ray hits the sphere only if it
+    /// is within the sphere's angular radius `rho` of its centre's direction: its elevation within `rho` of the
+    /// centre's, and (unless the cap holds a pole) its azimuth within `asin(sin rho / cos elevation)`.
+    /// Conservative: a ray of the box may still miss.
+    fn rays_of(
+        &self,
+        p: &Vector3<f64>,
+        psi: f64,
+        theta: f64,
+        s: &Sphere,
+    ) -> Option<(Range<usize>, Range<usize>)> {
+        const ALL: Range<usize> = 0..RAYS;
         let rel = s.centre - p;
         let dist = rel.norm();
         if dist - s.radius > self.range {
-            return false;
-        }
-        if dist <= s.radius {
-            return true; // inside: every ray reads 1
+            return None;
         }
         let (half_h, half_v) = (0.5 * self.span_horizontal, 0.5 * self.span_vertical);
-        if theta.abs() + half_v >= FRAC_PI_2 {
-            return true;
+        if dist <= s.radius || theta.abs() + half_v >= FRAC_PI_2 {
+            return Some((ALL, ALL)); // inside (every ray reads 1), or a fan that looks over a pole
         }
-        let rho = (s.radius / dist).asin(); // the sphere's angular radius seen from p
+        let rho = (s.radius / dist).asin();
         let elevation = (-rel.z).atan2(rel.x.hypot(rel.y));
-        if elevation - rho > theta + half_v || elevation + rho < theta - half_v {
-            return false;
+        let rows = self.span(
+            elevation - rho - theta,
+            elevation + rho - theta,
+            self.span_vertical,
+        )?;
+        if elevation.abs() + rho >= FRAC_PI_2 {
+            return Some((ALL, rows));
         }
-        if elevation.abs() + rho >= FRAC_PI_2 || half_h >= std::f64::consts::PI {
-            return true; // the cap holds a pole, or the fan every azimuth
-        }
-        // the cap's half-width in azimuth, against the fan's, around the heading
         let width = (rho.sin() / elevation.cos()).min(1.0).asin();
-        let off = ssa(rel.y.atan2(rel.x) - psi).abs();
-        off - width <= half_h
+        if width + half_h >= std::f64::consts::PI {
+            return Some((ALL, rows));
+        }
+        let off = ssa(rel.y.atan2(rel.x) - psi);
+        let columns = self.span(off - width, off + width, self.span_horizontal)?;
+        Some((columns, rows))
+    }
+
+    /// The rays `k` of a side whose angle `ray_angle(k, span)` may lie in [lo, hi] (a margin of 1e-9 of a ray's
+    /// spacing), or None.
+    fn span(&self, lo: f64, hi: f64, span: f64) -> Option<Range<usize>> {
+        let scale = (RAYS - 1) as f64 / span;
+        let first = ((lo + 0.5 * span) * scale - 1e-9).ceil().max(0.0);
+        let last = ((hi + 0.5 * span) * scale + 1e-9)
+            .floor()
+            .min((RAYS - 1) as f64);
+        (first <= last).then(|| first as usize..last as usize + 1)
     }
 }
 
@@ -367,7 +450,7 @@ mod tests {
 
     fn read(p: Vector3<f64>, psi: f64, theta: f64, spheres: &[Sphere]) -> [f64; READINGS] {
         let mut out = [0.0; READINGS];
-        Sonar::default().read(&p, psi, theta, spheres, &mut Vec::new(), &mut out);
+        Sonar::default().read(&p, psi, theta, spheres, &mut out);
         out
     }
 
@@ -478,7 +561,7 @@ mod tests {
     #[test]
     fn the_culled_read_equals_every_ray_against_every_sphere_on_random_scenes() {
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(7);
-        let mut returns = 0;
+        let (mut returns, mut tests, mut brute_tests) = (0, 0, 0);
         for _ in 0..400 {
             let p = Vector3::new(
                 rng.gen_range(-5.0..5.0),
@@ -499,9 +582,16 @@ mod tests {
                 .collect();
             let (got, want) = (read(p, psi, theta, &scene), brute(p, psi, theta, &scene));
             assert_eq!(got, want);
+            let mut out = [0.0; READINGS];
+            tests += Sonar::default().read(&p, psi, theta, &scene, &mut out);
+            brute_tests += READINGS * scene.len();
             returns += got.iter().filter(|c| **c > 0.0).count();
         }
         assert!(returns > 1000, "{returns}");
+        assert!(
+            tests * 5 < brute_tests,
+            "{tests} of {brute_tests} ray-sphere tests"
+        );
     }
 
     /// Every rule of section 11 over many paths and seeds, with and without given spheres.
@@ -606,6 +696,32 @@ mod tests {
         assert_eq!(path.point_at(0.0), path.waypoints()[0]);
         assert!((path.point_at(path.length()) - path.waypoints()[4]).norm() < 1e-9);
         assert!((path.closest(&path.point_at(70.0)).s - 70.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_dead_end_is_a_cup_of_82_spheres_opening_toward_the_start() {
+        let cup = dead_end(dead_end_radius());
+        assert_eq!(cup.len(), 82);
+        assert!((dead_end_radius() - 4.3633).abs() < 1e-4);
+        for s in &cup {
+            assert!(((s.centre - Vector3::new(30.0, 0.0, 0.0)).norm() - 25.0).abs() < 1e-9);
+            assert!(s.centre.x >= 30.0 - 1e-9, "the open side faces the start");
+        }
+        // from inside the closed cup, looking at its bottom: most rays return, but the centre ray leaves through
+        // the gap on the axis, 6.1 m from the four nearest centres (the 0.6 m left by the 5.5 m spheres)
+        let mut out = [0.0; READINGS];
+        let closed = dead_end(5.5);
+        let p = Vector3::new(25.0, 0.0, 0.0);
+        Sonar::default().read(&p, 0.0, 0.0, &closed, &mut out);
+        let returns = out.iter().filter(|c| **c > 0.0).count();
+        assert!(returns > 150, "{returns}");
+        assert_eq!(out[RAYS * 7 + 7], 0.0);
+        let axis = Vector3::new(55.0, 0.0, 0.0);
+        let gap = closed
+            .iter()
+            .map(|s| (s.centre - axis).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!((gap - 6.1).abs() < 0.05, "{gap}");
     }
 
     #[test]
