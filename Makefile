@@ -49,11 +49,13 @@ demo:
 runtime:
 	$(CARGO) build --release --locked -q -p policy-runtime
 
-## Everything a newcomer needs, then every test suite. The set-up runs three jobs at a time, so that pip's installs
-## (7 GiB of dev: disk, one core) overlap cargo's compiles (both cores; cargo calls take turns on the target folder);
-## the suites then run one after the other, each with the machine to itself.
+## Everything a newcomer needs, then every test suite. The set-up starts its jobs together, so that pip's installs
+## (7 GiB of dev: disk, one core) overlap cargo's compiles (both cores): cargo calls take turns on the target folder
+## and pip's into .venv on its lock, so that eight job slots run about one of each at a time (with three, cargo calls
+## waiting for the lock held every slot and pip's first install waited 114 s). The suites then run one after the other, each
+## with the machine to itself.
 test:
-	$(MAKE) -j3 --no-print-directory test-setup
+	$(MAKE) -j8 --no-print-directory test-setup
 	$(MAKE) --no-print-directory rust-test py-test memcheck bench-smoke
 
 .PHONY: test-setup rust-build bench-build
