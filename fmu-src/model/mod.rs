@@ -2,6 +2,7 @@
 
 pub mod actuators;
 pub mod autopilot;
+pub mod avoidance;
 pub mod coriolis;
 pub mod current;
 pub mod damping;

@@ -277,6 +277,44 @@ pub fn dead_end_radius() -> f64 {
     25.0 * 20f64.to_radians() / 2.0
 }
 
+/// The collision outputs since reset (INTERFACE.md): whether the vehicle has been within a safety zone, how many
+/// times it entered their union (starting inside counts one), the clearance now and the least one. The caller
+/// updates it at the end of every internal integration step.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Collisions {
+    pub occurred: bool,
+    pub count: u32,
+    pub inside: bool,
+    pub clearance: f64,
+    pub clearance_min: f64,
+}
+
+impl Collisions {
+    /// At the initial pose, with its clearance.
+    pub fn start(clearance: f64) -> Collisions {
+        let inside = clearance <= 0.0;
+        Collisions {
+            occurred: inside,
+            count: u32::from(inside),
+            inside,
+            clearance,
+            clearance_min: clearance,
+        }
+    }
+
+    /// After an internal step that ended at this clearance.
+    pub fn update(&mut self, clearance: f64) {
+        let inside = clearance <= 0.0;
+        if inside && !self.inside {
+            self.count += 1;
+        }
+        self.occurred |= inside;
+        self.inside = inside;
+        self.clearance = clearance;
+        self.clearance_min = self.clearance_min.min(clearance);
+    }
+}
+
 /// The forward-looking sonar: [`RAYS`] x [`RAYS`] rays evenly spaced over the two spans, centred on the vehicle's
 /// heading and pitch (no roll), up to `range`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -722,6 +760,28 @@ mod tests {
             .map(|s| (s.centre - axis).norm())
             .fold(f64::INFINITY, f64::min);
         assert!((gap - 6.1).abs() < 0.05, "{gap}");
+    }
+
+    #[test]
+    fn collisions_latch_count_entries_and_keep_the_least_clearance() {
+        let mut c = Collisions::start(2.0);
+        assert!(!c.occurred && c.count == 0);
+        for (clearance, occurred, count) in [
+            (0.5, false, 0),
+            (0.0, true, 1), // touching the safety sphere is a collision
+            (-0.3, true, 1),
+            (0.4, true, 1), // out again: it latches
+            (-0.1, true, 2),
+        ] {
+            c.update(clearance);
+            assert_eq!(
+                (c.occurred, c.count, c.clearance),
+                (occurred, count, clearance)
+            );
+        }
+        assert_eq!(c.clearance_min, -0.3);
+        let inside = Collisions::start(-1.0);
+        assert!(inside.occurred && inside.count == 1 && inside.clearance_min == -1.0);
     }
 
     #[test]
