@@ -3,7 +3,8 @@
 use super::actuators::FIN_MAX;
 use super::gnc::ssa;
 use super::guidance::Guidance;
-use nalgebra::SVector;
+use super::obstacles::{RAYS, READINGS};
+use nalgebra::{SVector, Vector3};
 use std::f64::consts::PI;
 
 /// What the observations are made of.
@@ -67,9 +68,94 @@ impl Observations {
     }
 }
 
+/// The pooled sonar block count per side: the 15 x 15 readings padded with zeros to 16 x 16, max-pooled in 2 x 2.
+pub const POOLED: usize = 8;
+/// The length of `obs_colav`.
+pub const COLAV: usize = 14 + POOLED * POOLED;
+
+/// The sonar readings max-pooled in 2 x 2 blocks (MODEL.md section 11): block (J, I), 0-based, at `POOLED J + I`
+/// covers rows `2J, 2J + 1` and columns `2I, 2I + 1` of the grid (row-major, [`RAYS`] per row); the 16th row and
+/// column are zero padding.
+pub fn pool(readings: &[f64; READINGS]) -> [f64; POOLED * POOLED] {
+    let mut out = [0.0f64; POOLED * POOLED];
+    for (k, c) in readings.iter().enumerate() {
+        let (j, i) = (k / RAYS, k % RAYS);
+        let block = &mut out[POOLED * (j / 2) + i / 2];
+        *block = block.max(*c);
+    }
+    out
+}
+
+/// `obs_colav` (MODEL.md section 11): the relative velocities, attitude and rates of `x` (its entries 3-11 are
+/// the attitude, the velocities relative to the water and the rates here), the total current in the body frame,
+/// the course and elevation errors against the path's line-of-sight targets (desired minus actual, as in section 8),
+/// then the pooled readings; every entry clipped to [-1, 1].
+pub fn colav(
+    x: &SVector<f64, 12>,
+    current_body: &Vector3<f64>,
+    guidance: &Guidance,
+    chi_los: f64,
+    upsilon_los: f64,
+    readings: &[f64; READINGS],
+) -> [f64; COLAV] {
+    let mut o = [0.0; COLAV];
+    let head = [
+        norm(x[6], 2.0),
+        norm(x[7], 0.3),
+        norm(x[8], 0.3),
+        norm(x[3], PI),
+        norm(x[4], PI),
+        norm(x[5], PI),
+        norm(x[9], 1.2),
+        norm(x[10], 0.4),
+        norm(x[11], 0.4),
+        norm(current_body.x, 1.0),
+        norm(current_body.y, 1.0),
+        norm(current_body.z, 1.0),
+        norm(ssa(chi_los - guidance.chi), PI),
+        norm(ssa(upsilon_los - guidance.upsilon), PI),
+    ];
+    o[..14].copy_from_slice(&head);
+    o[14..].copy_from_slice(&pool(readings));
+    o
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_colav_observation_pools_the_sonar_in_the_documented_blocks() {
+        let mut readings = [0.0; READINGS];
+        readings[0] = 0.3; // row 1, column 1 (lowest, port): block (1, 1)
+        readings[RAYS + 1] = 0.5; // row 2, column 2: the same block, the larger wins
+        readings[RAYS * 14 + 14] = 0.9; // the corner reading: block (8, 8), with the padding
+        readings[RAYS * 3 + 6] = 0.2; // row 4, column 7: block (2, 4)
+        let pooled = pool(&readings);
+        assert_eq!(pooled[0], 0.5);
+        assert_eq!(pooled[63], 0.9);
+        assert_eq!(pooled[POOLED + 3], 0.2);
+        assert_eq!(pooled.iter().filter(|c| **c > 0.0).count(), 3);
+        let mut x = SVector::<f64, 12>::zeros();
+        x[6] = 1.5;
+        x[7] = -0.6; // v_r, clipped
+        x[5] = 0.5; // psi
+        let g = Guidance {
+            chi: 0.4,
+            upsilon: 0.0,
+            ..Guidance::default()
+        };
+        let o = colav(&x, &Vector3::new(0.2, -2.0, 0.0), &g, 0.6, -0.1, &readings);
+        assert_eq!(o.len(), 78);
+        assert_eq!((o[0], o[1]), (0.75, -1.0));
+        assert!((o[5] - 0.5 / PI).abs() < 1e-15);
+        assert_eq!((o[9], o[10]), (0.2, -1.0));
+        assert!((o[12] - 0.2 / PI).abs() < 1e-12, "desired minus actual");
+        assert!((o[13] + 0.1 / PI).abs() < 1e-12);
+        // the pooled block (J, I) at 14 + 8 (J - 1) + I, 1-based, as INTERFACE.md numbers obs_colav
+        assert_eq!(o[14 + 8 * (2 - 1) + 4 - 1], 0.2);
+        assert_eq!(&o[14..], &pooled[..]);
+    }
 
     #[test]
     fn observations_are_in_the_papers_order_and_clipped() {

@@ -784,6 +784,92 @@ mod tests {
         assert!(inside.occurred && inside.count == 1 && inside.clearance_min == -1.0);
     }
 
+    /// The authors' sonar: each ray marched in steps of `step` metres up to the range, the first sample inside a
+    /// sphere read as `1 - t/range`.
+    fn march(
+        p: Vector3<f64>,
+        psi: f64,
+        theta: f64,
+        spheres: &[Sphere],
+        step: f64,
+    ) -> [f64; READINGS] {
+        let sonar = Sonar::default();
+        let mut out = [0.0f64; READINGS];
+        let samples = (sonar.range / step).round() as usize;
+        for j in 0..RAYS {
+            for i in 0..RAYS {
+                let d = direction(
+                    psi + ray_angle(i, sonar.span_horizontal),
+                    theta + ray_angle(j, sonar.span_vertical),
+                );
+                let first = (0..=samples).map(|k| k as f64 * step).find(|t| {
+                    let q = p + d * *t;
+                    spheres.iter().any(|s| (q - s.centre).norm() <= s.radius)
+                });
+                if let Some(t) = first {
+                    out[RAYS * j + i] = 1.0 - t / sonar.range;
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_authors_march_reads_at_most_one_step_lower_and_a_fine_march_agrees() {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
+        let (mut hits, mut misses) = (0, 0);
+        for _ in 0..100 {
+            let p = Vector3::new(
+                rng.gen_range(-3.0..3.0),
+                rng.gen_range(-3.0..3.0),
+                rng.gen_range(-3.0..3.0),
+            );
+            let (psi, theta) = (rng.gen_range(-3.0..3.0), rng.gen_range(-0.5..0.5));
+            let scene: Vec<Sphere> = (0..rng.gen_range(1..6))
+                .map(|_| {
+                    sphere(
+                        rng.gen_range(-25.0..25.0),
+                        rng.gen_range(-25.0..25.0),
+                        rng.gen_range(-25.0..25.0),
+                        rng.gen_range(2.0..8.0),
+                    )
+                })
+                .collect();
+            let exact = read(p, psi, theta, &scene);
+            let coarse = march(p, psi, theta, &scene, 1.0);
+            let fine = march(p, psi, theta, &scene, 0.01);
+            for k in 0..READINGS {
+                if coarse[k] > 0.0 && coarse[k] < 1.0 {
+                    // the march's first sample inside lies at most one step past the surface the exact ray meets,
+                    // unless the nearest chord is shorter than a step (then a later sphere's, further on)
+                    let gap = exact[k] - coarse[k];
+                    assert!(
+                        gap >= -1e-12,
+                        "the march cannot read nearer than the surface: {gap}"
+                    );
+                    if gap <= 1.0 / 25.0 + 1e-12 {
+                        hits += 1;
+                    } else {
+                        assert!(
+                            (exact[k] - fine[k]).abs() <= 0.01 / 25.0 + 1e-12,
+                            "a grazing chord missed"
+                        );
+                    }
+                } else if coarse[k] == 0.0 {
+                    misses += 1;
+                    // where the 1 m march misses, the exact ray either misses or grazes a chord a 0.01 m march finds
+                    assert!(
+                        (exact[k] - fine[k]).abs() <= 0.01 / 25.0 + 1e-12,
+                        "ray {k}: {} {}",
+                        exact[k],
+                        fine[k]
+                    );
+                }
+            }
+        }
+        assert!(hits > 500 && misses > 500, "{hits} {misses}");
+    }
+
     #[test]
     fn clearance_is_the_gap_between_the_safety_sphere_and_the_nearest_surface() {
         let scene = [sphere(10.0, 0.0, 0.0, 4.0), sphere(0.0, -20.0, 0.0, 1.0)];
