@@ -153,7 +153,8 @@ mod tests {
         assert!((o[12] - 0.2 / PI).abs() < 1e-12, "desired minus actual");
         assert!((o[13] + 0.1 / PI).abs() < 1e-12);
         // the pooled block (J, I) at 14 + 8 (J - 1) + I, 1-based, as INTERFACE.md numbers obs_colav
-        assert_eq!(o[14 + 8 * (2 - 1) + 4 - 1], 0.2);
+        let index = |big_j: usize, big_i: usize| 14 + 8 * (big_j - 1) + big_i;
+        assert_eq!(o[index(2, 4) - 1], 0.2);
         assert_eq!(&o[14..], &pooled[..]);
     }
 

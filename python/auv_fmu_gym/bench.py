@@ -287,8 +287,9 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
     """Training throughput on the `fast` preset (10 envs x 512 steps per update, 10 epochs of 512-step
     minibatches), cross-track agent, measured side by side: SB3 as `train` runs it (LeanPPO, one process, one torch
     thread) and RLlib's PPO with 0 (the driver samples), 1 and 2 env runners (local Ray, the learner in the
-    driver). (label, env steps/s over the timed updates, detail) rows; RLlib's set-up (Ray, actors) is not timed.
-    With `smoke`: 2 envs x 64 steps, one update each."""
+    driver), each on the FMPy environments and on the native vector environment. (label, env steps/s over the
+    timed updates, detail) rows; RLlib's set-up (Ray, actors) is not timed. With `smoke`: 2 envs x 64 steps, one
+    update each, native only in the driver."""
     import ray
     import torch
     from stable_baselines3.common.vec_env import VecMonitor
@@ -317,8 +318,10 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
     scratch = tempfile.mkdtemp(prefix="auv-fmu-bench-")  # the algorithms' Trainable log folders (empty)
     try:
         register()
-        for runners in RLLIB_RUNNERS:
-            config = ppo_config("CrossTrack", preset, fmu, 0, runners, cpus_per_env_runner=0.5)
+        # each runner count on the FMPy environments and on the native batch (the smoke run: the driver only)
+        layouts = [(r, v) for r in RLLIB_RUNNERS for v in ("fmpy", "native") if not (smoke and v == "native" and r)]
+        for runners, vector in layouts:
+            config = ppo_config("CrossTrack", dict(preset, vector=vector), fmu, 0, runners, cpus_per_env_runner=0.5)
             algo = build_algo(config, Path(scratch) / "trainable")
             try:
                 algo.train()  # the first update pays for lazy set-up: not timed
@@ -335,7 +338,7 @@ def training_rates(fmu, smoke: bool = False) -> list[tuple[str, float, str]]:
                 algo.stop()
             where = "the driver samples" if runners == 0 else f"{runners} env runner{'s' * (runners > 1)}"
             detail = f"sampling {sampling / updates:.2f} s + learning {learning / updates:.2f} s per update"
-            rows.append((f"RLlib PPO, {where}", rate, detail))
+            rows.append((f"RLlib PPO, {where}, {vector}", rate, detail))
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
         if started:
@@ -501,9 +504,9 @@ def main(argv: list[str] | None = None) -> None:
             sb3 = rates[0][1]
             what = "smoke: 2 envs x 64 steps, 1 update" if args.smoke else "3 timed updates of 10 envs x 512 steps"
             print(f"\nPPO training, fast preset, CrossTrack ({what}; {os.cpu_count()} CPUs): env steps/s")
-            print(f"{'':40s} {'steps/s':>10s} {'vs SB3':>8s}")
+            print(f"{'':48s} {'steps/s':>10s} {'vs SB3':>8s}")
             for name, rate, detail in rates:
-                print(f"{name:40s} {rate:10.0f} {rate / sb3:7.2f}x   {detail}")
+                print(f"{name:48s} {rate:10.0f} {rate / sb3:7.2f}x   {detail}")
     if not args.no_eval:
         evaluation = eval_rates(args.fmu, args.smoke)
         python_loop = evaluation[-1][1]
