@@ -29,6 +29,23 @@ fn norm(value: f64, max: f64) -> f64 {
     (value / max).clamp(-1.0, 1.0)
 }
 
+/// `u/2, v/0.3, w/0.3` of the state's velocities (relative to the water), clipped.
+fn velocities(x: &SVector<f64, 12>) -> [f64; 3] {
+    [norm(x[6], 2.0), norm(x[7], 0.3), norm(x[8], 0.3)]
+}
+
+/// `phi/pi, theta/pi, psi/pi, p/1.2, q/0.4, r/0.4`, clipped.
+fn attitude_rates(x: &SVector<f64, 12>) -> [f64; 6] {
+    [
+        norm(x[3], PI),
+        norm(x[4], PI),
+        norm(x[5], PI),
+        norm(x[9], 1.2),
+        norm(x[10], 0.4),
+        norm(x[11], 0.4),
+    ]
+}
+
 impl Observations {
     pub fn new(o: &ObservationInputs) -> Observations {
         let x = o.x;
@@ -36,14 +53,7 @@ impl Observations {
         let u_err = o.u_d - x[6];
         let chi_err = ssa(g.chi_d - g.chi);
         let ups_err = ssa(g.upsilon_d - g.upsilon);
-        let attitude_rates = [
-            norm(x[3], PI),
-            norm(x[4], PI),
-            norm(x[5], PI),
-            norm(x[9], 1.2),
-            norm(x[10], 0.4),
-            norm(x[11], 0.4),
-        ];
+        let attitude_rates = attitude_rates(x);
         let errors = [
             norm(u_err, 2.0),
             norm(chi_err, PI),
@@ -55,9 +65,7 @@ impl Observations {
         e2e[..6].copy_from_slice(&attitude_rates);
         e2e[6..].copy_from_slice(&errors);
         let mut ct = [0.0; 16];
-        ct[0] = norm(x[6], 2.0);
-        ct[1] = norm(x[7], 0.3);
-        ct[2] = norm(x[8], 0.3);
+        ct[..3].copy_from_slice(&velocities(x));
         ct[3..9].copy_from_slice(&attitude_rates);
         ct[9..14].copy_from_slice(&errors);
         ct[14] = o.n.clamp(-1.0, 1.0);
@@ -99,23 +107,11 @@ pub fn colav(
     readings: &[f64; READINGS],
 ) -> [f64; COLAV] {
     let mut o = [0.0; COLAV];
-    let head = [
-        norm(x[6], 2.0),
-        norm(x[7], 0.3),
-        norm(x[8], 0.3),
-        norm(x[3], PI),
-        norm(x[4], PI),
-        norm(x[5], PI),
-        norm(x[9], 1.2),
-        norm(x[10], 0.4),
-        norm(x[11], 0.4),
-        norm(current_body.x, 1.0),
-        norm(current_body.y, 1.0),
-        norm(current_body.z, 1.0),
-        norm(ssa(chi_los - guidance.chi), PI),
-        norm(ssa(upsilon_los - guidance.upsilon), PI),
-    ];
-    o[..14].copy_from_slice(&head);
+    o[..3].copy_from_slice(&velocities(x));
+    o[3..9].copy_from_slice(&attitude_rates(x));
+    o[9..12].copy_from_slice(current_body.map(|c| norm(c, 1.0)).as_slice());
+    o[12] = norm(ssa(chi_los - guidance.chi), PI);
+    o[13] = norm(ssa(upsilon_los - guidance.upsilon), PI);
     o[14..].copy_from_slice(&pool(readings));
     o
 }

@@ -521,6 +521,25 @@ mod tests {
         }
     }
 
+    /// 1 to `most - 1` spheres centred within `extent` of the origin per axis, radii in `radii`.
+    fn scene(
+        rng: &mut Xoshiro256PlusPlus,
+        most: usize,
+        extent: f64,
+        radii: Range<f64>,
+    ) -> Vec<Sphere> {
+        (0..rng.gen_range(1..most))
+            .map(|_| {
+                let mut c = || rng.gen_range(-extent..extent);
+                let centre = Vector3::new(c(), c(), c());
+                Sphere {
+                    centre,
+                    radius: rng.gen_range(radii.clone()),
+                }
+            })
+            .collect()
+    }
+
     const CENTRE: usize = RAYS * 7 + 7;
 
     #[test]
@@ -608,16 +627,7 @@ mod tests {
             );
             let psi = rng.gen_range(-4.0..4.0);
             let theta = rng.gen_range(-1.4..1.4); // beyond the culling's +-20 degrees too
-            let scene: Vec<Sphere> = (0..rng.gen_range(1..12))
-                .map(|_| {
-                    sphere(
-                        rng.gen_range(-40.0..40.0),
-                        rng.gen_range(-40.0..40.0),
-                        rng.gen_range(-40.0..40.0),
-                        rng.gen_range(0.3..10.0),
-                    )
-                })
-                .collect();
+            let scene = scene(&mut rng, 12, 40.0, 0.3..10.0);
             let (got, want) = (read(p, psi, theta, &scene), brute(p, psi, theta, &scene));
             assert_eq!(got, want);
             let mut out = [0.0; READINGS];
@@ -825,16 +835,7 @@ mod tests {
                 rng.gen_range(-3.0..3.0),
             );
             let (psi, theta) = (rng.gen_range(-3.0..3.0), rng.gen_range(-0.5..0.5));
-            let scene: Vec<Sphere> = (0..rng.gen_range(1..6))
-                .map(|_| {
-                    sphere(
-                        rng.gen_range(-25.0..25.0),
-                        rng.gen_range(-25.0..25.0),
-                        rng.gen_range(-25.0..25.0),
-                        rng.gen_range(2.0..8.0),
-                    )
-                })
-                .collect();
+            let scene = scene(&mut rng, 6, 25.0, 2.0..8.0);
             let exact = read(p, psi, theta, &scene);
             let coarse = march(p, psi, theta, &scene, 1.0);
             let fine = march(p, psi, theta, &scene, 0.01);
