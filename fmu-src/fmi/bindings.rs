@@ -9,6 +9,7 @@ use crate::model::autopilot::{AutopilotSettings, Gains};
 use crate::model::current::{CurrentConfig, CurrentKind};
 use crate::model::integrator::Integrator;
 use crate::model::lauv::{LauvParams, FIELDS};
+use crate::model::obstacles::ObstacleConfig;
 use crate::model::sensors::SensorConfig;
 use crate::model::simulator::{
     Config, ConfigError, ExternalSetpoints, Inputs, PathSource, Setpoints, Simulator, Tunables,
@@ -213,6 +214,8 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
         },
         stop_at_path_end: v.boolean[boolean::STOP_AT_PATH_END],
         tunables: tunables(v),
+        // not in the interface yet (issue 28): no obstacles
+        obstacles: ObstacleConfig::default(),
         vehicle: vehicle(v),
         sensors: SensorConfig {
             noise: SENSOR_NOISE.map(|i| v.real[i]),
@@ -361,6 +364,8 @@ pub fn tunables(v: &Values) -> Tunables {
             course: v.boolean[boolean::SETPOINT_COURSE_EXTERNAL],
             elevation: v.boolean[boolean::SETPOINT_ELEVATION_EXTERNAL],
         },
+        // not in the interface yet (issue 28): the model's rule, off
+        avoidance: None,
     }
 }
 

@@ -18,7 +18,7 @@ use super::gnc::ssa;
 use super::obstacles::{ray_angle, Sonar, RAYS, READINGS};
 
 /// The rule's parameters.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Avoidance {
     /// Obstacles nearer than this along a ray block it (m).
     pub distance: f64,
@@ -28,11 +28,14 @@ pub struct Avoidance {
     pub gain: f64,
 }
 
+/// Provisional values, not yet tuned: the best of a 3 x 3 grid over 30 drawn proficient scenes, which still
+/// collides in 9 of them (`cargo run --release --example avoidance_grid`); the PID search on the `colav` suite's
+/// train split is to replace them.
 impl Default for Avoidance {
     fn default() -> Self {
         Avoidance {
-            distance: 15.0,
-            margin: 15f64.to_radians(),
+            distance: 24.0,
+            margin: 40f64.to_radians(),
             gain: 1.0,
         }
     }
@@ -134,8 +137,17 @@ mod tests {
         }
     }
 
+    /// The rule of these tests, whatever the defaults.
+    fn rule() -> Avoidance {
+        Avoidance {
+            distance: 15.0,
+            margin: 15f64.to_radians(),
+            gain: 1.0,
+        }
+    }
+
     fn bend(spheres: &[Sphere], chi: f64, upsilon: f64) -> (f64, f64) {
-        Avoidance::default().bend(
+        rule().bend(
             &Sonar::default(),
             &readings(spheres, 0.0, 0.0),
             0.0,
@@ -175,13 +187,13 @@ mod tests {
 
     #[test]
     fn the_gain_takes_part_of_the_way_and_the_heading_turns_the_fan() {
-        let rule = Avoidance {
+        let half_way = Avoidance {
             gain: 0.5,
-            ..Avoidance::default()
+            ..rule()
         };
         let scene = [sphere(10.0, -1.5, 0.0, 3.0)];
         let full = bend(&scene, 0.0, 0.0);
-        let half = rule.bend(
+        let half = half_way.bend(
             &Sonar::default(),
             &readings(&scene, 0.0, 0.0),
             0.0,
@@ -198,7 +210,7 @@ mod tests {
             0.0,
             3.0,
         )];
-        let (chi, _) = Avoidance::default().bend(
+        let (chi, _) = rule().bend(
             &Sonar::default(),
             &readings(&turned, psi, 0.0),
             psi,

@@ -21,6 +21,9 @@ pub mod sensors;
 pub mod simulator;
 
 #[cfg(test)]
+mod colav_tests;
+
+#[cfg(test)]
 mod tests;
 
 #[cfg(test)]

@@ -126,7 +126,7 @@ pub fn clearance(p: &Vector3<f64>, spheres: &[Sphere], safety: f64) -> f64 {
 }
 
 /// The drawn levels of `obstacle.level` (MODEL.md section 11), each adding to the one before.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Level {
     None = 0,
     /// A sphere on the path at half its length, one more at a third unless it overlaps.
@@ -277,6 +277,111 @@ pub fn dead_end_radius() -> f64 {
     25.0 * 20f64.to_radians() / 2.0
 }
 
+/// Everything about the obstacles fixed for a run (INTERFACE.md "Obstacles and sonar").
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ObstacleConfig {
+    /// The explicit spheres (`obstacles`).
+    pub given: Vec<Sphere>,
+    /// Spheres drawn on the path by section 11's rules, clear of the given ones, added to them.
+    pub level: Level,
+    pub seed: u64,
+    pub sonar: Sonar,
+    /// The readings are computed at the start and then every `period` controller ticks.
+    pub period: u64,
+    pub safety_radius: f64,
+}
+
+impl Default for ObstacleConfig {
+    fn default() -> Self {
+        ObstacleConfig {
+            given: Vec::new(),
+            level: Level::None,
+            seed: 0,
+            sonar: Sonar::default(),
+            period: 10,
+            safety_radius: 1.0,
+        }
+    }
+}
+
+impl ObstacleConfig {
+    pub fn validate(&self) -> Result<(), String> {
+        let s = &self.sonar;
+        if !(s.range.is_finite() && s.range > 0.0) {
+            return Err(format!(
+                "sonar.range must be positive and finite, got {}",
+                s.range
+            ));
+        }
+        for (name, span) in [
+            ("sonar.span_horizontal", s.span_horizontal),
+            ("sonar.span_vertical", s.span_vertical),
+        ] {
+            if !(span.is_finite() && span > 0.0 && span <= std::f64::consts::TAU) {
+                return Err(format!("{name} must lie in (0, 2 pi], got {span}"));
+            }
+        }
+        if self.period < 1 {
+            return Err(format!(
+                "sonar.period must be at least 1, got {}",
+                self.period
+            ));
+        }
+        if !(self.safety_radius.is_finite() && self.safety_radius >= 0.0) {
+            return Err(format!(
+                "collision.safety_radius must be finite and not negative, got {}",
+                self.safety_radius
+            ));
+        }
+        Ok(())
+    }
+
+    /// Every sphere in use on `path`: the given ones, then the drawn ones; at most [`MAX_OBSTACLES`].
+    pub fn spheres(&self, path: &Path) -> Result<Vec<Sphere>, ObstacleError> {
+        let mut spheres = self.given.clone();
+        spheres.extend(draw(self.level, self.seed, path, &self.given)?);
+        check_count(spheres.len())?;
+        Ok(spheres)
+    }
+}
+
+/// The sonar's readings as last computed, and the pose they were taken at.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Readings {
+    #[serde(with = "grid")]
+    pub closeness: [f64; READINGS],
+    pub psi: f64,
+    pub theta: f64,
+}
+
+impl Default for Readings {
+    fn default() -> Self {
+        Readings {
+            closeness: [0.0; READINGS],
+            psi: 0.0,
+            theta: 0.0,
+        }
+    }
+}
+
+/// serde for the 225 readings (serde's own arrays stop at 32 entries): a sequence of exactly [`READINGS`].
+mod grid {
+    use super::READINGS;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(grid: &[f64; READINGS], s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(grid.iter())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; READINGS], D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        let n = v.len();
+        v.try_into().map_err(|_| {
+            serde::de::Error::custom(format!("{n} sonar readings, {READINGS} expected"))
+        })
+    }
+}
+
 /// The collision outputs since reset (INTERFACE.md): whether the vehicle has been within a safety zone, how many
 /// times it entered their union (starting inside counts one), the clearance now and the least one. The caller
 /// updates it at the end of every internal integration step.
@@ -317,7 +422,7 @@ impl Collisions {
 
 /// The forward-looking sonar: [`RAYS`] x [`RAYS`] rays evenly spaced over the two spans, centred on the vehicle's
 /// heading and pitch (no roll), up to `range`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Sonar {
     pub range: f64,
     pub span_horizontal: f64,

@@ -3,12 +3,15 @@
 
 use super::actuators::{ActuatorConfig, Commands, DelayLine};
 use super::autopilot::{AutopilotSettings, Autopilots, TICK};
+use super::avoidance::Avoidance;
 use super::current::{Current, CurrentConfig};
 use super::dynamics::{ground_velocity, Lauv, State};
+use super::gnc::rzyx;
 use super::guidance::{end_reached, Guidance};
 use super::integrator::{partition, Integrator, Plant};
 use super::lauv::LauvParams;
-use super::observation::{ObservationInputs, Observations};
+use super::observation::{self, ObservationInputs, Observations};
+use super::obstacles::{clearance, Collisions, ObstacleConfig, Readings, Sphere};
 use super::path::{Path, PathError};
 use super::sensors::{SensorConfig, Sensors};
 use nalgebra::{Vector2, Vector3};
@@ -21,6 +24,8 @@ pub enum PathSource {
     Waypoints(String),
     /// The seeded training generator.
     Random { seed: u64, n_waypoints: usize },
+    /// The seeded collision-avoidance generator (50 m segments, absolute angles within 45 degrees).
+    RandomColav { seed: u64, n_waypoints: usize },
 }
 
 /// Everything fixed for a run.
@@ -42,6 +47,8 @@ pub struct Config {
     pub actuators: ActuatorConfig,
     pub stop_at_path_end: bool,
     pub tunables: Tunables,
+    /// The spheres, the sonar and the collision check (none by default).
+    pub obstacles: ObstacleConfig,
 }
 
 /// What may change between steps.
@@ -50,6 +57,8 @@ pub struct Tunables {
     pub lookahead: f64,
     pub autopilot: AutopilotSettings,
     pub external: ExternalSetpoints,
+    /// The classical avoidance rule bending the line-of-sight targets on the sonar's readings (off: None).
+    pub avoidance: Option<Avoidance>,
 }
 
 /// Which autopilot setpoints come from the inputs instead of `u_d` and the line-of-sight guidance: a master's own
@@ -86,7 +95,9 @@ impl Default for Config {
                 lookahead: 3.0,
                 autopilot: AutopilotSettings::default(),
                 external: ExternalSetpoints::default(),
+                avoidance: None,
             },
+            obstacles: ObstacleConfig::default(),
         }
     }
 }
@@ -136,7 +147,10 @@ impl Config {
                 c.v_min, c.v_max
             )));
         }
-        if let PathSource::Random { n_waypoints, .. } = self.path {
+        self.obstacles.validate().map_err(ConfigError)?;
+        if let PathSource::Random { n_waypoints, .. }
+        | PathSource::RandomColav { n_waypoints, .. } = self.path
+        {
             if n_waypoints < 2 {
                 return Err(ConfigError(format!(
                     "n_waypoints must be at least 2, got {n_waypoints}"
@@ -151,6 +165,9 @@ impl Config {
         Ok(match &self.path {
             PathSource::Waypoints(text) => Path::parse(text)?,
             PathSource::Random { seed, n_waypoints } => Path::random(*seed, *n_waypoints),
+            PathSource::RandomColav { seed, n_waypoints } => {
+                Path::random_colav(*seed, *n_waypoints)
+            }
         })
     }
 }
@@ -184,6 +201,8 @@ pub struct Simulator {
     lauv: Lauv,
     config: Config,
     path: Path,
+    /// Every sphere in use: the given ones, then the drawn ones.
+    spheres: Vec<Sphere>,
     start_time: f64,
     m: Motion,
 }
@@ -211,6 +230,11 @@ struct Motion {
     /// The setpoint inputs held over the current communication step.
     setpoints: Setpoints,
     path_complete: bool,
+    /// The path's line-of-sight targets of the controller side, before the avoidance rule and the setpoints.
+    los: [f64; 2],
+    /// The sonar's readings, held between its updates.
+    sonar: Readings,
+    collisions: Collisions,
 }
 
 /// A serialized simulator: everything but the vehicle's constant matrices, which come back from the config.
@@ -218,6 +242,7 @@ struct Motion {
 struct Saved {
     config: Config,
     path: Path,
+    spheres: Vec<Sphere>,
     start_time: f64,
     m: Motion,
 }
@@ -228,6 +253,7 @@ impl From<Saved> for Simulator {
             lauv: Lauv::new(s.config.vehicle.clone()),
             config: s.config,
             path: s.path,
+            spheres: s.spheres,
             start_time: s.start_time,
             m: s.m,
         }
@@ -238,6 +264,10 @@ impl Simulator {
     pub fn new(config: Config, start_time: f64, inputs: &Inputs) -> Result<Simulator, ConfigError> {
         config.validate()?;
         let path = config.build_path()?;
+        let spheres = config
+            .obstacles
+            .spheres(&path)
+            .map_err(|e| ConfigError(format!("obstacles: {e}")))?;
         let mut x = State::from_column_slice(&config.start);
         if config.align_to_path {
             x[4] = path.elevation(0);
@@ -263,14 +293,93 @@ impl Simulator {
                 control: Guidance::default(),
                 setpoints: inputs.setpoints,
                 path_complete: false,
+                los: [0.0; 2],
+                sonar: Readings::default(),
+                collisions: Collisions::start(1e6),
             },
             config,
             path,
+            spheres,
             start_time,
         };
         sim.refresh(inputs);
+        sim.m.collisions = Collisions::start(sim.clearance());
+        sim.read_sonar();
         sim.update_guidance();
         Ok(sim)
+    }
+
+    /// Every sphere in use (`obstacles_in_use`).
+    pub fn spheres(&self) -> &[Sphere] {
+        &self.spheres
+    }
+
+    /// The clearance of the true position to the spheres.
+    fn clearance(&self) -> f64 {
+        let x = &self.m.plant.x;
+        let safety = self.config.obstacles.safety_radius;
+        clearance(&Vector3::new(x[0], x[1], x[2]), &self.spheres, safety)
+    }
+
+    /// The sonar's readings from the true pose (it sees the obstacles relative to the vehicle, whatever the
+    /// navigation error); nothing to do without spheres (the readings stay 0).
+    fn read_sonar(&mut self) {
+        if self.spheres.is_empty() {
+            return;
+        }
+        let x = &self.m.plant.x;
+        let (psi, theta) = (x[5], x[4]);
+        let mut closeness = [0.0; observation::READINGS];
+        self.config.obstacles.sonar.read(
+            &Vector3::new(x[0], x[1], x[2]),
+            psi,
+            theta,
+            &self.spheres,
+            &mut closeness,
+        );
+        self.m.sonar = Readings {
+            closeness,
+            psi,
+            theta,
+        };
+    }
+
+    /// At the instant of every `period`-th tick (t = 1 s, 2 s, ... by default), whether a step ends there or runs
+    /// through it: the sonar from the pose of that instant, and the targets from its readings (the outputs at that
+    /// communication point and the tick's autopilots see them).
+    fn sonar_if_due(&mut self, tol: f64) {
+        let k = self.m.ticks;
+        if !self.spheres.is_empty()
+            && k > 0
+            && k % self.config.obstacles.period == 0
+            && (self.tick_time(k) - self.m.time).abs() <= tol
+        {
+            self.read_sonar();
+            self.set_targets();
+        }
+    }
+
+    /// The controller side's targets: the path's, bent by the avoidance rule on the held readings when it is on
+    /// (and there is something to avoid), then replaced by the setpoints where those drive the autopilots.
+    fn set_targets(&mut self) {
+        let [chi_los, upsilon_los] = self.m.los;
+        let (mut chi_d, mut upsilon_d) = (chi_los, upsilon_los);
+        if let Some(rule) = self.config.tunables.avoidance {
+            if !self.spheres.is_empty() {
+                let r = &self.m.sonar;
+                (chi_d, upsilon_d) = rule.bend(
+                    &self.config.obstacles.sonar,
+                    &r.closeness,
+                    r.psi,
+                    r.theta,
+                    chi_los,
+                    upsilon_los,
+                );
+            }
+        }
+        self.m.control.chi_d = chi_d;
+        self.m.control.upsilon_d = upsilon_d;
+        self.apply_setpoints();
     }
 
     pub fn time(&self) -> f64 {
@@ -362,7 +471,8 @@ impl Simulator {
             let lookahead = self.config.tunables.lookahead;
             Guidance::evaluate(&self.path, &pm, xm[4], xm[5], &pm_dot, lookahead)
         };
-        self.apply_setpoints();
+        self.m.los = [self.m.control.chi_d, self.m.control.upsilon_d];
+        self.set_targets();
     }
 
     fn tick(&mut self, inputs: &Inputs) {
@@ -402,6 +512,10 @@ impl Simulator {
             h,
             &self.config.actuators,
         );
+        if !self.spheres.is_empty() {
+            let c = self.clearance();
+            self.m.collisions.update(c);
+        }
         self.latch_path_end();
         self.config.stop_at_path_end && self.m.path_complete && !was_complete
     }
@@ -463,6 +577,7 @@ impl Simulator {
             self.m.time = segment_end;
             // What the next tick and the outputs see: the guidance with the current of this segment.
             self.update_guidance();
+            self.sonar_if_due(tol);
             if segment_end == t_end {
                 return StepEnd::Complete;
             }
@@ -504,6 +619,42 @@ impl Simulator {
             guidance,
             path_complete: self.m.path_complete,
             observations,
+        }
+    }
+}
+
+/// The collision-avoidance outputs at one instant (kept apart from [`Outputs`]: nothing computes them unless asked).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColavOutputs {
+    /// The path's line-of-sight targets, whatever the avoidance rule and the setpoint switches do with them.
+    pub chi_los: f64,
+    pub upsilon_los: f64,
+    /// The held readings, row by row.
+    pub sonar: [f64; observation::READINGS],
+    pub obs_colav: [f64; observation::COLAV],
+    pub collisions: Collisions,
+}
+
+impl Simulator {
+    pub fn colav_outputs(&self) -> ColavOutputs {
+        let measured = self.measured();
+        let [chi_los, upsilon_los] = self.m.los;
+        // the total current acting on the vehicle, in the body frame of the measured attitude
+        let current_body =
+            rzyx(measured[3], measured[4], measured[5]).transpose() * self.m.current_total;
+        ColavOutputs {
+            chi_los,
+            upsilon_los,
+            sonar: self.m.sonar.closeness,
+            obs_colav: observation::colav(
+                &measured,
+                &current_body,
+                &self.m.control,
+                chi_los,
+                upsilon_los,
+                &self.m.sonar.closeness,
+            ),
+            collisions: self.m.collisions,
         }
     }
 }
