@@ -255,12 +255,13 @@ lock: $(VENV)/.lock-dev
 	echo 'setuptools>=68' | $(UV_COMPILE) - -o $(LOCKS)/build-system.txt
 	$(UV_COMPILE) examples/fmugym/requirements.in -o $(LOCKS)/fmugym.txt
 
-# cargo test rebuilds the rlib it links, not the cdylib the C-ABI tests load: build it first.
+# cargo test rebuilds the rlib it links, not the cdylib the C-ABI tests load: build it first. The profile test-release
+# (Cargo.toml) is release without its link-time optimization: target/test-release/.
 rust-build:
-	$(CARGO) build --locked --workspace --release
+	$(CARGO) build --locked --workspace --profile test-release
 
 rust-test: rust-build
-	$(CARGO) test --locked --workspace --release
+	$(CARGO) test --locked --workspace --profile test-release
 
 ## FMUGym (examples/fmugym) pins gymnasium below 0.30: an environment of its own, from its lock.
 VENV_FMUGYM := .venv-fmugym

@@ -21,7 +21,7 @@ pub fn library_path() -> PathBuf {
     let lib = profile_dir.join("libauv_fmu.so");
     assert!(
         lib.exists(),
-        "{} not built: run `cargo build --release` first",
+        "{} not built: run `make rust-build` (or cargo build with this profile) first",
         lib.display()
     );
     // cargo test rebuilds the rlib it links, not the cdylib: refuse to test a stale library.
@@ -30,7 +30,7 @@ pub fn library_path() -> PathBuf {
     if let (Some(so), Some(rl)) = (modified(&lib), modified(&rlib)) {
         assert!(
             so + std::time::Duration::from_secs(120) >= rl,
-            "{} is older than the crate it was built from: run `cargo build --release` first",
+            "{} is older than the crate it was built from: run `make rust-build` first",
             lib.display()
         );
     }
