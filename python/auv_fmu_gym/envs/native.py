@@ -152,7 +152,7 @@ class NativeEnvs:
         )
         self.instances.observe(env.n_obs)
         self.width = int(np.prod(env.action_space.shape))
-        self.partners = [e for e in envs if e.partner is not None]
+        self.partners = [(i, e) for i, e in enumerate(envs) if e.partner is not None]
         i = self.instances.io[1]
         self._ie, self._ih = i.index("e"), i.index("h")
         self.obs, self.rewards = self.instances.obs, self.instances.rewards
@@ -162,11 +162,14 @@ class NativeEnvs:
         """Every environment one step with `actions` (n, action dims), but those where `skip` (n booleans) is true:
         their rows stay as they are and their actions are not looked at. ValueError (`checked`) before anything
         reaches an FMU."""
-        a = self.checked(actions, skip)
-        for env in self.partners:
-            if skip is None or not skip[self.envs.index(env)]:
+        self.advance(self.checked(actions, skip), skip)
+
+    def advance(self, actions: np.ndarray, skip: np.ndarray | None = None) -> None:
+        """`step` with actions already `checked`."""
+        for i, env in self.partners:
+            if skip is None or not skip[i]:
                 env._fly_partner()
-        self.instances.batch.step(a, skip)
+        self.instances.batch.step(actions, skip)
 
     def checked(self, actions, skip: np.ndarray | None = None) -> np.ndarray:
         """`actions` as the batch takes them (n, action dims, float64, C order; zeros where `skip`), or
@@ -279,7 +282,7 @@ class NativeVectorEnv(gym.vector.VectorEnv):
         actions = native.checked(actions, skip)  # a refused action changes nothing
         # NEXT_STEP: the environments that ended in the last step start their next episode now, unstepped.
         resets = {int(i): self.envs[i].reset() for i in np.flatnonzero(self._autoreset)}
-        native.step(actions, skip)
+        native.advance(actions, skip)
         obs = native.obs.copy()
         rewards = native.rewards.copy()
         terminated, truncated = native.terminated.copy(), native.truncated.copy()
