@@ -15,13 +15,15 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust
+.PHONY: demo test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust colav-classical
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
 CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+policies/vertical_track.json \
 	--controller e2e=policies/path_following.json --controller pid-tuned=policies/pid_tuned.json \
 	--controller pid-robust=policies/pid_robust.json
+# Among obstacles (docs/COLAV.md): the PID path follower and the FMU's classical avoidance rule, tuned.
+COLAV_CONTROLLERS := --controller pid --controller classical=policies/colav_classical.json
 # Where the model is wrong (docs/RESULTS.md section 8): the two tuned PIDs, the committed pair and the committed
 # residual agents on the robust-tuned PID, paired against the robust-tuned PID on the robust suite's test split in
 # the conditions of issue 25's target (the nominal vehicle, 30% coefficient mismatch, everything uncertain at once).
@@ -33,7 +35,8 @@ ROBUST_CONTROLLERS := --controller pid-robust=policies/pid_robust.json --control
 ## PID-assisted pair, the end-to-end agent and the tuned PID beside the PID with the Rust policy runtime: on the test path, then
 ## on the standard suite's test split (602 scenarios each), with intervals and paired differences against the PID;
 ## then, where the model is wrong, the robust suite's test split in three conditions (300 scenarios each) against
-## the robust-tuned PID.
+## the robust-tuned PID; then among obstacles, the colav suite's validation split (its test split is sealed for the
+## learned avoidance of issue 29), the PID path follower beside the FMU's tuned classical avoidance rule.
 ## Its set-up overlaps pip with cargo: four jobs, so that the library's zig link starts as soon as zig is installed,
 ## while cargo compiles the runtime and pip installs FMPy (pip installs take turns on a lock).
 demo:
@@ -44,6 +47,8 @@ demo:
 		--json target/eval/standard-test.json
 	$(RUNTIME) suite --fmu $(FMU) --suite robust --split test --condition nominal --condition mismatch-30 \
 		--condition all --threads 2 $(ROBUST_CONTROLLERS) --baseline pid-robust --json target/eval/robust-test.json
+	$(RUNTIME) suite --fmu $(FMU) --suite colav --split validation --threads 2 $(COLAV_CONTROLLERS) \
+		--json target/eval/colav-validation.json
 
 ## The Rust policy runtime (policy-runtime/): runs exported agents in closed loop through the FMU's C API.
 runtime:
@@ -118,7 +123,7 @@ ssp: fmu agents venv
 ## (target/wheel/src), so that nothing built lands in the source tree; python/setup.py gives the platform tag.
 WHEEL_RUNTIME := target/$(TARGET)/release/auv-policy-run
 WHEEL_SRC := target/wheel/src
-WHEEL_POLICIES := $(AGENT_POLICIES) policies/pid_tuned.json policies/pid_robust.json
+WHEEL_POLICIES := $(AGENT_POLICIES) policies/pid_tuned.json policies/pid_robust.json policies/colav_classical.json
 WHEEL_VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' python/pyproject.toml)
 WHEEL_FILE := $(CURDIR)/dist/auv_fmu_gym-$(WHEEL_VERSION)-cp311-abi3-manylinux_2_17_x86_64.whl
 .PHONY: wheel
@@ -348,6 +353,12 @@ pid-robust: fmu venv runtime
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym tune-pid policies/pid_robust.json --suite robust \
 		--condition mismatch-30 --condition sensor-noise --condition actuators --condition all \
 		--trials 150 --scenarios 10 --top 5 --no-progress
+
+## The classical avoidance rule: Optuna over its three parameters on the colav suite's train split (40 scenarios per
+## level with obstacles), the best 5 trials selected on validation, then the validation split flown by the PID and the
+## rule (experiments/colav-classical; about 14 minutes). Its values are also the FMU's avoidance.* defaults.
+colav-classical: fmu venv runtime
+	AUV_FMU=$(FMU) bash experiments/colav-classical/run.sh
 
 clean:
 	rm -rf target $(VENV) $(VENV_FMUGYM)

@@ -61,7 +61,14 @@ impl Fuzzer {
     }
 
     fn text(&mut self) -> String {
-        match self.rng.gen_range(0..8) {
+        match self.rng.gen_range(0..11) {
+            // spheres for `obstacles`, good and bad (a waypoint list is refused there, and these in `waypoints`)
+            8 => "20,0,0,3; 40,5,-2,2.5".into(),
+            9 => "20,0,0,0; 1,2,3".into(),
+            10 => (0..self.rng.gen_range(1..300))
+                .map(|i| format!("{},{},0,{}", i * 5, i % 7, 1 + i % 3))
+                .collect::<Vec<_>>()
+                .join("; "),
             0 => String::new(),
             1 => "0,0,0; 50,15,5; 80,5,-5; 120,10,0; 150,0,0".into(),
             2 => "0,0,0; 0,0,0".into(),
@@ -144,6 +151,13 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
             if fz.rng.gen_bool(0.3) {
                 let text = fz.text();
                 inst.set_string(&[vr("waypoints")], &[&text]);
+            }
+            if fz.rng.gen_bool(0.3) {
+                let text = fz.text();
+                inst.set_string(&[vr("obstacles")], &[&text]);
+                let level = fz.rng.gen_range(-1..5);
+                inst.set_integer(&[vr("obstacle.level"), vr("path_generator")], &[level, 2]);
+                inst.set_boolean(&[vr("avoidance.enabled")], &[fz.rng.gen()]);
             }
             if inst.exit_initialization_mode() != status::OK {
                 inst.reset();

@@ -6,10 +6,11 @@ use super::variables::{
 };
 use crate::model::actuators::{ActuatorConfig, Commands};
 use crate::model::autopilot::{AutopilotSettings, Gains};
+use crate::model::avoidance::Avoidance;
 use crate::model::current::{CurrentConfig, CurrentKind};
 use crate::model::integrator::Integrator;
 use crate::model::lauv::{LauvParams, FIELDS};
-use crate::model::obstacles::ObstacleConfig;
+use crate::model::obstacles::{self, Level, ObstacleConfig, Sonar};
 use crate::model::sensors::SensorConfig;
 use crate::model::simulator::{
     Config, ConfigError, ExternalSetpoints, Inputs, PathSource, Setpoints, Simulator, Tunables,
@@ -187,10 +188,13 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
     let waypoints = &v.string[string::WAYPOINTS];
     let path = if waypoints.trim().is_empty() {
         let n = v.integer[integer::N_WAYPOINTS];
-        PathSource::Random {
-            seed: seed(v.integer[integer::PATH_SEED]),
-            n_waypoints: usize::try_from(n)
-                .map_err(|_| ConfigError(format!("n_waypoints must be at least 2, got {n}")))?,
+        let seed = seed(v.integer[integer::PATH_SEED]);
+        let n_waypoints = usize::try_from(n)
+            .map_err(|_| ConfigError(format!("n_waypoints must be at least 2, got {n}")))?;
+        match v.integer[integer::PATH_GENERATOR] {
+            enums::PATH_GENERATOR_PAPER => PathSource::Random { seed, n_waypoints },
+            enums::PATH_GENERATOR_COLAV => PathSource::RandomColav { seed, n_waypoints },
+            other => return Err(ConfigError(format!("path_generator: no such item {other}"))),
         }
     } else {
         PathSource::Waypoints(waypoints.clone())
@@ -214,8 +218,7 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
         },
         stop_at_path_end: v.boolean[boolean::STOP_AT_PATH_END],
         tunables: tunables(v),
-        // not in the interface yet (issue 28): no obstacles
-        obstacles: ObstacleConfig::default(),
+        obstacles: obstacle_config(v)?,
         vehicle: vehicle(v),
         sensors: SensorConfig {
             noise: SENSOR_NOISE.map(|i| v.real[i]),
@@ -232,6 +235,29 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
                     .map_err(|_| ConfigError(format!("actuator.delay must be >= 0, got {d}")))?
             },
         },
+    })
+}
+
+/// The spheres, the sonar and the collision check: `obstacles`, `obstacle.*`, `sonar.*`, `collision.*`.
+fn obstacle_config(v: &Values) -> Result<ObstacleConfig, ConfigError> {
+    let given = obstacles::parse(&v.string[string::OBSTACLES])
+        .map_err(|e| ConfigError(format!("obstacles: {e}")))?;
+    let k = v.integer[integer::OBSTACLE_LEVEL];
+    let level = Level::from_index(k)
+        .ok_or_else(|| ConfigError(format!("obstacle.level: no such item {k}")))?;
+    let period = v.integer[integer::SONAR_PERIOD];
+    Ok(ObstacleConfig {
+        given,
+        level,
+        seed: seed(v.integer[integer::OBSTACLE_SEED]),
+        sonar: Sonar {
+            range: v.real[real::SONAR_RANGE],
+            span_horizontal: v.real[real::SONAR_SPAN_HORIZONTAL],
+            span_vertical: v.real[real::SONAR_SPAN_VERTICAL],
+        },
+        period: u64::try_from(period)
+            .map_err(|_| ConfigError(format!("sonar.period must be at least 1, got {period}")))?,
+        safety_radius: v.real[real::COLLISION_SAFETY_RADIUS],
     })
 }
 
@@ -270,6 +296,7 @@ pub fn overridden(v: &Values) -> Vec<String> {
         for (i, name) in [
             (integer::PATH_SEED, "path_seed"),
             (integer::N_WAYPOINTS, "n_waypoints"),
+            (integer::PATH_GENERATOR, "path_generator"),
         ] {
             if set_integer(i) {
                 found.push(format!(
@@ -279,6 +306,15 @@ pub fn overridden(v: &Values) -> Vec<String> {
                 ));
             }
         }
+    }
+    if v.integer[integer::OBSTACLE_LEVEL] == Level::None as i32
+        && set_integer(integer::OBSTACLE_SEED)
+    {
+        found.push(format!(
+            "obstacle.seed = {} has no effect: obstacle.level is none (no sphere is drawn); set obstacle.level to \
+             draw spheres",
+            v.integer[integer::OBSTACLE_SEED]
+        ));
     }
     let model = v.integer[integer::CURRENT_MODEL];
     let drawn = v.boolean[boolean::CURRENT_RANDOMIZE];
@@ -364,8 +400,11 @@ pub fn tunables(v: &Values) -> Tunables {
             course: v.boolean[boolean::SETPOINT_COURSE_EXTERNAL],
             elevation: v.boolean[boolean::SETPOINT_ELEVATION_EXTERNAL],
         },
-        // not in the interface yet (issue 28): the model's rule, off
-        avoidance: None,
+        avoidance: v.boolean[boolean::AVOIDANCE_ENABLED].then(|| Avoidance {
+            distance: r[real::AVOIDANCE_DISTANCE],
+            margin: r[real::AVOIDANCE_MARGIN],
+            gain: r[real::AVOIDANCE_GAIN],
+        }),
     }
 }
 
@@ -432,12 +471,26 @@ pub fn write_outputs(sim: &Simulator, v: &mut Values) {
     r[real::PATH_LENGTH] = sim.path().length();
     v.integer[integer::SEGMENT] = g.segment as i32 + 1;
     v.boolean[boolean::PATH_COMPLETE] = o.path_complete;
+    let c = sim.colav_outputs();
+    r[real::CHI_LOS] = c.chi_los;
+    r[real::UPSILON_LOS] = c.upsilon_los;
+    for (idx, x) in real::SONAR_CLOSENESS.iter().zip(&c.sonar) {
+        r[*idx] = *x;
+    }
+    for (idx, x) in real::OBS_COLAV.iter().zip(&c.obs_colav) {
+        r[*idx] = *x;
+    }
+    r[real::COLLISION_CLEARANCE] = c.collisions.clearance;
+    r[real::COLLISION_CLEARANCE_MIN] = c.collisions.clearance_min;
+    v.integer[integer::COLLISION_COUNT] = i32::try_from(c.collisions.count).unwrap_or(i32::MAX);
+    v.boolean[boolean::COLLISION_OCCURRED] = c.collisions.occurred;
 }
 
 /// The calculated parameters that do not change in a run, written once per run rather than per step: the
 /// `path` string (formatted from the whole path) and the vehicle's derived terms.
 pub fn write_constants(sim: &Simulator, v: &mut Values) {
     v.string[string::PATH] = sim.path().format();
+    v.string[string::OBSTACLES_IN_USE] = obstacles::format(sim.spheres());
     let p = &sim.config().vehicle;
     let r = &mut v.real;
     r[real::VEHICLE_WEIGHT] = p.weight();

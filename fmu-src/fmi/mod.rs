@@ -128,4 +128,6 @@ impl Model for Vehicle {
 }
 
 #[cfg(test)]
+mod colav_tests;
+#[cfg(test)]
 mod tests;

@@ -28,15 +28,15 @@ pub struct Avoidance {
     pub gain: f64,
 }
 
-/// Provisional values, not yet tuned: the best of a 3 x 3 grid over 30 drawn proficient scenes, which still
-/// collides in 9 of them (`cargo run --release --example avoidance_grid`); the PID search on the `colav` suite's
-/// train split is to replace them.
+/// The values tuned on the `colav` suite's train split and chosen on its validation split
+/// (`policies/colav_classical.json`, written by `auv-fmu-gym tune-avoidance`: experiments/colav-classical); the FMU's
+/// `avoidance.*` start values are the same numbers (a test holds the three equal).
 impl Default for Avoidance {
     fn default() -> Self {
         Avoidance {
-            distance: 24.0,
-            margin: 40f64.to_radians(),
-            gain: 1.0,
+            distance: 10.386758695144339,
+            margin: 1.244091636204726,
+            gain: 0.7008295573352156,
         }
     }
 }

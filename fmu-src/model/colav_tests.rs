@@ -2,17 +2,43 @@
 //! rule on the autopilots, saved states, and nothing changed without obstacles.
 
 use super::avoidance::Avoidance;
-use super::obstacles::{Level, ObstacleConfig, Sonar, Sphere, READINGS};
+use super::obstacles::{
+    fixed_scenes, format, sphere_at_half, Level, ObstacleConfig, Sonar, Sphere, READINGS,
+};
 use super::path::Path;
 use super::simulator::{Config, Inputs, PathSource, Simulator};
 
 /// The test path with one sphere of radius 10 m centred on it at half its length (`test-sphere`).
 fn test_sphere() -> Vec<Sphere> {
-    let path = Path::test_path();
-    vec![Sphere {
-        centre: path.point_at(0.5 * path.length()),
-        radius: 10.0,
-    }]
+    vec![sphere_at_half(&Path::test_path())]
+}
+
+/// The fixed scenarios of configs/scenarios.toml hold the spheres (and paths) of [`fixed_scenes`], to the bit.
+#[test]
+fn the_suites_file_holds_the_fixed_scenes_geometry() {
+    let text = include_str!("../../configs/scenarios.toml");
+    for (name, path, spheres) in fixed_scenes() {
+        let at = text
+            .find(&format!("name = \"{name}\""))
+            .unwrap_or_else(|| panic!("no condition {name} in configs/scenarios.toml"));
+        let block = &text[at..];
+        let block = &block[..block.find("[[").unwrap_or(block.len())];
+        let value = |key: &str| {
+            let line = block
+                .lines()
+                .find(|l| l.starts_with(&format!("{key} = ")))
+                .unwrap_or_else(|| panic!("{name}: no {key}"));
+            line[key.len() + 3..].trim().trim_matches('"').to_owned()
+        };
+        assert_eq!(value("obstacles"), format(&spheres), "{name}");
+        match path {
+            Some(p) => assert_eq!(
+                (value("path"), value("waypoints")),
+                ("given".into(), p.into())
+            ),
+            None => assert_eq!(value("path"), "test", "{name}"),
+        }
+    }
 }
 
 fn config(given: Vec<Sphere>, avoidance: Option<Avoidance>) -> Config {

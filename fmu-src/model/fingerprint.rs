@@ -1,15 +1,18 @@
 //! The behaviour fingerprint: the model flown through a fixed set of runs that exercise every part of it (both
 //! integrators, the autopilots, the guidance and its observations, the fin lag, all current models, the random
 //! path generator, a perturbed vehicle, sensor noise and bias, the actuators' lags, rate limit and delay, and
-//! residuals), with every output at every step written out at full precision. The FMU's GUID is derived
+//! residuals, the collision-avoidance path generator, drawn obstacles, the sonar, the collision check and the
+//! avoidance rule), with every output at every step written out at full precision. The FMU's GUID is derived
 //! from it and the model description (`auv-fmu-guid`), so that a change of behaviour changes the GUID and an
 //! agent trained on another behaviour is refused. Float results are those of this platform's libm (x86_64 glibc
 //! for the shipped GUID).
 
 use super::actuators::{ActuatorConfig, Commands};
+use super::avoidance::Avoidance;
 use super::current::{CurrentConfig, CurrentKind};
 use super::integrator::Integrator;
 use super::lauv::{LauvParams, FIELDS};
+use super::obstacles::{Level, ObstacleConfig};
 use super::sensors::SensorConfig;
 use super::simulator::{Config, Inputs, PathSource, Simulator};
 use nalgebra::Vector3;
@@ -135,6 +138,36 @@ pub fn behaviour() -> String {
         };
         sim.step(0.1, &inputs);
         record(&mut out, &sim);
+    }
+    // Collision avoidance: a colav path among the advanced level's spheres, the sonar every 0.5 s, the rule on.
+    let mut config = Config {
+        path: PathSource::RandomColav {
+            seed: 11,
+            n_waypoints: 7,
+        },
+        obstacles: ObstacleConfig {
+            level: Level::Advanced,
+            seed: 4,
+            period: 5,
+            ..ObstacleConfig::default()
+        },
+        ..Config::default()
+    };
+    config.tunables.avoidance = Some(Avoidance::default());
+    let mut sim = Simulator::new(config, 0.0, &Inputs::default()).expect("colav config");
+    for _ in 0..700 {
+        sim.step(0.1, &Inputs::default());
+        record(&mut out, &sim);
+        let c = sim.colav_outputs();
+        let k = c.collisions;
+        let values = [c.chi_los, c.upsilon_los, k.clearance, k.clearance_min]
+            .into_iter()
+            .chain(c.sonar)
+            .chain(c.obs_colav);
+        for v in values {
+            let _ = write!(out, "{v:?} ");
+        }
+        let _ = writeln!(out, "{} {}", k.occurred, k.count);
     }
     out
 }

@@ -194,7 +194,7 @@ pub fn draw(
     let radius = |rng: &mut Xoshiro256PlusPlus| rng.gen_range(RADIUS.0..RADIUS.1);
     let failed = |placed: usize, wanted: usize| {
         ObstacleError(format!(
-            "obstacle.level = {} ({}): {placed} of {wanted} spheres placed after {TRIES} draws; the path (length              {length:.1} m) leaves no room clear of the path's end and of the {} given spheres",
+            "obstacle.level = {} ({}): {placed} of {wanted} spheres placed after {TRIES} draws; the path (length {length:.1} m) leaves no room clear of the path's end and of the {} given spheres",
             level as i32,
             level.name(),
             given.len()
@@ -275,6 +275,50 @@ pub fn dead_end(radius: f64) -> Vec<Sphere> {
 /// The radius of the authors' dead-end spheres, `25 (20 pi/180) / 2` (about 4.36 m).
 pub fn dead_end_radius() -> f64 {
     25.0 * 20f64.to_radians() / 2.0
+}
+
+/// The path of the walls and the dead ends: 100 m north from the origin in two segments.
+pub const STRAIGHT_PATH: &str = "0,0,0; 50,0,0; 100,0,0";
+
+/// A sphere of radius 10 m centred on `path` at half its length (`test-sphere` on the test path).
+pub fn sphere_at_half(path: &Path) -> Sphere {
+    Sphere {
+        centre: path.point_at(0.5 * path.length()),
+        radius: 10.0,
+    }
+}
+
+/// The authors' wall across [`STRAIGHT_PATH`] at 50 m: 7 spheres of radius 5 m, 10 m apart, from -30 m to 30 m
+/// east (`horizontal`) or from 30 m up to 30 m down (`vertical`, turned upright).
+pub fn wall(upright: bool) -> Vec<Sphere> {
+    (0..7)
+        .map(|k| {
+            let offset = -30.0 + 10.0 * k as f64;
+            let centre = if upright {
+                Vector3::new(50.0, 0.0, offset)
+            } else {
+                Vector3::new(50.0, offset, 0.0)
+            };
+            Sphere {
+                centre,
+                radius: 5.0,
+            }
+        })
+        .collect()
+}
+
+/// The fixed scenarios of the `colav` suite (configs/scenarios.toml): `(name, path, spheres)`, the path `None`
+/// for the FMU's test path.
+pub fn fixed_scenes() -> Vec<(&'static str, Option<&'static str>, Vec<Sphere>)> {
+    let test = Path::test_path();
+    vec![
+        ("test-sphere", None, vec![sphere_at_half(&test)]),
+        ("test-sphere-current", None, vec![sphere_at_half(&test)]),
+        ("horizontal", Some(STRAIGHT_PATH), wall(false)),
+        ("vertical", Some(STRAIGHT_PATH), wall(true)),
+        ("deadend", Some(STRAIGHT_PATH), dead_end(dead_end_radius())),
+        ("deadend-closed", Some(STRAIGHT_PATH), dead_end(5.5)),
+    ]
 }
 
 /// Everything about the obstacles fixed for a run (INTERFACE.md "Obstacles and sonar").

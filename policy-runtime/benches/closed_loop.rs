@@ -1,10 +1,14 @@
 //! The policy runtime's costs beside the FMU's: one network evaluation, one bare `fmi2DoStep`, and one whole
 //! closed-loop step (read the observations, evaluate both agents, write the fins, step) on the packaged FMU
-//! (`target/fmu/auv_fmu.fmu` or `$AUV_FMU`, relative to the workspace root). `AUV_BENCH_SMOKE=1` runs one
-//! short round (`make bench-smoke`).
+//! (`target/fmu/auv_fmu.fmu` or `$AUV_FMU`, relative to the workspace root); and whole flights among obstacles
+//! (the `colav` suite's advanced validation scenarios, the closed dead end) beside the same paths without them.
+//! `AUV_BENCH_SMOKE=1` runs one short round (`make bench-smoke`).
 
-use fmi_import::{status, Instance};
+use fmi_import::{status, Fmu, Instance, Library};
+use policy_runtime::closed_loop::Worker;
+use policy_runtime::controller::Controller;
 use policy_runtime::policy::Policy;
+use policy_runtime::suite::{expand_all, Scenario, Suites};
 use std::hint::black_box;
 use std::path::Path;
 
@@ -87,4 +91,77 @@ fn main() {
         1e9 / closed,
         0.1e9 / closed
     );
+    colav(root, fmu, lib);
+}
+
+/// The same scenarios without their obstacles: the drawn level and seed, or the given spheres, removed.
+fn without_obstacles(scenarios: &[Scenario]) -> Vec<Scenario> {
+    scenarios
+        .iter()
+        .map(|s| {
+            let mut s = s.clone();
+            for k in ["obstacle.level", "obstacle.seed", "obstacles"] {
+                s.parameters.remove(k);
+            }
+            s.obstacles_in_use = None;
+            s
+        })
+        .collect()
+}
+
+/// The mean wall time of one whole flight of `scenarios` by the PID path follower (which ignores the obstacles,
+/// so that both sets fly the same trajectories), ms, and the steps per flight.
+fn flights_ms(worker: &mut Worker, scenarios: &[Scenario]) -> (f64, f64) {
+    let mut pid = Controller::pid();
+    let mut steps = 0;
+    let ns = time_ns(5, 1, || {
+        steps = 0;
+        for s in scenarios {
+            steps += worker.fly(&mut pid, s, None).expect("flight").steps;
+        }
+    });
+    (
+        ns / scenarios.len() as f64 / 1e6,
+        steps as f64 / scenarios.len() as f64,
+    )
+}
+
+fn colav(root: &Path, fmu: &Fmu, lib: &Library) {
+    let suites =
+        Suites::load(&root.join("configs/scenarios.toml")).expect("configs/scenarios.toml");
+    let colav = suites.get("colav").expect("the colav suite");
+    let mut worker = Worker::new(fmu, lib, "colav-bench").expect("instance");
+    let limit = if timing::smoke() { 2 } else { 10 };
+    let expand = |worker: &mut Worker, condition: &str, split: &str| {
+        expand_all(
+            colav,
+            &[condition.to_string()],
+            split,
+            Some(limit),
+            fmu,
+            &mut worker.inst,
+        )
+        .expect("expansion")
+    };
+    let advanced = expand(&mut worker, "advanced", "validation");
+    let closed = expand(&mut worker, "deadend-closed", "test");
+    println!("  whole flights, the PID path follower (mean wall time per flight; the same paths without obstacles):");
+    for (name, with) in [
+        (
+            format!(
+                "colav advanced, {} validation scenarios, 8 spheres",
+                advanced.len()
+            ),
+            advanced,
+        ),
+        ("closed dead end, 82 spheres".to_string(), closed),
+    ] {
+        let free = without_obstacles(&with);
+        let (obstacles, steps) = flights_ms(&mut worker, &with);
+        let (none, _) = flights_ms(&mut worker, &free);
+        println!(
+            "    {name:<52} {obstacles:>8.2} ms against {none:>8.2} ms ({steps:.0} steps): {:.3} x",
+            obstacles / none
+        );
+    }
 }

@@ -75,6 +75,24 @@ pub struct Row {
     pub error: Option<String>,
     #[serde(flatten)]
     pub metrics: Metrics,
+    /// With obstacles only (absent otherwise): what the FMU's collision outputs say at the end of the run, and
+    /// whether it succeeded (the path completed within the step cap, no collision).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub colav: Option<Colav>,
+}
+
+/// A run among obstacles.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Colav {
+    pub success: bool,
+    pub collided: bool,
+    /// Entries into the union of the safety zones.
+    pub collisions: i32,
+    /// The least distance from the safety sphere to an obstacle surface, m (negative: inside).
+    pub clearance_min: f64,
+    /// When the path completed, s; null when it did not.
+    #[serde(deserialize_with = "crate::metrics::number_or_nan")]
+    pub time_to_finish: f64,
 }
 
 /// One FMU instance and the value references a closed loop needs; one per worker thread.
@@ -96,6 +114,35 @@ impl<'a> Worker<'a> {
             signals: Signals::new(fmu)?,
             complete_vr: fmu.vr("path_complete")?,
             transfer: Transfer::Ordered,
+        })
+    }
+
+    /// The collision outputs at the end of `row`, flown to time `t`.
+    fn colav(&mut self, row: &Row, t: f64) -> Result<Colav, String> {
+        let fmu = self.fmu;
+        let inst = &mut self.inst;
+        let (mut occurred, mut count, mut least) = ([false], [0], [0.0]);
+        check(
+            inst.get_boolean(&[fmu.vr("collision.occurred")?], &mut occurred),
+            "reading collision.occurred",
+            inst,
+        )?;
+        check(
+            inst.get_integer(&[fmu.vr("collision.count")?], &mut count),
+            "reading collision.count",
+            inst,
+        )?;
+        check(
+            inst.get_real(&[fmu.vr("collision.clearance_min")?], &mut least),
+            "reading collision.clearance_min",
+            inst,
+        )?;
+        Ok(Colav {
+            success: row.completed && !occurred[0],
+            collided: occurred[0],
+            collisions: count[0],
+            clearance_min: least[0],
+            time_to_finish: if row.completed { t } else { f64::NAN },
         })
     }
 
@@ -121,8 +168,11 @@ impl<'a> Worker<'a> {
         for (switch, on) in controller.autopilots() {
             parameters.insert(switch, on.into());
         }
-        for (gain, value) in &controller.gains {
+        for (gain, value) in controller.gains.iter().chain(&controller.avoidance) {
             parameters.insert(gain.clone(), (*value).into());
+        }
+        if !controller.avoidance.is_empty() {
+            parameters.insert(crate::avoidance::SWITCH.into(), true.into());
         }
         let mut row = Row {
             controller: controller.label.clone(),
@@ -134,6 +184,7 @@ impl<'a> Worker<'a> {
             steps: 0,
             error: None,
             metrics: Metrics::default(),
+            colav: None,
         };
         let inst = &mut self.inst;
         if let Err(e) = initialize(fmu, inst, &row.scenario.parameters) {
@@ -205,6 +256,9 @@ impl<'a> Worker<'a> {
         })();
         row.error = outcome.err();
         row.metrics = acc.finish();
+        if scenario.obstacles_in_use.is_some() && row.error.is_none() {
+            row.colav = Some(self.colav(&row, t)?);
+        }
         Ok(row)
     }
 }

@@ -6,13 +6,16 @@
 //! ```
 //!
 //! An end-to-end agent drives every actuator and so stands alone; two agents may not share an actuator. One of
-//! the files may be autopilot gains (`gains`) instead of an agent: the autopilots fly with them.
+//! the files may be autopilot gains (`gains`) instead of an agent: the autopilots fly with them; and one may be the
+//! FMU's classical avoidance rule (`avoidance`): the rule, switched on with its parameters, bends the targets the
+//! autopilots follow (`classical=colav_classical.json`).
 //!
 //! A **residual** agent acts on `delta_r_residual` or `delta_s_residual`: it corrects the fin's autopilot
 //! instead of replacing it, so that autopilot stays on, and the PID it corrects is the one the gains file beside
 //! it names (`LABEL=GAINS.json+RESIDUAL.json`; without one, the paper's gains). A fin cannot be both driven and
 //! corrected.
 
+use crate::avoidance;
 use crate::gains;
 use crate::policy::Policy;
 use std::collections::BTreeMap;
@@ -34,6 +37,8 @@ pub struct Controller {
     pub policies: Vec<Policy>,
     /// Autopilot gains that replace the FMU's defaults (empty: the FMU's, the paper's).
     pub gains: BTreeMap<String, f64>,
+    /// The avoidance rule's parameters, flown with the rule on (empty: the rule off, as the FMU's default).
+    pub avoidance: BTreeMap<String, f64>,
 }
 
 /// The residual inputs and the actuator each corrects.
@@ -93,6 +98,7 @@ impl Spec {
     pub fn load(&self) -> Result<Controller, String> {
         let mut policies = Vec::new();
         let mut gains = None;
+        let mut rule = None;
         for f in &self.files {
             let text = std::fs::read_to_string(f).map_err(|e| {
                 format!(
@@ -101,7 +107,16 @@ impl Spec {
                     f.display()
                 )
             })?;
-            if gains::is_gains(&text) {
+            if avoidance::is_avoidance(&text) {
+                let r = avoidance::parse(&text)
+                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
+                if rule.replace(r).is_some() {
+                    return Err(format!(
+                        "controller {:?}: more than one avoidance file",
+                        self.label
+                    ));
+                }
+            } else if gains::is_gains(&text) {
                 let g = gains::parse(&text)
                     .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
                 if gains.replace(g).is_some() {
@@ -158,6 +173,7 @@ impl Spec {
             files: self.files.clone(),
             policies,
             gains: gains.unwrap_or_default(),
+            avoidance: rule.unwrap_or_default(),
         })
     }
 }
@@ -169,6 +185,7 @@ impl Controller {
             files: vec![],
             policies: vec![],
             gains: BTreeMap::new(),
+            avoidance: BTreeMap::new(),
         }
     }
 
@@ -227,6 +244,9 @@ impl Controller {
         let mut text = parts.join(" + ");
         if !self.gains.is_empty() {
             text.push_str(" (tuned gains)");
+        }
+        if !self.avoidance.is_empty() {
+            text.push_str(" + avoidance rule");
         }
         text
     }

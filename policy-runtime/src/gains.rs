@@ -12,44 +12,67 @@ pub const VERSION: u32 = 1;
 pub const LOOPS: [&str; 3] = ["surge", "rudder", "elevator"];
 pub const TERMS: [&str; 3] = ["kp", "ki", "kd"];
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Document {
-    format: String,
+/// A parameter file of `format` (gains or the avoidance rule): `{"format", "version", "description"?, FIELD: {name:
+/// number}}`, its numbers by name; the header checked, nothing else.
+pub(crate) fn numbers(
+    text: &str,
+    format: &str,
     version: u32,
-    #[serde(default)]
-    #[allow(dead_code)]
-    // read for the schema (deny_unknown_fields); provenance for people, not for flying
-    description: Option<serde_json::Value>,
-    gains: BTreeMap<String, f64>,
+    field: &str,
+) -> Result<BTreeMap<String, f64>, String> {
+    #[derive(Deserialize)]
+    struct Document {
+        format: String,
+        version: u32,
+        // provenance for people, not for flying; named so that it is no unknown field
+        #[serde(default)]
+        #[allow(dead_code)]
+        description: Option<serde_json::Value>,
+        #[serde(flatten)]
+        rest: BTreeMap<String, serde_json::Value>,
+    }
+    let mut doc: Document =
+        serde_json::from_str(text).map_err(|e| format!("not an {format} file: {e}"))?;
+    if doc.format != format {
+        return Err(format!("format {:?}, expected {format:?}", doc.format));
+    }
+    if doc.version != version {
+        return Err(format!(
+            "{format} version {}, this runtime reads version {version}",
+            doc.version
+        ));
+    }
+    let values = doc
+        .rest
+        .remove(field)
+        .ok_or_else(|| format!("missing field `{field}`"))?;
+    if let Some(unknown) = doc.rest.keys().next() {
+        return Err(format!("unknown field `{unknown}`"));
+    }
+    serde_json::from_value(values).map_err(|e| format!("`{field}`: {e}"))
 }
 
-/// Whether `text` is a gains document (its `format` field), so that a controller's file list can hold both.
-pub fn is_gains(text: &str) -> bool {
+/// Whether `text` is a document of `format` (its `format` field).
+pub(crate) fn has_format(text: &str, format: &str) -> bool {
     #[derive(Deserialize)]
     struct Header {
         format: Option<String>,
     }
-    serde_json::from_str::<Header>(text).is_ok_and(|h| h.format.as_deref() == Some(FORMAT))
+    serde_json::from_str::<Header>(text).is_ok_and(|h| h.format.as_deref() == Some(format))
+}
+
+/// Whether `text` is a gains document (its `format` field), so that a controller's file list can hold both.
+pub fn is_gains(text: &str) -> bool {
+    has_format(text, FORMAT)
 }
 
 /// The gains of a document, checked: known gain names only, finite and non-negative values, at least one.
 pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
-    let doc: Document =
-        serde_json::from_str(text).map_err(|e| format!("not an {FORMAT} file: {e}"))?;
-    if doc.format != FORMAT {
-        return Err(format!("format {:?}, expected {FORMAT:?}", doc.format));
-    }
-    if doc.version != VERSION {
-        return Err(format!(
-            "{FORMAT} version {}, this runtime reads version {VERSION}",
-            doc.version
-        ));
-    }
-    if doc.gains.is_empty() {
+    let gains = numbers(text, FORMAT, VERSION, "gains")?;
+    if gains.is_empty() {
         return Err("no gains".into());
     }
-    for (name, value) in &doc.gains {
+    for (name, value) in &gains {
         let known = name
             .strip_prefix("autopilot.")
             .and_then(|rest| rest.split_once('_'))
@@ -65,7 +88,7 @@ pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
             return Err(format!("{name} = {value}: a gain is a finite number >= 0"));
         }
     }
-    Ok(doc.gains)
+    Ok(gains)
 }
 
 #[cfg(test)]

@@ -258,6 +258,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
             }
         );
         say(&report::table(&groups));
+        say(&report::colav_table(&groups));
         for r in rows.iter().filter(|r| r.error.is_some()) {
             sayln!(
                 "{} on {}: {}",
@@ -396,6 +397,7 @@ fn cmd_stats(a: StatsArgs) -> Result<(), String> {
     emit(&out, a.json.as_ref())?;
     if !a.quiet && a.json.is_some() {
         say(&report::table(&groups));
+        say(&report::colav_table(&groups));
     }
     Ok(())
 }

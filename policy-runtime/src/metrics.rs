@@ -76,7 +76,7 @@ fn nan() -> f64 {
 }
 
 /// JSON has no NaN: serde_json writes it as null, and this reads null back as NaN.
-fn number_or_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+pub fn number_or_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 

@@ -28,6 +28,9 @@ pub struct ControllerInfo {
     pub agents: Vec<String>,
     pub description: String,
     pub autopilots: std::collections::BTreeMap<String, bool>,
+    /// The avoidance rule's parameters when the controller flies it (absent otherwise).
+    #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub avoidance: std::collections::BTreeMap<String, f64>,
 }
 
 impl From<&Controller> for ControllerInfo {
@@ -38,6 +41,7 @@ impl From<&Controller> for ControllerInfo {
             agents: c.policies.iter().map(|p| p.agent.clone()).collect(),
             description: c.description(),
             autopilots: c.autopilots(),
+            avoidance: c.avoidance.clone(),
         }
     }
 }
@@ -96,6 +100,10 @@ pub fn csv(rows: &[Row]) -> String {
         out.push(',');
         out.push_str(m);
     }
+    let colav = rows.iter().any(|r| r.colav.is_some());
+    if colav {
+        out.push_str(",success,collided,collisions,clearance_min,time_to_finish,obstacles_in_use");
+    }
     out.push_str(",parameters\n");
     for r in rows {
         let s = &r.scenario;
@@ -122,6 +130,17 @@ pub fn csv(rows: &[Row]) -> String {
                 Some(x) => out.push_str(&x.to_string()),
                 None => out.push_str("nan"),
             }
+        }
+        if colav {
+            match &r.colav {
+                Some(c) => out.push_str(&format!(
+                    ",{},{},{},{},{}",
+                    c.success, c.collided, c.collisions, c.clearance_min, c.time_to_finish
+                )),
+                None => out.push_str(",,,,,"),
+            }
+            out.push(',');
+            out.push_str(&csv_field(s.obstacles_in_use.as_deref().unwrap_or("")));
         }
         out.push(',');
         out.push_str(&csv_field(
@@ -177,6 +196,71 @@ pub fn table(groups: &[Group]) -> String {
             ph,
             we,
             wh
+        ));
+    }
+    out
+}
+
+/// The console table of the groups flown among obstacles (none: empty): success (the path complete within the
+/// cap, no collision) and collisions as rates with their intervals, the least clearance (mean and worst), the time
+/// to finish over the runs that finished, and the paired difference in success against the baseline.
+pub fn colav_table(groups: &[Group]) -> String {
+    let flown: Vec<&Group> = groups
+        .iter()
+        .filter(|g| g.metrics.contains_key("success"))
+        .collect();
+    if flown.is_empty() {
+        return String::new();
+    }
+    let mut out = format!(
+        "{:<16} {:<27} {:>5} {:>20} {:>20} {:>17} {:>14} {:>22}\n",
+        "controller",
+        "condition",
+        "n",
+        "success [95% CI]",
+        "collided [95% CI]",
+        "clearance m, min",
+        "finish s",
+        "d success vs base [CI]"
+    );
+    let pct = |m: f64, lo: f64, hi: f64| {
+        format!("{:.0}% [{:.0}, {:.0}]", 100.0 * m, 100.0 * lo, 100.0 * hi)
+    };
+    for g in flown {
+        let m = |k: &str| &g.metrics[k];
+        let (s, c, cl, f) = (
+            m("success"),
+            m("collided"),
+            m("clearance_min"),
+            m("time_to_finish"),
+        );
+        let paired = g
+            .paired
+            .as_ref()
+            .and_then(|p| p.metrics.get("success"))
+            .map(|d| {
+                format!(
+                    "{:+.0}% [{:+.0}, {:+.0}]",
+                    100.0 * d.mean_diff,
+                    100.0 * d.ci_low,
+                    100.0 * d.ci_high
+                )
+            })
+            .unwrap_or_default();
+        out.push_str(&format!(
+            "{:<16} {:<27} {:>5} {:>20} {:>20} {:>17} {:>14} {:>22}\n",
+            g.controller,
+            g.condition,
+            g.scenarios,
+            pct(s.mean, s.ci_low, s.ci_high),
+            pct(c.mean, c.ci_low, c.ci_high),
+            format!("{:.2}, {:.2}", cl.mean, cl.worst),
+            if f.n > 0 {
+                format!("{:.1}", f.mean)
+            } else {
+                "-".into()
+            },
+            paired
         ));
     }
     out

@@ -36,6 +36,13 @@ impl SplitMix64 {
         ((u128::from(self.next_u64()) * n as u128) >> 64) as usize
     }
 
+    /// A standard normal, by Box-Muller from two uniforms (the cosine branch; the sine one is dropped, so that a
+    /// draw is always two uniforms).
+    pub fn normal(&mut self) -> f64 {
+        let (u1, u2) = (1.0 - self.uniform(), self.uniform());
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+
     /// A point uniform in the unit ball, by rejection in the cube [-1, 1)^3.
     pub fn in_unit_ball(&mut self) -> [f64; 3] {
         loop {

@@ -55,6 +55,28 @@ pub const SUMMARIZED: [(&str, Better, Extract); 24] = [
     ("max_h_steady", Better::Lower, |r| r.metrics.max_h_steady),
 ];
 
+/// The figures of runs among obstacles ([`crate::closed_loop::Colav`]), summarized for the groups whose rows have
+/// them (and only those, so that documents without obstacles keep their keys): success and collided as 0/1, so
+/// that their mean is a rate with its interval; the time to finish over the runs that finished.
+pub const COLAV_SUMMARIZED: [(&str, Better, Extract); 5] = [
+    ("success", Better::Higher, |r| {
+        r.colav.map_or(f64::NAN, |c| f64::from(u8::from(c.success)))
+    }),
+    ("collided", Better::Lower, |r| {
+        r.colav
+            .map_or(f64::NAN, |c| f64::from(u8::from(c.collided)))
+    }),
+    ("collisions", Better::Lower, |r| {
+        r.colav.map_or(f64::NAN, |c| f64::from(c.collisions))
+    }),
+    ("clearance_min", Better::Higher, |r| {
+        r.colav.map_or(f64::NAN, |c| c.clearance_min)
+    }),
+    ("time_to_finish", Better::Lower, |r| {
+        r.colav.map_or(f64::NAN, |c| c.time_to_finish)
+    }),
+];
+
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct Bootstrap {
     pub resamples: usize,
@@ -232,7 +254,13 @@ pub fn statistics(rows: &[Row], baseline: Option<&str>, b: &Bootstrap) -> Vec<Gr
                 .filter(|r| r.error.is_none())
                 .collect();
             let completed = group.iter().filter(|r| r.completed).count();
-            let metrics = SUMMARIZED
+            let summarized: Vec<&(&str, Better, Extract)> =
+                if group.iter().any(|r| r.colav.is_some()) {
+                    SUMMARIZED.iter().chain(&COLAV_SUMMARIZED).collect()
+                } else {
+                    SUMMARIZED.iter().collect()
+                };
+            let metrics = summarized
                 .iter()
                 .map(|(name, better, get)| {
                     let x: Vec<f64> = ok.iter().map(|r| get(r)).filter(|v| !v.is_nan()).collect();
@@ -257,7 +285,7 @@ pub fn statistics(rows: &[Row], baseline: Option<&str>, b: &Bootstrap) -> Vec<Gr
                             .map(|p| (*r, *p))
                     })
                     .collect();
-                let metrics = SUMMARIZED
+                let metrics = summarized
                     .iter()
                     .map(|(name, better, get)| {
                         let defined: Vec<(f64, f64)> = both

@@ -37,14 +37,31 @@ pub struct Split {
     pub count: Option<usize>,
 }
 
+/// The drawn obstacle levels, by their item names in the FMU's `obstacle.level`.
+pub const OBSTACLE_LEVELS: [&str; 3] = ["intermediate", "proficient", "advanced"];
+
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Condition {
     pub name: String,
-    /// "test" or "random".
+    /// "test" (the FMU's test path), "random" (the paper's generator), "colav" (the collision-avoidance
+    /// generator: 50 m segments, azimuth and elevation U(-45, 45) degrees) or "given" (`waypoints`).
     pub path: String,
     #[serde(default)]
     pub n_waypoints: Option<i64>,
+    /// The path of a `given` condition, in the FMU's grammar.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub waypoints: Option<String>,
+    /// "ball" (the default: uniform within `start_radius` of the first waypoint) or "colav" (the authors' start:
+    /// x ~ -U(0, 10), y, z ~ N(0, 5^2) m from the first waypoint), aligned with the first segment either way.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<String>,
+    /// Spheres drawn on the path by the FMU (`obstacle.level`, one of [`OBSTACLE_LEVELS`]) from a seed of the
+    /// scenario's own stream; or the explicit spheres `obstacles` ("x,y,z,r; ..."): never both.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacle_level: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacles: Option<String>,
     /// "calm", "test", "gauss-markov" or "constant".
     pub current: String,
     #[serde(default)]
@@ -245,27 +262,70 @@ impl Suite {
             if self.conditions[..i].iter().any(|d| d.name == c.name) {
                 return Err(format!("{at} is defined twice"));
             }
-            match (c.path.as_str(), c.n_waypoints) {
-                ("test", None) => {}
-                ("test", Some(_)) => {
-                    return Err(format!("{at}: the test path takes no n_waypoints"))
-                }
-                ("random", Some(n)) if (2..=1000).contains(&n) => {}
-                ("random", _) => {
-                    return Err(format!("{at}: a random path needs n_waypoints in 2..=1000"))
-                }
-                (other, _) => {
+            match (c.path.as_str(), c.n_waypoints, &c.waypoints) {
+                ("test", None, None) => {}
+                ("test", _, _) => {
                     return Err(format!(
-                        "{at}: path {other:?}, expected \"test\" or \"random\""
+                        "{at}: the test path takes no n_waypoints and no waypoints"
+                    ))
+                }
+                ("given", None, Some(w)) if !w.trim().is_empty() => {}
+                ("given", _, _) => {
+                    return Err(format!(
+                        "{at}: a given path needs waypoints and takes no n_waypoints"
+                    ))
+                }
+                ("random" | "colav", Some(n), None) if (2..=1000).contains(&n) => {}
+                ("random" | "colav", _, _) => {
+                    return Err(format!(
+                        "{at}: a {} path needs n_waypoints in 2..=1000 and takes no waypoints",
+                        c.path
+                    ))
+                }
+                (other, _, _) => {
+                    return Err(format!(
+                    "{at}: path {other:?}, expected \"test\", \"random\", \"colav\" or \"given\""
+                ))
+                }
+            }
+            let drawn_path = c.path == "random" || c.path == "colav";
+            if let Some(r) = c.start_radius {
+                if !(r.is_finite() && r >= 0.0 && drawn_path) {
+                    return Err(format!(
+                        "{at}: start_radius must be >= 0, on a random or colav path (the test and given paths start on their first waypoint)"
+                    ));
+                }
+            }
+            match c.start.as_deref() {
+                None | Some("ball") => {}
+                Some("colav") if drawn_path && c.start_radius.is_none() => {}
+                Some("colav") => {
+                    return Err(format!(
+                        "{at}: start \"colav\" belongs to a random or colav path and takes no start_radius"
+                    ))
+                }
+                Some(other) => {
+                    return Err(format!(
+                        "{at}: start {other:?}, expected \"ball\" or \"colav\""
                     ))
                 }
             }
-            if let Some(r) = c.start_radius {
-                if !(r.is_finite() && r >= 0.0) || c.path != "random" {
+            match (&c.obstacle_level, &c.obstacles) {
+                (Some(_), Some(_)) => {
                     return Err(format!(
-                        "{at}: start_radius must be >= 0, on a random path (the test path starts on its first waypoint)"
-                    ));
+                        "{at}: obstacle_level and obstacles exclude each other (a row carries one or the other)"
+                    ))
                 }
+                (Some(level), None) if !OBSTACLE_LEVELS.contains(&level.as_str()) => {
+                    return Err(format!(
+                        "{at}: obstacle_level {level:?}, expected one of {}",
+                        OBSTACLE_LEVELS.join(", ")
+                    ))
+                }
+                (None, Some(o)) if o.trim().is_empty() => {
+                    return Err(format!("{at}: obstacles is empty (leave it out for none)"))
+                }
+                _ => {}
             }
             match (c.current.as_str(), c.current_speed) {
                 ("calm" | "test" | "gauss-markov", None) => {}
@@ -320,13 +380,14 @@ impl Suite {
             // Scenario i of the train split is seed first + 2 i, as in the other splits: the whole range, which
             // training draws from at random; flown only as its first `--limit` scenarios (tuning on train).
             return Ok(match condition.path.as_str() {
-                "test" => 0,
+                "test" | "given" => 0,
                 _ => usize::try_from((s.last - s.first) / 2 + 1).unwrap_or(usize::MAX),
             });
         }
+        // A fixed scenario (the test path, a given path) is one scenario of the test split only.
         Ok(match (condition.path.as_str(), split) {
-            ("test", "test") => 1,
-            ("test", _) => 0,
+            ("test" | "given", "test") => 1,
+            ("test" | "given", _) => 0,
             _ => s.count.unwrap_or(0),
         })
     }
@@ -353,6 +414,9 @@ pub struct Scenario {
     /// empty, and absent from the JSON, for a nominal vehicle.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub factors: BTreeMap<String, f64>,
+    /// Every sphere in use (the FMU's `obstacles_in_use`), given or drawn; absent without obstacles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacles_in_use: Option<String>,
 }
 
 /// The integer of item `item` of the choice `name` (an Integer whose description lists its items).
@@ -385,21 +449,42 @@ pub fn expand(
     let seed = range.first + 2 * index as i64;
     let current_seed = seed + 1;
     let mut p: BTreeMap<String, Value> = BTreeMap::new();
-    if condition.path == "random" {
+    let drawn_path = condition.path == "random" || condition.path == "colav";
+    if drawn_path {
         p.insert("waypoints".into(), "".into());
         p.insert("path_seed".into(), seed.into());
         p.insert(
             "n_waypoints".into(),
             condition.n_waypoints.unwrap_or(12).into(),
         );
+        if condition.path == "colav" {
+            p.insert(
+                "path_generator".into(),
+                choice_item(fmu, "path_generator", "colav")?.into(),
+            );
+        }
+    } else if let Some(w) = &condition.waypoints {
+        p.insert("waypoints".into(), w.clone().into());
     }
     let resolved = resolve_path(fmu, inst, &p)?;
+    // the path is set explicitly from here on, so the generator's settings would only be warned about
     p.remove("path_seed");
     p.remove("n_waypoints");
+    p.remove("path_generator");
     p.insert("waypoints".into(), resolved.path.clone().into());
 
     let mut start = resolved.first_waypoint;
-    if condition.path == "random" {
+    if drawn_path && condition.start.as_deref() == Some("colav") {
+        let mut rng = SplitMix64::new(seed as u64, "start-colav");
+        let offset = [
+            -10.0 * rng.uniform(),
+            5.0 * rng.normal(),
+            5.0 * rng.normal(),
+        ];
+        for k in 0..3 {
+            start[k] += offset[k];
+        }
+    } else if drawn_path {
         let offset = SplitMix64::new(seed as u64, "start").in_unit_ball();
         let radius = condition.start_radius.unwrap_or(suite.start_radius);
         if radius > 0.0 {
@@ -456,6 +541,27 @@ pub fn expand(
     let drawn = condition.uncertainty.draw(seed, &suite.groups, fmu)?;
     p.extend(drawn.values);
     let factors = drawn.factors;
+    if let Some(level) = &condition.obstacle_level {
+        p.insert(
+            "obstacle.level".into(),
+            choice_item(fmu, "obstacle.level", level)?.into(),
+        );
+        // the FMU reads an Integer seed bit for bit, so any 32 bits do
+        let obstacle_seed = SplitMix64::new(seed as u64, "obstacles").next_u64() as u32 as i32;
+        p.insert("obstacle.seed".into(), obstacle_seed.into());
+    } else if let Some(spheres) = &condition.obstacles {
+        p.insert("obstacles".into(), spheres.clone().into());
+    }
+    let obstacles_in_use = if condition.obstacle_level.is_some() || condition.obstacles.is_some() {
+        // drawn on the path in use: set up the whole scenario once to read (and check) them
+        crate::session::initialize(fmu, inst, &p)
+            .map_err(|e| format!("{}: {e}", condition.name))?;
+        let (code, strings) = inst.get_string(&[fmu.vr("obstacles_in_use")?]);
+        crate::session::check(code, "reading obstacles_in_use", inst)?;
+        Some(strings.into_iter().next().unwrap_or_default())
+    } else {
+        None
+    };
 
     let max_steps =
         (suite.cap_factor * resolved.length / resolved.u_d / suite.step).ceil() as usize;
@@ -473,6 +579,7 @@ pub fn expand(
         path_length: resolved.length,
         u_d: resolved.u_d,
         factors,
+        obstacles_in_use,
     })
 }
 

@@ -43,7 +43,7 @@ fn golden_path(suite: &str) -> PathBuf {
 
 #[test]
 fn the_expansion_matches_its_golden_file() {
-    for name in ["standard", "robust"] {
+    for name in ["standard", "robust", "colav"] {
         the_expansion_of_a_suite_matches_its_golden_file(name);
     }
 }

@@ -15,6 +15,9 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - evaluation on the same suite scenarios (the validation split's random-calm paths, the committed cross-track agent
   with the PID elevator): the Rust runtime with 1 and 2 threads (the whole command, process start included)
   against the Python loop a user would write (Gymnasium env + SB3 `predict(deterministic=True)`).
+- one sonar update inside the closed dead end (every one of its 82 spheres in range and in the fan): the FMU's exact
+  sonar, measured through `fmi2DoStep` (a step that updates the sonar less the same step that does not), beside a
+  numpy port of the authors' 1 m march (`fmu.reference_sonar.march`) and the numpy exact intersection.
 - optionally training throughput on the `fast` preset: SB3 as `train` runs it beside Ray RLlib's PPO with 0, 1 and
   2 env runners (`--rllib`, with the [ray] extra installed).
 
@@ -408,6 +411,65 @@ def eval_rates(fmu, smoke: bool = False) -> list[tuple[str, float]]:
     return rows
 
 
+def sonar_costs(fmu, smoke: bool = False) -> tuple[float, float, float]:
+    """(the FMU's sonar update through fmi2DoStep, the numpy 1 m march, the numpy exact intersection), seconds per
+    update, at a pose inside the closed dead end facing its back (the vehicle held still: autopilots off, no thrust).
+    The FMU's figure is a step with `sonar.period = 1` (an update every 0.1 s tick) less the same step with the
+    sonar updated once; both check collisions against all 82 spheres."""
+    import tomllib
+
+    from auv_fmu_gym.fmu.reference_sonar import exact, march
+
+    suites = tomllib.loads((repository_root() / "configs" / "scenarios.toml").read_text())
+    closed = next(c for c in suites["colav"]["conditions"] if c["name"] == "deadend-closed")["obstacles"]
+    spheres = np.array([[float(v) for v in s.split(",")] for s in closed.split(";")])
+    p = np.array([25.0, 0.0, 0.0])
+    n, repeat = (20, 1) if smoke else (2000, 3)
+    model = load_model(fmu)
+    inst = FmuInstance(model, [], [])
+    try:
+
+        def step_cost(period: int) -> float:
+            best = math.inf
+            for _ in range(repeat):
+                inst.reset(
+                    {
+                        "obstacles": closed,
+                        "waypoints": "0,0,0; 50,0,0; 100,0,0",
+                        "start.x": p[0],
+                        "sonar.period": period,
+                        "autopilot.surge": False,
+                        "autopilot.rudder": False,
+                        "autopilot.elevator": False,
+                    }
+                )
+                t = time.perf_counter()
+                for _ in range(n):
+                    inst.step(0.1)
+                best = min(best, (time.perf_counter() - t) / n)
+            return best
+
+        with_updates, without = step_cost(1), step_cost(1_000_000_000)
+    finally:
+        inst.close()
+
+    def numpy_cost(f) -> float:
+        k = max(n // 100, 2)
+        best = math.inf
+        for _ in range(repeat):
+            t = time.perf_counter()
+            for _ in range(k):
+                f(p, 0.0, 0.0, spheres)
+            best = min(best, (time.perf_counter() - t) / k)
+        return best
+
+    return (
+        max(with_updates - without, 0.0),
+        numpy_cost(lambda *a: march(*a, step=1.0)),
+        numpy_cost(exact),
+    )
+
+
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(
         prog="python -m auv_fmu_gym.bench", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -466,6 +528,15 @@ def main(argv: list[str] | None = None) -> None:
         f"{'new episode: new instance (instantiate + free)':56s} {'':10s} {instance * 1e6:9.2f}"
         f"   ({instance / reset:.0f}x the reset)"
     )
+    fmu_sonar, numpy_march, numpy_exact = sonar_costs(args.fmu, args.smoke)
+    print(f"\nOne sonar update inside the closed dead end (15 x 15 rays, 82 spheres in range; {how})")
+    print(f"{'':56s} {'us/update':>10s} {'vs the FMU':>11s}")
+    for name, cost in [
+        ("the FMU's exact sonar (through fmi2DoStep, culled)", fmu_sonar),
+        ("numpy, the authors' 1 m march", numpy_march),
+        ("numpy, exact intersection (every ray and sphere)", numpy_exact),
+    ]:
+        print(f"{name:56s} {cost * 1e6:10.1f} {cost / fmu_sonar if fmu_sonar > 0 else math.nan:10.1f}x")
     vectors = {
         (agent, v, k): vector_rate(args.fmu, agent, v, k, n, repeat=repeat)
         for agent in PPO_AGENTS

@@ -200,6 +200,7 @@ def cmd_export(args) -> None:
 
 def cmd_restamp(args) -> None:
     from auv_fmu_gym.basics.files import save_text
+    from auv_fmu_gym.export.avoidance import FORMAT as AVOIDANCE_FORMAT
     from auv_fmu_gym.export.gains import FORMAT as GAINS_FORMAT
     from auv_fmu_gym.export.gains import restamp_gains
     from auv_fmu_gym.export.policy import restamp, save
@@ -207,16 +208,18 @@ def cmd_restamp(args) -> None:
 
     description = load_model(args.fmu).description
     documents = [json.loads(Path(p).read_text()) for p in args.policy]
+    # the parameter files (gains, the avoidance rule) by format: the key of their values
+    parameter_files = {GAINS_FORMAT: "gains", AVOIDANCE_FORMAT: "parameters"}
 
     def stamp(document):
-        if document.get("format") == GAINS_FORMAT:
-            return restamp_gains(document, description, args.evidence)
+        if document.get("format") in parameter_files:
+            return restamp_gains(document, description, args.evidence, parameter_files[document["format"]])
         return restamp(document, description, args.evidence)
 
     def guid(document):
         return (
             document["description"].get("fmu_guid")
-            if document.get("format") == GAINS_FORMAT
+            if document.get("format") in parameter_files
             else document["fmu"]["guid"]
         )
 
@@ -225,7 +228,7 @@ def cmd_restamp(args) -> None:
         if after is before:
             print(f"{path}: already for the FMU {description.guid}")
             continue
-        if after.get("format") == GAINS_FORMAT:
+        if after.get("format") in parameter_files:
             save_text(path, json.dumps(after, indent=1) + "\n")
         else:
             save(after, path)
@@ -451,21 +454,57 @@ def parser() -> argparse.ArgumentParser:
 
     u = sub.add_parser("tune-pid", help="tune the autopilots' gains with Optuna on the train split (a baseline)")
     u.add_argument("out", help="gains file to write (auv-fmu-pid-gains; OUT.trials.csv beside it)")
-    u.add_argument("--trials", type=_positive, default=150, help="Optuna trials (default 150)")
-    u.add_argument("--scenarios", type=_positive, default=20, help="train scenarios per condition (default 20)")
-    u.add_argument("--top", type=_positive, default=5, help="best trials flown on validation (default 5)")
-    u.add_argument("--seed", type=int, default=0, help="the sampler's seed")
     u.add_argument("--suite", default="standard", help="suite of configs/scenarios.toml (default: standard)")
-    u.add_argument(
+    _search_options(u, 20, "the suite", "random-calm, random-gauss-markov")
+    u.set_defaults(func=cmd_tune_pid)
+
+    a = sub.add_parser(
+        "tune-avoidance",
+        help="tune the FMU's classical avoidance rule with Optuna on the colav suite's train split",
+    )
+    a.add_argument("out", help="rule file to write (auv-fmu-avoidance; OUT.trials.csv beside it)")
+    _search_options(a, 40, "the colav suite", "intermediate, proficient, advanced, expert")
+    a.set_defaults(func=cmd_tune_avoidance)
+    return p
+
+
+def _search_options(parser, scenarios: int, suite: str, conditions: str) -> None:
+    """The options of a tuning search (evaluation/tuning.py)."""
+    parser.add_argument("--trials", type=_positive, default=150, help="Optuna trials (default 150)")
+    parser.add_argument(
+        "--scenarios", type=_positive, default=scenarios, help=f"train scenarios per condition (default {scenarios})"
+    )
+    parser.add_argument("--top", type=_positive, default=5, help="best trials flown on validation (default 5)")
+    parser.add_argument("--seed", type=int, default=0, help="the sampler's seed")
+    parser.add_argument(
         "--condition",
         action="append",
         metavar="C",
-        help="a condition of the suite to score on (repeatable; default: random-calm, random-gauss-markov)",
+        help=f"a condition of {suite} to score on (repeatable; default: {conditions})",
     )
-    u.add_argument("--threads", type=_positive, default=2, help="worker threads of the runtime")
-    u.add_argument("--no-progress", action="store_true", help="no progress bar")
-    u.set_defaults(func=cmd_tune_pid)
-    return p
+    parser.add_argument("--threads", type=_positive, default=2, help="worker threads of the runtime")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def cmd_tune_avoidance(args) -> None:
+    from auv_fmu_gym.evaluation.avoidance_search import CONDITIONS, search_avoidance
+
+    d = search_avoidance(
+        args.out,
+        trials=args.trials,
+        scenarios=args.scenarios,
+        top=args.top,
+        conditions=tuple(args.condition or CONDITIONS),
+        seed=args.seed,
+        fmu=args.fmu,
+        threads=args.threads,
+        progress=not args.no_progress,
+    )["description"]
+    print(
+        f"trial {d['chosen_trial']} of {d['trials']} ({d['completed_trials']} completed): success "
+        f"{100 * d['train_success']:.1f}% on train, {100 * d['validation_success']:.1f}% on validation (the "
+        f"provisional values: {100 * d['provisional_validation_success']:.1f}% on validation); written to {args.out}"
+    )
 
 
 def cmd_tune_pid(args) -> None:

@@ -366,3 +366,29 @@ def test_a_monte_carlo_over_the_vehicle_in_fmpy_and_libcosim(built):
         assert figures[(n, "fmpy")] == figures[(n, "libcosim")]
         assert figures[(n, "fmpy")] != figures[("nominal", "fmpy")], n
     assert "largest difference between FMPy and libcosim over 3 runs" in run.stdout
+
+
+def test_the_systems_accept_obstacles_and_fly_them(built, tmp_path):
+    """`python -m auv_fmu_gym.cosim agents --scene deadend-closed --parameter ...`: the vehicle of every system
+    carries the scene's path and spheres (and any parameter given), typed by its model description; the agents,
+    which know no obstacle, fly the residual system into the closed dead end."""
+    values = cosim_agents.scene_values("deadend-closed")
+    values |= cosim_agents.vehicle_values(built["vehicle"], ["sonar.period=5", "collision.safety_radius=1.5"])
+    written = cosim_agents.write_agent_systems(built["vehicle"], built["agents"], tmp_path, values)
+    assert len(written) == 6
+    system = structure.system_from_osp(tmp_path / "auv_residual")
+    vehicle = system.component("vehicle").parameters
+    assert vehicle["waypoints"].value == "0,0,0; 50,0,0; 100,0,0"
+    assert len(vehicle["obstacles"].value.split(";")) == 82
+    assert (vehicle["sonar.period"], vehicle["collision.safety_radius"]) == (
+        structure.Value("Integer", 5),
+        structure.Value("Real", 1.5),
+    )
+    assert vehicle["autopilot.rudder_kp"].type == "Real", "the system's own gains stay"
+    rows = masters.fly_fmpy(system, 400, record=("x", "collision.clearance_min"))
+    assert rows[-1][1] < 0, "the agents fly into the cup"
+    for bad, why in [("nosuch=1", "NAME=VALUE"), ("obstacle.level=hard", "Integer expected"), ("x=1", "causality")]:
+        with pytest.raises(ValueError, match=why):
+            cosim_agents.vehicle_values(built["vehicle"], [bad])
+    with pytest.raises(ValueError, match="no fixed colav scene"):
+        cosim_agents.scene_values("beginner")

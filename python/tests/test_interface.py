@@ -45,7 +45,7 @@ def test_the_interface_document_lists_exactly_the_model_descriptions_variables()
             "not in the model description:",
             sorted(listed.get(causality, set()) - declared[causality]),
         )
-    assert sum(map(len, declared.values())) == 219
+    assert sum(map(len, declared.values())) == 542
 
 
 def test_no_user_facing_text_points_outside_the_clone():

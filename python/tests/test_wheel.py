@@ -95,7 +95,7 @@ def test_the_bundle_holds_the_checkouts_files_byte_for_byte():
         for policy in ("cross_track", "vertical_track", "path_following", "residual_rudder", "residual_elevator"):
             assert z.read(f"{BUNDLE}/policies/{policy}.json") == (ROOT / "policies" / f"{policy}.json").read_bytes()
             assert f"{BUNDLE}/agents/{policy}.fmu" in names
-        for gains in ("pid_tuned", "pid_robust"):
+        for gains in ("pid_tuned", "pid_robust", "colav_classical"):
             assert z.read(f"{BUNDLE}/policies/{gains}.json") == (ROOT / "policies" / f"{gains}.json").read_bytes()
         for config in ("ppo.toml", "scenarios.toml"):
             assert z.read(f"{BUNDLE}/configs/{config}") == (ROOT / "configs" / config).read_bytes()

@@ -109,6 +109,30 @@ fn initialize(
         inst.set_boolean(&[vr("current.randomize")?], &[true]),
         status::OK,
     )?;
+    // Obstacles, given and drawn, a sonar every 0.3 s and the avoidance rule: the sonar's hold and the collision
+    // state go through the saved states too.
+    check(
+        "fmi2SetString(obstacles)",
+        inst.set_string(&[vr("obstacles")?], &["20,25,2,3; 50,-25,0,2"]),
+        status::OK,
+    )?;
+    check(
+        "fmi2SetInteger(obstacle.level, obstacle.seed, sonar.period)",
+        inst.set_integer(
+            &[
+                vr("obstacle.level")?,
+                vr("obstacle.seed")?,
+                vr("sonar.period")?,
+            ],
+            &[1, seed, 3],
+        ),
+        status::OK,
+    )?;
+    check(
+        "fmi2SetBoolean(avoidance.enabled)",
+        inst.set_boolean(&[vr("avoidance.enabled")?], &[true]),
+        status::OK,
+    )?;
     let lookahead = vr("lookahead")?;
     let code = inst.initialize(0.0, None, |i| i.set_real(&[lookahead], &[12.0]));
     check("initialization", code, status::OK)

@@ -82,5 +82,6 @@ pub fn agent(label: &str, p: Policy) -> Controller {
         files: vec![],
         policies: vec![p],
         gains: Default::default(),
+        avoidance: Default::default(),
     }
 }

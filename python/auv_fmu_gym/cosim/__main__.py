@@ -9,7 +9,7 @@ import sys
 from collections.abc import Iterable
 from pathlib import Path
 
-from auv_fmu_gym.cosim.agents import write_agent_systems
+from auv_fmu_gym.cosim.agents import scene_values, vehicle_values, write_agent_systems
 from auv_fmu_gym.cosim.examples import write_example
 from auv_fmu_gym.cosim.masters import FLOWN, fly_fmpy
 from auv_fmu_gym.cosim.structure import system_from_osp
@@ -20,9 +20,19 @@ def main_agents(argv: list[str]) -> None:
     parser.add_argument("--vehicle", required=True, help="the vehicle FMU (target/fmu/auv_fmu.fmu)")
     parser.add_argument("--agents", required=True, help="the folder of the agent FMUs (target/agents)")
     parser.add_argument("--out", required=True, help="where to write (target/ssp)")
+    parser.add_argument(
+        "--parameter",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a parameter of the vehicle in every system (repeatable): obstacles, obstacle.level, a path, ...",
+    )
+    parser.add_argument("--scene", help="a fixed scene of the colav suite (its path, spheres and current)")
     args = parser.parse_args(argv)
     try:
-        written = write_agent_systems(args.vehicle, args.agents, args.out)
+        values = scene_values(args.scene) if args.scene else {}
+        values.update(vehicle_values(args.vehicle, args.parameter))
+        written = write_agent_systems(args.vehicle, args.agents, args.out, values)
     except (ValueError, FileNotFoundError) as e:
         raise SystemExit(f"auv_fmu_gym.cosim agents: {e}") from None
     for path in written:

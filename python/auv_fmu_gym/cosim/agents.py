@@ -12,7 +12,7 @@ from __future__ import annotations
 import os
 import xml.etree.ElementTree as ET
 import zipfile
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -142,9 +142,14 @@ def agent_system(
     )
 
 
-def agent_systems(vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike) -> dict[str, System]:
+def agent_systems(
+    vehicle_fmu: str | os.PathLike,
+    agents_dir: str | os.PathLike,
+    vehicle_parameters: Mapping[str, Value | float | int | bool | str] | None = None,
+) -> dict[str, System]:
     """`auv_agents`, `auv_end_to_end` and `auv_residual` (on the gains of `AGENT_SYSTEM_GAINS`) from the agent FMUs
-    of `make agents` in `agents_dir`."""
+    of `make agents` in `agents_dir`; `vehicle_parameters` (obstacles, a path, a current: any of the vehicle's
+    parameters) are set on the vehicle of every system, after the system's own."""
     agents_dir = Path(agents_dir)
     out = {}
     for name, agents in AGENT_SYSTEMS.items():
@@ -154,21 +159,79 @@ def agent_systems(vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike)
             if not fmu.is_file():
                 raise FileNotFoundError(f"{fmu} is missing: run `make agents`")
             fmus[agent] = fmu
-        gains = read_gains(in_tree(AGENT_SYSTEM_GAINS[name])) if name in AGENT_SYSTEM_GAINS else None
+        own = read_gains(in_tree(AGENT_SYSTEM_GAINS[name])) if name in AGENT_SYSTEM_GAINS else {}
         out[name] = agent_system(
-            name, vehicle_fmu, fmus, vehicle_parameters=gains, description=AGENT_SYSTEM_DESCRIPTIONS[name]
+            name,
+            vehicle_fmu,
+            fmus,
+            vehicle_parameters={**(own or {}), **(vehicle_parameters or {})},
+            description=AGENT_SYSTEM_DESCRIPTIONS[name],
         )
     return out
 
 
+def vehicle_values(vehicle_fmu: str | os.PathLike, settings: Iterable[str]) -> dict[str, Value]:
+    """`NAME=VALUE` settings typed by the vehicle's model description (a Real, an Integer or a choice's item name,
+    true or false, a String as it is); an unknown name, or a value of the wrong type, is refused naming it."""
+    from fmpy import read_model_description
+
+    from auv_fmu_gym.fmu.driver import parse_choices
+
+    variables = {v.name: v for v in read_model_description(str(vehicle_fmu)).modelVariables}
+    out: dict[str, Value] = {}
+    for setting in settings:
+        name, sep, text = setting.partition("=")
+        v = variables.get(name.strip())
+        if not sep or v is None:
+            raise ValueError(f"{setting!r}: expected NAME=VALUE with NAME a variable of the vehicle FMU")
+        if v.causality not in ("parameter", "input"):
+            raise ValueError(f"{name}: causality {v.causality}, not a parameter or input")
+        try:
+            if v.type == "Real":
+                out[v.name] = Value("Real", float(text))
+            elif v.type == "Integer":
+                items = parse_choices(v.description or "") or {}
+                out[v.name] = Value("Integer", items[text] if text in items else int(text))
+            elif v.type == "Boolean":
+                if text not in ("true", "false"):
+                    raise ValueError("expected true or false")
+                out[v.name] = boolean(text == "true")
+            else:
+                out[v.name] = Value("String", text)
+        except ValueError as e:
+            raise ValueError(f"{name} = {text!r}: {v.type} expected ({e})") from None
+    return out
+
+
+def scene_values(name: str) -> dict[str, Value]:
+    """The vehicle's parameters of a fixed scene of the `colav` suite (configs/scenarios.toml): its path (unless
+    the FMU's test path), its spheres and its current."""
+    import tomllib
+
+    suites = tomllib.loads(in_tree("configs/scenarios.toml").read_text())
+    fixed = {c["name"]: c for c in suites["colav"]["conditions"] if c["path"] in ("test", "given")}
+    if name not in fixed:
+        raise ValueError(f"no fixed colav scene {name!r}; scenes: {', '.join(fixed)}")
+    c = fixed[name]
+    out = {"obstacles": Value("String", c["obstacles"])}
+    if c["path"] == "given":
+        out["waypoints"] = Value("String", c["waypoints"])
+    if c["current"] == "test":
+        out["current.model"] = Value("Integer", 3)  # constant: the defaults are the paper's test current
+    return out
+
+
 def write_agent_systems(
-    vehicle_fmu: str | os.PathLike, agents_dir: str | os.PathLike, out: str | os.PathLike
+    vehicle_fmu: str | os.PathLike,
+    agents_dir: str | os.PathLike,
+    out: str | os.PathLike,
+    vehicle_parameters: Mapping[str, Value | float | int | bool | str] | None = None,
 ) -> list[Path]:
-    """`out/NAME.ssp` and `out/NAME/OspSystemStructure.xml` (the FMUs beside it) for each of `agent_systems`,
-    after checking each system against its FMUs' model descriptions."""
+    """`out/NAME.ssp` and `out/NAME/OspSystemStructure.xml` (the FMUs beside it) for each of `agent_systems`
+    (with `vehicle_parameters` on the vehicle), after checking each system against its FMUs' model descriptions."""
     out = Path(out)
     written = []
-    for name, system in agent_systems(vehicle_fmu, agents_dir).items():
+    for name, system in agent_systems(vehicle_fmu, agents_dir, vehicle_parameters).items():
         problems = check_against_fmus(system)
         if problems:
             raise ValueError(f"{name}: " + "; ".join(problems))

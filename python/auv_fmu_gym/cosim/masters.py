@@ -89,7 +89,7 @@ def fly_fmpy(
             for name, value in c.parameters.items():
                 vr = [refs[c.name][name]]
                 if value.type == "String":
-                    fmu.setString(vr, [value.value.encode()])
+                    fmu.setString(vr, [value.value])  # FMPy encodes it (UTF-8)
                 else:
                     setter = {"Real": fmu.setReal, "Integer": fmu.setInteger, "Boolean": fmu.setBoolean}[value.type]
                     setter(vr, [value.value])

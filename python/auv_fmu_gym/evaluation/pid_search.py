@@ -17,7 +17,6 @@ The file is a controller like any other: `auv-policy-run suite --controller pid-
 
 from __future__ import annotations
 
-import datetime
 import json
 import math
 import tempfile
@@ -26,6 +25,7 @@ from typing import Any
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.basics.files import save_text
+from auv_fmu_gym.evaluation.tuning import tune, write_trials
 from auv_fmu_gym.export.gains import gains_document
 
 # (name, low, high): log-uniform ranges about a decade either side of the paper's gains.
@@ -99,65 +99,48 @@ def search_gains(
 
     from auv_fmu_gym.fmu import find_fmu, load_model
 
-    if trials < 1 or scenarios < 1 or top < 1:
-        raise ValueError("--trials, --scenarios and --top must each be at least 1")
     fmu = str(find_fmu(fmu))
     paper = paper_gains(fmu)
-    optuna.logging.set_verbosity(optuna.logging.WARNING)
-    sampler = optuna.samplers.TPESampler(seed=seed)
-    study = optuna.create_study(direction="minimize", sampler=sampler)
-    study.enqueue_trial(paper)
-    started = datetime.datetime.now(datetime.UTC)
     with tempfile.TemporaryDirectory(prefix="auv-fmu-tune-") as tmp:
-        tmp = Path(tmp)
 
-        def objective(trial) -> float:
-            gains = {name: trial.suggest_float(name, low, high, log=True) for name, low, high in SEARCH}
-            value, ok = fly_gains(gains, "train", conditions, scenarios, fmu, threads, tmp, suite_name)
-            if not ok:
-                raise optuna.TrialPruned("a train scenario was not completed")
-            return value
+        def fly(gains: dict[str, float], split: str, limit: int | None):
+            return (*fly_gains(gains, split, conditions, limit, fmu, threads, Path(tmp), suite_name), {})
 
-        study.optimize(objective, n_trials=trials, show_progress_bar=progress)
-        done = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
-        if not done:
-            raise RuntimeError("no trial completed every train scenario")
-        best = sorted(done, key=lambda t: t.value)[:top]
-        validated = []
-        for t in best:
-            value, ok = fly_gains(dict(t.params), "validation", conditions, None, fmu, threads, tmp, suite_name)
-            validated.append((value if ok else math.inf, t))
-        paper_validation, paper_ok = fly_gains(paper, "validation", conditions, None, fmu, threads, tmp, suite_name)
-    value, chosen = min(validated, key=lambda vt: vt[0])
-    if not math.isfinite(value):
-        raise RuntimeError(f"none of the {len(best)} best trials completed every validation scenario")
+        tuned = tune(
+            lambda trial: {name: trial.suggest_float(name, low, high, log=True) for name, low, high in SEARCH},
+            fly,
+            paper,
+            trials,
+            scenarios,
+            top,
+            seed,
+            progress,
+            refused="a train scenario was not completed",
+        )
+    paper_validation, paper_ok, _ = tuned.first_validation
     description = {
         "tool": "auv-fmu-gym tune-pid",
-        "created": started.isoformat(timespec="seconds"),
+        "created": tuned.started.isoformat(timespec="seconds"),
         "fmu_guid": load_model(fmu).description.guid,
         "objective": "mean RMS e + RMS h (m) over the scenarios; a trial with a scenario not completed is pruned",
         "suite": suite_name,
         "conditions": list(conditions),
         "train_scenarios_per_condition": scenarios,
         "trials": trials,
-        "completed_trials": len(done),
+        "completed_trials": tuned.completed,
         "sampler": f"optuna {optuna.__version__} TPESampler(seed={seed}), the paper's gains as trial 0",
         "search": {name: [low, high, "log"] for name, low, high in SEARCH},
-        "selection": f"the best of the {len(best)} best train trials on the validation split",
-        "wall_seconds": round((datetime.datetime.now(datetime.UTC) - started).total_seconds(), 1),
-        "chosen_trial": chosen.number,
-        "train_score": chosen.value,
-        "validation_score": value,
+        "selection": f"the best of the {min(top, tuned.completed)} best train trials on the validation split",
+        "wall_seconds": tuned.wall_seconds,
+        "chosen_trial": tuned.chosen.number,
+        "train_score": tuned.chosen.value,
+        "validation_score": tuned.validation_score,
         "paper_gains": paper,
-        "paper_train_score": study.trials[0].value,
+        "paper_train_score": tuned.study.trials[0].value,
         "paper_validation_score": paper_validation if paper_ok else None,
     }
-    document = gains_document({k: float(v) for k, v in chosen.params.items()}, description)
+    document = gains_document({k: float(v) for k, v in tuned.chosen.params.items()}, description)
     out = Path(out)
-    lines = ["trial,state,train_score," + ",".join(name for name, _, _ in SEARCH)]
-    for t in study.trials:
-        values = ",".join(f"{t.params[name]:.6g}" if name in t.params else "" for name, _, _ in SEARCH)
-        lines.append(f"{t.number},{t.state.name},{'' if t.value is None else f'{t.value:.6f}'},{values}")
-    save_text(out.with_suffix(".trials.csv"), "\n".join(lines) + "\n")
+    write_trials(out.with_suffix(".trials.csv"), tuned, [name for name, _, _ in SEARCH])
     save_text(out, json.dumps(document, indent=1) + "\n")
     return document

@@ -15,17 +15,26 @@ FORMAT, VERSION = "auv-fmu-pid-gains", 1
 LOOPS, TERMS = ("surge", "rudder", "elevator"), ("kp", "ki", "kd")
 
 
-def read_gains(path: str | Path) -> dict[str, float] | None:
-    """The gains of an `auv-fmu-pid-gains` file, checked as the runtime checks them (policy-runtime/src/gains.rs:
-    `autopilot.LOOP_TERM` names only, finite values >= 0, at least one); None if the file is another format."""
+def read_document(path: str | Path, format_: str, version: int) -> dict[str, Any] | None:
+    """The JSON document of `path` if it is of `format_` (a parameter file: gains, the avoidance rule), None if it
+    is not JSON or of another format; another version is refused."""
     try:
         document = json.loads(Path(path).read_text())
     except (OSError, ValueError):
         return None
-    if not isinstance(document, dict) or document.get("format") != FORMAT:
+    if not isinstance(document, dict) or document.get("format") != format_:
         return None
-    if document.get("version") != VERSION:
-        raise ValueError(f"{path}: {FORMAT} version {document.get('version')!r}, this tool reads version {VERSION}")
+    if document.get("version") != version:
+        raise ValueError(f"{path}: {format_} version {document.get('version')!r}, this tool reads version {version}")
+    return document
+
+
+def read_gains(path: str | Path) -> dict[str, float] | None:
+    """The gains of an `auv-fmu-pid-gains` file, checked as the runtime checks them (policy-runtime/src/gains.rs:
+    `autopilot.LOOP_TERM` names only, finite values >= 0, at least one); None if the file is another format."""
+    document = read_document(path, FORMAT, VERSION)
+    if document is None:
+        return None
     gains = document.get("gains")
     if not isinstance(gains, dict) or not gains:
         raise ValueError(f"{path}: no gains")
@@ -42,16 +51,17 @@ def gains_document(gains: dict[str, float], description: dict[str, Any]) -> dict
     return {"format": FORMAT, "version": VERSION, "description": description, "gains": gains}
 
 
-def restamp_gains(document: dict[str, Any], model_description, evidence: str) -> dict[str, Any]:
-    """The gains `document` for the FMU of `model_description`, whose GUID has changed with the gains' behaviour
-    shown unchanged (`evidence`, recorded in `description.restamped` with the old GUID); every gain must still be
-    a parameter of that FMU. The runtime does not check a gains file's GUID: this keeps its record true."""
+def restamp_gains(document: dict[str, Any], model_description, evidence: str, values: str = "gains") -> dict[str, Any]:
+    """The parameter file `document` (gains; with `values="parameters"`, the avoidance rule) for the FMU of
+    `model_description`, whose GUID has changed with the file's behaviour shown unchanged (`evidence`, recorded in
+    `description.restamped` with the old GUID); every value must still be a parameter of that FMU. The runtime does
+    not check a parameter file's GUID: this keeps its record true."""
     if not evidence.strip():
         raise ValueError("restamp needs the evidence that the FMU's behaviour is unchanged")
     names = {v.name for v in model_description.modelVariables}
-    missing = [n for n in document.get("gains", {}) if n not in names]
+    missing = [n for n in document.get(values, {}) if n not in names]
     if missing:
-        raise ValueError(f"the FMU {model_description.guid} lacks the gains {', '.join(missing)}")
+        raise ValueError(f"the FMU {model_description.guid} lacks the parameters {', '.join(missing)}")
     old = document.get("description", {}).get("fmu_guid")
     if old == model_description.guid:
         return document

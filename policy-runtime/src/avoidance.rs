@@ -1,0 +1,86 @@
+//! The FMU's classical avoidance rule as a controller part (`auv-fmu-avoidance` JSON, written by `auv-fmu-gym
+//! tune-avoidance`): the `avoidance.*` parameter values a controller flies with, and the rule switched on. A rule
+//! file sits in a controller's file list like a gains file: `classical=colav_classical.json` is the PID path
+//! follower with the rule, `classical-tuned=colav_classical.json+pid_tuned.json` the same on tuned autopilots.
+
+use std::collections::BTreeMap;
+
+pub const FORMAT: &str = "auv-fmu-avoidance";
+pub const VERSION: u32 = 1;
+/// The rule's parameters a file may set, and the switch that a file turns on.
+pub const PARAMETERS: [&str; 3] = ["avoidance.distance", "avoidance.margin", "avoidance.gain"];
+pub const SWITCH: &str = "avoidance.enabled";
+
+/// Whether `text` is a rule document (its `format` field).
+pub fn is_avoidance(text: &str) -> bool {
+    crate::gains::has_format(text, FORMAT)
+}
+
+/// The parameters of a document, checked: every one of [`PARAMETERS`], finite, not negative, the gain at most 1.
+pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
+    let parameters = crate::gains::numbers(text, FORMAT, VERSION, "parameters")?;
+    if let Some(unknown) = parameters
+        .keys()
+        .find(|k| !PARAMETERS.contains(&k.as_str()))
+    {
+        return Err(format!(
+            "{unknown:?} is no parameter of the rule ({})",
+            PARAMETERS.join(", ")
+        ));
+    }
+    for name in PARAMETERS {
+        let value = *parameters
+            .get(name)
+            .ok_or_else(|| format!("{name} is missing"))?;
+        let bounded = name != "avoidance.gain" || value <= 1.0;
+        if !value.is_finite() || value < 0.0 || !bounded {
+            return Err(format!(
+                "{name} = {value}: finite and >= 0 (the gain at most 1)"
+            ));
+        }
+    }
+    Ok(parameters)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn doc(parameters: &str) -> String {
+        format!(r#"{{"format": "{FORMAT}", "version": 1, "parameters": {parameters}}}"#)
+    }
+
+    #[test]
+    fn reads_the_rule_and_refuses_what_is_not_it() {
+        let full =
+            r#"{"avoidance.distance": 20.0, "avoidance.margin": 0.5, "avoidance.gain": 0.8}"#;
+        let p = parse(&doc(full)).unwrap();
+        assert_eq!(p["avoidance.margin"], 0.5);
+        assert!(is_avoidance(&doc("{}")) && !is_avoidance(r#"{"format": "auv-fmu-pid-gains"}"#));
+        for (bad, why) in [
+            (
+                doc(r#"{"avoidance.distance": 20.0, "avoidance.margin": 0.5}"#),
+                "avoidance.gain is missing",
+            ),
+            (doc(&full.replace("0.8", "1.5")), "avoidance.gain = 1.5"),
+            (
+                doc(&full.replace("20.0", "-1.0")),
+                "avoidance.distance = -1",
+            ),
+            (
+                doc(&full.replace("\"avoidance.gain\"", "\"avoidance.enabled\"")),
+                "no parameter of the rule",
+            ),
+            (
+                full.replace(
+                    '{',
+                    r#"{"format": "auv-fmu-avoidance", "version": 2, "parameters": {"#,
+                ) + "}",
+                "version 2",
+            ),
+        ] {
+            let err = parse(&bad).unwrap_err();
+            assert!(err.contains(why), "{bad}: {err}");
+        }
+    }
+}

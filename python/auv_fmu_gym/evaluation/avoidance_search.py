@@ -1,0 +1,152 @@
+"""The classical avoidance rule tuned: Optuna over the FMU's `avoidance.*` parameters on the `colav` suite's
+train split.
+
+The rule (docs/COLAV.md) blocks the sonar's rays that see an obstacle nearer than `avoidance.distance`, widens every
+blocked ray by `avoidance.margin`, and, when the path's line-of-sight direction is blocked, turns the autopilots'
+targets by the fraction `avoidance.gain` of the way toward the nearest free ray. `search_avoidance`:
+
+- each trial flies, with the runtime, the PID path follower with the rule on the first `scenarios` scenarios of
+  the train split in each of `conditions` (the four levels with obstacles by default) and scores the failure rate
+  (a run fails unless it completes the path within the step cap without a collision) plus `RMS_WEIGHT` times the
+  mean RMS e + RMS h in m, which only breaks near-ties (10 m of RMS error weighs as much as 2% of failures);
+- the FMU's defaults are the first trial (before the first tuning they were the rule's provisional values);
+- the `top` best trials are then flown on the validation split and the lowest validation score is written as an
+  `auv-fmu-avoidance` file (policy-runtime/src/avoidance.rs). The test split is never flown here.
+
+The file is a controller like any other: `auv-policy-run suite --suite colav --controller
+classical=policies/colav_classical.json`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from auv_fmu_gym import suite
+from auv_fmu_gym.basics.files import save_text
+from auv_fmu_gym.evaluation.tuning import tune, write_trials
+from auv_fmu_gym.export.avoidance import PARAMETERS, avoidance_document
+
+# (name, low, high): linear ranges; the distance up to the sonar's range.
+SEARCH = (
+    ("avoidance.distance", 5.0, 25.0),
+    ("avoidance.margin", 0.05, 1.4),
+    ("avoidance.gain", 0.2, 1.0),
+)
+CONDITIONS = ("intermediate", "proficient", "advanced", "expert")
+RMS_WEIGHT = 0.002
+
+
+def default_parameters(fmu: str | None = None) -> dict[str, float]:
+    """The FMU's start values of the rule's parameters."""
+    from auv_fmu_gym.fmu import load_model
+
+    model = load_model(fmu)
+    return {name: float(model.variable(name).start) for name in PARAMETERS}
+
+
+def score(rows: list[dict[str, Any]]) -> tuple[float, float, bool]:
+    """(the score, the success rate, whether every row flew without a refusal) of `rows` among obstacles."""
+    ok = bool(rows) and all(r.get("error") is None and r.get("colav") is not None for r in rows)
+    if not ok:
+        return math.inf, 0.0, False
+    success = sum(r["colav"]["success"] for r in rows) / len(rows)
+    errors = [r["rms_e"] + r["rms_h"] for r in rows]
+    return (1.0 - success) + RMS_WEIGHT * sum(errors) / len(errors), success, True
+
+
+def fly_rule(
+    parameters: dict[str, float],
+    split: str,
+    conditions,
+    limit: int | None,
+    fmu: str | None,
+    threads: int,
+    tmp: Path,
+    gains: str | None = None,
+) -> tuple[float, float, bool]:
+    path = tmp / "rule.json"
+    path.write_text(json.dumps(avoidance_document(parameters, {"trial": True})))
+    files = f"{path}+{gains}" if gains else str(path)
+    document = suite.fly_suite(
+        [f"classical={files}"],
+        suite="colav",
+        split=split,
+        conditions=list(conditions),
+        limit=limit,
+        fmu=fmu,
+        threads=threads,
+    )
+    return score(document["rows"])
+
+
+def search_avoidance(
+    out: str | Path,
+    trials: int = 150,
+    scenarios: int = 40,
+    top: int = 5,
+    conditions=CONDITIONS,
+    seed: int = 0,
+    fmu: str | None = None,
+    threads: int = 2,
+    progress: bool = True,
+) -> dict[str, Any]:
+    """Searches, selects on validation and writes the rule file `out` (and `out` with .trials.csv: every trial);
+    returns the file's document."""
+    import optuna
+
+    from auv_fmu_gym.fmu import find_fmu, load_model
+
+    fmu = str(find_fmu(fmu))
+    first = default_parameters(fmu)
+    with tempfile.TemporaryDirectory(prefix="auv-fmu-tune-") as tmp:
+
+        def fly(parameters: dict[str, float], split: str, limit: int | None):
+            value, success, ok = fly_rule(parameters, split, conditions, limit, fmu, threads, Path(tmp))
+            return value, ok, {"success": success}
+
+        tuned = tune(
+            lambda trial: {name: trial.suggest_float(name, low, high) for name, low, high in SEARCH},
+            fly,
+            first,
+            trials,
+            scenarios,
+            top,
+            seed,
+            progress,
+            refused="a train scenario was refused",
+        )
+    first_value, first_ok, first_figures = tuned.first_validation
+    description = {
+        "tool": "auv-fmu-gym tune-avoidance",
+        "created": tuned.started.isoformat(timespec="seconds"),
+        "fmu_guid": load_model(fmu).description.guid,
+        "objective": f"failure rate (not completed within the cap, or a collision) + {RMS_WEIGHT} x mean RMS e + RMS h "
+        "(m), the PID path follower with the rule",
+        "suite": "colav",
+        "conditions": list(conditions),
+        "train_scenarios_per_condition": scenarios,
+        "trials": trials,
+        "completed_trials": tuned.completed,
+        "sampler": f"optuna {optuna.__version__} TPESampler(seed={seed}), the FMU's defaults as trial 0",
+        "search": {name: [low, high, "uniform"] for name, low, high in SEARCH},
+        "selection": f"the best of the {min(top, tuned.completed)} best train trials on the validation split",
+        "wall_seconds": tuned.wall_seconds,
+        "chosen_trial": tuned.chosen.number,
+        "train_score": tuned.chosen.value,
+        "train_success": tuned.chosen.user_attrs.get("success"),
+        "validation_score": tuned.validation_score,
+        "validation_success": tuned.validation_figures["success"],
+        "provisional": first,
+        "provisional_train_score": tuned.study.trials[0].value,
+        "provisional_validation_score": first_value if first_ok else None,
+        "provisional_validation_success": first_figures["success"],
+    }
+    document = avoidance_document({k: float(tuned.chosen.params[k]) for k in PARAMETERS}, description)
+    out = Path(out)
+    write_trials(out.with_suffix(".trials.csv"), tuned, [name for name, _, _ in SEARCH], ("success",))
+    save_text(out, json.dumps(document, indent=1) + "\n")
+    return document

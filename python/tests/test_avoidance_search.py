@@ -1,0 +1,62 @@
+"""The classical avoidance rule tuned: Optuna on the colav suite's train split, selection on validation, a rule
+file the runtime flies; and the rule against the PID path follower where a sphere blocks the path."""
+
+import csv
+import json
+
+import pytest
+
+from auv_fmu_gym import suite
+from auv_fmu_gym.cli import main
+from auv_fmu_gym.evaluation.avoidance_search import SEARCH, default_parameters, score
+from auv_fmu_gym.export.avoidance import PARAMETERS, read_avoidance
+
+
+def row(success: bool, rms: float = 1.0, **extra):
+    return {"rms_e": rms, "rms_h": 0.0, "colav": {"success": success}, "error": None, **extra}
+
+
+def test_the_score_is_the_failure_rate_with_the_track_error_to_break_ties():
+    assert score([row(True), row(False)]) == (pytest.approx(0.5 + 0.002), 0.5, True)
+    assert score([row(True, 10.0)])[0] == pytest.approx(0.02)
+    assert score([row(True, error="refused")])[2] is False
+    assert score([{"rms_e": 1.0, "rms_h": 0.0, "error": None}])[2] is False, "a row without obstacles"
+
+
+def test_the_search_writes_a_rule_file_that_the_runtime_flies(tmp_path, fmu_path, capsys):
+    out = tmp_path / "colav_classical.json"
+    args = ["--fmu", fmu_path, "tune-avoidance", str(out), "--trials", "3", "--scenarios", "2", "--top", "2"]
+    assert main([*args, "--condition", "proficient", "--no-progress", "--threads", "1"]) == 0
+    assert "on validation" in capsys.readouterr().out
+    document = json.loads(out.read_text())
+    d = document["description"]
+    assert read_avoidance(out) == document["parameters"] and set(document["parameters"]) == set(PARAMETERS)
+    assert d["provisional"] == default_parameters(fmu_path)
+    assert {name for name, _, _ in SEARCH} == set(PARAMETERS)
+    trials = list(csv.DictReader(open(out.with_suffix(".trials.csv"))))
+    assert len(trials) == 3
+    assert float(trials[0]["avoidance.distance"]) == pytest.approx(d["provisional"]["avoidance.distance"], rel=1e-5)
+    rows = suite.fly_suite(
+        [f"classical={out}"], suite="colav", split="validation", conditions=["proficient"], fmu=fmu_path
+    )["rows"]
+    assert score(rows)[:2] == (pytest.approx(d["validation_score"], abs=1e-12), d["validation_success"])
+    assert all(r["parameters"]["avoidance.enabled"] is True for r in rows)
+    assert all(r["parameters"]["avoidance.gain"] == document["parameters"]["avoidance.gain"] for r in rows)
+
+
+def test_the_committed_rule_is_the_fmus_default(fmu_path):
+    """policies/colav_classical.json (experiments/colav-classical) holds the values the FMU starts with."""
+    from auv_fmu_gym.basics.files import repository_root
+
+    assert read_avoidance(repository_root() / "policies" / "colav_classical.json") == default_parameters(fmu_path)
+
+
+def test_a_rule_file_of_another_format_or_with_bad_values_is_refused(tmp_path):
+    other = tmp_path / "gains.json"
+    other.write_text(json.dumps({"format": "auv-fmu-pid-gains", "version": 1, "gains": {}}))
+    assert read_avoidance(other) is None
+    bad = tmp_path / "bad.json"
+    values = {"avoidance.distance": 20.0, "avoidance.margin": 0.5, "avoidance.gain": 1.5}
+    bad.write_text(json.dumps({"format": "auv-fmu-avoidance", "version": 1, "parameters": values}))
+    with pytest.raises(ValueError, match=r"avoidance\.gain = 1\.5"):
+        read_avoidance(bad)
