@@ -5,7 +5,7 @@
 
 Per scene it prints, for both controllers, whether the path was completed, the collisions and the least clearance,
 and writes `OUT/colav-SCENE.png`: the path, the spheres and both trajectories in 3D, and the sonar's readings as an
-image at the instant of the rule's least clearance (rows from the lowest ray up, columns from port to starboard).
+image at the rule's closest approach, its centre outside every sphere (rows from the lowest ray up, columns from port to starboard).
 Everything is set through the FMU's own variables (`obstacles`, `avoidance.*`): any FMI tool can do the same.
 """
 
@@ -83,13 +83,15 @@ def draw(name: str, scene: dict, flights: dict, out: Path) -> Path:
     ax.set_title(name)
     ax.legend(loc="upper left")
     rule = flights["avoidance rule"]
-    k = int(np.argmin(rule["collision.clearance"]))
+    # the closest approach with the vehicle's centre outside every sphere (inside one, every ray reads 1)
+    clearance = np.where(rule["collision.clearance"] > -1.0, rule["collision.clearance"], np.inf)
+    k = int(np.argmin(clearance))
     grid = np.array([rule[s][k] for s in SONAR]).reshape(15, 15)
     ax2 = fig.add_subplot(1, 2, 2)
     image = ax2.imshow(grid, origin="lower", vmin=0, vmax=1, cmap="magma")
     ax2.set_xlabel("column, port to starboard")
     ax2.set_ylabel("row, lowest ray up")
-    ax2.set_title(f"sonar at t = {rule['time'][k]:.1f} s (the rule's least clearance)")
+    ax2.set_title(f"sonar at t = {rule['time'][k]:.1f} s (the rule's closest approach)")
     fig.colorbar(image, ax=ax2, label="closeness 1 - d/25")
     out.mkdir(parents=True, exist_ok=True)
     path_out = out / f"colav-{name}.png"

@@ -109,21 +109,31 @@ fn without_obstacles(scenarios: &[Scenario]) -> Vec<Scenario> {
         .collect()
 }
 
-/// The mean wall time of one whole flight of `scenarios` by the PID path follower (which ignores the obstacles,
-/// so that both sets fly the same trajectories), ms, and the steps per flight.
-fn flights_ms(worker: &mut Worker, scenarios: &[Scenario]) -> (f64, f64) {
+/// The mean wall time of one whole flight of `with` and of `free` by the PID path follower (which ignores the
+/// obstacles, so that both sets fly the same trajectories), ms, medians over rounds that alternate the two sets (so
+/// that a drift of the machine's speed weighs on both alike); and the steps per flight.
+fn flights_ms(worker: &mut Worker, with: &[Scenario], free: &[Scenario]) -> (f64, f64, f64) {
     let mut pid = Controller::pid();
+    let rounds = if timing::smoke() { 1 } else { 7 };
     let mut steps = 0;
-    let ns = time_ns(5, 1, || {
-        steps = 0;
-        for s in scenarios {
-            steps += worker.fly(&mut pid, s, None).expect("flight").steps;
+    let mut fly = |set: &[Scenario], steps: &mut usize| {
+        let t = std::time::Instant::now();
+        *steps = 0;
+        for s in set {
+            *steps += worker.fly(&mut pid, s, None).expect("flight").steps;
         }
-    });
-    (
-        ns / scenarios.len() as f64 / 1e6,
-        steps as f64 / scenarios.len() as f64,
-    )
+        t.elapsed().as_secs_f64() * 1e3 / set.len() as f64
+    };
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for _ in 0..rounds {
+        a.push(fly(with, &mut steps));
+        b.push(fly(free, &mut steps));
+    }
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    (median(a), median(b), steps as f64 / free.len() as f64)
 }
 
 fn colav(root: &Path, fmu: &Fmu, lib: &Library) {
@@ -145,7 +155,7 @@ fn colav(root: &Path, fmu: &Fmu, lib: &Library) {
     };
     let advanced = expand(&mut worker, "advanced", "validation");
     let closed = expand(&mut worker, "deadend-closed", "test");
-    println!("  whole flights, the PID path follower (mean wall time per flight; the same paths without obstacles):");
+    println!("  whole flights, the PID path follower (mean wall time per flight, median of alternating rounds; the same paths without obstacles):");
     for (name, with) in [
         (
             format!(
@@ -157,8 +167,7 @@ fn colav(root: &Path, fmu: &Fmu, lib: &Library) {
         ("closed dead end, 82 spheres".to_string(), closed),
     ] {
         let free = without_obstacles(&with);
-        let (obstacles, steps) = flights_ms(&mut worker, &with);
-        let (none, _) = flights_ms(&mut worker, &free);
+        let (obstacles, none, steps) = flights_ms(&mut worker, &with, &free);
         println!(
             "    {name:<52} {obstacles:>8.2} ms against {none:>8.2} ms ({steps:.0} steps): {:.3} x",
             obstacles / none

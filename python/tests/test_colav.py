@@ -295,3 +295,33 @@ def test_the_pid_path_follower_collides_in_the_test_sphere_and_the_closed_dead_e
     collided, entries, least, complete = fly_pid(model, scenes["deadend"], 200.0)
     assert not collided and entries == 0 and 0 < least < 3, least
     assert complete
+
+
+def test_the_scenes_example_flies_and_draws(fmu_path, tmp_path):
+    """examples/colav_scenes.py: the vertical wall by both controllers, and its figure."""
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "examples" / "colav_scenes.py"),
+            fmu_path,
+            "--scene",
+            "vertical",
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    report = json.loads(out)["vertical"]
+    assert report["PID path follower"]["collisions"] == 1
+    assert report["avoidance rule"] == {
+        "complete": True,
+        "collisions": 0,
+        "clearance_min_m": pytest.approx(2.862, abs=1e-3),
+    }
+    assert (tmp_path / "colav-vertical.png").stat().st_size > 10_000
