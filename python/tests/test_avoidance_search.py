@@ -60,3 +60,42 @@ def test_a_rule_file_of_another_format_or_with_bad_values_is_refused(tmp_path):
     bad.write_text(json.dumps({"format": "auv-fmu-avoidance", "version": 1, "parameters": values}))
     with pytest.raises(ValueError, match=r"avoidance\.gain = 1\.5"):
         read_avoidance(bad)
+
+
+def test_both_backends_fly_the_rule_among_obstacles_alike(fmu_path):
+    """`auv-fmu-gym eval --suite colav`: the Python backend (FMPy and the numpy loop) and the runtime give the same
+    rows, the colav part and the spheres in use included."""
+    from auv_fmu_gym.basics.files import repository_root
+    from auv_fmu_gym.evaluation.evaluate import METRICS, evaluate_suite
+
+    rule = repository_root() / "policies" / "colav_classical.json"
+    specs = ["pid", f"classical={rule}"]
+    kw = {"suite": "colav", "split": "validation", "conditions": ["beginner", "advanced"], "limit": 2, "fmu": fmu_path}
+    rt = evaluate_suite(specs, backend="runtime", threads=2, **kw)
+    py = evaluate_suite(specs, backend="python", **kw)
+    assert py["controllers"] == rt["controllers"]
+    assert rt["controllers"][1]["description"].endswith("+ avoidance rule")
+    for a, b in zip(py["rows"], rt["rows"], strict=True):
+        where = (b["controller"], b["scenario"])
+        assert (a["controller"], a["scenario"], a["steps"], a["completed"]) == (*where, b["steps"], b["completed"])
+        assert set(a) == set(b), where
+        assert a.get("obstacles_in_use") == b.get("obstacles_in_use"), where
+        assert ("colav" in b) == (b["condition"] == "advanced"), where
+        if "colav" in b:
+            got, want = a["colav"], b["colav"]
+            assert {k: got[k] for k in ("success", "collided", "collisions")} == {
+                k: want[k] for k in ("success", "collided", "collisions")
+            }, where
+            assert got["clearance_min"] == pytest.approx(want["clearance_min"], abs=1e-9), where
+        for m in METRICS:
+            if b[m] is not None:
+                assert a[m] == pytest.approx(b[m], rel=1e-6, abs=1e-9), (where, m)
+    from auv_fmu_gym.evaluation.evaluate import markdown
+
+    report = markdown(rt)
+    assert "Among obstacles" in report and "| classical | advanced | 2 |" in report
+    advanced = [r for r in rt["rows"] if r["condition"] == "advanced"]
+    assert {r["controller"]: r["colav"]["collided"] for r in advanced if r["seed"] == advanced[0]["seed"]} == {
+        "pid": True,
+        "classical": False,
+    }

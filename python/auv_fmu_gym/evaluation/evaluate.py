@@ -145,6 +145,9 @@ class Controller:
     # Autopilot gains from an auv-fmu-pid-gains file in the list (empty: the FMU's, the paper's).
     gains: dict[str, float] = field(default_factory=dict)
     gains_file: str | None = None
+    # The FMU's avoidance rule from an auv-fmu-avoidance file in the list, flown switched on (empty: the rule off).
+    avoidance: dict[str, float] = field(default_factory=dict)
+    avoidance_file: str | None = None
 
     def __post_init__(self):
         # actuator -> (agent, whether it corrects the autopilot rather than drives the actuator), as the runtime's
@@ -174,12 +177,19 @@ class Controller:
 
     @classmethod
     def parse(cls, text: str, fmu: str | os.PathLike | None = None) -> Controller:
+        from auv_fmu_gym.export.avoidance import read_avoidance
         from auv_fmu_gym.export.gains import read_gains
 
         label, files = parse_spec(text)
-        policies, gains, gains_file = [], None, None
+        policies, gains, gains_file, rule, rule_file = [], None, None, None, None
         for f in files:
             try:
+                found = read_avoidance(f)
+                if found is not None:
+                    if rule is not None:
+                        raise SpecError("more than one avoidance file")
+                    rule, rule_file = found, f
+                    continue
                 found = read_gains(f)
                 if found is not None:
                     if gains is not None:
@@ -190,7 +200,7 @@ class Controller:
             except (ValueError, OSError) as err:
                 kind = type(err) if isinstance(err, FileNotFoundError) else SpecError
                 raise kind(f"controller {label!r}: {err}") from None
-        return cls(label, policies, files, gains or {}, gains_file)
+        return cls(label, policies, files, gains or {}, gains_file, rule or {}, rule_file)
 
     @property
     def spec(self) -> str:
@@ -215,7 +225,11 @@ class Controller:
             for p in self.policies
         ]
         parts += [AUTOPILOT_NAMES[i] for i, switch in SWITCHES.items() if on[switch]]
-        return " + ".join(parts) + (" (tuned gains)" if self.gains else "")
+        return (
+            " + ".join(parts)
+            + (" (tuned gains)" if self.gains else "")
+            + (" + avoidance rule" if self.avoidance else "")
+        )
 
     def info(self) -> dict[str, Any]:
         """The document's description of the controller (as the runtime's `controllers` entries)."""
@@ -225,7 +239,15 @@ class Controller:
             "agents": [p.agent for p in self.policies],
             "description": self.description,
             "autopilots": dict(sorted(self.autopilots.items())),
+            **({"avoidance": dict(sorted(self.avoidance.items()))} if self.avoidance else {}),
         }
+
+    @property
+    def parameters(self) -> dict[str, float | bool]:
+        """What the controller sets on the FMU besides the scenario: the autopilot switches, the gains, and the
+        avoidance rule switched on with its parameters."""
+        rule = {**self.avoidance, "avoidance.enabled": True} if self.avoidance else {}
+        return {**self.autopilots, **self.gains, **rule}
 
     def check_fmu(self, guid: str) -> None:
         for p in self.policies:
@@ -240,9 +262,9 @@ def parse_controllers(specs: list[str | Controller], fmu: str | os.PathLike | No
     """Controllers from SPECs (or Controllers), with distinct labels."""
     out = [s if isinstance(s, Controller) else Controller.parse(s, fmu) for s in specs]
     for c in out:
-        if not c.policies and not c.gains and c.label != PID:
+        if not (c.policies or c.gains or c.avoidance) and c.label != PID:
             raise SpecError(f"controller {c.label!r}: a controller without agents is `pid`")
-        if c.policies or c.gains:
+        if c.policies or c.gains or c.avoidance:
             _check_label(c.label, c.label)
     if not out:
         raise SpecError("give at least one controller (pid or LABEL=A.json[+B.json])")
@@ -268,6 +290,8 @@ class Trajectory:
     step: float = 0.1
     scenario: dict[str, Any] = field(default_factory=dict)
     error: str | None = None
+    # Among obstacles: success, collided, collisions, clearance_min, time_to_finish (the runtime's `colav`).
+    colav: dict[str, Any] | None = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.data[:, self.names.index(name)]
@@ -335,9 +359,9 @@ def fly(
         for p in controller.policies
     ]
     step, max_steps = float(scenario["step"]), int(scenario["max_steps"])
-    parameters = {**scenario["parameters"], **controller.autopilots, **controller.gains}
+    parameters = {**scenario["parameters"], **controller.parameters}
     rows: list[np.ndarray] = []
-    completed, error = False, None
+    completed, error, colav = False, None, None
     try:
         try:
             inst.reset(parameters)
@@ -361,6 +385,15 @@ def fly(
                 if done[0]:
                     completed = True
                     break
+            if scenario.get("obstacles_in_use") is not None and error is None:
+                occurred, count, least = inst.get(["collision.occurred", "collision.count", "collision.clearance_min"])
+                colav = {
+                    "success": completed and not occurred,
+                    "collided": occurred,
+                    "collisions": count,
+                    "clearance_min": least,
+                    "time_to_finish": k * step if completed else math.nan,
+                }
     finally:
         if instance is None:
             inst.close()
@@ -377,6 +410,7 @@ def fly(
         step=step,
         scenario={**scenario, "parameters": dict(sorted(parameters.items()))},
         error=error,
+        colav=colav,
     )
 
 
@@ -437,8 +471,12 @@ def row(tr: Trajectory) -> dict[str, Any]:
     out = {k: tr.scenario[k] for k in SCENARIO_FIELDS}
     if tr.scenario.get("factors"):  # a drawn vehicle (suites file version 2): as the runtime's rows carry it
         out["factors"] = tr.scenario["factors"]
+    if tr.scenario.get("obstacles_in_use") is not None:  # among obstacles, as the runtime's rows carry them
+        out["obstacles_in_use"] = tr.scenario["obstacles_in_use"]
     out.update(controller=tr.label, completed=m.pop("completed"), steps=m.pop("steps"), error=tr.error)
     out.update(m)
+    if tr.colav is not None:
+        out["colav"] = tr.colav
     return out
 
 
@@ -517,11 +555,12 @@ def _runtime_suite(chosen, suite_name, split, conditions, limit, fmu, threads, b
     with tempfile.TemporaryDirectory(prefix="auv-fmu-policies-") as tmp:
         specs = []
         for i, c in enumerate(chosen):
-            if not c.policies and not c.gains:
+            if not (c.policies or c.gains or c.avoidance):
                 specs.append(PID)
                 continue
-            files = [c.gains_file] if c.gains_file else []
-            policy_files = [f for f in c.files if f != c.gains_file]
+            parameter_files = [f for f in (c.gains_file, c.avoidance_file) if f]
+            files = list(parameter_files)
+            policy_files = [f for f in c.files if f not in parameter_files]
             for j, p in enumerate(c.policies):
                 f = policy_files[j] if j < len(policy_files) else None
                 if f is None or not Path(f).is_file():  # a training folder, or a policy held in memory only
@@ -594,6 +633,49 @@ def report_rows(document: dict[str, Any]) -> list[list[str]]:
     return lines
 
 
+COLAV_HEADER = [
+    "controller",
+    "condition",
+    "n",
+    "success [95% CI]",
+    "collided [95% CI]",
+    "least clearance m, mean (worst)",
+    "time to finish s",
+    "d success vs baseline [95% CI]",
+]
+
+
+def colav_rows(document: dict[str, Any]) -> list[list[str]]:
+    """The cells of the collision-avoidance table: the groups flown among obstacles (the runtime's `colav_table`)."""
+
+    def rate(s: dict[str, Any] | None, signed: bool = False) -> str:
+        if not s:
+            return ""
+        sign = "+" if signed else ""
+        centre = s.get("mean_diff", s.get("mean"))
+        return f"{100 * centre:{sign}.0f}% [{100 * s['ci_low']:{sign}.0f}, {100 * s['ci_high']:{sign}.0f}]"
+
+    lines = []
+    for g in document.get("statistics", []):
+        m, p = g["metrics"], (g.get("paired") or {}).get("metrics", {})
+        if "success" not in m:
+            continue
+        finish = m["time_to_finish"]
+        lines.append(
+            [
+                g["controller"],
+                g["condition"],
+                str(g["scenarios"]),
+                rate(m["success"]),
+                rate(m["collided"]),
+                f"{_f(m['clearance_min']['mean'], '{:.2f}')} ({_f(m['clearance_min']['worst'], '{:.2f}')})",
+                _f(finish["mean"], "{:.1f}") if finish["n"] else "-",
+                rate(p.get("success"), signed=True),
+            ]
+        )
+    return lines
+
+
 def markdown(document: dict[str, Any]) -> str:
     """The evaluation as markdown: what was flown, then the table per controller and condition."""
     s = document.get("suite", {})
@@ -611,6 +693,17 @@ def markdown(document: dict[str, Any]) -> str:
         lines.append(f"- `{c['label']}`: {c['description']}{files}")
     lines += ["", "| " + " | ".join(MARKDOWN_HEADER) + " |", "|" + "---|" * len(MARKDOWN_HEADER)]
     lines += ["| " + " | ".join(cells) + " |" for cells in report_rows(document)]
+    colav = colav_rows(document)
+    if colav:
+        lines += [
+            "",
+            "Among obstacles: success = the path completed within the step cap without a collision; rates with their "
+            "intervals.",
+            "",
+            "| " + " | ".join(COLAV_HEADER) + " |",
+            "|" + "---|" * len(COLAV_HEADER),
+        ]
+        lines += ["| " + " | ".join(cells) + " |" for cells in colav]
     errors = [r for r in document.get("rows", []) if r.get("error")]
     if errors:
         lines += ["", f"{len(errors)} flights ended in an FMU error:", ""]
