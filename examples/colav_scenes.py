@@ -5,8 +5,9 @@
 
 Per scene it prints, for both controllers, whether the path was completed, the collisions and the least clearance,
 and writes `OUT/colav-SCENE.png`: the path, the spheres and both trajectories in 3D, and the sonar's readings as an
-image at the rule's closest approach, its centre outside every sphere (rows from the lowest ray up, columns from port to starboard).
-Everything is set through the FMU's own variables (`obstacles`, `avoidance.*`): any FMI tool can do the same.
+image at the rule's closest approach, its centre outside every sphere (rows from the lowest ray up, columns from port
+to starboard). Everything is set through the FMU's own variables (`obstacles`, `avoidance.*`): any FMI tool can
+do the same.
 """
 
 import argparse

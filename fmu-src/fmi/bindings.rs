@@ -471,12 +471,9 @@ pub fn write_outputs(sim: &Simulator, v: &mut Values) {
     r[real::PATH_LENGTH] = sim.path().length();
     v.integer[integer::SEGMENT] = g.segment as i32 + 1;
     v.boolean[boolean::PATH_COMPLETE] = o.path_complete;
-    let c = sim.colav_outputs();
+    let c = sim.colav_state();
     r[real::CHI_LOS] = c.chi_los;
     r[real::UPSILON_LOS] = c.upsilon_los;
-    for (idx, x) in real::SONAR_CLOSENESS.iter().zip(&c.sonar) {
-        r[*idx] = *x;
-    }
     for (idx, x) in real::OBS_COLAV.iter().zip(&c.obs_colav) {
         r[*idx] = *x;
     }
@@ -484,15 +481,38 @@ pub fn write_outputs(sim: &Simulator, v: &mut Values) {
     r[real::COLLISION_CLEARANCE_MIN] = c.collisions.clearance_min;
     v.integer[integer::COLLISION_COUNT] = i32::try_from(c.collisions.count).unwrap_or(i32::MAX);
     v.boolean[boolean::COLLISION_OCCURRED] = c.collisions.occurred;
+    // Without obstacles the readings stay 0, as `write_constants` wrote them for this model: not rewritten (and
+    // re-pooled) at every step.
+    if !sim.spheres().is_empty() {
+        write_sonar(sim, r);
+    }
+}
+
+/// The held readings and their pooled blocks of `obs_colav`.
+fn write_sonar(sim: &Simulator, r: &mut [f64]) {
+    let readings = sim.sonar();
+    for (idx, x) in real::SONAR_CLOSENESS.iter().zip(readings) {
+        r[*idx] = *x;
+    }
+    let pooled = crate::model::observation::pool(readings);
+    for (idx, x) in real::OBS_COLAV[crate::model::observation::COLAV_STATE..]
+        .iter()
+        .zip(&pooled)
+    {
+        r[*idx] = *x;
+    }
 }
 
 /// The calculated parameters that do not change in a run, written once per run rather than per step: the
-/// `path` string (formatted from the whole path) and the vehicle's derived terms.
+/// `path` string (formatted from the whole path), the spheres in use and the vehicle's derived terms; and the
+/// sonar's readings, which without obstacles stay as written here.
 pub fn write_constants(sim: &Simulator, v: &mut Values) {
     v.string[string::PATH] = sim.path().format();
     v.string[string::OBSTACLES_IN_USE] = obstacles::format(sim.spheres());
     let p = &sim.config().vehicle;
     let r = &mut v.real;
+    // once per model, whatever an earlier model of this instance left (initialization mode rebuilds it)
+    write_sonar(sim, r);
     r[real::VEHICLE_WEIGHT] = p.weight();
     r[real::VEHICLE_BUOYANCY] = p.buoyancy();
     let arrays: [(&[usize], &[f64]); 5] = [

@@ -282,3 +282,26 @@ fn the_rules_start_values_are_the_models_defaults() {
         [d.distance, d.margin, d.gain]
     );
 }
+
+#[test]
+fn readings_of_spheres_removed_in_initialization_mode_do_not_linger() {
+    // without obstacles the readings are written once per model, not per step: a model rebuilt without the spheres
+    // of the one before must still answer 0
+    let mut i = straight("15,0,2,5");
+    let (centre, pooled) = (vr("sonar.closeness[113]"), vr("obs_colav[42]"));
+    let mut out = [0.0; 2];
+    i.get_real(&[centre, pooled], &mut out).unwrap();
+    assert!(out[0] > 0.5 && out[1] == out[0], "{out:?}");
+    i.set_string(&[vr("obstacles")], &["".into()]).unwrap();
+    i.get_real(&[centre, pooled], &mut out).unwrap();
+    assert_eq!(out, [0.0, 0.0]);
+    i.exit_initialization_mode().unwrap();
+    for _ in 0..15 {
+        i.do_step(i.time(), 0.1).unwrap();
+    }
+    let r = &i.values().real;
+    assert!(real::SONAR_CLOSENESS
+        .iter()
+        .chain(&real::OBS_COLAV[14..])
+        .all(|k| r[*k] == 0.0));
+}

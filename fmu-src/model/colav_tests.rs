@@ -74,10 +74,10 @@ fn without_obstacles_the_colav_outputs_are_idle_and_the_targets_the_paths() {
         sim.step(0.1, &inputs);
         let (c, o) = (sim.colav_outputs(), sim.outputs());
         assert!(c.sonar.iter().all(|r| *r == 0.0));
-        assert!(!c.collisions.occurred && c.collisions.count == 0);
-        assert_eq!(c.collisions.clearance, 1e6);
+        assert!(!c.state.collisions.occurred && c.state.collisions.count == 0);
+        assert_eq!(c.state.collisions.clearance, 1e6);
         assert_eq!(
-            (c.chi_los, c.upsilon_los),
+            (c.state.chi_los, c.state.upsilon_los),
             (o.guidance.chi_d, o.guidance.upsilon_d)
         );
         assert!(c.obs_colav[14..].iter().all(|r| *r == 0.0));
@@ -95,14 +95,14 @@ fn without_obstacles_the_colav_outputs_are_idle_and_the_targets_the_paths() {
 #[test]
 fn the_pid_path_follower_collides_with_the_test_sphere_and_the_avoidance_rule_does_not() {
     let sim = fly(config(test_sphere(), None), 2000);
-    let c = sim.colav_outputs().collisions;
+    let c = sim.colav_outputs().state.collisions;
     assert!(sim.outputs().path_complete, "it flies through");
     assert!(
         c.occurred && c.count >= 1 && c.clearance_min < -5.0,
         "{c:?}"
     );
     let sim = fly(config(test_sphere(), Some(Avoidance::default())), 3000);
-    let c = sim.colav_outputs().collisions;
+    let c = sim.colav_outputs().state.collisions;
     eprintln!(
         "the classical rule at the test sphere: {c:?}, t = {:.1} s",
         sim.time()

@@ -159,11 +159,16 @@ pub fn behaviour() -> String {
         sim.step(0.1, &Inputs::default());
         record(&mut out, &sim);
         let c = sim.colav_outputs();
-        let k = c.collisions;
-        let values = [c.chi_los, c.upsilon_los, k.clearance, k.clearance_min]
-            .into_iter()
-            .chain(c.sonar)
-            .chain(c.obs_colav);
+        let k = c.state.collisions;
+        let values = [
+            c.state.chi_los,
+            c.state.upsilon_los,
+            k.clearance,
+            k.clearance_min,
+        ]
+        .into_iter()
+        .chain(c.sonar)
+        .chain(c.obs_colav);
         for v in values {
             let _ = write!(out, "{v:?} ");
         }

@@ -80,7 +80,7 @@ impl Observations {
 /// The pooled sonar block count per side: the 15 x 15 readings padded with zeros to 16 x 16, max-pooled in 2 x 2.
 pub const POOLED: usize = 8;
 /// The length of `obs_colav`.
-pub const COLAV: usize = 14 + POOLED * POOLED;
+pub const COLAV: usize = COLAV_STATE + POOLED * POOLED;
 
 /// The sonar readings max-pooled in 2 x 2 blocks (MODEL.md section 11): block (J, I), 0-based, at `POOLED J + I`
 /// covers rows `2J, 2J + 1` and columns `2I, 2I + 1` of the grid (row-major, [`RAYS`] per row); the 16th row and
@@ -108,12 +108,35 @@ pub fn colav(
     readings: &[f64; READINGS],
 ) -> [f64; COLAV] {
     let mut o = [0.0; COLAV];
+    o[..COLAV_STATE].copy_from_slice(&colav_state(
+        x,
+        current_body,
+        guidance,
+        chi_los,
+        upsilon_los,
+    ));
+    o[COLAV_STATE..].copy_from_slice(&pool(readings));
+    o
+}
+
+/// The entries of `obs_colav` before the pooled readings: those that change at every step.
+pub const COLAV_STATE: usize = 14;
+
+/// The first [`COLAV_STATE`] entries of [`colav`], without the readings (which change only at the sonar's
+/// updates): what an output written at every step needs to recompute.
+pub fn colav_state(
+    x: &SVector<f64, 12>,
+    current_body: &Vector3<f64>,
+    guidance: &Guidance,
+    chi_los: f64,
+    upsilon_los: f64,
+) -> [f64; COLAV_STATE] {
+    let mut o = [0.0; COLAV_STATE];
     o[..3].copy_from_slice(&velocities(x));
     o[3..9].copy_from_slice(&attitude_rates(x));
     o[9..12].copy_from_slice(current_body.map(|c| norm(c, 1.0)).as_slice());
     o[12] = norm(ssa(chi_los - guidance.chi), PI);
     o[13] = norm(ssa(upsilon_los - guidance.upsilon), PI);
-    o[14..].copy_from_slice(&pool(readings));
     o
 }
 

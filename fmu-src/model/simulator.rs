@@ -626,35 +626,59 @@ impl Simulator {
 /// The collision-avoidance outputs at one instant (kept apart from [`Outputs`]: nothing computes them unless asked).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ColavOutputs {
-    /// The path's line-of-sight targets, whatever the avoidance rule and the setpoint switches do with them.
-    pub chi_los: f64,
-    pub upsilon_los: f64,
+    pub state: ColavState,
     /// The held readings, row by row.
     pub sonar: [f64; observation::READINGS],
     pub obs_colav: [f64; observation::COLAV],
+}
+
+/// The collision-avoidance outputs that change at every step: all but the readings and their pooled blocks,
+/// which change only at the sonar's updates (and never without obstacles).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColavState {
+    /// The path's line-of-sight targets, whatever the avoidance rule and the setpoint switches do with them.
+    pub chi_los: f64,
+    pub upsilon_los: f64,
+    /// The first [`observation::COLAV_STATE`] entries of `obs_colav`.
+    pub obs_colav: [f64; observation::COLAV_STATE],
     pub collisions: Collisions,
 }
 
 impl Simulator {
-    pub fn colav_outputs(&self) -> ColavOutputs {
+    pub fn colav_state(&self) -> ColavState {
         let measured = self.measured();
         let [chi_los, upsilon_los] = self.m.los;
         // the total current acting on the vehicle, in the body frame of the measured attitude
         let current_body =
             rzyx(measured[3], measured[4], measured[5]).transpose() * self.m.current_total;
-        ColavOutputs {
+        ColavState {
             chi_los,
             upsilon_los,
-            sonar: self.m.sonar.closeness,
-            obs_colav: observation::colav(
+            obs_colav: observation::colav_state(
                 &measured,
                 &current_body,
                 &self.m.control,
                 chi_los,
                 upsilon_los,
-                &self.m.sonar.closeness,
             ),
             collisions: self.m.collisions,
+        }
+    }
+
+    /// The held readings, row by row (rows from the lowest ray up, columns from port to starboard).
+    pub fn sonar(&self) -> &[f64; observation::READINGS] {
+        &self.m.sonar.closeness
+    }
+
+    pub fn colav_outputs(&self) -> ColavOutputs {
+        let state = self.colav_state();
+        let mut obs_colav = [0.0; observation::COLAV];
+        obs_colav[..observation::COLAV_STATE].copy_from_slice(&state.obs_colav);
+        obs_colav[observation::COLAV_STATE..].copy_from_slice(&observation::pool(self.sonar()));
+        ColavOutputs {
+            state,
+            sonar: *self.sonar(),
+            obs_colav,
         }
     }
 }

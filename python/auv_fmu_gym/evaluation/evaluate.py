@@ -181,26 +181,27 @@ class Controller:
         from auv_fmu_gym.export.gains import read_gains
 
         label, files = parse_spec(text)
-        policies, gains, gains_file, rule, rule_file = [], None, None, None, None
+        # the parameter files a controller may fly with, at most one of each: name -> (values, file)
+        readers = {"avoidance": read_avoidance, "gains": read_gains}
+        found: dict[str, tuple[dict[str, float], str]] = {}
+        policies = []
         for f in files:
             try:
-                found = read_avoidance(f)
-                if found is not None:
-                    if rule is not None:
-                        raise SpecError("more than one avoidance file")
-                    rule, rule_file = found, f
-                    continue
-                found = read_gains(f)
-                if found is not None:
-                    if gains is not None:
-                        raise SpecError("more than one gains file")
-                    gains, gains_file = found, f
-                    continue
-                policies.append(load_policy(f, fmu))
+                for name, read in readers.items():
+                    values = read(f)
+                    if values is not None:
+                        if name in found:
+                            raise SpecError(f"more than one {name} file")
+                        found[name] = (values, f)
+                        break
+                else:
+                    policies.append(load_policy(f, fmu))
             except (ValueError, OSError) as err:
                 kind = type(err) if isinstance(err, FileNotFoundError) else SpecError
                 raise kind(f"controller {label!r}: {err}") from None
-        return cls(label, policies, files, gains or {}, gains_file, rule or {}, rule_file)
+        gains, gains_file = found.get("gains", ({}, None))
+        rule, rule_file = found.get("avoidance", ({}, None))
+        return cls(label, policies, files, gains, gains_file, rule, rule_file)
 
     @property
     def spec(self) -> str:
