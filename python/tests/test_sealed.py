@@ -63,6 +63,7 @@ EXPERIMENTS = sealed.repository_root() / "experiments"
         "rllib-vs-sb3",
         "fast-seeds",
         "robust-control",
+        "colav-classical",
     ],
 )
 def test_every_experiment_that_flew_the_test_split_records_it(experiment):
@@ -96,15 +97,18 @@ def test_a_restamp_is_not_a_new_controller_and_any_other_change_is(tmp_path):
     real = load_model().description
     other = SimpleNamespace(modelName=real.modelName, guid="{another}", modelVariables=real.modelVariables)
     root = sealed.repository_root()
-    for name in ("policies/cross_track.json", "policies/pid_tuned.json"):
+    for name in ("policies/cross_track.json", "policies/pid_tuned.json", "policies/colav_classical.json"):
         document = json.loads((root / name).read_text())
         changed = json.loads(json.dumps(document))
         if "layers" in document:
             after = restamp(document, other, "a test")
             changed["layers"][0]["bias"][0] += 1e-6
-        else:
+        elif "gains" in document:
             after = restamp_gains(document, other, "a test")
             changed["gains"]["autopilot.rudder_kp"] *= 1.0001
+        else:
+            after = restamp_gains(document, other, "a test", "parameters")
+            changed["parameters"]["avoidance.margin"] *= 1.0001
         assert after != document
         files = {}
         for label, content, indent in (("before", document, None), ("after", after, 3), ("changed", changed, None)):

@@ -58,7 +58,8 @@ def _relative(path: str | Path) -> str:
 
 
 def digest(path: str | Path) -> str:
-    """sha256 of what a policy or gains file makes the vehicle do: the file without its FMU stamp (the GUID and
+    """sha256 of what a policy or parameter file (gains, the avoidance rule) makes the vehicle do: the file without
+    its FMU stamp (the GUID and
     the restamp history), so that a restamp, which moves a controller to a new GUID with the evidence that its
     rows are unchanged, is not a new controller; any other change is. Other files: their bytes."""
     raw = Path(path).read_bytes()
@@ -70,7 +71,11 @@ def digest(path: str | Path) -> str:
         document = {k: v for k, v in document.items() if k != "fmu"}
         if isinstance(document.get("metadata"), dict):
             document["metadata"] = {k: v for k, v in document["metadata"].items() if k != "restamped"}
-    elif isinstance(document, dict) and isinstance(document.get("description"), dict) and "gains" in document:
+    elif (
+        isinstance(document, dict)
+        and isinstance(document.get("description"), dict)
+        and ("gains" in document or "parameters" in document)  # a gains file, an avoidance-rule file
+    ):
         stamp = ("fmu_guid", "restamped")
         document = dict(document, description={k: v for k, v in document["description"].items() if k not in stamp})
     canonical = json.dumps(document, sort_keys=True, separators=(",", ":"))
