@@ -9,7 +9,7 @@
 use crate::controller::Controller;
 use crate::metrics::{Accumulator, Metrics, Signals};
 use crate::session::{check, initialize};
-use crate::suite::Scenario;
+use crate::suite::{Goal, Scenario};
 use fmi_import::{Fmu, Instance, Library};
 use serde::{Deserialize, Serialize};
 
@@ -93,6 +93,10 @@ pub struct Colav {
     /// When the path completed, s; null when it did not.
     #[serde(deserialize_with = "crate::metrics::number_or_nan")]
     pub time_to_finish: f64,
+    /// The vehicle's distance from the path's last waypoint at the end of the run, m; a successful run ends within
+    /// the suite's `goal_radius` of it (absent when the suite sets none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub end_distance: Option<f64>,
 }
 
 /// One FMU instance and the value references a closed loop needs; one per worker thread.
@@ -118,7 +122,7 @@ impl<'a> Worker<'a> {
     }
 
     /// The collision outputs at the end of `row`, flown to time `t`.
-    fn colav(&mut self, row: &Row, t: f64) -> Result<Colav, String> {
+    fn colav(&mut self, row: &Row, t: f64, goal: Option<Goal>) -> Result<Colav, String> {
         let fmu = self.fmu;
         let inst = &mut self.inst;
         let (mut occurred, mut count, mut least) = ([false], [0], [0.0]);
@@ -137,8 +141,25 @@ impl<'a> Worker<'a> {
             "reading collision.clearance_min",
             inst,
         )?;
+        let end_distance = match goal {
+            Some(g) => {
+                let mut p = [0.0; 3];
+                check(
+                    inst.get_real(&[fmu.vr("x")?, fmu.vr("y")?, fmu.vr("z")?], &mut p),
+                    "reading the position",
+                    inst,
+                )?;
+                Some((0..3).map(|k| (p[k] - g.point[k]).powi(2)).sum::<f64>().sqrt())
+            }
+            None => None,
+        };
+        let at_goal = match (goal, end_distance) {
+            (Some(g), Some(d)) => d <= g.radius,
+            _ => true,
+        };
         Ok(Colav {
-            success: row.completed && !occurred[0],
+            success: row.completed && !occurred[0] && at_goal,
+            end_distance,
             collided: occurred[0],
             collisions: count[0],
             clearance_min: least[0],
@@ -257,7 +278,7 @@ impl<'a> Worker<'a> {
         row.error = outcome.err();
         row.metrics = acc.finish();
         if scenario.obstacles_in_use.is_some() && row.error.is_none() {
-            row.colav = Some(self.colav(&row, t)?);
+            row.colav = Some(self.colav(&row, t, scenario.goal)?);
         }
         Ok(row)
     }

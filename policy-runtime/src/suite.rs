@@ -93,6 +93,10 @@ pub struct Suite {
     pub step: f64,
     pub cap_factor: f64,
     pub start_radius: f64,
+    /// Among obstacles, a run succeeds only if it ends within this distance (m) of the path's last waypoint
+    /// (`path_complete` alone fires where the closest point reaches the end, however far the vehicle is from it).
+    #[serde(default)]
+    pub goal_radius: Option<f64>,
     pub splits: BTreeMap<String, Split>,
     /// Version 2: named groups of `vehicle.*` coefficients (names without the prefix) that a condition's
     /// `vehicle` perturbations move.
@@ -218,6 +222,9 @@ impl Suite {
         let radius_ok = self.start_radius.is_finite() && self.start_radius.is_sign_positive();
         if !(positive(self.step) && positive(self.cap_factor) && radius_ok) {
             return Err("step and cap_factor must be positive, start_radius not negative".into());
+        }
+        if self.goal_radius.is_some_and(|r| !positive(r)) {
+            return Err("goal_radius must be positive".into());
         }
         for s in SPLITS {
             let split = self
@@ -414,6 +421,9 @@ pub struct Scenario {
     /// empty, and absent from the JSON, for a nominal vehicle.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub factors: BTreeMap<String, f64>,
+    /// Among obstacles: the last waypoint and the suite's `goal_radius`, within which a successful run ends.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal: Option<Goal>,
     /// Every sphere in use (the FMU's `obstacles_in_use`), given or drawn; absent without obstacles.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub obstacles_in_use: Option<String>,
@@ -563,6 +573,13 @@ pub fn expand(
         None
     };
 
+    let goal = match (&obstacles_in_use, suite.goal_radius) {
+        (Some(_), Some(radius)) => Some(Goal {
+            point: resolved.last_waypoint,
+            radius,
+        }),
+        _ => None,
+    };
     let max_steps =
         (suite.cap_factor * resolved.length / resolved.u_d / suite.step).ceil() as usize;
     Ok(Scenario {
@@ -579,8 +596,18 @@ pub fn expand(
         path_length: resolved.length,
         u_d: resolved.u_d,
         factors,
+        goal,
         obstacles_in_use,
     })
+}
+
+/// Where a run among obstacles must end to succeed.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+pub struct Goal {
+    /// The path's last waypoint (NED, m).
+    pub point: [f64; 3],
+    /// m.
+    pub radius: f64,
 }
 
 /// Every scenario of `conditions` (all of the suite's when empty) in `split`, the first `limit` of each.
@@ -620,6 +647,7 @@ pub fn expand_all(
 struct ResolvedPath {
     path: String,
     first_waypoint: [f64; 3],
+    last_waypoint: [f64; 3],
     length: f64,
     u_d: f64,
 }
@@ -635,22 +663,27 @@ fn resolve_path(
     let mut reals = [0.0; 2];
     let code = code.max(inst.get_real(&[fmu.vr("path_length")?, fmu.vr("u_d")?], &mut reals));
     crate::session::check(code, "reading the path", inst)?;
-    let first: Vec<f64> = path
-        .split(';')
-        .next()
-        .unwrap_or("")
-        .split(',')
-        .map(|c| c.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| format!("the FMU's path {path:?} does not parse"))?;
-    let [x, y, z] = first[..] else {
-        return Err(format!(
-            "the FMU's path {path:?} does not start with a 3D point"
-        ));
+    let point = |text: &str| -> Result<[f64; 3], String> {
+        let numbers: Vec<f64> = text
+            .split(',')
+            .map(|c| c.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| format!("the FMU's path {path:?} does not parse"))?;
+        match numbers[..] {
+            [x, y, z] => Ok([x, y, z]),
+            _ => Err(format!("the FMU's path {path:?} has a waypoint that is no 3D point")),
+        }
+    };
+    let mut waypoints = path.split(';').filter(|w| !w.trim().is_empty());
+    let first_waypoint = point(waypoints.next().unwrap_or(""))?;
+    let last_waypoint = match waypoints.last() {
+        Some(w) => point(w)?,
+        None => first_waypoint,
     };
     Ok(ResolvedPath {
+        first_waypoint,
+        last_waypoint,
         path,
-        first_waypoint: [x, y, z],
         length: reals[0],
         u_d: reals[1],
     })

@@ -82,6 +82,13 @@ def train_range(suite: str = "standard", suites_file: str | os.PathLike | None =
     return first, last
 
 
+def goal_radius(suite: str, suites_file: str | os.PathLike | None = None) -> float | None:
+    """The suite's `goal_radius` (m): a run among obstacles succeeds only if it ends within it of the path's last
+    waypoint; None when the suite sets none."""
+    value = read_section(_suites_file(suites_file), SUITES_VERSIONS, suite, "suite", SuiteError).get("goal_radius")
+    return None if value is None else float(value)
+
+
 def run(arguments: list[str]) -> str:
     """Runs `auv-policy-run ARGUMENTS`; its standard output, or a SuiteError with its one-line reason."""
     runtime = find_runtime()

@@ -34,7 +34,7 @@ def test_the_environments_read_the_table():
         "autopilot.rudder": False,
         "autopilot.elevator": True,
     }
-    assert {agents.ALIASES[a] for a in ("e2e", "ct", "vt", "rr", "re")} == set(agents.AGENTS)
+    assert {agents.ALIASES[a] for a in ("e2e", "ct", "vt", "rr", "re", "colav")} == set(agents.AGENTS)
     # a residual agent keeps every autopilot on and reads its autopilot's command after the one-fin observation
     for name, fin in (("ResidualRudder", "delta_r"), ("ResidualElevator", "delta_s")):
         spec = agents.AGENTS[name]

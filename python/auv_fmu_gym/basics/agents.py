@@ -59,6 +59,12 @@ AGENTS: dict[str, dict[str, Any]] = {
         "actions": [("delta_s_residual", RESIDUAL_SCALE, 0.0, "rad")],
         "corrects": "delta_s",
     },
+    # Collision avoidance (MODEL.md section 11, the authors' PathColav3d): both fins learned from the navigation
+    # state and the pooled sonar, the surge PI holding 1.5 m/s.
+    "PathColav": {
+        "observation": "obs_colav",
+        "actions": [("delta_r", FIN_MAX, 0.0, "rad"), ("delta_s", FIN_MAX, 0.0, "rad")],
+    },
 }
 for _spec in AGENTS.values():
     _spec.setdefault("extra", ())
@@ -82,5 +88,6 @@ ALIASES = {
     "vt": "VerticalTrack",
     "rr": "ResidualRudder",
     "re": "ResidualElevator",
+    "colav": "PathColav",
     **{name: name for name in AGENTS},
 }

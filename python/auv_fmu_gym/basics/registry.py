@@ -9,8 +9,12 @@ ENV_IDS = {
     "VerticalTrack": f"{NAMESPACE}/VerticalTrack-v0",
     "ResidualRudder": f"{NAMESPACE}/ResidualRudder-v0",
     "ResidualElevator": f"{NAMESPACE}/ResidualElevator-v0",
+    "PathColav": f"{NAMESPACE}/PathColav-v0",
 }
 MAX_EPISODE_STEPS = 10_000  # the registry's max_episode_steps and the environments' max_steps default
+# the collision-avoidance agent's: the authors' 4000 steps (2 x 300 m / 1.5 m/s / 0.1 s, the colav suite's cap)
+COLAV_MAX_STEPS = 4000
+EPISODE_CAPS = {"PathColav": COLAV_MAX_STEPS}
 
 
 def register() -> None:
@@ -24,5 +28,5 @@ def register() -> None:
                 id=env_id,
                 entry_point=f"auv_fmu_gym.envs:{name}Env",
                 vector_entry_point=f"auv_fmu_gym.envs.native:{name}VectorEnv",
-                max_episode_steps=MAX_EPISODE_STEPS,
+                max_episode_steps=EPISODE_CAPS.get(name, MAX_EPISODE_STEPS),
             )

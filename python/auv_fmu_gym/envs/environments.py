@@ -53,17 +53,17 @@ from gymnasium.error import ResetNeeded
 
 from auv_fmu_gym.basics.agents import AGENTS, FIN_MAX, SWITCHES, action_scales
 from auv_fmu_gym.basics.files import in_tree
-from auv_fmu_gym.basics.registry import MAX_EPISODE_STEPS
+from auv_fmu_gym.basics.registry import COLAV_MAX_STEPS, MAX_EPISODE_STEPS
 from auv_fmu_gym.envs import rewards
 from auv_fmu_gym.envs.randomize import Randomizer
 from auv_fmu_gym.export.gains import read_gains
 from auv_fmu_gym.fmu import FmuInstance, load_model
-from auv_fmu_gym.suite import train_range
+from auv_fmu_gym.suite import goal_radius, train_range
 
 PATHS = ("random", "test")
 CURRENTS = ("none", "training", "test")
 STARTS = ("random", "waypoint")
-SEED_PARAMETERS = ("path_seed", "current.seed")
+SEED_PARAMETERS = ("path_seed", "current.seed", "obstacle.seed")
 _FLOAT32 = np.dtype(np.float32)  # astype with a dtype object costs less than with the type
 RENDER_SIZE = (640, 480)  # pixels (width, height) of an rgb_array frame
 
@@ -188,7 +188,10 @@ class AuvFmuEnv(gym.Env):
         outputs = self.obs_names + list(extra_outputs)
         wanted = ["e", "h"] + (["x", "y", "z"] if render_mode is not None else [])
         outputs += [name for name in wanted if name not in outputs]
-        self.fmu = self._open_instance(list(self.action_inputs), outputs, ["path_complete"], ["segment"])
+        self.output_names = outputs
+        self.fmu = self._open_instance(
+            list(self.action_inputs), outputs, list(self.status_bools), list(self.status_ints)
+        )
         self.observation_space = spaces.Box(-1.0, 1.0, (self.n_obs,), np.float32)
         # What step reads: the ctypes buffers behind the FMU instance's numpy views.
         self._u, self._values, self._fmu_step = self.fmu._in_val, self.fmu._out_val, self.fmu.step
@@ -232,6 +235,10 @@ class AuvFmuEnv(gym.Env):
         self._waypoints: list[tuple[float, float, float]] = []
         self._figure = None
 
+    # The Boolean and Integer outputs step reads (path_complete and segment first: the native batch's too).
+    status_bools: ClassVar[tuple[str, ...]] = ("path_complete",)
+    status_ints: ClassVar[tuple[str, ...]] = ("segment",)
+
     def _open_instance(self, inputs: list[str], outputs: list[str], bools: list[str], ints: list[str]):
         """The environment's FMU instance: an FMPy one (`FmuInstance`); the native vector environment's subclasses
         return a row of its batch instead (`fmu.native.NativeInstance`, the same interface)."""
@@ -252,20 +259,7 @@ class AuvFmuEnv(gym.Env):
         self._check_open("reset()")
         super().reset(seed=seed)
         rng = self.np_random
-        params = dict(self._fixed)
-        first, last = self.seed_range
-        seeds = {}
-        if self.path_mode == "random":
-            seeds["path_seed"] = int(rng.integers(first, last, endpoint=True))
-        if self.current == "training":
-            seeds["current.seed"] = int(rng.integers(first, last, endpoint=True))
-        params.update(seeds)
-        p0 = self._first_waypoint
-        if self.start == "random":
-            direction = rng.normal(size=3)
-            direction /= max(float(np.linalg.norm(direction)), 1e-12)
-            p0 = p0 + direction * self.start_radius * float(rng.uniform()) ** (1.0 / 3.0)
-        params["start.x"], params["start.y"], params["start.z"] = (float(p0[0]), float(p0[1]), float(p0[2]))
+        params = self._draw_episode(rng)
         if self.randomizer is not None:
             self.episode_uncertainty = self.randomizer.draw(rng)
             params.update(self.episode_uncertainty["parameters"])
@@ -294,6 +288,23 @@ class AuvFmuEnv(gym.Env):
             self._waypoints = parse_waypoints(self.fmu.get(["path"])[0])
             self._track = [tuple(v[i] for i in self._ixyz)]
         return self._obs.astype(_FLOAT32), info
+
+    def _draw_episode(self, rng: np.random.Generator) -> dict[str, Any]:
+        """The episode's FMU parameters: the fixed ones, the path and current seeds (from the train split), the
+        start."""
+        params = dict(self._fixed)
+        first, last = self.seed_range
+        if self.path_mode == "random":
+            params["path_seed"] = int(rng.integers(first, last, endpoint=True))
+        if self.current == "training":
+            params["current.seed"] = int(rng.integers(first, last, endpoint=True))
+        p0 = self._first_waypoint
+        if self.start == "random":
+            direction = rng.normal(size=3)
+            direction /= max(float(np.linalg.norm(direction)), 1e-12)
+            p0 = p0 + direction * self.start_radius * float(rng.uniform()) ** (1.0 / 3.0)
+        params["start.x"], params["start.y"], params["start.z"] = (float(p0[0]), float(p0[1]), float(p0[2]))
+        return params
 
     def _apply(self, action) -> float:
         """Check the action, write it clipped to the FMU's inputs; returns what the reward needs of it."""
@@ -545,7 +556,174 @@ class ResidualElevatorEnv(_ResidualEnv, agent="ResidualElevator"):
     reward_functions: ClassVar[dict[str, Any]] = VerticalTrackEnv.reward_functions
 
 
+# The colav suite's training levels (configs/scenarios.toml), each the FMU's obstacle.level item and its current.
+COLAV_LEVELS = {
+    "beginner": (None, "none"),
+    "intermediate": ("intermediate", "none"),
+    "proficient": ("proficient", "none"),
+    "advanced": ("advanced", "none"),
+    "expert": ("advanced", "training"),
+}
+COLAV_MIN_REWARD = -1000.0
+SONAR_READINGS = 225
+
+
+def colav_levels(level) -> tuple[str, ...]:
+    """A level name, "a,b" or a sequence of names, as a tuple of known levels (an episode draws one uniformly)."""
+    names = [x.strip() for x in level.split(",")] if isinstance(level, str) else [str(x) for x in level]
+    if not names or any(x not in COLAV_LEVELS for x in names):
+        raise ValueError(f"level {level!r}: one or more of {', '.join(COLAV_LEVELS)}")
+    return tuple(names)
+
+
+class PathColavEnv(AuvFmuEnv, agent="PathColav"):
+    """Path following with collision avoidance (MODEL.md section 11, the authors' PathColav3d): the agent drives the
+    rudder and the elevator from `obs_colav` (78: the navigation state, the current, the course and elevation errors
+    and the 8 x 8 pooled sonar), the surge PI holds 1.5 m/s; the authors' reward (`rewards.path_colav`) and episode
+    end (the path's end, a cumulative reward below -1000, or 4000 steps).
+
+    Each episode is a scenario of the `colav` suite's kind drawn from its train split: a 7-waypoint colav path
+    (`path_seed`), the authors' start (x ~ -U(0, 10), y, z ~ N(0, 5^2) m from the first waypoint, aligned with the
+    first segment), the spheres of `level` drawn by the FMU (`obstacle.level`, `obstacle.seed`), and at expert the
+    Gauss-Markov current (`current.seed`). `level`: one of `COLAV_LEVELS`, or several ("a,b" or a list), of which
+    each episode draws one uniformly; `set_level` changes it between episodes (a curriculum's stages).
+    `collision_ends` (off by default, as the authors'): a collision terminates the episode. `info["is_success"]`
+    at the end: the path complete without a collision (the suite's success); `info["collisions"]` the entries
+    into the obstacles' safety zones so far; at reset `info["level"]`."""
+
+    status_bools: ClassVar[tuple[str, ...]] = ("path_complete", "collision.occurred")
+    status_ints: ClassVar[tuple[str, ...]] = ("segment", "collision.count")
+
+    def __init__(
+        self,
+        level="beginner",
+        collision_ends: bool = False,
+        n_waypoints: int = 7,
+        max_steps: int = COLAV_MAX_STEPS,
+        min_reward: float = COLAV_MIN_REWARD,
+        seed_suite: str = "colav",
+        extra_outputs: tuple[str, ...] = (),
+        **kwargs,
+    ):
+        taken = {"path", "current", "start", "start_radius"} & set(kwargs)
+        if taken:
+            raise ValueError(f"PathColavEnv draws its path, current and start from its level, not {sorted(taken)}")
+        self.levels = colav_levels(level)
+        self.collision_ends = bool(collision_ends)
+        readings = tuple(f"sonar.closeness[{k}]" for k in range(1, SONAR_READINGS + 1))
+        own = ("phi", "p", "x", "y", "z", *readings)
+        super().__init__(
+            path="random",
+            current="none",
+            n_waypoints=n_waypoints,
+            max_steps=max_steps,
+            min_reward=min_reward,
+            seed_suite=seed_suite,
+            extra_outputs=own + tuple(x for x in extra_outputs if x not in own),
+            **kwargs,
+        )
+        self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
+        self._fixed["path_generator"] = "colav"
+        names = self.output_names
+        self._iphi, self._ip, first = names.index("phi"), names.index("p"), names.index(readings[0])
+        self._sonar = self.fmu.outputs[first : first + SONAR_READINGS]
+        self._ixyz_goal = tuple(names.index(n) for n in "xyz")
+        self.goal_radius = goal_radius(seed_suite, kwargs.get("suites_file"))
+        self.level = self.levels[0]
+
+    def set_level(self, level) -> None:
+        """The level(s) of the episodes from the next reset on."""
+        self.levels = colav_levels(level)
+
+    def _draw_episode(self, rng: np.random.Generator) -> dict[str, Any]:
+        params = dict(self._fixed)
+        first, last = self.seed_range
+        levels = self.levels
+        self.level = level = levels[0] if len(levels) == 1 else levels[int(rng.integers(len(levels)))]
+        params["path_seed"] = int(rng.integers(first, last, endpoint=True))
+        offset = (-10.0 * float(rng.uniform()), 5.0 * float(rng.normal()), 5.0 * float(rng.normal()))
+        params["start.x"], params["start.y"], params["start.z"] = offset  # the colav path starts at the origin
+        params["start.align_to_path"] = True
+        obstacles, current = COLAV_LEVELS[level]
+        params["obstacle.level"] = "none" if obstacles is None else obstacles
+        if obstacles is not None:
+            params["obstacle.seed"] = int(rng.integers(-(2**31), 2**31))
+        if current == "training":
+            params["current.model"] = "gauss_markov"
+            params["current.randomize"] = True
+            params["current.seed"] = int(rng.integers(first, last, endpoint=True))
+        return params
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        self._goal = None  # the path's last waypoint, read when an episode ends
+        obs, info = super().reset(seed=seed, options=options)
+        info["level"] = self.level
+        return obs, info
+
+    def _apply(self, action) -> tuple[float, float]:
+        try:  # the fast path: a float array of shape (2,)
+            rudder, elevator = action.tolist()
+        except (AttributeError, TypeError, ValueError):
+            rudder = None
+        if type(rudder) is not float or type(elevator) is not float:
+            rudder, elevator = self._action(action, (2,))
+        if not (-1.0 <= rudder <= 1.0 and -1.0 <= elevator <= 1.0):
+            if not (math.isfinite(rudder) and math.isfinite(elevator)):
+                self._refuse_action(action)
+            rudder = -1.0 if rudder < -1.0 else 1.0 if rudder > 1.0 else rudder
+            elevator = -1.0 if elevator < -1.0 else 1.0 if elevator > 1.0 else elevator
+        u = self._u
+        u[0] = rudder * FIN_MAX
+        u[1] = elevator * FIN_MAX
+        return rudder, elevator
+
+    def _colav_reward(self, values, applied: tuple[float, float]) -> float:
+        return rewards.path_colav(
+            values[rewards.COLAV_CHI_ERR],
+            values[rewards.COLAV_UPSILON_ERR],
+            values[self._iphi],
+            values[self._ip],
+            self._sonar,
+            *applied,
+        )
+
+    reward_functions: ClassVar[dict[str, Any]] = {"paper": _colav_reward}
+
+    def step(self, action):
+        if self._needs_reset:
+            self._refuse_step()
+        applied = self._apply(action)
+        self._fmu_step(self.dt)
+        v, ie, ih, segment, done, obs = self._step_refs
+        reward = self._reward(self, v, applied)
+        self.steps = steps = self.steps + 1
+        self.episode_reward = total = self.episode_reward + reward
+        collisions = segment[1]
+        info = {"e": v[ie], "h": v[ih], "segment": segment[0], "collisions": collisions}
+        terminated = truncated = False
+        if done[0]:  # path_complete
+            terminated = True
+        elif (self.collision_ends and done[1]) or total < self.min_reward:
+            terminated = True
+        elif steps >= self.max_steps:
+            truncated = True
+        if terminated or truncated:
+            info["is_success"] = bool(done[0]) and collisions == 0 and self._at_goal(v)
+        return obs.astype(_FLOAT32), reward, terminated, truncated, info
+
+    def _at_goal(self, values) -> bool:
+        """Whether the vehicle is within the suite's goal_radius of the path's last waypoint (the suite's success
+        among obstacles, configs/scenarios.toml); always, for a suite that sets none."""
+        if self.goal_radius is None:
+            return True
+        if self._goal is None:
+            self._goal = parse_waypoints(self.fmu.get(["path"])[0])[-1]
+        x, y, z = (values[i] for i in self._ixyz_goal)
+        g = self._goal
+        return math.sqrt((x - g[0]) ** 2 + (y - g[1]) ** 2 + (z - g[2]) ** 2) <= self.goal_radius
+
+
 ENVS = {
     cls.agent: cls
-    for cls in (PathFollowingEnv, CrossTrackEnv, VerticalTrackEnv, ResidualRudderEnv, ResidualElevatorEnv)
+    for cls in (PathFollowingEnv, CrossTrackEnv, VerticalTrackEnv, ResidualRudderEnv, ResidualElevatorEnv, PathColavEnv)
 }

@@ -29,12 +29,20 @@ Variants (`VARIANTS`, the environments' `reward` argument):
   `VT_WIDE_WEIGHT (1 - exp(-VT_WIDE_WIDTH h^2))`: the narrow term has saturated at 1 m (1 m and 2 m of h cost the
   same), so the `metres-gaussian` agents, better than the PID between waypoints, still let the transients after
   a waypoint reach 1-2 m; the wide term prices 1-3 m (at 1 m it costs 0.020, at 2 m 0.043) and stays bounded.
+
+Collision avoidance (`path_colav`, the PathColav agent, MODEL.md section 11): the authors' reward on the raw
+15 x 15 sonar readings, the course and elevation errors of `obs_colav`, the true roll and roll rate, and both fin
+commands. Its sum over the readings runs in one fixed order, row by row from the lowest ray up and, in each row,
+from port to starboard (the order of `sonar.closeness[1..225]`), one addition after the other, so that a native
+twin can reproduce it bitwise.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+
+import numpy as np
 
 # End-to-end: r = sum(alpha_i |obs_i|) over phi, theta, psi, p, q, r, u~, chi~, upsilon~, e, h.
 E2E_ALPHA = (-5e-3, 0.0, 0.0, -5e-3, -5e-4, -5e-4, -5e-3, -2.5e-3, -2.5e-3, -5e-3, -5e-3)
@@ -138,3 +146,49 @@ def vertical_track_gaussian_wide_metres(obs: Sequence[float], elevator: float) -
     """`vertical_track_gaussian_metres` plus `VT_WIDE_WEIGHT (1 - exp(-VT_WIDE_WIDTH h^2))`, h in metres."""
     h = obs[CT_H] * TRACK_SCALE
     return vertical_track_gaussian_metres(obs, elevator) + VT_WIDE_WEIGHT * (1.0 - math.exp(-VT_WIDE_WIDTH * h * h))
+
+
+# Collision avoidance (MODEL.md section 11)
+COLAV_PATH_WEIGHT, COLAV_AVOID_WEIGHT = 0.6, 0.4
+COLAV_FIN_WEIGHT = 0.1  # per fin: 0.1 delta_r^2 + 0.1 delta_s^2 (normalized commands)
+COLAV_SCALE = 12.5  # m: gamma_c, half the sonar's range
+COLAV_EPSILON = 0.05  # the floor of 1 - c (and the weights' offset)
+SONAR_SIDE = 15  # rays per row and per column
+COLAV_CHI_ERR, COLAV_UPSILON_ERR = 12, 13  # 0-based indices into obs_colav (chi~/pi, upsilon~/pi)
+
+
+def _ray_weights() -> np.ndarray:
+    """w_ij = (1 - |h_i|/70)(1 - |v_j|/70) + 0.05 over the 15 x 15 rays in the readings' order (row j, then column
+    i), with the angles evenly spaced over [-70, 70] degrees: 1 - |angle|/70 = 1 - |k - 7| / 7."""
+    half = (SONAR_SIDE - 1) // 2
+    factor = [1.0 - abs(k - half) / half for k in range(SONAR_SIDE)]
+    return np.array([factor[i] * factor[j] + COLAV_EPSILON for j in range(SONAR_SIDE) for i in range(SONAR_SIDE)])
+
+
+RAY_WEIGHTS = _ray_weights()
+RAY_WEIGHT_SUM = float(np.cumsum(RAY_WEIGHTS)[-1])  # summed in the readings' order, as the penalty is
+
+
+def colav_closeness(closeness: np.ndarray) -> float:
+    """r_colav: -sum_ij (w_ij / (12.5 max(1 - c_ij, 0.05)^2))^2 / sum_ij w_ij over the 225 raw readings (in the order
+    of `sonar.closeness[1..225]`; the sum is sequential, numpy's cumsum, not its pairwise sum)."""
+    m = np.maximum(1.0 - closeness, COLAV_EPSILON)
+    q = RAY_WEIGHTS / (COLAV_SCALE * (m * m))
+    return -float(np.cumsum(q * q)[-1]) / RAY_WEIGHT_SUM
+
+
+def path_colav(
+    chi_err: float, upsilon_err: float, phi: float, p: float, closeness: np.ndarray, rudder: float, elevator: float
+) -> float:
+    """The collision-avoidance agent's reward: 0.6 r_path + 0.4 r_colav - phi^2 - p^2 - 0.1 delta_r^2 - 0.1 delta_s^2,
+    with r_path = -(chi~/pi)^2 - (upsilon~/pi)^2 from `obs_colav`'s normalized errors, phi (rad) and p (rad/s) the
+    vehicle's true roll and roll rate, the fin commands normalized to [-1, 1]."""
+    r_path = -chi_err * chi_err - upsilon_err * upsilon_err
+    return (
+        COLAV_PATH_WEIGHT * r_path
+        + COLAV_AVOID_WEIGHT * colav_closeness(closeness)
+        - phi * phi
+        - p * p
+        - COLAV_FIN_WEIGHT * rudder * rudder
+        - COLAV_FIN_WEIGHT * elevator * elevator
+    )

@@ -388,13 +388,19 @@ def fly(
                     break
             if scenario.get("obstacles_in_use") is not None and error is None:
                 occurred, count, least = inst.get(["collision.occurred", "collision.count", "collision.clearance_min"])
+                goal, at_goal = scenario.get("goal"), True
                 colav = {
-                    "success": completed and not occurred,
                     "collided": occurred,
                     "collisions": count,
                     "clearance_min": least,
                     "time_to_finish": k * step if completed else math.nan,
                 }
+                if goal is not None:  # the runtime's: a success ends within the suite's goal_radius of the end
+                    x, y, z = inst.get(["x", "y", "z"])
+                    g = goal["point"]
+                    colav["end_distance"] = math.sqrt((x - g[0]) ** 2 + (y - g[1]) ** 2 + (z - g[2]) ** 2)
+                    at_goal = colav["end_distance"] <= goal["radius"]
+                colav = {"success": completed and not occurred and at_goal, **colav}
     finally:
         if instance is None:
             inst.close()

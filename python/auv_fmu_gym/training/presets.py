@@ -19,6 +19,7 @@ TOP_KEYS = (
     "vector",
     "vector_threads",
     "checkpoint_freq",
+    "curriculum",
     *SECTIONS,
 )
 SECTION_KEYS = {
@@ -44,6 +45,16 @@ def load_preset(name: str, path: str | Path | None = None) -> dict[str, Any]:
     if missing:
         raise ValueError(f"{path}: preset {name!r} lacks [{name}.{missing[0]}]")
     check_keys(preset, name, path)
+    if "curriculum" in preset:
+        from auv_fmu_gym.training.run import Curriculum
+
+        stages = Curriculum(preset["curriculum"])
+        for agent, budget in preset["timesteps"].items():
+            if int(budget) != stages.total:
+                raise ValueError(
+                    f"{path}: preset {name!r}: [timesteps] {agent} = {budget}, but its curriculum's stages add up "
+                    f"to {stages.total}"
+                )
     preset = dict(preset, name=name, config=str(path), config_version=CONFIG_VERSION)
     return preset
 
@@ -57,9 +68,13 @@ def _allowed(section: str) -> tuple[str, ...]:
         taken = ("self", "policy", "env", "seed", "device", "policy_kwargs", "verbose", "_init_setup_model")
         return tuple(p for p in inspect.signature(PPO.__init__).parameters if p not in taken)
     if section == "env":
-        from auv_fmu_gym.envs import AuvFmuEnv
+        from auv_fmu_gym.envs import AuvFmuEnv, PathColavEnv
 
-        return tuple(p for p in inspect.signature(AuvFmuEnv.__init__).parameters if p not in ("self", "fmu"))
+        names = [
+            *inspect.signature(AuvFmuEnv.__init__).parameters,
+            *inspect.signature(PathColavEnv.__init__).parameters,
+        ]
+        return tuple(p for p in dict.fromkeys(names) if p not in ("self", "fmu", "kwargs"))
     return SECTION_KEYS[section]
 
 

@@ -27,6 +27,8 @@ OWN_RETURN = {
     "ResidualElevator": "vt_return",
 }
 VALIDATION_FIELDS = ("timesteps", "score", "rms_e", "rms_h", "success_rate", "seconds")
+# A curriculum's passes also log the stage, its level and the success rate on that level's scenarios.
+CURRICULUM_FIELDS = ("stage", "level", "level_success_rate")
 
 
 # The track errors each agent drives, whose RMS (m) the `tracking` score averages.
@@ -36,8 +38,25 @@ DRIVEN_ERRORS = {
     "VerticalTrack": ("rms_h",),
     "ResidualRudder": ("rms_e",),
     "ResidualElevator": ("rms_h",),
+    "PathColav": ("rms_e", "rms_h"),
 }
-SCORES = ("return", "tracking")
+SCORES = ("return", "tracking", "success")
+# The `success` score's weight of the mean RMS e + h (m): the classical rule's tuning score (evaluation/tuning.py)
+# with the sign turned, so that among policies of equal success rate the better tracker is kept.
+SUCCESS_TRACKING_WEIGHT = 0.002
+
+
+def row_success(row: dict[str, Any]) -> bool:
+    """A row's success: among obstacles the colav part's (the path complete within the cap, no collision), else the
+    path complete."""
+    colav = row.get("colav")
+    return bool(colav["success"]) if colav else bool(row.get("completed"))
+
+
+def default_score(agent: str) -> str:
+    """The validation score an agent's presets use unless they say: success for the collision-avoidance agent (it
+    has no paper return in the runtime), else its own return."""
+    return "success" if agent == "PathColav" else "return"
 
 
 def check_score(score: str) -> None:
@@ -50,7 +69,15 @@ def validation_score(agent: str, rows: list[dict[str, Any]], score: str = "retur
     `return`: the mean of the agent's own paper return; `tracking`: minus the mean over the scenarios of the RMS
     track error of the axis the agent drives, in metres (the sum of RMS e and RMS h end to end)."""
     check_score(score)
-    if score == "return":
+    if score == "success":
+        keys = DRIVEN_ERRORS[agent]
+        values = [
+            float(row_success(r)) - SUCCESS_TRACKING_WEIGHT * sum(r[k] for k in keys)
+            if r.get("error") is None and all(r.get(k) is not None for k in keys)
+            else -np.inf
+            for r in rows
+        ]
+    elif score == "return":
         key = OWN_RETURN[agent]
         values = [r[key] if r.get("error") is None and r.get(key) is not None else -np.inf for r in rows]
     else:
@@ -63,6 +90,9 @@ def validation_score(agent: str, rows: list[dict[str, Any]], score: str = "retur
 
 
 def score_description(agent: str, score: str) -> str:
+    if score == "success":
+        errors = " + ".join(DRIVEN_ERRORS[agent])
+        return f"the success rate minus {SUCCESS_TRACKING_WEIGHT} x the mean {errors} (m) over the scenarios"
     if score == "return":
         return f"mean {OWN_RETURN[agent]} over the scenarios"
     return f"minus the mean {' + '.join(DRIVEN_ERRORS[agent])} (m) over the scenarios"
@@ -90,8 +120,18 @@ class Validator:
     draw their seeds from (the preset's `env.seed_suite` in `env.suites_file`), so that another suite validates on
     its own validation split."""
 
-    def __init__(self, agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed_at: int | None = None):
+    def __init__(
+        self,
+        agent: str,
+        out: Path,
+        fmu: str,
+        preset: dict[str, Any],
+        resumed_at: int | None = None,
+        curriculum: Curriculum | None = None,
+    ):
         validation = preset["validation"]
+        # With a curriculum, each pass also flies the current stage's level; the score stays on `conditions`.
+        self.curriculum = curriculum
         self.agent, self.out, self.fmu = agent, out, fmu
         self.partner = preset["env"].get("partner")
         gains = preset["env"].get("gains")
@@ -104,7 +144,7 @@ class Validator:
         self.freq = int(validation["freq"])
         self.limit = validation.get("limit")
         self.threads = int(validation.get("threads", 2))
-        self.score_kind = validation.get("score", "return")
+        self.score_kind = validation.get("score", default_score(agent))
         check_score(self.score_kind)  # at the start, not at the first validation pass
         self.best_score = -np.inf
         self.best_timesteps = None
@@ -123,7 +163,8 @@ class Validator:
         from auv_fmu_gym.basics.files import save_text
 
         text = io.StringIO()
-        csv.writer(text).writerows([VALIDATION_FIELDS, *kept])
+        self.fields = VALIDATION_FIELDS + (CURRICULUM_FIELDS if curriculum is not None else ())
+        csv.writer(text).writerows([self.fields, *kept])
         save_text(self.log, text.getvalue())
 
     def due(self, timesteps: int) -> bool:
@@ -139,26 +180,36 @@ class Validator:
         self.last = timesteps
         policy = self.out / "validation_policy.json"
         save(document, policy)
+        conditions = list(self.conditions)
+        if self.curriculum is not None:
+            stage, level = self.curriculum.stage_at(timesteps)
+            conditions = list(dict.fromkeys([level, *conditions]))
         try:
             flown = suite.fly_suite(
                 [validation_spec(self.agent, policy, self.partner, self.gains)],
                 suite=self.suite,
                 suites_file=self.suites_file,
                 split="validation",
-                conditions=self.conditions,
+                conditions=conditions,
                 limit=self.limit,
                 fmu=self.fmu,
                 threads=self.threads,
             )
         finally:
             policy.unlink(missing_ok=True)
-        rows = flown["rows"]
+        every = flown["rows"]
+        rows = [r for r in every if r["condition"] in self.conditions]
         figures = {
             "score": validation_score(self.agent, rows, self.score_kind),
             "rms_e": float(np.mean([r["rms_e"] for r in rows if r["rms_e"] is not None])),
             "rms_h": float(np.mean([r["rms_h"] for r in rows if r["rms_h"] is not None])),
-            "success_rate": float(np.mean([bool(r["completed"]) for r in rows])),
+            "success_rate": float(np.mean([row_success(r) for r in rows])),
         }
+        extra = []
+        if self.curriculum is not None:
+            own = [row_success(r) for r in every if r["condition"] == level]
+            figures["level_success_rate"] = float(np.mean(own))
+            extra = [stage, level, figures["level_success_rate"]]
         self.latest = figures
         best = figures["score"] > self.best_score
         if best:
@@ -167,7 +218,7 @@ class Validator:
         spent = time.perf_counter() - started
         self.seconds += spent
         with open(self.log, "a", newline="") as f:
-            csv.writer(f).writerow([timesteps, *(figures[k] for k in VALIDATION_FIELDS[1:-1]), round(spent, 3)])
+            csv.writer(f).writerow([timesteps, *(figures[k] for k in VALIDATION_FIELDS[1:-1]), round(spent, 3), *extra])
         return figures, best
 
     def state(self) -> dict[str, Any]:
@@ -192,6 +243,46 @@ class Validator:
             "best_timesteps": self.best_timesteps,
             "seconds": round(self.seconds, 2),
         }
+
+
+class Curriculum:
+    """Stages of one run (the preset's [curriculum]: `levels` and their `timesteps`): the environments train on
+    stage k's level from the step where the stages before it end, each stage continuing from the model the one
+    before left (one PPO run, the same optimizer; the episodes in flight at a boundary finish on the old level).
+    A run's budget other than the stages' sum (`--timesteps`) scales every stage by the same factor."""
+
+    def __init__(self, spec: dict[str, Any], total: int | None = None):
+        levels, steps = list(spec.get("levels", ())), [int(x) for x in spec.get("timesteps", ())]
+        unknown = set(spec) - {"levels", "timesteps"}
+        if unknown or not levels or len(levels) != len(steps) or min(steps) < 1:
+            raise ValueError(
+                "[curriculum] takes levels and timesteps, two lists of the same length (a positive budget per "
+                f"level), not {spec!r}"
+            )
+        full = sum(steps)
+        if total is not None and total != full:
+            steps = [max(1, round(x * total / full)) for x in steps]
+            steps[-1] = max(1, total - sum(steps[:-1]))
+        self.levels, self.timesteps = levels, steps
+        self.ends = list(np.cumsum(steps).tolist())
+
+    @property
+    def total(self) -> int:
+        return self.ends[-1]
+
+    def stage_at(self, timesteps: int) -> tuple[int, str]:
+        """(stage index, level) that trains at step `timesteps` (the last stage from its end on)."""
+        for k, end in enumerate(self.ends):
+            if timesteps < end:
+                return k, self.levels[k]
+        return len(self.levels) - 1, self.levels[-1]
+
+    def summary(self) -> list[dict[str, Any]]:
+        starts = [0, *self.ends[:-1]]
+        return [
+            {"stage": k, "level": lv, "start": a, "end": b}
+            for k, (lv, a, b) in enumerate(zip(self.levels, starts, self.ends, strict=True))
+        ]
 
 
 RUN_MARKERS = (

@@ -16,7 +16,7 @@ from auv_fmu_gym.basics.agents import AGENTS
 from auv_fmu_gym.basics.registry import ENV_IDS
 from auv_fmu_gym.envs import ENVS
 from auv_fmu_gym.training import provenance
-from auv_fmu_gym.training.run import CHECKPOINT, Validator, linear_lr, start_run, swap_in
+from auv_fmu_gym.training.run import CHECKPOINT, Curriculum, Validator, linear_lr, start_run, swap_in
 
 
 def export_policy(
@@ -58,7 +58,14 @@ def export_policy(
     )
 
 
-def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, Any], resumed_at: int | None = None):
+def make_validation_callback(
+    agent: str,
+    out: Path,
+    fmu: str,
+    preset: dict[str, Any],
+    resumed_at: int | None = None,
+    curriculum: Curriculum | None = None,
+):
     """SB3's side of the validation passes: the policy exported with its normalization statistics, the best model
     and its statistics kept as best_model.zip and best_vecnormalize.pkl, the figures in SB3's logger."""
     from stable_baselines3.common.callbacks import BaseCallback
@@ -70,7 +77,7 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
     class Validation(BaseCallback):
         def __init__(self):
             super().__init__()
-            self.validator = Validator(agent, out, fmu, preset, resumed_at)
+            self.validator = Validator(agent, out, fmu, preset, resumed_at, curriculum)
 
         def _on_step(self) -> bool:
             if self.validator.due(self.num_timesteps):
@@ -104,6 +111,36 @@ def make_validation_callback(agent: str, out: Path, fmu: str, preset: dict[str, 
             return self.validator.summary()
 
     return Validation()
+
+
+def make_curriculum_callback(curriculum: Curriculum, out: Path, start: int = 0):
+    """The stages of a curriculum: at each stage's first step the environments' level changes (`set_level`, from
+    their next episode on) and the model that ends the stage before is kept as stages/K-LEVEL.zip."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Stages(BaseCallback):
+        def __init__(self):
+            super().__init__()
+            self.stage = curriculum.stage_at(start)[0]
+
+        def _on_step(self) -> bool:
+            k, level = curriculum.stage_at(self.num_timesteps)
+            if k != self.stage:
+                self.keep(self.stage)
+                self.stage = k
+                self.training_env.env_method("set_level", level)
+            self.logger.record("curriculum/stage", k)
+            return True
+
+        def _on_training_end(self) -> None:
+            self.keep(self.stage)
+
+        def keep(self, k: int) -> None:
+            folder = out / "stages"
+            folder.mkdir(exist_ok=True)
+            self.model.save(str(folder / f"{k}-{curriculum.levels[k]}.zip"))
+
+    return Stages()
 
 
 def _rng_state(venv) -> dict[str, Any]:
@@ -289,6 +326,12 @@ def train(
                 (out / name).rename(out / f"{Path(name).stem}.before-{done}.csv")
     n_envs = int(preset["n_envs"])
     env_kwargs = dict(preset["env"], fmu=fmu)
+    curriculum = None
+    if "curriculum" in preset:
+        curriculum = Curriculum(preset["curriculum"], total)
+        if "level" in env_kwargs:
+            raise ValueError(f"preset {preset['name']!r}: a curriculum sets the level; [env] must not")
+        env_kwargs["level"] = curriculum.stage_at(done)[1]
 
     venv = VecMonitor(
         make_vec_env(
@@ -318,7 +361,7 @@ def train(
 
     model = build_model(agent, preset, venv, seed)
     model.set_logger(configure(str(out), ["csv", "tensorboard"]))
-    validation = make_validation_callback(agent, out, fmu, preset, done if resumed else None)
+    validation = make_validation_callback(agent, out, fmu, preset, done if resumed else None, curriculum)
     checkpoint = make_checkpoint_callback(
         out, int(preset.get("checkpoint_freq", preset["validation"]["freq"])), validation, start=done
     )
@@ -331,6 +374,8 @@ def train(
     from stable_baselines3.common.callbacks import CallbackList
 
     callbacks = [validation, checkpoint]
+    if curriculum is not None:  # first: a pass at a stage's first step validates that stage's level
+        callbacks.insert(0, make_curriculum_callback(curriculum, out, done))
     if report is not None:
         callbacks.append(make_report_callback(report, validation, checkpoint, out))
     started = time.perf_counter()
@@ -369,6 +414,7 @@ def train(
         "versions": {"stable_baselines3": stable_baselines3.__version__, "torch": torch.__version__},
         "provenance": provenance.collect(fmu),
         "preset_values": {k: preset[k] for k in ("ppo", "policy", "normalize", "env", "validation")},
+        **({"curriculum": curriculum.summary()} if curriculum is not None else {}),
     }
     (out / "run.json").write_text(json.dumps(summary, indent=1) + "\n")
     venv.close()
