@@ -50,6 +50,12 @@ CASES = {
         {"reward": "metres-gaussian", "gains": "policies/pid_tuned.json", "max_steps": 900},
         {"reward": "paper", "randomize": ROBUST, "current": "training", "max_steps": 800, "threads": 2},
     ],
+    # colav paths of 5 waypoints (200 m: 8 spheres need the room) and 3 among drawn spheres; collisions end the
+    # second configuration's episodes
+    "PathColav": [
+        {"level": "advanced", "n_waypoints": 5, "max_steps": 400, "min_reward": -1e9},
+        {"level": ["beginner", "intermediate", "expert"], "n_waypoints": 7, "collision_ends": True, "threads": 2},
+    ],
 }
 
 
@@ -88,7 +94,7 @@ def make_pair(agent: str, case: dict, fmu_path: str, seed: int):
     from auv_fmu_gym.training.sb3 import env_seeds
 
     kwargs = {k: v for k, v in case.items() if k != "threads"}
-    kwargs = dict(kwargs, fmu=fmu_path, n_waypoints=3)
+    kwargs = {"n_waypoints": 3, **kwargs, "fmu": fmu_path}
     native = NativeVecEnv(agent, N_ENVS, kwargs, threads=case.get("threads", 1))
     fmpy = LeanVecEnv([lambda: ENVS[agent](**kwargs) for _ in range(N_ENVS)])
     for venv in (native, fmpy):

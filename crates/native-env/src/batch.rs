@@ -36,6 +36,9 @@ pub enum Action {
     /// One fin (or a residual): `input[0] = a * scale`; the reward's command is the clamped action. The other
     /// inputs (a partner's fin) are the caller's, written before the step.
     OneFin { scale: f64 },
+    /// Rudder and elevator (the collision-avoidance agent): the fins `a * fin_max`; the reward's commands are the
+    /// clamped actions.
+    TwoFins { fin_max: f64 },
 }
 
 impl Action {
@@ -43,6 +46,7 @@ impl Action {
         match self {
             Action::EndToEnd { .. } => 3,
             Action::OneFin { .. } => 1,
+            Action::TwoFins { .. } => 2,
         }
     }
 }
@@ -61,6 +65,8 @@ pub struct Episode {
     pub n_obs: usize,
     /// The Boolean output that ends the episode as a success (`path_complete`).
     pub done_bool: usize,
+    /// The Boolean output whose truth ends the episode (`collision.occurred`, with `collision_ends`), if any.
+    pub end_bool: Option<usize>,
 }
 
 /// The buffers of one call, each of n rows.
@@ -321,7 +327,9 @@ impl Batch {
         if episode.reward.max_index() >= self.io.outputs.len() {
             return Err("the reward reads past the outputs".into());
         }
-        if episode.done_bool >= self.io.bools.len() {
+        if episode.done_bool >= self.io.bools.len()
+            || episode.end_bool.is_some_and(|k| k >= self.io.bools.len())
+        {
             return Err(
                 "the episode's end (path_complete) is not among the Boolean outputs".into(),
             );
@@ -604,21 +612,27 @@ fn step_one(
         return Err(slot.not_ready());
     }
     let clamp = |a: f64| a.clamp(-1.0, 1.0);
-    let command = match ep.action {
+    let (command, second) = match ep.action {
         Action::EndToEnd { fin_max } => {
             inputs[0] = 0.5 * clamp(action[0]) + 0.5;
             inputs[1] = clamp(action[1]) * fin_max;
             inputs[2] = clamp(action[2]) * fin_max;
-            0.0
+            (0.0, 0.0)
         }
         Action::OneFin { scale } => {
             let c = clamp(action[0]);
             inputs[0] = c * scale;
-            c
+            (c, 0.0)
+        }
+        Action::TwoFins { fin_max } => {
+            let (rudder, elevator) = (clamp(action[0]), clamp(action[1]));
+            inputs[0] = rudder * fin_max;
+            inputs[1] = elevator * fin_max;
+            (rudder, elevator)
         }
     };
     slot.advance(io, ep.dt, inputs, outputs, bools, ints)?;
-    let mut r = ep.reward.eval(outputs, command);
+    let mut r = ep.reward.eval(outputs, command, second);
     if let Some(w) = ep.fin_rate_weight {
         let change = command - slot.last_fin;
         r += w * change * change;
@@ -627,8 +641,10 @@ fn step_one(
     slot.steps += 1;
     slot.total += r;
     *reward = r;
-    // The environments' order: the path's end, then the reward floor, then the step cap.
-    let (term, trunc) = if bools[ep.done_bool] != 0 || slot.total < ep.min_reward {
+    // The environments' order: the path's end, then a collision (if it ends the episode) and the reward floor,
+    // then the step cap.
+    let collided = ep.end_bool.is_some_and(|k| bools[k] != 0);
+    let (term, trunc) = if bools[ep.done_bool] != 0 || collided || slot.total < ep.min_reward {
         (true, false)
     } else {
         (false, slot.steps >= ep.max_steps)

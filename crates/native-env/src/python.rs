@@ -4,7 +4,7 @@
 //! boundary: every Rust error becomes a Python exception.
 
 use crate::batch::{Action, Batch as Core, Buffers, Episode, Io, Parameters};
-use crate::reward::{Reward, Term};
+use crate::reward::{Colav, Reward, Term};
 use numpy::{
     PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
 };
@@ -231,9 +231,40 @@ impl Batch {
         });
     }
 
-    /// The episode: `action` "end_to_end" (the fins x `scale`) or "one_fin" (input 0 = action x `scale`).
+    /// `rewards.path_colav`: the indices of chi~, upsilon~, phi, p and the first reading, the readings' weights
+    /// and their sum, `[path, avoid, fin]` weights, the closeness scale and epsilon.
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (action, scale, dt, max_steps, min_reward, n_obs, done_bool = 0, fin_rate_weight = None))]
+    fn reward_colav(
+        &mut self,
+        chi: usize,
+        upsilon: usize,
+        phi: usize,
+        p: usize,
+        sonar: usize,
+        ray_weights: Vec<f64>,
+        weight_sum: f64,
+        weights: [f64; 3],
+        scale: f64,
+        epsilon: f64,
+    ) {
+        self.reward = Some(Reward::Colav(Box::new(Colav {
+            chi,
+            upsilon,
+            phi,
+            p,
+            sonar,
+            ray_weights,
+            weight_sum,
+            weights,
+            scale,
+            epsilon,
+        })));
+    }
+
+    /// The episode: `action` "end_to_end" (the fins x `scale`), "one_fin" (input 0 = action x `scale`) or
+    /// "two_fins" (inputs 0 and 1 = the actions x `scale`); `end_bool`, a Boolean output that ends the episode.
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (action, scale, dt, max_steps, min_reward, n_obs, done_bool = 0, fin_rate_weight = None, end_bool = None))]
     fn configure(
         &mut self,
         action: &str,
@@ -244,13 +275,15 @@ impl Batch {
         n_obs: usize,
         done_bool: usize,
         fin_rate_weight: Option<f64>,
+        end_bool: Option<usize>,
     ) -> PyResult<()> {
         let action = match action {
             "end_to_end" => Action::EndToEnd { fin_max: scale },
             "one_fin" => Action::OneFin { scale },
+            "two_fins" => Action::TwoFins { fin_max: scale },
             other => {
                 return Err(value_error(format!(
-                    "action must be end_to_end or one_fin, not {other:?}"
+                    "action must be end_to_end, one_fin or two_fins, not {other:?}"
                 )))
             }
         };
@@ -268,6 +301,7 @@ impl Batch {
                 min_reward,
                 n_obs,
                 done_bool,
+                end_bool,
             })
             .map_err(value_error)
     }

@@ -35,6 +35,27 @@ pub enum Reward {
         weights: [f64; 3],
         gauss: Option<(f64, f64)>,
     },
+    /// `rewards.path_colav`: `path * r_path + avoid * r_colav - phi^2 - p^2 - fin * c0^2 - fin * c1^2` with
+    /// `r_path = -obs[chi]^2 - obs[upsilon]^2` and `r_colav = -(sum_k (w_k / (scale * m_k * m_k))^2) / weight_sum`,
+    /// `m_k = max(1 - obs[sonar + k], epsilon)`, summed in the readings' order from the first.
+    Colav(Box<Colav>),
+}
+
+/// The constants and indices of [`Reward::Colav`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Colav {
+    pub chi: usize,
+    pub upsilon: usize,
+    pub phi: usize,
+    pub p: usize,
+    /// The first of the readings' outputs (as many as `ray_weights`).
+    pub sonar: usize,
+    pub ray_weights: Vec<f64>,
+    pub weight_sum: f64,
+    /// `[path, avoid, fin]`.
+    pub weights: [f64; 3],
+    pub scale: f64,
+    pub epsilon: f64,
 }
 
 impl Reward {
@@ -48,12 +69,23 @@ impl Reward {
             Reward::Gaussian { angle, track, .. } | Reward::Quadratic { angle, track, .. } => {
                 (*angle).max(*track)
             }
+            Reward::Colav(c) => [
+                c.chi,
+                c.upsilon,
+                c.phi,
+                c.p,
+                c.sonar + c.ray_weights.len().max(1) - 1,
+            ]
+            .into_iter()
+            .max()
+            .unwrap_or(0),
         }
     }
 
-    /// The reward for the outputs after the step (`obs` first) and the clamped command the step applied.
+    /// The reward for the outputs after the step (`obs` first) and the clamped commands the step applied (the
+    /// second is the elevator of a two-fin action, else 0).
     #[inline]
-    pub fn eval(&self, obs: &[f64], command: f64) -> f64 {
+    pub fn eval(&self, obs: &[f64], command: f64, second: f64) -> f64 {
         match self {
             Reward::EndToEnd { terms, metres } => {
                 let mut sum = 0.0;
@@ -103,6 +135,26 @@ impl Reward {
                     Some((w, k)) => r + w * (1.0 - (-k * h * h).exp()),
                 }
             }
+            Reward::Colav(c) => {
+                let (chi, ups) = (obs[c.chi], obs[c.upsilon]);
+                let r_path = -chi * chi - ups * ups;
+                let readings = &obs[c.sonar..c.sonar + c.ray_weights.len()];
+                let mut sum = 0.0;
+                for (k, (&w, &closeness)) in c.ray_weights.iter().zip(readings).enumerate() {
+                    let m = (1.0 - closeness).max(c.epsilon);
+                    let q = w / (c.scale * (m * m));
+                    // numpy's cumsum starts with the first term
+                    sum = if k == 0 { q * q } else { sum + q * q };
+                }
+                let r_colav = -sum / c.weight_sum;
+                let [path, avoid, fin] = c.weights;
+                let (phi, p) = (obs[c.phi], obs[c.p]);
+                path * r_path + avoid * r_colav
+                    - phi * phi
+                    - p * p
+                    - fin * command * command
+                    - fin * second * second
+            }
         }
     }
 }
@@ -122,6 +174,68 @@ mod tests {
 
     const CT: [f64; 3] = [-0.02, -0.05, -0.01];
 
+    impl Reward {
+        fn eval0(&self, obs: &[f64], command: f64) -> f64 {
+            self.eval(obs, command, 0.0)
+        }
+    }
+
+    /// The colav reward on 3 x 3 readings after chi, upsilon, phi, p.
+    fn colav() -> Reward {
+        let f = [0.0, 1.0, 0.0];
+        let ray_weights: Vec<f64> = (0..9).map(|k| f[k % 3] * f[k / 3] + 0.05).collect();
+        Reward::Colav(Box::new(Colav {
+            chi: 0,
+            upsilon: 1,
+            phi: 2,
+            p: 3,
+            sonar: 4,
+            weight_sum: ray_weights.iter().sum(),
+            ray_weights,
+            weights: [0.6, 0.4, 0.1],
+            scale: 12.5,
+            epsilon: 0.05,
+        }))
+    }
+
+    #[test]
+    fn the_colav_reward_costs_closeness_most_in_the_centre_and_saturates_at_contact() {
+        let r = colav();
+        let mut obs = [0.0; 13];
+        let clear = r.eval(&obs, 0.0, 0.0);
+        // nothing in range: the floor of the closeness penalty, (w / 12.5)^2 summed, times 0.4
+        let w: Vec<f64> = (0..9)
+            .map(|k| [0.0, 1.0, 0.0][k % 3] * [0.0, 1.0, 0.0][k / 3] + 0.05)
+            .collect();
+        let floor =
+            -0.4 * w.iter().map(|w| (w / 12.5) * (w / 12.5)).sum::<f64>() / w.iter().sum::<f64>();
+        assert!((clear - floor).abs() < 1e-15, "{clear} {floor}");
+        obs[4 + 4] = 0.5; // the centre ray half way
+        let centre = r.eval(&obs, 0.0, 0.0);
+        obs[4 + 4] = 0.0;
+        obs[4] = 0.5; // a corner ray, the same closeness
+        let corner = r.eval(&obs, 0.0, 0.0);
+        assert!(
+            centre < corner && corner < clear,
+            "{centre} {corner} {clear}"
+        );
+        obs[4] = 0.0;
+        obs[4 + 4] = 0.96;
+        let contact = r.eval(&obs, 0.0, 0.0);
+        obs[4 + 4] = 1.0;
+        assert_eq!(contact, r.eval(&obs, 0.0, 0.0), "1 - c is floored at 0.05");
+        // both fins, roll, roll rate and the path errors each cost their square
+        let base = r.eval(&[0.0; 13], 0.0, 0.0);
+        let mut o = [0.0; 13];
+        o[2] = 0.3;
+        assert!((r.eval(&o, 0.0, 0.0) - (base - 0.09)).abs() < 1e-15);
+        assert!((r.eval(&[0.0; 13], 0.5, -0.5) - (base - 0.05)).abs() < 1e-15);
+        o = [0.0; 13];
+        o[0] = 0.5;
+        o[1] = -0.5;
+        assert!((r.eval(&o, 0.0, 0.0) - (base - 0.6 * 0.5)).abs() < 1e-15);
+    }
+
     #[test]
     fn the_gaussian_reward_is_zero_on_the_path_and_falls_with_every_error() {
         let r = Reward::Gaussian {
@@ -132,17 +246,17 @@ mod tests {
             width: 5.0,
             wide: None,
         };
-        assert_eq!(r.eval(&[0.0, 0.0], 0.0), 0.0);
-        let base = r.eval(&[0.01, 0.0], 0.0);
+        assert_eq!(r.eval0(&[0.0, 0.0], 0.0), 0.0);
+        let base = r.eval0(&[0.01, 0.0], 0.0);
         assert!(base < 0.0);
         // the same error of either sign costs the same; more error costs more
-        assert_eq!(base, r.eval(&[-0.01, 0.0], 0.0));
-        assert!(r.eval(&[0.02, 0.0], 0.0) < base);
+        assert_eq!(base, r.eval0(&[-0.01, 0.0], 0.0));
+        assert!(r.eval0(&[0.02, 0.0], 0.0) < base);
         // 1 m of track error (0.04 normalized, x 25): w2 (1 - exp(-5))
-        let e = r.eval(&[0.0, 0.04], 0.0);
+        let e = r.eval0(&[0.0, 0.04], 0.0);
         assert!((e - (-0.05 * (1.0 - (-5.0f64).exp()))).abs() < 1e-12, "{e}");
         // saturates at the sum of the weights
-        assert!((r.eval(&[10.0, 10.0], 10.0) - CT.iter().sum::<f64>()).abs() < 1e-12);
+        assert!((r.eval0(&[10.0, 10.0], 10.0) - CT.iter().sum::<f64>()).abs() < 1e-12);
     }
 
     #[test]
@@ -154,7 +268,7 @@ mod tests {
             weights: [-0.02, -0.05, -0.01],
             gauss: None,
         };
-        let got = r.eval(&[0.5, -0.2], 0.3);
+        let got = r.eval0(&[0.5, -0.2], 0.3);
         let want = -0.02 * 0.25 - 0.05 * 0.04 - 0.01 * 0.09;
         assert!((got - want).abs() < 1e-15, "{got} vs {want}");
     }
@@ -166,12 +280,12 @@ mod tests {
             terms: terms.clone(),
             metres: None,
         };
-        assert_eq!(paper.eval(&[-1.0, 100.0, 0.5], 0.0), -2.0);
+        assert_eq!(paper.eval0(&[-1.0, 100.0, 0.5], 0.0), -2.0);
         let metres = Reward::EndToEnd {
             terms,
             metres: Some((24.0, (0, -1.0), (2, -2.0))),
         };
-        assert_eq!(metres.eval(&[-1.0, 100.0, 0.5], 0.0), -2.0 + 24.0 * -2.0);
+        assert_eq!(metres.eval0(&[-1.0, 100.0, 0.5], 0.0), -2.0 + 24.0 * -2.0);
         assert_eq!(metres.max_index(), 2);
     }
 }

@@ -68,6 +68,7 @@ fn batch(threads: usize, max_steps: u64) -> (Batch, usize) {
         min_reward: -1e9,
         n_obs: 11,
         done_bool: 0,
+        end_bool: None,
     })
     .unwrap();
     (b, width)

@@ -626,6 +626,7 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
         self._fixed["path_generator"] = "colav"
         names = self.output_names
         self._iphi, self._ip, first = names.index("phi"), names.index("p"), names.index(readings[0])
+        self._isonar = first
         self._sonar = self.fmu.outputs[first : first + SONAR_READINGS]
         self._ixyz_goal = tuple(names.index(n) for n in "xyz")
         self.goal_radius = goal_radius(seed_suite, kwargs.get("suites_file"))

@@ -31,7 +31,7 @@ import numpy as np
 from auv_fmu_gym.basics.agents import FIN_MAX
 from auv_fmu_gym.basics.registry import MAX_EPISODE_STEPS
 from auv_fmu_gym.envs import rewards
-from auv_fmu_gym.envs.environments import ENVS, AuvFmuEnv, PathFollowingEnv
+from auv_fmu_gym.envs.environments import ENVS, AuvFmuEnv, PathColavEnv, PathFollowingEnv
 from auv_fmu_gym.fmu import load_model
 from auv_fmu_gym.fmu.native import NativeInstances
 
@@ -69,7 +69,20 @@ def _reward(batch, env: AuvFmuEnv) -> None:
     scale = rewards.TRACK_SCALE
     ct, vt = (rewards.CT_CHI_ERR, rewards.CT_E), (rewards.CT_UPSILON_ERR, rewards.CT_H)
     gauss = (list(rewards.CT_WEIGHTS), rewards.GAUSSIAN_WIDTH)
-    if fn is paper_e2e:
+    if isinstance(env, PathColavEnv):
+        batch.reward_colav(
+            rewards.COLAV_CHI_ERR,
+            rewards.COLAV_UPSILON_ERR,
+            env._iphi,
+            env._ip,
+            env._isonar,
+            rewards.RAY_WEIGHTS.tolist(),
+            rewards.RAY_WEIGHT_SUM,
+            [rewards.COLAV_PATH_WEIGHT, rewards.COLAV_AVOID_WEIGHT, rewards.COLAV_FIN_WEIGHT],
+            rewards.COLAV_SCALE,
+            rewards.COLAV_EPSILON,
+        )
+    elif fn is paper_e2e:
         batch.reward_end_to_end(terms)
     elif fn is metres_e2e:
         batch.reward_end_to_end(terms, (scale - 1.0, (9, a[9]), (10, a[10])))
@@ -119,7 +132,7 @@ class NativeEnvs:
         self.configure()
 
     # What the batch takes from the environments: one value for all of them.
-    SHARED = ("dt", "max_steps", "min_reward", "reward_variant", "fin_rate_weight", "action_scale")
+    SHARED = ("dt", "max_steps", "min_reward", "reward_variant", "fin_rate_weight", "action_scale", "collision_ends")
 
     def configure(self) -> None:
         """Hand the batch the environments' episode definition (again after `set_attr` or `env_method` may have
@@ -127,7 +140,7 @@ class NativeEnvs:
         envs = self.envs
         env = envs[0]
         for name in self.SHARED:
-            values = {repr(getattr(e, name)) for e in envs}
+            values = {repr(getattr(e, name, None)) for e in envs}
             if len(values) > 1:
                 raise ValueError(
                     f"the native vector environment steps every environment alike, but their {name} differ: "
@@ -135,8 +148,11 @@ class NativeEnvs:
                 )
         batch = self.instances.batch
         _reward(batch, env)
+        self.colav = isinstance(env, PathColavEnv)
         if isinstance(env, PathFollowingEnv):
             action, scale = "end_to_end", FIN_MAX
+        elif self.colav:
+            action, scale = "two_fins", FIN_MAX
         else:
             action = "one_fin"
             scale = env.action_scale if env.action_scale is not None else FIN_MAX
@@ -149,6 +165,7 @@ class NativeEnvs:
             env.n_obs,
             0,
             env.fin_rate_weight if env._smooth else None,
+            1 if self.colav and env.collision_ends else None,  # collision.occurred, the second Boolean output
         )
         self.instances.observe(env.n_obs)
         self.width = int(np.prod(env.action_space.shape))
@@ -202,9 +219,26 @@ class NativeEnvs:
     def segment(self) -> list[int]:
         return self.instances.ints[:, 0].tolist()
 
+    @property
+    def collisions(self) -> list[int] | None:
+        """The collision-avoidance environments' `info["collisions"]` (collision.count), else None."""
+        return self.instances.ints[:, 1].tolist() if self.colav else None
+
     def success(self, i: int) -> bool:
-        """Whether environment i's episode ended this step by completing its path (`info["is_success"]`)."""
-        return bool(self.terminated[i]) and bool(self.instances.bools[i, 0])
+        """Whether environment i's episode ended this step by completing its path (`info["is_success"]`; among
+        obstacles also without a collision and at the goal, `PathColavEnv`'s)."""
+        if not (self.terminated[i] and self.instances.bools[i, 0]):
+            return False
+        if self.colav:
+            return int(self.instances.ints[i, 1]) == 0 and self.envs[i]._at_goal(self.instances.outputs[i])
+        return True
+
+    def info(self, i: int, e: list[float], h: list[float], segment: list[int], collisions) -> dict[str, Any]:
+        """Environment i's step info from the lists of this step (`e`, `h`, `segment`, `collisions`)."""
+        info = {"e": e[i], "h": h[i], "segment": segment[i]}
+        if collisions is not None:
+            info["collisions"] = collisions[i]
+        return info
 
     def episode_state(self, i: int) -> tuple[int, float]:
         """(steps, return) of environment i's episode."""
@@ -286,7 +320,7 @@ class NativeVectorEnv(gym.vector.VectorEnv):
         obs = native.obs.copy()
         rewards = native.rewards.copy()
         terminated, truncated = native.terminated.copy(), native.truncated.copy()
-        e, h, segment = native.e, native.h, native.segment
+        e, h, segment, collisions = native.e, native.h, native.segment, native.collisions
         # Infos as Gymnasium's SyncVectorEnv builds them, from the environments' own infos.
         infos: dict[str, Any] = {}
         for i in range(self.num_envs):
@@ -295,7 +329,7 @@ class NativeVectorEnv(gym.vector.VectorEnv):
                 rewards[i], terminated[i], truncated[i] = 0.0, False, False
                 infos = self._add_info(infos, info, i)
                 continue
-            info = {"e": e[i], "h": h[i], "segment": segment[i]}
+            info = native.info(i, e, h, segment, collisions)
             if terminated[i] or truncated[i]:
                 info["is_success"] = native.success(i)
                 if not self._next_step:
@@ -333,3 +367,7 @@ class ResidualRudderVectorEnv(NativeVectorEnv):
 
 class ResidualElevatorVectorEnv(NativeVectorEnv):
     agent = "ResidualElevator"
+
+
+class PathColavVectorEnv(NativeVectorEnv):
+    agent = "PathColav"

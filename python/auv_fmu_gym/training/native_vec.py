@@ -65,14 +65,21 @@ class NativeVecEnv(DummyVecEnv):
         rews = native.rewards.astype(np.float32)
         terminated, truncated = native.terminated, native.truncated
         dones = terminated | truncated
-        e, h, segment = native.e, native.h, native.segment
-        infos = [
-            {"e": e[i], "h": h[i], "segment": segment[i], "TimeLimit.truncated": False} for i in range(self.num_envs)
-        ]
+        e, h, segment, collisions = native.e, native.h, native.segment, native.collisions
+        if collisions is None:
+            infos = [
+                {"e": e[i], "h": h[i], "segment": segment[i], "TimeLimit.truncated": False}
+                for i in range(self.num_envs)
+            ]
+        else:
+            infos = [
+                {**native.info(i, e, h, segment, collisions), "TimeLimit.truncated": False}
+                for i in range(self.num_envs)
+            ]
         if dones.any():
             for i in np.flatnonzero(dones).tolist():
                 term = bool(terminated[i])
-                info = {"e": e[i], "h": h[i], "segment": segment[i]}
+                info = native.info(i, e, h, segment, collisions)
                 info["is_success"] = native.success(i)
                 info["TimeLimit.truncated"] = bool(truncated[i]) and not term
                 info["terminal_observation"] = obs[i].copy()
