@@ -402,3 +402,39 @@ def test_native_env_runners_train_as_the_fmpy_ones(local_ray, preset, fmu_path, 
     weights = [load_checkpoint(runs[v] / "final_checkpoint")[0].state_dict() for v in ("fmpy", "native")]
     assert weights[0].keys() == weights[1].keys()
     assert all(torch.equal(torch.as_tensor(weights[0][k]), torch.as_tensor(weights[1][k])) for k in weights[0])
+
+
+def test_the_collision_avoidance_agent_trains_on_rllib(local_ray, fmu_path, tmp_path):
+    """PathColav on RLlib (native env runners, a mix of levels): its validation flies the colav suite and scores
+    success, the export observes obs_colav and drives both fins, and the runtime flies it as it was scored; a
+    curriculum is the sb3 backend's and is refused here in one line."""
+    text = TINY.replace('conditions = ["random-calm"]', 'conditions = ["advanced"]').replace(
+        'score = "tracking"', 'score = "success"'
+    )
+    text = text.replace("CrossTrack = 2048", "CrossTrack = 2048\nPathColav = 2048")
+    text = text[: text.index("[tiny.env]")] + '[tiny.env]\nlevel = ["intermediate", "advanced"]\nmax_steps = 300\n'
+    path = tmp_path / "ppo.toml"
+    path.write_text(text)
+    preset = dict(load_preset("tiny", path), vector="native")
+    out = tmp_path / "colav"
+    summary = train_rllib("PathColav", preset, out, fmu_path, timesteps=1024, env_runners=0, progress=False)
+    assert summary["validation"]["suite"] == "colav" and "success rate" in summary["validation"]["score"]
+    assert main(["--fmu", fmu_path, "export", str(out), str(tmp_path / "colav.json")]) == 0
+    policy = NumpyPolicy.load(tmp_path / "colav.json")
+    assert policy.observation_variables == [f"obs_colav[{k}]" for k in range(1, 79)]
+    assert policy.action_variables == ["delta_r", "delta_s"]
+    rows = suite.fly_suite(
+        [validation_spec("PathColav", tmp_path / "colav.json")],
+        suite="colav",
+        split="validation",
+        conditions=["advanced"],
+        limit=2,
+        fmu=fmu_path,
+        threads=2,
+    )["rows"]
+    from auv_fmu_gym.training.run import validation_score
+
+    assert validation_score("PathColav", rows, "success") == summary["validation_score"]
+    staged = dict(preset, curriculum={"levels": ["beginner"], "timesteps": [1024]})
+    with pytest.raises(ValueError, match="curriculum, which the sb3 backend runs"):
+        train_rllib("PathColav", staged, tmp_path / "staged", fmu_path, env_runners=0, progress=False)

@@ -522,6 +522,11 @@ def train_rllib(
     from auv_fmu_gym.fmu import load_model
     from auv_fmu_gym.training.run import Validator, start_run
 
+    if "curriculum" in preset:
+        raise ValueError(
+            f"preset {preset['name']!r} has a curriculum, which the sb3 backend runs (its stages switch the "
+            "environments between rollouts); on rllib give the environments one level or a mix ([env] level)"
+        )
     out = Path(out)
     state, done, total = start_run(agent, preset, out, folder, timesteps)
     resumed = state is not None

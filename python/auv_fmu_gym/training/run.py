@@ -98,6 +98,17 @@ def score_description(agent: str, score: str) -> str:
     return f"minus the mean {' + '.join(DRIVEN_ERRORS[agent])} (m) over the scenarios"
 
 
+def default_seed_suite(agent: str) -> str:
+    """The suite whose train split an agent's environment draws from unless told (`seed_suite`'s default)."""
+    import inspect
+
+    for cls in ENVS[agent].__mro__:  # the first class whose own __init__ names it (most take **kwargs)
+        parameter = inspect.signature(cls.__init__).parameters.get("seed_suite")
+        if parameter is not None:
+            return parameter.default
+    raise AssertionError("AuvFmuEnv.__init__ takes seed_suite")
+
+
 def validation_spec(agent: str, policy: Path, partner: str | None = None, gains: str | None = None) -> str:
     """The runtime's controller for a validation pass: the agent alone (the PID on the other fin), or with a
     co-training partner (the preset's `env.partner`) the pair as it trained, cross-track file first; with the
@@ -136,7 +147,7 @@ class Validator:
         self.partner = preset["env"].get("partner")
         gains = preset["env"].get("gains")
         self.gains = None if gains is None else str(in_tree(gains))
-        self.suite = preset["env"].get("seed_suite", "standard")
+        self.suite = preset["env"].get("seed_suite", default_seed_suite(agent))
         # a residual agent's action scale, which its exported policy must carry
         self.residual_scale = preset["env"].get("residual_scale")
         self.suites_file = preset["env"].get("suites_file")
@@ -249,9 +260,10 @@ class Curriculum:
     """Stages of one run (the preset's [curriculum]: `levels` and their `timesteps`): the environments train on
     stage k's level from the step where the stages before it end, each stage continuing from the model the one
     before left (one PPO run, the same optimizer; the episodes in flight at a boundary finish on the old level).
-    A run's budget other than the stages' sum (`--timesteps`) scales every stage by the same factor."""
+    The stages are the preset's whatever the run's budget: a shorter `--timesteps` stops inside them, and a resumed
+    run continues the stage of its checkpoint's step."""
 
-    def __init__(self, spec: dict[str, Any], total: int | None = None):
+    def __init__(self, spec: dict[str, Any]):
         levels, steps = list(spec.get("levels", ())), [int(x) for x in spec.get("timesteps", ())]
         unknown = set(spec) - {"levels", "timesteps"}
         if unknown or not levels or len(levels) != len(steps) or min(steps) < 1:
@@ -259,10 +271,6 @@ class Curriculum:
                 "[curriculum] takes levels and timesteps, two lists of the same length (a positive budget per "
                 f"level), not {spec!r}"
             )
-        full = sum(steps)
-        if total is not None and total != full:
-            steps = [max(1, round(x * total / full)) for x in steps]
-            steps[-1] = max(1, total - sum(steps[:-1]))
         self.levels, self.timesteps = levels, steps
         self.ends = list(np.cumsum(steps).tolist())
 

@@ -328,7 +328,7 @@ def train(
     env_kwargs = dict(preset["env"], fmu=fmu)
     curriculum = None
     if "curriculum" in preset:
-        curriculum = Curriculum(preset["curriculum"], total)
+        curriculum = Curriculum(preset["curriculum"])
         if "level" in env_kwargs:
             raise ValueError(f"preset {preset['name']!r}: a curriculum sets the level; [env] must not")
         env_kwargs["level"] = curriculum.stage_at(done)[1]
