@@ -83,7 +83,7 @@ def test_the_reward_through_the_fmu_is_the_reference_on_the_readings(env):
     readings = [f"sonar.closeness[{k}]" for k in range(1, 226)]
     seen = 0
     for _ in range(60):
-        obs, r, *_ = env.step(np.array([0.125, -0.0625], np.float32))
+        _obs, r, *_ = env.step(np.array([0.125, -0.0625], np.float32))
         values = env.fmu.get(["obs_colav[13]", "obs_colav[14]", "phi", "p", *readings])
         c = np.array(values[4:])
         assert r == pytest.approx(_reference_reward(*values[:4], c, 0.125, -0.0625), rel=1e-12)
@@ -125,14 +125,16 @@ def test_a_collision_ends_the_episode_only_when_asked(fmu_path):
     for ends in (False, True):
         env = PathColavEnv(fmu=fmu_path, collision_ends=ends, min_reward=-1e12)
         env.reset(seed=0, options={"parameters": AHEAD})
-        for step in range(1, 400):
+        steps = 0
+        while steps < 400:
             _, _, terminated, truncated, info = env.step(np.zeros(2, np.float32))
+            steps += 1
             if info["collisions"] or terminated or truncated:
                 break
         assert info["collisions"] == 1
         assert terminated == ends and (info.get("is_success") is False if ends else "is_success" not in info)
         # 30 m - 5 m - the 1 m safety radius at about 1.5 m/s
-        assert 120 < step < 220, step
+        assert 120 < steps < 220, steps
         env.close()
 
 
@@ -164,7 +166,7 @@ def test_the_checkers_and_the_registry(fmu_path):
     env.close()
     vec = gym.make_vec("auv_fmu/PathColav-v0", 2, vectorization_mode="vector_entry_point", fmu=fmu_path)
     obs, _ = vec.reset(seed=3)
-    obs, r, term, trunc, info = vec.step(np.zeros((2, 2), np.float32))
+    obs, r, _term, _trunc, info = vec.step(np.zeros((2, 2), np.float32))
     assert obs.shape == (2, 78) and r.shape == (2,) and list(info["collisions"]) == [0, 0]
     vec.close()
     assert auv_fmu_gym.ENV_IDS["PathColav"] == "auv_fmu/PathColav-v0"
