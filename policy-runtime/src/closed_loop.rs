@@ -149,7 +149,12 @@ impl<'a> Worker<'a> {
                     "reading the position",
                     inst,
                 )?;
-                Some((0..3).map(|k| (p[k] - g.point[k]).powi(2)).sum::<f64>().sqrt())
+                Some(
+                    (0..3)
+                        .map(|k| (p[k] - g.point[k]).powi(2))
+                        .sum::<f64>()
+                        .sqrt(),
+                )
             }
             None => None,
         };

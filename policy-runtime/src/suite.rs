@@ -671,7 +671,9 @@ fn resolve_path(
             .map_err(|_| format!("the FMU's path {path:?} does not parse"))?;
         match numbers[..] {
             [x, y, z] => Ok([x, y, z]),
-            _ => Err(format!("the FMU's path {path:?} has a waypoint that is no 3D point")),
+            _ => Err(format!(
+                "the FMU's path {path:?} has a waypoint that is no 3D point"
+            )),
         }
     };
     let mut waypoints = path.split(';').filter(|w| !w.trim().is_empty());

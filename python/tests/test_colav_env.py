@@ -261,3 +261,21 @@ def test_a_curriculum_run_switches_levels_keeps_each_stage_and_resumes_mid_stage
         levels = [(int(r["timesteps"]), r["stage"]) for r in csv.DictReader(f)]
     assert levels == [(256, "1"), (384, "1"), (512, "2"), (768, "2"), (1024, "2")]
     assert math.isfinite(resumed["validation"]["best_score"])
+
+
+def test_stock_sb3_and_lean_ppo_train_the_agent_alike(tmp_path, fmu_path):
+    """The same tiny curriculum run with stock SB3's PPO and with LeanPPO (its lean rollout path and fused Adam):
+    the same validation passes and success rates, the scores equal but for float32 rounding (measured 2e-9)."""
+    scores = {}
+    for impl in ("sb3", "lean"):
+        config = tmp_path / f"{impl}.toml"
+        config.write_text(TINY_COLAV.replace("n_envs = 2", f'n_envs = 2\nppo_impl = "{impl}"'))
+        out = tmp_path / impl
+        argv = ["--fmu", fmu_path, "train", "colav", "--preset", "tc", "--config", str(config), "--out", str(out)]
+        assert main([*argv, "--timesteps", "512", "--no-progress"]) == 0
+        assert json.loads((out / "run.json").read_text())["ppo_impl"] == {"sb3": "PPO", "lean": "LeanPPO"}[impl]
+        with open(out / "validation.csv") as f:
+            scores[impl] = [(r["timesteps"], float(r["score"]), r["success_rate"]) for r in csv.DictReader(f)]
+    assert len(scores["sb3"]) == 2
+    for (t, score, rate), (t2, score2, rate2) in zip(scores["sb3"], scores["lean"], strict=True):
+        assert (t, rate) == (t2, rate2) and score == pytest.approx(score2, rel=1e-6)
