@@ -15,7 +15,7 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust colav-classical
+.PHONY: demo test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust colav-classical colav-learned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -359,6 +359,12 @@ pid-robust: fmu venv runtime
 ## rule (experiments/colav-classical; about 14 minutes). Its values are also the FMU's avoidance.* defaults.
 colav-classical: fmu venv runtime
 	AUV_FMU=$(FMU) bash experiments/colav-classical/run.sh
+
+## Learned collision avoidance (issue 29): colav-paper (the authors' curriculum) and colav-mix (ours), 5 seeds each,
+## two trainings at a time; the choice on the colav validation split, the chosen agent as policies/colav.json, the
+## test split once per method and the figures (experiments/colav-learned; about 75 minutes).
+colav-learned: fmu venv runtime
+	AUV_FMU=$(FMU) bash experiments/colav-learned/run.sh
 
 clean:
 	rm -rf target $(VENV) $(VENV_FMUGYM)
