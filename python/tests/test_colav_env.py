@@ -23,7 +23,8 @@ import auv_fmu_gym
 from auv_fmu_gym.cli import main
 from auv_fmu_gym.envs import PathColavEnv, rewards
 from auv_fmu_gym.envs.environments import colav_levels, parse_waypoints
-from auv_fmu_gym.training.run import Curriculum, row_success, validation_score
+from auv_fmu_gym.training.presets import Curriculum
+from auv_fmu_gym.training.run import row_success, validation_score
 
 
 def _reference_reward(chi, ups, phi, p, closeness, rudder, elevator) -> float:

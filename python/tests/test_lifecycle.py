@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from gymnasium.error import ResetNeeded
 
-from auv_fmu_gym.envs import ENVS, CrossTrackEnv, PathFollowingEnv
+from auv_fmu_gym.envs import ENVS, CrossTrackEnv, PathColavEnv, PathFollowingEnv
 from auv_fmu_gym.fmu import FmuError, FmuInstance
 
 INPUTS, OUTPUTS = ["n", "delta_r", "delta_s"], ["x", "e", "h"]
@@ -132,16 +132,20 @@ def test_an_instance_that_errs_before_its_first_reset_recovers(model):
     inst.close()
 
 
-@pytest.mark.parametrize("cls", list(ENVS.values()))
-@pytest.mark.parametrize("path", ["random", "test"])
+@pytest.mark.parametrize(
+    ("cls", "path"),
+    # PathColavEnv flies the colav paths its level draws (None: no path argument)
+    [(cls, p) for cls in ENVS.values() for p in ("random", "test") if cls is not PathColavEnv] + [(PathColavEnv, None)],
+)
 def test_env_step_before_reset_raises_reset_needed(fmu_path, cls, path):
     """Also for the test path, whose construction already initializes the FMU once (to read the path)."""
-    env = cls(fmu=fmu_path, path=path, n_waypoints=3)
+    path_kwargs = {} if path is None else {"path": path}
+    env = cls(fmu=fmu_path, n_waypoints=3, **path_kwargs)
     action = env.action_space.sample()
     with pytest.raises(ResetNeeded, match=r"before calling env.reset\(\)"):
         env.step(action)
     obs, _ = env.reset(seed=4)
-    fresh = cls(fmu=fmu_path, path=path, n_waypoints=3)
+    fresh = cls(fmu=fmu_path, n_waypoints=3, **path_kwargs)
     obs_fresh, _ = fresh.reset(seed=4)
     np.testing.assert_array_equal(obs, obs_fresh)
     np.testing.assert_array_equal(env.step(action)[0], fresh.step(action)[0])

@@ -37,13 +37,20 @@ AGENT_SYSTEMS = {
     "auv_agents": ("cross_track", "vertical_track"),
     "auv_end_to_end": ("path_following",),
     "auv_residual": ("residual_rudder", "residual_elevator"),
+    "auv_colav": ("colav",),
 }
 AGENT_SYSTEM_DESCRIPTIONS = {
     "auv_agents": "auv_fmu flown by the trained cross-track (rudder) and vertical-track (elevator) agent FMUs",
     "auv_end_to_end": "auv_fmu flown by the trained end-to-end agent FMU (propeller, rudder and elevator)",
     "auv_residual": "auv_fmu on its robust-tuned PID autopilots, corrected by the trained residual agent FMUs "
     "(delta_r_residual, delta_s_residual)",
+    "auv_colav": "auv_fmu in the closed dead end of the colav suite, flown by the trained collision-avoidance agent "
+    "FMU (rudder and elevator from obs_colav: the navigation state and the pooled sonar; the surge PI on)",
 }
+# The fixed colav scene a system's vehicle flies (its path and spheres; `--scene` replaces it).
+AGENT_SYSTEM_SCENES = {"auv_colav": "deadend-closed"}
+# A system's stop time other than AGENT_STOP_TIME: the colav suite's step cap of the 100 m scenes (1334 steps).
+AGENT_SYSTEM_STOP_TIMES = {"auv_colav": 133.4}
 # The PID a system's residual agents correct: the vehicle's autopilot gains, from a gains file of the source tree.
 AGENT_SYSTEM_GAINS = {"auv_residual": "policies/pid_robust.json"}
 # The vehicle's default experiment: the test path takes about 107 s at 1.5 m/s.
@@ -147,9 +154,10 @@ def agent_systems(
     agents_dir: str | os.PathLike,
     vehicle_parameters: Mapping[str, Value | float | int | bool | str] | None = None,
 ) -> dict[str, System]:
-    """`auv_agents`, `auv_end_to_end` and `auv_residual` (on the gains of `AGENT_SYSTEM_GAINS`) from the agent FMUs
-    of `make agents` in `agents_dir`; `vehicle_parameters` (obstacles, a path, a current: any of the vehicle's
-    parameters) are set on the vehicle of every system, after the system's own."""
+    """`auv_agents`, `auv_end_to_end`, `auv_residual` (on the gains of `AGENT_SYSTEM_GAINS`) and `auv_colav` (in
+    the scene of `AGENT_SYSTEM_SCENES`) from the agent FMUs of `make agents` in `agents_dir`; `vehicle_parameters`
+    (obstacles, a path, a current: any of the vehicle's parameters) are set on the vehicle of every system, after
+    the system's own."""
     agents_dir = Path(agents_dir)
     out = {}
     for name, agents in AGENT_SYSTEMS.items():
@@ -160,12 +168,15 @@ def agent_systems(
                 raise FileNotFoundError(f"{fmu} is missing: run `make agents`")
             fmus[agent] = fmu
         own = read_gains(in_tree(AGENT_SYSTEM_GAINS[name])) if name in AGENT_SYSTEM_GAINS else {}
+        if name in AGENT_SYSTEM_SCENES:
+            own = {**(own or {}), **scene_values(AGENT_SYSTEM_SCENES[name])}
         out[name] = agent_system(
             name,
             vehicle_fmu,
             fmus,
             vehicle_parameters={**(own or {}), **(vehicle_parameters or {})},
             description=AGENT_SYSTEM_DESCRIPTIONS[name],
+            stop_time=AGENT_SYSTEM_STOP_TIMES.get(name, AGENT_STOP_TIME),
         )
     return out
 

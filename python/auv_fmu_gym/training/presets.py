@@ -5,6 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from auv_fmu_gym.basics.agents import AGENTS
 from auv_fmu_gym.basics.files import data_file, read_section
 
@@ -46,8 +48,6 @@ def load_preset(name: str, path: str | Path | None = None) -> dict[str, Any]:
         raise ValueError(f"{path}: preset {name!r} lacks [{name}.{missing[0]}]")
     check_keys(preset, name, path)
     if "curriculum" in preset:
-        from auv_fmu_gym.training.run import Curriculum
-
         stages = Curriculum(preset["curriculum"])
         for agent, budget in preset["timesteps"].items():
             if int(budget) != stages.total:
@@ -57,6 +57,43 @@ def load_preset(name: str, path: str | Path | None = None) -> dict[str, Any]:
                 )
     preset = dict(preset, name=name, config=str(path), config_version=CONFIG_VERSION)
     return preset
+
+
+class Curriculum:
+    """Stages of one run (the preset's [curriculum]: `levels` and their `timesteps`): the environments train on
+    stage k's level from the step where the stages before it end, each stage continuing from the model the one
+    before left (one PPO run, the same optimizer; the episodes in flight at a boundary finish on the old level).
+    The stages are the preset's whatever the run's budget: a shorter `--timesteps` stops inside them, and a resumed
+    run continues the stage of its checkpoint's step."""
+
+    def __init__(self, spec: dict[str, Any]):
+        levels, steps = list(spec.get("levels", ())), [int(x) for x in spec.get("timesteps", ())]
+        unknown = set(spec) - {"levels", "timesteps"}
+        if unknown or not levels or len(levels) != len(steps) or min(steps) < 1:
+            raise ValueError(
+                "[curriculum] takes levels and timesteps, two lists of the same length (a positive budget per "
+                f"level), not {spec!r}"
+            )
+        self.levels, self.timesteps = levels, steps
+        self.ends = list(np.cumsum(steps).tolist())
+
+    @property
+    def total(self) -> int:
+        return self.ends[-1]
+
+    def stage_at(self, timesteps: int) -> tuple[int, str]:
+        """(stage index, level) that trains at step `timesteps` (the last stage from its end on)."""
+        for k, end in enumerate(self.ends):
+            if timesteps < end:
+                return k, self.levels[k]
+        return len(self.levels) - 1, self.levels[-1]
+
+    def summary(self) -> list[dict[str, Any]]:
+        starts = [0, *self.ends[:-1]]
+        return [
+            {"stage": k, "level": lv, "start": a, "end": b}
+            for k, (lv, a, b) in enumerate(zip(self.levels, starts, self.ends, strict=True))
+        ]
 
 
 def _allowed(section: str) -> tuple[str, ...]:

@@ -16,6 +16,7 @@ import numpy as np
 
 from auv_fmu_gym.basics.files import in_tree
 from auv_fmu_gym.envs import ENVS
+from auv_fmu_gym.training.presets import Curriculum
 
 # The agent's own paper reward, summed over an episode: the validation score is its mean over the scenarios.
 # A residual agent's own return is the one-fin agent's of its fin (it is rewarded as that agent is).
@@ -254,43 +255,6 @@ class Validator:
             "best_timesteps": self.best_timesteps,
             "seconds": round(self.seconds, 2),
         }
-
-
-class Curriculum:
-    """Stages of one run (the preset's [curriculum]: `levels` and their `timesteps`): the environments train on
-    stage k's level from the step where the stages before it end, each stage continuing from the model the one
-    before left (one PPO run, the same optimizer; the episodes in flight at a boundary finish on the old level).
-    The stages are the preset's whatever the run's budget: a shorter `--timesteps` stops inside them, and a resumed
-    run continues the stage of its checkpoint's step."""
-
-    def __init__(self, spec: dict[str, Any]):
-        levels, steps = list(spec.get("levels", ())), [int(x) for x in spec.get("timesteps", ())]
-        unknown = set(spec) - {"levels", "timesteps"}
-        if unknown or not levels or len(levels) != len(steps) or min(steps) < 1:
-            raise ValueError(
-                "[curriculum] takes levels and timesteps, two lists of the same length (a positive budget per "
-                f"level), not {spec!r}"
-            )
-        self.levels, self.timesteps = levels, steps
-        self.ends = list(np.cumsum(steps).tolist())
-
-    @property
-    def total(self) -> int:
-        return self.ends[-1]
-
-    def stage_at(self, timesteps: int) -> tuple[int, str]:
-        """(stage index, level) that trains at step `timesteps` (the last stage from its end on)."""
-        for k, end in enumerate(self.ends):
-            if timesteps < end:
-                return k, self.levels[k]
-        return len(self.levels) - 1, self.levels[-1]
-
-    def summary(self) -> list[dict[str, Any]]:
-        starts = [0, *self.ends[:-1]]
-        return [
-            {"stage": k, "level": lv, "start": a, "end": b}
-            for k, (lv, a, b) in enumerate(zip(self.levels, starts, self.ends, strict=True))
-        ]
 
 
 RUN_MARKERS = (

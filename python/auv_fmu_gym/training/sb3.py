@@ -16,7 +16,8 @@ from auv_fmu_gym.basics.agents import AGENTS
 from auv_fmu_gym.basics.registry import ENV_IDS
 from auv_fmu_gym.envs import ENVS
 from auv_fmu_gym.training import provenance
-from auv_fmu_gym.training.run import CHECKPOINT, Curriculum, Validator, linear_lr, start_run, swap_in
+from auv_fmu_gym.training.presets import Curriculum
+from auv_fmu_gym.training.run import CHECKPOINT, Validator, linear_lr, start_run, swap_in
 
 
 def export_policy(
