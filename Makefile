@@ -22,8 +22,10 @@ RUNTIME := target/release/auv-policy-run
 CONTROLLERS := --controller pid --controller pair=policies/cross_track.json+policies/vertical_track.json \
 	--controller e2e=policies/path_following.json --controller pid-tuned=policies/pid_tuned.json \
 	--controller pid-robust=policies/pid_robust.json
-# Among obstacles (docs/COLAV.md): the PID path follower and the FMU's classical avoidance rule, tuned.
-COLAV_CONTROLLERS := --controller pid --controller classical=policies/colav_classical.json
+# Among obstacles (docs/COLAV.md): the PID path follower, the FMU's classical avoidance rule, tuned, and the committed
+# learned agent (docs/RESULTS.md section 9).
+COLAV_CONTROLLERS := --controller pid --controller classical=policies/colav_classical.json \
+	--controller learned=policies/colav.json
 # Where the model is wrong (docs/RESULTS.md section 8): the two tuned PIDs, the committed pair and the committed
 # residual agents on the robust-tuned PID, paired against the robust-tuned PID on the robust suite's test split in
 # the conditions of issue 25's target (the nominal vehicle, 30% coefficient mismatch, everything uncertain at once).
@@ -49,6 +51,8 @@ demo:
 		--condition all --threads 2 $(ROBUST_CONTROLLERS) --baseline pid-robust --json target/eval/robust-test.json
 	$(RUNTIME) suite --fmu $(FMU) --suite colav --split validation --threads 2 $(COLAV_CONTROLLERS) \
 		--json target/eval/colav-validation.json
+	$(RUNTIME) fly --fmu $(FMU) --suite colav --condition horizontal --condition vertical --condition deadend \
+		--condition deadend-closed $(COLAV_CONTROLLERS)
 
 ## The Rust policy runtime (policy-runtime/): runs exported agents in closed loop through the FMU's C API.
 runtime:
@@ -85,7 +89,7 @@ $(FMU): $(LIB) $(PACK) modelDescription/modelDescription.xml modelDescription/do
 ## reads its policy from resources/policy.json, and a model description that agent-describe derives from the
 ## policy file.
 AGENT_POLICIES := policies/cross_track.json policies/vertical_track.json policies/path_following.json \
-	policies/residual_rudder.json policies/residual_elevator.json
+	policies/residual_rudder.json policies/residual_elevator.json policies/colav.json
 AGENT_FMUS := $(patsubst policies/%.json,target/agents/%.fmu,$(AGENT_POLICIES))
 AGENT_LIB := target/$(TARGET)/release/libauv_agent.so
 AGENT_DESCRIBE := target/release/agent-describe

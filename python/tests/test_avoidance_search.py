@@ -87,6 +87,8 @@ def test_both_backends_fly_the_rule_among_obstacles_alike(fmu_path):
                 k: want[k] for k in ("success", "collided", "collisions")
             }, where
             assert got["clearance_min"] == pytest.approx(want["clearance_min"], abs=1e-9), where
+            assert got["end_distance"] == pytest.approx(want["end_distance"], abs=1e-9), where
+            assert a["goal"] == b["goal"] and b["goal"]["radius"] == 5.0, where
         for m in METRICS:
             if b[m] is not None:
                 assert a[m] == pytest.approx(b[m], rel=1e-6, abs=1e-9), (where, m)

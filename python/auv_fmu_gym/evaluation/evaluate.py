@@ -480,6 +480,8 @@ def row(tr: Trajectory) -> dict[str, Any]:
         out["factors"] = tr.scenario["factors"]
     if tr.scenario.get("obstacles_in_use") is not None:  # among obstacles, as the runtime's rows carry them
         out["obstacles_in_use"] = tr.scenario["obstacles_in_use"]
+    if tr.scenario.get("goal") is not None:
+        out["goal"] = tr.scenario["goal"]
     out.update(controller=tr.label, completed=m.pop("completed"), steps=m.pop("steps"), error=tr.error)
     out.update(m)
     if tr.colav is not None:
