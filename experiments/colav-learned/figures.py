@@ -20,6 +20,7 @@ import csv
 import io
 import json
 import subprocess
+import tempfile
 import tomllib
 from pathlib import Path
 
@@ -113,7 +114,7 @@ def sonar_avoidance() -> Path:
     outputs = [*policy.observation_variables, "x", "y", "collision.clearance", *sonar]
     inst = FmuInstance(model, policy.action_variables, outputs, ["path_complete"])
     n_obs = len(policy.observation_variables)
-    parameters = {**scenario["parameters"], **policy.autopilots}
+    parameters = {**scenario["parameters"], **policy.document["autopilots"]}
     inst.reset(parameters)
     track, grids, clearance = [], [], []
     for _ in range(int(scenario["max_steps"])):
@@ -126,45 +127,32 @@ def sonar_avoidance() -> Path:
         if inst.bool_outputs[0]:
             break
     inst.close()
-    seen = [k for k, g in enumerate(grids) if g.max() > 0]
-    first = seen[0] if seen else 0
-    closest = first + int(np.argmin(clearance[first : first + 400])) if seen else 0
-    moments = sorted({first, (first + closest) // 2, closest, min(closest + 60, len(grids) - 1)})
+    peak = [float(g.max()) for g in grids]
+    nearest = int(np.argmax(peak))  # the strongest return of the flight
+    first = next(k for k in range(nearest + 1) if peak[k] > 0)
+    moments = sorted({first, (first + nearest) // 2, nearest, min(nearest + 50, len(grids) - 1)})
     p = plt()
-    fig = p.figure(figsize=(3.2 * (len(moments) + 1.6), 3.6))
-    ax = fig.add_subplot(1, len(moments) + 2, (1, 2))
+    fig, axes = p.subplots(1, len(moments) + 1, figsize=(3.3 * (len(moments) + 1), 3.8))
+    ax = axes[0]
     xy = np.array(track)
-    ax.plot(xy[:, 1], xy[:, 0], lw=1.2)
+    ax.plot(xy[:, 1], xy[:, 0], lw=1.2, color="tab:blue")
     spheres = np.array([[float(v) for v in s.split(",")] for s in scenario["obstacles_in_use"].split(";")])
     for x, y, _, r in spheres:
         ax.add_patch(p.Circle((y, x), r, color="0.6", alpha=0.5))
-    for k in moments:
-        ax.plot(xy[k, 1], xy[k, 0], "o", ms=5)
-    ax.set(
-        aspect="equal",
-        xlabel="east m",
-        ylabel="north m",
-        title="from above (spheres at their centre depth)",
-    )
     for n, k in enumerate(moments):
-        a = fig.add_subplot(1, len(moments) + 2, n + 3)
-        a.imshow(
-            grids[k],
-            origin="lower",
-            vmin=0,
-            vmax=1,
-            cmap="magma",
-            extent=(-70, 70, -70, 70),
-        )
-        a.set(
-            title=f"t = {0.1 * (k + 1):.1f} s, clearance {clearance[k]:.1f} m",
-            xlabel="port - starboard deg",
-        )
-        a.title.set_fontsize(8)
+        ax.plot(xy[k, 1], xy[k, 0], "o", ms=6, color=f"C{n + 1}")
+        ax.annotate(str(n + 1), (xy[k, 1], xy[k, 0]), xytext=(4, 2), textcoords="offset points", fontsize=8)
+    ax.set(aspect="equal", xlabel="east m", ylabel="north m", title="from above")
+    ax.set_xlim(xy[:, 1].min() - 30, xy[:, 1].max() + 30)
+    for n, k in enumerate(moments):
+        a = axes[n + 1]
+        image = a.imshow(grids[k], origin="lower", vmin=0, vmax=1, cmap="magma", extent=(-70, 70, -70, 70))
+        a.set_title(f"{n + 1}: t = {0.1 * (k + 1):.1f} s, clearance {clearance[k]:.1f} m", fontsize=9)
+        a.set_xlabel("port - starboard deg")
         if n == 0:
             a.set_ylabel("down - up deg")
-    fig.suptitle("The committed agent's sonar over one avoidance (colav validation, advanced, scenario 0)")
-    fig.tight_layout()
+    fig.colorbar(image, ax=axes[1:], shrink=0.8, label="closeness 1 - d / 25 m")
+    fig.suptitle("The committed agent's sonar over one avoidance (colav validation split, advanced, scenario 0)")
     path = OUT / "sonar-avoidance.png"
     fig.savefig(path, dpi=110)
     return path
@@ -197,28 +185,17 @@ def success_per_level() -> Path:
 def scene_figures() -> list[Path]:
     suites = tomllib.loads((ROOT / "configs" / "scenarios.toml").read_text())
     scenes = {c["name"]: c for c in suites["colav"]["conditions"] if c["name"] in SCENES}
-    command = [
-        str(ROOT / "target" / "release" / "auv-policy-run"),
-        "fly",
-        "--fmu",
-        str(FMU),
-        "--suite",
-        "colav",
-    ]
-    command += [
-        "--controller",
-        f"classical={CLASSICAL}",
-        "--controller",
-        f"agent={AGENT}",
-        "--csv",
-        "/dev/stdout",
-    ]
+    runtime = str(ROOT / "target" / "release" / "auv-policy-run")
+    command = [runtime, "fly", "--fmu", str(FMU), "--suite", "colav"]
+    command += ["--controller", f"classical={CLASSICAL}", "--controller", f"agent={AGENT}"]
     for name in SCENES:
         command += ["--condition", name]
-    text = subprocess.run(command, check=True, capture_output=True, text=True).stdout
-    header = text.index("controller,condition,time")
+    with tempfile.TemporaryDirectory() as tmp:
+        trajectories = Path(tmp) / "scenes.csv"
+        subprocess.run([*command, "--csv", str(trajectories)], check=True, capture_output=True, text=True)
+        text = trajectories.read_text()
     flown: dict[tuple[str, str], list[tuple[float, float, float]]] = {}
-    for r in csv.DictReader(io.StringIO(text[header:])):
+    for r in csv.DictReader(io.StringIO(text)):
         flown.setdefault((r["controller"], r["condition"]), []).append((float(r["x"]), float(r["y"]), float(r["z"])))
     p = plt()
     paths = []
