@@ -19,7 +19,7 @@ from auv_fmu_gym.export.policy import NumpyPolicy
 from auv_fmu_gym.fmu import callbacks
 
 ROOT = Path(__file__).resolve().parents[2]
-AGENTS = ("cross_track", "vertical_track", "path_following")
+AGENTS = ("cross_track", "vertical_track", "path_following", "colav")
 STATE = ("x", "y", "z", "psi", "theta", "e", "h")
 
 

@@ -31,7 +31,7 @@ from auv_fmu_gym.export.policy import NumpyPolicy
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
-AGENTS = ("cross_track", "vertical_track", "path_following", "residual_rudder", "residual_elevator")
+AGENTS = ("cross_track", "vertical_track", "path_following", "residual_rudder", "residual_elevator", "colav")
 GAINS = ROOT / "policies" / "pid_robust.json"
 FLOWN = ("x", "y", "z", "e", "h")
 STEP = 0.1
@@ -76,12 +76,14 @@ def test_make_ssp_writes_both_systems_in_both_formats(built):
     assert sorted(p.relative_to(out).as_posix() for p in built["written"]) == [
         "auv_agents.ssp",
         "auv_agents/OspSystemStructure.xml",
+        "auv_colav.ssp",
+        "auv_colav/OspSystemStructure.xml",
         "auv_end_to_end.ssp",
         "auv_end_to_end/OspSystemStructure.xml",
         "auv_residual.ssp",
         "auv_residual/OspSystemStructure.xml",
     ]
-    for name, (_, agents) in CASES.items():
+    for name, (_, agents) in {**CASES, "auv_colav": ("learned", ("colav",))}.items():
         with zipfile.ZipFile(out / f"{name}.ssp") as z:
             assert z.namelist() == ["SystemStructure.ssd", "resources/auv_fmu.fmu"] + [
                 f"resources/{a}.fmu" for a in agents
@@ -202,6 +204,27 @@ def test_the_writer_refuses_an_agent_trained_for_another_vehicle(built, tmp_path
     assert "agent vertical_track" in run.stderr and stale in run.stderr and vehicle_guid in run.stderr, run.stderr
     with pytest.raises(ValueError, match="no VendorAnnotations"):
         cosim_agents.agent_info(built["vehicle"])
+
+
+def test_the_colav_system_flies_the_closed_dead_end_as_the_runtime(built):
+    """auv_colav: the collision-avoidance agent FMU on the vehicle in the closed dead end (its path and spheres),
+    the fins off their autopilots, stopped at the suite's cap; flown in FMPy (ordered transfer) it is the runtime's
+    closed loop on the colav suite's deadend-closed scenario to 1e-9."""
+    system = structure.system_from_osp(built["out"] / "auv_colav")
+    vehicle = {k: v.value for k, v in system.component("vehicle").parameters.items()}
+    scene = {k: v.value for k, v in cosim_agents.scene_values("deadend-closed").items()}
+    assert vehicle == {"autopilot.elevator": False, "autopilot.rudder": False, "autopilot.surge": True, **scene}
+    assert system.stop_time == pytest.approx(133.4)
+    policy = built["policies"] / "colav.json"
+    out = built["tmp"] / "runtime-colav.csv"
+    args = [str(RUNTIME), "fly", "--fmu", str(built["vehicle"]), "--suite", "colav", "--condition", "deadend-closed"]
+    run = subprocess.run([*args, "--controller", f"learned={policy}", "--csv", str(out)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    with open(out) as f:
+        reference = np.array([[float(r[k]) for k in FLOWN] for r in csv.DictReader(f)])
+    rows = np.array(masters.fly_fmpy(system, len(reference), stop_at_path_end=False))
+    assert rows.shape == reference.shape and len(rows) > 300
+    np.testing.assert_allclose(rows, reference, rtol=0, atol=1e-9)
 
 
 # ---- the trajectories ----
@@ -375,7 +398,7 @@ def test_the_systems_accept_obstacles_and_fly_them(built, tmp_path):
     values = cosim_agents.scene_values("deadend-closed")
     values |= cosim_agents.vehicle_values(built["vehicle"], ["sonar.period=5", "collision.safety_radius=1.5"])
     written = cosim_agents.write_agent_systems(built["vehicle"], built["agents"], tmp_path, values)
-    assert len(written) == 6
+    assert len(written) == 8
     system = structure.system_from_osp(tmp_path / "auv_residual")
     vehicle = system.component("vehicle").parameters
     assert vehicle["waypoints"].value == "0,0,0; 50,0,0; 100,0,0"
