@@ -678,7 +678,7 @@ fn resolve_path(
     };
     let mut waypoints = path.split(';').filter(|w| !w.trim().is_empty());
     let first_waypoint = point(waypoints.next().unwrap_or(""))?;
-    let last_waypoint = match waypoints.last() {
+    let last_waypoint = match waypoints.next_back() {
         Some(w) => point(w)?,
         None => first_waypoint,
     };

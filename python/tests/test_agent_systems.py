@@ -218,7 +218,8 @@ def test_the_colav_system_flies_the_closed_dead_end_as_the_runtime(built):
     policy = built["policies"] / "colav.json"
     out = built["tmp"] / "runtime-colav.csv"
     args = [str(RUNTIME), "fly", "--fmu", str(built["vehicle"]), "--suite", "colav", "--condition", "deadend-closed"]
-    run = subprocess.run([*args, "--controller", f"learned={policy}", "--csv", str(out)], capture_output=True, text=True)
+    args += ["--controller", f"learned={policy}", "--csv", str(out)]
+    run = subprocess.run(args, capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
     with open(out) as f:
         reference = np.array([[float(r[k]) for k in FLOWN] for r in csv.DictReader(f)])
