@@ -334,20 +334,25 @@ class AuvFmuEnv(gym.Env):
         self.steps = steps = self.steps + 1
         self.episode_reward = total = self.episode_reward + reward
         info = {"e": v[ie], "h": v[ih], "segment": segment[0]}
-        if done[0]:  # path_complete
-            terminated = info["is_success"] = True
-            truncated = False
-        elif total < self.min_reward:
-            terminated, truncated = True, False
-            info["is_success"] = False
-        elif steps >= self.max_steps:
-            terminated, truncated = False, True
-            info["is_success"] = False
-        else:
-            terminated = truncated = False
+        terminated, truncated = self._ends(info, v, done, segment, total, steps)
         if self._ixyz:
             self._track.append(tuple(v[i] for i in self._ixyz))
         return obs.astype(_FLOAT32), reward, terminated, truncated, info
+
+    def _ends(self, info: dict[str, Any], values, done, ints, total: float, steps: int) -> tuple[bool, bool]:
+        """(terminated, truncated) after a step, in this order of checks: the path's end, the reward floor, the
+        step cap; at an end `info["is_success"]` (the path complete). `values`, `done` and `ints` are the step's
+        Real, Boolean and Integer outputs."""
+        if done[0]:  # path_complete
+            info["is_success"] = True
+            return True, False
+        if total < self.min_reward:
+            info["is_success"] = False
+            return True, False
+        if steps >= self.max_steps:
+            info["is_success"] = False
+            return False, True
+        return False, False
 
     def _action(self, action, shape: tuple[int, ...]) -> list[float]:
         """The slow path of `_apply`: any array-like of the action space's shape, as floats."""
@@ -626,6 +631,7 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
         self._fixed["path_generator"] = "colav"
         names = self.output_names
         self._iphi, self._ip, first = names.index("phi"), names.index("p"), names.index(readings[0])
+        self._reward = self._colav_reward  # bound: the base step calls it as reward(values, applied)
         self._isonar = first
         self._sonar = self.fmu.outputs[first : first + SONAR_READINGS]
         self._ixyz_goal = tuple(names.index(n) for n in "xyz")
@@ -690,27 +696,15 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
 
     reward_functions: ClassVar[dict[str, Any]] = {"paper": _colav_reward}
 
-    def step(self, action):
-        if self._needs_reset:
-            self._refuse_step()
-        applied = self._apply(action)
-        self._fmu_step(self.dt)
-        v, ie, ih, segment, done, obs = self._step_refs
-        reward = self._reward(self, v, applied)
-        self.steps = steps = self.steps + 1
-        self.episode_reward = total = self.episode_reward + reward
-        collisions = segment[1]
-        info = {"e": v[ie], "h": v[ih], "segment": segment[0], "collisions": collisions}
-        terminated = truncated = False
-        if done[0]:  # path_complete
-            terminated = True
-        elif (self.collision_ends and done[1]) or total < self.min_reward:
-            terminated = True
-        elif steps >= self.max_steps:
-            truncated = True
+    def _ends(self, info: dict[str, Any], values, done, ints, total: float, steps: int) -> tuple[bool, bool]:
+        """The path's end, a collision (with `collision_ends`) or the reward floor, then the step cap; at an end
+        `info["is_success"]` is the suite's success (complete, no collision, at the goal)."""
+        collisions = info["collisions"] = ints[1]
+        terminated = bool(done[0]) or (self.collision_ends and bool(done[1])) or total < self.min_reward
+        truncated = not terminated and steps >= self.max_steps
         if terminated or truncated:
-            info["is_success"] = bool(done[0]) and collisions == 0 and self._at_goal(v)
-        return obs.astype(_FLOAT32), reward, terminated, truncated, info
+            info["is_success"] = bool(done[0]) and collisions == 0 and self._at_goal(values)
+        return terminated, truncated
 
     def _at_goal(self, values) -> bool:
         """Whether the vehicle is within the suite's goal_radius of the path's last waypoint (the suite's success
