@@ -51,8 +51,9 @@ demo:
 		--condition all --threads 2 $(ROBUST_CONTROLLERS) --baseline pid-robust --json target/eval/robust-test.json
 	$(RUNTIME) suite --fmu $(FMU) --suite colav --split validation --threads 2 $(COLAV_CONTROLLERS) \
 		--json target/eval/colav-validation.json
-	$(RUNTIME) fly --fmu $(FMU) --suite colav --condition horizontal --condition vertical --condition deadend \
-		--condition deadend-closed $(COLAV_CONTROLLERS)
+	$(RUNTIME) suite --fmu $(FMU) --suite colav --split test --condition horizontal --condition vertical \
+		--condition deadend --condition deadend-closed --threads 2 $(COLAV_CONTROLLERS) \
+		--json target/eval/colav-scenes.json
 
 ## The Rust policy runtime (policy-runtime/): runs exported agents in closed loop through the FMU's C API.
 runtime:
