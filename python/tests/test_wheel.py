@@ -141,6 +141,7 @@ print(json.dumps(out))
         "auv_fmu/VerticalTrack-v0",
         "auv_fmu/ResidualRudder-v0",
         "auv_fmu/ResidualElevator-v0",
+        "auv_fmu/PathColav-v0",
     ]
     assert out["package"].startswith(str(venv)), out["package"]
     assert out["fmu"].startswith(str(venv)) and out["fmu"].endswith(f"{BUNDLE}/fmu/auv_fmu.fmu"), out["fmu"]
