@@ -367,7 +367,7 @@ colav-classical: fmu venv runtime
 
 ## Learned collision avoidance (issue 29): colav-paper (the authors' curriculum) and colav-mix (ours), 5 seeds each,
 ## two trainings at a time; the choice on the colav validation split, the chosen agent as policies/colav.json, the
-## test split once per method and the figures (experiments/colav-learned; about 75 minutes).
+## test split once per method and the figures (experiments/colav-learned; about 55 minutes: 50 of training).
 colav-learned: fmu venv runtime
 	AUV_FMU=$(FMU) bash experiments/colav-learned/run.sh
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 29 end to end (`make colav-learned`, about 75 minutes on 2 cores): the ten trainings (train.sh), their logs
+# Issue 29 end to end (`make colav-learned`, about 55 minutes on 2 cores, 50 of them training): the ten trainings (train.sh), their logs
 # and policies (collect.sh), the choice on the validation split, the chosen agent committed as policies/colav.json,
 # the test split once per method, the figures. Run from the repository root after `make fmu runtime venv`.
 set -euo pipefail
