@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 from typing import Any
-
-import numpy as np
 
 from auv_fmu_gym.basics.agents import AGENTS
 from auv_fmu_gym.basics.files import data_file, read_section
@@ -75,7 +74,7 @@ class Curriculum:
                 f"level), not {spec!r}"
             )
         self.levels, self.timesteps = levels, steps
-        self.ends = list(np.cumsum(steps).tolist())
+        self.ends = list(itertools.accumulate(steps))
 
     @property
     def total(self) -> int:
