@@ -1,4 +1,5 @@
-"""The README's multi-seed claims with intervals that resample seeds, beside the intervals published (issue 24).
+"""The multi-seed claims of docs/RESULTS.md ("The committed agents, in short") with intervals that resample seeds,
+beside the intervals published (issue 24).
 
 Usage: python experiments/seed-intervals/recompute.py OUT_DIR
 
@@ -61,9 +62,9 @@ PAPER = "paper-reward pairs, fast preset (experiments/fast-seeds)"
 E2E = "end-to-end agents, fast preset (experiments/e2e-seeds)"
 
 METHODS = {
-    # README: "The cross-track agents trained with the track error in metres out-track the paper's PID, over seeds"
+    # docs/RESULTS.md: "The cross-track agents trained with the track error in metres out-track the paper's PID, ..."
     SB3_CT: [(f"ct-s{i}", policy(f"experiments/metres-pairs/policies/ct-seed{i}.json")) for i in range(5)],
-    # README: "Over the three seeds of its method" (the committed pair's, metres-gaussian-co at 2M steps)
+    # docs/RESULTS.md: "Over the three seeds of its method" (the committed pair's, metres-gaussian-co at 2M steps)
     CO2M: [
         (
             f"co2m-s{i}",
@@ -81,7 +82,7 @@ METHODS = {
         )
         for i in range(5)
     ],
-    # README and docs/RESULTS.md section 3: the pairs trained with the paper's reward
+    # docs/RESULTS.md, "The committed agents, in short" and section 3: the pairs trained with the paper's reward
     PAPER: [
         (
             f"paper-s{i}",
@@ -91,7 +92,7 @@ METHODS = {
         )
         for i in range(5)
     ],
-    # README: "End to end, over five seeds"
+    # docs/RESULTS.md: "End to end, over five seeds"
     E2E: [(f"e2e-s{i}", policy(f"experiments/e2e-seeds/policies/e2e-seed{i}.json")) for i in range(5)],
 }
 # The methods of docs/RESULTS.md's other multi-seed rows (section 3's pairs, section 4's end-to-end RMS h, section

@@ -350,7 +350,7 @@ fn random_path_configuration_and_start_alignment() {
 }
 
 /// The two integrators at their default settings (euler h = 0.1, rk4 h = 0.01) on the test path with the
-/// autopilots: how far apart the trajectories are (documented in the README).
+/// autopilots: how far apart the trajectories are (documented in docs/INTERFACE.md).
 #[test]
 fn euler_and_rk4_stay_close_on_the_test_path() {
     let run = |integrator, h| {

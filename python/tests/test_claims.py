@@ -1,4 +1,4 @@
-"""The numbers the README quotes from the committed evaluation document are the numbers in that document: the
+"""The numbers the docs quote from the committed evaluation document are the numbers in that document: the
 headline table (every mean, interval and paired difference, to the printed digits) and the sentences about the
 committed pair, including its pairing against the tuned PID, which the runtime recomputes from the rows."""
 
@@ -10,10 +10,11 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-README = (ROOT / "README.md").read_text()
+# Where the README's summaries of the committed agents and of the delay costs now live.
+CLAIMS = "\n".join((ROOT / "docs" / name).read_text() for name in ("RESULTS.md", "COSIM.md"))
 EVAL = json.loads((ROOT / "policies" / "eval.json").read_text())
 RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
-# The README's names for the document's controller labels.
+# The docs' names for the document's controller labels.
 LABELS = {
     "paper's PID": "pid",
     "tuned PID": "pid-tuned",
@@ -35,8 +36,8 @@ def interval(summary: dict, signed: bool = False, key: str = "mean") -> str:
 
 
 def table_rows() -> list[list[str]]:
-    start = README.index("On the standard suite's test split (`policies/eval.md`")
-    lines = README[start:].splitlines()
+    start = CLAIMS.index("On the standard suite's test split (`policies/eval.md`")
+    lines = CLAIMS[start:].splitlines()
     first = next(i for i, line in enumerate(lines) if line.startswith("| controller"))
     rows = []
     for line in lines[first + 2 :]:
@@ -51,7 +52,7 @@ def test_the_headline_table_is_the_documents():
     assert len(rows) == 10
     for name, condition, rms_e, rms_h, d_e, d_h, offset in rows:
         g = group(EVAL["statistics"], LABELS[name], condition)
-        where = f"README row {name} / {condition}"
+        where = f"docs/RESULTS.md row {name} / {condition}"
         assert rms_e == interval(g["metrics"]["rms_e"]), where
         assert rms_h == interval(g["metrics"]["rms_h"]), where
         assert offset == f"{g['metrics']['abs_mean_h']['mean']:.3f}", where
@@ -64,8 +65,8 @@ def test_the_headline_table_is_the_documents():
 
 
 def quoted(sentence_start: str, count: int) -> list[str]:
-    """The first `count` numbers of the README text that starts with `sentence_start` (line breaks ignored)."""
-    text = " ".join(README.split())
+    """The first `count` numbers of the docs' text that starts with `sentence_start` (line breaks ignored)."""
+    text = " ".join(CLAIMS.split())
     at = text.index(sentence_start)
     return re.findall(NUMBER, text[at:])[:count]
 
@@ -142,7 +143,7 @@ def test_the_delay_costs_in_the_systems_readme_are_the_experiments():
         assert ratio == f"{cell['delayed_minus_ordered']['fin_variation']['ratio_of_means']:.2f}", (name, condition)
 
 
-def test_the_readme_quotes_the_delay_costs_of_the_experiment():
+def test_the_docs_quote_the_delay_costs_of_the_experiment():
     summary = json.loads((ROOT / "experiments" / "delay-cost" / "summary.json").read_text())
     cells = {(c["controller"], c["condition"]): c for c in summary["cells"]}
 
@@ -152,7 +153,7 @@ def test_the_readme_quotes_the_delay_costs_of_the_experiment():
 
     pair_e, pair_h, e2e_e = d("pair", "rms_e"), d("pair", "rms_h"), d("e2e", "rms_e")
     ratio = d("e2e", "fin_variation")["ratio_of_means"]
-    text = " ".join(README.split())
+    text = " ".join(CLAIMS.split())
     expected = (
         f"the committed pair loses {pair_e['mean_diff']:+.4f} m [{pair_e['ci_low']:+.4f}, {pair_e['ci_high']:+.4f}] "
         f"RMS e and {pair_h['mean_diff']:+.4f} m [{pair_h['ci_low']:+.4f}, {pair_h['ci_high']:+.4f}] RMS h; the "

@@ -1,5 +1,5 @@
-"""The README's cluster recipe, run: a head (`ray start --head`) and a second node (`ray start --address`), two
-nodes of one CPU each on this machine, with a token of the cluster's own, and the same commands pointed at them with
+"""The cluster recipe of docs/TRAINING.md, run: a head (`ray start --head`) and a second node (`ray start --address`),
+two nodes of one CPU each on this machine, with a token of the cluster's own, and the same commands pointed at them with
 `--address`: an RLlib run whose two env runners (one CPU each) land on different nodes, and a two-trial sweep.
 
 The cluster lives in a network namespace of its own that has only a loopback interface (`ip netns`, which needs
@@ -106,7 +106,7 @@ print(json.dumps({"gcs": ray.get_runtime_context().gcs_address, "driver": worker
 def cluster(netns):
     # Ray's socket paths live under its temp dir and must stay below the 107 characters of a Unix socket path.
     temp = Path(tempfile.mkdtemp(prefix="ray-", dir="/tmp"))
-    # the cluster's own token, given to the head, the second node and every driver, as the README says
+    # the cluster's own token, given to the head, the second node and every driver, as docs/TRAINING.md says
     env = dict(os.environ, RAY_AUTH_TOKEN_PATH=str(ray_token(temp / "auth_token")))
     address = f"127.0.0.1:{free_port()}"
     loopback = ["--node-ip-address", "127.0.0.1"]
