@@ -15,7 +15,7 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust colav-classical colav-learned
+.PHONY: demo eval test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust colav-classical colav-learned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -33,17 +33,26 @@ ROBUST_CONTROLLERS := --controller pid-robust=policies/pid_robust.json --control
 	--controller pair=policies/cross_track.json+policies/vertical_track.json \
 	--controller residual=policies/pid_robust.json+policies/residual_rudder.json+policies/residual_elevator.json
 
-## The main job: build the FMU, fly the test path on its autopilots through FMPy, then fly the trained
-## PID-assisted pair, the end-to-end agent and the tuned PID beside the PID with the Rust policy runtime: on the test path, then
-## on the standard suite's test split (602 scenarios each), with intervals and paired differences against the PID;
-## then, where the model is wrong, the robust suite's test split in three conditions (300 scenarios each) against
-## the robust-tuned PID; then among obstacles, the colav suite's validation split (its test split is sealed for the
-## learned avoidance of issue 29), the PID path follower beside the FMU's tuned classical avoidance rule.
+## The main job, about three minutes on a new machine: build the FMU, fly the test path on its autopilots through
+## FMPy, then `auv-fmu-gym report`: the committed controllers (the PIDs, the PID-assisted pair, the end-to-end and
+## residual agents, the classical and learned avoidance) on a sample of the test splits, a few hundred flights by the
+## Rust policy runtime, as one compact table with intervals, and target/report/index.html, one self-contained page
+## with the flights in 3D, the avoidance at the walls and dead ends, the sonar over an avoidance and the tables.
 ## Its set-up overlaps pip with cargo: four jobs, so that the library's zig link starts as soon as zig is installed,
 ## while cargo compiles the runtime and pip installs FMPy (pip installs take turns on a lock).
+REPORT := target/report
 demo:
 	$(MAKE) -j4 --no-print-directory fmu venv-demo runtime
 	$(PY) examples/simulate_pid.py $(FMU)
+	$(VENV)/bin/auv-fmu-gym report --fmu $(FMU) --out $(REPORT)
+
+## The full evaluation (docs/EVALUATION.md), every scenario of the test splits: the trained PID-assisted pair, the
+## end-to-end agent and the tuned PIDs beside the PID on the test path, then on the standard suite's test split (602
+## scenarios each), with intervals and paired differences against the PID; where the model is wrong, the robust
+## suite's test split in three conditions (300 scenarios each) against the robust-tuned PID; among obstacles, the
+## colav suite's validation split and its walls and dead ends, the PID path follower beside the FMU's tuned
+## classical avoidance rule and the learned agent. The documents land in target/eval/.
+eval: fmu runtime
 	$(RUNTIME) fly --fmu $(FMU) $(CONTROLLERS)
 	$(RUNTIME) suite --fmu $(FMU) --suite standard --split test --threads 2 $(CONTROLLERS) \
 		--json target/eval/standard-test.json
@@ -199,7 +208,7 @@ iproute2:
 ## MB); everything else installs dev (all extras and the test tools) and the package itself, editable.
 EXTRAS := build demo train eval tune cosim ray onnx wheel
 LOCKS := python/locks
-venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo
+venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo $(VENV)/.package
 # zig first: the library's link waits for it, FMPy only the flights
 $(VENV)/.lock-demo: | $(VENV)/.lock-build
 venv: $(VENV)/.lock-dev $(VENV)/.package $(VENV)/.native

@@ -268,6 +268,18 @@ def cmd_eval(args) -> None:
     write(document, args.json, args.markdown)
 
 
+def cmd_report(args) -> None:
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError as err:
+        raise ImportError("the report draws with matplotlib: pip install 'auv-fmu-gym[demo]'") from err
+    from auv_fmu_gym.report.build import build
+
+    path = build(args.out, args.fmu, args.threads, args.quiet)
+    # the page's path last, so that a terminal user can open it straight away
+    print(f"report: {path.resolve().as_uri()}")
+
+
 def _progress(done: int, total: int) -> None:
     print(f"\r{done}/{total} flights", end="\n" if done == total else "", file=sys.stderr, flush=True)
 
@@ -451,6 +463,16 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("--run", nargs="+", help="training folders: episode reward against time steps")
     g.add_argument("--out", default="figures", help="folder for the PNG files")
     g.set_defaults(func=cmd_plot)
+
+    o = sub.add_parser(
+        "report",
+        help="fly the committed controllers on a sample of the test splits: a compact table and an HTML report",
+    )
+    o.add_argument("--out", default="target/report", help="folder for index.html (default: target/report)")
+    o.add_argument("--fmu", help="the vehicle FMU (default: $AUV_FMU, the checkout's or the bundled one)")
+    o.add_argument("--threads", type=_positive, default=2, help="worker threads of the policy runtime (default: 2)")
+    o.add_argument("--quiet", action="store_true", help="no progress lines on standard error")
+    o.set_defaults(func=cmd_report)
 
     u = sub.add_parser("tune-pid", help="tune the autopilots' gains with Optuna on the train split (a baseline)")
     u.add_argument("out", help="gains file to write (auv-fmu-pid-gains; OUT.trials.csv beside it)")
