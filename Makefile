@@ -78,7 +78,7 @@ test:
 	$(MAKE) --no-print-directory rust-test py-test memcheck bench-smoke
 
 .PHONY: test-setup rust-build bench-build
-test-setup: fmu agents venv runtime venv-fmugym wheel rust-build bench-build
+test-setup: fmu agents venv runtime venv-fmugym wheel rust-build bench-build chromium
 
 ## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation and the license texts of the
 ## linked crates). The library is linked by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
@@ -198,6 +198,12 @@ memcheck: fmu valgrind
 valgrind:
 	@command -v valgrind >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y valgrind; }
 
+# Debian's Chromium for python/tests/test_report.py, which opens the demo's report in a real browser (Playwright
+# drives it; it never downloads a browser of its own)
+.PHONY: chromium
+chromium:
+	@command -v chromium >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium; }
+
 # `ip netns` for python/tests/test_cluster.py's loopback-only network namespace
 .PHONY: iproute2
 iproute2:
@@ -290,8 +296,9 @@ $(VENV_FMUGYM)/.lock: $(LOCKS)/fmugym.txt
 	$(VENV_FMUGYM)/bin/python -m pip install --quiet --require-hashes -r $<
 	touch $@
 
-py-test: fmu agents venv runtime iproute2 venv-fmugym wheel
-	AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents AUV_WHEEL=$(WHEEL_FILE) $(PY) -m pytest -q python/tests
+py-test: fmu agents venv runtime iproute2 chromium venv-fmugym wheel
+	AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents AUV_WHEEL=$(WHEEL_FILE) AUV_CHROMIUM=$$(command -v chromium) \
+		$(PY) -m pytest -q python/tests
 
 lint: venv
 	$(CARGO) fmt --all --check

@@ -10,7 +10,7 @@ from auv_fmu_gym.report.flights import Flight, SonarFlight
 
 # One colour per controller across every figure, so that a reader matches them without a legend.
 COLOURS = {
-    "pid": "0.2",
+    "pid": "tab:brown",
     "pid-tuned": "tab:green",
     "pid-robust": "tab:olive",
     "pair": "tab:blue",
