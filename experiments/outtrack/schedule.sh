@@ -4,7 +4,7 @@
 # had ended.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
-export AUV_FMU=${AUV_FMU:-/tmp/fmu12/auv_fmu.fmu}
+export AUV_FMU=${AUV_FMU:-${TMPDIR:-/tmp}/fmu12/auv_fmu.fmu}
 GYM=.venv/bin/auv-fmu-gym
 LOG=experiments/outtrack
 (

@@ -3,7 +3,7 @@
 # steps; once the metres-gaussian resumes had ended, metres-gaussian-wide seeds 0-2 (1M).
 set -uo pipefail
 cd "$(dirname "$0")/../.."
-export AUV_FMU=${AUV_FMU:-/tmp/fmu12/auv_fmu.fmu}
+export AUV_FMU=${AUV_FMU:-${TMPDIR:-/tmp}/fmu12/auv_fmu.fmu}
 GYM=.venv/bin/auv-fmu-gym
 LOG=experiments/outtrack
 gaussian_2m() { grep -q '"timesteps": 20' "runs/VerticalTrack-metres-gaussian-seed$1/run.json" 2>/dev/null; }

@@ -52,6 +52,70 @@ pub fn suites() -> Option<PathBuf> {
     in_checkout(relative).or_else(|| in_bundle(relative))
 }
 
+/// What marks the top of a checkout (as for the Python package: `basics.files`).
+const CHECKOUT_MARKERS: [&str; 2] = ["Cargo.toml", "python/pyproject.toml"];
+/// An installed wheel's bundle folder and the package folder that holds it.
+const BUNDLE: (&str, &str) = ("_bundled", "auv_fmu_gym");
+
+/// `path` as a document records it (the evaluation's `suite.file`, `fmu.file`, the controllers' files), never
+/// with the writer's machine in it; the Python package records paths by the same rule (`basics.files.recorded_path`).
+pub fn recorded(path: &Path) -> String {
+    match std::env::current_dir() {
+        Ok(here) => recorded_from(path, &here),
+        Err(_) => path.display().to_string(),
+    }
+}
+
+/// `path` (relative to `cwd` when relative): relative to the nearest checkout above it, or, in an installed
+/// wheel's bundle, as `auv_fmu_gym/_bundled/...`; else relative to `cwd` where it lies beneath it; else as given
+/// (a user's own file).
+pub fn recorded_from(path: &Path, cwd: &Path) -> String {
+    let here = std::fs::canonicalize(cwd).unwrap_or_else(|_| normalized(cwd));
+    let joined = here.join(path);
+    // A file that exists is named by its real path, as the Python side's `Path.resolve` names it.
+    let full = std::fs::canonicalize(&joined).unwrap_or_else(|_| normalized(&joined));
+    let below = |root: &Path| {
+        full.strip_prefix(root)
+            .ok()
+            .map(|p| p.to_string_lossy().into_owned())
+    };
+    for folder in full.ancestors().skip(1) {
+        let in_bundle = folder.file_name().is_some_and(|n| n == BUNDLE.0)
+            && folder
+                .parent()
+                .and_then(Path::file_name)
+                .is_some_and(|n| n == BUNDLE.1);
+        if in_bundle {
+            if let Some(site) = folder.parent().and_then(Path::parent) {
+                return below(site).unwrap_or_default();
+            }
+        }
+        if CHECKOUT_MARKERS.iter().all(|m| folder.join(m).is_file()) {
+            return below(folder).unwrap_or_default();
+        }
+    }
+    match below(&here) {
+        Some(p) if p.is_empty() => ".".into(),
+        Some(p) => p,
+        None => path.display().to_string(),
+    }
+}
+
+/// `path` without `.` and with each `..` taken back (the path need not exist).
+fn normalized(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in path.components() {
+        match c {
+            std::path::Component::CurDir => {}
+            std::path::Component::ParentDir => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -72,6 +136,57 @@ mod tests {
             bundled(&bin.join("release").join("auv-policy-run"), rel),
             None
         );
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn a_recorded_path_holds_no_folder_of_the_machine() {
+        let root = std::env::temp_dir().join(format!("auv-recorded-{}", std::process::id()));
+        let checkout = root.join("checkout");
+        std::fs::create_dir_all(checkout.join("python")).unwrap();
+        std::fs::create_dir_all(checkout.join("configs")).unwrap();
+        std::fs::write(checkout.join("Cargo.toml"), "").unwrap();
+        std::fs::write(checkout.join("python/pyproject.toml"), "").unwrap();
+        std::fs::write(checkout.join("configs/scenarios.toml"), "").unwrap();
+        let bundled = root.join("site-packages/auv_fmu_gym/_bundled/fmu");
+        std::fs::create_dir_all(&bundled).unwrap();
+        std::fs::write(bundled.join("auv_fmu.fmu"), "").unwrap();
+        let user = root.join("user");
+        std::fs::create_dir_all(&user).unwrap();
+        let suites = checkout.join("configs/scenarios.toml");
+
+        // in a checkout: from the checkout, whatever the current folder, named absolute or relative
+        assert_eq!(recorded_from(&suites, &user), "configs/scenarios.toml");
+        let from_python = Path::new("../configs/scenarios.toml");
+        assert_eq!(
+            recorded_from(from_python, &checkout.join("python")),
+            "configs/scenarios.toml"
+        );
+        assert_eq!(
+            recorded_from(&checkout.join("target/fmu/auv_fmu.fmu"), &user),
+            "target/fmu/auv_fmu.fmu",
+            "a file not built yet"
+        );
+        // in a wheel's bundle: from the folder that holds the package
+        assert_eq!(
+            recorded_from(&bundled.join("auv_fmu.fmu"), &checkout),
+            "auv_fmu_gym/_bundled/fmu/auv_fmu.fmu"
+        );
+        // a folder named _bundled elsewhere is no bundle
+        let lookalike = root.join("_bundled/fmu/auv_fmu.fmu");
+        assert_eq!(
+            recorded_from(&lookalike, &user),
+            lookalike.display().to_string()
+        );
+        // outside both: from the current folder where beneath it, else as given
+        assert_eq!(recorded_from(&user.join("mine.json"), &user), "mine.json");
+        assert_eq!(recorded_from(&user, &user), ".");
+        let elsewhere = root.join("elsewhere/mine.json");
+        assert_eq!(
+            recorded_from(&elsewhere, &user),
+            elsewhere.display().to_string()
+        );
+        assert_eq!(recorded_from(Path::new("mine.json"), &user), "mine.json");
         std::fs::remove_dir_all(&root).unwrap();
     }
 

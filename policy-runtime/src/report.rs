@@ -7,6 +7,7 @@
 
 use crate::closed_loop::{Row, Transfer};
 use crate::controller::{Controller, PID};
+use crate::locate::recorded;
 use crate::metrics::Metrics;
 use crate::stats::{statistics, Bootstrap, Group};
 use crate::suite::Suites;
@@ -37,7 +38,7 @@ impl From<&Controller> for ControllerInfo {
     fn from(c: &Controller) -> Self {
         ControllerInfo {
             label: c.label.clone(),
-            files: c.files.iter().map(|f| f.display().to_string()).collect(),
+            files: c.files.iter().map(|f| recorded(f)).collect(),
             agents: c.policies.iter().map(|p| p.agent.clone()).collect(),
             description: c.description(),
             autopilots: c.autopilots(),
@@ -282,10 +283,10 @@ pub fn head(
 ) -> Value {
     let s = &suites.suites[name];
     let mut head = json!({
-        "suite": {"name": name, "file": suites.file.display().to_string(), "version": suites.version,
+        "suite": {"name": name, "file": recorded(&suites.file), "version": suites.version,
                   "description": s.description},
         "split": split,
-        "fmu": {"file": fmu.display().to_string(), "guid": guid},
+        "fmu": {"file": recorded(fmu), "guid": guid},
     });
     // Only a run in the non-default mode says so: the default documents stay as they were.
     if transfer != Transfer::Ordered {

@@ -632,12 +632,13 @@ fn the_suite_command_writes_rows_statistics_and_csv() {
 }
 
 /// An installed wheel's layout (`BUNDLE/bin/auv-policy-run` beside `configs/`, `fmu/` and `policies/`): run from a
-/// folder outside any checkout, the binary finds the bundled suites, FMU and policy files by itself; a lone copy
-/// of the binary says what it misses in one line.
+/// folder outside any checkout, the binary finds the bundled suites, FMU and policy files by itself and records
+/// them from the package's folder, not the machine's; a lone copy of the binary says what it misses in one line.
 #[test]
 fn a_bundled_runtime_finds_its_fmu_suites_and_policies_beside_itself() {
     let base = std::env::temp_dir().join(format!("runtime-bundle-{}", std::process::id()));
-    let (bundle, elsewhere) = (base.join("bundle"), base.join("elsewhere"));
+    let bundle = base.join("site-packages/auv_fmu_gym/_bundled");
+    let elsewhere = base.join("elsewhere");
     for d in ["bin", "configs", "fmu", "policies"] {
         std::fs::create_dir_all(bundle.join(d)).unwrap();
     }
@@ -697,13 +698,17 @@ fn a_bundled_runtime_finds_its_fmu_suites_and_policies_beside_itself() {
     let doc: Value =
         serde_json::from_str(&std::fs::read_to_string(elsewhere.join("eval.json")).unwrap())
             .unwrap();
-    assert_eq!(
-        doc["fmu"]["file"],
-        bundle.join("fmu/auv_fmu.fmu").to_str().unwrap()
-    );
+    assert_eq!(doc["fmu"]["file"], "auv_fmu_gym/_bundled/fmu/auv_fmu.fmu");
     assert_eq!(
         doc["suite"]["file"],
-        bundle.join("configs/scenarios.toml").to_str().unwrap()
+        "auv_fmu_gym/_bundled/configs/scenarios.toml"
+    );
+    assert_eq!(
+        doc["controllers"][1]["files"],
+        serde_json::json!([
+            "auv_fmu_gym/_bundled/policies/cross_track.json",
+            "auv_fmu_gym/_bundled/policies/vertical_track.json"
+        ])
     );
     let rows = doc["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 2);

@@ -5,6 +5,7 @@ import json
 
 import pytest
 
+from auv_fmu_gym.basics.files import repository_root
 from auv_fmu_gym.evaluation import sealed
 
 
@@ -49,7 +50,7 @@ def test_the_files_of_controller_specs(tmp_path):
     ]
 
 
-EXPERIMENTS = sealed.repository_root() / "experiments"
+EXPERIMENTS = repository_root() / "experiments"
 
 
 @pytest.mark.parametrize(
@@ -74,7 +75,7 @@ def test_every_experiment_that_flew_the_test_split_records_it(experiment):
     for flight in ledger["flights"]:
         assert len(flight["commit"]) == 40 and flight["chosen_on"].strip()
         for name, digest in flight["files"].items():
-            path = sealed.repository_root() / name
+            path = repository_root() / name
             assert sealed.digest(path) == digest, (experiment, name)
 
 
@@ -96,7 +97,7 @@ def test_a_restamp_is_not_a_new_controller_and_any_other_change_is(tmp_path):
 
     real = load_model().description
     other = SimpleNamespace(modelName=real.modelName, guid="{another}", modelVariables=real.modelVariables)
-    root = sealed.repository_root()
+    root = repository_root()
     for name in ("policies/cross_track.json", "policies/pid_tuned.json", "policies/colav_classical.json"):
         document = json.loads((root / name).read_text())
         changed = json.loads(json.dumps(document))

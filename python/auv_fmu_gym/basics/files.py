@@ -15,6 +15,8 @@ _ROOT_MARKERS = ("Cargo.toml", "python/pyproject.toml")
 # The wheel's copy of the data a checkout keeps at its top (make wheel): configs/, policies/, fmu/auv_fmu.fmu,
 # agents/*.fmu and bin/auv-policy-run, inside the package.
 BUNDLE = "_bundled"
+# The package's folder name, which a recorded path in the bundle begins with (`recorded_path`).
+PACKAGE = "auv_fmu_gym"
 # Where the bundle keeps what a checkout builds under target/ (the policy runtime looks for the same names beside
 # its executable: policy-runtime/src/locate.rs).
 _BUNDLED_AS = {
@@ -70,6 +72,24 @@ def in_tree(path: str | Path) -> Path:
     not found from the current folder (`data_file`: the checkout's or the bundled one)."""
     found = Path(path)
     return found if found.is_absolute() or found.exists() else data_file(found)
+
+
+def recorded_path(path: str | Path, cwd: str | Path | None = None) -> str:
+    """`path` as a document written for others records it (provenance, run.json, an evaluation's files), never
+    with the writer's machine in it: relative to the nearest checkout above it (`_ROOT_MARKERS`), or, in an installed
+    wheel's bundle, as `auv_fmu_gym/_bundled/...`; else relative to `cwd` (default: the current folder) where it lies
+    beneath it; else as given (a user's own file). The runtime records paths by the same rule
+    (policy-runtime/src/locate.rs, `recorded`)."""
+    here = Path(cwd if cwd is not None else Path.cwd()).resolve()
+    full = (here / path).resolve()
+    for folder in full.parents:
+        if folder.name == BUNDLE and folder.parent.name == PACKAGE:
+            return full.relative_to(folder.parent.parent).as_posix()
+        if all((folder / marker).is_file() for marker in _ROOT_MARKERS):
+            return full.relative_to(folder).as_posix()
+    if full.is_relative_to(here):
+        return full.relative_to(here).as_posix()
+    return str(path)
 
 
 def save_text(path: str | Path, text: str) -> None:

@@ -26,7 +26,7 @@ import numpy as np
 
 from auv_fmu_gym import suite as suites
 from auv_fmu_gym.basics.agents import FIN_MAX, RESIDUALS, SWITCHES, autopilots
-from auv_fmu_gym.basics.files import in_tree
+from auv_fmu_gym.basics.files import in_tree, recorded_path
 from auv_fmu_gym.envs import parse_waypoints, rewards
 from auv_fmu_gym.export.policy import FORMAT as POLICY_FORMAT
 from auv_fmu_gym.export.policy import NumpyPolicy
@@ -236,7 +236,7 @@ class Controller:
         """The document's description of the controller (as the runtime's `controllers` entries)."""
         return {
             "label": self.label,
-            "files": list(self.files),
+            "files": [recorded_path(f) for f in self.files],
             "agents": [p.agent for p in self.policies],
             "description": self.description,
             "autopilots": dict(sorted(self.autopilots.items())),
@@ -579,7 +579,7 @@ def _runtime_suite(chosen, suite_name, split, conditions, limit, fmu, threads, b
             specs.append(f"{c.label}={'+'.join(files)}")
         document = suites.fly_suite(specs, suite_name, split, conditions, limit, fmu, suites_file, threads, baseline)
     for info, c in zip(document.get("controllers", []), chosen, strict=False):
-        info["files"] = list(c.files)
+        info["files"] = [recorded_path(f) for f in c.files]
     return document
 
 

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from .. import suite
-from ..basics.files import repository_root, save_text
+from ..basics.files import recorded_path, save_text
 from ..training import provenance
 from .pid_search import score
 
@@ -52,11 +52,6 @@ def files_of(specs: list[str]) -> list[Path]:
     return files
 
 
-def _relative(path: str | Path) -> str:
-    resolved, root = Path(path).resolve(), repository_root()
-    return str(resolved.relative_to(root)) if resolved.is_relative_to(root) else str(resolved)
-
-
 def digest(path: str | Path) -> str:
     """sha256 of what a policy or parameter file (gains, the avoidance rule) makes the vehicle do: the file without
     its FMU stamp (the GUID and
@@ -83,8 +78,8 @@ def digest(path: str | Path) -> str:
 
 
 def fingerprint(specs: list[str]) -> dict[str, str]:
-    """`digest` of each file the specs fly, by its path relative to the source tree where it lies inside it."""
-    return {_relative(path): digest(path) for path in files_of(specs)}
+    """`digest` of each file the specs fly, by its recorded path (`recorded_path`: from the checkout inside it)."""
+    return {recorded_path(path): digest(path) for path in files_of(specs)}
 
 
 def _commit() -> str:
@@ -174,7 +169,7 @@ def choose(
     if best is None:
         raise SealError("no candidate completed every validation scenario: nothing to choose")
     label, value, spec = best
-    files = [_relative(f) for f in files_of([spec])]
+    files = [recorded_path(f) for f in files_of([spec])]
     choice: dict[str, Any] = {"pair": label, "files": files}
     if roles:
         if len(roles) != len(files):

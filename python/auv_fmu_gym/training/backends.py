@@ -13,6 +13,7 @@ def export_run(folder: str | Path, which: str, agent: str, model_description, me
     and VecNormalize, or RLlib's checkpoint (the folder may also be an RLlib checkpoint itself)."""
     import json
 
+    from auv_fmu_gym.basics.files import recorded_path
     from auv_fmu_gym.training.rllib import is_rllib_run
 
     # A residual agent's action scale is its preset's (run.json keeps the preset's values).
@@ -23,7 +24,7 @@ def export_run(folder: str | Path, which: str, agent: str, model_description, me
         from auv_fmu_gym.training.rllib import export_module, load_checkpoint, run_checkpoint
 
         checkpoint = run_checkpoint(folder, which)
-        metadata = dict(metadata or {}, backend="rllib", checkpoint=str(checkpoint))
+        metadata = dict(metadata or {}, backend="rllib", checkpoint=recorded_path(checkpoint))
         return export_module(*load_checkpoint(checkpoint), agent, model_description, metadata, residual_scale)
     from auv_fmu_gym.training.sb3 import export_policy, load_run
 

@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from auv_fmu_gym.basics.files import repository_root
+from auv_fmu_gym.basics.files import recorded_path, repository_root
 
 PACKAGES = ("gymnasium", "stable-baselines3", "torch", "numpy", "fmpy", "auv-fmu-gym")
 
@@ -37,7 +37,7 @@ def fmu(path: str | Path) -> dict[str, Any]:
 
     digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()
     description = load_model(path).description
-    return {"file": str(path), "sha256": digest, "guid": description.guid}
+    return {"file": recorded_path(path), "sha256": digest, "guid": description.guid}
 
 
 def versions() -> dict[str, str | None]:
@@ -50,11 +50,21 @@ def versions() -> dict[str, str | None]:
     return found
 
 
+def command(argv: list[str]) -> list[str]:
+    """The command line as recorded: each absolute path in it (an argument, or an option's value after `=`) by
+    `recorded_path`; relative arguments stay as typed, since nothing tells a relative path from a word."""
+    recorded = []
+    for arg in argv:
+        option, eq, value = arg.partition("=") if arg.startswith("-") else ("", "", arg)
+        recorded.append(option + eq + recorded_path(value) if Path(value).is_absolute() else arg)
+    return recorded
+
+
 def collect(fmu_path: str | Path, argv: list[str] | None = None) -> dict[str, Any]:
     return {
         "source": source(),
         "fmu": fmu(fmu_path),
-        "command": list(sys.argv if argv is None else argv),
+        "command": command(sys.argv if argv is None else argv),
         "versions": versions(),
         "machine": {"platform": platform.platform(), "processor": platform.machine()},
     }

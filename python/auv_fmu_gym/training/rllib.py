@@ -25,6 +25,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from auv_fmu_gym.basics.files import recorded_path
 from auv_fmu_gym.basics.registry import ENV_IDS
 from auv_fmu_gym.envs import ENVS
 from auv_fmu_gym.training import provenance
@@ -627,7 +628,7 @@ def train_rllib(
         "env_id": ENV_IDS[agent],
         "backend": "rllib",
         "preset": preset["name"],
-        "config": preset["config"],
+        "config": recorded_path(preset["config"]),
         "config_version": preset["config_version"],
         "seed": seed,
         "timesteps": int(steps),

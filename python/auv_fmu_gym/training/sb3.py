@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from auv_fmu_gym.basics.agents import AGENTS
+from auv_fmu_gym.basics.files import recorded_path
 from auv_fmu_gym.basics.registry import ENV_IDS
 from auv_fmu_gym.envs import ENVS
 from auv_fmu_gym.training import provenance
@@ -398,7 +399,7 @@ def train(
         "agent": agent,
         "env_id": ENV_IDS[agent],
         "preset": preset["name"],
-        "config": preset["config"],
+        "config": recorded_path(preset["config"]),
         "config_version": preset["config_version"],
         "seed": seed,
         "timesteps": int(model.num_timesteps),

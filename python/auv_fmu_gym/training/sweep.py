@@ -20,6 +20,7 @@ import shutil
 from pathlib import Path
 from typing import Any
 
+from auv_fmu_gym.basics.files import recorded_path
 from auv_fmu_gym.training.run import CHECKPOINT, swap_in
 
 SWEEP_VERSION = 1
@@ -366,7 +367,7 @@ def summarize(results) -> list[dict[str, Any]]:
                 "restarts": len(list(folder.glob("progress.before-*.csv"))) if folder is not None else 0,
                 "node": metrics.get("node"),  # the Ray node of its last report (first 8 hex digits of the id)
                 "params": dict(result.config or {}),
-                "folder": str(folder) if folder is not None else None,
+                "folder": recorded_path(folder) if folder is not None else None,
             }
         )
     rows.sort(key=lambda r: -math.inf if r["best_score"] is None else r["best_score"], reverse=True)
