@@ -36,7 +36,7 @@ MACHINE = (
     r"/var/folders(?=/)",
 )
 # A path's start: not after a word character, `.` or `~` (inside a name or a relative path), nor after `:/` (a URL's
-# host); `file:///work/x` is still one.
+# host); a `file://` URI of such a path is still one.
 START = r"(?<![\w.~])(?<!:/)"
 # Files that may hold such a path, each with its reason. A placeholder or a test of the rule itself is written so
 # as not to match (see `_parts`), which keeps this list for what cannot be.
