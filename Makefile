@@ -215,8 +215,10 @@ iproute2:
 EXTRAS := build demo train eval tune cosim ray onnx wheel
 LOCKS := python/locks
 venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo $(VENV)/.package
-# zig first: the library's link waits for it, FMPy only the flights
+# zig first: the library's link waits for it, FMPy and the package only the flights (pip's lock is taken in no set
+# order, so the order is spelled out)
 $(VENV)/.lock-demo: | $(VENV)/.lock-build
+$(VENV)/.lock-build-system: | $(VENV)/.lock-build
 venv: $(VENV)/.lock-dev $(VENV)/.package $(VENV)/.native
 
 $(PY):
