@@ -93,9 +93,9 @@ lauv_params! {
 }
 
 impl LauvParams {
-    /// The single-value rules of every field, then the rules across fields: the diameter below the length (the
-    /// spheroid's added mass needs it) and a positive-definite mass matrix `M_RB + M_A`. The message names the
-    /// rule and the values.
+    /// The single-value rules of every field, then the rule across fields: the diameter below the length (the
+    /// spheroid's added mass needs it). The message names the rule and the values. The mass matrix these values
+    /// build is checked where it is built (`mass::positive_definite`), once these rules hold.
     pub fn validate(&self) -> Result<(), String> {
         for f in FIELDS {
             let v = (f.get)(self);
@@ -117,15 +117,6 @@ impl LauvParams {
             return Err(format!(
                 "vehicle.diameter ({}) must be below vehicle.length ({}): the added mass is a prolate spheroid's",
                 self.diameter, self.length
-            ));
-        }
-        let m = super::mass::rigid_body(self) + super::mass::added(self);
-        if m.cholesky().is_none() {
-            return Err(format!(
-                "the mass matrix M_RB + M_A of vehicle.m = {}, vehicle.length = {}, vehicle.diameter = {}, \
-                 vehicle.z_g = {}, vehicle.inertia_scale = {} and vehicle.added_mass_scale = {} is not positive \
-                 definite",
-                self.m, self.length, self.diameter, self.z_g, self.inertia_scale, self.added_mass_scale
             ));
         }
         Ok(())
@@ -249,18 +240,6 @@ mod tests {
         assert!(
             with("added_mass_scale", -0.5).starts_with("vehicle.added_mass_scale must be positive")
         );
-        // Within the single-value rules the mass matrix stays positive definite (M_RB is a congruence of
-        // diag(m, I), the spheroid's added mass is non-negative): extreme but valid vehicles pass the check.
-        for (d, z_g, scale) in [(0.01, 0.5, 0.01), (1.079, -2.0, 100.0), (0.5, 10.0, 1e-6)] {
-            let q = LauvParams {
-                diameter: d,
-                z_g,
-                inertia_scale: scale,
-                added_mass_scale: 1.0 / scale,
-                ..LauvParams::default()
-            };
-            assert_eq!(q.validate(), Ok(()), "{q:?}");
-        }
         // Every name is a field of the struct, once.
         let mut names: Vec<_> = FIELDS.iter().map(|f| f.name).collect();
         names.sort();

@@ -34,6 +34,20 @@ pub fn inertia_at_co(p: &LauvParams) -> Matrix3<f64> {
     Matrix3::from_diagonal(&Vector3::new(ix, iy, iz)) - s * s * p.m
 }
 
+/// `M_RB + M_A` of a vehicle that passed [`LauvParams::validate`] is positive definite, or the message names the
+/// values it was built from.
+pub fn positive_definite(p: &LauvParams) -> Result<(), String> {
+    if (rigid_body(p) + added(p)).cholesky().is_none() {
+        return Err(format!(
+            "the mass matrix M_RB + M_A of vehicle.m = {}, vehicle.length = {}, vehicle.diameter = {}, \
+             vehicle.z_g = {}, vehicle.inertia_scale = {} and vehicle.added_mass_scale = {} is not positive \
+             definite",
+            p.m, p.length, p.diameter, p.z_g, p.inertia_scale, p.added_mass_scale
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -60,5 +74,22 @@ mod tests {
             (m_rb - m_rb.transpose()).norm() < 1e-15,
             "M_RB is symmetric"
         );
+    }
+
+    #[test]
+    fn extreme_but_valid_vehicles_have_a_positive_definite_mass_matrix() {
+        // Within the single-value rules the mass matrix stays positive definite (M_RB is a congruence of
+        // diag(m, I), the spheroid's added mass is non-negative).
+        for (d, z_g, scale) in [(0.01, 0.5, 0.01), (1.079, -2.0, 100.0), (0.5, 10.0, 1e-6)] {
+            let q = LauvParams {
+                diameter: d,
+                z_g,
+                inertia_scale: scale,
+                added_mass_scale: 1.0 / scale,
+                ..LauvParams::default()
+            };
+            assert_eq!(q.validate(), Ok(()), "{q:?}");
+            assert_eq!(positive_definite(&q), Ok(()), "{q:?}");
+        }
     }
 }

@@ -10,6 +10,7 @@ use super::gnc::rzyx;
 use super::guidance::{end_reached, Guidance};
 use super::integrator::{partition, Integrator, Plant};
 use super::lauv::LauvParams;
+use super::mass;
 use super::observation::{self, ObservationInputs, Observations};
 use super::obstacles::{clearance, Collisions, ObstacleConfig, Readings, Sphere};
 use super::path::{Path, PathError};
@@ -132,6 +133,7 @@ impl Config {
         positive("internal_step", self.internal_step)?;
         positive("lookahead", self.tunables.lookahead)?;
         self.vehicle.validate().map_err(ConfigError)?;
+        mass::positive_definite(&self.vehicle).map_err(ConfigError)?;
         self.sensors.validate().map_err(ConfigError)?;
         self.actuators.validate().map_err(ConfigError)?;
         if let Some(i) = self.start.iter().position(|v| !v.is_finite()) {
