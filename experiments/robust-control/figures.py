@@ -19,7 +19,8 @@ import sys
 from pathlib import Path
 
 from auv_fmu_gym import suite
-from auv_fmu_gym.evaluation.evaluate import Controller, fly
+from auv_fmu_gym.evaluation.controllers import Controller
+from auv_fmu_gym.evaluation.flight import fly
 from auv_fmu_gym.evaluation.plot import eval_figures, seed_band_panel, trajectory_figures
 from auv_fmu_gym.evaluation.seeds import read_validation
 from auv_fmu_gym.training.presets import load_preset

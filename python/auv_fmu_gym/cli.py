@@ -246,7 +246,8 @@ def cmd_seal(args) -> None:
 
 
 def cmd_eval(args) -> None:
-    from auv_fmu_gym.evaluation.evaluate import evaluate_suite, print_table, write
+    from auv_fmu_gym.evaluation.suite_eval import evaluate_suite
+    from auv_fmu_gym.evaluation.tables import print_table, write
 
     document = evaluate_suite(
         args.controller,
@@ -285,7 +286,8 @@ def _progress(done: int, total: int) -> None:
 
 
 def cmd_plot(args) -> None:
-    from auv_fmu_gym.evaluation.evaluate import TEST_PATH_CONDITIONS, fly, parse_controllers
+    from auv_fmu_gym.evaluation.controllers import parse_controllers
+    from auv_fmu_gym.evaluation.flight import TEST_PATH_CONDITIONS, fly
     from auv_fmu_gym.evaluation.plot import eval_figures, reward_figure, trajectory_figures
     from auv_fmu_gym.fmu import find_fmu
     from auv_fmu_gym.suite import expand

@@ -66,7 +66,8 @@ def test_both_backends_fly_the_rule_among_obstacles_alike(fmu_path):
     """`auv-fmu-gym eval --suite colav`: the Python backend (FMPy and the numpy loop) and the runtime give the same
     rows, the colav part and the spheres in use included."""
     from auv_fmu_gym.basics.files import repository_root
-    from auv_fmu_gym.evaluation.evaluate import METRICS, evaluate_suite
+    from auv_fmu_gym.evaluation.metrics import METRICS
+    from auv_fmu_gym.evaluation.suite_eval import evaluate_suite
 
     rule = repository_root() / "policies" / "colav_classical.json"
     specs = ["pid", f"classical={rule}"]
@@ -92,7 +93,7 @@ def test_both_backends_fly_the_rule_among_obstacles_alike(fmu_path):
         for m in METRICS:
             if b[m] is not None:
                 assert a[m] == pytest.approx(b[m], rel=1e-6, abs=1e-9), (where, m)
-    from auv_fmu_gym.evaluation.evaluate import markdown
+    from auv_fmu_gym.evaluation.tables import markdown
 
     report = markdown(rt)
     assert "Among obstacles" in report and "| classical | advanced | 2 |" in report

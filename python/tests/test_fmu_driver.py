@@ -99,7 +99,8 @@ def test_reference_model_reproduces_golden_dynamics():
 
 def test_observations_follow_model_md_section_8(fmu_path):
     """The FMU's observation vectors, recomputed from its raw outputs along a PID run in the test current."""
-    from auv_fmu_gym.evaluation.evaluate import Controller, fly
+    from auv_fmu_gym.evaluation.controllers import Controller
+    from auv_fmu_gym.evaluation.flight import fly
 
     tr = fly(Controller("PID"), "current", fmu_path, max_steps=400)
 

@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.evaluation.evaluate import METRICS, SpecError, evaluate_suite
+from auv_fmu_gym.evaluation.controllers import SpecError
+from auv_fmu_gym.evaluation.metrics import METRICS
+from auv_fmu_gym.evaluation.suite_eval import evaluate_suite
 from auv_fmu_gym.export.policy import NumpyPolicy
 from auv_fmu_gym.training.sb3 import load_run
 

@@ -10,15 +10,9 @@ import pytest
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.evaluation.evaluate import (
-    BACKENDS,
-    METRICS,
-    SCENARIO_FIELDS,
-    Controller,
-    SpecError,
-    evaluate_suite,
-    parse_spec,
-)
+from auv_fmu_gym.evaluation.controllers import Controller, SpecError, parse_spec
+from auv_fmu_gym.evaluation.metrics import METRICS, SCENARIO_FIELDS
+from auv_fmu_gym.evaluation.suite_eval import BACKENDS, evaluate_suite
 from auv_fmu_gym.export.gains import read_gains
 
 ROOT = Path(__file__).resolve().parents[2]

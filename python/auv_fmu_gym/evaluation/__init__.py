@@ -1,2 +1,3 @@
-"""Evaluation: flying controllers on the suites' scenarios (`evaluate`), the PID gains files and the Optuna search
-for them (`pid_search`), statistics across training seeds (`seeds`) and figures (`plot`)."""
+"""Evaluation: controllers (`controllers`) flown on the suites' scenarios (`flight`), their figures (`metrics`), a
+suite's evaluation by either backend (`suite_eval`) and its tables (`tables`); the PID gains files and the Optuna
+search for them (`pid_search`), statistics across training seeds (`seeds`) and figures (`plot`)."""

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from auv_fmu_gym.basics.agents import FIN_MAX
-from auv_fmu_gym.evaluation.evaluate import Trajectory
+from auv_fmu_gym.evaluation.flight import Trajectory
 
 
 def _pyplot():

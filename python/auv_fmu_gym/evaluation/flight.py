@@ -1,0 +1,166 @@
+"""One scenario flown through FMPy as the runtime flies it: each step every agent reads its observation and writes
+its commands, then `fmi2DoStep`; stop at `path_complete` or the cap. Scenarios are entries of the runtime's
+expansion (`suite.expand`): every FMU parameter value, the step and the step cap.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from auv_fmu_gym import suite as suites
+from auv_fmu_gym.envs import parse_waypoints
+from auv_fmu_gym.evaluation.controllers import Controller
+from auv_fmu_gym.fmu import FmuError, FmuInstance, load_model
+
+STATE = ["x", "y", "z", "phi", "theta", "psi", "u_r", "v_r", "w_r", "p", "q", "r"]
+GUIDANCE = ["e", "h", "s", "chi", "upsilon", "chi_d", "upsilon_d"]
+SIGNALS = [*STATE, "rudder", "elevator", "n_cmd", "delta_r_cmd", "delta_s_cmd", *GUIDANCE]
+TEST_PATH_CONDITIONS = ("test-path-calm", "test-path-current")
+LEGACY_CONDITIONS = {"calm": "test-path-calm", "current": "test-path-current"}
+
+
+@dataclass
+class Trajectory:
+    label: str
+    condition: str
+    names: list[str]
+    data: np.ndarray  # (steps + 1, len(names)): the initial values, then after each step
+    path: list[tuple[float, float, float]]
+    completed: bool
+    u_d: float
+    step: float = 0.1
+    scenario: dict[str, Any] = field(default_factory=dict)
+    error: str | None = None
+    # Among obstacles: success, collided, collisions, clearance_min, time_to_finish (the runtime's `colav`).
+    colav: dict[str, Any] | None = None
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.data[:, self.names.index(name)]
+
+    @property
+    def steps(self) -> int:
+        return max(self.data.shape[0] - 1, 0)
+
+    @property
+    def time(self) -> np.ndarray:
+        return np.arange(self.data.shape[0]) * self.step
+
+
+def _signal_names(model, controller: Controller) -> list[str]:
+    names = SIGNALS + model.names("obs_e2e") + model.names("obs_ct") + model.names("obs_vt")
+    for p in controller.policies:
+        names += [n for n in p.observation_variables if n not in names]
+    return names
+
+
+def open_instance(controller: Controller, fmu: str | os.PathLike | None = None) -> FmuInstance:
+    """An FMU instance for `controller`'s flights: what its agents write (actuators, residuals) as inputs, every
+    signal as output."""
+    model = load_model(fmu)
+    controller.check_fmu(model.description.guid)
+    written = [a for p in controller.policies for a in p.action_variables]
+    return FmuInstance(
+        model, written, _signal_names(model, controller), ["path_complete"], instance_name=controller.label
+    )
+
+
+def scenario_of(
+    condition: str, fmu: str | os.PathLike | None = None, split: str = "test", suite_name: str = "standard"
+) -> dict[str, Any]:
+    """The first scenario of `condition` in `split`, from the runtime's expansion ("calm" and "current" name the
+    test path's two conditions)."""
+    condition = LEGACY_CONDITIONS.get(condition, condition)
+    return suites.expand(suite_name, split, [condition], 1, fmu)[0]
+
+
+def fly(
+    controller: Controller,
+    scenario: dict[str, Any] | str,
+    fmu: str | os.PathLike | None = None,
+    max_steps: int | None = None,
+    instance: FmuInstance | None = None,
+) -> Trajectory:
+    """One expanded scenario (its parameters, step and max_steps) flown by `controller`, as the runtime flies it.
+
+    `scenario` is an entry of `suite.expand`, or a condition name (its first test scenario); `max_steps`, when
+    given, caps the flight below the scenario's own cap. An FMU refusal (of the set-up or of a step) ends the
+    flight; `error` holds the message and the trajectory the steps flown. `instance` (from `open_instance` for
+    the same controller) is reused when given.
+    """
+    if isinstance(scenario, str):
+        scenario = scenario_of(scenario, fmu)
+    if max_steps is not None:
+        scenario = {**scenario, "max_steps": min(int(max_steps), int(scenario["max_steps"]))}
+    inst = instance if instance is not None else open_instance(controller, fmu)
+    names = inst.output_names
+    index = {n: i for i, n in enumerate(names)}
+    inputs = {n: i for i, n in enumerate(inst.input_names)}
+    acting = [
+        (p, np.array([index[n] for n in p.observation_variables]), np.array([inputs[a] for a in p.action_variables]))
+        for p in controller.policies
+    ]
+    step, max_steps = float(scenario["step"]), int(scenario["max_steps"])
+    parameters = {**scenario["parameters"], **controller.parameters}
+    rows: list[np.ndarray] = []
+    completed, error, colav = False, None, None
+    try:
+        try:
+            inst.reset(parameters)
+        except FmuError as err:
+            error = str(err)
+        else:
+            out, u, done = inst.outputs, inst.inputs, inst.bool_outputs
+            rows.append(out.copy())
+            k = 0
+            while k < max_steps:
+                for policy, obs, act in acting:
+                    u[act] = policy.inputs(out[obs])
+                inst.time = k * step  # the master's clock as a product, free of accumulated rounding
+                try:
+                    inst.step(step)
+                except FmuError as err:
+                    error = str(err)
+                    break
+                k += 1
+                rows.append(out.copy())
+                if done[0]:
+                    completed = True
+                    break
+            if scenario.get("obstacles_in_use") is not None and error is None:
+                occurred, count, least = inst.get(["collision.occurred", "collision.count", "collision.clearance_min"])
+                goal, at_goal = scenario.get("goal"), True
+                colav = {
+                    "collided": occurred,
+                    "collisions": count,
+                    "clearance_min": least,
+                    "time_to_finish": k * step if completed else math.nan,
+                }
+                if goal is not None:  # the runtime's: a success ends within the suite's goal_radius of the end
+                    x, y, z = inst.get(["x", "y", "z"])
+                    g = goal["point"]
+                    colav["end_distance"] = math.sqrt((x - g[0]) ** 2 + (y - g[1]) ** 2 + (z - g[2]) ** 2)
+                    at_goal = colav["end_distance"] <= goal["radius"]
+                colav = {"success": completed and not occurred and at_goal, **colav}
+    finally:
+        if instance is None:
+            inst.close()
+    data = np.array(rows) if rows else np.full((1, len(names)), np.nan)
+    waypoints = scenario["parameters"].get("waypoints")
+    return Trajectory(
+        label=controller.label,
+        condition=scenario.get("condition", ""),
+        names=list(names),
+        data=data,
+        path=parse_waypoints(waypoints) if waypoints else [],
+        completed=completed,
+        u_d=float(scenario.get("u_d", 1.5)),
+        step=step,
+        scenario={**scenario, "parameters": dict(sorted(parameters.items()))},
+        error=error,
+        colav=colav,
+    )
