@@ -148,7 +148,8 @@ fn main() {
 /// One sonar update (225 exact rays) inside the closed dead end, where its spheres are near and ahead, beside the
 /// floor; the model's own code, not yet reached through the FMU.
 fn sonar(floor: f64) {
-    use auv_fmu::model::obstacles::{dead_end, Sonar, READINGS};
+    use auv_fmu::model::obstacles::scenes::dead_end;
+    use auv_fmu::model::sonar::{Sonar, READINGS};
     let (sonar, closed) = (Sonar::default(), dead_end(5.5));
     let p = Vector3::new(25.0, 0.0, 0.0);
     let mut out = [0.0; READINGS];

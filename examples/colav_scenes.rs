@@ -1,8 +1,9 @@
 //! Prints the fixed scenarios of the `colav` suite as the conditions of configs/scenarios.toml hold them (the
-//! spheres at full precision, from `auv_fmu::model::obstacles::fixed_scenes`; a test checks the file against the
+//! spheres at full precision, from `auv_fmu::model::obstacles::scenes::fixed_scenes`; a test checks the file against the
 //! same function): `cargo run --release --example colav_scenes`.
 
-use auv_fmu::model::obstacles::{fixed_scenes, format};
+use auv_fmu::model::obstacles::grammar::format;
+use auv_fmu::model::obstacles::scenes::fixed_scenes;
 
 fn main() {
     for (name, path, spheres) in fixed_scenes() {

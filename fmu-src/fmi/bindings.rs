@@ -7,14 +7,17 @@ use super::variables::{
 use crate::model::actuators::{ActuatorConfig, Commands};
 use crate::model::autopilot::{AutopilotSettings, Gains};
 use crate::model::avoidance::Avoidance;
+use crate::model::colav::ObstacleConfig;
 use crate::model::current::{CurrentConfig, CurrentKind};
 use crate::model::integrator::Integrator;
 use crate::model::lauv::{LauvParams, FIELDS};
-use crate::model::obstacles::{self, Level, ObstacleConfig, Sonar};
+use crate::model::obstacles::grammar;
+use crate::model::obstacles::levels::Level;
 use crate::model::sensors::SensorConfig;
 use crate::model::simulator::{
     Config, ConfigError, ExternalSetpoints, Inputs, PathSource, Setpoints, Simulator, Tunables,
 };
+use crate::model::sonar::Sonar;
 use fmi_slave::Values;
 use nalgebra::Vector3;
 
@@ -240,7 +243,7 @@ pub fn config(v: &Values) -> Result<Config, ConfigError> {
 
 /// The spheres, the sonar and the collision check: `obstacles`, `obstacle.*`, `sonar.*`, `collision.*`.
 fn obstacle_config(v: &Values) -> Result<ObstacleConfig, ConfigError> {
-    let given = obstacles::parse(&v.string[string::OBSTACLES])
+    let given = grammar::parse(&v.string[string::OBSTACLES])
         .map_err(|e| ConfigError(format!("obstacles: {e}")))?;
     let k = v.integer[integer::OBSTACLE_LEVEL];
     let level = Level::from_index(k)
@@ -508,7 +511,7 @@ fn write_sonar(sim: &Simulator, r: &mut [f64]) {
 /// sonar's readings, which without obstacles stay as written here.
 pub fn write_constants(sim: &Simulator, v: &mut Values) {
     v.string[string::PATH] = sim.path().format();
-    v.string[string::OBSTACLES_IN_USE] = obstacles::format(sim.spheres());
+    v.string[string::OBSTACLES_IN_USE] = grammar::format(sim.spheres());
     let p = &sim.config().vehicle;
     let r = &mut v.real;
     // once per model, whatever an earlier model of this instance left (initialization mode rebuilds it)

@@ -15,7 +15,7 @@
 //! Plain functions of the readings and the pose, held between sonar updates by the caller.
 
 use super::gnc::ssa;
-use super::obstacles::{ray_angle, Sonar, RAYS, READINGS};
+use super::sonar::{ray_angle, Sonar, RAYS, READINGS};
 
 /// The rule's parameters.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -2,11 +2,14 @@
 //! rule on the autopilots, saved states, and nothing changed without obstacles.
 
 use super::avoidance::Avoidance;
-use super::obstacles::{
-    fixed_scenes, format, sphere_at_half, Level, ObstacleConfig, Sonar, Sphere, READINGS,
-};
+use super::colav::ObstacleConfig;
+use super::obstacles::grammar::format;
+use super::obstacles::levels::Level;
+use super::obstacles::scenes::{fixed_scenes, sphere_at_half};
+use super::obstacles::Sphere;
 use super::path::Path;
 use super::simulator::{Config, Inputs, PathSource, Simulator};
+use super::sonar::{Sonar, READINGS};
 
 /// The test path with one sphere of radius 10 m centred on it at half its length (`test-sphere`).
 fn test_sphere() -> Vec<Sphere> {

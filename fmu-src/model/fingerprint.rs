@@ -9,10 +9,11 @@
 
 use super::actuators::{ActuatorConfig, Commands};
 use super::avoidance::Avoidance;
+use super::colav::ObstacleConfig;
 use super::current::{CurrentConfig, CurrentKind};
 use super::integrator::Integrator;
 use super::lauv::{LauvParams, FIELDS};
-use super::obstacles::{Level, ObstacleConfig};
+use super::obstacles::levels::Level;
 use super::sensors::SensorConfig;
 use super::simulator::{Config, Inputs, PathSource, Simulator};
 use nalgebra::Vector3;

@@ -3,6 +3,7 @@
 pub mod actuators;
 pub mod autopilot;
 pub mod avoidance;
+pub mod colav;
 pub mod coriolis;
 pub mod current;
 pub mod damping;
@@ -19,6 +20,7 @@ pub mod path;
 pub mod restoring;
 pub mod sensors;
 pub mod simulator;
+pub mod sonar;
 
 #[cfg(test)]
 mod colav_tests;

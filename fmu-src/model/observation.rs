@@ -3,8 +3,8 @@
 use super::actuators::FIN_MAX;
 use super::gnc::ssa;
 use super::guidance::Guidance;
-use super::obstacles::RAYS;
-pub use super::obstacles::READINGS;
+use super::sonar::RAYS;
+pub use super::sonar::READINGS;
 use nalgebra::{SVector, Vector3};
 use std::f64::consts::PI;
 

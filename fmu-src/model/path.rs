@@ -312,4 +312,21 @@ mod tests {
         let c = p.closest(&Vector3::new(-5.0, 1.0, 0.0));
         assert_eq!((c.segment, c.s), (0, 0.0));
     }
+
+    #[test]
+    fn the_colav_paths_are_50_m_segments_within_45_degrees() {
+        for seed in 0..100 {
+            let path = Path::random_colav(seed, 7);
+            assert_eq!(path.segments(), 6);
+            assert!((path.length() - 300.0).abs() < 1e-9);
+            for k in 0..6 {
+                assert!(path.azimuth(k).abs() <= std::f64::consts::FRAC_PI_4 + 1e-12);
+                assert!(path.elevation(k).abs() <= std::f64::consts::FRAC_PI_4 + 1e-12);
+            }
+        }
+        let path = Path::test_path();
+        assert_eq!(path.point_at(0.0), path.waypoints()[0]);
+        assert!((path.point_at(path.length()) - path.waypoints()[4]).norm() < 1e-9);
+        assert!((path.closest(&path.point_at(70.0)).s - 70.0).abs() < 1e-9);
+    }
 }

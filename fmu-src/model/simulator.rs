@@ -4,6 +4,7 @@
 use super::actuators::{ActuatorConfig, Commands, DelayLine};
 use super::autopilot::{AutopilotSettings, Autopilots, TICK};
 use super::avoidance::Avoidance;
+use super::colav::ObstacleConfig;
 use super::current::{Current, CurrentConfig};
 use super::dynamics::{ground_velocity, Lauv, State};
 use super::gnc::rzyx;
@@ -12,9 +13,11 @@ use super::integrator::{partition, Integrator, Plant};
 use super::lauv::LauvParams;
 use super::mass;
 use super::observation::{self, ObservationInputs, Observations};
-use super::obstacles::{clearance, Collisions, ObstacleConfig, Readings, Sphere};
+use super::obstacles::collisions::{clearance, Collisions};
+use super::obstacles::Sphere;
 use super::path::{Path, PathError};
 use super::sensors::{SensorConfig, Sensors};
+use super::sonar::Readings;
 use nalgebra::{Vector2, Vector3};
 use std::fmt;
 
