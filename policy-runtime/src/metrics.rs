@@ -160,23 +160,37 @@ impl Signals {
     }
 }
 
+/// The reward weights of Havenstrom et al. (MODEL.md section 8), one home per agent in Rust;
+/// `python/auv_fmu_gym/envs/rewards.py` trains with the same numbers under the same names, and a Python test reads
+/// these constants and holds the two equal.
+///
+/// End-to-end: `alpha_i` of `|obs_i|` over phi, theta, psi, p, q, r, u~, chi~, upsilon~, e, h.
+pub const E2E_ALPHA: [f64; 11] = [
+    -5e-3, 0.0, 0.0, -5e-3, -5e-4, -5e-4, -5e-3, -2.5e-3, -2.5e-3, -5e-3, -5e-3,
+];
+/// Cross-track (Gaussian): the normalized course error, the cross-track error and the rudder command.
+pub const CT_WEIGHTS: [f64; 3] = [-0.02, -0.05, -0.01];
+/// The cross-track terms' width `k` in `1 - exp(-k x^2)`.
+pub const GAUSSIAN_WIDTH: f64 = 5.0;
+/// Vertical-track (quadratic): the normalized elevation error, the vertical-track error and the elevator command.
+pub const VT_WEIGHTS: [f64; 3] = [-0.02, -0.05, -0.01];
+
 /// End-to-end reward: sum alpha_i |obs_i|.
 pub fn end_to_end_reward(obs: &[f64]) -> f64 {
-    const ALPHA: [f64; 11] = [
-        -5e-3, 0.0, 0.0, -5e-3, -5e-4, -5e-4, -5e-3, -2.5e-3, -2.5e-3, -5e-3, -5e-3,
-    ];
-    ALPHA.iter().zip(obs).map(|(a, o)| a * o.abs()).sum()
+    E2E_ALPHA.iter().zip(obs).map(|(a, o)| a * o.abs()).sum()
 }
 
 /// Cross-track (Gaussian) reward on the normalized course error, cross-track error and rudder command.
 pub fn cross_track_reward(obs: &[f64], rudder: f64) -> f64 {
-    let g = |x: f64| 1.0 - (-5.0 * x * x).exp();
-    -0.02 * g(obs[10]) - 0.05 * g(obs[12]) - 0.01 * g(rudder)
+    let g = |x: f64| 1.0 - (-GAUSSIAN_WIDTH * x * x).exp();
+    let [w1, w2, w3] = CT_WEIGHTS;
+    w1 * g(obs[10]) + w2 * g(obs[12]) + w3 * g(rudder)
 }
 
 /// Vertical-track (quadratic) reward on the normalized elevation error, vertical-track error and elevator.
 pub fn vertical_track_reward(obs: &[f64], elevator: f64) -> f64 {
-    -0.02 * obs[11] * obs[11] - 0.05 * obs[13] * obs[13] - 0.01 * elevator * elevator
+    let [w1, w2, w3] = VT_WEIGHTS;
+    w1 * obs[11] * obs[11] + w2 * obs[13] * obs[13] + w3 * elevator * elevator
 }
 
 pub struct Accumulator {
