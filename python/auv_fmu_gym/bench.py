@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from auv_fmu_gym.basics.files import repository_root
+from auv_fmu_gym.basics.registry import STEP
 from auv_fmu_gym.envs import CrossTrackEnv, PathFollowingEnv
 from auv_fmu_gym.fmu import FmuInstance, find_fmu, load_model
 from auv_fmu_gym.fmu.reference_model import LauvEuler
@@ -114,7 +115,7 @@ def raw_loop_rate(n: int, fmu, repeat: int = 3) -> float:
 
     def run(k):
         for _ in range(k):
-            inst.step(0.1)
+            inst.step(STEP)
 
     rate = _rate(run, n, repeat)
     inst.close()
@@ -146,8 +147,8 @@ def fmpy_list_rate(n: int, fmu, repeat: int = 3) -> float:
         t = state["t"]
         for _ in range(k):
             slave.setReal(vin, [0.6, 0.01, 0.0])
-            slave.doStep(t, 0.1)
-            t += 0.1
+            slave.doStep(t, STEP)
+            t += STEP
             slave.getReal(vout)
             slave.getBoolean(vbool)
         state["t"] = t
@@ -445,7 +446,7 @@ def sonar_costs(fmu, smoke: bool = False) -> tuple[float, float, float]:
                 )
                 t = time.perf_counter()
                 for _ in range(n):
-                    inst.step(0.1)
+                    inst.step(STEP)
                 best = min(best, (time.perf_counter() - t) / n)
             return best
 

@@ -21,8 +21,9 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import auv_fmu_gym
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.envs import PathColavEnv, rewards
-from auv_fmu_gym.envs.environments import colav_levels, parse_waypoints
+from auv_fmu_gym.envs import PathColavEnv, parse_waypoints, rewards
+from auv_fmu_gym.envs.colav_levels import colav_levels, level_table
+from auv_fmu_gym.envs.path_colav import COLAV_START_BEHIND
 from auv_fmu_gym.training.presets import Curriculum
 from auv_fmu_gym.training.run import row_success, validation_score
 
@@ -120,6 +121,35 @@ def test_levels_draw_their_spheres_and_current(fmu_path):
             colav_levels(bad)
     with pytest.raises(ValueError, match="draws its path"):
         PathColavEnv(fmu=fmu_path, path="test")
+
+
+def test_the_levels_and_the_start_are_the_suites(env, fmu_path):
+    """The levels are the colav suite's drawn conditions (its obstacle level and current, read from the runtime's
+    expansion); the start an episode draws from np_random has the distribution of the runtime's `start = "colav"`,
+    which draws it from the seed's stream (the two samplers compared over the test and validation splits)."""
+    from scipy import stats
+
+    from auv_fmu_gym import suite
+
+    assert level_table("colav", fmu=fmu_path) == {
+        "beginner": (None, "none"),
+        "intermediate": ("intermediate", "none"),
+        "proficient": ("proficient", "none"),
+        "advanced": ("advanced", "none"),
+        "expert": ("advanced", "training"),
+    }
+    runtime = [
+        [s["parameters"][f"start.{c}"] for c in "xyz"]
+        for split in ("test", "validation")
+        for s in suite.expand("colav", split, ["beginner"], None, fmu_path)
+    ]
+    assert all(s["parameters"]["start.align_to_path"] for s in suite.expand("colav", "validation", ["expert"]))
+    rng = np.random.default_rng(0)
+    drawn = [[env._draw_episode(rng)[f"start.{c}"] for c in "xyz"] for _ in range(5000)]
+    assert all(env._draw_episode(rng)["start.align_to_path"] for _ in range(3))
+    for axis, (a, b) in enumerate(zip(np.array(runtime).T, np.array(drawn).T, strict=True)):
+        assert stats.ks_2samp(a, b).pvalue > 1e-3, "xyz"[axis]
+    assert -COLAV_START_BEHIND <= min(r[0] for r in runtime) and max(r[0] for r in runtime) <= 0.0
 
 
 def test_a_collision_ends_the_episode_only_when_asked(fmu_path):

@@ -1,4 +1,5 @@
-"""The Gymnasium ids of the environments and the one step cap that the registry and the environments share."""
+"""The Gymnasium ids of the environments, the communication step, and the one step cap that the registry and the
+environments share."""
 
 from __future__ import annotations
 
@@ -11,6 +12,8 @@ ENV_IDS = {
     "ResidualElevator": f"{NAMESPACE}/ResidualElevator-v0",
     "PathColav": f"{NAMESPACE}/PathColav-v0",
 }
+# s: the communication step of every environment, flight and system (the suites' `step`)
+STEP = 0.1
 MAX_EPISODE_STEPS = 10_000  # the registry's max_episode_steps and the environments' max_steps default
 # the collision-avoidance agent's: the authors' 4000 steps (2 x 300 m / 1.5 m/s / 0.1 s, the colav suite's cap)
 COLAV_MAX_STEPS = 4000

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from auv_fmu_gym.basics.files import in_tree
+from auv_fmu_gym.basics.registry import STEP
 from auv_fmu_gym.cosim.structure import (
     Component,
     Connection,
@@ -112,7 +113,7 @@ def agent_system(
     agent_fmus: Mapping[str, str | os.PathLike],
     *,
     stop_time: float | None = AGENT_STOP_TIME,
-    base_step: float = 0.1,
+    base_step: float = STEP,
     vehicle_parameters: Mapping[str, Value | float | int | bool | str] | None = None,
     description: str = "",
 ) -> System:

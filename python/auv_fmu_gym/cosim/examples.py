@@ -11,6 +11,7 @@ import zipfile
 from pathlib import Path
 
 from auv_fmu_gym.basics.files import repository_root
+from auv_fmu_gym.basics.registry import STEP
 from auv_fmu_gym.cosim.structure import (
     Component,
     Connection,
@@ -70,7 +71,7 @@ def heading_example(
     kp: float = 1.0,
     kd: float = 2.0,
     stop_time: float = 60.0,
-    base_step: float = 0.1,
+    base_step: float = STEP,
 ) -> System:
     """The vehicle with its rudder autopilot off, steered by the C heading controller; surge and elevator stay on
     the vehicle's autopilots (so depth follows the default path's vertical guidance)."""

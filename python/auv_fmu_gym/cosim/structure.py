@@ -26,6 +26,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from auv_fmu_gym.basics.registry import STEP
+
 OSP_NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -155,7 +157,7 @@ class System:
     name: str
     components: Sequence[Component]
     connections: Sequence[Connection] = ()
-    base_step: float = 0.1
+    base_step: float = STEP
     start_time: float = 0.0
     stop_time: float | None = None
     # SSP parameter sets are named, and Ecos applies one only when asked for it by name at initialization.

@@ -94,3 +94,16 @@ class Randomizer:
             else:
                 values[name] = setting
         return {"suite": self.suite, "condition": c.name, "parameters": values, "factors": factors}
+
+
+def randomizer(
+    model, randomize: dict[str, Any] | None, seed_suite: str, suites_file: str | None = None
+) -> Randomizer | None:
+    """An environment's `randomize` option, {"suite": S, "conditions": [..]} (the preset's [PRESET.env.randomize];
+    the suite defaults to the environment's `seed_suite`), as its Randomizer; None without it."""
+    if randomize is None:
+        return None
+    unknown = set(randomize) - {"suite", "conditions"}
+    if unknown or "conditions" not in randomize:
+        raise ValueError(f"randomize takes suite (default: seed_suite) and conditions, not {sorted(unknown)}")
+    return Randomizer(model, randomize.get("suite", seed_suite), list(randomize["conditions"]), suites_file)

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from auv_fmu_gym import suite as suites
+from auv_fmu_gym.basics.registry import STEP
 from auv_fmu_gym.envs import parse_waypoints
 from auv_fmu_gym.evaluation.controllers import Controller
 from auv_fmu_gym.fmu import FmuError, FmuInstance, load_model
@@ -33,7 +34,7 @@ class Trajectory:
     path: list[tuple[float, float, float]]
     completed: bool
     u_d: float
-    step: float = 0.1
+    step: float = STEP
     scenario: dict[str, Any] = field(default_factory=dict)
     error: str | None = None
     # Among obstacles: success, collided, collisions, clearance_min, time_to_finish (the runtime's `colav`).
