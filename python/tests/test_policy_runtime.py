@@ -13,13 +13,15 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from auv_fmu_gym.basics.agents import FIN_MAX, autopilots
+from auv_fmu_gym.basics.registry import STEP
 from auv_fmu_gym.envs import rewards
 from auv_fmu_gym.export.policy import NumpyPolicy
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = ROOT / "target" / "release" / "auv-policy-run"
 RUNTIME_POLICY_SOURCE = ROOT / "crates" / "auv-policy" / "src" / "lib.rs"
-POLICIES = sorted((ROOT / "policies").glob("*_track.json"))
+# The PID-assisted agents and the end-to-end one: each return the runtime reports, checked on its own agent's flight
+POLICIES = [*sorted((ROOT / "policies").glob("*_track.json")), ROOT / "policies" / "path_following.json"]
 
 
 def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: int = 3000) -> dict:
@@ -40,18 +42,18 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
         fmu.setBoolean([vr[name] for name in switches], list(switches.values()))
         fmu.exitInitializationMode()
         t, e2, h2, steps, complete = 0.0, 0.0, 0.0, 0, False
-        # The runtime's metrics on the fins and the PID-assisted rewards (metrics.rs), here from the Python homes of
-        # the fin limit and the rewards: the fin commands in units of FIN_MAX, the observations after the step.
+        # The runtime's metrics on the fins and its three returns (metrics.rs), here from the Python homes of the fin
+        # limit and the rewards: the fin commands in units of FIN_MAX, the observations after the step.
         ct = [vr[f"obs_ct[{i}]"] for i in range(1, 17)]
         vt = [vr[f"obs_vt[{i}]"] for i in range(1, 17)]
-        fin2, ct_return, vt_return = 0.0, 0.0, 0.0
+        e2e = [vr[f"obs_e2e[{i}]"] for i in range(1, 12)]
+        fin2, ct_return, vt_return, e2e_return = 0.0, 0.0, 0.0, 0.0
         while steps < max_steps:
             for p in policies:
                 obs = np.array(fmu.getReal([vr[n] for n in p.observation_variables]))
-                action = p.action(obs) * p.scale
-                fmu.setReal([vr[n] for n in p.action_variables], list(action))
-            fmu.doStep(t, 0.1)
-            t += 0.1
+                fmu.setReal([vr[n] for n in p.action_variables], list(p.inputs(obs)))
+            fmu.doStep(t, STEP)
+            t += STEP
             steps += 1
             e, h, delta_r, delta_s = fmu.getReal([vr["e"], vr["h"], vr["delta_r_cmd"], vr["delta_s_cmd"]])
             e2, h2 = e2 + e * e, h2 + h * h
@@ -59,6 +61,7 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
             fin2 += rudder * rudder + elevator * elevator
             ct_return += rewards.cross_track(fmu.getReal(ct), rudder)
             vt_return += rewards.vertical_track(fmu.getReal(vt), elevator)
+            e2e_return += rewards.end_to_end(fmu.getReal(e2e))
             if fmu.getBoolean([vr["path_complete"]])[0]:
                 complete = True
                 break
@@ -74,6 +77,7 @@ def python_closed_loop(fmu_path: str, policies: list[NumpyPolicy], max_steps: in
         "fin_rms": math.sqrt(fin2 / (2 * steps)),
         "ct_return": ct_return,
         "vt_return": vt_return,
+        "e2e_return": e2e_return,
     }
 
 
@@ -96,7 +100,7 @@ def test_rust_runtime_matches_the_python_closed_loop(fmu_path, policy, tmp_path)
     assert rust["steps"] == py["steps"] and rust["completed"] == py["complete"]
     assert rust["rms_e"] == pytest.approx(py["rms_e"], rel=1e-9, abs=1e-12)
     assert rust["rms_h"] == pytest.approx(py["rms_h"], rel=1e-9, abs=1e-12)
-    for figure in ("fin_rms", "ct_return", "vt_return"):
+    for figure in ("fin_rms", "ct_return", "vt_return", "e2e_return"):
         assert rust[figure] == pytest.approx(py[figure], rel=1e-9, abs=1e-12), figure
 
 
