@@ -26,14 +26,17 @@ class Actions:
         self.action_offsets = tuple(float(a[2]) for a in AGENTS[self.agent]["actions"])
         # the first action's scale: what the native batch takes of a one-fin agent
         self.action_scale = self.action_scales[0]
-        self._affine = tuple(zip(self.action_scales, self.action_offsets, strict=True))
+        # A zero offset as -0.0: x + -0.0 is x for every x (x + 0.0 would turn -0.0 into +0.0), so that an input
+        # is the product a x scale bit for bit when there is no offset.
+        pairs = zip(self.action_scales, self.action_offsets, strict=True)
+        self._affine = tuple((s, o if o else -0.0) for s, o in pairs)
 
-    def _write(self, *actions: float) -> None:
-        """The clipped actions as FMU inputs. A zero offset is not added: -0.0 + 0.0 is +0.0, and the input stays
-        the product, bit for bit."""
-        u = self._u
-        for i, (a, (scale, offset)) in enumerate(zip(actions, self._affine, strict=True)):
-            u[i] = a * scale + offset if offset else a * scale
+    def _apply_one(self, action) -> float:
+        """A one-entry action checked and written to the first input; returns it clipped (the one-fin agents')."""
+        c = self._one_command(action)
+        scale, offset = self._affine[0]
+        self._u[0] = c * scale + offset
+        return c
 
     def _action(self, action, shape: tuple[int, ...]) -> list[float]:
         """The slow path of `_apply`: any array-like of the action space's shape, as floats."""

@@ -65,8 +65,7 @@ class _OneFinEnv(AuvFmuEnv):
         self._u[1] = a * float(p.scale[0]) + float(p.offset[0])
 
     def _apply(self, action) -> float:
-        c = self._one_command(action)
-        self._write(c)
+        c = self._apply_one(action)
         if self.partner is not None:
             self._fly_partner()
         return c

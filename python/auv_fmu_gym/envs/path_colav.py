@@ -130,7 +130,10 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
                 self._refuse_action(action)
             rudder = -1.0 if rudder < -1.0 else 1.0 if rudder > 1.0 else rudder
             elevator = -1.0 if elevator < -1.0 else 1.0 if elevator > 1.0 else elevator
-        self._write(rudder, elevator)
+        u = self._u
+        (s0, o0), (s1, o1) = self._affine
+        u[0] = rudder * s0 + o0
+        u[1] = elevator * s1 + o1
         return rudder, elevator
 
     def _colav_reward(self, values, applied: tuple[float, float]) -> float:

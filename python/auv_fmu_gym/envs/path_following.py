@@ -34,7 +34,11 @@ class PathFollowingEnv(AuvFmuEnv, agent="PathFollowing"):
             n = -1.0 if n < -1.0 else 1.0 if n > 1.0 else n
             rudder = -1.0 if rudder < -1.0 else 1.0 if rudder > 1.0 else rudder
             elevator = -1.0 if elevator < -1.0 else 1.0 if elevator > 1.0 else elevator
-        self._write(n, rudder, elevator)
+        u = self._u
+        (s0, o0), (s1, o1), (s2, o2) = self._affine
+        u[0] = n * s0 + o0
+        u[1] = rudder * s1 + o1
+        u[2] = elevator * s2 + o2
         return 0.0
 
     reward_functions: ClassVar[dict[str, Any]] = {

@@ -26,9 +26,7 @@ class _ResidualEnv(AuvFmuEnv):
         self.action_space = spaces.Box(-1.0, 1.0, (1,), np.float32)
 
     def _apply(self, action) -> float:
-        c = self._one_command(action)
-        self._write(c)
-        return c
+        return self._apply_one(action)
 
 
 class ResidualRudderEnv(_ResidualEnv, agent="ResidualRudder"):
