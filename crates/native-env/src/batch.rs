@@ -27,27 +27,45 @@ pub struct Io {
     pub ints: Vec<u32>,
 }
 
-/// How an action becomes the FMU's inputs (`_apply` of the environments). Every entry is clamped to [-1, 1]
-/// first (the caller has refused non-finite actions).
+/// How an action becomes the FMU's inputs: input `k` is `clamp(a_k, -1, 1) * scale[k] + offset[k]`, the agent
+/// table's numbers (`basics.agents.AGENTS`, which the policy file carries as `action.scale` and `action.offset`).
+/// The caller has refused non-finite actions; inputs past the action's (a partner's fin) are the caller's, written
+/// before the step. A zero offset is not added, as in the environments' `_write`: `-0.0 + 0.0` is `+0.0`, and the
+/// input stays the product, bit for bit.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Action {
-    /// Thrust, rudder, elevator: `n = 0.5 a0 + 0.5`, the fins `a * fin_max`; the reward's command is 0.
-    EndToEnd { fin_max: f64 },
-    /// One fin (or a residual): `input[0] = a * scale`; the reward's command is the clamped action. The other
-    /// inputs (a partner's fin) are the caller's, written before the step.
-    OneFin { scale: f64 },
-    /// Rudder and elevator (the collision-avoidance agent): the fins `a * fin_max`; the reward's commands are the
-    /// clamped actions.
-    TwoFins { fin_max: f64 },
+pub struct Action {
+    pub scale: Vec<f64>,
+    pub offset: Vec<f64>,
 }
+
+/// The widest action a batch takes (its clamped entries are kept on the stack for the reward).
+pub const MAX_ACTIONS: usize = 8;
 
 impl Action {
     pub fn width(&self) -> usize {
-        match self {
-            Action::EndToEnd { .. } => 3,
-            Action::OneFin { .. } => 1,
-            Action::TwoFins { .. } => 2,
+        self.scale.len()
+    }
+
+    /// One scale and one offset per entry, finite, at most [`MAX_ACTIONS`] entries.
+    pub fn check(&self) -> Result<(), String> {
+        let n = self.scale.len();
+        if n == 0 || n > MAX_ACTIONS || self.offset.len() != n {
+            return Err(format!(
+                "the action needs 1 to {MAX_ACTIONS} scales and as many offsets, not {n} and {}",
+                self.offset.len()
+            ));
         }
+        if let Some(v) = self
+            .scale
+            .iter()
+            .chain(&self.offset)
+            .find(|v| !v.is_finite())
+        {
+            return Err(format!(
+                "the action's scales and offsets must be finite, not {v}"
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -56,7 +74,7 @@ impl Action {
 pub struct Episode {
     pub action: Action,
     pub reward: Reward,
-    /// The `-smooth` variants' weight of `(a_k - a_(k-1))^2`.
+    /// The `-smooth` variants' weight of `(a_k - a_(k-1))^2`, on the first action (a one-fin agent's fin).
     pub fin_rate_weight: Option<f64>,
     pub dt: f64,
     pub max_steps: u64,
@@ -334,8 +352,16 @@ impl Batch {
                 "the episode's end (path_complete) is not among the Boolean outputs".into(),
             );
         }
+        episode.action.check()?;
         if episode.action.width() > self.io.inputs.len() {
             return Err("the action has more entries than the instances have inputs".into());
+        }
+        if episode.reward.commands() > episode.action.width() {
+            return Err(format!(
+                "the reward reads {} commands, the action has {}",
+                episode.reward.commands(),
+                episode.action.width()
+            ));
         }
         if !(episode.dt > 0.0 && episode.dt.is_finite()) {
             return Err(format!(
@@ -611,32 +637,29 @@ fn step_one(
     if !slot.ready {
         return Err(slot.not_ready());
     }
-    let clamp = |a: f64| a.clamp(-1.0, 1.0);
-    let (command, second) = match ep.action {
-        Action::EndToEnd { fin_max } => {
-            inputs[0] = 0.5 * clamp(action[0]) + 0.5;
-            inputs[1] = clamp(action[1]) * fin_max;
-            inputs[2] = clamp(action[2]) * fin_max;
-            (0.0, 0.0)
-        }
-        Action::OneFin { scale } => {
-            let c = clamp(action[0]);
-            inputs[0] = c * scale;
-            (c, 0.0)
-        }
-        Action::TwoFins { fin_max } => {
-            let (rudder, elevator) = (clamp(action[0]), clamp(action[1]));
-            inputs[0] = rudder * fin_max;
-            inputs[1] = elevator * fin_max;
-            (rudder, elevator)
-        }
-    };
+    let width = ep.action.width();
+    let mut clamped = [0.0; MAX_ACTIONS];
+    for (k, ((a, scale), offset)) in action[..width]
+        .iter()
+        .zip(&ep.action.scale)
+        .zip(&ep.action.offset)
+        .enumerate()
+    {
+        let c = a.clamp(-1.0, 1.0);
+        clamped[k] = c;
+        inputs[k] = if *offset == 0.0 {
+            c * scale
+        } else {
+            c * scale + offset
+        };
+    }
+    let commands = &clamped[..width];
     slot.advance(io, ep.dt, inputs, outputs, bools, ints)?;
-    let mut r = ep.reward.eval(outputs, command, second);
+    let mut r = ep.reward.eval(outputs, commands);
     if let Some(w) = ep.fin_rate_weight {
-        let change = command - slot.last_fin;
+        let change = commands[0] - slot.last_fin;
         r += w * change * change;
-        slot.last_fin = command;
+        slot.last_fin = commands[0];
     }
     slot.steps += 1;
     slot.total += r;

@@ -261,14 +261,14 @@ impl Batch {
         })));
     }
 
-    /// The episode: `action` "end_to_end" (the fins x `scale`), "one_fin" (input 0 = action x `scale`) or
-    /// "two_fins" (inputs 0 and 1 = the actions x `scale`); `end_bool`, a Boolean output that ends the episode.
+    /// The episode: action `k` drives input `k` as `clip(a_k, -1, 1) * scale[k] + offset[k]` (the agent table's
+    /// numbers); `end_bool`, a Boolean output that ends the episode.
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (action, scale, dt, max_steps, min_reward, n_obs, done_bool = 0, fin_rate_weight = None, end_bool = None))]
+    #[pyo3(signature = (scale, offset, dt, max_steps, min_reward, n_obs, done_bool = 0, fin_rate_weight = None, end_bool = None))]
     fn configure(
         &mut self,
-        action: &str,
-        scale: f64,
+        scale: Vec<f64>,
+        offset: Vec<f64>,
         dt: f64,
         max_steps: u64,
         min_reward: f64,
@@ -277,16 +277,7 @@ impl Batch {
         fin_rate_weight: Option<f64>,
         end_bool: Option<usize>,
     ) -> PyResult<()> {
-        let action = match action {
-            "end_to_end" => Action::EndToEnd { fin_max: scale },
-            "one_fin" => Action::OneFin { scale },
-            "two_fins" => Action::TwoFins { fin_max: scale },
-            other => {
-                return Err(value_error(format!(
-                    "action must be end_to_end, one_fin or two_fins, not {other:?}"
-                )))
-            }
-        };
+        let action = Action { scale, offset };
         let reward = self
             .reward
             .clone()

@@ -82,10 +82,19 @@ impl Reward {
         }
     }
 
-    /// The reward for the outputs after the step (`obs` first) and the clamped commands the step applied (the
-    /// second is the elevator of a two-fin action, else 0).
+    /// How many of the clamped actions the reward reads: none (end-to-end), the fin (one fin), both fins (colav).
+    pub fn commands(&self) -> usize {
+        match self {
+            Reward::EndToEnd { .. } => 0,
+            Reward::Gaussian { .. } | Reward::Quadratic { .. } => 1,
+            Reward::Colav(_) => 2,
+        }
+    }
+
+    /// The reward for the outputs after the step (`obs` first) and the clamped actions the step applied (at least
+    /// [`Reward::commands`] of them).
     #[inline]
-    pub fn eval(&self, obs: &[f64], command: f64, second: f64) -> f64 {
+    pub fn eval(&self, obs: &[f64], commands: &[f64]) -> f64 {
         match self {
             Reward::EndToEnd { terms, metres } => {
                 let mut sum = 0.0;
@@ -113,7 +122,7 @@ impl Reward {
                 wide,
             } => {
                 let t = obs[*track] * scale;
-                let r = gaussian(obs[*angle], t, command, weights, *width);
+                let r = gaussian(obs[*angle], t, commands[0], weights, *width);
                 match wide {
                     None => r,
                     Some((w, k)) => r + w * (1.0 - (-k * t * t).exp()),
@@ -129,7 +138,8 @@ impl Reward {
                 let [w1, w2, w3] = *weights;
                 let a = obs[*angle];
                 let h = obs[*track] * scale;
-                let r = w1 * a * a + w2 * h * h + w3 * command * command;
+                let c = commands[0];
+                let r = w1 * a * a + w2 * h * h + w3 * c * c;
                 match gauss {
                     None => r,
                     Some((w, k)) => r + w * (1.0 - (-k * h * h).exp()),
@@ -149,11 +159,12 @@ impl Reward {
                 let r_colav = -sum / c.weight_sum;
                 let [path, avoid, fin] = c.weights;
                 let (phi, p) = (obs[c.phi], obs[c.p]);
+                let (rudder, elevator) = (commands[0], commands[1]);
                 path * r_path + avoid * r_colav
                     - phi * phi
                     - p * p
-                    - fin * command * command
-                    - fin * second * second
+                    - fin * rudder * rudder
+                    - fin * elevator * elevator
             }
         }
     }
@@ -176,7 +187,7 @@ mod tests {
 
     impl Reward {
         fn eval0(&self, obs: &[f64], command: f64) -> f64 {
-            self.eval(obs, command, 0.0)
+            self.eval(obs, &[command])
         }
     }
 
@@ -202,7 +213,7 @@ mod tests {
     fn the_colav_reward_costs_closeness_most_in_the_centre_and_saturates_at_contact() {
         let r = colav();
         let mut obs = [0.0; 13];
-        let clear = r.eval(&obs, 0.0, 0.0);
+        let clear = r.eval(&obs, &[0.0, 0.0]);
         // nothing in range: the floor of the closeness penalty, (w / 12.5)^2 summed, times 0.4
         let w: Vec<f64> = (0..9)
             .map(|k| [0.0, 1.0, 0.0][k % 3] * [0.0, 1.0, 0.0][k / 3] + 0.05)
@@ -211,29 +222,33 @@ mod tests {
             -0.4 * w.iter().map(|w| (w / 12.5) * (w / 12.5)).sum::<f64>() / w.iter().sum::<f64>();
         assert!((clear - floor).abs() < 1e-15, "{clear} {floor}");
         obs[4 + 4] = 0.5; // the centre ray half way
-        let centre = r.eval(&obs, 0.0, 0.0);
+        let centre = r.eval(&obs, &[0.0, 0.0]);
         obs[4 + 4] = 0.0;
         obs[4] = 0.5; // a corner ray, the same closeness
-        let corner = r.eval(&obs, 0.0, 0.0);
+        let corner = r.eval(&obs, &[0.0, 0.0]);
         assert!(
             centre < corner && corner < clear,
             "{centre} {corner} {clear}"
         );
         obs[4] = 0.0;
         obs[4 + 4] = 0.96;
-        let contact = r.eval(&obs, 0.0, 0.0);
+        let contact = r.eval(&obs, &[0.0, 0.0]);
         obs[4 + 4] = 1.0;
-        assert_eq!(contact, r.eval(&obs, 0.0, 0.0), "1 - c is floored at 0.05");
+        assert_eq!(
+            contact,
+            r.eval(&obs, &[0.0, 0.0]),
+            "1 - c is floored at 0.05"
+        );
         // both fins, roll, roll rate and the path errors each cost their square
-        let base = r.eval(&[0.0; 13], 0.0, 0.0);
+        let base = r.eval(&[0.0; 13], &[0.0, 0.0]);
         let mut o = [0.0; 13];
         o[2] = 0.3;
-        assert!((r.eval(&o, 0.0, 0.0) - (base - 0.09)).abs() < 1e-15);
-        assert!((r.eval(&[0.0; 13], 0.5, -0.5) - (base - 0.05)).abs() < 1e-15);
+        assert!((r.eval(&o, &[0.0, 0.0]) - (base - 0.09)).abs() < 1e-15);
+        assert!((r.eval(&[0.0; 13], &[0.5, -0.5]) - (base - 0.05)).abs() < 1e-15);
         o = [0.0; 13];
         o[0] = 0.5;
         o[1] = -0.5;
-        assert!((r.eval(&o, 0.0, 0.0) - (base - 0.6 * 0.5)).abs() < 1e-15);
+        assert!((r.eval(&o, &[0.0, 0.0]) - (base - 0.6 * 0.5)).abs() < 1e-15);
     }
 
     #[test]

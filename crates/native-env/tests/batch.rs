@@ -55,8 +55,13 @@ fn batch(threads: usize, max_steps: u64) -> (Batch, usize) {
     let width = io.outputs.len();
     let mut b = Batch::new(&packaged(), N, io, threads).unwrap();
     b.configure(Episode {
-        action: Action::EndToEnd {
-            fin_max: std::f64::consts::FRAC_PI_6,
+        action: Action {
+            scale: vec![
+                0.5,
+                std::f64::consts::FRAC_PI_6,
+                std::f64::consts::FRAC_PI_6,
+            ],
+            offset: vec![0.5, 0.0, 0.0],
         },
         reward: Reward::EndToEnd {
             terms: vec![(0, -5e-3), (9, -5e-3), (10, -5e-3)],

@@ -28,7 +28,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from auv_fmu_gym.basics.agents import FIN_MAX
+from auv_fmu_gym.basics.agents import AGENTS
 from auv_fmu_gym.basics.registry import MAX_EPISODE_STEPS
 from auv_fmu_gym.envs import rewards
 from auv_fmu_gym.envs.environments import ENVS, AuvFmuEnv, PathColavEnv, PathFollowingEnv
@@ -107,6 +107,14 @@ def _reward(batch, env: AuvFmuEnv) -> None:
         )
 
 
+def _action_map(env: AuvFmuEnv) -> tuple[list[float], list[float]]:
+    """The scale and offset of each of the agent's actions, from the agents' table: the environment's own first
+    scale (a residual agent's may be its preset's `residual_scale`), the table's for the rest."""
+    table = AGENTS[env.agent]["actions"]
+    scales = [float(env.action_scale), *(float(a[1]) for a in table[1:])]
+    return scales, [float(a[2]) for a in table]
+
+
 class NativeEnvs:
     """`n_envs` environments of `agent` (`envs.ENVS`) with `env_kwargs`, on one batch of `threads` threads.
 
@@ -149,16 +157,8 @@ class NativeEnvs:
         batch = self.instances.batch
         _reward(batch, env)
         self.colav = isinstance(env, PathColavEnv)
-        if isinstance(env, PathFollowingEnv):
-            action, scale = "end_to_end", FIN_MAX
-        elif self.colav:
-            action, scale = "two_fins", FIN_MAX
-        else:
-            action = "one_fin"
-            scale = env.action_scale if env.action_scale is not None else FIN_MAX
         batch.configure(
-            action,
-            scale,
+            *_action_map(env),
             env.dt,
             env.max_steps,
             env.min_reward,
