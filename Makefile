@@ -212,12 +212,13 @@ iproute2:
 ## The Python side in .venv, one install stamp per extra of python/pyproject.toml, each from its lock in python/locks/
 ## (every package pinned with its hashes; pip refuses anything else). make demo installs build and demo (a few hundred
 ## MB); everything else installs dev (all extras and the test tools) and the package itself, editable.
-EXTRAS := build demo train eval tune cosim ray onnx wheel
+EXTRAS := build demo report train eval tune cosim ray onnx wheel
 LOCKS := python/locks
-venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo $(VENV)/.package
+venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo $(VENV)/.lock-report $(VENV)/.package
 # zig first: the library's link waits for it, FMPy and the package only the flights (pip's lock is taken in no set
 # order, so the order is spelled out)
 $(VENV)/.lock-demo: | $(VENV)/.lock-build
+$(VENV)/.lock-report: | $(VENV)/.lock-build
 $(VENV)/.lock-build-system: | $(VENV)/.lock-build
 venv: $(VENV)/.lock-dev $(VENV)/.package $(VENV)/.native
 

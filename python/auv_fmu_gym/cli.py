@@ -273,7 +273,7 @@ def cmd_report(args) -> None:
     try:
         import matplotlib  # noqa: F401
     except ImportError as err:
-        raise ImportError("the report draws with matplotlib: pip install 'auv-fmu-gym[demo]'") from err
+        raise ImportError("the report draws with matplotlib: pip install 'auv-fmu-gym[report]'") from err
     from auv_fmu_gym.report.build import build
 
     path = build(args.out, args.fmu, args.threads, args.quiet)
