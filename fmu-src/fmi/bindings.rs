@@ -531,3 +531,34 @@ pub fn write_constants(sim: &Simulator, v: &mut Values) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Level;
+
+    /// `obstacle.level`'s items are the model description's (which the policy runtime reads to expand a suite's
+    /// `obstacle_level`): the FMU's levels read as the same integers under the same names, and no other.
+    #[test]
+    fn the_levels_are_the_model_descriptions_items() {
+        let md = model_description::read(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/modelDescription/modelDescription.xml"
+        )))
+        .unwrap();
+        let items = md
+            .variable("obstacle.level")
+            .unwrap()
+            .choices()
+            .unwrap()
+            .unwrap();
+        assert!(!items.is_empty());
+        for item in &items {
+            let level = Level::from_index(item.value);
+            assert_eq!(level.map(Level::name), Some(item.name.as_str()), "{item:?}");
+            assert_eq!(level.map(|l| l as i32), Some(item.value));
+        }
+        let highest = items.iter().map(|c| c.value).max().unwrap();
+        assert_eq!(Level::from_index(highest + 1), None);
+        assert_eq!(Level::from_index(-1), None);
+    }
+}

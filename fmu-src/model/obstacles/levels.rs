@@ -6,6 +6,8 @@ use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 /// The drawn levels of `obstacle.level` (MODEL.md section 11), each adding to the one before.
+/// Their integers and names are the model description's items of `obstacle.level`, which the policy runtime reads
+/// (a test in `fmi/bindings.rs` holds the two equal).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Level {
     None = 0,
