@@ -3,6 +3,7 @@
 //! evaluation of the equations of motion. Figures and ratios measured side by side in one run;
 //! `AUV_BENCH_SMOKE=1` runs one short round (`make bench-smoke`).
 
+use auv_fmu::model::autopilot::TICK;
 use auv_fmu::model::dynamics::{Lauv, State};
 use auv_fmu::model::integrator::Integrator;
 use auv_fmu::model::simulator::{Config, Inputs, Simulator};
@@ -57,8 +58,8 @@ fn main() {
         assert_eq!(code, status::OK);
         let mut t = 0.0;
         let ffi = time_ns(15, 2_000, || {
-            assert_eq!(inst.do_step(t, 0.1), status::OK);
-            t += 0.1;
+            assert_eq!(inst.do_step(t, TICK), status::OK);
+            t += TICK;
         });
         let mut values = vec![0.0; outputs.len()];
         let inputs = [
@@ -72,8 +73,8 @@ fn main() {
         let mut t2 = t;
         let with_io = time_ns(15, 2_000, || {
             inst.set_real(&inputs, &[0.6, 0.0, 0.0, 0.0, 0.0, 0.0]);
-            inst.do_step(t2, 0.1);
-            t2 += 0.1;
+            inst.do_step(t2, TICK);
+            t2 += TICK;
             inst.get_real(&outputs, &mut values);
         });
         let config = Config {
@@ -87,7 +88,7 @@ fn main() {
         };
         let mut sim = Simulator::new(config, 0.0, &Inputs::default()).expect("simulator");
         let plain = time_ns(15, 2_000, || {
-            black_box(sim.step(0.1, &Inputs::default()));
+            black_box(sim.step(TICK, &Inputs::default()));
         });
         let get_ffi = time_ns(15, 20_000, || {
             inst.get_real(&outputs, &mut values);
@@ -134,8 +135,8 @@ fn main() {
             assert_eq!(code, status::OK);
             let mut t3 = 0.0;
             let uncertain = time_ns(15, 2_000, || {
-                assert_eq!(noisy.do_step(t3, 0.1), status::OK);
-                t3 += 0.1;
+                assert_eq!(noisy.do_step(t3, TICK), status::OK);
+                t3 += TICK;
             });
             println!(
                 "    fmi2DoStep(0.1), noise, lags, rate limit and delay on: {uncertain:>10.1} ns = {:.3} x the nominal one",

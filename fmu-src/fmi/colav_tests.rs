@@ -3,6 +3,7 @@
 
 use super::variables::{boolean, integer, real, string, table, REAL_START};
 use super::{Context, Vehicle};
+use crate::model::autopilot::TICK;
 use crate::model::avoidance::Avoidance;
 use fmi_slave::instance::Instance;
 use fmi_slave::logging::Logger;
@@ -40,7 +41,7 @@ fn without_obstacles_the_sonar_reads_nothing_and_the_clearance_is_a_million() {
     let mut i = in_initialization_mode();
     i.exit_initialization_mode().unwrap();
     for _ in 0..30 {
-        i.do_step(i.time(), 0.1).unwrap();
+        i.do_step(i.time(), TICK).unwrap();
     }
     let v = i.values();
     assert!(real::SONAR_CLOSENESS.iter().all(|k| v.real[*k] == 0.0));
@@ -88,7 +89,7 @@ fn flying_into_a_sphere_latches_a_collision_and_counts_one_entry() {
     i.exit_initialization_mode().unwrap();
     let mut least = f64::INFINITY;
     for _ in 0..300 {
-        i.do_step(i.time(), 0.1).unwrap();
+        i.do_step(i.time(), TICK).unwrap();
         least = least.min(i.values().real[real::COLLISION_CLEARANCE]);
     }
     let v = i.values();
@@ -110,7 +111,7 @@ fn the_rule_is_a_tunable_that_bends_chi_d_and_leaves_chi_los_alone() {
             .unwrap();
         let mut bent = 0;
         for _ in 0..300 {
-            i.do_step(i.time(), 0.1).unwrap();
+            i.do_step(i.time(), TICK).unwrap();
             let r = &i.values().real;
             if (r[real::CHI_D] - r[real::CHI_LOS]).abs() > 1e-3
                 || (r[real::UPSILON_D] - r[real::UPSILON_LOS]).abs() > 1e-3
@@ -137,7 +138,7 @@ fn chi_los_stays_the_paths_target_while_a_setpoint_input_drives_the_course_autop
     i.set_real(&[vr("chi_d_cmd")], &[0.5]).unwrap();
     i.exit_initialization_mode().unwrap();
     for _ in 0..200 {
-        i.do_step(i.time(), 0.1).unwrap();
+        i.do_step(i.time(), TICK).unwrap();
     }
     let r = &i.values().real;
     assert_eq!(r[real::CHI_D], 0.5);
@@ -237,14 +238,14 @@ fn restored_mid_avoidance_a_run_continues_bit_for_bit() {
     let mut straight_on = start();
     let mut saved = start();
     for _ in 0..137 {
-        straight_on.do_step(straight_on.time(), 0.1).unwrap();
-        saved.do_step(saved.time(), 0.1).unwrap();
+        straight_on.do_step(straight_on.time(), TICK).unwrap();
+        saved.do_step(saved.time(), TICK).unwrap();
     }
     // mid-avoidance, between two sonar updates
     let snapshot = saved.snapshot();
     let bytes = serialize(&snapshot, &table()).unwrap();
     for _ in 0..40 {
-        saved.do_step(saved.time(), 0.1).unwrap();
+        saved.do_step(saved.time(), TICK).unwrap();
     }
     let mut restored = start();
     restored.restore(&snapshot);
@@ -252,7 +253,7 @@ fn restored_mid_avoidance_a_run_continues_bit_for_bit() {
     deserialized.restore(&deserialize::<Vehicle>(&bytes, &table()).unwrap());
     for _ in 0..40 {
         for i in [&mut straight_on, &mut restored, &mut deserialized] {
-            i.do_step(i.time(), 0.1).unwrap();
+            i.do_step(i.time(), TICK).unwrap();
         }
     }
     let bits = |i: &Instance<Vehicle>| {
@@ -297,7 +298,7 @@ fn readings_of_spheres_removed_in_initialization_mode_do_not_linger() {
     assert_eq!(out, [0.0, 0.0]);
     i.exit_initialization_mode().unwrap();
     for _ in 0..15 {
-        i.do_step(i.time(), 0.1).unwrap();
+        i.do_step(i.time(), TICK).unwrap();
     }
     let r = &i.values().real;
     assert!(real::SONAR_CLOSENESS

@@ -3,6 +3,7 @@
 use super::bindings::VEHICLE;
 use super::variables::{boolean, real, start_values, string, table, REAL_START};
 use super::{Context, Vehicle};
+use crate::model::autopilot::TICK;
 use crate::model::lauv::{LauvParams, FIELDS};
 use crate::model::simulator::{Config, Inputs, Simulator};
 use fmi_slave::instance::{Instance, Machine, Snapshot};
@@ -290,7 +291,7 @@ mod state {
     fn snapshot() -> Snapshot<Vehicle> {
         let mut sim = Simulator::new(Config::default(), 0.0, &Inputs::default()).unwrap();
         for _ in 0..30 {
-            sim.step(0.1, &Inputs::default());
+            sim.step(TICK, &Inputs::default());
         }
         Snapshot {
             machine: Machine::StepComplete,
@@ -335,7 +336,7 @@ mod state {
         let step = |i: &mut Instance<Vehicle>, k: usize| {
             i.set_real(&[residual], &[0.02 * (k as f64 * 0.3).sin()])
                 .unwrap();
-            i.do_step(i.time(), 0.1).unwrap();
+            i.do_step(i.time(), TICK).unwrap();
         };
         let mut straight = uncertain();
         let mut saved = uncertain();

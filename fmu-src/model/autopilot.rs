@@ -4,7 +4,8 @@ use super::actuators::{Commands, FIN_MAX};
 use super::gnc::ssa;
 use super::guidance::Guidance;
 
-/// The controllers' sample time, s.
+/// The controllers' sample time, s, and the communication step every agent acts at: the Rust side's one constant
+/// for it (the suites file's `step` and Python's `basics.registry.STEP` hold the same 0.1 s).
 pub const TICK: f64 = 0.1;
 
 /// A discrete PID: integral `I += err dt` unless the last output saturated, derivative by backward difference

@@ -1,6 +1,7 @@
 //! The obstacles in the whole model: collisions per internal step, the sonar's instants and hold, the avoidance
 //! rule on the autopilots, saved states, and nothing changed without obstacles.
 
+use super::autopilot::TICK;
 use super::avoidance::Avoidance;
 use super::colav::ObstacleConfig;
 use super::obstacles::grammar::format;
@@ -64,7 +65,7 @@ fn fly(config: Config, steps: usize) -> Simulator {
         if sim.outputs().path_complete {
             break;
         }
-        sim.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
     }
     sim
 }
@@ -74,7 +75,7 @@ fn without_obstacles_the_colav_outputs_are_idle_and_the_targets_the_paths() {
     let inputs = Inputs::default();
     let mut sim = Simulator::new(Config::default(), 0.0, &inputs).unwrap();
     for _ in 0..300 {
-        sim.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
         let (c, o) = (sim.colav_outputs(), sim.outputs());
         assert!(c.sonar.iter().all(|r| *r == 0.0));
         assert!(!c.state.collisions.occurred && c.state.collisions.count == 0);
@@ -89,8 +90,8 @@ fn without_obstacles_the_colav_outputs_are_idle_and_the_targets_the_paths() {
     let mut on = Simulator::new(config(vec![], Some(Avoidance::default())), 0.0, &inputs).unwrap();
     let mut off = Simulator::new(Config::default(), 0.0, &inputs).unwrap();
     for _ in 0..300 {
-        on.step(0.1, &inputs);
-        off.step(0.1, &inputs);
+        on.step(TICK, &inputs);
+        off.step(TICK, &inputs);
         assert_eq!(on.outputs(), off.outputs());
     }
 }
@@ -135,7 +136,7 @@ fn the_sonar_reads_at_whole_seconds_from_the_pose_of_that_instant_and_holds() {
     assert_eq!(held, fresh(&sim), "the initial pose");
     let mut updates = 0;
     for k in 1..=600 {
-        sim.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
         let now = sim.colav_outputs().sonar;
         if k % 10 == 0 {
             assert_eq!(now, fresh(&sim), "t = {:.1} s", sim.time());
@@ -152,7 +153,7 @@ fn the_sonar_reads_at_whole_seconds_from_the_pose_of_that_instant_and_holds() {
     for k in 1..=200 {
         coarse.step(0.3, &inputs);
         for _ in 0..3 {
-            fine.step(0.1, &inputs);
+            fine.step(TICK, &inputs);
         }
         if k % 10 == 0 {
             // the same instants and poses (to rounding: the two cuttings reach t in different sums of steps)
@@ -180,13 +181,13 @@ fn a_saved_state_with_obstacles_flies_on_alike() {
     )
     .unwrap();
     for _ in 0..455 {
-        sim.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
     }
     let text = serde_json::to_string(&sim).unwrap();
     let mut copy: Simulator = serde_json::from_str(&text).unwrap();
     for _ in 0..300 {
-        sim.step(0.1, &inputs);
-        copy.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
+        copy.step(TICK, &inputs);
         assert_eq!(sim.outputs(), copy.outputs());
         assert_eq!(sim.colav_outputs(), copy.colav_outputs());
     }

@@ -8,6 +8,7 @@
 //! for the shipped GUID).
 
 use super::actuators::{ActuatorConfig, Commands};
+use super::autopilot::TICK;
 use super::avoidance::Avoidance;
 use super::colav::ObstacleConfig;
 use super::current::{CurrentConfig, CurrentKind};
@@ -57,7 +58,7 @@ pub fn behaviour() -> String {
     let mut sim =
         Simulator::new(Config::default(), 0.0, &Inputs::default()).expect("default config");
     for _ in 0..1100 {
-        sim.step(0.1, &Inputs::default());
+        sim.step(TICK, &Inputs::default());
         record(&mut out, &sim);
     }
     // A random path in a Gauss-Markov current, Euler at the authors' step, with an input current on top.
@@ -82,7 +83,7 @@ pub fn behaviour() -> String {
     };
     let mut sim = Simulator::new(config, 0.0, &inputs).expect("random config");
     for _ in 0..600 {
-        sim.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
         record(&mut out, &sim);
     }
     // Open loop: the commands as inputs (autopilots off), a constant current, uneven communication steps.
@@ -137,7 +138,7 @@ pub fn behaviour() -> String {
             ],
             ..Inputs::default()
         };
-        sim.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
         record(&mut out, &sim);
     }
     // Collision avoidance: a colav path among the advanced level's spheres, the sonar every 0.5 s, the rule on.
@@ -157,7 +158,7 @@ pub fn behaviour() -> String {
     config.tunables.avoidance = Some(Avoidance::default());
     let mut sim = Simulator::new(config, 0.0, &Inputs::default()).expect("colav config");
     for _ in 0..700 {
-        sim.step(0.1, &Inputs::default());
+        sim.step(TICK, &Inputs::default());
         record(&mut out, &sim);
         let c = sim.colav_outputs();
         let k = c.state.collisions;

@@ -1,6 +1,7 @@
 //! Golden values and physical invariants of the whole model.
 
 use super::actuators::{ActuatorConfig, Commands, FIN_MAX};
+use super::autopilot::TICK;
 use super::dynamics::{Lauv, State};
 use super::gnc::rzyx;
 use super::integrator::{Integrator, Plant};
@@ -129,7 +130,7 @@ fn golden_fin_lag_trajectory_through_the_simulator() {
             current: Vector3::zeros(),
             ..Inputs::default()
         };
-        assert_eq!(sim.step(0.1, &inputs), StepEnd::Complete);
+        assert_eq!(sim.step(TICK, &inputs), StepEnd::Complete);
         let out = sim.outputs();
         assert_close(
             &[out.rudder, out.elevator],
@@ -276,7 +277,7 @@ fn fly_test_path(integrator: Integrator, h: f64, current: Vector3<f64>) -> (f64,
     let mut sim = Simulator::new(config, 0.0, &inputs).unwrap();
     let (mut se, mut sh, mut n) = (0.0, 0.0, 0);
     while !sim.outputs().path_complete && n < 5000 {
-        sim.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
         let g = sim.outputs().guidance;
         se += g.e * g.e;
         sh += g.h * g.h;
@@ -311,7 +312,7 @@ fn results_do_not_depend_on_the_masters_step_size() {
     let mut b = Simulator::new(config.clone(), 0.0, &inputs).unwrap();
     let mut c = Simulator::new(config, 0.0, &inputs).unwrap();
     for _ in 0..100 {
-        a.step(0.1, &inputs);
+        a.step(TICK, &inputs);
         b.step(0.05, &inputs);
         b.step(0.05, &inputs);
     }
@@ -362,7 +363,7 @@ fn euler_and_rk4_stay_close_on_the_test_path() {
         let mut sim = Simulator::new(config, 0.0, &Inputs::default()).unwrap();
         (0..1000)
             .map(|_| {
-                sim.step(0.1, &Inputs::default());
+                sim.step(TICK, &Inputs::default());
                 sim.outputs()
             })
             .collect::<Vec<_>>()

@@ -2,6 +2,7 @@
 //! sign or a wrong factor in the vehicle's parameters, the sensors, the actuators and the residuals.
 
 use super::actuators::{ActuatorConfig, Commands, FIN_MAX};
+use super::autopilot::TICK;
 use super::lauv::LauvParams;
 use super::sensors::SensorConfig;
 use super::simulator::{Config, Inputs, Simulator};
@@ -35,7 +36,7 @@ fn commands(n: f64, rudder: f64, elevator: f64) -> Inputs {
 fn fly(config: Config, inputs: &Inputs, seconds: f64) -> [f64; 12] {
     let mut sim = Simulator::new(config, 0.0, inputs).unwrap();
     for _ in 0..(seconds / 0.1).round() as usize {
-        sim.step(0.1, inputs);
+        sim.step(TICK, inputs);
     }
     sim.outputs().state
 }
@@ -188,7 +189,7 @@ fn the_delay_shifts_the_response_by_exactly_k_ticks() {
             } else {
                 commands(0.0, 0.0, 0.0)
             };
-            sim.step(0.1, &inputs);
+            sim.step(TICK, &inputs);
             let o = sim.outputs();
             trace.push((o.applied, o.rudder, o.state));
         }
@@ -236,8 +237,8 @@ fn the_thrust_lag_slows_the_thrust_and_the_speed() {
     let mut lagged = Simulator::new(config(t), 0.0, &inputs).unwrap();
     let mut ideal = Simulator::new(config(0.0), 0.0, &inputs).unwrap();
     for _ in 0..20 {
-        lagged.step(0.1, &inputs);
-        ideal.step(0.1, &inputs);
+        lagged.step(TICK, &inputs);
+        ideal.step(TICK, &inputs);
     }
     // First order from 0: 1 - exp(-t/T) after t = 2 s (rk4 at 0.01 s: to about 1e-10).
     let expected = 1.0 - (-2.0_f64 / t).exp();
@@ -260,8 +261,8 @@ fn a_residual_moves_the_fin_by_itself_on_the_autopilot() {
     };
     let mut a = Simulator::new(config.clone(), 0.0, &plain).unwrap();
     let mut b = Simulator::new(config, 0.0, &nudged).unwrap();
-    a.step(0.1, &plain);
-    b.step(0.1, &nudged);
+    a.step(TICK, &plain);
+    b.step(TICK, &nudged);
     let (oa, ob) = (a.outputs(), b.outputs());
     // One tick in, the autopilots have seen the same state: their own commands agree, the residual adds.
     assert_eq!(oa.autopilot, ob.autopilot);
@@ -290,8 +291,8 @@ fn noise_reaches_the_controllers_but_not_the_scoring_outputs() {
     let mut sim = Simulator::new(noisy, 0.0, &inputs).unwrap();
     let mut exact = Simulator::new(Config::default(), 0.0, &inputs).unwrap();
     for _ in 0..300 {
-        sim.step(0.1, &inputs);
-        exact.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
+        exact.step(TICK, &inputs);
     }
     let o = sim.outputs();
     // The measurement differs from the truth by the drawn error; the truth's guidance is the truth's.
@@ -345,7 +346,7 @@ fn the_true_position_drives_the_segment_and_the_end_of_the_path() {
     let mut sim = Simulator::new(noisy, 0.0, &inputs).unwrap();
     let (mut measured_elsewhere, mut was_at_end) = (0, false);
     for _ in 0..1500 {
-        sim.step(0.1, &inputs);
+        sim.step(TICK, &inputs);
         let o = sim.outputs();
         let truth = nalgebra::Vector3::new(o.state[0], o.state[1], o.state[2]);
         let c = sim.path().closest(&truth);
