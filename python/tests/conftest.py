@@ -47,6 +47,26 @@ os.environ.update(
 )
 
 
+# SB3's default logger leaves an empty $TMPDIR/SB3-<date> folder per learn() of a model without a logger of its own
+# (training.sb3.silent_logger is ours); what the run added is checked at its end.
+SB3_FOLDERS = set(Path(tempfile.gettempdir()).glob("SB3-*"))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    if hasattr(session.config, "workerinput"):  # a pytest-xdist worker: the controller checks once, for all of them
+        return
+    left = sorted(set(Path(tempfile.gettempdir()).glob("SB3-*")) - SB3_FOLDERS)
+    if left:
+        reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+        reporter.ensure_newline()
+        reporter.write_line(
+            f"{len(left)} SB3 logger folder(s) left by this run: {', '.join(map(str, left))}; an SB3 model learned "
+            "without a logger of its own (set one: training.sb3.silent_logger)",
+            red=True,
+        )
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED
+
+
 @pytest.fixture(scope="session")
 def fmu_path() -> str:
     return str(find_fmu())

@@ -16,7 +16,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor, VecNormali
 
 from auv_fmu_gym.envs import ENVS
 from auv_fmu_gym.training.lean_ppo import LeanPPO, LeanVecEnv, NumpyActorCritic, resolve_impl
-from auv_fmu_gym.training.sb3 import build_model, make_vec_env
+from auv_fmu_gym.training.sb3 import build_model, make_vec_env, silent_logger
 
 N_ENVS, N_STEPS = 3, 64
 # Short episodes so that the rollout holds truncations (terminal-value bootstrap) and automatic resets.
@@ -48,6 +48,7 @@ def _run(agent, fmu_path, lean, normalize=False, net_arch=None, n_envs=N_ENVS):
         policy_kwargs={"net_arch": net_arch or {"pi": [64, 64], "vf": [64, 64]}, "log_std_init": -0.5},
         verbose=0,
     )
+    model.set_logger(silent_logger())  # built here, not by build_model: its logger too
     model.learn(n_envs * N_STEPS)  # one rollout, then one update (n_epochs passes)
     buffer = model.rollout_buffer
     result = {k: np.asarray(getattr(buffer, k), np.float64).copy() for k in ARRAYS}

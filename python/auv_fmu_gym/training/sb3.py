@@ -292,7 +292,18 @@ def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
         start = float(ppo["learning_rate"])
         ppo["learning_rate"] = lambda progress_remaining: start * progress_remaining
     algorithm = LeanPPO if resolve_impl(preset.get("ppo_impl")) == "lean" else PPO
-    return algorithm("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **ppo)
+    model = algorithm("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **ppo)
+    model.set_logger(silent_logger())
+    return model
+
+
+def silent_logger():
+    """An SB3 logger with no outputs. Without a logger of its own, `learn()` makes SB3's default one, which creates
+    an empty folder $TMPDIR/SB3-<date> per call and never removes it; `train` replaces this one with its run
+    folder's."""
+    from stable_baselines3.common.logger import Logger
+
+    return Logger(folder=None, output_formats=[])
 
 
 def train(
@@ -434,6 +445,7 @@ def load_run(folder: str | Path, which: str = "best"):
         hint = " (no validation pass kept a model: export --which final)" if which == "best" else ""
         raise FileNotFoundError(f"no {zip_path.name} in {folder}{hint}")
     model = PPO.load(str(zip_path), device="cpu")
+    model.set_logger(silent_logger())  # a zip keeps no logger: learning on would make SB3's temporary folder
     stats = folder / f"{which}_vecnormalize.pkl"
     vec_normalize = None
     if stats.is_file():
