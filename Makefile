@@ -71,11 +71,24 @@ runtime:
 ## Everything a newcomer needs, then every test suite. The set-up starts its jobs together, so that pip's installs
 ## (7 GiB of dev: disk, one core) overlap cargo's compiles (both cores): cargo calls take turns on the target folder
 ## and pip's into .venv on its lock, so that eight job slots run about one of each at a time (with three, cargo calls
-## waiting for the lock held every slot and pip's first install waited 114 s). The suites then run one after the other, each
-## with the machine to itself.
+## waiting for the lock held every slot and pip's first install waited 114 s). Then pytest on two workers and, beside
+## it, the other suites one after the other: pytest's Ray start-ups, pip installs and subprocesses leave the cores
+## idle for much of its run (measured: pytest 792 s on one worker, 314 s on two, with the other suites' 105 s run
+## beside it). -O keeps each suite's output together.
 test:
 	$(MAKE) -j8 --no-print-directory test-setup
-	$(MAKE) --no-print-directory rust-test py-test memcheck bench-smoke
+	$(MAKE) -j2 -O --no-print-directory py-test other-suites
+
+.PHONY: other-suites check
+other-suites:
+	$(MAKE) -j1 --no-print-directory rust-test memcheck bench-smoke
+
+## The contributor's inner loop, about two minutes warm: make lint's formatting and lints, the Rust unit tests, and
+## pytest without the tests marked slow (python/pyproject.toml's markers: Ray, training runs, new environments).
+## make test runs everything.
+check: lint fmu agents runtime venv-fmugym chromium
+	$(CARGO) test --locked --workspace --profile test-release --lib --bins
+	$(PYTEST_ENV) $(PY) -m pytest -q -n 2 --dist loadfile -m "not slow" --durations=10 python/tests
 
 .PHONY: test-setup rust-build bench-build
 test-setup: fmu agents venv runtime venv-fmugym wheel rust-build bench-build chromium
@@ -169,6 +182,10 @@ FORCE:
 zig-tools: $(VENV)/.lock-build
 
 ZIGBUILD := PATH=$(CURDIR)/$(VENV)/bin:$$PATH CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(PY) $(CARGO) zigbuild
+# zig's compiled glibc stubs and cargo-zigbuild's linker wrappers would go to $HOME/.cache: under target/ unless the
+# caller chose (.ci/run does), so that no build (maturin --zig's included) writes into the home folder.
+export ZIG_GLOBAL_CACHE_DIR ?= $(CURDIR)/target/zig
+export CARGO_ZIGBUILD_CACHE_DIR ?= $(CURDIR)/target/cargo-zigbuild
 
 ## The full license texts of the crates linked into the library, regenerated from Cargo.lock by cargo-about (installed
 ## when missing or of another version; about.toml, templates in about/) into $(LICENSES): index.html for the reader,
@@ -299,9 +316,11 @@ $(VENV_FMUGYM)/.lock: $(LOCKS)/fmugym.txt
 	$(VENV_FMUGYM)/bin/python -m pip install --quiet --require-hashes -r $<
 	touch $@
 
+# Two workers (pytest-xdist), each taking whole modules, so that a module's fixtures (a local Ray, the installed
+# wheel) are made once.
+PYTEST_ENV := AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents AUV_CHROMIUM=$$(command -v chromium)
 py-test: fmu agents venv runtime iproute2 chromium venv-fmugym wheel
-	AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents AUV_WHEEL=$(WHEEL_FILE) AUV_CHROMIUM=$$(command -v chromium) \
-		$(PY) -m pytest -q python/tests
+	$(PYTEST_ENV) AUV_WHEEL=$(WHEEL_FILE) $(PY) -m pytest -q -n 2 --dist loadfile --durations=15 python/tests
 
 lint: venv
 	$(CARGO) fmt --all --check

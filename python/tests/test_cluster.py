@@ -25,6 +25,9 @@ import pytest
 from conftest import ray_token
 from test_rllib import TINY
 
+# a two-node Ray cluster in a network namespace (90 s, measured): make test's, not make check's
+pytestmark = pytest.mark.slow
+
 pytest.importorskip("ray")
 
 BIN = Path(sys.executable).parent

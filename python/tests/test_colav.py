@@ -80,6 +80,7 @@ def test_the_sonar_is_an_exact_ray_sphere_intersection_in_the_documented_frame(s
     assert hits > 1000, "the scenes must put returns on many rays"
 
 
+@pytest.mark.slow  # the authors' one-metre march over every scene (12 s): make test's, not make check's
 def test_against_the_authors_one_metre_march(scenes):
     """The authors march each ray in 1 m steps. Where the march hits, the exact reading is never below it, and at most
     one step (1/25) above it unless the march stepped over a nearer chord shorter than a step and hit a farther

@@ -10,6 +10,9 @@ from pathlib import Path
 
 import pytest
 
+# new virtual environments with the core dependencies alone (34 s, measured): make test's, not make check's
+pytestmark = pytest.mark.slow
+
 PYTHON = Path(__file__).resolve().parents[1]
 ROOT = PYTHON.parent
 PYPROJECT = PYTHON / "pyproject.toml"

@@ -19,10 +19,11 @@ from auv_fmu_gym.fmu.native import native_module
 native_module()  # the extension, built by `make native` (part of make venv): a clear error, not a skip
 
 ROBUST = {"suite": "robust", "conditions": ["mismatch-30", "sensor-noise", "actuators", "all"]}
-# Per agent, two configurations of 5 environments x 10,000 steps: 100,000 steps per agent, short episodes (3
-# waypoints, low step caps and reward floors) so that every kind of end and thousands of resets occur. Between them
-# they cover currents, the uncertain vehicles, sensors and actuators, partners, tuned gains and two threads.
-N_ENVS, STEPS = 5, 10_000
+# Per agent, two configurations of 5 environments x 6,000 steps: 60,000 steps per agent, short episodes (3
+# waypoints, low step caps and reward floors) so that at least two kinds of end and 65 to 390 resets per agent occur
+# (measured; 100,000 steps proved nothing more, 30,000 left two agents under the 50 ends asserted below). Between
+# them they cover currents, the uncertain vehicles, sensors and actuators, partners, tuned gains and two threads.
+N_ENVS, STEPS = 5, 6_000
 CASES = {
     "PathFollowing": [
         {"reward": "paper", "current": "training", "max_steps": 300, "min_reward": -3.0},
@@ -102,9 +103,10 @@ def make_pair(agent: str, case: dict, fmu_path: str, seed: int):
     return native, fmpy
 
 
+@pytest.mark.slow  # 360,000 steps on both sides (about 80 s): make test's, not make check's
 @pytest.mark.parametrize("agent", list(CASES))
 def test_native_vec_env_equals_lean_vec_env_over_fmpy_bitwise(fmu_path, agent):
-    """100,000 steps per agent, resets included: observations, rewards, dones, infos (terminal observations,
+    """60,000 steps per agent, resets included: observations, rewards, dones, infos (terminal observations,
     successes, truncation flags) and the reset infos (parameters, seeds, uncertainty) bitwise equal; the episode
     generators end in the same states."""
     ends = {"path complete": 0, "reward floor": 0, "step cap": 0}

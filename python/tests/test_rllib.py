@@ -32,6 +32,9 @@ from auv_fmu_gym.training.rllib import (
 )
 from auv_fmu_gym.training.run import validation_spec
 
+# RLlib training on a local Ray (100 s in all, measured): make test's, not make check's
+pytestmark = pytest.mark.slow
+
 
 def deterministic_action(module, obs_filter, obs: np.ndarray) -> np.ndarray:
     """RLlib's deterministic action for raw observations: RLlib's filter (`load_filter`, or None), the module's

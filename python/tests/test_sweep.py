@@ -17,6 +17,9 @@ from test_rllib import TINY, kill_once
 from auv_fmu_gym.cli import main
 from auv_fmu_gym.training.sweep import apply, load_sweep, run_sweep
 
+# Ray Tune sweeps of real trials, a local Ray per module (170 s in all, measured): make test's, not make check's
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def folder(tmp_path_factory):

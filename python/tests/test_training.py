@@ -297,6 +297,7 @@ def test_validation_spec_flies_a_co_training_partner_in_the_pair():
     assert validation_spec("CrossTrack", policy, "vt.json") == "pair=runs/x/validation_policy.json+vt.json"
 
 
+@pytest.mark.slow  # four training processes (40 s): make test's, not make check's
 def test_several_trainings_run_as_separate_processes(tmp_path, fmu_path, monkeypatch, capsys):
     """`train ct vt --seeds 0-1 --jobs 2`: four processes, two at a time, each writing its own run folder."""
     config = tmp_path / "tiny.toml"

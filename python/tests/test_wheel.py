@@ -22,6 +22,9 @@ from pathlib import Path
 
 import pytest
 
+# new virtual environments and pip installs of the wheel (80 s, measured): make test's, not make check's
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[2]
 WHEEL = os.environ.get("AUV_WHEEL")
 needs_wheel = pytest.mark.skipif(not WHEEL, reason="$AUV_WHEEL unset (make test builds the wheel and sets it)")
