@@ -228,4 +228,6 @@ def test_a_sweep_runs_its_trials_on_the_cluster(cluster, fmu_path, tmp_path):
     # two one-CPU trials at once on two one-CPU nodes: one on each
     assert sorted(t["node"] for t in summary) == sorted(n[:8] for n in nodes)
     for trial in summary:
-        assert json.loads((Path(trial["folder"]) / "run.json").read_text())["timesteps"] == 1024
+        # recorded relative to where the command ran (basics.files.recorded_path), as a user reads it back
+        assert not Path(trial["folder"]).is_absolute()
+        assert json.loads((tmp_path / trial["folder"] / "run.json").read_text())["timesteps"] == 1024
