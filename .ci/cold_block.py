@@ -18,25 +18,19 @@ STAMPED = re.compile(r"^\s*(\d+\.\d)  (.*)$")
 TOOK = re.compile(r"^cold: (make \w+) took (\d+) s \(exit (\d+)\)$")
 CLONE = re.compile(r"^cold: clone of (\w+)")
 
-# The phases of each command: (what, the first line that starts the next phase); a phase whose line is missing (the
-# Makefile changed) is left out rather than guessed.
-PHASES = {
-    "make demo": [
-        ("set-up: cargo's compiles, zig's link, pip's installs", "examples/simulate_pid.py"),
-        ("the test path through FMPy", "auv-fmu-gym report"),
-        ("the report (its flights, figures and page)", None),
-    ],
-    "make test": [
-        (
-            "set-up: the dev extra, the release, test and bench builds, the agent FMUs, the wheel, Chromium",
-            "cargo test --locked",
-        ),
-        ("the Rust tests", "-m pytest"),
-        ("pytest", "valgrind --error-exitcode"),
-        ("valgrind's memcheck", "AUV_BENCH_SMOKE=1"),
-        ("every bench once", None),
-    ],
-}
+# make demo's phases, one after the other: (what, the first line of the next phase; None: to the end). A phase
+# whose line is missing (the Makefile changed) is left out rather than guessed.
+DEMO_PHASES = [
+    ("set-up: cargo's compiles, zig's link, pip's installs", "examples/simulate_pid.py"),
+    ("the test path through FMPy", "auv-fmu-gym report"),
+    ("the report (its flights, figures and page)", None),
+]
+# make test: the set-up, then pytest and beside it the other suites (make -O prints each suite's output when it
+# ends: pytest's summary says how long it ran, the last line before its output when the others had ended).
+TEST_SETUP_END = "py-test other-suites"
+PYTEST_STARTS = "-m pytest"
+# pytest's summary ("383 passed, 4 skipped in 349.73s"), not cargo's ("2 passed; 0 failed; ...")
+PYTEST_TOOK = re.compile(r"^=*\s*\d+ passed[^;]* in ([\d.]+)s")
 
 
 def parse(log: str) -> tuple[str | None, dict[str, dict]]:
@@ -52,24 +46,44 @@ def parse(log: str) -> tuple[str | None, dict[str, dict]]:
     return commit, runs
 
 
+def _seconds(took: float) -> str:
+    return f"{took:.0f} s" if took >= 10 else f"{took:.1f} s"
+
+
+def _first(lines: list[tuple[float, str]], pattern: str) -> int | None:
+    return next((k for k, (_, text) in enumerate(lines) if pattern in text), None)
+
+
 def breakdown(name: str, run: dict) -> list[str]:
-    marks = []
-    for what, pattern in PHASES.get(name, []):
-        if pattern is None:
-            marks.append((what, float(run["seconds"])))
-            continue
-        at = next((t for t, text in run["lines"] if pattern in text), None)
-        if at is not None:
-            marks.append((what, at))
+    lines, total = run["lines"], float(run["seconds"])
+    if name == "make test":
+        return _test_breakdown(lines, total)
     parts, start = [], 0.0
-    for what, end in marks:
-        took = end - start
-        parts.append(f"{what} {took:.0f} s" if took >= 10 else f"{what} {took:.1f} s")
+    for what, pattern in DEMO_PHASES:
+        k = None if pattern is None else _first(lines, pattern)
+        if pattern is not None and k is None:
+            continue
+        end = total if k is None else lines[k][0]
+        parts.append(f"{what} {_seconds(end - start)}")
         start = end
-    tests = [text for _, text in run["lines"] if re.search(r"\d+ passed", text) and " in " in text]
-    if tests:
-        parts.append(f"pytest's summary: `{tests[-1].strip().strip('=').strip()}`")
     return parts
+
+
+def _test_breakdown(lines: list[tuple[float, str]], total: float) -> list[str]:
+    setup, pytest = _first(lines, TEST_SETUP_END), _first(lines, PYTEST_STARTS)
+    took = next((float(m.group(1)) for _, t in lines if (m := PYTEST_TOOK.search(t))), None)
+    summary = next((t.strip().strip("=").strip() for _, t in lines if PYTEST_TOOK.search(t)), None)
+    if setup is None or pytest is None or took is None:
+        return []
+    begun = lines[setup][0]
+    others = lines[pytest - 1][0] if pytest > setup else begun
+    return [
+        f"set-up (the dev extra, the release, test and bench builds, the agent FMUs, the wheel, Chromium) "
+        f"{_seconds(begun)}",
+        f"then pytest on two workers {_seconds(took)} (`{summary}`), and beside it the Rust tests, valgrind's "
+        f"memcheck and every bench once, done {_seconds(others - begun)} after the set-up",
+        f"the rest (py-test's prerequisites checked again, the wheel rebuilt) {_seconds(total - begun - took)}",
+    ]
 
 
 def block(log: str) -> str:

@@ -110,6 +110,7 @@ def test_the_terminal_table_names_every_controller():
         flights.SAMPLES,
         {s.key: 2 for s in flights.SAMPLES},
         {s.key: 1 for s in flights.SAMPLES},
+        {s.key: 1 for s in flights.SAMPLES},
         {("path", "pid"): {"metrics": {"rms_e": {"mean": 0.5, "ci_low": 0.4, "ci_high": 0.6}}}},
     )
     text = summary.text()
@@ -182,7 +183,7 @@ def test_the_command_prints_the_table_then_the_page_last(report, fmu_path):
     # the counts are the runtime's expansion of each sample: the first `limit` scenarios of each condition
     expected = 0
     for s in flights.SAMPLES:
-        n = len(suite.expand(s.suite, "test", list(s.conditions), s.limit, fmu=fmu_path))
+        n = len(suite.expand(s.suite, "test", list(s.conditions) or None, s.limit, fmu=fmu_path))
         assert f"{s.suite}: {n} scenarios" in lines[0]
         expected += n * len(s.controllers)
     assert f"\n{expected} flights on the test splits" in stdout

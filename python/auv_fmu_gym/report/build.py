@@ -20,9 +20,12 @@ def _log(quiet: bool, text: str) -> None:
         print(text, file=sys.stderr, flush=True)
 
 
-def _flight_table(id_: str, caption: str, rows: list[dict], colav: bool) -> Table:
-    header, body = tables.flight_rows(rows, colav)
-    return Table(id_, caption, header, body)
+def _flights_section(
+    title: str, text: str, figure: Figure, table_id: str, flown: list[flights.Flight], colav: bool = False
+) -> Section:
+    """A figure of single flights and the table of those flights."""
+    header, body = tables.flight_rows([f.row for f in flown], colav)
+    return Section(title, text, [figure, Table(table_id, "The flights of the figure", header, body)])
 
 
 def build(out: str | Path, fmu: str | Path | None = None, threads: int = 2, quiet: bool = False) -> Path:
@@ -76,27 +79,22 @@ def build(out: str | Path, fmu: str | Path | None = None, threads: int = 2, quie
                 Table("controllers", "What each controller is", ["controller", "what", "files in policies/"], what),
             ],
         ),
-        Section(
+        _flights_section(
             "The test path",
             "The paper's test path, calm and in its constant current (0.75 m/s), flown by the PID, the tuned PID, "
             "the PID-assisted pair and the end-to-end agent.",
-            [
-                Figure(
-                    "fig-test-path", "The test path: the flights in 3D, then e and h in the current", pictures["path"]
-                ),
-                _flight_table("test-path-flights", "The flights of the figure", [f.row for f in path_flights], False),
-            ],
+            Figure("fig-test-path", "The test path: the flights in 3D, then e and h in the current", pictures["path"]),
+            "test-path-flights",
+            path_flights,
         ),
-        Section(
+        _flights_section(
             "Avoidance at the walls and in the dead ends",
             "The colav suite's fixed scenes, with their spheres: the PID path follower (no avoidance), the FMU's "
             "tuned classical avoidance rule, and the learned avoidance agent.",
-            [
-                Figure(
-                    "fig-scenes", "The walls and dead ends: the spheres, the path and each flight", pictures["scenes"]
-                ),
-                _flight_table("scene-flights", "The flights of the figure", [f.row for f in scene_flights], True),
-            ],
+            Figure("fig-scenes", "The walls and dead ends: the spheres, the path and each flight", pictures["scenes"]),
+            "scene-flights",
+            scene_flights,
+            colav=True,
         ),
         Section(
             "The sonar over one avoidance",

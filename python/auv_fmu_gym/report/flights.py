@@ -60,7 +60,8 @@ CONTROLLERS = {
 @dataclass(frozen=True)
 class Sample:
     """A representative part of one suite's test split: the first `limit` scenarios of each condition (each
-    condition's scenarios are independent draws, so the first ones are as typical as any), for some controllers."""
+    condition's scenarios are independent draws, so the first ones are as typical as any; no conditions: every one
+    of the suite's), for some controllers."""
 
     key: str
     title: str
@@ -77,16 +78,7 @@ SAMPLES = (
         "path",
         "Path following",
         "standard",
-        (
-            "test-path-calm",
-            "test-path-current",
-            "random-calm",
-            "random-gauss-markov",
-            "random-calm-on-path",
-            "random-gauss-markov-on-path",
-            "random-constant-0.5",
-            "random-constant-1.0",
-        ),
+        (),  # every condition of the standard suite
         6,
         ("pid", "pid-tuned", "pid-robust", "pair", "e2e"),
         ("rms_e", "rms_h"),
@@ -128,7 +120,7 @@ def fly_sample(sample: Sample, fmu: Path, threads: int) -> dict[str, Any]:
         [CONTROLLERS[c].spec() for c in sample.controllers],
         suite=sample.suite,
         split="test",
-        conditions=list(sample.conditions),
+        conditions=list(sample.conditions) or None,
         limit=sample.limit,
         fmu=fmu,
         threads=threads,

@@ -56,6 +56,7 @@ class Summary:
     samples: tuple[Sample, ...]
     flights: dict[str, int]  # per sample: the flights behind it (scenarios x controllers)
     scenarios: dict[str, int]
+    conditions: dict[str, int]
     cells: dict[tuple[str, str], dict[str, Any]]  # (sample key, controller) -> pooled statistics
 
     @property
@@ -86,7 +87,7 @@ class Summary:
         total = sum(self.flights.values())
         lines.append(
             "; ".join(
-                f"{s.suite}: {s.title.lower()}, up to {s.limit} scenarios in each of {len(s.conditions)} conditions"
+                f"{s.suite}: {s.title.lower()}, up to {s.limit} in each of {self.conditions[s.key]} conditions"
                 for s in self.samples
             )
         )
@@ -98,14 +99,20 @@ class Summary:
 
 
 def summarize(documents: dict[str, dict[str, Any]], samples: tuple[Sample, ...]) -> Summary:
-    cells, flights, scenarios = {}, {}, {}
+    cells, flights, scenarios, conditions = {}, {}, {}, {}
     for s in samples:
         document = documents[s.key]
         flights[s.key] = len(document["rows"])
         scenarios[s.key] = len({r["scenario"] for r in document["rows"]})
+        conditions[s.key] = len(conditions_of(document))
         for controller, stat in pooled(document, s).items():
             cells[(s.key, controller)] = stat
-    return Summary(samples, flights, scenarios, cells)
+    return Summary(samples, flights, scenarios, conditions, cells)
+
+
+def conditions_of(document: dict[str, Any]) -> list[str]:
+    """The conditions flown, in the suite's order (the runtime's rows follow it)."""
+    return list(dict.fromkeys(r["condition"] for r in document["rows"]))
 
 
 def detail(document: dict[str, Any], sample: Sample) -> tuple[list[str], list[list[str]]]:
@@ -113,9 +120,10 @@ def detail(document: dict[str, Any], sample: Sample) -> tuple[list[str], list[li
     header = ["controller", "condition", "n", *(f"{METRICS[m][0]} {METRICS[m][1]}" for m in sample.metrics)]
     body = []
     order = {c: i for i, c in enumerate(sample.controllers)}
+    conditions = conditions_of(document)
     stats = sorted(
         document["statistics"],
-        key=lambda s: (order.get(s["controller"], len(order)), sample.conditions.index(s["condition"])),
+        key=lambda s: (order.get(s["controller"], len(order)), conditions.index(s["condition"])),
     )
     for s in stats:
         body.append([s["controller"], s["condition"], str(s["scenarios"]), *(cell(s, m) for m in sample.metrics)])
