@@ -10,25 +10,72 @@ use super::logging::{Category, Logger, LOG_CATEGORIES};
 use super::registry::{self, Handle};
 use super::state::{self, SavedState, STATE_TAG};
 use super::types::*;
+use std::cell::UnsafeCell;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Marks an instance of this library (a second check, after the registry's membership).
 const INSTANCE_TAG: u64 = 0x4155_565F_464D_5532;
 
 struct Component<M: Model> {
     tag: u64,
-    instance: Instance<M>,
+    /// A call on this instance is in progress. FMI leaves thread safety to the master, but one instance must not
+    /// be called from two threads at once: a call that finds the flag taken is refused (one atomic swap per call).
+    busy: AtomicBool,
+    /// The instance's logger as instantiated, for the refused call, which must not read the instance while
+    /// another call uses it.
+    alarm: Logger,
+    instance: UnsafeCell<Instance<M>>,
 }
 
-/// The instance behind `c`, if `c` is one of ours and alive (checked before `c` is dereferenced).
-unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
-    if !registry::contains(Handle::Instance, c) {
-        return None;
+/// The instance while one call has it to itself: taken from the "in a call" flag, given back when dropped, by
+/// every path out (an early return, a refusal, a caught panic).
+struct Entered<'a, M: Model> {
+    comp: &'a Component<M>,
+}
+
+impl<M: Model> Entered<'_, M> {
+    fn instance(&mut self) -> &mut Instance<M> {
+        // SAFETY: the flag is held, so no other call reaches the instance until this guard is dropped.
+        unsafe { &mut *self.comp.instance.get() }
     }
-    let comp = &mut *(c as *mut Component<M>);
-    (comp.tag == INSTANCE_TAG).then_some(comp)
+}
+
+impl<M: Model> Drop for Entered<'_, M> {
+    fn drop(&mut self) {
+        self.comp.busy.store(false, Ordering::Release);
+    }
+}
+
+/// The refusal of a call that found another one in progress on the same instance, logged as `function: ...`.
+fn log_overlap<M: Model>(comp: &Component<M>, function: &str, consequence: &str) {
+    comp.alarm.log(
+        fmi2Status::Error,
+        Category::Error,
+        &format!(
+            "{function}: refused: another call on this instance is in progress (from another thread); FMI leaves \
+             thread safety to the master, but one instance must not be called from two threads at once (different \
+             instances may run in parallel); {consequence}"
+        ),
+    );
+}
+
+/// The instance behind `c` for one call, if `c` is one of ours and alive (checked before `c` is dereferenced)
+/// and no other call is in progress on it (that one is logged and refused: `None`).
+unsafe fn enter<'a, M: Model>(c: fmi2Component, function: &str) -> Option<Entered<'a, M>> {
+    let taken = registry::with_live(Handle::Instance, c, || {
+        let comp = &*(c as *const Component<M>);
+        (comp.tag == INSTANCE_TAG).then(|| (comp, comp.busy.swap(true, Ordering::Acquire)))
+    })??;
+    match taken {
+        (comp, false) => Some(Entered { comp }),
+        (comp, true) => {
+            log_overlap(comp, function, "this call changed nothing");
+            None
+        }
+    }
 }
 
 /// Runs `body` for a checked instance in an allowed state; any refusal or panic becomes `fmi2Error`.
@@ -38,10 +85,10 @@ unsafe fn guarded<M: Model>(
     states: u8,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    let Some(comp) = component::<M>(c) else {
+    let Some(mut entered) = enter::<M>(c, function) else {
         return fmi2Status::Error;
     };
-    let inst = &mut comp.instance;
+    let inst = entered.instance();
     let result = catch_unwind(AssertUnwindSafe(|| {
         inst.check_state(states)?;
         body(inst)
@@ -164,9 +211,15 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         }
         let comp = Box::new(Component {
             tag: INSTANCE_TAG,
-            instance: Instance::<M>::new(&name, logger, table, context),
+            busy: AtomicBool::new(false),
+            alarm: Logger::new(callback, environment, &name, logging_on != FMI2_FALSE),
+            instance: UnsafeCell::new(Instance::<M>::new(&name, logger, table, context)),
         });
-        comp.instance.log_event(&format!("instantiated '{name}'"));
+        comp.alarm.log(
+            fmi2Status::OK,
+            Category::Events,
+            &format!("instantiated '{name}'"),
+        );
         let raw = Box::into_raw(comp);
         registry::insert(Handle::Instance, raw);
         raw as fmi2Component
@@ -176,10 +229,25 @@ pub unsafe fn fmi2Instantiate<M: Model>(
 
 #[doc(hidden)]
 pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
-    if let Some(comp) = component::<M>(c) {
-        comp.tag = 0;
-        registry::remove(Handle::Instance, c);
-        let boxed = Box::from_raw(comp as *mut Component<M>);
+    let mut overlap = None;
+    let freed = registry::remove_if(Handle::Instance, c, || {
+        let comp = &*(c as *const Component<M>);
+        if comp.tag != INSTANCE_TAG {
+            return false;
+        }
+        if comp.busy.swap(true, Ordering::Acquire) {
+            overlap = Some(comp);
+            return false;
+        }
+        true
+    });
+    if let Some(comp) = overlap {
+        log_overlap(comp, "fmi2FreeInstance", "the instance is not freed");
+    }
+    if freed {
+        // No longer live and its flag held: no other call can reach it.
+        let mut boxed = Box::from_raw(c as *mut Component<M>);
+        boxed.tag = 0;
         let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
     }
 }

@@ -42,6 +42,26 @@ pub fn contains<T>(kind: Handle, p: *const T) -> bool {
     !p.is_null() && live().contains(&(kind, p as usize))
 }
 
+/// `f()` run with the lock held, if `p` is live: what it reads behind `p` cannot be freed meanwhile (an instance's
+/// "in a call" flag is taken this way, so that `fmi2FreeInstance` on another thread cannot free it in between).
+pub fn with_live<T, R>(kind: Handle, p: *const T, f: impl FnOnce() -> R) -> Option<R> {
+    let set = live();
+    (!p.is_null() && set.contains(&(kind, p as usize))).then(f)
+}
+
+/// Forgets `p` if it is live and `f()`, run with the lock held, agrees; true if it was forgotten.
+pub fn remove_if<T>(kind: Handle, p: *const T, f: impl FnOnce() -> bool) -> bool {
+    let mut set = live();
+    if p.is_null() || !set.contains(&(kind, p as usize)) || !f() {
+        return false;
+    }
+    set.remove(&(kind, p as usize));
+    if set.is_empty() {
+        *set = BTreeSet::new();
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
