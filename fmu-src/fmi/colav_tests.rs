@@ -165,6 +165,42 @@ fn malformed_or_too_many_obstacles_fail_exit_initialization_naming_what_and_wher
 }
 
 #[test]
+fn spheres_far_away_or_huge_are_refused_and_a_far_one_is_not_read_as_none() {
+    // Squared distances overflowed: the vehicle inside this sphere read clearance 1e6 and no collision.
+    for (obstacles, message) in [
+        (
+            "1e160,0,0,1e160",
+            "obstacles: sphere 1: x = 1e160 is too far: a centre coordinate is at most 1e5 m",
+        ),
+        (
+            "10,0,0,2; 0,0,0,2e5",
+            "obstacles: sphere 2: radius 200000.0 is too large: at most 1e5 m",
+        ),
+    ] {
+        let mut i = straight(obstacles);
+        let err = i.exit_initialization_mode().unwrap_err();
+        assert!(err.contains(message), "{obstacles}: {err}");
+    }
+    // Drawn on a path beyond the bound: refused the same way, naming the level.
+    let mut i = in_initialization_mode();
+    i.set_string(&[vr("waypoints")], &["2e5,0,0; 2.001e5,0,0".into()])
+        .unwrap();
+    i.set_integer(&[vr("obstacle.level")], &[1]).unwrap();
+    let err = i.exit_initialization_mode().unwrap_err();
+    assert!(
+        err.contains("obstacle.level = 1 (intermediate): drawn sphere 1 on the path: x = ")
+            && err.contains("is too far"),
+        "{err}"
+    );
+    // The farthest sphere allowed, 1e5 m away (radius 1, safety radius 1): its true clearance, never the no-obstacle 1e6 (this read 1e6 for
+    // a sphere 2e6 m away).
+    let mut i = straight("1e5,0,0,1");
+    i.exit_initialization_mode().unwrap();
+    let c = i.values().real[real::COLLISION_CLEARANCE];
+    assert!((c - (1e5 - 2.0)).abs() < 1e-3, "{c}");
+}
+
+#[test]
 fn drawn_levels_answer_in_initialization_mode_on_the_colav_path() {
     let mut i = in_initialization_mode();
     i.set_string(&[vr("waypoints")], &["".into()]).unwrap();

@@ -2,7 +2,7 @@
 //! period, the safety radius.
 
 use super::obstacles::levels::{draw, Level};
-use super::obstacles::{check_count, ObstacleError, Sphere};
+use super::obstacles::{check_count, check_extent, ObstacleError, Sphere};
 use super::path::Path;
 use super::sonar::Sonar;
 
@@ -65,10 +65,23 @@ impl ObstacleConfig {
         Ok(())
     }
 
-    /// Every sphere in use on `path`: the given ones, then the drawn ones; at most [`MAX_OBSTACLES`](super::obstacles::MAX_OBSTACLES).
+    /// Every sphere in use on `path`: the given ones, then the drawn ones; at most [`MAX_OBSTACLES`](super::obstacles::MAX_OBSTACLES),
+    /// each within the extent the given ones obey (a sphere drawn on a path far from the origin can leave it).
     pub fn spheres(&self, path: &Path) -> Result<Vec<Sphere>, ObstacleError> {
         let mut spheres = self.given.clone();
-        spheres.extend(draw(self.level, self.seed, path, &self.given)?);
+        let drawn = draw(self.level, self.seed, path, &self.given)?;
+        for (k, s) in drawn.iter().enumerate() {
+            check_extent(
+                &format!(
+                    "obstacle.level = {} ({}): drawn sphere {} on the path",
+                    self.level as i32,
+                    self.level.name(),
+                    k + 1
+                ),
+                s,
+            )?;
+        }
+        spheres.extend(drawn);
         check_count(spheres.len())?;
         Ok(spheres)
     }

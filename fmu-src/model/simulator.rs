@@ -13,7 +13,7 @@ use super::integrator::{partition, Integrator, Plant};
 use super::lauv::LauvParams;
 use super::mass;
 use super::observation::{self, ObservationInputs, Observations};
-use super::obstacles::collisions::{clearance, Collisions};
+use super::obstacles::collisions::{clearance, Collisions, NO_OBSTACLE};
 use super::obstacles::Sphere;
 use super::path::{Path, PathError};
 use super::sensors::{SensorConfig, Sensors};
@@ -300,7 +300,7 @@ impl Simulator {
                 path_complete: false,
                 los: [0.0; 2],
                 sonar: Readings::default(),
-                collisions: Collisions::start(1e6),
+                collisions: Collisions::start(NO_OBSTACLE),
             },
             config,
             path,

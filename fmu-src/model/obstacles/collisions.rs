@@ -3,13 +3,37 @@
 use super::Sphere;
 use nalgebra::Vector3;
 
+/// `collision.clearance` with no obstacle (INTERFACE.md), m; a real sphere never reads it.
+pub const NO_OBSTACLE: f64 = 1e6;
+
 /// Distance from the vehicle's safety sphere (radius `safety` around `p`) to the nearest obstacle surface: negative
-/// inside a safety zone, 1e6 with no obstacle.
+/// inside a safety zone, uncapped, [`NO_OBSTACLE`] only with no obstacle.
 pub fn clearance(p: &Vector3<f64>, spheres: &[Sphere], safety: f64) -> f64 {
-    spheres
+    if spheres.is_empty() {
+        return NO_OBSTACLE;
+    }
+    let nearest = spheres
         .iter()
-        .map(|s| (p - s.centre).norm() - s.radius - safety)
-        .fold(1e6, f64::min)
+        .map(|s| distance(p, &s.centre) - s.radius - safety)
+        .fold(f64::INFINITY, f64::min);
+    // A sphere exactly that far would read as none: one ulp (1.2e-10 m) farther says that there is one.
+    if nearest == NO_OBSTACLE {
+        f64::from_bits(NO_OBSTACLE.to_bits() + 1)
+    } else {
+        nearest
+    }
+}
+
+/// |p - c| without overflow: the plain norm (the spheres' bounds keep it finite unless the vehicle itself is
+/// beyond 1e154 m), else the norm of the difference scaled by its largest component.
+fn distance(p: &Vector3<f64>, c: &Vector3<f64>) -> f64 {
+    let d = p - c;
+    let norm = d.norm();
+    if norm.is_finite() {
+        return norm;
+    }
+    let scale = d.amax();
+    scale * (d / scale).norm()
 }
 
 /// The collision outputs since reset (INTERFACE.md): whether the vehicle has been within a safety zone, how many
@@ -84,6 +108,21 @@ mod tests {
         ];
         assert!((clearance(&Vector3::zeros(), &scene, 1.0) - 5.0).abs() < 1e-12);
         assert!((clearance(&Vector3::new(6.5, 0.0, 0.0), &scene, 1.0) + 1.5).abs() < 1e-12);
-        assert_eq!(clearance(&Vector3::zeros(), &[], 1.0), 1e6);
+        assert_eq!(clearance(&Vector3::zeros(), &[], 1.0), NO_OBSTACLE);
+    }
+
+    #[test]
+    fn a_real_sphere_never_reads_as_none_and_far_distances_do_not_overflow() {
+        // Farther than the no-obstacle value: uncapped (this read 1e6 when the fold started there).
+        let far = [Sphere::new(2e6, 0.0, 0.0, 1.0)];
+        assert_eq!(clearance(&Vector3::zeros(), &far, 1.0), 2e6 - 2.0);
+        // Exactly that far: one ulp more, never the sentinel.
+        let exact = [Sphere::new(1e6 + 2.0, 0.0, 0.0, 1.0)];
+        let c = clearance(&Vector3::zeros(), &exact, 1.0);
+        assert!(c > NO_OBSTACLE && c - NO_OBSTACLE < 1e-9, "{c}");
+        // A vehicle beyond the squares' range: the true distance, not infinity.
+        let p = Vector3::new(1e200, 1e200, 0.0);
+        let c = clearance(&p, &[Sphere::new(0.0, 0.0, 0.0, 1.0)], 1.0);
+        assert!((c / (1e200 * 2f64.sqrt()) - 1.0).abs() < 1e-12, "{c}");
     }
 }

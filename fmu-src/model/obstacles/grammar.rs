@@ -1,9 +1,10 @@
 //! The `obstacles` string: `"x,y,z,r; x,y,z,r; ..."`, read with located errors and written at full precision.
 
-use super::{check_count, ObstacleError, Sphere};
+use super::{check_count, check_extent, ObstacleError, Sphere};
 
 /// Parses `"x,y,z,r; x,y,z,r; ..."` (whitespace allowed, a trailing `;` tolerated, empty for none): finite numbers,
-/// `r > 0`, at most [`MAX_OBSTACLES`](super::MAX_OBSTACLES) spheres.
+/// `r > 0`, centres and radii within [`MAX_COORDINATE`](super::MAX_COORDINATE) and
+/// [`MAX_RADIUS`](super::MAX_RADIUS), at most [`MAX_OBSTACLES`](super::MAX_OBSTACLES) spheres.
 pub fn parse(text: &str) -> Result<Vec<Sphere>, ObstacleError> {
     if text.trim().is_empty() {
         return Ok(Vec::new());
@@ -47,7 +48,9 @@ pub fn parse(text: &str) -> Result<Vec<Sphere>, ObstacleError> {
                 v[3]
             )));
         }
-        spheres.push(Sphere::new(v[0], v[1], v[2], v[3]));
+        let sphere = Sphere::new(v[0], v[1], v[2], v[3]);
+        check_extent(&format!("sphere {}", i + 1), &sphere)?;
+        spheres.push(sphere);
     }
     check_count(spheres.len())?;
     Ok(spheres)
@@ -81,12 +84,23 @@ mod tests {
             ("1,2,3,inf", "sphere 1: \"inf\" is not a finite number"),
             ("1,2,3,0", "sphere 1: radius 0.0 is not positive"),
             ("1,2,3,-2", "sphere 1: radius -2.0 is not positive"),
+            (
+                "0,0,0,1; 1e160,0,0,1e160",
+                "sphere 2: x = 1e160 is too far: a centre coordinate is at most 1e5 m",
+            ),
+            ("0,-100000.5,0,1", "sphere 1: y = -100000.5 is too far"),
+            ("0,0,2e6,1", "sphere 1: z = 2000000.0 is too far"),
+            (
+                "0,0,0,100001",
+                "sphere 1: radius 100001.0 is too large: at most 1e5 m",
+            ),
         ];
         for (text, message) in cases {
             let err = parse(text).unwrap_err().0;
             assert!(err.starts_with(message), "{text}: {err}");
         }
         assert_eq!(parse("  ").unwrap(), vec![]);
+        assert_eq!(parse("-1e5,1e5,1e5,1e5").unwrap().len(), 1);
         let text = "0.1,-2,3,4.25; 50,1e-3,0,5;";
         let spheres = parse(text).unwrap();
         assert_eq!(spheres.len(), 2);

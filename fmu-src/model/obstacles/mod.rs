@@ -14,6 +14,33 @@ use std::fmt;
 /// The most spheres an instance takes (given and drawn together).
 pub const MAX_OBSTACLES: usize = 256;
 
+/// The largest |x|, |y|, |z| of a sphere's centre, m. The NED frame is a flat-Earth tangent plane: 100 km from its
+/// origin the sea surface has fallen 785 m below it (d^2 / 2R), so a sphere placed farther is not where the frame
+/// says, and no path of the suites reaches a kilometre. It also keeps every squared distance to a sphere finite.
+pub const MAX_COORDINATE: f64 = 1e5;
+
+/// The largest sphere radius, m: no obstacle larger than the region the frame describes ([`MAX_COORDINATE`]).
+pub const MAX_RADIUS: f64 = 1e5;
+
+/// A sphere within [`MAX_COORDINATE`] and [`MAX_RADIUS`]; `which` names it in the refusal (for example "sphere 2").
+pub fn check_extent(which: &str, s: &Sphere) -> Result<(), ObstacleError> {
+    for (axis, c) in ["x", "y", "z"].iter().zip(s.centre.iter()) {
+        if c.abs() > MAX_COORDINATE {
+            return Err(ObstacleError(format!(
+                "{which}: {axis} = {c:?} is too far: a centre coordinate is at most {MAX_COORDINATE:e} m from \
+                 the origin (the flat NED frame)"
+            )));
+        }
+    }
+    if s.radius > MAX_RADIUS {
+        return Err(ObstacleError(format!(
+            "{which}: radius {:?} is too large: at most {MAX_RADIUS:e} m",
+            s.radius
+        )));
+    }
+    Ok(())
+}
+
 /// A sphere in NED, metres.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Sphere {
