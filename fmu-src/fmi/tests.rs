@@ -33,6 +33,69 @@ mod instance {
     }
 
     #[test]
+    fn noise_and_bias_above_their_bounds_fail_exit_initialization_naming_the_bound() {
+        // 1e308 initialized with fmi2OK, read NaN at t = 0 and failed the first step as "model diverged".
+        for (name, value, message) in [
+            (
+                "sensor.noise.position",
+                1e308,
+                "sensor.noise.position = 1e308 refused: above its bound 1000.0 m (the largest noise intensity of the position group",
+            ),
+            (
+                "sensor.noise.attitude",
+                3.2,
+                "sensor.noise.attitude = 3.2 refused: above its bound 3.141592653589793 rad",
+            ),
+            (
+                "sensor.noise.velocity",
+                10.5,
+                "sensor.noise.velocity = 10.5 refused: above its bound 10.0 m/s",
+            ),
+            (
+                "sensor.noise.rate",
+                7.0,
+                "sensor.noise.rate = 7.0 refused: above its bound 6.283185307179586 rad/s",
+            ),
+            (
+                "sensor.bias.position",
+                1e308,
+                "sensor.bias.position = 1e308 refused: above its bound 1000.0 m/sqrt(s)",
+            ),
+            (
+                "sensor.bias.attitude",
+                4.0,
+                "sensor.bias.attitude = 4.0 refused: above its bound 3.141592653589793 rad/sqrt(s)",
+            ),
+            (
+                "sensor.bias.velocity",
+                11.0,
+                "sensor.bias.velocity = 11.0 refused: above its bound 10.0 m/s/sqrt(s)",
+            ),
+            (
+                "sensor.bias.rate",
+                1e10,
+                "sensor.bias.rate = 10000000000.0 refused: above its bound 6.283185307179586 rad/s/sqrt(s)",
+            ),
+        ] {
+            let mut i = in_initialization_mode();
+            i.set_real(&[vr(name)], &[value]).unwrap();
+            let err = i.exit_initialization_mode().unwrap_err();
+            assert!(err.contains(message), "{name}: {err}");
+            assert_eq!(i.machine(), Machine::InitializationMode);
+        }
+        // At the bound: taken, and the outputs are finite.
+        let mut i = in_initialization_mode();
+        i.set_real(
+            &[vr("sensor.noise.position"), vr("sensor.bias.rate")],
+            &[1e3, std::f64::consts::TAU],
+        )
+        .unwrap();
+        i.exit_initialization_mode().unwrap();
+        assert!(i.values().real[real::MEASURED_X].is_finite());
+        i.do_step(0.0, 0.1).unwrap();
+    }
+
+    #[test]
     fn bad_values_are_refused_and_change_nothing() {
         let mut i = initialized();
         let before = i.values().clone();

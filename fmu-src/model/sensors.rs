@@ -13,6 +13,21 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 /// `u_r v_r w_r`, `p q r`.
 pub const GROUPS: [&str; 4] = ["position", "attitude", "velocity", "rate"];
 
+/// The groups' units.
+const UNITS: [&str; 4] = ["m", "rad", "m/s", "rad/s"];
+
+/// The largest noise standard deviation per group. Beyond these a measurement says nothing about the state, and
+/// the draws soon stop being finite numbers (1e308 made the outputs NaN at t = 0): a position fix 1 km off (the
+/// line of sight looks 3 m ahead, the suites' paths span under a kilometre), an angle off by half a turn (`ssa`
+/// wraps anything larger), a velocity off by 10 m/s (five times the vehicle's top speed) and a rate off by a turn
+/// per second (the vehicle turns a few degrees per second).
+pub const MAX_NOISE: [f64; 4] = [1e3, std::f64::consts::PI, 10.0, std::f64::consts::TAU];
+
+/// The largest random-walk bias intensity per group, per square root of a second: the same numbers as
+/// [`MAX_NOISE`], so that the largest bias spreads as far as the largest noise within its first second, already
+/// no slow drift but a measurement lost.
+pub const MAX_BIAS: [f64; 4] = MAX_NOISE;
+
 /// The sensors' settings: per group the noise's standard deviation (m, rad, m/s, rad/s) and the bias's random-walk
 /// intensity (the same unit per square root of a second), and the seed of their stream.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -28,12 +43,24 @@ impl SensorConfig {
         self.noise.iter().chain(&self.bias).all(|v| *v == 0.0)
     }
 
+    /// Every intensity finite, >= 0 and at most its group's bound ([`MAX_NOISE`], [`MAX_BIAS`]).
     pub fn validate(&self) -> Result<(), String> {
-        for (kind, values) in [("noise", &self.noise), ("bias", &self.bias)] {
-            for (group, v) in GROUPS.iter().zip(values) {
+        for (kind, values, bounds, per) in [
+            ("noise", &self.noise, &MAX_NOISE, ""),
+            ("bias", &self.bias, &MAX_BIAS, "/sqrt(s)"),
+        ] {
+            for ((group, v), (most, unit)) in
+                GROUPS.iter().zip(values).zip(bounds.iter().zip(UNITS))
+            {
                 if !(v.is_finite() && *v >= 0.0) {
                     return Err(format!(
                         "sensor.{kind}.{group} must be >= 0 and finite, got {v}"
+                    ));
+                }
+                if v > most {
+                    return Err(format!(
+                        "sensor.{kind}.{group} = {v:?} refused: above its bound {most:?} {unit}{per} (the largest \
+                         {kind} intensity of the {group} group, INTERFACE.md \"Uncertainty\")"
                     ));
                 }
             }
