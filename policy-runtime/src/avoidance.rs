@@ -9,6 +9,24 @@ pub const FORMAT: &str = "auv-fmu-avoidance";
 pub const VERSION: u32 = 1;
 /// The rule's parameters a file may set, and the switch that a file turns on.
 pub const PARAMETERS: [&str; 3] = ["avoidance.distance", "avoidance.margin", "avoidance.gain"];
+/// Each parameter's rule (the FMU's `min` and `max`), as the refusal states it, and its largest value.
+const RULES: [(&str, &str, f64); 3] = [
+    (
+        "avoidance.distance",
+        "the blocking distance is a finite number >= 0 (m)",
+        f64::INFINITY,
+    ),
+    (
+        "avoidance.margin",
+        "the blocking margin is a finite number >= 0 (rad)",
+        f64::INFINITY,
+    ),
+    (
+        "avoidance.gain",
+        "the gain is a finite number from 0 to 1",
+        1.0,
+    ),
+];
 pub const SWITCH: &str = "avoidance.enabled";
 
 /// Whether `text` is a rule document (its `format` field).
@@ -16,7 +34,8 @@ pub fn is_avoidance(text: &str) -> bool {
     crate::gains::has_format(text, FORMAT)
 }
 
-/// The parameters of a document, checked: every one of [`PARAMETERS`], finite, not negative, the gain at most 1.
+/// The parameters of a document, checked: every one of [`PARAMETERS`], each by its rule (finite, not negative, the
+/// gain at most 1); a refusal states the rule of the parameter at fault.
 pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
     let parameters = crate::gains::numbers(text, FORMAT, VERSION, "parameters")?;
     if let Some(unknown) = parameters
@@ -28,15 +47,12 @@ pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
             PARAMETERS.join(", ")
         ));
     }
-    for name in PARAMETERS {
+    for (name, rule, max) in RULES {
         let value = *parameters
             .get(name)
             .ok_or_else(|| format!("{name} is missing"))?;
-        let bounded = name != "avoidance.gain" || value <= 1.0;
-        if !value.is_finite() || value < 0.0 || !bounded {
-            return Err(format!(
-                "{name} = {value}: finite and >= 0 (the gain at most 1)"
-            ));
+        if !value.is_finite() || !(0.0..=max).contains(&value) {
+            return Err(format!("{name} = {value}: {rule}"));
         }
     }
     Ok(parameters)
@@ -62,10 +78,17 @@ mod tests {
                 doc(r#"{"avoidance.distance": 20.0, "avoidance.margin": 0.5}"#),
                 "avoidance.gain is missing",
             ),
-            (doc(&full.replace("0.8", "1.5")), "avoidance.gain = 1.5"),
             (
-                doc(&full.replace("20.0", "-1.0")),
-                "avoidance.distance = -1",
+                doc(&full.replace("0.8", "1.5")),
+                "avoidance.gain = 1.5: the gain is a finite number from 0 to 1",
+            ),
+            (
+                doc(&full.replace("20.0", "-3.0")),
+                "avoidance.distance = -3: the blocking distance is a finite number >= 0 (m)",
+            ),
+            (
+                doc(&full.replace("0.5", "-0.5")),
+                "avoidance.margin = -0.5: the blocking margin is a finite number >= 0 (rad)",
             ),
             (
                 doc(&full.replace("\"avoidance.gain\"", "\"avoidance.enabled\"")),

@@ -39,6 +39,9 @@ pub struct Controller {
     pub gains: BTreeMap<String, f64>,
     /// The avoidance rule's parameters, flown with the rule on (empty: the rule off, as the FMU's default).
     pub avoidance: BTreeMap<String, f64>,
+    /// The FMU each parameter file (gains, the avoidance rule) was made for: (what, file, its `description.fmu_guid`),
+    /// for the files that name one; [`Controller::check_fmu`] refuses another FMU's, as it does an agent's.
+    pub stamps: Vec<(&'static str, PathBuf, String)>,
 }
 
 /// The residual inputs and the actuator each corrects.
@@ -99,6 +102,7 @@ impl Spec {
         let mut policies = Vec::new();
         let mut gains = None;
         let mut rule = None;
+        let mut stamps = Vec::new();
         for f in &self.files {
             let text = std::fs::read_to_string(f).map_err(|e| {
                 format!(
@@ -116,6 +120,7 @@ impl Spec {
                         self.label
                     ));
                 }
+                stamps.extend(gains::stamp(&text).map(|g| ("avoidance", f.clone(), g)));
             } else if gains::is_gains(&text) {
                 let g = gains::parse(&text)
                     .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
@@ -125,6 +130,7 @@ impl Spec {
                         self.label
                     ));
                 }
+                stamps.extend(gains::stamp(&text).map(|g| ("gains", f.clone(), g)));
             } else {
                 policies.push(
                     Policy::parse(&text).map_err(|e| {
@@ -174,6 +180,7 @@ impl Spec {
             policies,
             gains: gains.unwrap_or_default(),
             avoidance: rule.unwrap_or_default(),
+            stamps,
         })
     }
 }
@@ -186,6 +193,7 @@ impl Controller {
             policies: vec![],
             gains: BTreeMap::new(),
             avoidance: BTreeMap::new(),
+            stamps: vec![],
         }
     }
 
@@ -204,12 +212,21 @@ impl Controller {
             .collect()
     }
 
-    /// Refuses agents exported for another FMU than the one with `guid`.
+    /// Refuses agents exported for another FMU than the one with `guid`, and parameter files made for another
+    /// (a file that names no FMU is taken as it is).
     pub fn check_fmu(&self, guid: &str) -> Result<(), String> {
-        match self.policies.iter().find(|p| p.guid != guid) {
-            Some(p) => Err(format!(
+        if let Some(p) = self.policies.iter().find(|p| p.guid != guid) {
+            return Err(format!(
                 "controller {:?}: its {} agent was exported for the FMU {}, not {guid}",
                 self.label, p.agent, p.guid
+            ));
+        }
+        match self.stamps.iter().find(|(_, _, g)| g != guid) {
+            Some((what, file, g)) => Err(format!(
+                "controller {:?}: its {what} file {} was made for the FMU {g}, not {guid} \
+                 (auv-fmu-gym restamp moves it, with the evidence that its rows are unchanged)",
+                self.label,
+                file.display()
             )),
             None => Ok(()),
         }

@@ -61,6 +61,15 @@ pub(crate) fn has_format(text: &str, format: &str) -> bool {
     serde_json::from_str::<Header>(text).is_ok_and(|h| h.format.as_deref() == Some(format))
 }
 
+/// The GUID of the FMU a parameter file was made for (its `description.fmu_guid`, which `auv-fmu-gym tune-pid`,
+/// `tune-avoidance` and `restamp` write), when it names one.
+pub fn stamp(text: &str) -> Option<String> {
+    let doc: serde_json::Value = serde_json::from_str(text).ok()?;
+    doc.pointer("/description/fmu_guid")?
+        .as_str()
+        .map(str::to_owned)
+}
+
 /// Whether `text` is a gains document (its `format` field), so that a controller's file list can hold both.
 pub fn is_gains(text: &str) -> bool {
     has_format(text, FORMAT)

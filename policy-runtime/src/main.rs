@@ -1,5 +1,9 @@
 //! `auv-policy-run`: flies exported agents (or the PID autopilots) in closed loop with the FMU on the scenarios of
-//! a suite, and reports metrics and statistics. Errors: a one-line reason and exit code 2.
+//! a suite, and reports metrics and statistics. Exit codes: 0 when every controller flew (a flight the FMU
+//! refused is a row with its error, and a count line on stderr); 1 when the run completed but a controller failed
+//! on every flight (its rows and outputs are written; one line on stderr names it and its first error); 2 for
+//! bad input or a run that could not complete (a one-line reason, and no output written). Outputs are all
+//! written or none.
 
 use clap::{Args, Parser, Subcommand};
 use policy_runtime::closed_loop::{Row, Sample, Transfer, Worker};
@@ -34,12 +38,20 @@ macro_rules! sayln {
 #[command(
     name = "auv-policy-run",
     version,
-    about = "Closed-loop runs of exported agents and the PID autopilots on the auv_fmu FMU"
+    about = "Closed-loop runs of exported agents and the PID autopilots on the auv_fmu FMU",
+    after_help = AFTER_HELP
 )]
 struct Cli {
     #[command(subcommand)]
     command: Command,
 }
+
+const AFTER_HELP: &str = "Exit codes: 0 every controller flew (flights the FMU refused are rows with their error, \
+counted on stderr); 1 the run completed but a controller failed on every flight (rows and outputs written, one \
+line on stderr names it); 2 bad input or a run that could not complete (one line on stderr, no output written). \
+The outputs (--json, --csv) are checked writable before anything flies (a missing folder is created then) and are \
+written all or none. A signal (SIGTERM, SIGINT, SIGHUP) removes the FMU's extraction folder before the process ends (exit \
+code 128 + the signal); folders left by a process that crashed are removed at the next start.";
 
 #[derive(Subcommand)]
 enum Command {
@@ -105,8 +117,8 @@ struct SuiteArgs {
     /// Only the first N scenarios of each condition.
     #[arg(long)]
     limit: Option<usize>,
-    /// Worker threads, one FMU instance each.
-    #[arg(long, default_value_t = 1)]
+    /// Worker threads, one FMU instance each (at least 1).
+    #[arg(long, default_value_t = 1, value_parser = at_least_one)]
     threads: usize,
     /// Print (or write to --json) the expanded scenarios only, flying nothing.
     #[arg(long)]
@@ -155,8 +167,21 @@ struct StatsArgs {
     quiet: bool,
 }
 
+/// `--threads`: a count of at least 1 (clap's message: "invalid value '0' for '--threads <THREADS>': ...").
+fn at_least_one(text: &str) -> Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(0) => Err("give at least 1".into()),
+        Ok(n) => Ok(n),
+        Err(e) => Err(format!("{e}: give a count of at least 1")),
+    }
+}
+
+fn pretty(doc: &Value) -> Result<String, String> {
+    Ok(serde_json::to_string_pretty(doc).map_err(|e| e.to_string())? + "\n")
+}
+
 fn emit(doc: &Value, path: Option<&PathBuf>) -> Result<(), String> {
-    let text = serde_json::to_string_pretty(doc).map_err(|e| e.to_string())? + "\n";
+    let text = pretty(doc)?;
     match path {
         Some(p) => write_atomically(p, &text),
         None => {
@@ -166,7 +191,34 @@ fn emit(doc: &Value, path: Option<&PathBuf>) -> Result<(), String> {
     }
 }
 
-fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
+/// The outputs named, for [`report::check_outputs`].
+fn outputs<'a>(named: &[(&'a str, &'a Option<PathBuf>)]) -> Vec<(&'a str, &'a std::path::Path)> {
+    named
+        .iter()
+        .filter_map(|(flag, p)| p.as_deref().map(|p| (*flag, p)))
+        .collect()
+}
+
+/// After the outputs are written: one line on stderr per controller with failed flights; exit code 1 when one
+/// failed on every flight, else 0.
+fn outcome(rows: &[Row]) -> ExitCode {
+    let mut code = ExitCode::SUCCESS;
+    for (label, failed, flown, first) in report::failures(rows) {
+        if failed == flown {
+            eprintln!(
+                "auv-policy-run: controller {label:?} failed on all {flown} flights; the first: {first}"
+            );
+            code = ExitCode::from(1);
+        } else {
+            eprintln!(
+                "auv-policy-run: controller {label:?}: {failed} of {flown} flights failed; the first: {first}"
+            );
+        }
+    }
+    code
+}
+
+fn cmd_suite(a: SuiteArgs) -> Result<ExitCode, String> {
     let c = &a.common;
     let (suites, name) = (
         suite::select(c.suites.as_deref(), &c.suite, &c.split, &c.conditions)?,
@@ -189,6 +241,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         ));
     }
     let list = controller::load_all(&a.controllers)?;
+    report::check_outputs(&outputs(&[("--json", &a.json), ("--csv", &a.csv)]))?;
     let fmu = locate::fmu(a.common.fmu.as_deref())?;
     let ex = Extracted::open(&fmu)?;
     let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
@@ -220,7 +273,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
         doc["suite"]["conditions"] =
             serde_json::to_value(&s.conditions).map_err(|e| e.to_string())?;
         doc["scenarios"] = serde_json::to_value(&scenarios).map_err(|e| e.to_string())?;
-        return emit(&doc, a.json.as_ref());
+        return emit(&doc, a.json.as_ref()).map(|()| ExitCode::SUCCESS);
     }
     let started = std::time::Instant::now();
     let rows = policy_runtime::runner::fly_all(
@@ -237,12 +290,15 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
     head["controllers"] = report::controllers(&list);
     let (doc, groups) =
         report::with_statistics(head, &rows, a.stats.baseline.clone(), a.stats.bootstrap());
+    let (json_text, csv_text) = (pretty(&doc)?, report::csv(&rows));
+    let mut files = Vec::new();
     if let Some(p) = &a.json {
-        emit(&doc, Some(p))?;
+        files.push((p.as_path(), json_text.as_str()));
     }
     if let Some(p) = &a.csv {
-        write_atomically(p, &report::csv(&rows))?;
+        files.push((p.as_path(), csv_text.as_str()));
     }
+    report::write_all(&files)?;
     if !a.quiet {
         sayln!(
             "suite {name}, split {}: {} scenarios x {} controllers, {steps} steps in {wall:.1} s \
@@ -251,7 +307,7 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
             scenarios.len(),
             list.len(),
             steps as f64 / wall.max(1e-9),
-            a.threads.max(1),
+            a.threads,
             match a.common.transfer {
                 Transfer::Ordered => String::new(),
                 t => format!(", transfer {t}"),
@@ -268,10 +324,10 @@ fn cmd_suite(a: SuiteArgs) -> Result<(), String> {
             );
         }
     }
-    Ok(())
+    Ok(outcome(&rows))
 }
 
-fn cmd_fly(a: FlyArgs) -> Result<(), String> {
+fn cmd_fly(a: FlyArgs) -> Result<ExitCode, String> {
     let mut common = a.common;
     if common.conditions.is_empty() {
         common.conditions = vec!["test-path-calm".into(), "test-path-current".into()];
@@ -285,6 +341,7 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
     let name = common.suite.clone();
     let s = &suites.suites[&name];
     let mut list = controller::load_all(&a.controllers)?;
+    report::check_outputs(&outputs(&[("--csv", &a.csv), ("--json", &a.json)]))?;
     let fmu = locate::fmu(common.fmu.as_deref())?;
     let ex = Extracted::open(&fmu)?;
     let lib = fmi_import::Library::load(&ex.fmu.library_path)?;
@@ -346,25 +403,29 @@ fn cmd_fly(a: FlyArgs) -> Result<(), String> {
             rows.push(r);
         }
     }
+    let mut head = report::head(
+        &suites,
+        &name,
+        &common.split,
+        &fmu,
+        &ex.fmu.model_description.guid,
+        common.transfer,
+    );
+    head["controllers"] = report::controllers(&list);
+    let json_text = pretty(&report::document(head, &rows, &[]))?;
+    let mut files = Vec::new();
     if let Some(p) = &a.csv {
-        write_atomically(p, &csv)?;
+        files.push((p.as_path(), csv.as_str()));
     }
     if let Some(p) = &a.json {
-        let mut head = report::head(
-            &suites,
-            &name,
-            &common.split,
-            &fmu,
-            &ex.fmu.model_description.guid,
-            common.transfer,
-        );
-        head["controllers"] = report::controllers(&list);
-        emit(&report::document(head, &rows, &[]), Some(p))?;
+        files.push((p.as_path(), json_text.as_str()));
     }
-    Ok(())
+    report::write_all(&files)?;
+    Ok(outcome(&rows))
 }
 
-fn cmd_stats(a: StatsArgs) -> Result<(), String> {
+fn cmd_stats(a: StatsArgs) -> Result<ExitCode, String> {
+    report::check_outputs(&outputs(&[("--json", &a.json)]))?;
     let text = std::fs::read_to_string(&a.rows)
         .map_err(|e| format!("cannot read {}: {e}", a.rows.display()))?;
     let mut doc: Value =
@@ -399,7 +460,7 @@ fn cmd_stats(a: StatsArgs) -> Result<(), String> {
         say(&report::table(&groups));
         say(&report::colav_table(&groups));
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
 
 fn main() -> ExitCode {
@@ -423,13 +484,14 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    policy_runtime::session::clean_up_on_termination();
     let outcome = match cli.command {
         Command::Suite(a) => cmd_suite(a),
         Command::Fly(a) => cmd_fly(a),
         Command::Stats(a) => cmd_stats(a),
     };
     match outcome {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("auv-policy-run: {}", e.lines().next().unwrap_or("failed"));
             ExitCode::from(2)

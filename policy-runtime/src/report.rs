@@ -47,20 +47,100 @@ impl From<&Controller> for ControllerInfo {
     }
 }
 
-/// Writes `text` through a temporary file beside `path`, so that the file is complete or absent.
-pub fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
-    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
+/// Refuses, before anything flies, an output that could not be written: `outputs` are (option, path); each path's
+/// folder is created when missing (`make eval` writes into target/eval/), the path must not be a folder, a file
+/// must be creatable beside it, and no two options may name one file.
+pub fn check_outputs(outputs: &[(&str, &Path)]) -> Result<(), String> {
+    for (i, (flag, path)) in outputs.iter().enumerate() {
+        let shown = path.display();
+        if let Some((other, _)) = outputs[..i].iter().find(|(_, p)| p == path) {
+            return Err(format!("{other} and {flag} name the same file {shown}"));
+        }
+        let folder = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        if folder.exists() && !folder.is_dir() {
+            return Err(format!(
+                "{flag} {shown}: {} is not a folder",
+                folder.display()
+            ));
+        }
+        std::fs::create_dir_all(folder)
+            .map_err(|e| format!("{flag} {shown}: cannot create {}: {e}", folder.display()))?;
+        if path.is_dir() {
+            return Err(format!("{flag} {shown}: a folder, not a file"));
+        }
+        let probe = partial(path);
+        std::fs::write(&probe, "")
+            .and_then(|()| std::fs::remove_file(&probe))
+            .map_err(|e| format!("{flag} {shown}: cannot write there: {e}"))?;
     }
+    Ok(())
+}
+
+/// The temporary file beside `path` that [`write_all`] writes first.
+fn partial(path: &Path) -> std::path::PathBuf {
     let mut tmp = path.as_os_str().to_owned();
     tmp.push(".partial");
-    let tmp = std::path::PathBuf::from(tmp);
-    std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        format!("cannot write {}: {e}", path.display())
-    })
+    tmp.into()
+}
+
+/// Writes every (path, text) or none: each to a temporary file beside it, then all renamed into place; when a write
+/// or a rename fails, the temporary files and the files already renamed are removed (a file that was there before
+/// is then gone, never left looking like this run's).
+pub fn write_all(files: &[(&Path, &str)]) -> Result<(), String> {
+    let remove = |paths: &[std::path::PathBuf]| {
+        for p in paths {
+            let _ = std::fs::remove_file(p);
+        }
+    };
+    let temporaries: Vec<std::path::PathBuf> = files.iter().map(|(p, _)| partial(p)).collect();
+    for (i, ((_, text), tmp)) in files.iter().zip(&temporaries).enumerate() {
+        if let Err(e) = std::fs::write(tmp, text) {
+            remove(&temporaries[..=i]);
+            return Err(format!("cannot write {}: {e}", tmp.display()));
+        }
+    }
+    for (i, ((path, _), tmp)) in files.iter().zip(&temporaries).enumerate() {
+        if let Err(e) = std::fs::rename(tmp, path) {
+            remove(&temporaries[i..]);
+            let written: Vec<std::path::PathBuf> =
+                files[..i].iter().map(|(p, _)| p.to_path_buf()).collect();
+            remove(&written);
+            return Err(format!("cannot write {}: {e}", path.display()));
+        }
+    }
+    Ok(())
+}
+
+/// Writes `text` through a temporary file beside `path`, so that the file is complete or absent.
+pub fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
+    write_all(&[(path, text)])
+}
+
+/// Per controller that had failed flights, in the order flown: (label, failed, flown, the first failure's error).
+pub fn failures(rows: &[Row]) -> Vec<(String, usize, usize, String)> {
+    let mut out: Vec<(String, usize, usize, String)> = Vec::new();
+    for r in rows {
+        let i = match out.iter().position(|f| f.0 == r.controller) {
+            Some(i) => i,
+            None => {
+                out.push((r.controller.clone(), 0, 0, String::new()));
+                out.len() - 1
+            }
+        };
+        let f = &mut out[i];
+        f.2 += 1;
+        if let Some(e) = &r.error {
+            if f.1 == 0 {
+                f.3 = e.clone();
+            }
+            f.1 += 1;
+        }
+    }
+    out.retain(|f| f.1 > 0);
+    out
 }
 
 pub fn document(head: Value, rows: &[Row], statistics: &[Group]) -> Value {
@@ -156,10 +236,11 @@ pub fn csv(rows: &[Row]) -> String {
 /// differences against the baseline.
 pub fn table(groups: &[Group]) -> String {
     let mut out = format!(
-        "{:<16} {:<27} {:>5} {:>7} {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
+        "{:<16} {:<27} {:>5} {:>6} {:>7} {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
         "controller",
         "condition",
         "n",
+        "errors",
         "done",
         "RMS e m [95% CI]",
         "RMS h m [95% CI]",
@@ -186,10 +267,11 @@ pub fn table(groups: &[Group]) -> String {
             None => Default::default(),
         };
         out.push_str(&format!(
-            "{:<16} {:<27} {:>5} {:>6.0}% {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
+            "{:<16} {:<27} {:>5} {:>6} {:>6.0}% {:>22} {:>22} {:>24} {:>24} {:>6} {:>6}\n",
             g.controller,
             g.condition,
             g.scenarios,
+            g.errors,
             100.0 * g.success_rate,
             interval(e.mean, e.ci_low, e.ci_high),
             interval(h.mean, h.ci_low, h.ci_high),
@@ -204,7 +286,9 @@ pub fn table(groups: &[Group]) -> String {
 
 /// The console table of the groups flown among obstacles (none: empty): success (the path complete within the
 /// cap, no collision) and collisions as rates with their intervals, the least clearance (mean and worst), the time
-/// to finish over the runs that finished, and the paired difference in success against the baseline.
+/// to finish over the runs that finished, and the paired difference in success against the baseline. Every
+/// controller flown in such a condition has its line: one whose every flight there failed shows 0% success, its
+/// errors and nothing else.
 pub fn colav_table(groups: &[Group]) -> String {
     let flown: Vec<&Group> = groups
         .iter()
@@ -214,10 +298,11 @@ pub fn colav_table(groups: &[Group]) -> String {
         return String::new();
     }
     let mut out = format!(
-        "{:<16} {:<27} {:>5} {:>20} {:>20} {:>17} {:>14} {:>22}\n",
+        "{:<16} {:<27} {:>5} {:>6} {:>20} {:>20} {:>17} {:>14} {:>22}\n",
         "controller",
         "condition",
         "n",
+        "errors",
         "success [95% CI]",
         "collided [95% CI]",
         "clearance m, min",
@@ -228,13 +313,15 @@ pub fn colav_table(groups: &[Group]) -> String {
         format!("{:.0}% [{:.0}, {:.0}]", 100.0 * m, 100.0 * lo, 100.0 * hi)
     };
     for g in flown {
+        let Some(s) = g.metrics.get("success").filter(|s| s.n > 0) else {
+            out.push_str(&format!(
+                "{:<16} {:<27} {:>5} {:>6} {:>20} {:>20} {:>17} {:>14} {:>22}\n",
+                g.controller, g.condition, g.scenarios, g.errors, "0%", "-", "-", "-", ""
+            ));
+            continue;
+        };
         let m = |k: &str| &g.metrics[k];
-        let (s, c, cl, f) = (
-            m("success"),
-            m("collided"),
-            m("clearance_min"),
-            m("time_to_finish"),
-        );
+        let (c, cl, f) = (m("collided"), m("clearance_min"), m("time_to_finish"));
         let paired = g
             .paired
             .as_ref()
@@ -249,10 +336,11 @@ pub fn colav_table(groups: &[Group]) -> String {
             })
             .unwrap_or_default();
         out.push_str(&format!(
-            "{:<16} {:<27} {:>5} {:>20} {:>20} {:>17} {:>14} {:>22}\n",
+            "{:<16} {:<27} {:>5} {:>6} {:>20} {:>20} {:>17} {:>14} {:>22}\n",
             g.controller,
             g.condition,
             g.scenarios,
+            g.errors,
             pct(s.mean, s.ci_low, s.ci_high),
             pct(c.mean, c.ci_low, c.ci_high),
             format!("{:.2}, {:.2}", cl.mean, cl.worst),

@@ -4,28 +4,107 @@
 use fmi_import::{status, Fmu, Instance};
 use serde_json::Value;
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
+use std::time::SystemTime;
 
-/// An extracted FMU, removed again when dropped.
+/// An extracted FMU, removed again when dropped, or by [`clean_up_on_termination`]'s thread on a signal.
 pub struct Extracted {
     pub fmu: Fmu,
 }
 
+/// The extraction folders of this process that exist now: what a terminating signal removes.
+static FOLDERS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// When this process started (as [`clean_up_on_termination`] or the first extraction saw it).
+static STARTED: OnceLock<SystemTime> = OnceLock::new();
+const PREFIX: &str = "auv-policy-run-";
+
 impl Extracted {
     pub fn open(path: &Path) -> Result<Extracted, String> {
-        let dir = std::env::temp_dir().join(format!("auv-policy-run-{}", std::process::id()));
+        let tmp = std::env::temp_dir();
+        sweep_stale(&tmp);
+        let dir = tmp.join(format!("{PREFIX}{}", std::process::id()));
         // A folder of this name can only be left over by a killed run whose process id this one reuses.
         let _ = std::fs::remove_dir_all(&dir);
-        let fmu = Fmu::extract(path, &dir).inspect_err(|_| {
-            let _ = std::fs::remove_dir_all(&dir);
-        })?;
+        FOLDERS.lock().unwrap().push(dir.clone());
+        let fmu = Fmu::extract(path, &dir).inspect_err(|_| forget(&dir))?;
         Ok(Extracted { fmu })
     }
 }
 
+/// Removes `dir` and takes it off [`FOLDERS`].
+fn forget(dir: &Path) {
+    let mut folders = FOLDERS.lock().unwrap();
+    let _ = std::fs::remove_dir_all(dir);
+    folders.retain(|d| d != dir);
+}
+
 impl Drop for Extracted {
     fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.fmu.dir);
+        forget(&self.fmu.dir);
+    }
+}
+
+/// On SIGTERM, SIGINT or SIGHUP, removes this process's extraction folders and exits with 128 + the signal. The
+/// signals are blocked in the calling thread, which every thread started after it inherits (call it first, in
+/// `main`), and one thread waits for them (`sigwait`), so that the clean-up runs as ordinary code, not in a handler.
+/// A crash (SIGSEGV in the FMU's code) or SIGKILL cannot clean up: the next extraction removes what such a process
+/// left ([`Extracted::open`]).
+pub fn clean_up_on_termination() {
+    STARTED.get_or_init(SystemTime::now);
+    // SAFETY: a zeroed sigset_t is initialized by sigemptyset; the set lives in the waiting thread.
+    unsafe {
+        let mut set: libc::sigset_t = std::mem::zeroed();
+        libc::sigemptyset(&mut set);
+        for signal in [libc::SIGTERM, libc::SIGINT, libc::SIGHUP] {
+            libc::sigaddset(&mut set, signal);
+        }
+        if libc::pthread_sigmask(libc::SIG_BLOCK, &set, std::ptr::null_mut()) != 0 {
+            return;
+        }
+        std::thread::spawn(move || {
+            let mut signal = 0;
+            // SAFETY: `set` is an initialized signal set, `signal` a valid out pointer.
+            if libc::sigwait(&set, &mut signal) == 0 {
+                for dir in FOLDERS.lock().unwrap().iter() {
+                    let _ = std::fs::remove_dir_all(dir);
+                }
+                std::process::exit(128 + signal);
+            }
+        });
+    }
+}
+
+/// Removes the `auv-policy-run-PID` folders in `tmp` that a crashed run left: owned by this user, named with the
+/// id of a process that no longer exists, and last changed before this process started.
+fn sweep_stale(tmp: &Path) {
+    use std::os::unix::fs::MetadataExt;
+    let started = *STARTED.get_or_init(SystemTime::now);
+    let Ok(entries) = std::fs::read_dir(tmp) else {
+        return;
+    };
+    // SAFETY: geteuid has no preconditions.
+    let me = unsafe { libc::geteuid() };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(pid) = name
+            .to_str()
+            .and_then(|n| n.strip_prefix(PREFIX))
+            .and_then(|p| p.parse::<libc::pid_t>().ok())
+            .filter(|p| *p > 0 && *p as u32 != std::process::id())
+        else {
+            continue;
+        };
+        let Ok(meta) = entry.path().symlink_metadata() else {
+            continue;
+        };
+        let old = meta.modified().is_ok_and(|m| m < started);
+        // SAFETY: signal 0 only checks that the process exists.
+        let dead = unsafe { libc::kill(pid, 0) } != 0
+            && std::io::Error::last_os_error().raw_os_error() == Some(libc::ESRCH);
+        if meta.is_dir() && meta.uid() == me && old && dead {
+            let _ = std::fs::remove_dir_all(entry.path());
+        }
     }
 }
 

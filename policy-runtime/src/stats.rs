@@ -255,7 +255,11 @@ pub fn statistics(rows: &[Row], baseline: Option<&str>, b: &Bootstrap) -> Vec<Gr
                 .collect();
             let completed = group.iter().filter(|r| r.completed).count();
             let summarized: Vec<&(&str, Better, Extract)> =
-                if group.iter().any(|r| r.colav.is_some()) {
+                // among obstacles: a group whose every flight failed has its colav figures too (of no run)
+                if group
+                    .iter()
+                    .any(|r| r.colav.is_some() || r.scenario.obstacles_in_use.is_some())
+                {
                     SUMMARIZED.iter().chain(&COLAV_SUMMARIZED).collect()
                 } else {
                     SUMMARIZED.iter().collect()

@@ -58,8 +58,16 @@ def test_a_rule_file_of_another_format_or_with_bad_values_is_refused(tmp_path):
     bad = tmp_path / "bad.json"
     values = {"avoidance.distance": 20.0, "avoidance.margin": 0.5, "avoidance.gain": 1.5}
     bad.write_text(json.dumps({"format": "auv-fmu-avoidance", "version": 1, "parameters": values}))
-    with pytest.raises(ValueError, match=r"avoidance\.gain = 1\.5"):
+    with pytest.raises(ValueError, match=r"avoidance\.gain = 1\.5: the gain is a finite number from 0 to 1"):
         read_avoidance(bad)
+    # each parameter's own rule, in the runtime's words (policy-runtime/src/avoidance.rs)
+    for name, value, rule in [
+        ("avoidance.distance", -3, r"the blocking distance is a finite number >= 0 \(m\)"),
+        ("avoidance.margin", float("inf"), r"the blocking margin is a finite number >= 0 \(rad\)"),
+    ]:
+        bad.write_text(json.dumps({"format": "auv-fmu-avoidance", "version": 1, "parameters": {**values, name: value}}))
+        with pytest.raises(ValueError, match=rf"{name} = {value!r}: {rule}$"):
+            read_avoidance(bad)
 
 
 def test_both_backends_fly_the_rule_among_obstacles_alike(fmu_path):

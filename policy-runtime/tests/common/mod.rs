@@ -83,5 +83,6 @@ pub fn agent(label: &str, p: Policy) -> Controller {
         policies: vec![p],
         gains: Default::default(),
         avoidance: Default::default(),
+        stamps: vec![],
     }
 }

@@ -12,22 +12,29 @@ from auv_fmu_gym.export.gains import read_document
 
 FORMAT, VERSION = "auv-fmu-avoidance", 1
 PARAMETERS = ("avoidance.distance", "avoidance.margin", "avoidance.gain")
+# Each parameter's rule (the FMU's min and max) as a refusal states it, and its largest value: avoidance.rs's RULES.
+RULES = {
+    "avoidance.distance": ("the blocking distance is a finite number >= 0 (m)", math.inf),
+    "avoidance.margin": ("the blocking margin is a finite number >= 0 (rad)", math.inf),
+    "avoidance.gain": ("the gain is a finite number from 0 to 1", 1.0),
+}
 SWITCH = "avoidance.enabled"
 
 
 def read_avoidance(path: str | Path) -> dict[str, float] | None:
     """The parameters of an `auv-fmu-avoidance` file, checked as the runtime checks them (every one of
-    `PARAMETERS`, finite, >= 0, the gain at most 1); None if the file is another format."""
+    `PARAMETERS`, each by its rule in `RULES`, which a refusal states); None if the file is another format."""
     document = read_document(path, FORMAT, VERSION)
     if document is None:
         return None
     parameters = document.get("parameters")
     if not isinstance(parameters, dict) or set(parameters) != set(PARAMETERS):
         raise ValueError(f"{path}: the parameters must be exactly {', '.join(PARAMETERS)}")
-    for name, value in parameters.items():
-        bounded = name != "avoidance.gain" or value <= 1
-        if not isinstance(value, int | float) or not math.isfinite(value) or value < 0 or not bounded:
-            raise ValueError(f"{path}: {name} = {value!r}: finite and >= 0 (the gain at most 1)")
+    for name, (rule, largest) in RULES.items():
+        value = parameters[name]
+        finite = isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+        if not finite or not 0 <= value <= largest:
+            raise ValueError(f"{path}: {name} = {value!r}: {rule}")
     return {k: float(v) for k, v in parameters.items()}
 
 
