@@ -89,11 +89,17 @@ def goal_radius(suite: str, suites_file: str | os.PathLike | None = None) -> flo
     return None if value is None else float(value)
 
 
-def run(arguments: list[str]) -> str:
-    """Runs `auv-policy-run ARGUMENTS`; its standard output, or a SuiteError with its one-line reason."""
+# `auv-policy-run suite`'s exit status when it flew everything and wrote its documents, but a controller failed on
+# every flight (the rows carry each error; docs/EVALUATION.md, exit codes): a result to read, not a refusal.
+ALL_FAILED = 1
+
+
+def run(arguments: list[str], accept: tuple[int, ...] = (0,)) -> str:
+    """Runs `auv-policy-run ARGUMENTS`; its standard output, or a SuiteError with its one-line reason (for an exit
+    status not in `accept`)."""
     runtime = find_runtime()
     done = subprocess.run([str(runtime), *arguments], capture_output=True, text=True)
-    if done.returncode != 0:
+    if done.returncode not in accept:
         lines = [line for line in done.stderr.splitlines() if line.strip()]
         reason = lines[-1] if lines else f"exit status {done.returncode}"
         raise SuiteError(reason.removeprefix("auv-policy-run: "))
@@ -189,7 +195,8 @@ def fly_suite(
         args += ["--transfer", transfer]
     with tempfile.TemporaryDirectory(prefix="auv-fmu-eval-") as tmp:
         out = Path(tmp) / "eval.json"
-        run([*args, "--json", str(out)])
+        # a controller that failed everywhere still has its rows (a search prunes it; an evaluation shows it at 0%)
+        run([*args, "--json", str(out)], accept=(0, ALL_FAILED))
         return json.loads(out.read_text())
 
 

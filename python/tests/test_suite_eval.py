@@ -271,3 +271,21 @@ def test_a_robust_row_replays_from_its_parameters(fmu_path):
         drawn += any(k.startswith(("vehicle.", "sensor.", "actuator.")) for k in b["parameters"])
     assert drawn == 3 * 6  # every condition but the two nominal ones draws something
     assert rt["version"] == suite.DOCUMENT_VERSION == 3 and rt["suite"]["version"] == 2
+
+
+def test_a_controller_failing_everywhere_is_a_document_not_a_refusal(fmu_path, tmp_path):
+    """The runtime exits 1 when a controller failed on every flight but writes its rows: fly_suite returns them (a
+    search prunes such a trial, an evaluation shows it at 0%), while a refusal (bad input, exit 2) still raises."""
+    # weights that overflow to inf, and inf - inf to NaN, in the first layer: every command is NaN, which the FMU
+    # refuses at the first step
+    document = json.loads(Path(CT).read_text())
+    first = document["layers"][0]
+    first["weights"] = [[1e308 * (-1) ** k for k in range(len(row))] for row in first["weights"]]
+    nan = tmp_path / "nan.json"
+    nan.write_text(json.dumps(document))
+    flown = suite.fly_suite(["pid", f"nan={nan}+{VT}"], conditions=["random-calm"], limit=2, fmu=fmu_path, threads=2)
+    failed = [r for r in flown["rows"] if r["controller"] == "nan"]
+    assert len(failed) == 2 and all("NaN" in (r["error"] or "") for r in failed), [r["error"] for r in failed]
+    assert all(not r["error"] for r in flown["rows"] if r["controller"] == "pid")
+    with pytest.raises(suite.SuiteError, match="threads"):
+        suite.run(["suite", "--threads", "0", "--controller", "pid"])

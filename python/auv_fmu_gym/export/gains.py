@@ -54,8 +54,8 @@ def gains_document(gains: dict[str, float], description: dict[str, Any]) -> dict
 def restamp_gains(document: dict[str, Any], model_description, evidence: str, values: str = "gains") -> dict[str, Any]:
     """The parameter file `document` (gains; with `values="parameters"`, the avoidance rule) for the FMU of
     `model_description`, whose GUID has changed with the file's behaviour shown unchanged (`evidence`, recorded in
-    `description.restamped` with the old GUID); every value must still be a parameter of that FMU. The runtime does
-    not check a parameter file's GUID: this keeps its record true."""
+    `description.restamped` with the old GUID); every value must still be a parameter of that FMU. The runtime refuses
+    a parameter file stamped for another FMU (`description.fmu_guid`), so a new GUID needs this restamp."""
     if not evidence.strip():
         raise ValueError("restamp needs the evidence that the FMU's behaviour is unchanged")
     names = {v.name for v in model_description.modelVariables}
