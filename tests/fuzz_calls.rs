@@ -1,7 +1,9 @@
 //! Random call sequences with random values through the C ABI: NaN, infinities, huge and tiny numbers,
-//! huge steps, random strings for `waypoints`, corrupted saved states. Nothing may panic (the FMU logs a
-//! caught panic as an internal error), hang, or change a value when it refuses a call, and `fmi2Reset`
-//! must always recover.
+//! huge steps, random strings for `waypoints`, spheres of every magnitude for `obstacles`, sensor noise and bias
+//! of every magnitude, corrupted saved states, and calls from a second thread on the same instance while one is in
+//! progress. Nothing may panic (the FMU logs a caught panic as an internal error), hang, or change a value when
+//! it refuses a call; an accepted initialization has finite measurements and a clearance that reads the
+//! no-obstacle 1e6 only without obstacles; and `fmi2Reset` must always recover.
 //!
 //! `make test` runs it for a few seconds; a longer run:
 //! `AUV_FUZZ_SECONDS=600 AUV_FUZZ_SEED=7 cargo test --release --test fuzz_calls -- --nocapture`
@@ -60,8 +62,29 @@ impl Fuzzer {
         (0..n).map(|_| self.vr(Some(want))).collect()
     }
 
+    /// A magnitude around the bounds of sphere coordinates and radii and of the sensor intensities.
+    fn magnitude(&mut self) -> f64 {
+        let m = [
+            0.0, 0.5, 3.0, 7.0, 10.0, 1e3, 1e5, 1.000001e5, 2e6, 1e10, 1e160, 1e308, 1e-300,
+        ][self.rng.gen_range(0..13)];
+        if self.rng.gen_bool(0.3) {
+            -m
+        } else {
+            m
+        }
+    }
+
     fn text(&mut self) -> String {
-        match self.rng.gen_range(0..11) {
+        match self.rng.gen_range(0..13) {
+            // spheres far away or huge
+            11 | 12 => (0..self.rng.gen_range(1..4))
+                .map(|_| {
+                    let v: Vec<String> =
+                        (0..4).map(|_| format!("{:?}", self.magnitude())).collect();
+                    v.join(",")
+                })
+                .collect::<Vec<_>>()
+                .join("; "),
             // spheres for `obstacles`, good and bad (a waypoint list is refused there, and these in `waypoints`)
             8 => "20,0,0,3; 40,5,-2,2.5".into(),
             9 => "20,0,0,0; 1,2,3".into(),
@@ -111,7 +134,27 @@ struct Tally {
     refused: usize,
     discarded: usize,
     steps_ok: usize,
+    /// Calls refused because another was in progress on the same instance (from the second thread or this one).
+    overlaps: usize,
 }
+
+/// A component handed to a second thread, as a master that breaks the one-thread rule would.
+#[derive(Clone, Copy)]
+struct Shared(fmi_import::Component);
+unsafe impl Send for Shared {}
+
+const SENSOR: [&str; 8] = [
+    "sensor.noise.position",
+    "sensor.noise.attitude",
+    "sensor.noise.velocity",
+    "sensor.noise.rate",
+    "sensor.bias.position",
+    "sensor.bias.attitude",
+    "sensor.bias.velocity",
+    "sensor.bias.rate",
+];
+
+const OVERLAP: &str = "another call on this instance is in progress";
 
 /// What the fuzzer is doing now, for the watchdog to report when a call does not return.
 static LAST_CALL: Mutex<String> = Mutex::new(String::new());
@@ -159,14 +202,43 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
                 inst.set_integer(&[vr("obstacle.level"), vr("path_generator")], &[level, 2]);
                 inst.set_boolean(&[vr("avoidance.enabled")], &[fz.rng.gen()]);
             }
-            if inst.exit_initialization_mode() != status::OK {
+            if fz.rng.gen_bool(0.3) {
+                let k = fz.rng.gen_range(0..SENSOR.len());
+                let value = fz.magnitude();
+                inst.set_real(&[vr(SENSOR[k])], &[value]);
+            }
+            if matches!(
+                inst.exit_initialization_mode(),
+                status::OK | status::WARNING
+            ) {
+                // Accepted: the sensor error is finite (the measurement of a moderate state is), and 1e6 means
+                // no obstacle.
+                let mut out = [0.0; 25];
+                let mut names: Vec<String> =
+                    STATE.iter().map(|n| format!("measured.{n}")).collect();
+                names.extend(STATE.iter().map(|n| n.to_string()));
+                names.push("collision.clearance".into());
+                let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+                if inst.get_real(&vrs(&refs), &mut out) == status::OK {
+                    if out[12..24].iter().all(|v| v.abs() < 1e100) {
+                        assert!(out[..12].iter().all(|v| v.is_finite()), "{out:?}");
+                    }
+                    let (_, in_use) = inst.get_string(&[vr("obstacles_in_use")]);
+                    assert_eq!(
+                        out[24] == 1e6,
+                        in_use[0].is_empty(),
+                        "{in_use:?}: {}",
+                        out[24]
+                    );
+                }
+            } else {
                 inst.reset();
                 inst.initialize(0.0, None, |_| status::OK);
             }
             t = 0.0;
             inst.take_log();
         }
-        let op = fz.rng.gen_range(0..20);
+        let op = fz.rng.gen_range(0..21);
         note(format!("op {op}"));
         let before = contents(&mut inst);
         inst.take_log();
@@ -221,6 +293,44 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
             10 => {
                 let vrs = fz.vrs(VarType::String);
                 inst.get_string(&vrs).0
+            }
+            20 => {
+                // A second thread reads the instance while this one steps it: some of the two's calls are refused
+                // as overlapping (logged as such), the others run whole.
+                is_write = true;
+                let shared = Shared(inst.component);
+                let x = [vr("x")];
+                let h = fz.rng.gen_range(0.05..1.0);
+                let reads = fz.rng.gen_range(1..200);
+                let at = t;
+                note(format!(
+                    "fmi2DoStep(t = {at}, h = {h}) beside {reads} fmi2GetReal"
+                ));
+                let (c, read_codes) = std::thread::scope(|scope| {
+                    let reader = scope.spawn(move || {
+                        let shared = shared;
+                        let f = &library().functions;
+                        let mut v = [0.0];
+                        (0..reads)
+                            .map(|_| unsafe {
+                                (f.fmi2GetReal)(shared.0, x.as_ptr(), 1, v.as_mut_ptr())
+                            })
+                            .collect::<Vec<i32>>()
+                    });
+                    let c = inst.do_step(at, h);
+                    (c, reader.join().expect("the reader thread"))
+                });
+                assert!(
+                    read_codes
+                        .iter()
+                        .all(|c| *c == status::OK || *c == status::ERROR),
+                    "{read_codes:?}"
+                );
+                if c == status::OK {
+                    t = at + h;
+                    tally.steps_ok += 1;
+                }
+                c
             }
             11..=14 => {
                 is_write = true;
@@ -317,6 +427,13 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
             !log.iter().any(|r| r.message.contains("panic")),
             "op {op} panicked inside the FMU: {log:?}"
         );
+        tally.overlaps += log.iter().filter(|r| r.message.contains(OVERLAP)).count();
+        if op != 20 {
+            assert!(
+                !log.iter().any(|r| r.message.contains(OVERLAP)),
+                "op {op}: {log:?}"
+            );
+        }
         if code == status::ERROR {
             tally.refused += 1;
             recover = fz.rng.gen_bool(0.6);
@@ -392,13 +509,14 @@ fn random_call_sequences_never_panic_hang_or_corrupt() {
         .join()
         .expect("the fuzzer found a failure (see above)");
     eprintln!(
-        "fuzz (seed {seed}, {:.1} s): {} sequences, {} calls, {} refused, {} discarded, {} steps taken",
+        "fuzz (seed {seed}, {:.1} s): {} sequences, {} calls, {} refused, {} discarded, {} steps taken, {} overlapping calls refused",
         start.elapsed().as_secs_f64(),
         tally.sequences,
         tally.calls,
         tally.refused,
         tally.discarded,
-        tally.steps_ok
+        tally.steps_ok,
+        tally.overlaps
     );
     assert!(tally.sequences > 10);
 }
