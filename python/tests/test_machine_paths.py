@@ -3,12 +3,13 @@ every user, and a record names its files so that another checkout can find them.
 rule (`basics.files.recorded_path`; the runtime's `locate::recorded`), tested here too.
 
 What counts as a machine's path: the current checkout's own absolute path and the home folder, whatever they are;
-and the folders where machines keep checkouts, homes and temporary files (`MACHINE`): `/work/<name>`, `/root/<x>`,
-`/home/<user>/`, `/Users/<user>/`, a folder inside `/tmp` (`/tmp/<name>/`: what mktemp, pytest and Ray make) or a
-mktemp-like name there (`/tmp/tmp<random>`), and macOS's temporary folders (under private/var and var/folders). A
-match must start a path: not inside a word, a relative path or a URL's path (`https://host/home/x` is not one).
-Not flagged: system paths (`/dev/null`, `/usr/bin/chromium`), a file directly in /tmp named as an example
-(`/tmp/auv-fmu-cold.log` in a usage line) and placeholders (`$TMPDIR/...`, `/tmp/libcosim_*/`)."""
+and the folders where machines keep checkouts, homes and temporary files (`MACHINE`): a folder under the root's
+work, root or home folders (for home: a user's folder), under macOS's Users, a folder inside the temporary folder
+(what mktemp, pytest and Ray make) or a mktemp-like name there, and macOS's temporary folders (under private/var
+and var/folders). A match must start a path: not inside a word, a relative path or a URL's path. Not flagged:
+system paths (the null device, Debian's Chromium), a file directly in the temporary folder named as an example in
+a usage line, and placeholders (`$TMPDIR/...`, libcosim's `*` folders). The examples below are built from their
+names (`_parts`, `ROOT_`), so that this file holds none of what it looks for."""
 
 from __future__ import annotations
 
@@ -25,15 +26,16 @@ from auv_fmu_gym.basics.files import checkout, recorded_path
 from auv_fmu_gym.training.provenance import command
 
 NAME = r"[\w.+@-]"
+ROOT_ = "/"  # the file system's root, apart, so that no pattern below reads as a machine's path itself
 MACHINE = (
-    rf"/work/{NAME}+",
-    rf"/root/{NAME}",
-    rf"/home/{NAME}+/",
-    rf"/Users/{NAME}+/",
-    rf"/tmp/{NAME}+/",
-    r"/tmp/(?:tmp|pytest-of-)\w",
-    r"/private/var(?=/)",
-    r"/var/folders(?=/)",
+    rf"{ROOT_}work/{NAME}+",
+    rf"{ROOT_}root/{NAME}",
+    rf"{ROOT_}home/{NAME}+/",
+    rf"{ROOT_}Users/{NAME}+/",
+    rf"{ROOT_}tmp/{NAME}+/",
+    rf"{ROOT_}tmp/(?:tmp|pytest-of-)\w",
+    rf"{ROOT_}private/var(?=/)",
+    rf"{ROOT_}var/folders(?=/)",
 )
 # A path's start: not after a word character, `.` or `~` (inside a name or a relative path), nor after `:/` (a URL's
 # host); a `file://` URI of such a path is still one.
@@ -77,14 +79,14 @@ def test_the_rule_flags_machine_paths_and_not_legitimate_text():
     legitimate = [
         "https://example.org/home/ada/x",
         "https://work/x",
-        "log in /tmp/auv-fmu-cold.log",
-        "/dev/null and /usr/bin/chromium",
+        f"log in {_parts('tmp', 'auv-fmu-cold.log')}",
+        f"{_parts('dev', 'null')} and {_parts('usr', 'bin', 'chromium')}",
         "$TMPDIR/fmu12/auv_fmu.fmu",
-        "${TMPDIR:-/tmp}/fmu12/auv_fmu.fmu",
-        "/tmp/libcosim_*/<GUID>/",
+        f"${{TMPDIR:-{_parts('tmp')}}}/fmu12/auv_fmu.fmu",
+        _parts("tmp", "libcosim_*", "<GUID>") + "/",
         "experiments/x/home/y and runs/work/z",
         "~/work/x",
-        "--temp-dir=/tmp/ray",
+        f"--temp-dir={_parts('tmp', 'ray')}",
         own + "-other/x",
         "target/fmu/auv_fmu.fmu",
     ]
