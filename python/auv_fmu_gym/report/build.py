@@ -8,7 +8,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from auv_fmu_gym.basics.files import save_text
-from auv_fmu_gym.fmu import find_fmu, load_model
+from auv_fmu_gym.fmu import find_fmu
 from auv_fmu_gym.report import figures, flights, tables
 from auv_fmu_gym.report.page import Figure, Section, Table, render
 
@@ -32,7 +32,6 @@ def build(out: str | Path, fmu: str | Path | None = None, threads: int = 2, quie
     """Writes OUT/index.html and returns its path; prints the compact table on standard output."""
     started = time.perf_counter()
     fmu = find_fmu(fmu)
-    guid = load_model(str(fmu)).description.guid
 
     documents = {}
     for s in flights.SAMPLES:
@@ -43,6 +42,7 @@ def build(out: str | Path, fmu: str | Path | None = None, threads: int = 2, quie
             f"report: {s.suite} test split, {len(documents[s.key]['rows'])} flights in {time.perf_counter() - t:.1f} s",
         )
     summary = tables.summarize(documents, flights.SAMPLES)
+    guid = documents[flights.SAMPLES[0].key]["fmu"]["guid"]  # as the runtime read it from the FMU it flew
 
     t = time.perf_counter()
     path_flights = flights.fly_scenes("standard", flights.TEST_PATH, flights.TEST_PATH_CONTROLLERS, fmu)

@@ -163,11 +163,14 @@ def fly_scenes(suite_name: str, conditions: tuple[str, ...], controllers: tuple[
     with tempfile.TemporaryDirectory(prefix="auv-fmu-report-") as tmp:
         trajectories, rows = Path(tmp) / "fly.csv", Path(tmp) / "fly.json"
         suite.run([*args, "--csv", str(trajectories), "--json", str(rows)])
-        samples = list(csv.DictReader(io.StringIO(trajectories.read_text())))
+        samples = csv.DictReader(io.StringIO(trajectories.read_text()))
         document = json.loads(rows.read_text())
+    by_flight: dict[tuple[str, str], list[dict[str, str]]] = {}
+    for s in samples:
+        by_flight.setdefault((s["controller"], s["condition"]), []).append(s)
     flights = []
     for row in document["rows"]:
-        mine = [s for s in samples if s["controller"] == row["controller"] and s["condition"] == row["condition"]]
+        mine = by_flight.get((row["controller"], row["condition"]), [])
         track = {k: np.array([float(s[k]) for s in mine]) for k in ("time", "x", "y", "z", "e", "h")}
         flights.append(Flight(row["controller"], row["condition"], track, row))
     return flights
