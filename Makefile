@@ -227,7 +227,7 @@ iproute2:
 	@command -v ip >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y iproute2; }
 
 ## The Python side in .venv, one install stamp per extra of python/pyproject.toml, each from its lock in python/locks/
-## (every package pinned with its hashes; pip refuses anything else). make demo installs build and demo (a few hundred
+## (every package pinned with its hashes; pip refuses anything else). make demo installs build, demo and report (a few hundred
 ## MB); everything else installs dev (all extras and the test tools) and the package itself, editable.
 EXTRAS := build demo report train eval tune cosim ray onnx wheel
 LOCKS := python/locks
