@@ -297,7 +297,6 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
             20 => {
                 // A second thread reads the instance while this one steps it: some of the two's calls are refused
                 // as overlapping (logged as such), the others run whole.
-                is_write = true;
                 let shared = Shared(inst.component);
                 let x = [vr("x")];
                 let h = fz.rng.gen_range(0.05..1.0);
@@ -330,6 +329,10 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
                     t = at + h;
                     tally.steps_ok += 1;
                 }
+                // A read that ran may legitimately have brought stale outputs up to date (in initialization mode it
+                // builds the model from the values set): the refused step alone is known to change nothing only
+                // when every read was refused too.
+                is_write = read_codes.iter().all(|c| *c != status::OK);
                 c
             }
             11..=14 => {
