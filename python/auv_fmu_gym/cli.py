@@ -37,6 +37,10 @@ def cmd_train(args) -> None:
     from auv_fmu_gym.training.sb3 import train
 
     preset = load_preset(args.preset, args.config)
+    if args.backend == "rllib" and args.ppo_impl is not None:
+        raise ValueError("--ppo-impl is for --backend sb3 (RLlib runs its own PPO)")
+    overrides = {"ppo_impl": args.ppo_impl, "vector": args.vector}
+    preset.update({k: v for k, v in overrides.items() if v is not None})
     agents = _agents(args.agent, preset["timesteps"])
     if args.timesteps is None:
         unbudgeted = [a for a in agents if a not in preset["timesteps"]]
@@ -124,7 +128,7 @@ def cmd_train(args) -> None:
     print(f"{len(jobs)} trainings ({', '.join(agents)} x seeds {args.seeds or seeds[0]}), {parallel} at a time")
     done = run_all(
         jobs,
-        lambda j: command(j, args.preset, args.config, fmu, args.timesteps, folder),
+        lambda j: command(j, args.preset, args.config, fmu, args.timesteps, folder, args.ppo_impl, args.vector),
         parallel,
         progress=not args.no_progress,
     )
@@ -372,6 +376,18 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--jobs", type=_positive, help="trainings at once (default: the number of cores)")
     t.add_argument("--out", help="output folder (default: runs/AGENT-PRESET-seedN)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
+    t.add_argument(
+        "--ppo-impl",
+        choices=("jax", "lean", "sb3"),
+        help="SB3's PPO as: jax (the update compiled by JAX), lean (a numpy rollout, SB3's update) or sb3 (stock); "
+        "default: the preset's ppo_impl, else $AUV_PPO_IMPL, else jax if installed, else lean",
+    )
+    t.add_argument(
+        "--vector",
+        choices=("fmpy", "native"),
+        help="the environments: native (one Rust batch, the same numbers bitwise) or fmpy (an FMPy instance each); "
+        "default: the preset's vector, else $AUV_VECTOR, else fmpy",
+    )
     t.add_argument(
         "--backend",
         choices=("sb3", "rllib"),

@@ -15,7 +15,7 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, VecMonitor, VecNormalize
 
 from auv_fmu_gym.envs import ENVS
-from auv_fmu_gym.training.lean_ppo import LeanPPO, LeanVecEnv, NumpyActorCritic, resolve_impl
+from auv_fmu_gym.training.lean_ppo import LeanPPO, LeanVecEnv, NumpyActorCritic, jax_available, resolve_impl
 from auv_fmu_gym.training.sb3 import build_model, make_vec_env, silent_logger
 
 N_ENVS, N_STEPS = 3, 64
@@ -177,15 +177,19 @@ def test_lean_vec_env_equals_dummy_vec_env(fmu_path, tmp_path):
     assert len(stock_rows) >= N_ENVS and lean_rows == stock_rows
 
 
-def test_saved_lean_model_loads_with_stock_ppo(fmu_path, tmp_path):
+@pytest.mark.parametrize("impl", ["lean", "jax"])
+def test_saved_lean_model_loads_with_stock_ppo(fmu_path, tmp_path, impl):
+    if impl == "jax" and not jax_available():
+        pytest.skip("the jax extra is not installed")
     preset = {
+        "ppo_impl": impl,
         "ppo": {"n_steps": 32, "batch_size": 32, "n_epochs": 1},
         "policy": {"pi": [64, 64], "vf": [64, 64], "activation": "tanh", "log_std_init": 0.0},
     }
     venv = make_vec_env("PathFollowing", 2, 0, {"fmu": fmu_path, "max_steps": 100})
     assert isinstance(venv, LeanVecEnv)
     model = build_model("PathFollowing", preset, venv, 0)
-    assert type(model) is LeanPPO
+    assert type(model).__name__ == {"lean": "LeanPPO", "jax": "JaxPPO"}[impl] and isinstance(model, LeanPPO)
     model.learn(64)
     assert model._lean_net is not None
     model.save(tmp_path / "model.zip")
@@ -204,14 +208,23 @@ def test_impl_switch(fmu_path, monkeypatch):
         "policy": {"pi": [8], "vf": [8], "activation": "tanh"},
     }
     monkeypatch.delenv("AUV_PPO_IMPL", raising=False)
-    assert resolve_impl() == "lean" and resolve_impl("sb3") == "sb3"
+    # The default: the compiled update where its extra is installed (make test installs it), else LeanPPO.
+    assert resolve_impl() == ("jax" if jax_available() else "lean") and resolve_impl("sb3") == "sb3"
     stock_env = make_vec_env("CrossTrack", 1, 0, {"fmu": fmu_path}, impl="sb3")
     assert type(stock_env) is DummyVecEnv
     assert type(build_model("CrossTrack", dict(preset, ppo_impl="sb3"), stock_env, 0)) is PPO
-    assert type(build_model("CrossTrack", preset, stock_env, 0)) is LeanPPO
+    assert type(build_model("CrossTrack", dict(preset, ppo_impl="lean"), stock_env, 0)) is LeanPPO
+    if jax_available():
+        from auv_fmu_gym.training.jax_ppo import JaxPPO
+
+        assert type(build_model("CrossTrack", preset, stock_env, 0)) is JaxPPO
+        assert issubclass(JaxPPO, LeanPPO)
+    else:
+        with pytest.raises(ValueError, match="needs the jax extra"):
+            resolve_impl("jax")
     monkeypatch.setenv("AUV_PPO_IMPL", "sb3")
     assert type(build_model("CrossTrack", preset, stock_env, 0)) is PPO  # the environment variable
     assert type(build_model("CrossTrack", dict(preset, ppo_impl="lean"), stock_env, 0)) is LeanPPO  # preset wins
     stock_env.close()
-    with pytest.raises(ValueError, match="ppo_impl must be one of lean, sb3"):
+    with pytest.raises(ValueError, match="ppo_impl must be one of jax, lean, sb3"):
         resolve_impl("fast")

@@ -74,7 +74,14 @@ class Job:
 
 
 def command(
-    job: Job, preset: str, config: str | None, fmu: str, timesteps: int | None, folder: str = "new"
+    job: Job,
+    preset: str,
+    config: str | None,
+    fmu: str,
+    timesteps: int | None,
+    folder: str = "new",
+    ppo_impl: str | None = None,
+    vector: str | None = None,
 ) -> list[str]:
     cmd = [sys.executable, "-m", "auv_fmu_gym.cli", "--fmu", fmu, "train", job.agent, "--preset", preset]
     if folder != "new":
@@ -84,6 +91,9 @@ def command(
         cmd += ["--config", config]
     if timesteps is not None:
         cmd += ["--timesteps", str(timesteps)]
+    for flag, value in (("--ppo-impl", ppo_impl), ("--vector", vector)):
+        if value is not None:
+            cmd += [flag, value]
     return cmd
 
 

@@ -53,17 +53,29 @@ from stable_baselines3.common.preprocessing import is_image_space
 from stable_baselines3.common.torch_layers import FlattenExtractor
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
-IMPLS = ("lean", "sb3")
+IMPLS = ("jax", "lean", "sb3")
 IMPL_ENV = "AUV_PPO_IMPL"
 LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))
 _ACTIVATIONS = {th.nn.Tanh: "tanh", th.nn.ReLU: "relu"}
 
 
+def jax_available() -> bool:
+    """Whether the jax extra (jax, jaxlib, optax) is installed: the compiled update's packages."""
+    import importlib.util
+
+    return all(importlib.util.find_spec(m) is not None for m in ("jax", "jaxlib", "optax"))
+
+
 def resolve_impl(choice: str | None = None) -> str:
-    """`choice` if given, else $AUV_PPO_IMPL, else "lean"; one of IMPLS."""
-    impl = choice if choice is not None else os.environ.get(IMPL_ENV) or "lean"
+    """`choice` if given (a preset's `ppo_impl`, `train --ppo-impl`), else $AUV_PPO_IMPL, else the fastest proven
+    equal to SB3's PPO that is installed: "jax" (`jax_ppo.JaxPPO`, the jax extra) or "lean"; one of IMPLS."""
+    impl = choice if choice is not None else os.environ.get(IMPL_ENV) or ("jax" if jax_available() else "lean")
     if impl not in IMPLS:
         raise ValueError(f"ppo_impl must be one of {', '.join(IMPLS)}, not {impl!r}")
+    if impl == "jax" and not jax_available():
+        raise ValueError(
+            "ppo_impl jax needs the jax extra (jax, jaxlib, optax): pip install 'auv-fmu-gym[jax]', or choose lean"
+        )
     return impl
 
 

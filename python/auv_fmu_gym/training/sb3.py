@@ -258,7 +258,7 @@ def make_vec_env(
         venv = NativeVecEnv(agent, n_envs, env_kwargs, vector_threads(threads))
     else:
         cls = ENVS[agent]
-        vec_env = LeanVecEnv if resolve_impl(impl) == "lean" else DummyVecEnv
+        vec_env = DummyVecEnv if resolve_impl(impl) == "sb3" else LeanVecEnv
         venv = vec_env([lambda: cls(**env_kwargs) for _ in range(n_envs)])
     # SB3's venv.seed(seed) gives env i the seed seed + i, so runs with seeds 0 and 1 would share 9 of their 10
     # episode streams. Independent streams per run and env instead (the VecEnv's next reset consumes them).
@@ -272,9 +272,9 @@ def env_seeds(seed: int, n_envs: int) -> list[int]:
 
 
 def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
-    """The preset's PPO on `venv`: `lean_ppo.LeanPPO` (SB3's PPO with a lean rollout path; its saved models are
-    ordinary PPO zips) or SB3's `PPO`, by the preset's `ppo_impl` ("lean" or "sb3"), else $AUV_PPO_IMPL, else
-    lean."""
+    """The preset's PPO on `venv`, by the preset's `ppo_impl`, else $AUV_PPO_IMPL, else the fastest installed
+    (`lean_ppo.resolve_impl`): "jax", `jax_ppo.JaxPPO` (LeanPPO with its update compiled by JAX); "lean",
+    `lean_ppo.LeanPPO` (SB3's PPO with a lean rollout path); "sb3", SB3's `PPO`. All three save ordinary PPO zips."""
     import torch
     from stable_baselines3 import PPO
 
@@ -291,7 +291,13 @@ def build_model(agent: str, preset: dict[str, Any], venv, seed: int):
     if linear_lr(preset):
         start = float(ppo["learning_rate"])
         ppo["learning_rate"] = lambda progress_remaining: start * progress_remaining
-    algorithm = LeanPPO if resolve_impl(preset.get("ppo_impl")) == "lean" else PPO
+    impl = resolve_impl(preset.get("ppo_impl"))
+    if impl == "jax":
+        from auv_fmu_gym.training.jax_ppo import JaxPPO
+
+        algorithm = JaxPPO
+    else:
+        algorithm = LeanPPO if impl == "lean" else PPO
     model = algorithm("MlpPolicy", venv, seed=seed, device="cpu", policy_kwargs=policy_kwargs, verbose=0, **ppo)
     model.set_logger(silent_logger())
     return model
