@@ -9,9 +9,13 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
 - the vector environments' step as a rollout calls it (10 environments, the paper preset's episodes, resets
   included): `LeanVecEnv` over the FMPy environments against the native batch (crates/native-env) with 1 and 2
   threads, with the ratios.
-- optionally PPO training with the paper's settings (10 environments, 1 torch thread) for the cross-track and the
-  end-to-end agent: stock SB3 PPO on a DummyVecEnv against `training.lean_ppo.LeanPPO` on a `LeanVecEnv` and on
-  the native vector environment (1 and 2 threads), with the ratios to LeanPPO on LeanVecEnv.
+- the vector environments' step as a rollout calls it for PathColav at the advanced level (4 environments, the
+  colav-paper preset's episodes: spheres in the path, the sonar).
+- optionally PPO training, rollouts and updates together (`--ppo`; 1 torch thread, 1 XLA thread): the paper preset
+  for the cross-track and the end-to-end agent, colav-paper at the advanced level for PathColav; stock SB3 PPO on a
+  DummyVecEnv, `training.lean_ppo.LeanPPO` on a `LeanVecEnv` (the reference of the ratios) and on the native
+  vector environment, and `training.jax_ppo.JaxPPO` (the update compiled) on both; with the time of the update
+  per environment step, so that what is left (the rollout) can be read off.
 - evaluation on the same suite scenarios (the validation split's random-calm paths, the committed cross-track agent
   with the PID elevator): the Rust runtime with 1 and 2 threads (the whole command, process start included)
   against the Python loop a user would write (Gymnasium env + SB3 `predict(deterministic=True)`).
@@ -202,30 +206,49 @@ def numpy_rate(n: int, repeat: int = 3) -> float:
     return _rate(run, n, repeat)
 
 
-PPO_AGENTS = ("CrossTrack", "PathFollowing")
-# (PPO implementation, vector environment, its threads): the columns of the PPO table.
+# (agent, preset, level): the rows of the vector-environment and PPO tables; PathColav on its paper preset's
+# environments at the advanced level (spheres in the path; no curriculum), the others on the paper preset's.
+PPO_ROWS = (("CrossTrack", "paper", None), ("PathFollowing", "paper", None), ("PathColav", "colav-paper", "advanced"))
+# (PPO implementation, vector environment, its threads): the columns of the PPO table; LeanPPO on LeanVecEnv over
+# FMPy is the reference of the ratios (the path before the compiled update).
 PPO_IMPLS = (
     (("sb3", "fmpy", 1), "SB3 PPO, DummyVecEnv"),
     (("lean", "fmpy", 1), "LeanPPO, LeanVecEnv"),
-    (("lean", "native", 1), "LeanPPO, native, 1 thr"),
-    (("lean", "native", 2), "LeanPPO, native, 2 thr"),
+    (("lean", "native", 1), "LeanPPO, native"),
+    (("jax", "fmpy", 1), "JaxPPO, LeanVecEnv"),
+    (("jax", "native", 1), "JaxPPO, native"),
 )
+PPO_REFERENCE = ("lean", "fmpy", 1)
 VECTORS = (("fmpy", 1, "LeanVecEnv over FMPy environments"), ("native", 1, "native, 1 thread"))
 VECTORS += (("native", 2, "native, 2 threads"),)
 
 
-def vector_rate(fmu, agent: str, vector: str, threads: int, n: int, n_envs: int = 10, repeat: int = 3) -> float:
-    """Environment steps per second of a vector environment's `step` as a rollout calls it (the paper preset's
-    episodes: 12 random waypoints, its step cap and reward floor; resets where episodes end, infos built), with a
-    constant action. `vector` "fmpy" is LeanVecEnv over the FMPy environments, "native" the native batch. Best of
-    `repeat` rounds of n // n_envs vector steps, each from the same seeds."""
+def _row_preset(preset_name: str, level: str | None) -> dict:
+    """The preset of a row, its curriculum replaced by one level."""
     from auv_fmu_gym.training.presets import load_preset
+
+    preset = load_preset(preset_name)
+    if level is not None:
+        preset = {k: v for k, v in preset.items() if k != "curriculum"}
+        preset["env"] = dict(preset["env"], level=level)
+    return preset
+
+
+def vector_rate(
+    fmu, agent: str, vector: str, threads: int, n: int, preset: str = "paper", level=None, repeat: int = 3
+) -> float:
+    """Environment steps per second of a vector environment's `step` as a rollout calls it (the preset's episodes,
+    its number of environments; resets where episodes end, infos built), with a constant action. `vector` "fmpy"
+    is LeanVecEnv over the FMPy environments, "native" the native batch. Best of `repeat` rounds of n // n_envs
+    vector steps, each from the same seeds."""
     from auv_fmu_gym.training.sb3 import make_vec_env
 
-    env = dict(load_preset("paper")["env"], fmu=fmu)
-    venv = make_vec_env(agent, n_envs, 0, env, vector=vector, threads=threads)
+    chosen = _row_preset(preset, level)
+    n_envs = int(chosen["n_envs"])
+    env = dict(chosen["env"], fmu=fmu)
+    venv = make_vec_env(agent, n_envs, 0, env, impl="lean", vector=vector, threads=threads)
     action = np.full((n_envs, venv.action_space.shape[0]), 0.1, np.float32)
-    if agent == "PathFollowing":
+    if agent in ("PathFollowing", "PathColav"):
         action[:, 0] = 0.2  # thrust n = (a + 1) / 2 = 0.6
     rounds = max(n // n_envs, 1)
     best = float("inf")
@@ -248,39 +271,66 @@ def ppo_rate(
     smoke: bool = False,
     vector: str = "fmpy",
     threads: int = 1,
-) -> float:
-    """Environment steps per second absorbed by `learn()` with the paper's preset, as `train` builds it
-    (make_vec_env + VecMonitor, build_model) with PPO implementation `impl` ("sb3" or "lean") on the vector
-    environment `vector` ("fmpy" or "native", with `threads`); `rollouts` rollouts and as many updates. With
-    `smoke`, one rollout of 2 environments x 64 steps, batch 64, one epoch."""
+    preset: str = "paper",
+    level: str | None = None,
+) -> tuple[float, float]:
+    """(environment steps per second absorbed by `learn()`, the share of its time in the updates) with `preset`
+    (and `level`), as `train` builds it (make_vec_env + VecMonitor, build_model) with PPO implementation `impl`
+    ("sb3", "lean" or "jax") on the vector environment `vector` ("fmpy" or "native", with `threads`): `rollouts`
+    rollouts and as many updates, timed after one rollout and update that are not (the compiled update compiles
+    there, once per process and shape). With `smoke`, one timed rollout of 2 environments x 64 steps, batch 64,
+    one epoch."""
     import torch
     from stable_baselines3.common.vec_env import VecMonitor
 
-    from auv_fmu_gym.training.presets import load_preset
     from auv_fmu_gym.training.sb3 import build_model, make_vec_env
 
     torch.set_num_threads(1)
-    preset = dict(load_preset("paper"), ppo_impl=impl)
+    chosen = dict(_row_preset(preset, level), ppo_impl=impl)
     if smoke:
         rollouts = 1
-        preset = dict(preset, n_envs=2, ppo=dict(preset["ppo"], n_steps=64, batch_size=64, n_epochs=1))
-    env = dict(preset["env"], fmu=fmu)
-    venv = VecMonitor(make_vec_env(agent, preset["n_envs"], 0, env, impl=impl, vector=vector, threads=threads))
-    model = build_model(agent, preset, venv, 0)
-    steps = rollouts * preset["n_envs"] * preset["ppo"]["n_steps"]
+        chosen = dict(chosen, n_envs=2, ppo=dict(chosen["ppo"], n_steps=64, batch_size=64, n_epochs=1))
+    env = dict(chosen["env"], fmu=fmu)
+    venv = VecMonitor(make_vec_env(agent, chosen["n_envs"], 0, env, impl=impl, vector=vector, threads=threads))
+    model = build_model(agent, chosen, venv, 0)
+    per_rollout = chosen["n_envs"] * chosen["ppo"]["n_steps"]
+    model.learn(total_timesteps=per_rollout)
+    updating = [0.0]
+    train = model.train
+
+    def timed_train():
+        t = time.perf_counter()
+        train()
+        updating[0] += time.perf_counter() - t
+
+    model.train = timed_train
     t = time.perf_counter()
-    model.learn(total_timesteps=steps)
-    rate = model.num_timesteps / (time.perf_counter() - t)
+    model.learn(total_timesteps=rollouts * per_rollout, reset_num_timesteps=False)
+    wall = time.perf_counter() - t
     venv.close()
-    return rate
+    return rollouts * per_rollout / wall, updating[0] / wall
 
 
-def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, tuple[str, str, int]], float]:
-    """ppo_rate for every (agent, column) of PPO_AGENTS x PPO_IMPLS."""
+def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, tuple[str, str, int]], tuple[float, float]]:
+    """ppo_rate for every (row, column) of PPO_ROWS x PPO_IMPLS (the columns whose packages are installed):
+    paper rows 2 timed rollouts of 61,440 steps, PathColav 8 of 4,096."""
+    from auv_fmu_gym.training.lean_ppo import jax_available
+
     return {
-        (agent, column): ppo_rate(fmu, agent, column[0], smoke=smoke, vector=column[1], threads=column[2])
-        for agent in PPO_AGENTS
+        (agent, column): ppo_rate(
+            fmu,
+            agent,
+            column[0],
+            rollouts=2 if preset == "paper" else 8,
+            smoke=smoke,
+            vector=column[1],
+            threads=column[2],
+            preset=preset,
+            level=level,
+        )
+        for agent, preset, level in PPO_ROWS
         for column, _ in PPO_IMPLS
+        if column[0] != "jax" or jax_available()
     }
 
 
@@ -471,6 +521,10 @@ def sonar_costs(fmu, smoke: bool = False) -> tuple[float, float, float]:
     )
 
 
+def _row_label(agent: str, preset: str, level: str | None) -> str:
+    return f"{agent} ({preset}{', ' + level if level else ''})"
+
+
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(
         prog="python -m auv_fmu_gym.bench", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -480,7 +534,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument(
         "--ppo",
         action="store_true",
-        help="also measure PPO training throughput, stock SB3 against LeanPPO (about a minute)",
+        help="also measure PPO training throughput: stock SB3, LeanPPO and the compiled update (a few minutes)",
     )
     p.add_argument(
         "--rllib",
@@ -539,33 +593,38 @@ def main(argv: list[str] | None = None) -> None:
     ]:
         print(f"{name:56s} {cost * 1e6:10.1f} {cost / fmu_sonar if fmu_sonar > 0 else math.nan:10.1f}x")
     vectors = {
-        (agent, v, k): vector_rate(args.fmu, agent, v, k, n, repeat=repeat)
-        for agent in PPO_AGENTS
+        (agent, v, k): vector_rate(args.fmu, agent, v, k, n, preset, level, repeat=repeat)
+        for agent, preset, level in PPO_ROWS
         for v, k, _ in VECTORS
     }
-    print(f"\nVector environments, 10 envs, paper preset's episodes, rk4 ({how}): env steps/s of venv.step")
-    print(f"{'':16s}" + "".join(f" {label:>34s}" for *_, label in VECTORS))
-    for agent in PPO_AGENTS:
+    print(f"\nVector environments as a rollout steps them ({how}; rk4): env steps/s of venv.step")
+    print(f"{'':34s}" + "".join(f" {label:>34s}" for *_, label in VECTORS))
+    for agent, preset, level in PPO_ROWS:
         base = vectors[agent, "fmpy", 1]
         cells = "".join(
             f" {vectors[agent, v, k]:10.0f} {1e6 / vectors[agent, v, k]:6.2f} us {vectors[agent, v, k] / base:6.2f}x"
             + " " * 6
             for v, k, _ in VECTORS
         )
-        print(f"{agent:16s}{cells}")
-    print("  (us: per env step; x: against LeanVecEnv over FMPy in this run)")
+        print(f"{_row_label(agent, preset, level):34s}{cells}")
+    print("  (us: per env step; x: against LeanVecEnv over FMPy in this run; paper: 10 envs, colav-paper: 4)")
     if args.ppo:
         rates = ppo_rates(args.fmu, args.smoke)
         what = (
-            "smoke: 1 rollout of 2 envs x 64 steps" if args.smoke else "2 rollouts of 10 envs x 6144 steps, 2 updates"
+            "smoke: 1 rollout of 2 envs x 64 steps"
+            if args.smoke
+            else "after one untimed rollout and update: paper 2 rollouts of 10 envs x 6144, colav-paper 8 of 4 x 1024"
         )
-        print(f"\nPPO training, paper preset ({what}; 1 torch thread): env steps/s of learn()")
-        print(f"{'':16s}" + "".join(f" {label:>24s}" for _, label in PPO_IMPLS) + f" {'x LeanVecEnv':>13s}")
-        lean = PPO_IMPLS[1][0]
-        for agent in PPO_AGENTS:
-            cells = "".join(f" {rates[agent, column]:24.0f}" for column, _ in PPO_IMPLS)
-            ratios = " ".join(f"{rates[agent, column] / rates[agent, lean]:.2f}x" for column, _ in PPO_IMPLS)
-            print(f"{agent:16s}{cells}   {ratios}")
+        print(f"\nPPO training ({what}; 1 torch thread, 1 XLA thread): env steps/s of learn(), rollouts and updates")
+        columns = [(c, label) for c, label in PPO_IMPLS if any(key[1] == c for key in rates)]
+        print(f"{'':34s}" + "".join(f" {label:>20s}" for _, label in columns) + "   x LeanPPO, LeanVecEnv")
+        for agent, preset, level in PPO_ROWS:
+            reference = rates[agent, PPO_REFERENCE][0]
+            cells = "".join(f" {rates[agent, c][0]:20.0f}" for c, _ in columns)
+            ratios = " ".join(f"{rates[agent, c][0] / reference:.2f}x" for c, _ in columns)
+            print(f"{_row_label(agent, preset, level):34s}{cells}   {ratios}")
+            shares = "".join(f" {1e6 * rates[agent, c][1] / rates[agent, c][0]:13.1f} us upd" for c, _ in columns)
+            print(f"{'  of which the update, per step':34s}{shares}")
     if args.rllib:
         try:
             import ray  # noqa: F401

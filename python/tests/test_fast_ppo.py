@@ -186,7 +186,7 @@ def test_saved_lean_model_loads_with_stock_ppo(fmu_path, tmp_path, impl):
         "ppo": {"n_steps": 32, "batch_size": 32, "n_epochs": 1},
         "policy": {"pi": [64, 64], "vf": [64, 64], "activation": "tanh", "log_std_init": 0.0},
     }
-    venv = make_vec_env("PathFollowing", 2, 0, {"fmu": fmu_path, "max_steps": 100})
+    venv = make_vec_env("PathFollowing", 2, 0, {"fmu": fmu_path, "max_steps": 100}, vector="fmpy")
     assert isinstance(venv, LeanVecEnv)
     model = build_model("PathFollowing", preset, venv, 0)
     assert type(model).__name__ == {"lean": "LeanPPO", "jax": "JaxPPO"}[impl] and isinstance(model, LeanPPO)

@@ -24,9 +24,17 @@ VECTOR_ENV = "AUV_VECTOR"
 THREADS_ENV = "AUV_VECTOR_THREADS"
 
 
-def resolve_vector(choice: str | None = None) -> str:
-    """`choice` if given (a preset's `vector`), else $AUV_VECTOR, else "fmpy"; one of VECTORS."""
-    vector = choice if choice is not None else os.environ.get(VECTOR_ENV) or "fmpy"
+def native_available() -> bool:
+    """Whether the native vector environment's extension (`auv_fmu_native`, make native or the wheel) is installed."""
+    import importlib.util
+
+    return importlib.util.find_spec("auv_fmu_native") is not None
+
+
+def resolve_vector(choice: str | None = None, default: str = "fmpy") -> str:
+    """`choice` if given (a preset's `vector`, `train --vector`), else $AUV_VECTOR, else `default`; one of
+    VECTORS."""
+    vector = choice if choice is not None else os.environ.get(VECTOR_ENV) or default
     if vector not in VECTORS:
         raise ValueError(f"vector must be one of {', '.join(VECTORS)}, not {vector!r}")
     return vector

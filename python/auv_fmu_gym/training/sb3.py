@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import base64
 import json
+import os
 import shutil
 import time
 from pathlib import Path
@@ -245,20 +246,36 @@ def make_vec_env(
     vector: str | None = None,
     threads: int | None = None,
 ):
-    """n_envs environments stepped in this process. `vector` "fmpy" (the default): each with its own FMPy FMU
-    instance, in a `LeanVecEnv` for the lean PPO implementation, SB3's `DummyVecEnv` for "sb3" (`impl`, else
-    $AUV_PPO_IMPL, else lean); "native": one native batch of n_envs instances (`native_vec.NativeVecEnv`, the same
-    numbers bitwise) over `threads` threads (else $AUV_VECTOR_THREADS, else 1)."""
+    """n_envs environments stepped in this process, by `vector` (a preset's), else $AUV_VECTOR, else the native
+    batch where its extension is installed and covers the environment, else FMPy. "native": one native batch of
+    n_envs instances (`native_vec.NativeVecEnv`, the same numbers bitwise, python/tests/test_native.py) over
+    `threads` threads (else $AUV_VECTOR_THREADS, else 1); "fmpy": each environment with its own FMPy FMU instance,
+    in a `LeanVecEnv`, or SB3's `DummyVecEnv` for the stock implementation (`impl` "sb3", whose default vector is
+    FMPy: the reference stays stock throughout)."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     from auv_fmu_gym.training.lean_ppo import LeanVecEnv, resolve_impl
-    from auv_fmu_gym.training.native_vec import NativeVecEnv, resolve_vector, vector_threads
+    from auv_fmu_gym.training.native_vec import (
+        VECTOR_ENV,
+        NativeVecEnv,
+        native_available,
+        resolve_vector,
+        vector_threads,
+    )
 
-    if resolve_vector(vector) == "native":
-        venv = NativeVecEnv(agent, n_envs, env_kwargs, vector_threads(threads))
-    else:
+    chosen = vector if vector is not None else os.environ.get(VECTOR_ENV) or None
+    stock = resolve_impl(impl) == "sb3"  # the reference: stock SB3 on FMPy unless told otherwise
+    venv = None
+    if resolve_vector(chosen, default="native" if native_available() and not stock else "fmpy") == "native":
+        try:
+            venv = NativeVecEnv(agent, n_envs, env_kwargs, vector_threads(threads))
+        except ValueError:
+            if chosen is not None:
+                raise
+            # The default only: an environment the batch has no twin of (a reward variant, rendering) steps on FMPy.
+    if venv is None:
         cls = ENVS[agent]
-        vec_env = DummyVecEnv if resolve_impl(impl) == "sb3" else LeanVecEnv
+        vec_env = DummyVecEnv if stock else LeanVecEnv
         venv = vec_env([lambda: cls(**env_kwargs) for _ in range(n_envs)])
     # SB3's venv.seed(seed) gives env i the seed seed + i, so runs with seeds 0 and 1 would share 9 of their 10
     # episode streams. Independent streams per run and env instead (the VecEnv's next reset consumes them).
