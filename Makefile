@@ -77,7 +77,7 @@ runtime:
 ## beside it). -O keeps each suite's output together.
 test:
 	$(MAKE) -j8 --no-print-directory test-setup
-	$(MAKE) -j2 -O --no-print-directory py-test other-suites
+	$(MAKE) -j2 -O --no-print-directory py-test-run other-suites
 
 .PHONY: other-suites check
 other-suites:
@@ -91,7 +91,7 @@ check: lint fmu agents runtime venv-fmugym chromium
 	$(PYTEST_ENV) $(PY) -m pytest -q -n 2 --dist loadfile -m "not slow" --durations=10 python/tests
 
 .PHONY: test-setup rust-build bench-build
-test-setup: fmu agents venv runtime venv-fmugym wheel rust-build bench-build chromium
+test-setup: fmu agents venv runtime iproute2 venv-fmugym wheel rust-build bench-build chromium
 
 ## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation and the license texts of the
 ## linked crates). The library is linked by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
@@ -270,7 +270,8 @@ native: $(VENV)/.native
 
 # Linked by zig against glibc $(GLIBC_BASELINE) like the FMU (maturin --zig), for CPython's stable ABI from 3.11: the
 # same extension goes into make wheel's one wheel.
-$(VENV)/.native: $(NATIVE_SOURCES) $(VENV)/.lock-build $(VENV)/.lock-dev
+# It needs the build extra alone (maturin, zig), so that its compile overlaps dev's install.
+$(VENV)/.native: $(NATIVE_SOURCES) $(VENV)/.lock-build
 	rm -rf $(NATIVE_WHEELS)
 	PATH=$(CURDIR)/$(VENV)/bin:$$PATH $(VENV)/bin/maturin build --quiet --release --locked --zig \
 		--compatibility manylinux_$(subst .,_,$(GLIBC_BASELINE)) -m crates/native-env/Cargo.toml -i $(PY) -o $(NATIVE_WHEELS)
@@ -319,8 +320,15 @@ $(VENV_FMUGYM)/.lock: $(LOCKS)/fmugym.txt
 # Two workers (pytest-xdist), each taking whole modules, so that a module's fixtures (a local Ray, the installed
 # wheel) are made once.
 PYTEST_ENV := AUV_FMU=$(FMU) AUV_AGENTS=$(CURDIR)/target/agents AUV_CHROMIUM=$$(command -v chromium)
+PYTEST_ALL = $(PYTEST_ENV) AUV_WHEEL=$(WHEEL_FILE) $(PY) -m pytest -q -n 2 --dist loadfile --durations=15 python/tests
 py-test: fmu agents venv runtime iproute2 chromium venv-fmugym wheel
-	$(PYTEST_ENV) AUV_WHEEL=$(WHEEL_FILE) $(PY) -m pytest -q -n 2 --dist loadfile --durations=15 python/tests
+	$(PYTEST_ALL)
+
+# make test's second stage: the same pytest run without checking its prerequisites again (test-setup has just made
+# them; cargo's no-op builds and the wheel's re-packing took 50 s there).
+.PHONY: py-test-run
+py-test-run:
+	$(PYTEST_ALL)
 
 lint: venv
 	$(CARGO) fmt --all --check
@@ -357,7 +365,7 @@ bench-build:
 bench-smoke: fmu venv $(RAY_TOKEN) bench-build
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p auv-fmu --bench step
 	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(CARGO) bench --locked -p policy-runtime --bench closed_loop
-	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --rllib
+	AUV_BENCH_SMOKE=1 $(BENCH_ENV) $(PY) -m auv_fmu_gym.bench --ppo --rllib
 
 ## Train the committed agents and evaluate them beside the PID on the test split (about two hours on 2 cores):
 ## the cross-track agents with the `metres` preset (seeds 0-4), the pair chosen on the validation split by

@@ -295,18 +295,28 @@ def test_a_curriculum_run_switches_levels_keeps_each_stage_and_resumes_mid_stage
 
 
 def test_stock_sb3_and_lean_ppo_train_the_agent_alike(tmp_path, fmu_path):
-    """The same tiny curriculum run with stock SB3's PPO and with LeanPPO (its lean rollout path and fused Adam):
-    the same validation passes and success rates, the scores equal but for float32 rounding (measured 2e-9)."""
+    """The same tiny curriculum run with stock SB3's PPO, with LeanPPO (its lean rollout path and fused Adam) and
+    with JaxPPO (the update compiled; chosen on the command line): the same validation passes and success rates,
+    the scores equal but for float32 rounding (measured 2e-9 for LeanPPO, 1.0e-6 for JaxPPO: XLA's float32
+    sums are not torch's)."""
+    from auv_fmu_gym.training.lean_ppo import jax_available
+
     scores = {}
-    for impl in ("sb3", "lean"):
+    impls = ("sb3", "lean", "jax") if jax_available() else ("sb3", "lean")
+    for impl in impls:
         config = tmp_path / f"{impl}.toml"
-        config.write_text(TINY_COLAV.replace("n_envs = 2", f'n_envs = 2\nppo_impl = "{impl}"'))
+        in_preset = f'n_envs = 2\nppo_impl = "{impl}"' if impl != "jax" else "n_envs = 2"
+        config.write_text(TINY_COLAV.replace("n_envs = 2", in_preset))
         out = tmp_path / impl
         argv = ["--fmu", fmu_path, "train", "colav", "--preset", "tc", "--config", str(config), "--out", str(out)]
-        assert main([*argv, "--timesteps", "512", "--no-progress"]) == 0
-        assert json.loads((out / "run.json").read_text())["ppo_impl"] == {"sb3": "PPO", "lean": "LeanPPO"}[impl]
+        flags = ["--ppo-impl", "jax"] if impl == "jax" else []
+        assert main([*argv, "--timesteps", "512", "--no-progress", *flags]) == 0
+        run = json.loads((out / "run.json").read_text())
+        assert run["ppo_impl"] == {"sb3": "PPO", "lean": "LeanPPO", "jax": "JaxPPO"}[impl]
         with open(out / "validation.csv") as f:
             scores[impl] = [(r["timesteps"], float(r["score"]), r["success_rate"]) for r in csv.DictReader(f)]
     assert len(scores["sb3"]) == 2
-    for (t, score, rate), (t2, score2, rate2) in zip(scores["sb3"], scores["lean"], strict=True):
-        assert (t, rate) == (t2, rate2) and score == pytest.approx(score2, rel=1e-6)
+    for impl in impls[1:]:
+        for (t, score, rate), (t2, score2, rate2) in zip(scores["sb3"], scores[impl], strict=True):
+            tolerance = 1e-6 if impl == "lean" else 1e-5
+            assert (t, rate) == (t2, rate2) and score == pytest.approx(score2, rel=tolerance), impl
