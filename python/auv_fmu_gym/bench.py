@@ -33,6 +33,7 @@ measurements.
 from __future__ import annotations
 
 import argparse
+import itertools
 import math
 import os
 import shutil
@@ -273,8 +274,9 @@ def ppo_rate(
     threads: int = 1,
     preset: str = "paper",
     level: str | None = None,
-) -> tuple[float, float]:
-    """(environment steps per second absorbed by `learn()`, the share of its time in the updates) with `preset`
+) -> tuple[float, float, float]:
+    """(environment steps per second absorbed by `learn()`, the share of its time in the updates, the update's
+    floating-point operations per environment step: `update_flops`) with `preset`
     (and `level`), as `train` builds it (make_vec_env + VecMonitor, build_model) with PPO implementation `impl`
     ("sb3", "lean" or "jax") on the vector environment `vector` ("fmpy" or "native", with `threads`): `rollouts`
     rollouts and as many updates, timed after one rollout and update that are not (the compiled update compiles
@@ -307,11 +309,41 @@ def ppo_rate(
     t = time.perf_counter()
     model.learn(total_timesteps=rollouts * per_rollout, reset_num_timesteps=False)
     wall = time.perf_counter() - t
+    flops = update_flops(venv.observation_space.shape[0], venv.action_space.shape[0], chosen)
     venv.close()
-    return rollouts * per_rollout / wall, updating[0] / wall
+    return rollouts * per_rollout / wall, updating[0] / wall, flops
 
 
-def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, tuple[str, str, int]], tuple[float, float]]:
+def update_flops(n_obs: int, n_act: int, preset: dict) -> float:
+    """Floating-point operations of one PPO update per environment step with the preset's networks: n_epochs
+    passes, each the forward (2 x in x out per dense layer of the actor and the critic) and the backward (twice
+    the forward) of every sample."""
+    forward = 0
+    for widths, out in ((preset["policy"]["pi"], n_act), (preset["policy"]["vf"], 1)):
+        sizes = [n_obs, *widths, out]
+        forward += sum(2 * a * b for a, b in itertools.pairwise(sizes))
+    return 3.0 * forward * int(preset["ppo"]["n_epochs"])
+
+
+def matmul_peak(smoke: bool = False) -> float:
+    """FLOP/s of a float32 1024 x 1024 matrix product compiled by XLA on the thread JaxPPO's update runs on: what
+    the update's arithmetic could reach here at best."""
+    # JAX as jax_ppo starts it (XLA on one thread)
+    from auv_fmu_gym.training.jax_ppo import jax, jnp
+
+    n = 256 if smoke else 1024
+    a = jnp.ones((n, n), jnp.float32)
+    product = jax.jit(lambda x: x @ x)
+    product(a).block_until_ready()
+    best = float("inf")
+    for _ in range(1 if smoke else 5):
+        t = time.perf_counter()
+        product(a).block_until_ready()
+        best = min(best, time.perf_counter() - t)
+    return 2.0 * n**3 / best
+
+
+def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, tuple[str, str, int]], tuple[float, float, float]]:
     """ppo_rate for every (row, column) of PPO_ROWS x PPO_IMPLS (the columns whose packages are installed):
     paper rows 2 timed rollouts of 61,440 steps, PathColav 8 of 4,096."""
     from auv_fmu_gym.training.lean_ppo import jax_available
@@ -625,6 +657,17 @@ def main(argv: list[str] | None = None) -> None:
             print(f"{_row_label(agent, preset, level):34s}{cells}   {ratios}")
             shares = "".join(f" {1e6 * rates[agent, c][1] / rates[agent, c][0]:13.1f} us upd" for c, _ in columns)
             print(f"{'  of which the update, per step':34s}{shares}")
+        if any(c[0] == "jax" for c, _ in columns):
+            peak = matmul_peak(args.smoke)
+            print(f"The compiled update's arithmetic (XLA's float32 1024^2 matmul here: {peak / 1e9:.0f} GFLOP/s):")
+            for agent, preset, level in PPO_ROWS:
+                rate, share, flops = rates[agent, ("jax", "native", 1)]
+                seconds = share / rate
+                print(
+                    f"  {_row_label(agent, preset, level):32s} {flops / 1e3:6.0f} kFLOP per env step in "
+                    f"{seconds * 1e6:5.1f} us: {flops / seconds / 1e9:5.1f} GFLOP/s, {flops / seconds / peak:4.0%} "
+                    f"of the matmul's; at its rate {flops / peak * 1e6:.1f} us"
+                )
     if args.rllib:
         try:
             import ray  # noqa: F401
