@@ -1,8 +1,11 @@
-//! Reads an FMI 2.0 `modelDescription.xml` into plain Rust types.
+//! Reads an FMI 2.0 `modelDescription.xml` into plain Rust types, and derives the FMI 3.0 model description from
+//! it ([`fmi3`]): the 2.0 file stays the single source of the interface.
 //!
 //! One reader serves three users, so that none of them can drift from the XML: the FMU's `build.rs`
 //! (which generates the value-reference table), the packager (which writes the documentation page)
 //! and the importer (which looks variables up by name).
+
+pub mod fmi3;
 
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
@@ -270,8 +273,12 @@ pub struct ModelDescription {
     pub model_name: String,
     pub guid: String,
     pub description: String,
+    pub author: String,
     pub version: String,
+    pub license: String,
+    pub copyright: String,
     pub generation_tool: String,
+    pub variable_naming_convention: Option<String>,
     pub co_simulation: Option<CoSimulation>,
     pub units: Vec<Unit>,
     pub simple_types: Vec<SimpleType>,
@@ -446,8 +453,12 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
                     .required("guid", "fmiModelDescription", pos)?
                     .to_owned();
                 md.description = attrs.text("description");
+                md.author = attrs.text("author");
                 md.version = attrs.text("version");
+                md.license = attrs.text("license");
+                md.copyright = attrs.text("copyright");
                 md.generation_tool = attrs.text("generationTool");
+                md.variable_naming_convention = attrs.owned("variableNamingConvention");
             }
             b"CoSimulation" => {
                 md.co_simulation = Some(CoSimulation {
