@@ -22,8 +22,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// The suites file's format: version 2 adds the vehicle, sensor and actuator distributions
-/// ([`crate::uncertainty`]); version 1 files still read.
-pub const SUITES_VERSION: i64 = 2;
+/// ([`crate::uncertainty`]), version 3 a perturbation's given `factor` (operational changes of the vehicle);
+/// version 1 and 2 files still read.
+pub const SUITES_VERSION: i64 = 3;
 /// `configs/scenarios.toml` in the current folder or the nearest parent that has one, else the bundled one
 /// ([`crate::locate::suites`]).
 pub fn default_file() -> Option<PathBuf> {
@@ -109,6 +110,11 @@ impl Suite {
             }
             let mut u = Uncertainty::parse(raw.0, raw.1, raw.2, &self.groups)
                 .map_err(|e| format!("{at}: {e}"))?;
+            if version < 3 && u.vehicle.iter().any(|p| p.factor.is_some()) {
+                return Err(format!(
+                    "{at}: a vehicle factor needs version 3 of the suites file"
+                ));
+            }
             for name in self.conditions[i].include.clone() {
                 let Some(other) = self.conditions[..i].iter().find(|d| d.name == name) else {
                     return Err(format!(

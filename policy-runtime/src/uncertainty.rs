@@ -5,7 +5,9 @@
 //! - `vehicle = [{ groups = [..], p = 0.3 }, ..]`: a relative perturbation of named groups of `vehicle.*`
 //!   coefficients (the suite's `[SUITE.groups]`): each coefficient multiplied by `exp(U(-ln(1+p), ln(1+p)))`,
 //!   independently, or (`common = true`) each group by one common factor; the factor is positive, so a
-//!   coefficient keeps its sign and its physical rule (damping stays dissipative);
+//!   coefficient keeps its sign and its physical rule (damping stays dissipative). Version 3: `factor = 1.3`
+//!   instead of `p` gives the factor (every coefficient of the groups times 1.3; nothing drawn), `factor =
+//!   [1.2, 1.4]` draws it log-uniformly in the range (per coefficient, or per group with `common`);
 //! - `sensor = { noise = { position = 0.2, .. }, bias = { .. } }` and `actuator = { delay = 1, .. }`: values of
 //!   `sensor.*` and `actuator.*` parameters, each a number or a uniform range `[low, high]` (an Integer parameter
 //!   draws an integer in `low..=high`); a condition with any sensor setting also draws `sensor.seed`;
@@ -30,16 +32,35 @@ pub struct Drawn {
     pub factors: BTreeMap<String, f64>,
 }
 
-/// A relative perturbation of named groups of `vehicle.*` coefficients.
+/// A relative perturbation of named groups of `vehicle.*` coefficients: drawn within `p`, or (version 3) a given
+/// `factor`, a number or a log-uniform range.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Perturbation {
     pub groups: Vec<String>,
     /// Each factor lies in [1/(1+p), 1+p], log-uniform.
-    pub p: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub p: Option<f64>,
+    /// Version 3: the factor itself (every coefficient of the groups times it), or a range [low, high] it is drawn
+    /// from log-uniformly: an operational change of the vehicle (a payload, fouling, a damaged fin) rather than
+    /// an unknown one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub factor: Option<Setting>,
     /// One factor per group instead of one per coefficient.
     #[serde(default)]
     pub common: bool,
+}
+
+impl Perturbation {
+    /// ln of the factor's bounds: [-ln(1+p), ln(1+p)] or [ln low, ln high] (equal for a given factor).
+    fn log_bounds(&self) -> (f64, f64) {
+        match (self.p, self.factor) {
+            (_, Some(Setting::Value(f))) => (f.ln(), f.ln()),
+            (_, Some(Setting::Range([a, b]))) => (a.ln(), b.ln()),
+            (Some(p), None) => (-(1.0 + p).ln(), (1.0 + p).ln()),
+            (None, None) => (0.0, 0.0),
+        }
+    }
 }
 
 /// A parameter's setting: a value, or a uniform range `[low, high]`.
@@ -79,8 +100,29 @@ impl Uncertainty {
                 .map_err(|e: toml::de::Error| format!("vehicle: {}", e.message()))?,
         };
         for p in &vehicle {
-            if !(p.p.is_finite() && p.p >= 0.0) {
-                return Err(format!("vehicle: p = {} must be >= 0", p.p));
+            match (p.p, p.factor) {
+                (Some(_), Some(_)) => return Err("vehicle: give p or factor, not both".into()),
+                (None, None) => {
+                    return Err("vehicle: a perturbation needs p (a spread) or factor".into())
+                }
+                (Some(v), None) if !(v.is_finite() && v >= 0.0) => {
+                    return Err(format!("vehicle: p = {v} must be >= 0"));
+                }
+                (None, Some(f)) => {
+                    let ok = match f {
+                        Setting::Value(v) => v.is_finite() && v > 0.0,
+                        Setting::Range([a, b]) => {
+                            a.is_finite() && b.is_finite() && a > 0.0 && a <= b
+                        }
+                    };
+                    if !ok {
+                        return Err(format!(
+                            "vehicle: factor {f:?} must be a positive number or a range [low, high] with 0 < low <= high \
+                             (a factor keeps each coefficient's sign)"
+                        ));
+                    }
+                }
+                _ => {}
             }
             if p.groups.is_empty() {
                 return Err("vehicle: a perturbation names no group".into());
@@ -158,15 +200,22 @@ impl Uncertainty {
         let mut factors = BTreeMap::new();
         let mut rng = SplitMix64::new(seed as u64, "vehicle");
         for (p, names) in self.coefficients(groups)? {
-            let spread = (1.0 + p.p).ln();
+            let (low, high) = p.log_bounds();
             let mut common = None;
             for n in names {
                 let name = format!("vehicle.{n}");
                 let nominal = nominal(fmu, &name)?;
                 let factor = match (p.common, common) {
                     (true, Some(f)) => f,
+                    // A given factor draws nothing (the stream's next draws stay where they were).
+                    _ if matches!(p.factor, Some(Setting::Value(_))) => low.exp(),
                     _ => {
-                        let f = (spread * (2.0 * rng.uniform() - 1.0)).exp();
+                        let f = if p.p.is_some() {
+                            // p's form, kept to the bit: exp(ln(1+p) (2u - 1))
+                            (high * (2.0 * rng.uniform() - 1.0)).exp()
+                        } else {
+                            (low + (high - low) * rng.uniform()).exp()
+                        };
                         if p.common {
                             common = Some(f);
                         }

@@ -20,7 +20,8 @@ from typing import Any
 from auv_fmu_gym.basics.files import data_file, read_section
 
 RUNTIME_ENV = "AUV_POLICY_RUN"
-SUITES_VERSIONS = (1, 2)  # of configs/scenarios.toml's format (2: the vehicle, sensor and actuator distributions)
+# configs/scenarios.toml's formats: 2 adds the vehicle, sensor and actuator distributions, 3 the vehicle's given factors
+SUITES_VERSIONS = (1, 2, 3)
 SEED_MAX = 2**31 - 1
 EVAL_SPLITS = ("test", "validation")
 SCENARIOS_FORMAT = "auv-fmu-scenarios"

@@ -41,7 +41,7 @@ def same_distribution(a, b, what: str) -> None:
     assert stats.ks_2samp(a, b).pvalue > 1e-3, what
 
 
-@pytest.mark.parametrize("condition", ["mismatch-30", "actuators", "all"])
+@pytest.mark.parametrize("condition", ["mismatch-30", "actuators", "all", "payload-severe", "combined-severe"])
 def test_the_two_samplers_have_the_same_marginals(condition):
     rust, py = runtime_draws(condition), python_draws(condition)
     names = sorted(rust[0]["parameters"].keys() & set(py[0]["parameters"]))
@@ -93,6 +93,36 @@ def test_a_common_factor_and_an_integer_range(tmp_path):
     counts = [np.bincount([d["parameters"]["actuator.delay"] for d in draws], minlength=4) for draws in (rust, py)]
     assert stats.chisquare(counts[0], counts[1] * (N / counts[1].sum())).pvalue > 1e-3
     assert all(abs(c - N / 4) < 5 * math.sqrt(N / 4) for c in counts[1])
+
+
+def test_given_and_ranged_factors(tmp_path):
+    """Version 3: a given factor moves every coefficient of its groups by exactly it, in both samplers (the
+    operational conditions); a factor range draws log-uniformly within it, one factor per coefficient."""
+    for draws in (runtime_draws("combined-severe")[:50], python_draws("combined-severe")[:50]):
+        for d in draws:
+            f = d["factors"]
+            assert f["vehicle.m"] == f["vehicle.inertia_scale"] == 1.3 and f["vehicle.z_g"] == 1.92
+            assert f["vehicle.x_uu"] == f["vehicle.n_r"] == 1.6 and f["vehicle.c_lf"] == 0.5
+            assert f["vehicle.thrust_max"] == 0.6 and "vehicle.added_mass_scale" not in f
+            assert d["parameters"]["vehicle.thrust_max"] == pytest.approx(14.0 * 0.6, rel=1e-15)
+    text = (ROOT / "configs" / "scenarios.toml").read_text()
+    given = 'vehicle = [{ groups = ["damping"], factor = 1.25 }]'
+    assert given in text
+    file = tmp_path / "scenarios.toml"
+    file.write_text(text.replace(given, 'vehicle = [{ groups = ["damping"], factor = [1.1, 1.4] }]'))
+    rust, py = runtime_draws("fouling-moderate", file), python_draws("fouling-moderate", file)
+    for draws in (rust, py):
+        logs = np.log([d["factors"]["vehicle.x_u"] for d in draws])
+        assert logs.min() >= math.log(1.1) and logs.max() <= math.log(1.4)
+        # one factor per coefficient: two coefficients of a scenario differ
+        assert all(d["factors"]["vehicle.x_u"] != d["factors"]["vehicle.z_w"] for d in draws[:50])
+    same_distribution(
+        [d["factors"]["vehicle.x_u"] for d in rust], [d["factors"]["vehicle.x_u"] for d in py], "factor range"
+    )
+    # log-uniform, not uniform: the mean of the logs is the middle of the log range
+    logs = np.log([d["factors"]["vehicle.x_u"] for d in rust])
+    middle, width = (math.log(1.1) + math.log(1.4)) / 2, math.log(1.4) - math.log(1.1)
+    assert abs(logs.mean() - middle) < 4 * width / math.sqrt(12 * N)
 
 
 def test_the_streams_are_the_scenarios_own():

@@ -88,7 +88,7 @@ fn the_robust_suite_resolves_its_includes() {
         .all(|c| c.uncertainty.is_empty()));
     // A version 1 file without the new keys still reads.
     let v1 = standard_text();
-    let v1 = &v1[..v1.find("\n[robust]").unwrap()].replace("version = 2", "version = 1");
+    let v1 = &v1[..v1.find("\n[robust]").unwrap()].replace("version = 3", "version = 1");
     assert_eq!(Suites::parse(v1, Path::new("v1.toml")).unwrap().version, 1);
 }
 
@@ -96,10 +96,22 @@ fn the_robust_suite_resolves_its_includes() {
 fn bad_files_are_refused_with_a_located_reason() {
     let file = Path::new("s.toml");
     let cases = [
-        ("version = 3\n[a]\n", "version 3"),
+        ("version = 4\n[a]\n", "version 4"),
         (
-            &standard_text().replace("version = 2", "version = 1"),
+            &standard_text().replace("version = 3", "version = 1"),
             "need version 2 of the suites file",
+        ),
+        (
+            &standard_text().replace("version = 3", "version = 2"),
+            "condition \"payload-moderate\": a vehicle factor needs version 3 of the suites file",
+        ),
+        (
+            &standard_text().replace("factor = 1.25 }", "factor = -1.25 }"),
+            "condition \"fouling-moderate\": vehicle: factor Value(-1.25) must be a positive number",
+        ),
+        (
+            &standard_text().replace("factor = 1.25 }", "factor = 1.25, p = 0.1 }"),
+            "give p or factor, not both",
         ),
         (
             &standard_text().replace(

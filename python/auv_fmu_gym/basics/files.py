@@ -112,7 +112,8 @@ def read_versioned(path: Path, version: int | tuple[int, ...], error=ValueError)
         raise error(f"{path}: {err}") from None
     versions = version if isinstance(version, tuple) else (version,)
     if document.get("version") not in versions:
-        readable = " or ".join(str(v) for v in versions)
+        names = [str(v) for v in versions]
+        readable = names[0] if len(names) == 1 else f"{', '.join(names[:-1])} or {names[-1]}"
         raise error(f"{path}: version {document.get('version')!r}, this tool reads version {readable}")
     return document
 

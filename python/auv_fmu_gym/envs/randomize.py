@@ -8,6 +8,8 @@ scenario from SplitMix64 streams of its seed (reproducible rows), an episode dra
 `np_random` (Gymnasium's seeding). The distributions are the same (`python/tests/test_randomize.py` compares the
 marginals of both samplers over thousands of draws):
 - a perturbation of groups with `p`: each coefficient times exp(U(-ln(1+p), ln(1+p))), or one factor per group;
+  with a given `factor` (suites file version 3): each coefficient times it; with a `factor` range [low, high]:
+  times exp(U(ln low, ln high)), per coefficient or per group;
 - a sensor or actuator setting: its value, or uniform in [low, high] (an Integer parameter: an integer in
   low..=high); any sensor setting also draws `sensor.seed` uniform in 0..2^31.
 """
@@ -27,10 +29,11 @@ SEED_SPAN = 2**31
 
 @dataclass(frozen=True)
 class Condition:
-    """One condition's uncertainty, resolved: (p, common, coefficient names per group) and the settings."""
+    """One condition's uncertainty, resolved: (how its factor is drawn, common, coefficient names per group) and the
+    settings. How: ("p", p) a spread, ("factor", f) a given factor, ("range", (low, high)) a log-uniform one."""
 
     name: str
-    vehicle: tuple[tuple[float, bool, tuple[str, ...]], ...]
+    vehicle: tuple[tuple[tuple[str, Any], bool, tuple[str, ...]], ...]
     settings: tuple[tuple[str, float | tuple[float, float]], ...]  # sensor.* then actuator.*, in name order
     sensor: bool
 
@@ -48,7 +51,7 @@ class Randomizer:
         for name in conditions:
             u = by_name[name].get("uncertainty") or {}
             vehicle = tuple(
-                (float(p["p"]), bool(p["common"]), tuple(f"vehicle.{n}" for n in groups[g]))
+                (_how(p), bool(p["common"]), tuple(f"vehicle.{n}" for n in groups[g]))
                 for p in u.get("vehicle", [])
                 for g in p["groups"]
             )
@@ -76,11 +79,10 @@ class Randomizer:
         c = self.conditions[int(rng.integers(len(self.conditions)))]
         values: dict[str, float | int] = {}
         factors: dict[str, float] = {}
-        for p, common, names in c.vehicle:
-            spread = math.log1p(p)
-            shared = math.exp(spread * rng.uniform(-1.0, 1.0)) if common else None
+        for how, common, names in c.vehicle:
+            shared = _factor(how, rng) if common or how[0] == "factor" else None
             for n in names:
-                f = shared if shared is not None else math.exp(spread * rng.uniform(-1.0, 1.0))
+                f = shared if shared is not None else _factor(how, rng)
                 values[n] = self.nominal[n] * f
                 factors[n] = f
         if c.sensor:
@@ -94,6 +96,23 @@ class Randomizer:
             else:
                 values[name] = setting
         return {"suite": self.suite, "condition": c.name, "parameters": values, "factors": factors}
+
+
+def _how(perturbation: dict[str, Any]) -> tuple[str, Any]:
+    """A perturbation of the runtime's expansion as ("p", p), ("factor", f) or ("range", (low, high))."""
+    if "factor" in perturbation:
+        f = perturbation["factor"]
+        return ("range", (float(f[0]), float(f[1]))) if isinstance(f, list) else ("factor", float(f))
+    return ("p", float(perturbation["p"]))
+
+
+def _factor(how: tuple[str, Any], rng: np.random.Generator) -> float:
+    kind, value = how
+    if kind == "p":
+        return math.exp(math.log1p(value) * rng.uniform(-1.0, 1.0))
+    if kind == "range":
+        return math.exp(rng.uniform(math.log(value[0]), math.log(value[1])))
+    return value  # a given factor draws nothing
 
 
 def randomizer(
