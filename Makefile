@@ -91,7 +91,7 @@ check: lint fmu agents runtime venv-fmugym chromium
 	$(PYTEST_ENV) $(PY) -m pytest -q -n 2 --dist loadfile -m "not slow" --durations=10 python/tests
 
 .PHONY: test-setup rust-build bench-build
-test-setup: fmu agents venv runtime iproute2 venv-fmugym wheel rust-build bench-build chromium
+test-setup: fmu fmu3 agents venv runtime iproute2 venv-fmugym wheel rust-build bench-build chromium
 
 ## Package target/fmu/auv_fmu.fmu (model description, linux64 binary, documentation and the license texts of the
 ## linked crates). The library is linked by zig against glibc $(GLIBC_BASELINE) and exports only the fmi2* functions (tests/portability.rs checks both).
@@ -105,6 +105,28 @@ $(FMU): $(LIB) $(PACK) modelDescription/modelDescription.xml modelDescription/do
 		$(wildcard modelDescription/documentation/licenses/*)
 	$(PACK) --model-description modelDescription/modelDescription.xml --library $(LIB) --out $@ \
 		--notes modelDescription/documentation/notes.html --licenses modelDescription/documentation/licenses \
+		$(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
+
+## The FMI 3.0 form of the same FMU, target/fmu3/auv_fmu.fmu: the same library (it exports the fmi3* functions beside
+## the fmi2* ones) under binaries/x86_64-linux/, and a model description that fmi3-description derives from the 2.0
+## one (crates/model-description: arrays where the interface is one, sonar.closeness 15 x 15), the same documentation
+## and license texts.
+FMU3 := target/fmu3/$(MODEL_ID).fmu
+FMI3_DESCRIPTION := target/fmu3/modelDescription.xml
+FMI3_DESCRIBE := target/release/fmi3-description
+.PHONY: fmu3
+fmu3: $(FMU3)
+
+$(FMI3_DESCRIBE): FORCE
+	$(CARGO) build --release --locked -q -p model-description --bin fmi3-description
+
+$(FMI3_DESCRIPTION): modelDescription/modelDescription.xml $(FMI3_DESCRIBE)
+	$(FMI3_DESCRIBE) --from $< --out $@ --shape sonar.closeness=15x15
+
+$(FMU3): $(LIB) $(PACK) $(FMI3_DESCRIPTION) modelDescription/documentation/notes.html \
+		$(wildcard modelDescription/documentation/licenses/*)
+	$(PACK) --model-description modelDescription/modelDescription.xml --fmi3 $(FMI3_DESCRIPTION) --library $(LIB) \
+		--out $@ --notes modelDescription/documentation/notes.html --licenses modelDescription/documentation/licenses \
 		$(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
 
 ## The agent FMUs (crates/agent-fmu): every exported policy in policies/ packed as an FMI 2.0 co-simulation FMU,

@@ -281,6 +281,48 @@ fn main() {
         }
     }
     writeln!(out, "}}").unwrap();
+    // The FMI 3.0 variables over the same stores (model_description::fmi3, the rule the FMI 3.0 model
+    // description is written by): each 3.0 value reference with its 2.0 elements in order, and the dependencies
+    // it is declared with as an output and as an initial unknown.
+    let vars3 = model_description::fmi3::variables(&md, &[])
+        .unwrap_or_else(|e| panic!("{MODEL_DESCRIPTION}: FMI 3.0: {e}"));
+    let unknowns = |list| {
+        model_description::fmi3::unknowns(&md, &vars3, list)
+            .unwrap_or_else(|e| panic!("{MODEL_DESCRIPTION}: FMI 3.0: {e}"))
+    };
+    let (outputs3, initial3) = (unknowns(&md.outputs), unknowns(&md.initial_unknowns));
+    let dep = |list: &[(u32, Option<Vec<u32>>)], vr: u32| match list.iter().find(|(v, _)| *v == vr)
+    {
+        None => "Dep::NotAnUnknown".to_string(),
+        Some((_, None)) => "Dep::All".to_string(),
+        Some((_, Some(d))) => format!("Dep::Listed(&{d:?})"),
+    };
+    writeln!(
+        out,
+        "pub const FMI3_TIME_VR: u32 = {};",
+        model_description::fmi3::TIME_VR
+    )
+    .unwrap();
+    writeln!(
+        out,
+        "pub static FMI3_VARIABLES: [Spec3Row; {}] = [",
+        vars3.len()
+    )
+    .unwrap();
+    for v in &vars3 {
+        writeln!(
+            out,
+            "    Spec3Row {{ name: {:?}, vr: {}, elements: &{:?}, output: {}, initial: {} }},",
+            v.name,
+            v.value_reference,
+            v.element_value_references(),
+            dep(&outputs3, v.value_reference),
+            dep(&initial3, v.value_reference)
+        )
+        .unwrap();
+    }
+    writeln!(out, "];").unwrap();
+
     let cats: Vec<&str> = md.log_categories.iter().map(|c| c.name.as_str()).collect();
     assert_eq!(
         cats,

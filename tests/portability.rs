@@ -1,7 +1,9 @@
 //! The shipped binary (`binaries/linux64/auv_fmu.so` in the packaged FMU) loads on older distributions and
 //! exports only the FMI functions: its glibc symbol versions stay at or below the baseline `make fmu` links
-//! against, it needs no `libgcc_s`, and its dynamic symbol table defines exactly the 34 FMI 2.0 common and
-//! co-simulation functions. Read with binutils' `readelf`.
+//! against, it needs no `libgcc_s`, and its dynamic symbol table defines exactly the FMI functions: the vehicle's
+//! library the 34 FMI 2.0 common and co-simulation functions and the 75 functions of FMI 3.0's fmi3Functions.h
+//! (the same library serves `target/fmu3/auv_fmu.fmu`), the agents' library the 34 FMI 2.0 ones. Read with
+//! binutils' `readelf`.
 
 mod packaged;
 
@@ -48,6 +50,85 @@ const FMI2_FUNCTIONS: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+];
+
+/// FMI 3.0: every function that fmi3Functions.h declares (an FMU exports them all, whatever it supports).
+const FMI3_FUNCTIONS: [&str; 75] = [
+    "fmi3ActivateModelPartition",
+    "fmi3CompletedIntegratorStep",
+    "fmi3DeserializeFMUState",
+    "fmi3DoStep",
+    "fmi3EnterConfigurationMode",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3EnterEventMode",
+    "fmi3EnterInitializationMode",
+    "fmi3EnterStepMode",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3ExitConfigurationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3FreeFMUState",
+    "fmi3FreeInstance",
+    "fmi3GetAdjointDerivative",
+    "fmi3GetBinary",
+    "fmi3GetBoolean",
+    "fmi3GetClock",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetContinuousStates",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetEventIndicators",
+    "fmi3GetFMUState",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt16",
+    "fmi3GetInt32",
+    "fmi3GetInt64",
+    "fmi3GetInt8",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetOutputDerivatives",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3GetString",
+    "fmi3GetUInt16",
+    "fmi3GetUInt32",
+    "fmi3GetUInt64",
+    "fmi3GetUInt8",
+    "fmi3GetVariableDependencies",
+    "fmi3GetVersion",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3Reset",
+    "fmi3SerializeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SetBinary",
+    "fmi3SetBoolean",
+    "fmi3SetClock",
+    "fmi3SetContinuousStates",
+    "fmi3SetDebugLogging",
+    "fmi3SetFMUState",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt16",
+    "fmi3SetInt32",
+    "fmi3SetInt64",
+    "fmi3SetInt8",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3SetString",
+    "fmi3SetTime",
+    "fmi3SetUInt16",
+    "fmi3SetUInt32",
+    "fmi3SetUInt64",
+    "fmi3SetUInt8",
+    "fmi3Terminate",
+    "fmi3UpdateDiscreteStates",
 ];
 
 fn readelf(args: &[&str], library: &Path) -> String {
@@ -167,20 +248,21 @@ fn needs_at_most_the_baseline(library: &Path) {
 }
 
 #[test]
-fn the_shipped_libraries_export_exactly_the_34_fmi2_functions() {
-    for packaged in packaged::shipped("portability-symbols") {
-        exports_exactly_the_fmi2_functions(&packaged.0.library_path);
-    }
+fn the_shipped_libraries_export_exactly_the_fmi_functions() {
+    let [vehicle, agent] = packaged::shipped("portability-symbols");
+    let both: Vec<&str> = FMI2_FUNCTIONS.into_iter().chain(FMI3_FUNCTIONS).collect();
+    exports_exactly(&vehicle.0.library_path, &both);
+    exports_exactly(&agent.0.library_path, &FMI2_FUNCTIONS);
 }
 
-fn exports_exactly_the_fmi2_functions(library: &Path) {
+fn exports_exactly(library: &Path, functions: &[&str]) {
     let symbols = defined_dynamic_symbols(library);
     let exported: BTreeSet<&str> = symbols
         .iter()
         .filter(|(_, _, bind)| bind != "LOCAL")
         .map(|(name, _, _)| name.as_str())
         .collect();
-    let expected: BTreeSet<&str> = FMI2_FUNCTIONS.into_iter().collect();
+    let expected: BTreeSet<&str> = functions.iter().copied().collect();
     let extra: Vec<_> = exported.difference(&expected).collect();
     let missing: Vec<_> = expected.difference(&exported).collect();
     assert!(
@@ -192,7 +274,7 @@ fn exports_exactly_the_fmi2_functions(library: &Path) {
     for (name, kind, bind) in &symbols {
         assert_eq!((kind.as_str(), bind.as_str()), ("FUNC", "GLOBAL"), "{name}");
     }
-    assert_eq!(symbols.len(), 34);
+    assert_eq!(symbols.len(), functions.len());
 }
 
 #[test]

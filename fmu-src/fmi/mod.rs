@@ -1,4 +1,4 @@
-//! The vehicle as an FMI 2.0 co-simulation FMU: the generic layer of `fmi-slave` over the variable table that
+//! The vehicle as an FMI 2.0 and an FMI 3.0 co-simulation FMU: the generic layer of `fmi-slave` over the variable table that
 //! `build.rs` generates from the model description, and [`Vehicle`], the model behind it. [`bindings`] is the one
 //! place that names variables.
 
@@ -12,6 +12,8 @@ use std::cell::Cell;
 use std::sync::Arc;
 
 fmi_slave::export_fmi2!(crate::fmi::Vehicle);
+// The FMI 3.0 co-simulation API from the same library, over the same instances' machinery (target/fmu3).
+fmi_slave::export_fmi3!(crate::fmi::Vehicle);
 
 /// A guard against one call computing for long (about 1-2 s with rk4): a master that wants a longer step
 /// splits it. At the default h = 0.01 s that is a communication step of up to 10^4 s.
@@ -50,6 +52,10 @@ impl Model for Vehicle {
 
     fn instantiate(_resource_location: Option<&str>) -> Result<(Context, Arc<Table>), String> {
         Ok((Context::default(), variables::table()))
+    }
+
+    fn fmi3_layout(table: &Table) -> Result<fmi_slave::Layout3, String> {
+        variables::layout3(table)
     }
 
     fn build(_: &Context, values: &Values, start_time: f64) -> Result<Vehicle, String> {

@@ -18,16 +18,18 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Marks an instance of this library (a second check, after the registry's membership).
 const INSTANCE_TAG: u64 = 0x4155_565F_464D_5532;
+/// Marks an instance made by the FMI 3.0 API: the 2.0 functions refuse it, and the 3.0 ones a 2.0 instance.
+pub(crate) const INSTANCE3_TAG: u64 = 0x4155_565F_464D_5533;
 
-struct Component<M: Model> {
-    tag: u64,
+pub(crate) struct Component<M: Model> {
+    pub(crate) tag: u64,
     /// A call on this instance is in progress. FMI leaves thread safety to the master, but one instance must not
     /// be called from two threads at once: a call that finds the flag taken is refused (one atomic swap per call).
-    busy: AtomicBool,
+    pub(crate) busy: AtomicBool,
     /// The instance's logger as instantiated, for the refused call, which must not read the instance while
     /// another call uses it.
-    alarm: Logger,
-    instance: UnsafeCell<Instance<M>>,
+    pub(crate) alarm: Logger,
+    pub(crate) instance: UnsafeCell<Instance<M>>,
 }
 
 /// The instance while one call has it to itself: taken from the "in a call" flag, given back when dropped, by
@@ -64,10 +66,14 @@ fn log_overlap<M: Model>(comp: &Component<M>, function: &str, consequence: &str)
 
 /// The instance behind `c` for one call, if `c` is one of ours and alive (checked before `c` is dereferenced)
 /// and no other call is in progress on it (that one is logged and refused: `None`).
-unsafe fn enter<'a, M: Model>(c: fmi2Component, function: &str) -> Option<Entered<'a, M>> {
+unsafe fn enter<'a, M: Model>(
+    c: fmi2Component,
+    function: &str,
+    tag: u64,
+) -> Option<Entered<'a, M>> {
     let taken = registry::with_live(Handle::Instance, c, || {
         let comp = &*(c as *const Component<M>);
-        (comp.tag == INSTANCE_TAG).then(|| (comp, comp.busy.swap(true, Ordering::Acquire)))
+        (comp.tag == tag).then(|| (comp, comp.busy.swap(true, Ordering::Acquire)))
     })??;
     match taken {
         (comp, false) => Some(Entered { comp }),
@@ -85,7 +91,18 @@ unsafe fn guarded<M: Model>(
     states: u8,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    let Some(mut entered) = enter::<M>(c, function) else {
+    guarded_as(c, function, INSTANCE_TAG, states, body)
+}
+
+/// [`guarded`] for an instance of the API whose tag is `tag` (FMI 2.0's or 3.0's).
+pub(crate) unsafe fn guarded_as<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    tag: u64,
+    states: u8,
+    body: impl FnOnce(&mut Instance<M>) -> Outcome,
+) -> fmi2Status {
+    let Some(mut entered) = enter::<M>(c, function, tag) else {
         return fmi2Status::Error;
     };
     let inst = entered.instance();
@@ -110,7 +127,7 @@ unsafe fn guarded<M: Model>(
 }
 
 /// The `n` elements behind `p`, or a refusal for a NULL array (allowed only when `n` is 0).
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
@@ -120,7 +137,11 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+pub(crate) unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], String> {
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
@@ -130,7 +151,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
     }
 }
 
-unsafe fn text(p: fmi2String, what: &str) -> Result<String, String> {
+pub(crate) unsafe fn text(p: fmi2String, what: &str) -> Result<String, String> {
     if p.is_null() {
         return Err(format!("{what} is NULL"));
     }
@@ -229,10 +250,15 @@ pub unsafe fn fmi2Instantiate<M: Model>(
 
 #[doc(hidden)]
 pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
+    free_instance::<M>(c, INSTANCE_TAG, "fmi2FreeInstance")
+}
+
+/// Frees an instance of the API whose tag is `tag`, unless another call on it is in progress.
+pub(crate) unsafe fn free_instance<M: Model>(c: fmi2Component, tag: u64, function: &str) {
     let mut overlap = None;
     let freed = registry::remove_if(Handle::Instance, c, || {
         let comp = &*(c as *const Component<M>);
-        if comp.tag != INSTANCE_TAG {
+        if comp.tag != tag {
             return false;
         }
         if comp.busy.swap(true, Ordering::Acquire) {
@@ -242,7 +268,7 @@ pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
         true
     });
     if let Some(comp) = overlap {
-        log_overlap(comp, "fmi2FreeInstance", "the instance is not freed");
+        log_overlap(comp, function, "the instance is not freed");
     }
     if freed {
         // No longer live and its flag held: no other call can reach it.
@@ -420,7 +446,9 @@ pub unsafe fn fmi2SetString<M: Model>(
 
 // ---- saved states -------------------------------------------------------------------------------------------
 
-unsafe fn saved<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a mut SavedState<M>, String> {
+pub(crate) unsafe fn saved<'a, M: Model>(
+    state: fmi2FMUstate,
+) -> Result<&'a mut SavedState<M>, String> {
     if state.is_null() {
         return Err("the FMU state is NULL".into());
     }
@@ -436,7 +464,7 @@ unsafe fn saved<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a mut SavedState<
 
 /// Puts `snapshot` behind `*state`: a new saved state if `*state` is NULL, else the given one overwritten (as
 /// the standard asks).
-unsafe fn store<M: Model>(state: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Outcome {
+pub(crate) unsafe fn store<M: Model>(state: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Outcome {
     if (*state).is_null() {
         let raw = Box::into_raw(Box::new(SavedState {
             tag: STATE_TAG,

@@ -2,6 +2,7 @@
 //! table, and the co-simulation step, generic over the [`Model`] behind it. Safe Rust; `api.rs` adapts it to
 //! the C ABI.
 
+use super::layout::{Expanded, Layout3};
 use super::logging::{Category, Logger};
 use super::table::{Causality, Store, Table, Values, Variability, Variable};
 use super::types::fmi2Status;
@@ -131,6 +132,13 @@ pub trait Model:
     /// Outputs that depend directly on inputs are computed when read after a set, in every state (the agent's
     /// commands); otherwise only in initialization mode, from the parameters set so far.
     const DIRECT_FEEDTHROUGH: bool = false;
+
+    /// The FMI 3.0 variables over `table` (arrays of its scalars, the independent variable, the declared
+    /// dependencies), for an instance of the FMI 3.0 API: by default every variable a scalar under its own value
+    /// reference.
+    fn fmi3_layout(table: &Table) -> Result<Layout3, String> {
+        Layout3::scalars(table)
+    }
 }
 
 /// Everything a saved FMU state holds.
@@ -163,6 +171,12 @@ pub struct Instance<M: Model> {
     outputs_stale: bool,
     /// Keeps the strings handed out by `fmi2GetString` alive until the next call.
     string_cache: Vec<CString>,
+    /// The C API this instance was made by (`fmi2` or `fmi3`): the prefix of the function names it logs.
+    api: &'static str,
+    /// For an FMI 3.0 instance: its variables over the table, and the buffer a call's value references are
+    /// expanded into (kept, so that a step's gets and sets allocate nothing).
+    pub(crate) layout3: Option<Arc<Layout3>>,
+    pub(crate) expanded: Expanded,
 }
 
 fn finite(v: f64, var: &Variable) -> Result<(), Refusal> {
@@ -212,7 +226,21 @@ impl<M: Model> Instance<M> {
             terminated: false,
             outputs_stale: true,
             string_cache: Vec::new(),
+            api: "fmi2",
+            layout3: None,
+            expanded: Expanded::default(),
         }
+    }
+
+    /// Makes this an FMI 3.0 instance over `layout`: the names it logs are fmi3's, and a step that ends the
+    /// simulation returns OK with `terminateSimulation` instead of FMI 2.0's discard.
+    pub fn use_fmi3(&mut self, layout: Arc<Layout3>) {
+        self.api = "fmi3";
+        self.layout3 = Some(layout);
+    }
+
+    pub fn is_fmi3(&self) -> bool {
+        self.api == "fmi3"
     }
 
     pub fn machine(&self) -> Machine {
@@ -331,7 +359,7 @@ impl<M: Model> Instance<M> {
             .map(|m| m.initialization_warnings(&self.context, &self.values))
             .unwrap_or_default();
         for w in &warnings {
-            self.warn(&format!("fmi2ExitInitializationMode: {w}"));
+            self.warn(&format!("{}ExitInitializationMode: {w}", self.api));
         }
         Ok(if warnings.is_empty() {
             fmi2Status::OK
@@ -386,9 +414,10 @@ impl<M: Model> Instance<M> {
             (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
             (Causality::Parameter, Variability::Fixed) if before_init => Ok(()),
             (Causality::Parameter, Variability::Fixed) => Err(format!(
-                "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode \
-                 (use fmi2Reset and a new initialization)",
-                var.name
+                "{} is a fixed parameter: it can be set only before {api}ExitInitializationMode \
+                 (use {api}Reset and a new initialization)",
+                var.name,
+                api = self.api
             )),
             (Causality::Output, _) => Err(format!("{} is an output and cannot be set", var.name)),
             (Causality::CalculatedParameter, _) => Err(format!(
@@ -462,6 +491,11 @@ impl<M: Model> Instance<M> {
         self.get(vrs, out, Store::Boolean, |v, i| i32::from(v.boolean[i]))
     }
 
+    /// Booleans as one byte each (0 false, 1 true): FMI 3.0's `fmi3Boolean`.
+    pub fn get_boolean_bytes(&mut self, vrs: &[u32], out: &mut [u8]) -> Outcome {
+        self.get(vrs, out, Store::Boolean, |v, i| u8::from(v.boolean[i]))
+    }
+
     /// The strings, as C strings that stay valid until the next `fmi2GetString` on this instance.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], Refusal> {
         self.prepare_get(vrs, Store::String)?;
@@ -532,6 +566,17 @@ impl<M: Model> Instance<M> {
         )
     }
 
+    /// Booleans given as bytes (0 false, anything else true): FMI 3.0's `fmi3Boolean`.
+    pub fn set_boolean_bytes(&mut self, vrs: &[u32], values: &[u8]) -> Outcome {
+        self.set(
+            vrs,
+            values,
+            Store::Boolean,
+            |_, _| Ok(()),
+            |s, i, v| s.boolean[i] = v != 0,
+        )
+    }
+
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Outcome {
         self.check_all(vrs, Store::String, true)?;
         for (vr, v) in vrs.iter().zip(values) {
@@ -580,7 +625,7 @@ impl<M: Model> Instance<M> {
             Stepped::Warning(messages) => {
                 self.time += h;
                 for m in &messages {
-                    self.warn(&format!("fmi2DoStep: {m}"));
+                    self.warn(&format!("{}DoStep: {m}", self.api));
                 }
                 Ok(fmi2Status::Warning)
             }
@@ -588,6 +633,14 @@ impl<M: Model> Instance<M> {
                 self.time = time;
                 self.machine = Machine::StepFailed;
                 self.terminated = true;
+                if self.is_fmi3() {
+                    // FMI 3.0: the step ended early by the FMU's own request (terminateSimulation, with
+                    // lastSuccessfulTime), not a discard, which would mean the state is as before the call
+                    self.log_event(&format!(
+                        "fmi3DoStep: {reason} (terminateSimulation at t = {time})"
+                    ));
+                    return Ok(fmi2Status::OK);
+                }
                 self.logger.log(
                     fmi2Status::Discard,
                     Category::Discard,

@@ -1,6 +1,8 @@
 //! Log categories and the importer's logger callback.
 
-use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use super::types::{
+    fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi3LogMessageCallback,
+};
 use std::ffi::CString;
 
 /// The log categories of every FMU built on this crate: the standard's names, which each model description
@@ -41,9 +43,16 @@ impl Category {
     }
 }
 
+/// The importer's callback: FMI 2.0's (variadic, with the instance name) or FMI 3.0's (the message as it is).
+#[derive(Clone, Copy)]
+enum Sink {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
 /// Where messages go, and which categories are on.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Sink,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: [bool; 6],
@@ -55,6 +64,25 @@ impl Logger {
     /// expects), unless the importer turns that off too.
     pub fn new(
         callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Logger {
+        Logger::with_sink(Sink::Fmi2(callback), environment, instance_name, logging_on)
+    }
+
+    /// The same for an FMI 3.0 instance, whose callback takes the message as it is.
+    pub fn new_fmi3(
+        callback: fmi3LogMessageCallback,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Logger {
+        Logger::with_sink(Sink::Fmi3(callback), environment, instance_name, logging_on)
+    }
+
+    fn with_sink(
+        callback: Sink,
         environment: fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
@@ -94,12 +122,29 @@ impl Logger {
     }
 
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
-        let Some(callback) = self.callback else {
-            return;
-        };
         if !self.is_enabled(category) {
             return;
         }
+        let callback = match self.callback {
+            Sink::Fmi2(Some(callback)) => callback,
+            Sink::Fmi3(Some(callback)) => {
+                let text = CString::new(message.replace('\0', "")).unwrap_or_default();
+                let category = CString::new(category.name()).unwrap_or_default();
+                // fmi3Status has fmi2Status's values without Pending, which FMI 3.0 calls never report.
+                let status = status.min(fmi2Status::Fatal);
+                // SAFETY: as for FMI 2.0 below; the 3.0 callback is not variadic and takes the message as text.
+                unsafe {
+                    callback(
+                        self.environment,
+                        status as std::os::raw::c_int,
+                        category.as_ptr(),
+                        text.as_ptr(),
+                    )
+                };
+                return;
+            }
+            Sink::Fmi2(None) | Sink::Fmi3(None) => return,
+        };
         // The message is the format string: double every '%' so that printf-style loggers print it verbatim.
         let text = CString::new(message.replace('\0', "").replace('%', "%%")).unwrap_or_default();
         let category = CString::new(category.name()).unwrap_or_default();

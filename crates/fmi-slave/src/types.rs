@@ -1,4 +1,5 @@
-//! The FMI 2.0 C types (fmi2TypesPlatform.h, fmi2FunctionTypes.h).
+//! The FMI 2.0 C types (fmi2TypesPlatform.h, fmi2FunctionTypes.h) and the FMI 3.0 ones the 3.0 API needs beyond
+//! them (fmi3PlatformTypes.h, fmi3FunctionTypes.h).
 
 #![allow(non_camel_case_types)]
 
@@ -64,3 +65,50 @@ pub struct fmi2CallbackFunctions {
     pub step_finished: fmi2StepFinished,
     pub component_environment: fmi2ComponentEnvironment,
 }
+
+// ---- FMI 3.0 ----------------------------------------------------------------------------------------------
+
+pub type fmi3Instance = *mut c_void;
+pub type fmi3InstanceEnvironment = *mut c_void;
+pub type fmi3FMUState = *mut c_void;
+pub type fmi3ValueReference = u32;
+pub type fmi3Float64 = f64;
+pub type fmi3Int32 = i32;
+/// C's `bool`: one byte. Read through `*const u8` (any non-zero byte is true), never as a Rust `bool`, so that an
+/// importer's byte other than 0 or 1 is not undefined behaviour.
+pub type fmi3Boolean = bool;
+pub type fmi3Char = c_char;
+pub type fmi3String = *const fmi3Char;
+pub type fmi3Byte = u8;
+pub type fmi3Binary = *const fmi3Byte;
+pub type fmi3Clock = bool;
+
+/// `fmi3Status`: the values of [`fmi2Status`] without `Pending`.
+pub type fmi3Status = c_int;
+pub const FMI3_OK: fmi3Status = 0;
+pub const FMI3_ERROR: fmi3Status = 3;
+
+/// `fmi3DependencyKind`.
+pub type fmi3DependencyKind = c_int;
+pub const FMI3_DEPENDENT: fmi3DependencyKind = 5;
+
+/// `fmi3IntervalQualifier`.
+pub type fmi3IntervalQualifier = c_int;
+
+pub type fmi3LogMessageCallback =
+    Option<unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String)>;
+pub type fmi3IntermediateUpdateCallback = Option<
+    unsafe extern "C" fn(
+        fmi3InstanceEnvironment,
+        fmi3Float64,
+        fmi3Boolean,
+        fmi3Boolean,
+        fmi3Boolean,
+        fmi3Boolean,
+        *mut fmi3Boolean,
+        *mut fmi3Float64,
+    ),
+>;
+pub type fmi3ClockUpdateCallback = Option<unsafe extern "C" fn(fmi3InstanceEnvironment)>;
+pub type fmi3LockPreemptionCallback = Option<unsafe extern "C" fn()>;
+pub type fmi3UnlockPreemptionCallback = Option<unsafe extern "C" fn()>;

@@ -3,6 +3,10 @@
 //! `documentation/index.html` (generated from the model description) and the files of a licenses folder under
 //! `documentation/licenses/`. The archive is written to a temporary file and renamed, so it is complete or absent;
 //! every entry carries the generation time, so the same inputs give the same bytes.
+//!
+//! With `--fmi3 FILE` it writes the FMI 3.0 archive instead: FILE (the 3.0 model description that
+//! `fmi3-description` derives from the 2.0 one given by `--model-description`) as `modelDescription.xml`, the
+//! library as `binaries/x86_64-linux/<modelIdentifier>.so`, the same documentation and license texts.
 
 use model_description::{Causality, ModelDescription};
 use std::io::Write;
@@ -21,10 +25,13 @@ struct Args {
     notes: Option<PathBuf>,
     /// Files packed under `resources/` by their names.
     resources: Vec<PathBuf>,
+    /// The FMI 3.0 model description: write the 3.0 archive.
+    fmi3: Option<PathBuf>,
 }
 
 const USAGE: &str = "usage: fmu-pack --model-description FILE --library FILE.so --out FILE.fmu \
-                     [--generation-date YYYY-MM-DDThh:mm:ssZ] [--licenses DIR] [--notes FILE.html] [--resource FILE]...";
+                     [--generation-date YYYY-MM-DDThh:mm:ssZ] [--licenses DIR] [--notes FILE.html] [--resource FILE]... \
+                     [--fmi3 FMI3-MODEL-DESCRIPTION.xml]";
 
 fn parse_args() -> Result<Args, String> {
     let mut md = None;
@@ -33,6 +40,7 @@ fn parse_args() -> Result<Args, String> {
     let mut date = None;
     let mut licenses = None;
     let mut notes = None;
+    let mut fmi3 = None;
     let mut resources = Vec::new();
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -47,6 +55,7 @@ fn parse_args() -> Result<Args, String> {
             "--generation-date" => &mut date,
             "--licenses" => &mut licenses,
             "--notes" => &mut notes,
+            "--fmi3" => &mut fmi3,
             "-h" | "--help" => return Err(USAGE.into()),
             other => return Err(format!("unknown argument {other:?}; {USAGE}")),
         };
@@ -67,6 +76,7 @@ fn parse_args() -> Result<Args, String> {
         licenses,
         notes,
         resources,
+        fmi3,
     })
 }
 
@@ -122,7 +132,7 @@ fn escape(s: &str) -> String {
 }
 
 /// The documentation page: the model, its capabilities and every variable.
-fn documentation(md: &ModelDescription, notes: &str, has_licenses: bool) -> String {
+fn documentation(md: &ModelDescription, notes: &str, has_licenses: bool, fmi3: bool) -> String {
     let mut h = String::new();
     let title = escape(&md.model_name);
     h.push_str(&format!(
@@ -139,6 +149,15 @@ fn documentation(md: &ModelDescription, notes: &str, has_licenses: bool) -> Stri
         escape(&md.version),
         escape(&md.guid)
     ));
+    if fmi3 {
+        h.push_str(
+            "<p>This is the FMI 3.0 co-simulation form of the FMU (the same library; instantiation token = the \
+             GUID above). Its modelDescription.xml is derived from the FMI 2.0 one, whose variables this page \
+             lists: each family of scalars <code>NAME[k]</code> that agree but for their descriptions is one \
+             FMI 3.0 array <code>NAME</code> (row-major; its value reference is that of <code>NAME[1]</code>), and \
+             the independent variable <code>time</code> has value reference 0.</p>\n",
+        );
+    }
     if has_licenses {
         h.push_str(
             "<p>The full license texts of the Rust crates linked into the binary are in \
@@ -290,13 +309,29 @@ fn run() -> Result<PathBuf, String> {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
+    let xml = match &args.fmi3 {
+        Some(p) => {
+            std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?
+        }
+        None => xml,
+    };
+    if args.fmi3.is_some() && !xml.contains("fmiVersion=\"3.0\"") {
+        return Err("--fmi3: the file is not an FMI 3.0 model description".into());
+    }
     let (xml, time) = match &args.generation_date {
         Some(d) => (stamp(&xml, d)?, parse_date(d)?),
         None => (xml, zip::DateTime::default()),
     };
     let mut entries: Vec<(String, Vec<u8>)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes()),
-        (format!("binaries/linux64/{id}.so"), library),
+        (
+            if args.fmi3.is_some() {
+                format!("binaries/x86_64-linux/{id}.so")
+            } else {
+                format!("binaries/linux64/{id}.so")
+            },
+            library,
+        ),
     ];
     let notes = match &args.notes {
         Some(p) => {
@@ -304,7 +339,7 @@ fn run() -> Result<PathBuf, String> {
         }
         None => String::new(),
     };
-    let doc = documentation(&md, &notes, args.licenses.is_some());
+    let doc = documentation(&md, &notes, args.licenses.is_some(), args.fmi3.is_some());
     entries.push(("documentation/index.html".into(), doc.into_bytes()));
     for r in &args.resources {
         let data = std::fs::read(r).map_err(|e| format!("cannot read {}: {e}", r.display()))?;
