@@ -18,13 +18,27 @@ from scipy import stats
 HERE = Path(__file__).resolve().parent
 RUNS = HERE.parents[1] / "runs" / "compiled-update"
 ARMS = ("lean", "jax")
-CASES = (("CrossTrack", "fast", "mean paper return"), ("PathColav", "colav-paper", "success rate, expert level"))
-SEEDS = range(5)
+CASES = (
+    ("CrossTrack", "fast", "mean paper return"),
+    ("PathColav", "colav-paper", "success rate, expert level"),
+)
 
 
-def load(agent: str, preset: str, impl: str) -> list[dict]:
+def seeds_of(agent: str, preset: str) -> list[int]:
+    """The seeds both arms finished."""
+    done = [
+        {
+            int(p.parent.name.rsplit("seed", 1)[1])
+            for p in RUNS.glob(f"{agent}-{preset}-{impl}-seed*/run.json")
+        }
+        for impl in ARMS
+    ]
+    return sorted(done[0] & done[1])
+
+
+def load(agent: str, preset: str, impl: str, seeds: list[int]) -> list[dict]:
     runs = []
-    for seed in SEEDS:
+    for seed in seeds:
         folder = RUNS / f"{agent}-{preset}-{impl}-seed{seed}"
         run = json.loads((folder / "run.json").read_text())
         runs.append(run)
@@ -46,7 +60,7 @@ def interval(a: np.ndarray, b: np.ndarray, n: int = 20_000) -> tuple[float, floa
 
 def main() -> None:
     lines = [
-        "# The compiled update against SB3's (LeanPPO's), five seeds each",
+        "# The compiled update against SB3's (LeanPPO's) over seeds",
         "",
         "Written by `summarize.py` from the runs of `run.sh jax` and `run.sh lean` (both on the native vector",
         "environment, one thread, two trainings at a time on the 2-core machine beside other work: the wall times",
@@ -56,34 +70,43 @@ def main() -> None:
     ]
     summary = {}
     for agent, preset, score in CASES:
-        runs = {impl: load(agent, preset, impl) for impl in ARMS}
-        scores = {impl: np.array([r["validation_score"] for r in runs[impl]], float) for impl in ARMS}
+        seeds = seeds_of(agent, preset)
+        runs = {impl: load(agent, preset, impl, seeds) for impl in ARMS}
+        scores = {
+            impl: np.array([r["validation_score"] for r in runs[impl]], float)
+            for impl in ARMS
+        }
         walls = {impl: [r["wall_seconds"] for r in runs[impl]] for impl in ARMS}
         lo, hi = interval(scores["lean"], scores["jax"])
         diff = float(scores["jax"].mean() - scores["lean"].mean())
         welch = stats.ttest_ind(scores["jax"], scores["lean"], equal_var=False)
         ci = welch.confidence_interval(0.95)
         lines += [
-            f"## {agent}, `{preset}` ({runs['jax'][0]['timesteps']:,} steps; score: {score})",
+            f"## {agent}, `{preset}` ({runs['jax'][0]['timesteps']:,} steps, {len(seeds)} seeds; score: {score})",
             "",
             "| seed | lean | jax | wall lean (s) | wall jax (s) |",
             "|---|---|---|---|---|",
         ]
-        for seed in SEEDS:
+        for k, seed in enumerate(seeds):
             lines.append(
-                f"| {seed} | {scores['lean'][seed]:.4f} | {scores['jax'][seed]:.4f} | {walls['lean'][seed]:.0f} | "
-                f"{walls['jax'][seed]:.0f} |"
+                f"| {seed} | {scores['lean'][k]:.4f} | {scores['jax'][k]:.4f} | {walls['lean'][k]:.0f} | "
+                f"{walls['jax'][k]:.0f} |"
             )
         lines += [
-            f"| mean | {scores['lean'].mean():.4f} | {scores['jax'].mean():.4f} | {np.mean(walls['lean']):.0f} | "
-            f"{np.mean(walls['jax']):.0f} |",
+            (
+                f"| mean | {scores['lean'].mean():.4f} | {scores['jax'].mean():.4f} | {np.mean(walls['lean']):.0f} | "
+                f"{np.mean(walls['jax']):.0f} |"
+            ),
             "",
-            f"Difference of the means, jax - lean: **{diff:+.4f}**, seed-level 95% bootstrap interval "
-            f"[{lo:+.4f}, {hi:+.4f}] (Welch's t: [{ci.low:+.4f}, {ci.high:+.4f}], p = {welch.pvalue:.2f}); "
-            f"{'contains 0' if lo <= 0 <= hi else 'excludes 0'}.",
+            (
+                f"Difference of the means, jax - lean: **{diff:+.4f}**, seed-level 95% bootstrap interval "
+                f"[{lo:+.4f}, {hi:+.4f}] (Welch's t: [{ci.low:+.4f}, {ci.high:+.4f}], p = {welch.pvalue:.2f}); "
+                f"{'contains 0' if lo <= 0 <= hi else 'excludes 0'}."
+            ),
             "",
         ]
         summary[f"{agent}-{preset}"] = {
+            "seeds": seeds,
             "scores": {k: v.tolist() for k, v in scores.items()},
             "walls": walls,
             "difference": diff,
