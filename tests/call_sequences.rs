@@ -177,7 +177,7 @@ fn answer(call: Call) -> i32 {
 
 /// Makes `call` with valid arguments; `saved` is a state taken from a running twin.
 fn make(inst: &mut Instance, call: Call, saved: FmuState, bytes: &[u8]) -> i32 {
-    let f = &inst.lib.functions;
+    let f = inst.lib.fmi2();
     let c = inst.component;
     let x = [vr("x")];
     let mut real = [0.0];
@@ -375,7 +375,7 @@ fn every_function_in_every_state_answers_as_the_standard_says() {
 
 #[test]
 fn a_null_instance_is_refused_by_every_function() {
-    let f = &library().functions;
+    let f = library().fmi2();
     let c = ptr::null_mut();
     let mut real = [0.0];
     let mut int = [0];
@@ -419,21 +419,21 @@ fn bad_arguments_are_refused_cleanly() {
         (
             "NULL value-reference array",
             |i| unsafe {
-                (i.lib.functions.fmi2GetReal)(i.component, ptr::null(), 2, [0.0; 2].as_mut_ptr())
+                (i.lib.fmi2().fmi2GetReal)(i.component, ptr::null(), 2, [0.0; 2].as_mut_ptr())
             },
             "value reference array is NULL",
         ),
         (
             "NULL value array",
             |i| unsafe {
-                (i.lib.functions.fmi2SetReal)(i.component, [vr("n")].as_ptr(), 1, ptr::null())
+                (i.lib.fmi2().fmi2SetReal)(i.component, [vr("n")].as_ptr(), 1, ptr::null())
             },
             "value array is NULL",
         ),
         (
             "NULL string",
             |i| unsafe {
-                (i.lib.functions.fmi2SetString)(
+                (i.lib.fmi2().fmi2SetString)(
                     i.component,
                     [vr("waypoints")].as_ptr(),
                     1,
@@ -491,7 +491,7 @@ fn bad_arguments_are_refused_cleanly() {
         ),
         (
             "NULL state pointer",
-            |i| unsafe { (i.lib.functions.fmi2GetFMUstate)(i.component, ptr::null_mut()) },
+            |i| unsafe { (i.lib.fmi2().fmi2GetFMUstate)(i.component, ptr::null_mut()) },
             "NULL",
         ),
         (

@@ -308,7 +308,7 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
                 let (c, read_codes) = std::thread::scope(|scope| {
                     let reader = scope.spawn(move || {
                         let shared = shared;
-                        let f = &library().functions;
+                        let f = library().fmi2();
                         let mut v = [0.0];
                         (0..reads)
                             .map(|_| unsafe {

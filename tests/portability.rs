@@ -284,8 +284,8 @@ fn the_shipped_library_answers_through_its_exports() {
     // SAFETY: both return static C strings.
     let (version, platform) = unsafe {
         (
-            std::ffi::CStr::from_ptr((lib.functions.fmi2GetVersion)()),
-            std::ffi::CStr::from_ptr((lib.functions.fmi2GetTypesPlatform)()),
+            std::ffi::CStr::from_ptr((lib.fmi2().fmi2GetVersion)()),
+            std::ffi::CStr::from_ptr((lib.fmi2().fmi2GetTypesPlatform)()),
         )
     };
     assert_eq!(version.to_str(), Ok("2.0"));

@@ -60,7 +60,7 @@ unsafe impl Send for Shared {}
 /// Steps of 1 s (100 internal steps each) from t = 0 while `go` says so, at most `steps` accepted: the accepted
 /// steps (fmi2OK) and the refused ones (fmi2Error, retried from the same time), and nothing else.
 fn step_while(c: Shared, go: &std::sync::atomic::AtomicBool, steps: usize) -> (usize, usize) {
-    let f = &library().functions;
+    let f = library().fmi2();
     let (mut ok, mut refused) = (0, 0);
     let mut t = 0.0;
     while ok < steps && go.load(std::sync::atomic::Ordering::Relaxed) {
@@ -91,7 +91,7 @@ fn two_threads_on_one_instance_are_refused_and_change_nothing() {
         let stepper = scope.spawn(move || step_while(shared, go, 100_000));
         let setter = scope.spawn(move || {
             let shared = shared;
-            let f = &library().functions;
+            let f = library().fmi2();
             let mut refused = 0;
             for _ in 0..20_000_000 {
                 match unsafe { (f.fmi2SetReal)(shared.0, current.as_ptr(), 1, [0.0].as_ptr()) } {

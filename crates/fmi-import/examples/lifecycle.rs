@@ -222,7 +222,7 @@ fn run(path: PathBuf) -> Result<(), String> {
         let mut pending = 0;
         // SAFETY: a live instance and a valid out-pointer.
         let code = unsafe {
-            (lib.functions.fmi2GetStatus)(inst.component, status_kind::DO_STEP, &mut pending)
+            (lib.fmi2().fmi2GetStatus)(inst.component, status_kind::DO_STEP, &mut pending)
         };
         check("fmi2GetStatus(fmi2DoStepStatus)", code, status::DISCARD)?;
         steps(&mut inst, &vrs, 0.0, h, 5)?;
@@ -255,9 +255,9 @@ fn run(path: PathBuf) -> Result<(), String> {
         // SAFETY: the FMU checks the pointer against its live instances before touching it.
         let codes = unsafe {
             [
-                (lib.functions.fmi2DoStep)(freed, 0.0, 0.1, 1),
-                (lib.functions.fmi2Reset)(freed),
-                (lib.functions.fmi2GetStatus)(freed, status_kind::DO_STEP, &mut pending),
+                (lib.fmi2().fmi2DoStep)(freed, 0.0, 0.1, 1),
+                (lib.fmi2().fmi2Reset)(freed),
+                (lib.fmi2().fmi2GetStatus)(freed, status_kind::DO_STEP, &mut pending),
             ]
         };
         if codes != [status::ERROR; 3] {
@@ -266,7 +266,7 @@ fn run(path: PathBuf) -> Result<(), String> {
             ));
         }
         // SAFETY: as above; freeing a freed instance does nothing.
-        unsafe { (lib.functions.fmi2FreeInstance)(freed) };
+        unsafe { (lib.fmi2().fmi2FreeInstance)(freed) };
         drop(lib);
         Ok(())
     })();

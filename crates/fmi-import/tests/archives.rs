@@ -16,10 +16,26 @@ fn scratch(name: &str) -> PathBuf {
 
 /// A zip at `path` with `entries` (name, contents), and a symbolic link `link` -> target if given.
 fn archive(path: &Path, entries: &[(&str, &[u8])], link: Option<(&str, &str)>) {
+    archive_with(path, b"<fmiModelDescription/>", entries, link)
+}
+
+/// An FMI 3.0 model description of identifier `id`.
+fn fmi3_description(id: &str) -> String {
+    format!(
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="m" instantiationToken="{{t}}">
+  <CoSimulation modelIdentifier="{id}"/>
+  <ModelVariables><Float64 name="time" valueReference="0" causality="independent"/></ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#
+    )
+}
+
+/// [`archive`] with the model description `md`.
+fn archive_with(path: &Path, md: &[u8], entries: &[(&str, &[u8])], link: Option<(&str, &str)>) {
     let mut w = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
     let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     w.start_file("modelDescription.xml", options).unwrap();
-    w.write_all(b"<fmiModelDescription/>").unwrap();
+    w.write_all(md).unwrap();
     for (name, data) in entries {
         w.start_file(*name, options).unwrap();
         w.write_all(data).unwrap();
@@ -37,9 +53,20 @@ fn refused(
     limit: u64,
     why: &str,
 ) {
+    refused_with(name, b"<fmiModelDescription/>", entries, link, limit, why)
+}
+
+fn refused_with(
+    name: &str,
+    md: &[u8],
+    entries: &[(&str, &[u8])],
+    link: Option<(&str, &str)>,
+    limit: u64,
+    why: &str,
+) {
     let dir = scratch(name);
     let fmu = dir.join("crafted.fmu");
-    archive(&fmu, entries, link);
+    archive_with(&fmu, md, entries, link);
     let target = dir.join("out");
     let err = Fmu::extract_with_limit(&fmu, &target, limit)
         .err()
@@ -99,6 +126,96 @@ fn links_escapes_and_bombs_are_refused_before_anything_is_written() {
 }
 
 #[test]
+fn the_same_rules_hold_for_fmi_3_0_archives() {
+    let md = fmi3_description("m");
+    let md = md.as_bytes();
+    let docs: &[(&str, &[u8])] = &[("documentation/readme.txt", b"fine")];
+    refused_with(
+        "3-binary-link",
+        md,
+        docs,
+        Some(("binaries/x86_64-linux/m.so", "../../../../usr/lib/libm.so")),
+        1 << 20,
+        "\"binaries/x86_64-linux/m.so\" is a symbolic link",
+    );
+    refused_with(
+        "3-link-to-passwd",
+        md,
+        docs,
+        Some(("documentation/index.html", "/etc/passwd")),
+        1 << 20,
+        "is a symbolic link",
+    );
+    refused_with(
+        "3-dot-dot",
+        md,
+        &[("binaries/x86_64-linux/../../../evil.txt", b"x")],
+        None,
+        1 << 20,
+        "leaves the archive's folder",
+    );
+    refused_with(
+        "3-absolute",
+        md,
+        &[("/tmp/evil.txt", b"x")],
+        None,
+        1 << 20,
+        "leaves the archive's folder",
+    );
+    let zeros = vec![0u8; 4 << 20];
+    refused_with(
+        "3-bomb",
+        md,
+        &[("binaries/x86_64-linux/m.so", &zeros)],
+        None,
+        1 << 20,
+        "unpacks to more than 1048576 bytes",
+    );
+
+    // Unpacked, but refused when opened: a model identifier that is a path, an FMI 1.0 description, and a 3.0
+    // description the importer cannot pass on. A good one names its library in binaries/x86_64-linux/.
+    for (name, md, why) in [
+        (
+            "3-id-path",
+            fmi3_description("../../evil"),
+            "is not a C identifier",
+        ),
+        (
+            "3-fmi1",
+            fmi3_description("m").replace("fmiVersion=\"3.0\"", "fmiVersion=\"1.0\""),
+            "this importer reads FMI 2.0 and 3.0",
+        ),
+        (
+            "3-int64",
+            fmi3_description("m").replace(
+                "</ModelVariables>",
+                r#"<Int64 name="k" valueReference="1" causality="output"/></ModelVariables>"#,
+            ),
+            "k: Int64 variables are not supported",
+        ),
+        ("3-good", fmi3_description("m"), ""),
+    ] {
+        let dir = scratch(name);
+        let fmu = dir.join("crafted.fmu");
+        archive_with(&fmu, md.as_bytes(), &[], None);
+        match Fmu::extract(&fmu, &dir.join("out")) {
+            Ok(f) => {
+                assert!(why.is_empty(), "{name} opened");
+                assert_eq!(f.version(), fmi_import::FmiVersion::V3);
+                assert_eq!(f.model_description.guid, "{t}");
+                assert!(
+                    f.model_description.variables.is_empty(),
+                    "time is not in the view"
+                );
+                assert!(f.library_path.ends_with("binaries/x86_64-linux/m.so"));
+            }
+            Err(e) => assert!(!why.is_empty() && e.contains(why), "{name}: {e}"),
+        }
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+}
+
+#[test]
 fn a_good_archive_unpacks_whole_and_a_used_folder_is_refused() {
     let dir = scratch("good");
     let fmu = dir.join("good.fmu");
@@ -117,6 +234,60 @@ fn a_good_archive_unpacks_whole_and_a_used_folder_is_refused() {
     assert_eq!(names.len(), 2, "no partial folder left: {names:?}");
     let err = Fmu::extract(&fmu, &target).err().unwrap();
     assert!(err.contains("exists and is not empty"), "{err}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// The packaged FMI 3.0 vehicle FMU (built by `make fmu3`), if present.
+fn vehicle3() -> Option<PathBuf> {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let fmu = std::env::var_os("AUV_FMU3")
+        .map(PathBuf::from)
+        .map(|p| if p.is_absolute() { p } else { root.join(p) })
+        .unwrap_or_else(|| root.join("target/fmu3/auv_fmu.fmu"));
+    fmu.exists().then_some(fmu)
+}
+
+#[test]
+fn a_3_0_fmu_gets_its_resources_as_a_path_not_resolved_through_links_and_checks_its_token() {
+    let Some(vehicle) = vehicle3() else {
+        panic!("target/fmu3/auv_fmu.fmu not found: run `make fmu3` first");
+    };
+    let dir = scratch("path3");
+    let odd = dir.join("pct%41dir").join("with space");
+    let fmu = Fmu::extract(&vehicle, &odd).unwrap();
+    assert_eq!(fmu.version(), fmi_import::FmiVersion::V3);
+    let lib = Library::load(&fmu.library_path).unwrap();
+    assert_eq!(lib.version(), fmi_import::FmiVersion::V3);
+    let expected = format!(
+        "{}/pct%41dir/with space/resources/",
+        std::path::absolute(&dir).unwrap().display()
+    );
+    assert_eq!(lib.resource_path(), expected);
+    let inst = fmi_import::Instance::new(&lib, "path", &fmu.model_description.guid, false).unwrap();
+    drop(inst);
+    // The instantiation token is checked, and the FMU's reason reaches the error.
+    let err = fmi_import::Instance::new(&lib, "token", "{not-ours}", false)
+        .err()
+        .unwrap();
+    assert!(
+        err.starts_with("fmi3InstantiateCoSimulation failed"),
+        "{err}"
+    );
+    assert!(
+        err.contains("instantiation token {not-ours} does not match"),
+        "{err}"
+    );
+    drop(lib);
+    let link = dir.join("linked");
+    std::os::unix::fs::symlink(&odd, &link).unwrap();
+    let lib = Library::load(&link.join("binaries/x86_64-linux/auv_fmu.so")).unwrap();
+    assert_eq!(lib.version(), fmi_import::FmiVersion::V3);
+    assert!(
+        lib.resource_path().ends_with("/linked/resources/"),
+        "{}",
+        lib.resource_path()
+    );
+    drop(lib);
     std::fs::remove_dir_all(dir).unwrap();
 }
 
