@@ -229,10 +229,12 @@ licenses:
 guid:
 	$(CARGO) run --release --locked -q --bin auv-fmu-guid -- --write
 
-## valgrind's memcheck over a full life cycle of the shipped library (crates/fmi-import/examples/lifecycle.rs).
-memcheck: fmu valgrind
+## valgrind's memcheck over a full life cycle of the shipped library (crates/fmi-import/examples/lifecycle.rs), through
+## its FMI 2.0 functions (target/fmu) and its FMI 3.0 ones (target/fmu3).
+memcheck: fmu fmu3 valgrind
 	$(CARGO) build --release --locked -q -p fmi-import --example lifecycle
 	valgrind --error-exitcode=1 --leak-check=full --quiet target/release/examples/lifecycle $(FMU)
+	valgrind --error-exitcode=1 --leak-check=full --quiet target/release/examples/lifecycle $(FMU3)
 
 valgrind:
 	@command -v valgrind >/dev/null || { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y valgrind; }

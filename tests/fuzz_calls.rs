@@ -5,7 +5,13 @@
 //! it refuses a call; an accepted initialization has finite measurements and a clearance that reads the
 //! no-obstacle 1e6 only without obstacles; and `fmi2Reset` must always recover.
 //!
-//! `make test` runs it for a few seconds; a longer run:
+//! The same sequences run over the FMI 3.0 API of the same library (through the importer, which maps them onto
+//! `fmi3*` calls and the 3.0 value references), with two more kinds of call there: raw `fmi3GetFloat64` /
+//! `fmi3SetFloat64` on 3.0 value references (arrays among them) with right and wrong `nValues`, and the
+//! functions the FMU refuses as its model description declares (event and configuration mode, clocks, other
+//! types, output derivatives) beside the dependency functions.
+//!
+//! `make test` runs each for a few seconds; a longer run:
 //! `AUV_FUZZ_SECONDS=600 AUV_FUZZ_SEED=7 cargo test --release --test fuzz_calls -- --nocapture`
 
 mod common;
@@ -21,6 +27,8 @@ use std::time::{Duration, Instant};
 struct Fuzzer {
     rng: Xoshiro256PlusPlus,
     variables: Vec<(u32, VarType)>,
+    /// Over the FMI 3.0 API: the 3.0 variables (value reference, number of values, type).
+    fmi3: Option<Vec<(u32, usize, VarType)>>,
 }
 
 impl Fuzzer {
@@ -136,6 +144,8 @@ struct Tally {
     steps_ok: usize,
     /// Calls refused because another was in progress on the same instance (from the second thread or this one).
     overlaps: usize,
+    /// Raw FMI 3.0 calls.
+    raw3: usize,
 }
 
 /// A component handed to a second thread, as a master that breaks the one-thread rule would.
@@ -165,8 +175,121 @@ fn note(what: String) {
     }
 }
 
+/// A raw FMI 3.0 call: Float64 values of 3.0 value references (arrays among them), or a function the FMU
+/// refuses. Returns the status and whether it was a write.
+fn raw_fmi3(fz: &mut Fuzzer, inst: &mut Instance, tally: &mut Tally) -> (i32, bool) {
+    let vars = fz.fmi3.clone().expect("an FMI 3.0 fuzzer");
+    let f = library3().fmi3();
+    let c = inst.component;
+    if fz.rng.gen_bool(0.5) {
+        let mut known = true;
+        let picks: Vec<(u32, usize)> = (0..fz.rng.gen_range(0..4))
+            .map(|_| {
+                if fz.rng.gen_bool(0.08) {
+                    known = false;
+                    (fz.rng.gen(), 1)
+                } else {
+                    let floats: Vec<_> = vars.iter().filter(|v| v.2 == VarType::Real).collect();
+                    let v = floats[fz.rng.gen_range(0..floats.len())];
+                    (v.0, v.1)
+                }
+            })
+            .collect();
+        let vrs: Vec<u32> = picks.iter().map(|p| p.0).collect();
+        let expected: usize = picks.iter().map(|p| p.1).sum();
+        let n = match fz.rng.gen_range(0..5) {
+            0 => expected.saturating_sub(1),
+            1 => expected + 1,
+            _ => expected,
+        };
+        let write = fz.rng.gen_bool(0.4);
+        note(format!(
+            "raw fmi3{}Float64({vrs:?}, nValues {n} of {expected})",
+            if write { "Set" } else { "Get" }
+        ));
+        let code = if write {
+            let values: Vec<f64> = (0..n).map(|_| fz.number()).collect();
+            unsafe { (f.fmi3SetFloat64)(c, vrs.as_ptr(), vrs.len(), values.as_ptr(), n) }
+        } else {
+            let mut out = vec![0.0; n];
+            unsafe { (f.fmi3GetFloat64)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n) }
+        };
+        if known && n != expected {
+            assert_eq!(
+                code,
+                status::ERROR,
+                "nValues {n} for {expected} values accepted"
+            );
+        }
+        tally.raw3 += 1;
+        return (code, write);
+    }
+    let vr = vars[fz.rng.gen_range(0..vars.len())].0;
+    let vr = if fz.rng.gen_bool(0.1) {
+        fz.rng.gen()
+    } else {
+        vr
+    };
+    let which = fz.rng.gen_range(0..9);
+    note(format!("raw fmi3 refused function {which} (vr {vr})"));
+    let mut byte = [0u8; 4];
+    let code = unsafe {
+        match which {
+            0 => (f.fmi3EnterEventMode)(c),
+            1 => (f.fmi3EnterConfigurationMode)(c),
+            2 => (f.fmi3ExitConfigurationMode)(c),
+            3 => (f.fmi3GetFloat32)(c, &vr, 1, [0.0f32; 4].as_mut_ptr(), 1),
+            4 => (f.fmi3GetClock)(c, &vr, 1, byte.as_mut_ptr()),
+            5 => (f.fmi3GetOutputDerivatives)(c, &vr, 1, &1, [0.0; 4].as_mut_ptr(), 1),
+            6 => (f.fmi3GetInt64)(c, &vr, 1, [0i64; 4].as_mut_ptr(), 1),
+            7 => (f.fmi3EnterStepMode)(c),
+            _ => {
+                let mut n = 0usize;
+                let code = (f.fmi3GetNumberOfVariableDependencies)(c, vr, &mut n);
+                if code != status::OK {
+                    return (code, false);
+                }
+                let m = if fz.rng.gen_bool(0.2) { n + 1 } else { n };
+                let (mut de, mut ind, mut ie, mut kinds) = (
+                    vec![0usize; m],
+                    vec![0u32; m],
+                    vec![0usize; m],
+                    vec![0i32; m],
+                );
+                let code = (f.fmi3GetVariableDependencies)(
+                    c,
+                    vr,
+                    de.as_mut_ptr(),
+                    ind.as_mut_ptr(),
+                    ie.as_mut_ptr(),
+                    kinds.as_mut_ptr(),
+                    m,
+                );
+                if m != n {
+                    assert_eq!(code, status::ERROR, "{m} dependencies asked of {n}");
+                }
+                return (code, false);
+            }
+        }
+    };
+    // What the model description declares unsupported is refused in every state (step mode is entered
+    // directly, so fmi3EnterStepMode is refused too).
+    assert_eq!(
+        code,
+        status::ERROR,
+        "refused function {which} answered {code}"
+    );
+    tally.raw3 += 1;
+    (code, false)
+}
+
 fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
-    let mut inst = instance("fuzz");
+    let v3 = fz.fmi3.is_some();
+    let mut inst = if v3 {
+        instance3("fuzz")
+    } else {
+        instance("fuzz")
+    };
     let mut t = 0.0;
     let mut saved: Vec<FmuState> = Vec::new();
     let mut serialized: Vec<Vec<u8>> = Vec::new();
@@ -238,7 +361,7 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
             t = 0.0;
             inst.take_log();
         }
-        let op = fz.rng.gen_range(0..21);
+        let op = fz.rng.gen_range(0..if v3 { 24 } else { 21 });
         note(format!("op {op}"));
         let before = contents(&mut inst);
         inst.take_log();
@@ -308,11 +431,16 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
                 let (c, read_codes) = std::thread::scope(|scope| {
                     let reader = scope.spawn(move || {
                         let shared = shared;
-                        let f = library().fmi2();
                         let mut v = [0.0];
                         (0..reads)
                             .map(|_| unsafe {
-                                (f.fmi2GetReal)(shared.0, x.as_ptr(), 1, v.as_mut_ptr())
+                                if v3 {
+                                    let f = library3().fmi3();
+                                    (f.fmi3GetFloat64)(shared.0, x.as_ptr(), 1, v.as_mut_ptr(), 1)
+                                } else {
+                                    let f = library().fmi2();
+                                    (f.fmi2GetReal)(shared.0, x.as_ptr(), 1, v.as_mut_ptr())
+                                }
                             })
                             .collect::<Vec<i32>>()
                     });
@@ -393,6 +521,11 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
                     c
                 }
             },
+            21..=23 => {
+                let (c, write) = raw_fmi3(fz, &mut inst, tally);
+                is_write = write;
+                c
+            }
             _ => match serialized.len() {
                 0 => inst.deserialize_fmu_state(b"AUVFMUST", &mut std::ptr::null_mut()),
                 n => {
@@ -468,6 +601,15 @@ fn run_sequence(fz: &mut Fuzzer, tally: &mut Tally) {
 
 #[test]
 fn random_call_sequences_never_panic_hang_or_corrupt() {
+    fuzz(false);
+}
+
+#[test]
+fn random_fmi3_call_sequences_never_panic_hang_or_corrupt() {
+    fuzz(true);
+}
+
+fn fuzz(v3: bool) {
     let seconds: f64 = std::env::var("AUV_FUZZ_SECONDS")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -484,6 +626,14 @@ fn random_call_sequences_never_panic_hang_or_corrupt() {
             .iter()
             .map(|v| (v.value_reference, v.var_type))
             .collect(),
+        fmi3: v3.then(|| {
+            description3()
+                .variables
+                .iter()
+                .filter(|v| v.causality != model_description::Causality::Independent)
+                .map(|v| (v.value_reference, v.len(), v.var_type))
+                .collect()
+        }),
     };
     let mut tally = Tally::default();
     let start = Instant::now();
@@ -512,10 +662,12 @@ fn random_call_sequences_never_panic_hang_or_corrupt() {
         .join()
         .expect("the fuzzer found a failure (see above)");
     eprintln!(
-        "fuzz (seed {seed}, {:.1} s): {} sequences, {} calls, {} refused, {} discarded, {} steps taken, {} overlapping calls refused",
+        "fuzz over FMI {} (seed {seed}, {:.1} s): {} sequences, {} calls ({} raw fmi3), {} refused, {} discarded, {} steps taken, {} overlapping calls refused",
+        if v3 { "3.0" } else { "2.0" },
         start.elapsed().as_secs_f64(),
         tally.sequences,
         tally.calls,
+        tally.raw3,
         tally.refused,
         tally.discarded,
         tally.steps_ok,

@@ -91,3 +91,37 @@ pub fn floats(v: &serde_json::Value) -> Vec<f64> {
         .map(|x| x.as_f64().expect("number"))
         .collect()
 }
+
+/// The FMI 3.0 model description derived from the 2.0 one as `make fmu3` derives it, read by the importer.
+pub fn description3() -> &'static fmi_import::fmi3::Description {
+    static D: OnceLock<fmi_import::fmi3::Description> = OnceLock::new();
+    D.get_or_init(|| {
+        let shapes = [("sonar.closeness".to_string(), vec![15, 15])];
+        let xml = model_description::fmi3::write(model_description(), &shapes)
+            .expect("the FMI 3.0 description");
+        let d = fmi_import::fmi3::parse(&xml).expect("the importer reads it");
+        // The importer's view of the 3.0 FMU is the 2.0 description: the same names at the same value
+        // references, so that `vr` serves both.
+        let names = |md: &ModelDescription| -> Vec<(String, u32)> {
+            md.variables
+                .iter()
+                .map(|v| (v.name.clone(), v.value_reference))
+                .collect()
+        };
+        assert_eq!(names(&d.view), names(model_description()));
+        d
+    })
+}
+
+/// The cargo-built library loaded as FMI 3.0.
+pub fn library3() -> &'static Library {
+    static LIB: OnceLock<Library> = OnceLock::new();
+    LIB.get_or_init(|| {
+        Library::load_fmi3(&library_path(), description3()).expect("load the library as FMI 3.0")
+    })
+}
+
+/// An FMI 3.0 co-simulation instance of the cargo-built library.
+pub fn instance3(name: &str) -> Instance<'static> {
+    Instance::new(library3(), name, &model_description().guid, false).expect("instantiate 3.0")
+}

@@ -3,9 +3,13 @@
 //! set the state (checking that the restored run repeats bitwise), a refused call, reset, initialize again
 //! with other parameters, step, terminate, free and unload. Any unexpected status ends it with exit code 1.
 //!
+//! An FMI 3.0 FMU (`make fmu3`) goes through the same life cycle over its `fmi3*` functions (the importer maps
+//! the calls), with the sonar read whole as the 3.0 array, the dependency functions, and the 3.0 calls on a freed
+//! instance; `make memcheck` runs both.
+//!
 //! Usage: `lifecycle path/to/auv_fmu.fmu`
 
-use fmi_import::{status, status_kind, Fmu, FmuState, Instance, Library};
+use fmi_import::{status, status_kind, FmiVersion, Fmu, FmuState, Instance, Library};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -138,7 +142,7 @@ fn initialize(
     check("initialization", code, status::OK)
 }
 
-fn run(path: PathBuf) -> Result<(), String> {
+fn run(path: PathBuf) -> Result<FmiVersion, String> {
     let dir = std::env::temp_dir().join(format!("auv-fmu-lifecycle-{}", std::process::id()));
     let fmu = Fmu::extract(&path, &dir)?;
     let result = (|| {
@@ -218,13 +222,73 @@ fn run(path: PathBuf) -> Result<(), String> {
         )?;
         check("fmi2Reset", inst.reset(), status::OK)?;
         initialize(&mut inst, &fmu, waypoints, 1, 7)?;
-        // A status the FMU cannot provide is a Discard that leaves the instance stepping (FMI 2.0.4, 4.2.3).
+        let v3 = lib.version() == FmiVersion::V3;
         let mut pending = 0;
-        // SAFETY: a live instance and a valid out-pointer.
-        let code = unsafe {
-            (lib.fmi2().fmi2GetStatus)(inst.component, status_kind::DO_STEP, &mut pending)
-        };
-        check("fmi2GetStatus(fmi2DoStepStatus)", code, status::DISCARD)?;
+        if v3 {
+            // The sonar grid as the 3.0 array (one value reference, 225 values) equals its elements read through
+            // the importer's view; the dependencies of x as the model description declares them.
+            let f = lib.fmi3();
+            let mut grid = vec![0.0; 225];
+            let first = fmu.vr("sonar.closeness[1]")?;
+            // SAFETY: a live instance and buffers of the sizes given.
+            let code = unsafe {
+                (f.fmi3GetFloat64)(inst.component, &first, 1, grid.as_mut_ptr(), grid.len())
+            };
+            check("fmi3GetFloat64(sonar.closeness)", code, status::OK)?;
+            let elements: Vec<u32> = (1..=225)
+                .map(|k| fmu.vr(&format!("sonar.closeness[{k}]")))
+                .collect::<Result<_, _>>()?;
+            let mut picked = vec![0.0; 225];
+            check(
+                "get_real(sonar.closeness[k])",
+                inst.get_real(&elements, &mut picked),
+                status::OK,
+            )?;
+            if picked
+                .iter()
+                .zip(&grid)
+                .any(|(a, b)| a.to_bits() != b.to_bits())
+            {
+                return Err("the sonar's elements differ from the array".into());
+            }
+            let x = fmu.vr("x")?;
+            let mut n = 0usize;
+            // SAFETY: as above.
+            let code =
+                unsafe { (f.fmi3GetNumberOfVariableDependencies)(inst.component, x, &mut n) };
+            check("fmi3GetNumberOfVariableDependencies(x)", code, status::OK)?;
+            let (mut de, mut ind, mut ie, mut kinds) = (
+                vec![0usize; n],
+                vec![0u32; n],
+                vec![0usize; n],
+                vec![0i32; n],
+            );
+            // SAFETY: four arrays of n elements.
+            let code = unsafe {
+                (f.fmi3GetVariableDependencies)(
+                    inst.component,
+                    x,
+                    de.as_mut_ptr(),
+                    ind.as_mut_ptr(),
+                    ie.as_mut_ptr(),
+                    kinds.as_mut_ptr(),
+                    n,
+                )
+            };
+            check("fmi3GetVariableDependencies(x)", code, status::OK)?;
+            let (s, terminated) = inst.get_boolean_status(status_kind::TERMINATED);
+            check("terminateSimulation after a step", s, status::OK)?;
+            if terminated {
+                return Err("fmi3DoStep asked to terminate in the middle of the path".into());
+            }
+        } else {
+            // A status the FMU cannot provide is a Discard that leaves the instance stepping (FMI 2.0.4, 4.2.3).
+            // SAFETY: a live instance and a valid out-pointer.
+            let code = unsafe {
+                (lib.fmi2().fmi2GetStatus)(inst.component, status_kind::DO_STEP, &mut pending)
+            };
+            check("fmi2GetStatus(fmi2DoStepStatus)", code, status::DISCARD)?;
+        }
         steps(&mut inst, &vrs, 0.0, h, 5)?;
         check(
             "fmi2FreeFMUstate",
@@ -254,21 +318,37 @@ fn run(path: PathBuf) -> Result<(), String> {
         // A freed instance is refused without being read, by every kind of call.
         // SAFETY: the FMU checks the pointer against its live instances before touching it.
         let codes = unsafe {
-            [
-                (lib.fmi2().fmi2DoStep)(freed, 0.0, 0.1, 1),
-                (lib.fmi2().fmi2Reset)(freed),
-                (lib.fmi2().fmi2GetStatus)(freed, status_kind::DO_STEP, &mut pending),
-            ]
+            if v3 {
+                let f = lib.fmi3();
+                let (mut a, mut b, mut e, mut t) = (0u8, 0u8, 0u8, 0.0);
+                [
+                    (f.fmi3DoStep)(freed, 0.0, 0.1, 1, &mut a, &mut b, &mut e, &mut t),
+                    (f.fmi3Reset)(freed),
+                    (f.fmi3EnterEventMode)(freed),
+                ]
+            } else {
+                [
+                    (lib.fmi2().fmi2DoStep)(freed, 0.0, 0.1, 1),
+                    (lib.fmi2().fmi2Reset)(freed),
+                    (lib.fmi2().fmi2GetStatus)(freed, status_kind::DO_STEP, &mut pending),
+                ]
+            }
         };
         if codes != [status::ERROR; 3] {
             return Err(format!(
-                "calls on a freed instance answered {codes:?}, not fmi2Error"
+                "calls on a freed instance answered {codes:?}, not an error"
             ));
         }
         // SAFETY: as above; freeing a freed instance does nothing.
-        unsafe { (lib.fmi2().fmi2FreeInstance)(freed) };
+        unsafe {
+            if v3 {
+                (lib.fmi3().fmi3FreeInstance)(freed)
+            } else {
+                (lib.fmi2().fmi2FreeInstance)(freed)
+            }
+        };
         drop(lib);
-        Ok(())
+        Ok(if v3 { FmiVersion::V3 } else { FmiVersion::V2 })
     })();
     std::fs::remove_dir_all(&dir).map_err(|e| format!("cannot remove {}: {e}", dir.display()))?;
     result
@@ -280,8 +360,10 @@ fn main() -> ExitCode {
         return ExitCode::from(2);
     };
     match run(PathBuf::from(path)) {
-        Ok(()) => {
-            println!("life cycle complete: 350 steps, state saved, serialized, restored, reset");
+        Ok(version) => {
+            println!(
+                "life cycle complete ({version:?}): 350 steps, state saved, serialized, restored, reset"
+            );
             ExitCode::SUCCESS
         }
         Err(e) => {

@@ -33,6 +33,8 @@ pub struct Slot {
     pub len: usize,
     /// The view's value reference of the variable's first element.
     pub first: u32,
+    /// A parameter or an input: a variable that may be set in some state.
+    pub settable: bool,
 }
 
 /// The map from the view's value references to the 3.0 variables: indexed by value reference, `None` where the
@@ -57,6 +59,7 @@ impl Layout {
                 offset: 0,
                 len: 1,
                 first: vr,
+                settable: true,
             })
     }
 
@@ -73,8 +76,30 @@ pub struct Description {
     /// The 2.0 view: `fmi_version` as the file states it ("3.0"), `guid` the instantiation token.
     pub view: ModelDescription,
     pub layout: Layout,
-    /// The 3.0 variables: name, value reference, dimensions (empty for a scalar), in the file's order.
-    pub variables: Vec<(String, u32, Vec<usize>)>,
+    /// The 3.0 variables as the file declares them, in its order.
+    pub variables: Vec<Variable>,
+}
+
+/// One FMI 3.0 variable as declared.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub value_reference: u32,
+    pub var_type: VarType,
+    pub causality: Causality,
+    /// An array's dimensions; empty for a scalar.
+    pub dimensions: Vec<usize>,
+}
+
+impl Variable {
+    /// The number of values (1 for a scalar).
+    pub fn len(&self) -> usize {
+        self.dimensions.iter().product()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 /// The `fmiVersion` of a model description's root element, read without parsing the rest.
@@ -407,10 +432,16 @@ fn build(
     let mut has_arrays = false;
     let mut variables = Vec::with_capacity(vars.len());
     for v in vars {
-        variables.push((v.name.clone(), v.vr, v.dimensions.clone()));
         let named = |why: String| format!("{}: {why}", v.name);
         let causality =
             causality(v.attrs.get("causality").map_or("local", String::as_str)).map_err(named)?;
+        variables.push(Variable {
+            name: v.name.clone(),
+            value_reference: v.vr,
+            var_type: v.var_type,
+            causality,
+            dimensions: v.dimensions.clone(),
+        });
         if causality == Causality::Independent {
             continue;
         }
@@ -445,6 +476,7 @@ fn build(
                 offset: k,
                 len,
                 first,
+                settable: matches!(causality, Causality::Parameter | Causality::Input),
             };
             if slots.len() <= view_vr as usize {
                 slots.resize(view_vr as usize + 1, None);
@@ -567,7 +599,8 @@ mod tests {
                 vr: 1,
                 offset: 2,
                 len: 3,
-                first: 21
+                first: 21,
+                settable: false
             }
         );
         assert_eq!(
@@ -576,7 +609,8 @@ mod tests {
                 vr: 2,
                 offset: 0,
                 len: 1,
-                first: 2
+                first: 2,
+                settable: true
             }
         );
         assert_eq!(
@@ -585,7 +619,8 @@ mod tests {
                 vr: 999,
                 offset: 0,
                 len: 1,
-                first: 999
+                first: 999,
+                settable: true
             }
         );
         assert_eq!(d.view.variable("g[3]").unwrap().start.as_deref(), Some("3"));

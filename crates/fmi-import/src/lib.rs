@@ -918,7 +918,8 @@ impl<'a> Instance<'a> {
     }
 
     /// An FMI 3.0 setter over the view's value references `vrs`: an array is set whole, its elements not in
-    /// `vrs` read first (with `read`, the getter of the same type).
+    /// `vrs` read first (with `read`, the getter of the same type) if it is a parameter or an input; an array that
+    /// is never set (an output, ...) is not read, and the FMU refuses the call as it refuses any set of it.
     fn set3<T: Clone + Default>(
         &mut self,
         set: Set3<T>,
@@ -946,6 +947,7 @@ impl<'a> Instance<'a> {
         let missing: Vec<u32> = p
             .arrays
             .iter()
+            .filter(|(slot, _)| slot.settable)
             .flat_map(|(slot, start)| {
                 let covered = &covered;
                 (0..slot.len)
@@ -1117,6 +1119,7 @@ impl<'a> Instance<'a> {
                 let missing: Vec<u32> = p
                     .arrays
                     .iter()
+                    .filter(|(slot, _)| slot.settable)
                     .flat_map(|(slot, start)| {
                         let covered = &covered;
                         (0..slot.len)
