@@ -15,7 +15,7 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo eval test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust colav-classical colav-learned
+.PHONY: demo eval test wheel fmu agents ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust pid-operational colav-classical colav-learned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -428,6 +428,15 @@ pid-robust: fmu venv runtime
 	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym tune-pid policies/pid_robust.json --suite robust \
 		--condition mismatch-30 --condition sensor-noise --condition actuators --condition all \
 		--trials 150 --scenarios 10 --top 5 --no-progress
+
+## The same search on the robust suite's operational conditions (issue 43: the severe payload, fouling, fin damage and
+## thruster loss, both combined levels): policies/pid_operational.json, the classical baseline there
+## (experiments/operational-mismatch).
+pid-operational: fmu venv runtime
+	AUV_FMU=$(FMU) $(VENV)/bin/auv-fmu-gym tune-pid policies/pid_operational.json --suite robust \
+		--condition payload-severe --condition fouling-severe --condition fin-damage-severe \
+		--condition thruster-loss-severe --condition combined-moderate --condition combined-severe \
+		--trials 150 --scenarios 10 --top 5 --threads 2 --no-progress
 
 ## The classical avoidance rule: Optuna over its three parameters on the colav suite's train split (40 scenarios per
 ## level with obstacles), the best 5 trials selected on validation, then the validation split flown by the PID and the
