@@ -3,7 +3,10 @@ model of the same physics (`reference_model`, a test oracle and a bench peer, ne
 
 from auv_fmu_gym.fmu.driver import (
     DEFAULT_FMU,
+    DEFAULT_FMU3,
+    FMU3_ENV,
     FMU_ENV,
+    Fmu3Instance,
     FmuError,
     FmuInstance,
     FmuModel,
@@ -15,7 +18,10 @@ from auv_fmu_gym.fmu.driver import (
 
 __all__ = [
     "DEFAULT_FMU",
+    "DEFAULT_FMU3",
+    "FMU3_ENV",
     "FMU_ENV",
+    "Fmu3Instance",
     "FmuError",
     "FmuInstance",
     "FmuModel",

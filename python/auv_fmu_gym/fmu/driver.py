@@ -1,14 +1,24 @@
-"""A lean driver of the auv_fmu FMU on FMPy.
+"""A lean driver of the auv_fmu FMU on FMPy, FMI 2.0 or 3.0.
 
 Per process the archive is extracted and its model description read once (`load_model`). Per environment one
 `FMU2Slave` is instantiated once (`FmuInstance`); each step then writes the inputs, steps and reads the outputs
 through FMPy's raw ctypes functions with preallocated arrays. A new episode is `fmi2Reset` followed by a new
 initialization with the episode's fixed parameters (path, start, current): no new instance, no new extraction.
+
+An FMI 3.0 FMU (target/fmu3/auv_fmu.fmu, `find_fmu(version=3)`) is driven behind the same interface: its model
+description is read into the 2.0 view the rest of the package addresses variables by (an array `NAME` of n
+elements as the scalars `NAME[1]`..`NAME[n]`, element k at the array's value reference + k - 1 when that range is
+free, else past every 3.0 value reference; Float64, Int32, Boolean, String as Real, Integer, Boolean, String), the
+rule of crates/fmi-import's fmi3.rs, so that the native vector environment takes the same value references. Its
+instance (`Fmu3Instance`, which `FmuInstance` returns for a 3.0 model) reads and writes whole arrays through
+fmi3Get/SetFloat64 (and Int32, Boolean, String) and picks the elements, steps with fmi3DoStep, and reports
+terminateSimulation as a refused step (2.0's fmi2Discard at a path end).
 """
 
 from __future__ import annotations
 
 import atexit
+import copy
 import ctypes
 import os
 import re
@@ -27,12 +37,16 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
     free,
 )
+from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
 from fmpy.model_description import ModelDescription, ModelVariable
 
 from auv_fmu_gym.basics.files import data_file
 
 FMU_ENV = "AUV_FMU"
 DEFAULT_FMU = "target/fmu/auv_fmu.fmu"
+# The same vehicle as an FMI 3.0 FMU (make fmu3), and the variable that names it in place of $AUV_FMU.
+FMU3_ENV = "AUV_FMU3"
+DEFAULT_FMU3 = "target/fmu3/auv_fmu.fmu"
 STATUS = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
 
 
@@ -50,24 +64,28 @@ class FmuError(RuntimeError):
     """An FMI call that did not return fmi2OK or fmi2Warning, with the FMU's last log messages."""
 
 
-def find_fmu(path: str | os.PathLike | None = None) -> Path:
+def find_fmu(path: str | os.PathLike | None = None, version: int = 2) -> Path:
     """The FMU to use: `path`, else $AUV_FMU, else target/fmu/auv_fmu.fmu here or in a parent folder, else that of
-    the source tree this package runs from, else the one an installed wheel bundles."""
+    the source tree this package runs from, else the one an installed wheel bundles. `version=3`: the FMI 3.0 FMU
+    by the same rule ($AUV_FMU3, target/fmu3/auv_fmu.fmu, built by `make fmu3`; the wheel bundles it as well)."""
+    if version not in (2, 3):
+        raise ValueError(f"FMI version {version!r}: the FMU is built as FMI 2 and 3")
+    env, default, rule = (FMU_ENV, DEFAULT_FMU, "fmu") if version == 2 else (FMU3_ENV, DEFAULT_FMU3, "fmu3")
     if path is None:
-        path = os.environ.get(FMU_ENV)
+        path = os.environ.get(env)
     if path is not None:
         found = Path(path).expanduser().resolve()
         if not found.is_file():
-            raise FileNotFoundError(f"FMU not found: {found} (build it with `make fmu`)")
+            raise FileNotFoundError(f"FMU not found: {found} (build it with `make {rule}`)")
         return found
     here = Path.cwd().resolve()
     for folder in (here, *here.parents):
-        if (folder / DEFAULT_FMU).is_file():
-            return folder / DEFAULT_FMU
-    installed = data_file(DEFAULT_FMU)  # the checkout's, or the copy an installed wheel bundles
+        if (folder / default).is_file():
+            return folder / default
+    installed = data_file(default)  # the checkout's, or the copy an installed wheel bundles
     if installed.is_file():
         return installed
-    raise FileNotFoundError(f"FMU not found: set ${FMU_ENV} or build {DEFAULT_FMU} with `make fmu`")
+    raise FileNotFoundError(f"FMU not found: set ${env} or build {default} with `make {rule}`")
 
 
 CHOICES_MARKER = "Items: "
@@ -103,13 +121,30 @@ def parse_choices(description: str) -> dict[str, int] | None:
 
 
 @dataclass(frozen=True)
+class Slot:
+    """Where a value reference of a 3.0 FMU's 2.0 view lives: the 3.0 variable's value reference, the element's
+    index in it (0 for a scalar) and its number of values."""
+
+    vr: int
+    offset: int
+    size: int
+
+
+@dataclass(frozen=True)
 class FmuModel:
-    """An extracted FMU and its model description, shared by every instance in the process."""
+    """An extracted FMU and its model description, shared by every instance in the process. `variables` is the
+    2.0 view (scalars; for a 3.0 FMU its arrays as numbered scalars) and `slots` maps its value references onto
+    the 3.0 variables (None for a 2.0 FMU)."""
 
     path: Path
     unzipdir: str
     description: ModelDescription
     variables: dict[str, ModelVariable]
+    slots: dict[int, Slot] | None = None
+
+    @property
+    def fmi3(self) -> bool:
+        return self.slots is not None
 
     def variable(self, name: str) -> ModelVariable:
         try:
@@ -160,7 +195,7 @@ class FmuModel:
 
     def names(self, prefix: str) -> list[str]:
         """The names `prefix[1]`, `prefix[2]`, ... in index order."""
-        found = [v.name for v in self.description.modelVariables if v.name.startswith(prefix + "[")]
+        found = [name for name in self.variables if name.startswith(prefix + "[")]
         return sorted(found, key=lambda n: int(n[len(prefix) + 1 : -1]))
 
 
@@ -175,12 +210,59 @@ def load_model(path: str | os.PathLike | None = None) -> FmuModel:
         description = read_model_description(str(fmu))
         if description.coSimulation is None:
             raise ValueError(f"{fmu} does not support co-simulation")
+        if description.fmiVersion.startswith("3"):
+            variables, slots = view3(description)
+        else:
+            variables, slots = {v.name: v for v in description.modelVariables}, None
         unzipdir = extract(str(fmu))
         atexit.register(shutil.rmtree, unzipdir, ignore_errors=True)
-        variables = {v.name: v for v in description.modelVariables}
-        model = FmuModel(fmu, unzipdir, description, variables)
+        model = FmuModel(fmu, unzipdir, description, variables, slots)
         _models[fmu] = model
     return model
+
+
+_TYPES3 = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "String": "String"}
+
+
+def view3(description: ModelDescription) -> tuple[dict[str, ModelVariable], dict[int, Slot]]:
+    """A 3.0 model description's variables as the 2.0 view (see the module docstring) and the view's slots."""
+    used = {v.valueReference for v in description.modelVariables}
+    top = max(used, default=-1) + 1
+    taken = set(used)
+    variables: dict[str, ModelVariable] = {}
+    slots: dict[int, Slot] = {}
+    for v in description.modelVariables:
+        if v.causality == "independent":
+            continue  # time: FMI 2.0 has none
+        kind = _TYPES3.get(v.type)
+        if kind is None:
+            raise ValueError(f"{v.name}: a {v.type}, which the 2.0 view has no type for")
+        if not v.dimensions:
+            scalar = copy.copy(v)
+            scalar.type = kind
+            variables[v.name] = scalar
+            slots[v.valueReference] = Slot(v.valueReference, 0, 1)
+            continue
+        sizes = [d.start for d in v.dimensions]
+        if any(not isinstance(n, int) for n in sizes):
+            raise ValueError(f"{v.name}: an array whose dimensions a structural parameter gives")
+        n = int(np.prod(sizes))
+        if all(r not in taken for r in range(v.valueReference + 1, v.valueReference + n)):
+            first = v.valueReference
+        else:
+            first, top = top, top + n
+        taken.update(range(first, first + n))
+        top = max(top, first + n)
+        starts = str(v.start).split() if v.start is not None else None
+        for k in range(n):
+            element = copy.copy(v)
+            element.name, element.type, element.dimensions = f"{v.name}[{k + 1}]", kind, []
+            element.valueReference = first + k
+            if starts is not None:
+                element.start = starts[k] if len(starts) == n else starts[0]
+            variables[element.name] = element
+            slots[first + k] = Slot(v.valueReference, k, n)
+    return variables, slots
 
 
 _SETTERS = {
@@ -211,7 +293,16 @@ class FmuInstance:
     Life cycle: `reset` before the first `step` (a step before it is refused here, without calling the FMU);
     any call that the FMU refuses puts it in its error state, from which the next `reset` recovers with
     fmi2Reset; after `close` (twice is fine) every call raises RuntimeError instead of reaching freed memory.
+
+    For an FMI 3.0 model (`FmuModel.fmi3`) the instance is an `Fmu3Instance`, the same interface.
     """
+
+    _PREFIX = "fmi2"
+
+    def __new__(cls, model: FmuModel, *args, **kwargs):
+        if cls is FmuInstance and model.fmi3:
+            cls = Fmu3Instance
+        return super().__new__(cls)
 
     def __init__(
         self,
@@ -292,7 +383,8 @@ class FmuInstance:
     def _check(self, status: int, call: str) -> None:
         if status > 1:
             last = "; ".join(self._log[-3:]) or "no log message"
-            message = f"{call} returned fmi2{STATUS[status] if status < len(STATUS) else status}: {last}"
+            name = STATUS[status] if status < len(STATUS) else status
+            message = f"{call} returned {self._PREFIX}{name}: {last}"
             self._fresh = self._ready = False
             if self._refused is None:
                 self._refused = message
@@ -402,6 +494,222 @@ class FmuInstance:
             self.close()
         except Exception:  # interpreter shutdown: ctypes or the library may be gone already
             pass
+
+
+class Fmu3Instance(FmuInstance):
+    """`FmuInstance` on an FMI 3.0 FMU: the same buffers (`inputs`, `outputs`, ... over ctypes arrays in the order
+    of the names given), each transfer one fmi3Get/Set call of the arrays and scalars the names lie in, through a
+    scratch buffer of their values (an array partly written is read first, so that its other elements keep their
+    values). fmi3DoStep's terminateSimulation (a path end) is refused as 2.0's fmi2Discard is."""
+
+    _PREFIX = "fmi3"
+
+    def __init__(
+        self,
+        model: FmuModel,
+        inputs: list[str],
+        outputs: list[str],
+        bool_outputs: list[str] = (),
+        instance_name: str = "auv_fmu",
+        int_outputs: list[str] = (),
+    ):
+        self.model = model
+        self.instance_name = instance_name
+        md = model.description
+        self._log: list[str] = []
+        self._closed = True
+        self._slave = FMU3Slave(
+            guid=md.guid,
+            unzipDirectory=model.unzipdir,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
+        self._log_callback = fmi3LogMessageCallback(self._logger3)
+        dll = self._slave.dll
+        self._lib = lib = ctypes.CDLL(dll._name, handle=dll._handle)
+        resources = os.path.join(model.unzipdir, "resources") + os.path.sep
+        instantiate = lib.fmi3InstantiateCoSimulation
+        instantiate.restype = ctypes.c_void_p
+        b = ctypes.c_bool
+        self._c = instantiate(
+            instance_name.encode("utf-8"),
+            md.guid.encode("utf-8"),
+            resources.encode("utf-8"),
+            b(False),
+            b(False),
+            b(False),
+            b(False),
+            None,
+            ctypes.c_size_t(0),
+            None,
+            self._log_callback,
+            None,
+        )
+        if not self._c:
+            self._slave.freeLibrary()
+            last = "; ".join(self._log[-3:]) or "no log message"
+            raise FmuError(f"fmi3InstantiateCoSimulation failed: {last}")
+        self._closed = False
+        self._cc = ctypes.c_void_p(self._c)
+
+        self.input_names, self.output_names = list(inputs), list(outputs)
+        self.bool_output_names, self.int_output_names = list(bool_outputs), list(int_outputs)
+        self._in_vr, self._in_val, self.inputs = _buffers(model, self.input_names, ctypes.c_double, np.float64)
+        self._out_vr, self._out_val, self.outputs = _buffers(model, self.output_names, ctypes.c_double, np.float64)
+        self._bool_vr, self._bool_val, self.bool_outputs = _buffers(
+            model, self.bool_output_names, ctypes.c_int, np.int32
+        )
+        self._int_vr, self._int_val, self.int_outputs = _buffers(model, self.int_output_names, ctypes.c_int, np.int32)
+        self._writes = (self._transfer("Real", self.input_names, self.inputs, write=True),) if inputs else ()
+        reads = (
+            ("Real", self.output_names, self.outputs),
+            ("Boolean", self.bool_output_names, self.bool_outputs),
+            ("Integer", self.int_output_names, self.int_outputs),
+        )
+        self._reads = tuple(self._transfer(kind, names, view) for kind, names, view in reads if names)
+        self._do_step = _lean(lib, "fmi3DoStep")
+        self._t_c, self._h_c = ctypes.c_double(0.0), ctypes.c_double(0.0)
+        self._h = 0.0
+        self._flags = [ctypes.c_bool(False) for _ in range(3)]
+        self._last_t = ctypes.c_double(0.0)
+        self._step_flags = (ctypes.c_bool(True), *(ctypes.byref(f) for f in self._flags), ctypes.byref(self._last_t))
+        self.time = 0.0
+        self._fresh = True
+        self._ready = False
+        self._refused: str | None = None
+
+    def _logger3(self, env, status, category, message):
+        self._logger(env, None, status, category, message)
+
+    def _transfer(self, kind: str, names: list[str], view: np.ndarray | None = None, write: bool = False):
+        """One get or set of `names` (of one 2.0 type): (getter, setter, arguments, the scratch values as numpy
+        (None for strings), the elements' indices in it, whether the names cover every value, the call's name,
+        `view`)."""
+        vrs: list[int] = []
+        at: dict[int, int] = {}
+        total = 0
+        index = []
+        for name in names:
+            slot = self.model.slots[self.model.vr(name)]
+            if slot.vr not in at:
+                at[slot.vr] = total
+                vrs.append(slot.vr)
+                total += slot.size
+            index.append(at[slot.vr] + slot.offset)
+        type3 = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "String": "String"}[kind]
+        ctype = {"Real": ctypes.c_double, "Integer": ctypes.c_int32, "Boolean": ctypes.c_bool}.get(
+            kind, ctypes.c_char_p
+        )
+        values = (ctype * total)()
+        scratch = None if kind == "String" else np.frombuffer(values, dtype=np.dtype(ctype))
+        args = (self._cc, (ctypes.c_uint32 * len(vrs))(*vrs), ctypes.c_size_t(len(vrs)), values, ctypes.c_size_t(total))
+        whole = len(set(index)) == total
+        getter, setter = _lean(self._lib, f"fmi3Get{type3}"), _lean(self._lib, f"fmi3Set{type3}")
+        what = f"{', '.join(names[:3])}{', ...' if len(names) > 3 else ''}"
+        return (
+            getter,
+            setter,
+            args,
+            scratch,
+            np.array(index, np.intp),
+            whole,
+            f"fmi3{'Set' if write else 'Get'}{type3}({what})",
+            view,
+        )
+
+    def _get(self, transfer) -> None:
+        getter, _, args, scratch, index, _, call, view = transfer
+        self._check(getter(*args), call.replace("fmi3Set", "fmi3Get"))
+        if view is not None:
+            view[:] = scratch[index]
+
+    def _set(self, transfer, values=None) -> None:
+        _, setter, args, scratch, index, whole, call, view = transfer
+        if not whole:
+            self._check(transfer[0](*args), call.replace("fmi3Set", "fmi3Get"))
+        if scratch is None:  # strings
+            for i, value in zip(index, values, strict=True):
+                args[3][i] = value
+        else:
+            scratch[index] = view if values is None else values
+        self._check(setter(*args), call)
+
+    def reset(self, parameters: dict[str, float | int | bool | str] | None = None, start_time: float = 0.0) -> None:
+        """Start a new episode: fmi3Reset (unless nothing was called since instantiation), then initialize with
+        `parameters`. Recovers from the FMU's error state."""
+        self._usable("reset")
+        lib, c = self._lib, self._cc
+        self._ready = False
+        if not self._fresh:
+            self._check(_lean(lib, "fmi3Reset")(c), "fmi3Reset")
+        self._fresh = False
+        self._refused = None
+        self._log.clear()
+        enter = lib.fmi3EnterInitializationMode
+        enter.restype = ctypes.c_int
+        f, d = ctypes.c_bool(False), ctypes.c_double
+        self._check(enter(c, f, d(0.0), d(start_time), f, d(0.0)), "fmi3EnterInitializationMode")
+        if parameters:
+            self.set(parameters)
+        self._check(_lean(lib, "fmi3ExitInitializationMode")(c), "fmi3ExitInitializationMode")
+        self.time = start_time
+        self.read()
+        self._ready = True
+
+    def set(self, values: dict[str, float | int | bool | str]) -> None:
+        """Set variables by name (choices by item name or integer), one call per type."""
+        self._usable("set variables")
+        groups = self.model.group(values)
+        self._fresh = False
+        for kind, (_, vals, names) in groups.items():
+            if kind == "String":
+                vals = [v.encode("utf-8") for v in vals]
+            self._set(self._transfer(kind, names, write=True), vals)
+
+    def get(self, names: list[str]) -> list:
+        """Get variables by name (any type); slow path, for parameters and occasional reads."""
+        self._usable("get variables")
+        result = []
+        for name in names:
+            kind = self.model.variable(name).type
+            transfer = self._transfer(kind, [name])
+            self._get(transfer)
+            values, index = transfer[2][3], transfer[4]
+            v = values[int(index[0])]
+            result.append(v.decode("utf-8") if kind == "String" else bool(v) if kind == "Boolean" else v)
+        return result
+
+    def read(self) -> None:
+        """Refresh `outputs`, `bool_outputs` and `int_outputs`."""
+        self._usable("read outputs")
+        for transfer in self._reads:
+            self._get(transfer)
+
+    def step(self, h: float) -> None:
+        """Write `inputs`, advance by h from `time`, refresh the outputs."""
+        if not self._ready:
+            raise self._not_ready()
+        for transfer in self._writes:
+            self._set(transfer)
+        if h != self._h:
+            self._h_c.value = self._h = h
+        self._t_c.value = self.time
+        status = self._do_step(self._cc, self._t_c, self._h_c, *self._step_flags)
+        if status > 1:
+            self._check(status, f"fmi3DoStep(t={self.time}, h={h})")
+        if self._flags[1].value:  # terminateSimulation: the path's end, 2.0's fmi2Discard
+            self._check(2, f"fmi3DoStep(t={self.time}, h={h}) set terminateSimulation")
+        self.time += h
+        for transfer in self._reads:
+            self._get(transfer)
+
+    def close(self) -> None:
+        """Free the instance and unload the library; later calls raise RuntimeError, a second close does nothing."""
+        if not self._closed:
+            self._closed = True
+            self._ready = False
+            _lean(self._lib, "fmi3FreeInstance")(self._cc)
+            self._slave.freeLibrary()
 
 
 def _lean(lib: ctypes.CDLL, name: str):
