@@ -1,9 +1,10 @@
 """The wheel of `make wheel`, installed as a user would: into a new virtual environment in a temporary folder, the
 repository neither on sys.path nor the working directory, nothing of the checkout in the environment's variables.
-Then every registered environment through gym.make and Gymnasium's checker, the bundled runtime and policies on
-the validation split, `auv-fmu-gym eval`, FMPy on the bundled FMU by its resource path, and with `[train]` a short
-training run. Besides: the wheel's metadata (twine), its platform tag (auditwheel) and contents
-(check-wheel-contents), and the bundled files byte for byte those of the checkout.
+Then every registered environment through gym.make and Gymnasium's checker (and its first step on the bundled
+FMI 3.0 FMU equal to the 2.0 one's), the bundled runtime and policies on the validation split, `auv-fmu-gym eval`,
+FMPy on the bundled FMUs (2.0 and 3.0) by their resource paths, and with `[train]` a short training run.
+Besides: the wheel's metadata (twine), its platform tag (auditwheel) and contents (check-wheel-contents), and the
+bundled files byte for byte those of the checkout.
 
 `make test` builds the wheel first and names it in $AUV_WHEEL; the versions installed are those of
 python/locks/dev.txt (as constraints, from pip's cache or PyPI). The `[train]` install finds torch and its CUDA
@@ -92,9 +93,11 @@ def test_the_metadata_the_tag_and_the_contents_pass_the_standard_checks():
 @needs_wheel
 def test_the_bundle_holds_the_checkouts_files_byte_for_byte():
     fmu = Path(os.environ.get("AUV_FMU", ROOT / "target/fmu/auv_fmu.fmu"))
+    fmu3 = Path(os.environ.get("AUV_FMU3", ROOT / "target/fmu3/auv_fmu.fmu"))
     with zipfile.ZipFile(wheel()) as z:
         names = set(z.namelist())
         assert z.read(f"{BUNDLE}/fmu/auv_fmu.fmu") == fmu.read_bytes()
+        assert z.read(f"{BUNDLE}/fmu3/auv_fmu.fmu") == fmu3.read_bytes()  # the FMI 3.0 form (make fmu3)
         for policy in ("cross_track", "vertical_track", "path_following", "residual_rudder", "residual_elevator"):
             assert z.read(f"{BUNDLE}/policies/{policy}.json") == (ROOT / "policies" / f"{policy}.json").read_bytes()
             assert f"{BUNDLE}/agents/{policy}.fmu" in names
@@ -119,7 +122,8 @@ from auv_fmu_gym.basics.files import bundle, checkout
 from auv_fmu_gym.basics.registry import ENV_IDS
 from auv_fmu_gym.fmu.driver import find_fmu
 assert checkout() is None and bundle() is not None, (checkout(), bundle())
-out = {"package": auv_fmu_gym.__file__, "fmu": str(find_fmu()), "path": sys.path, "checked": []}
+out = {"package": auv_fmu_gym.__file__, "fmu": str(find_fmu()), "fmu3": str(find_fmu(version=3)), "path": sys.path,
+       "checked": []}
 for env_id in ENV_IDS.values():
     env = gym.make(env_id)
     check_env(env.unwrapped, skip_render_check=True)
@@ -133,6 +137,12 @@ for env_id in ENV_IDS.values():
     vobs, vreward, *_ = vec.step(action[None])
     vec.close()
     assert vobs[0].tobytes() == obs.tobytes() and float(vreward[0]).hex() == float(reward).hex(), env_id
+    # the bundled FMI 3.0 FMU: the same reset and first step, bitwise
+    env3 = gym.make(env_id, fmu=out["fmu3"])
+    obs3, _ = env3.reset(seed=1)
+    obs3, reward3, *_ = env3.step(action)
+    env3.close()
+    assert obs3.tobytes() == obs.tobytes() and float(reward3).hex() == float(reward).hex(), env_id
     out["checked"].append(env_id)
 print(json.dumps(out))
 """
@@ -148,6 +158,7 @@ print(json.dumps(out))
     ]
     assert out["package"].startswith(str(venv)), out["package"]
     assert out["fmu"].startswith(str(venv)) and out["fmu"].endswith(f"{BUNDLE}/fmu/auv_fmu.fmu"), out["fmu"]
+    assert out["fmu3"].startswith(str(venv)) and out["fmu3"].endswith(f"{BUNDLE}/fmu3/auv_fmu.fmu"), out["fmu3"]
     assert not [p for p in out["path"] if p and Path(p).resolve().is_relative_to(ROOT)], out["path"]
 
 
@@ -198,15 +209,25 @@ def test_auv_fmu_gym_eval_and_fmpy_use_the_bundled_files(installed):
     rows = json.loads((folder / "eval.json").read_text())["rows"]
     assert len(rows) == 6 and all(r.get("error") is None for r in rows), done.stdout
     script = """
+import sys
 from importlib.resources import as_file, files
 from fmpy import simulate_fmu
-with as_file(files("auv_fmu_gym") / "_bundled" / "fmu" / "auv_fmu.fmu") as fmu:
+from fmpy.validation import validate_fmu
+with as_file(files("auv_fmu_gym") / "_bundled" / sys.argv[1] / "auv_fmu.fmu") as fmu:
+    problems = validate_fmu(str(fmu))
+    assert not problems, problems
     result = simulate_fmu(str(fmu), stop_time=10.0, output_interval=0.1, step_size=0.1, output=["x", "u_r"])
-print(len(result), float(result["u_r"][-1]), float(result["x"][-1]))
+print(len(result), float(result["u_r"][-1]).hex(), float(result["x"][-1]).hex())
 """
-    # from rest on the autopilots: 10 s at 0.1 s, the surge PI near its 1.5 m/s setpoint, moving north
-    steps, u, x = run([venv / "bin/python", "-c", script], folder, env).stdout.split()
-    assert int(steps) == 101 and 1.3 < float(u) < 1.7 and 5.0 < float(x) < 20.0, (steps, u, x)
+    # from rest on the autopilots: 10 s at 0.1 s, the surge PI near its 1.5 m/s setpoint, moving north; the FMI 3.0
+    # FMU (fmu3/) validates too and flies the same, bitwise
+    flown = {}
+    for folder_name in ("fmu", "fmu3"):
+        flown[folder_name] = run([venv / "bin/python", "-c", script, folder_name], folder, env).stdout.split()
+    steps, u, x = flown["fmu"]
+    u, x = float.fromhex(u), float.fromhex(x)
+    assert int(steps) == 101 and 1.3 < u < 1.7 and 5.0 < x < 20.0, (steps, u, x)
+    assert flown["fmu3"] == flown["fmu"], flown
 
 
 # torch's own distribution and the CUDA libraries and compiler it pulls (about 3.5 GB, 89 s of unpacking from pip's
@@ -288,13 +309,21 @@ def test_data_file_prefers_the_checkout_then_maps_target_paths_into_the_bundle(t
 
     assert files.data_file("configs/ppo.toml") == ROOT / "configs/ppo.toml"  # this checkout
     bundle = tmp_path / "_bundled"
-    for relative in ("configs/ppo.toml", "fmu/auv_fmu.fmu", "bin/auv-policy-run", "agents/cross_track.fmu"):
+    bundled = (
+        "configs/ppo.toml",
+        "fmu/auv_fmu.fmu",
+        "fmu3/auv_fmu.fmu",
+        "bin/auv-policy-run",
+        "agents/cross_track.fmu",
+    )
+    for relative in bundled:
         (bundle / relative).parent.mkdir(parents=True, exist_ok=True)
         (bundle / relative).write_text("x")
     monkeypatch.setattr(files, "checkout", lambda: None)
     monkeypatch.setattr(files, "bundle", lambda: bundle)
     assert files.data_file("configs/ppo.toml") == bundle / "configs/ppo.toml"
     assert files.data_file("target/fmu/auv_fmu.fmu") == bundle / "fmu/auv_fmu.fmu"
+    assert files.data_file("target/fmu3/auv_fmu.fmu") == bundle / "fmu3/auv_fmu.fmu"
     assert files.data_file("target/release/auv-policy-run") == bundle / "bin/auv-policy-run"
     assert files.data_file("target/agents/cross_track.fmu") == bundle / "agents/cross_track.fmu"
     # absent from both: the checkout's name, for the message

@@ -12,8 +12,8 @@ from typing import Any
 _ROOT_MARKERS = ("Cargo.toml", "python/pyproject.toml")
 
 
-# The wheel's copy of the data a checkout keeps at its top (make wheel): configs/, policies/, fmu/auv_fmu.fmu,
-# agents/*.fmu and bin/auv-policy-run, inside the package.
+# The wheel's copy of the data a checkout keeps at its top (make wheel): configs/, policies/, fmu/auv_fmu.fmu (and
+# its FMI 3.0 form fmu3/auv_fmu.fmu), agents/*.fmu and bin/auv-policy-run, inside the package.
 BUNDLE = "_bundled"
 # The package's folder name, which a recorded path in the bundle begins with (`recorded_path`).
 PACKAGE = "auv_fmu_gym"
@@ -21,6 +21,7 @@ PACKAGE = "auv_fmu_gym"
 # its executable: policy-runtime/src/locate.rs).
 _BUNDLED_AS = {
     "target/fmu/auv_fmu.fmu": "fmu/auv_fmu.fmu",
+    "target/fmu3/auv_fmu.fmu": "fmu3/auv_fmu.fmu",
     "target/release/auv-policy-run": "bin/auv-policy-run",
     "target/agents": "agents",
 }
