@@ -109,7 +109,12 @@ def main() -> None:
         "",
     ]
     for m, what in (("rms_e", "RMS e (m)"), ("rms_h", "RMS h (m)")):
-        lines += [f"## {what}", "", "| condition | " + " | ".join(CONTROLLERS) + " |", "|---|" + "---|" * len(CONTROLLERS)]
+        lines += [
+            f"## {what}",
+            "",
+            "| condition | " + " | ".join(CONTROLLERS) + " |",
+            "|---|" + "---|" * len(CONTROLLERS),
+        ]
         for c in CONDITIONS:
             cells = []
             for label in CONTROLLERS:
