@@ -27,10 +27,7 @@ CASES = (
 def seeds_of(agent: str, preset: str) -> list[int]:
     """The seeds both arms finished."""
     done = [
-        {
-            int(p.parent.name.rsplit("seed", 1)[1])
-            for p in RUNS.glob(f"{agent}-{preset}-{impl}-seed*/run.json")
-        }
+        {int(p.parent.name.rsplit("seed", 1)[1]) for p in RUNS.glob(f"{agent}-{preset}-{impl}-seed*/run.json")}
         for impl in ARMS
     ]
     return sorted(done[0] & done[1])
@@ -72,10 +69,7 @@ def main() -> None:
     for agent, preset, score in CASES:
         seeds = seeds_of(agent, preset)
         runs = {impl: load(agent, preset, impl, seeds) for impl in ARMS}
-        scores = {
-            impl: np.array([r["validation_score"] for r in runs[impl]], float)
-            for impl in ARMS
-        }
+        scores = {impl: np.array([r["validation_score"] for r in runs[impl]], float) for impl in ARMS}
         walls = {impl: [r["wall_seconds"] for r in runs[impl]] for impl in ARMS}
         lo, hi = interval(scores["lean"], scores["jax"])
         diff = float(scores["jax"].mean() - scores["lean"].mean())
