@@ -11,7 +11,7 @@ Printed side by side (all on one core of this machine, 0.1 s of simulated time p
   threads, with the ratios.
 - the vector environments' step as a rollout calls it for PathColav at the advanced level (4 environments, the
   colav-paper preset's episodes: spheres in the path, the sonar).
-- optionally PPO training, rollouts and updates together (`--ppo`; 1 torch thread, 1 XLA thread): the paper preset
+- optionally PPO training, rollouts and updates together (`--ppo`; 1 torch thread): the paper preset
   for the cross-track and the end-to-end agent, colav-paper at the advanced level for PathColav; stock SB3 PPO on a
   DummyVecEnv, `training.lean_ppo.LeanPPO` on a `LeanVecEnv` (the reference of the ratios) and on the native
   vector environment, and `training.jax_ppo.JaxPPO` (the update compiled) on both; with the time of the update
@@ -274,9 +274,10 @@ def ppo_rate(
     threads: int = 1,
     preset: str = "paper",
     level: str | None = None,
-) -> tuple[float, float, float]:
+) -> tuple[float, float, float, float]:
     """(environment steps per second absorbed by `learn()`, the share of its time in the updates, the update's
-    floating-point operations per environment step: `update_flops`) with `preset`
+    floating-point operations per environment step (`update_flops`), the update's CPU time over its wall time:
+    the cores it kept busy) with `preset`
     (and `level`), as `train` builds it (make_vec_env + VecMonitor, build_model) with PPO implementation `impl`
     ("sb3", "lean" or "jax") on the vector environment `vector` ("fmpy" or "native", with `threads`): `rollouts`
     rollouts and as many updates, timed after one rollout and update that are not (the compiled update compiles
@@ -297,13 +298,14 @@ def ppo_rate(
     model = build_model(agent, chosen, venv, 0)
     per_rollout = chosen["n_envs"] * chosen["ppo"]["n_steps"]
     model.learn(total_timesteps=per_rollout)
-    updating = [0.0]
+    updating = [0.0, 0.0]  # wall and CPU seconds in the updates
     train = model.train
 
     def timed_train():
-        t = time.perf_counter()
+        t, cpu = time.perf_counter(), time.process_time()
         train()
         updating[0] += time.perf_counter() - t
+        updating[1] += time.process_time() - cpu
 
     model.train = timed_train
     t = time.perf_counter()
@@ -311,7 +313,7 @@ def ppo_rate(
     wall = time.perf_counter() - t
     flops = update_flops(venv.observation_space.shape[0], venv.action_space.shape[0], chosen)
     venv.close()
-    return rollouts * per_rollout / wall, updating[0] / wall, flops
+    return rollouts * per_rollout / wall, updating[0] / wall, flops, updating[1] / max(updating[0], 1e-9)
 
 
 def update_flops(n_obs: int, n_act: int, preset: dict) -> float:
@@ -326,24 +328,25 @@ def update_flops(n_obs: int, n_act: int, preset: dict) -> float:
 
 
 def matmul_peak(smoke: bool = False) -> float:
-    """FLOP/s of a float32 1024 x 1024 matrix product compiled by XLA on the thread JaxPPO's update runs on: what
-    the update's arithmetic could reach here at best."""
-    # JAX as jax_ppo starts it (XLA on one thread)
+    """FLOP/s per core of a float32 1024 x 1024 matrix product compiled by XLA: what the update's arithmetic could
+    reach on one core here at best. Per core, from the process's CPU time: XLA splits a product this large over
+    the machine's cores whatever its flags say, while the update's small products run on one (`ppo_rate` measures
+    the update's CPU time against its wall time)."""
+    # JAX as jax_ppo starts it
     from auv_fmu_gym.training.jax_ppo import jax, jnp
 
     n = 256 if smoke else 1024
     a = jnp.ones((n, n), jnp.float32)
     product = jax.jit(lambda x: x @ x)
     product(a).block_until_ready()
-    best = float("inf")
-    for _ in range(1 if smoke else 5):
-        t = time.perf_counter()
+    rounds = 1 if smoke else 20
+    cpu = time.process_time()
+    for _ in range(rounds):
         product(a).block_until_ready()
-        best = min(best, time.perf_counter() - t)
-    return 2.0 * n**3 / best
+    return rounds * 2.0 * n**3 / max(time.process_time() - cpu, 1e-9)
 
 
-def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, tuple[str, str, int]], tuple[float, float, float]]:
+def ppo_rates(fmu, smoke: bool = False) -> dict[tuple[str, tuple[str, str, int]], tuple[float, float, float, float]]:
     """ppo_rate for every (row, column) of PPO_ROWS x PPO_IMPLS (the columns whose packages are installed):
     paper rows 2 timed rollouts of 61,440 steps, PathColav 8 of 4,096."""
     from auv_fmu_gym.training.lean_ppo import jax_available
@@ -647,7 +650,7 @@ def main(argv: list[str] | None = None) -> None:
             if args.smoke
             else "after one untimed rollout and update: paper 2 rollouts of 10 envs x 6144, colav-paper 8 of 4 x 1024"
         )
-        print(f"\nPPO training ({what}; 1 torch thread, 1 XLA thread): env steps/s of learn(), rollouts and updates")
+        print(f"\nPPO training ({what}; 1 torch thread): env steps/s of learn(), rollouts and updates")
         columns = [(c, label) for c, label in PPO_IMPLS if any(key[1] == c for key in rates)]
         print(f"{'':34s}" + "".join(f" {label:>20s}" for _, label in columns) + "   x LeanPPO, LeanVecEnv")
         for agent, preset, level in PPO_ROWS:
@@ -659,14 +662,18 @@ def main(argv: list[str] | None = None) -> None:
             print(f"{'  of which the update, per step':34s}{shares}")
         if any(c[0] == "jax" for c, _ in columns):
             peak = matmul_peak(args.smoke)
-            print(f"The compiled update's arithmetic (XLA's float32 1024^2 matmul here: {peak / 1e9:.0f} GFLOP/s):")
+            print(
+                "The compiled update's arithmetic (XLA's float32 1024^2 matmul here: "
+                f"{peak / 1e9:.0f} GFLOP/s per core):"
+            )
             for agent, preset, level in PPO_ROWS:
-                rate, share, flops = rates[agent, ("jax", "native", 1)]
+                rate, share, flops, cores = rates[agent, ("jax", "native", 1)]
                 seconds = share / rate
                 print(
                     f"  {_row_label(agent, preset, level):32s} {flops / 1e3:6.0f} kFLOP per env step in "
-                    f"{seconds * 1e6:5.1f} us: {flops / seconds / 1e9:5.1f} GFLOP/s, {flops / seconds / peak:4.0%} "
-                    f"of the matmul's; at its rate {flops / peak * 1e6:.1f} us"
+                    f"{seconds * 1e6:5.1f} us on {cores:.2f} cores: {flops / seconds / 1e9:5.1f} GFLOP/s, "
+                    f"{flops / seconds / cores / peak:4.0%} of the matmul's per core; at its rate "
+                    f"{flops / peak * 1e6:.1f} us"
                 )
     if args.rllib:
         try:

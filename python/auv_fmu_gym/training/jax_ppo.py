@@ -29,8 +29,8 @@ Anything this path does not cover falls back to SB3's `train()` (and LeanPPO's r
 LeanPPO's rollout does not cover, an optimizer other than torch's Adam without weight decay or amsgrad, and a
 rollout that is not a whole number of minibatches (SB3's last minibatch is then shorter).
 
-XLA's CPU backend runs on one thread here (set before JAX starts, unless XLA_FLAGS says otherwise), as `train` runs
-torch on one: `train --jobs N` gives each job its cores through its processes, not through threads inside one.
+XLA's CPU backend runs on one thread (`_start_on_one_core`), as `train` runs torch on one, so that `train --jobs N`
+gives each job its cores through its processes; make bench measures the update's CPU time against its wall time.
 """
 
 from __future__ import annotations
@@ -51,6 +51,31 @@ os.environ.setdefault("JAX_PLATFORMS", "cpu")
 import jax
 import jax.numpy as jnp
 import optax
+
+
+def _start_on_one_core() -> None:
+    """Starts JAX's CPU backend with a pool of one thread, as `train` runs torch on one: XLA sizes its pool by the
+    cores the process may run on (the flags above do not hold it to one), so the process is held to one core while
+    the backend starts, then every thread of it is given back the cores it had. Measured: an update's CPU time
+    equals its wall time after this, 1.5 to 1.7 times it without."""
+    tasks = "/proc/self/task"
+    if not hasattr(os, "sched_setaffinity") or not os.path.isdir(tasks):
+        jax.devices()
+        return
+    before = {int(t): os.sched_getaffinity(int(t)) for t in os.listdir(tasks)}
+    main = os.sched_getaffinity(0)
+    os.sched_setaffinity(0, {min(main)})
+    try:
+        jax.devices()
+    finally:
+        for t in os.listdir(tasks):
+            try:
+                os.sched_setaffinity(int(t), before.get(int(t), main))
+            except OSError:  # a thread that ended meanwhile
+                pass
+
+
+_start_on_one_core()
 
 LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))
 ENTROPY_CONST = 0.5 + 0.5 * math.log(2 * math.pi)
