@@ -27,7 +27,7 @@ DEMO_PHASES = [
 ]
 # make test: the set-up, then pytest and beside it the other suites (make -O prints each suite's output when it
 # ends: pytest's summary says how long it ran, the last line before its output when the others had ended).
-TEST_SETUP_END = "py-test other-suites"
+TEST_SETUP_END = "py-test-run other-suites"
 PYTEST_STARTS = "-m pytest"
 # pytest's summary ("383 passed, 4 skipped in 349.73s"), not cargo's ("2 passed; 0 failed; ...")
 PYTEST_TOOK = re.compile(r"^=*\s*\d+ passed[^;]* in ([\d.]+)s")
@@ -82,7 +82,7 @@ def _test_breakdown(lines: list[tuple[float, str]], total: float) -> list[str]:
         f"{_seconds(begun)}",
         f"then pytest on two workers {_seconds(took)} (`{summary}`), and beside it the Rust tests, valgrind's "
         f"memcheck and every bench once, done {_seconds(others - begun)} after the set-up",
-        f"the rest (py-test's prerequisites checked again, the wheel rebuilt) {_seconds(total - begun - took)}",
+        f"the rest (pytest's start-up and collection, the suites' summaries) {_seconds(total - begun - took)}",
     ]
 
 
