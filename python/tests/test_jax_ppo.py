@@ -123,3 +123,32 @@ def test_the_kl_early_stop_stops_where_sb3s_does(fmu_path):
     np.testing.assert_allclose(_vector(compiled), _vector(stock), rtol=0, atol=1e-5)
     np.testing.assert_allclose(compiled.logger.seen["train/approx_kl"], stock.logger.seen["train/approx_kl"], rtol=1e-4)
     venv.close()
+
+
+def test_what_the_compiled_path_does_not_cover_is_sb3s_update_and_said(fmu_path):
+    """A rollout that is not a whole number of minibatches (SB3's last minibatch is shorter): JaxPPO says so once
+    and runs SB3's own update, bitwise."""
+    torch.set_num_threads(1)
+    preset = dict(load_preset("fast"), ppo_impl="jax")
+    venv = make_vec_env("CrossTrack", 1, 0, dict(preset["env"], fmu=fmu_path))
+    policy = {"net_arch": {"pi": [8], "vf": [8]}, "optimizer_kwargs": {"eps": 1e-5, "fused": True}}  # the same Adam
+    kwargs = {"n_steps": 48, "batch_size": 32, "n_epochs": 2, "policy_kwargs": policy}
+    compiled, stock = (cls("MlpPolicy", venv, seed=0, device="cpu", **kwargs) for cls in (JaxPPO, PPO))
+    assert "whole number of minibatches" in jax_unsupported(compiled)
+    stock.policy.load_state_dict(compiled.policy.state_dict())
+    stock.policy.optimizer.load_state_dict(compiled.policy.optimizer.state_dict())
+    for m in (compiled, stock):
+        m.set_logger(Records())
+    compiled.train = lambda: None  # the rollout only
+    compiled.learn(48)
+    del compiled.train
+    rollout = compiled.rollout_buffer
+    stock.rollout_buffer, compiled.rollout_buffer = copy.deepcopy(rollout), copy.deepcopy(rollout)
+    stock._current_progress_remaining = compiled._current_progress_remaining
+    np.random.seed(5)  # noqa: NPY002 (the generator SB3 draws its minibatches from)
+    with pytest.warns(UserWarning, match="whole number of minibatches.*SB3's own"):
+        compiled.train()
+    np.random.seed(5)  # noqa: NPY002
+    PPO.train(stock)
+    assert np.array_equal(_vector(compiled), _vector(stock))
+    venv.close()

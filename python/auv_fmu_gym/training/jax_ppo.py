@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 from functools import partial
 from typing import Any, NamedTuple
 
@@ -223,7 +224,11 @@ class JaxPPO(LeanPPO):
         return node
 
     def train(self) -> None:
-        if jax_unsupported(self) is not None:
+        reason = jax_unsupported(self)
+        if reason is not None:
+            if not getattr(self, "_fallback_said", False):
+                self._fallback_said = True
+                warnings.warn(f"JaxPPO: {reason}: its updates are SB3's own (not compiled)", stacklevel=2)
             return super().train()
         self.policy.set_training_mode(True)
         self._update_learning_rate(self.policy.optimizer)
