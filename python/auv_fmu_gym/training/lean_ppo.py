@@ -61,9 +61,9 @@ _ACTIVATIONS = {th.nn.Tanh: "tanh", th.nn.ReLU: "relu"}
 
 def jax_available() -> bool:
     """Whether the jax extra (jax, jaxlib, optax) is installed: the compiled update's packages."""
-    import importlib.util
+    from auv_fmu_gym.basics.packages import installed
 
-    return all(importlib.util.find_spec(m) is not None for m in ("jax", "jaxlib", "optax"))
+    return installed("jax", "jaxlib", "optax")
 
 
 def resolve_impl(choice: str | None = None) -> str:

@@ -26,9 +26,9 @@ THREADS_ENV = "AUV_VECTOR_THREADS"
 
 def native_available() -> bool:
     """Whether the native vector environment's extension (`auv_fmu_native`, make native or the wheel) is installed."""
-    import importlib.util
+    from auv_fmu_gym.basics.packages import installed
 
-    return importlib.util.find_spec("auv_fmu_native") is not None
+    return installed("auv_fmu_native")
 
 
 def resolve_vector(choice: str | None = None, default: str = "fmpy") -> str:
