@@ -345,6 +345,18 @@ def test_a_used_run_folder_is_refused_overwritten_or_resumed(tmp_path, fmu_path,
     assert json.loads((out / "checkpoint" / "state.json").read_text())["num_timesteps"] == 512
     assert main([*base, "--resume", "--timesteps", "512", "--no-progress"]) == 2
     assert "nothing to resume" in capsys.readouterr().err
+    # Stopped after its last checkpoint but before it finished (a sweep trial killed there): the resume trains
+    # nothing and finishes the run, so the run is complete, not in error.
+    (out / "run.json").unlink()
+    (out / "final_model.zip").unlink()
+    assert main([*base, "--resume", "--timesteps", "512", "--no-progress"]) == 0
+    finished = json.loads((out / "run.json").read_text())
+    assert finished["timesteps"] == 512 and finished["resumed_from"] == 512 and (out / "final_model.zip").is_file()
+    assert finished["validation"]["passes"] == 2 and finished["validation_score"] == resumed["validation_score"]
+    with open(out / "validation.csv") as f:
+        assert [int(r["timesteps"]) for r in csv.DictReader(f)] == [256, 512], "no pass twice"
+    assert main([*base, "--resume", "--timesteps", "256", "--no-progress"]) == 2
+    assert "nothing to resume" in capsys.readouterr().err, "a checkpoint past the budget is refused"
 
     assert main([*base, "--overwrite", "--seed", "5", "--timesteps", "256", "--no-progress"]) == 0
     again = json.loads((out / "run.json").read_text())

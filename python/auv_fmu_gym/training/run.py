@@ -320,6 +320,14 @@ def start_run(agent: str, preset: dict[str, Any], out: Path, folder: str, timest
     total = int(timesteps if timesteps is not None else preset["timesteps"][agent])
     if total < 1:
         raise ValueError(f"--timesteps {total}: give at least 1")
-    if state is not None and done >= total:
+    if state is not None and (done > total or (done == total and finished_at(out) == done)):
         raise ValueError(f"{out}: its checkpoint is at {done} steps, the budget {total}: nothing to resume")
+    # A checkpoint at the budget whose run never wrote run.json was stopped between its last checkpoint and its
+    # end (a sweep trial killed there is restarted from it): the resume trains nothing and finishes the run.
     return state, done, total
+
+
+def finished_at(out: Path) -> int | None:
+    """The step count run.json records for the run in `out`, or None where the run has not finished."""
+    path = out / "run.json"
+    return int(json.loads(path.read_text())["timesteps"]) if path.is_file() else None
