@@ -272,7 +272,7 @@ iproute2:
 ## The Python side in .venv, one install stamp per extra of python/pyproject.toml, each from its lock in python/locks/
 ## (every package pinned with its hashes; pip refuses anything else). make demo installs build, demo and report (a few hundred
 ## MB); everything else installs dev (all extras and the test tools) and the package itself, editable.
-EXTRAS := build demo report train jax eval tune cosim ray onnx wheel
+EXTRAS := build demo report train jax eval tune cosim ray onnx wheel distill
 LOCKS := python/locks
 venv-demo: $(VENV)/.lock-build $(VENV)/.lock-demo $(VENV)/.lock-report $(VENV)/.package
 # zig first: the library's link waits for it, FMPy and the package only the flights (pip's lock is taken in no set
