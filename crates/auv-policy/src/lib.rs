@@ -10,6 +10,14 @@
 //! and the past actions zero. The normalization covers the whole input. A [`History`] holds that past; the
 //! policy keeps one of its own for [`Policy::action`] and [`Policy::commit`], and an agent FMU keeps its
 //! instance's in its saved state ([`Policy::action_with`], [`Policy::commit_to`]).
+//!
+//! A **control law** (`auv-fmu-control-law` version 1, docs/CONTROL-LAWS.md) is read into the same [`Policy`]:
+//! one formula per action ([`law::Law`], in [`Policy::laws`]) takes the network's place, with no normalization
+//! and no history; the action is each formula's value on the observation, clipped, scaled and offset as a
+//! network's output is. [`Policy::is_law`] tells the two apart.
+
+pub mod law;
+pub use law::{Law, LawError};
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -18,6 +26,9 @@ use std::path::Path;
 pub const FORMAT: &str = "auv-fmu-policy";
 /// The newest version this runtime reads; it reads every version from 1.
 pub const VERSION: u32 = 3;
+/// The format of a control-law file, and the one version of it this runtime reads.
+pub const LAW_FORMAT: &str = "auv-fmu-control-law";
+pub const LAW_VERSION: u32 = 1;
 
 /// The format and version alone, read first so that a file of another version is named as such.
 #[derive(Deserialize)]
@@ -35,6 +46,24 @@ struct Document {
     action: Action,
     #[serde(default)]
     autopilots: BTreeMap<String, bool>,
+}
+
+/// A control-law file: a policy file's fields with `laws` in the place of `layers`, and no normalization or history
+/// (refused by name before this is read).
+#[derive(Deserialize)]
+struct LawDocument {
+    agent: String,
+    fmu: FmuRef,
+    observation: LawObservation,
+    laws: Vec<String>,
+    action: Action,
+    #[serde(default)]
+    autopilots: BTreeMap<String, bool>,
+}
+
+#[derive(Deserialize)]
+struct LawObservation {
+    variables: Vec<String>,
 }
 
 #[derive(Deserialize)]
@@ -160,9 +189,12 @@ pub struct Policy {
     pub autopilots: BTreeMap<String, bool>,
     /// The observations (the present one included) and the actions the network sees: 1 without a history.
     pub history: usize,
+    /// A control law's formulas, one per action variable, in their order (empty for a network, whose `layers`
+    /// are then non-empty; a law has no layers, no normalization and a history of 1).
+    pub laws: Vec<Law>,
     /// This policy's own past, for [`Policy::action`] and [`Policy::commit`].
     past: History,
-    /// Scratch buffers, so that acting allocates nothing.
+    /// Scratch buffers, so that acting allocates nothing (a law's stack is the second).
     scratch: (Vec<f64>, Vec<f64>),
 }
 
@@ -176,8 +208,14 @@ impl Policy {
     pub fn parse(text: &str) -> Result<Policy, String> {
         let header: Header =
             serde_json::from_str(text).map_err(|e| format!("not an {FORMAT} file: {e}"))?;
+        if header.format == LAW_FORMAT {
+            return Policy::parse_law(text, header.version);
+        }
         if header.format != FORMAT {
-            return Err(format!("format {:?}, expected {FORMAT:?}", header.format));
+            return Err(format!(
+                "format {:?}, expected {FORMAT:?} (or {LAW_FORMAT:?})",
+                header.format
+            ));
         }
         if !(1..=VERSION).contains(&header.version) {
             return Err(format!(
@@ -264,24 +302,7 @@ impl Policy {
                 "the network ends with {width} outputs for {n_act} action variables"
             ));
         }
-        let a = &doc.action;
-        if a.low.len() != n_act || a.high.len() != n_act || a.scale.len() != n_act {
-            return Err(
-                "action low, high and scale must have one entry per action variable".into(),
-            );
-        }
-        if !a.low.iter().zip(&a.high).all(|(l, h)| l <= h) {
-            return Err("an action's low bound exceeds its high bound".into());
-        }
-        let offset = match (&a.offset, header.version) {
-            (None, 1) => vec![0.0; n_act],
-            (None, _) => return Err("version 2 needs action.offset".into()),
-            (Some(_), 1) => return Err("action.offset belongs to version 2, not 1".into()),
-            (Some(o), _) if o.len() != n_act || !o.iter().all(|x| x.is_finite()) => {
-                return Err("action.offset must have one finite entry per action variable".into())
-            }
-            (Some(o), _) => o.clone(),
-        };
+        let offset = check_action(&doc.action, header.version)?;
         let widest = layers
             .iter()
             .map(|l| l.outputs)
@@ -301,9 +322,89 @@ impl Policy {
             offset,
             autopilots: doc.autopilots,
             history,
+            laws: Vec::new(),
             past: History::default(),
             scratch: (vec![0.0; widest], vec![0.0; widest]),
         })
+    }
+
+    /// A control-law file (`auv-fmu-control-law`) of `version`: its fields checked as a version 2 policy's, each
+    /// law parsed over the observation's variables.
+    fn parse_law(text: &str, version: u32) -> Result<Policy, String> {
+        if version != LAW_VERSION {
+            return Err(format!(
+                "{LAW_FORMAT} version {version}, this runtime reads version {LAW_VERSION}"
+            ));
+        }
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| format!("not an {LAW_FORMAT} file: {e}"))?;
+        if value.get("layers").is_some() {
+            return Err(
+                "a control-law file has no layers: its laws take the network's place".into(),
+            );
+        }
+        for field in ["normalization", "history"] {
+            if value["observation"].get(field).is_some() {
+                return Err(format!(
+                    "a control-law file has no observation.{field}: a law reads the present observation \
+                     as the FMU gives it"
+                ));
+            }
+        }
+        let doc: LawDocument =
+            serde_json::from_value(value).map_err(|e| format!("not an {LAW_FORMAT} file: {e}"))?;
+        let n_obs = doc.observation.variables.len();
+        if n_obs == 0 {
+            return Err("the control law reads no observation".into());
+        }
+        let n_act = doc.action.variables.len();
+        if n_act == 0 {
+            return Err("the control law drives no action variable".into());
+        }
+        if doc.laws.len() != n_act {
+            return Err(format!(
+                "{} laws for {n_act} action variables: one law per action variable",
+                doc.laws.len()
+            ));
+        }
+        if doc.action.offset.is_none() {
+            return Err("a control-law file needs action.offset".into());
+        }
+        // Checked as a version 2 policy's action (the offset required).
+        let offset = check_action(&doc.action, 2)?;
+        let laws = doc
+            .laws
+            .iter()
+            .zip(&doc.action.variables)
+            .enumerate()
+            .map(|(i, (text, var))| {
+                Law::parse(text, &doc.observation.variables)
+                    .map_err(|e| format!("laws[{}] ({var}), {e}", i + 1))
+            })
+            .collect::<Result<Vec<Law>, String>>()?;
+        let depth = laws.iter().map(Law::depth).max().unwrap_or(0);
+        Ok(Policy {
+            agent: doc.agent,
+            guid: doc.fmu.guid,
+            observation_variables: doc.observation.variables,
+            normalization: None,
+            layers: Vec::new(),
+            action_variables: doc.action.variables,
+            low: doc.action.low,
+            high: doc.action.high,
+            scale: doc.action.scale,
+            offset,
+            autopilots: doc.autopilots,
+            history: 1,
+            laws,
+            past: History::default(),
+            scratch: (Vec::new(), vec![0.0; depth]),
+        })
+    }
+
+    /// Whether this is a control law (formulas in [`Policy::laws`]) rather than a network.
+    pub fn is_law(&self) -> bool {
+        !self.laws.is_empty()
     }
 
     /// Forgets this policy's own past: a new flight.
@@ -339,6 +440,10 @@ impl Policy {
 
     /// The action for `obs` with `past` as the history (as [`Policy::action`] with the policy's own).
     pub fn action_with(&mut self, obs: &[f64], past: &History, out: &mut [f64]) {
+        if self.is_law() {
+            self.evaluate_laws(obs, out);
+            return;
+        }
         let n_obs = obs.len();
         let a = &mut self.scratch.0;
         a[..n_obs].copy_from_slice(obs);
@@ -367,6 +472,10 @@ impl Policy {
             "observation length"
         );
         assert_eq!(out.len(), self.action_variables.len(), "action length");
+        if self.is_law() {
+            self.evaluate_laws(obs, out);
+            return;
+        }
         if self.history > 1 {
             let past = std::mem::take(&mut self.past);
             self.action_with(obs, &past, out);
@@ -375,6 +484,14 @@ impl Policy {
         }
         self.scratch.0[..obs.len()].copy_from_slice(obs);
         self.evaluate(out);
+    }
+
+    /// Each law on `obs`, clipped to the action's bounds (as the network's output is).
+    fn evaluate_laws(&mut self, obs: &[f64], out: &mut [f64]) {
+        let stack = &mut self.scratch.1;
+        for (i, (o, law)) in out.iter_mut().zip(&self.laws).enumerate() {
+            *o = law.eval(obs, stack).clamp(self.low[i], self.high[i]);
+        }
     }
 
     /// The network on the input written into the first scratch buffer.
@@ -409,6 +526,27 @@ impl Policy {
             *o = a * s + c;
         }
     }
+}
+
+/// The action's bounds, scale and offset checked for a file of `version` (a control law's as version 2's): the
+/// offset (zero in version 1).
+fn check_action(a: &Action, version: u32) -> Result<Vec<f64>, String> {
+    let n_act = a.variables.len();
+    if a.low.len() != n_act || a.high.len() != n_act || a.scale.len() != n_act {
+        return Err("action low, high and scale must have one entry per action variable".into());
+    }
+    if !a.low.iter().zip(&a.high).all(|(l, h)| l <= h) {
+        return Err("an action's low bound exceeds its high bound".into());
+    }
+    Ok(match (&a.offset, version) {
+        (None, 1) => vec![0.0; n_act],
+        (None, _) => return Err("version 2 needs action.offset".into()),
+        (Some(_), 1) => return Err("action.offset belongs to version 2, not 1".into()),
+        (Some(o), _) if o.len() != n_act || !o.iter().all(|x| x.is_finite()) => {
+            return Err("action.offset must have one finite entry per action variable".into())
+        }
+        (Some(o), _) => o.clone(),
+    })
 }
 
 /// `tanh` through one `exp` of a non-positive argument (which cannot overflow): tanh|x| = (1 - q) / (1 + q),
@@ -605,5 +743,108 @@ mod tests {
             let err = Policy::parse(&text).unwrap_err();
             assert!(err.contains(want), "{want}: {err}");
         }
+    }
+    const LAW: &str = r#"{"format":"auv-fmu-control-law","version":1,"agent":"CrossTrack","fmu":{"guid":"{g}"},
+      "observation":{"variables":["a","b","c"]},
+      "laws":["tanh(2.1*a - 4.0*b) - 0.3*c", "-0.5*c + square(a)"],
+      "action":{"variables":["delta_r","delta_s"],"low":[-1.0,-0.5],"high":[1.0,0.5],"scale":[0.5,0.25],
+                "offset":[0.0,0.125]},
+      "autopilots":{"autopilot.rudder":false,"autopilot.elevator":false},
+      "metadata":{"nodes":[12,6]}}"#;
+
+    #[test]
+    fn a_control_law_file_acts_as_its_formulas() {
+        let mut p = Policy::parse(LAW).unwrap();
+        assert!(p.is_law() && !Policy::parse(TINY).unwrap().is_law());
+        assert!(p.layers.is_empty() && p.normalization.is_none() && p.history == 1);
+        let texts: Vec<&str> = p.laws.iter().map(Law::text).collect();
+        assert_eq!(texts, ["tanh(2.1*a - 4.0*b) - 0.3*c", "-0.5*c + square(a)"]);
+        let nodes: Vec<usize> = p.laws.iter().map(Law::nodes).collect();
+        assert_eq!(nodes, [12, 6]);
+        assert_eq!(p.autopilots.get("autopilot.elevator"), Some(&false));
+        let mut out = [0.0; 2];
+        for obs in [
+            [0.1, -0.2, 0.3],
+            [0.9, 0.05, -1.0],
+            [0.0, 0.0, 0.0],
+            [-1.0, 1.0, 1.0f64],
+        ] {
+            let [a, b, c] = obs;
+            let want = [
+                ((2.1 * a - 4.0 * b).tanh() - 0.3 * c).clamp(-1.0, 1.0),
+                (-0.5 * c + a * a).clamp(-0.5, 0.5),
+            ];
+            p.action(&obs, &mut out);
+            assert_eq!(out.map(f64::to_bits), want.map(f64::to_bits), "{obs:?}");
+            // The agent FMU's path, with a past that a law ignores.
+            let mut again = [0.0; 2];
+            p.action_with(&obs, &History::default(), &mut again);
+            assert_eq!(again, out);
+            let mut inputs = [0.0; 2];
+            p.inputs(&out, &mut inputs);
+            assert_eq!(inputs, [out[0] * 0.5, out[1] * 0.25 + 0.125]);
+            p.commit(&obs, &out); // nothing to keep
+        }
+    }
+
+    #[test]
+    fn malformed_control_law_files_are_refused_with_the_reason() {
+        let cases = [
+            (
+                LAW.replace("square(a)", "sqaure(a)"),
+                "laws[2] (delta_s), column 10: unknown function \"sqaure\" (one of tanh, abs, square, exp, sin, \
+                 cos, min, max, clip)",
+            ),
+            (
+                LAW.replace("4.0*b", "4.0*d"),
+                "laws[1] (delta_r), column 18: unknown variable \"d\"",
+            ),
+            (LAW.replace("\"version\":1", "\"version\":2"), "auv-fmu-control-law version 2"),
+            (
+                LAW.replace("\"laws\"", "\"layers\":[],\"laws\""),
+                "a control-law file has no layers",
+            ),
+            (
+                LAW.replace("[\"a\",\"b\",\"c\"]", "[\"a\",\"b\",\"c\"],\"normalization\":null"),
+                "no observation.normalization",
+            ),
+            (
+                LAW.replace("[\"a\",\"b\",\"c\"]", "[\"a\",\"b\",\"c\"],\"history\":{\"length\":2}"),
+                "no observation.history",
+            ),
+            (
+                LAW.replace(", \"-0.5*c + square(a)\"", ""),
+                "1 laws for 2 action variables",
+            ),
+            (
+                LAW.replace(",\n                \"offset\":[0.0,0.125]", ""),
+                "a control-law file needs action.offset",
+            ),
+            (
+                LAW.replace("\"offset\":[0.0,0.125]", "\"offset\":[0.0]"),
+                "action.offset must have one finite entry",
+            ),
+            (LAW.replace("\"low\":[-1.0,-0.5]", "\"low\":[2.0,-0.5]"), "low bound"),
+            (
+                LAW.replace("\"scale\":[0.5,0.25]", "\"scale\":[0.5]"),
+                "low, high and scale",
+            ),
+            (LAW.replace("\"laws\"", "\"lawz\""), "not an auv-fmu-control-law file"),
+            (
+                LAW.replace("[\"a\",\"b\",\"c\"]", "[]"),
+                "the control law reads no observation",
+            ),
+            (
+                LAW.replace("[\"delta_r\",\"delta_s\"]", "[]")
+                    .replace("[\"tanh(2.1*a - 4.0*b) - 0.3*c\", \"-0.5*c + square(a)\"]", "[]"),
+                "drives no action variable",
+            ),
+            (LAW.replace("\"tanh(2.1", "\"(tanh(2.1"), "laws[1] (delta_r), column 1: unbalanced"),
+        ];
+        for (text, want) in cases {
+            let err = Policy::parse(&text).unwrap_err();
+            assert!(err.contains(want), "{want}: {err}");
+        }
+        assert!(Policy::parse(LAW).is_ok());
     }
 }
