@@ -5,6 +5,9 @@
 //! LABEL=A.json[+B.json]     exported agents, each on its own actuators; the autopilots hold the rest
 //! ```
 //!
+//! An agent's file may be a control law (`auv-fmu-control-law`, docs/CONTROL-LAWS.md) instead of a network: it
+//! flies the same way, and the description calls it a law.
+//!
 //! An end-to-end agent drives every actuator and so stands alone; two agents may not share an actuator. One of
 //! the files may be autopilot gains (`gains`) instead of an agent: the autopilots fly with them; and one may be the
 //! FMU's classical avoidance rule (`avoidance`): the rule, switched on with its parameters, bends the targets the
@@ -259,7 +262,8 @@ impl Controller {
         }
     }
 
-    /// What flies: "CrossTrack agent + VerticalTrack agent + PI surge".
+    /// What flies: "CrossTrack agent + VerticalTrack agent + PI surge"; a control-law file is a "law" where a
+    /// network is an "agent" ("CrossTrack law + VerticalTrack law + PI surge", "ResidualRudder residual law").
     pub fn description(&self) -> String {
         let mut parts: Vec<String> = self
             .policies
@@ -269,11 +273,13 @@ impl Controller {
                     .action_variables
                     .iter()
                     .any(|a| RESIDUALS.iter().any(|(r, _)| r == a));
-                format!(
-                    "{} {}",
-                    p.agent,
-                    if residual { "residual agent" } else { "agent" }
-                )
+                // A control law flies where an agent would, and is named as what it is.
+                let what = if p.is_law() { "law" } else { "agent" };
+                if residual {
+                    format!("{} residual {what}", p.agent)
+                } else {
+                    format!("{} {what}", p.agent)
+                }
             })
             .collect();
         let on = self.autopilots();
@@ -360,6 +366,37 @@ mod tests {
         assert_eq!(
             Controller::pid().description(),
             "PI surge + PID rudder + PID elevator"
+        );
+    }
+    /// A control-law file of one law for `agent`, driving `action` from the observation `x`.
+    fn law(agent: &str, action: &str, text: &str) -> Policy {
+        Policy::parse(&format!(
+            r#"{{"format":"auv-fmu-control-law","version":1,"agent":"{agent}","fmu":{{"guid":"{{g}}"}},
+              "observation":{{"variables":["x"]}},"laws":["{text}"],
+              "action":{{"variables":["{action}"],"low":[-1.0],"high":[1.0],"scale":[0.5],"offset":[0.0]}}}}"#
+        ))
+        .unwrap()
+    }
+
+    #[test]
+    fn a_control_law_is_described_as_a_law() {
+        let mut c = Controller::pid();
+        c.policies = vec![
+            law("CrossTrack", "delta_r", "-0.5*x"),
+            law("VerticalTrack", "delta_s", "tanh(x)"),
+        ];
+        assert_eq!(
+            c.description(),
+            "CrossTrack law + VerticalTrack law + PI surge"
+        );
+        c.policies = vec![law("ResidualRudder", "delta_r_residual", "x")];
+        assert_eq!(
+            c.description(),
+            "ResidualRudder residual law + PI surge + PID rudder + PID elevator"
+        );
+        assert!(
+            c.autopilots()["autopilot.rudder"],
+            "a residual keeps its autopilot"
         );
     }
 }
