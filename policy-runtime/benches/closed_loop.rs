@@ -1,5 +1,6 @@
-//! The policy runtime's costs beside the FMU's: one network evaluation, one bare `fmi2DoStep`, and one whole
-//! closed-loop step (read the observations, evaluate both agents, write the fins, step) on the packaged FMU
+//! The policy runtime's costs beside the FMU's: one network evaluation beside one control law's of about 20 nodes
+//! on the same observation, one bare `fmi2DoStep`, and one whole closed-loop step (read the observations, evaluate
+//! both agents, write the fins, step) on the packaged FMU
 //! (`target/fmu/auv_fmu.fmu` or `$AUV_FMU`, relative to the workspace root); and whole flights among obstacles
 //! (the `colav` suite's advanced validation scenarios, the closed dead end) beside the same paths without them.
 //! `AUV_BENCH_SMOKE=1` runs one short round (`make bench-smoke`).
@@ -45,6 +46,13 @@ fn main() {
         black_box(action);
     });
 
+    // A control law on the same observation (docs/CONTROL-LAWS.md): the agent's fields, one formula of 21 nodes.
+    let mut law = cross_track_law(root, LAW_21);
+    let law_ns = time_ns(15, 100_000, || {
+        law.action(black_box(&obs), &mut action);
+        black_box(action);
+    });
+
     let vr = |n: &str| fmu.vr(n).unwrap();
     let mut inst = Instance::new(lib, "bench", &fmu.model_description.guid, false).unwrap();
     let code = inst.initialize(0.0, None, |i| {
@@ -84,6 +92,11 @@ fn main() {
     println!("  the library shipped in {}", shipped.archive.display());
     println!("  one 16-64-64-1 network evaluation:            {network:>9.1} ns");
     println!("    of which the matrix products (no tanh):     {matrix_only:>9.1} ns");
+    println!(
+        "  one control law of {} nodes, the same observation: {law_ns:>6.1} ns = the network / {:.0}",
+        law.laws[0].nodes(),
+        network / law_ns
+    );
     println!("  bare fmi2DoStep(0.1):                         {bare:>9.1} ns");
     println!(
         "  closed-loop step (2 agents, read, act, write, step): {closed:>9.1} ns = {:.3} x the bare step; {:.0} steps/s, {:.0}x real time",
@@ -92,6 +105,28 @@ fn main() {
         0.1e9 / closed
     );
     colav(root, fmu, lib);
+}
+
+/// A law of 21 nodes on the cross-track agent's observation: the shape the distillation's laws have.
+const LAW_21: &str = "tanh(2.1*obs_ct[11] - 4.0*obs_ct[13]) - 0.3*obs_ct[9] \
+                      + clip(0.5*obs_ct[12]*obs_ct[14], -0.2, 0.2)";
+
+/// The control law `text` for the agent of policies/cross_track.json (its fields copied, as the distillation does).
+fn cross_track_law(root: &Path, text: &str) -> Policy {
+    let file =
+        std::fs::read_to_string(root.join("policies/cross_track.json")).expect("cross_track.json");
+    let p: serde_json::Value = serde_json::from_str(&file).expect("cross_track.json");
+    let doc = serde_json::json!({
+        "format": "auv-fmu-control-law",
+        "version": 1,
+        "agent": p["agent"],
+        "fmu": p["fmu"],
+        "observation": {"variables": p["observation"]["variables"]},
+        "laws": [text],
+        "action": p["action"],
+        "autopilots": p["autopilots"],
+    });
+    Policy::parse(&doc.to_string()).expect("the bench's law")
 }
 
 /// The same scenarios without their obstacles: the drawn level and seed, or the given spheres, removed.
