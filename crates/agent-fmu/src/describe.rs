@@ -43,11 +43,17 @@ pub fn describe(text: &str) -> Result<Described, String> {
     let vehicle = &doc["fmu"];
     let agent = &policy.agent;
     let n_obs = policy.observation_variables.len();
+    // A control law (auv-fmu-control-law) is described as what it is; a network's text is unchanged.
+    let what = if policy.is_law() {
+        format!("{agent} control law of auv-fmu (formulas distilled from the trained agent)")
+    } else {
+        format!("trained {agent} agent of auv-fmu (PPO, exported policy)")
+    };
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
         "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"auv_agent_{agent}\" guid=\"{}\"\n  \
-         description=\"The trained {agent} agent of auv-fmu (PPO, exported policy) for the vehicle auv_fmu {}: \
+         description=\"The {what} for the vehicle auv_fmu {}: \
          the paper's observation vector in, the commands out\"\n  author=\"auv-fmu developers\" version=\"{}\" \
          license=\"MIT\" generationTool=\"auv-fmu {} (agent-describe)\" variableNamingConvention=\"structured\" \
          numberOfEventIndicators=\"0\">\n",
@@ -104,12 +110,16 @@ pub fn describe(text: &str) -> Result<Described, String> {
             };
             x.push_str(&format!(
                 "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"output\" variability=\"continuous\" \
-                 initial=\"calculated\" description=\"Command for the vehicle's input {}: the deterministic action \
+                 initial=\"calculated\" description=\"Command for the vehicle's input {}: {} \
                  (clipped to [{}, {}]) times {} plus {}, computed from the inputs when read\">\n      \
                  <Real unit=\"{}\"{display}/>\n    </ScalarVariable>\n",
                 escape(&v.name),
                 v.vr,
                 escape(&v.name),
+                match policy.laws.get(k) {
+                    Some(law) => format!("the law {}", escape(law.text())),
+                    None => "the deterministic action".to_owned(),
+                },
                 policy.low[k],
                 policy.high[k],
                 policy.scale[k],
@@ -142,6 +152,12 @@ pub fn describe(text: &str) -> Result<Described, String> {
         .iter()
         .map(|(k, v)| format!("<code>{}</code> = {v}", escape(k)))
         .collect();
+    if policy.is_law() {
+        return Ok(Described {
+            xml: x,
+            notes: law_notes(&policy, vehicle["guid"].as_str().unwrap_or(""), &switches),
+        });
+    }
     let notes = format!(
         "<h2>The agent</h2>\n<p>The {agent} agent trained with auv-fmu (PPO) for the vehicle FMU <code>auv_fmu</code> \
          with GUID <code>{}</code>: connect each input to the vehicle's output of the same name and each output to \
@@ -155,4 +171,34 @@ pub fn describe(text: &str) -> Result<Described, String> {
         switches.join(", ")
     );
     Ok(Described { xml: x, notes })
+}
+
+/// The notes of a control law's agent FMU: what the agent's say, with the laws written out.
+fn law_notes(policy: &auv_policy::Policy, vehicle_guid: &str, switches: &[String]) -> String {
+    let laws: String = policy
+        .laws
+        .iter()
+        .zip(&policy.action_variables)
+        .map(|(law, a)| {
+            format!(
+                "<li><code>{}</code> = <code>{}</code> ({} nodes)</li>\n",
+                escape(a),
+                escape(law.text()),
+                law.nodes()
+            )
+        })
+        .collect();
+    format!(
+        "<h2>The agent</h2>\n<p>The {} control law of auv-fmu, distilled from the trained agent, for the vehicle FMU \
+         <code>auv_fmu</code> with GUID <code>{}</code>: connect each input to the vehicle's output of the same name \
+         and each output to the vehicle's input of the same name, and set the vehicle's {} (the autopilots the agent \
+         was trained beside). The outputs are computed from the inputs when read (direct feedthrough).</p>\n\
+         <p>Each output is its law's value on the inputs, clipped to its bounds, times its scale plus its offset:</p>\n\
+         <ul>\n{laws}</ul>\n\
+         <p>The laws are <code>resources/policy.json</code> (format auv-fmu-control-law, docs/CONTROL-LAWS.md); the \
+         GUID of this FMU is made from its bytes.</p>\n",
+        escape(&policy.agent),
+        escape(vehicle_guid),
+        switches.join(", ")
+    )
 }

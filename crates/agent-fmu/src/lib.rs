@@ -13,6 +13,9 @@
 //! state, taken in at each `doStep`; saved and serialized states carry it. Without one the agent has no state of
 //! its own; saved states still work (masters and RL resets use them).
 //!
+//! The file may be a control law (`auv-fmu-control-law`, docs/CONTROL-LAWS.md) instead of a network: its formulas
+//! compute the outputs from the inputs, with no state, and [`describe`] says so and writes them out.
+//!
 //! In FMI 3.0 the observation families (`obs_ct[1]`..`obs_ct[16]`) are arrays (`obs_ct`), by the rule of
 //! `model_description::fmi3` applied to the 2.0 description [`describe`] writes.
 
