@@ -58,6 +58,9 @@ class _OneFinEnv(AuvFmuEnv):
         fewer numpy calls (the test checks that they agree)."""
         p = self.partner
         x = self._partner_out[self._partner_obs]
+        if p.laws is not None:  # a control law as a partner: its formula (NumpyPolicy.network evaluates it)
+            self._u[1] = float(p.inputs(x)[0])
+            return
         if p.norm is not None:
             mean, std, clip = p.norm
             x = np.minimum(np.maximum((x - mean) / std, -clip), clip)

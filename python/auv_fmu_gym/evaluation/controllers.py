@@ -177,7 +177,8 @@ class Controller:
         """What flies, as the runtime says it: "CrossTrack agent + VerticalTrack agent + PI surge"."""
         on = self.autopilots
         parts = [
-            f"{p.agent} {'residual agent' if set(p.action_variables) & set(RESIDUALS) else 'agent'}"
+            f"{p.agent} {'residual ' if set(p.action_variables) & set(RESIDUALS) else ''}"
+            f"{'law' if p.laws is not None else 'agent'}"
             for p in self.policies
         ]
         parts += [AUTOPILOT_NAMES[i] for i, switch in SWITCHES.items() if on[switch]]

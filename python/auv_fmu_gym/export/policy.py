@@ -23,6 +23,7 @@ import numpy as np
 
 from auv_fmu_gym.basics.agents import AGENTS, action_scales
 from auv_fmu_gym.basics.files import save_text
+from auv_fmu_gym.export import law
 
 FORMAT = "auv-fmu-policy"
 FORMAT_VERSION = 2  # 2: action.offset (every action box is [-1, 1]; thrust n = 0.5 a + 0.5)
@@ -201,18 +202,26 @@ _ACT = {
 
 
 class NumpyPolicy:
-    """An exported policy evaluated in float64 numpy, as the Rust runtime does."""
+    """An exported policy, or a control law (`laws` holds its trees), evaluated in float64 numpy as the Rust
+    runtime does."""
 
     def __init__(self, document: dict[str, Any]):
+        # A control law (export.law) flies as a policy does: its formulas in the network's place.
+        self.laws = law.read(document) if document.get("format") == law.FORMAT else None
+        if self.laws is not None:
+            self._take(document, history=None)
+            self.norm, self.layers = None, []
+            return
         if document.get("format") != FORMAT:
-            raise ValueError(f"not an {FORMAT} file (format {document.get('format')!r})")
+            raise ValueError(f"not an {FORMAT} or {law.FORMAT} file (format {document.get('format')!r})")
         if document.get("version") not in READABLE_VERSIONS:
             raise ValueError(
                 f"unsupported {FORMAT} version {document.get('version')!r}, expected one of {READABLE_VERSIONS}"
             )
-        self.document = document
-        self.agent = document["agent"]
-        self.observation_variables = document["observation"]["variables"]
+        history = document["observation"].get("history")
+        if (history is not None) != (document["version"] >= HISTORY_VERSION):
+            raise ValueError(f"observation.history belongs to {FORMAT} version {HISTORY_VERSION}, and it needs one")
+        self._take(document, history)
         norm = document["observation"]["normalization"]
         self.norm = (
             None
@@ -224,13 +233,16 @@ class NumpyPolicy:
             if layer["activation"] not in _ACT:
                 raise ValueError(f"unknown activation {layer['activation']!r}")
             self.layers.append((np.array(layer["weights"]), np.array(layer["bias"]), _ACT[layer["activation"]]))
+
+    def _take(self, document: dict[str, Any], history: dict[str, Any] | None) -> None:
+        """What a policy and a control law share: the variables, the action's bounds and scaling, the past."""
+        self.document = document
+        self.agent = document["agent"]
+        self.observation_variables = document["observation"]["variables"]
         action = document["action"]
         self.action_variables = action["variables"]
         self.low, self.high, self.scale = np.array(action["low"]), np.array(action["high"]), np.array(action["scale"])
         self.offset = np.array(action.get("offset", [0.0] * len(self.action_variables)))
-        history = document["observation"].get("history")
-        if (history is not None) != (document["version"] >= HISTORY_VERSION):
-            raise ValueError(f"observation.history belongs to {FORMAT} version {HISTORY_VERSION}, and it needs one")
         self.history = int(history["length"]) if history is not None else 1
         # This policy's own past (one flight): `action` reads it, `commit` takes a step in, `reset` forgets.
         self.past = (
@@ -267,6 +279,8 @@ class NumpyPolicy:
     def network(self, x: np.ndarray) -> np.ndarray:
         """The clipped normalized action for network inputs `x` (with a history, the stacked ones)."""
         x = np.asarray(x, np.float64)
+        if self.laws is not None:
+            return np.clip(np.stack([law.evaluate(f, x) for f in self.laws], axis=-1), self.low, self.high)
         if self.norm is not None:
             mean, std, clip = self.norm
             x = np.clip((x - mean) / std, -clip, clip)
