@@ -103,7 +103,7 @@ fn the_agent_describe_tool_writes_a_law_agents_description_and_refuses_a_bad_law
     let (ok, err) = run("bad.json", &bad);
     assert!(!ok);
     assert!(
-        err.contains("laws[1] (delta_r), column 42: unexpected character '&'"),
+        err.contains("laws[1] (delta_r), column 42: unexpected \"&\" after the expression"),
         "{err}"
     );
     std::fs::remove_dir_all(dir).ok();

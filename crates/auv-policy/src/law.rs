@@ -12,8 +12,9 @@
 //!
 //! The program holds the tree's nodes in post-order (each operand before its operator, the left one first), so
 //! it computes every operation on the same operands as a walk of the tree does, and Python's evaluator of the
-//! same tree agrees with it to the last bit on `+ - * /`, `abs`, `square`, `min`, `max` and `clip`. A minus
-//! written before a number is part of the number (one node): `-0.5*x` has 3 nodes, as `0.5*x` has.
+//! same tree (export/law.py) agrees with it to the last bit on `+ - * /`, `abs`, `square`, `min`, `max` and `clip`. A minus
+//! written before a number is part of the number (one node): `-0.5*x` has 3 nodes, as `0.5*x` has. The messages
+//! that refuse an expression, and their columns, are those of the Python reader.
 
 use std::fmt;
 
@@ -132,7 +133,7 @@ pub struct Law {
 impl Law {
     /// Parses `text`, its variables resolved to their indices in `variables` (the observation's).
     pub fn parse(text: &str, variables: &[String]) -> Result<Law, LawError> {
-        let tokens = tokenize(text)?;
+        let tokens = tokenize(text);
         let mut p = Parser {
             tokens: &tokens,
             at: 0,
@@ -143,23 +144,13 @@ impl Law {
         if tokens.len() == 1 {
             return Err(LawError {
                 column: 1,
-                reason: "empty expression".into(),
+                reason: "an empty expression".into(),
             });
         }
         p.expression()?;
         let t = &tokens[p.at];
-        match t.kind {
-            Kind::End => {}
-            Kind::Close => {
-                return Err(t.error("unbalanced parenthesis: this \")\" closes nothing".into()))
-            }
-            _ => {
-                let rest: String = text.chars().skip(t.column - 1).collect();
-                return Err(t.error(format!(
-                    "text left after the expression: {:?}",
-                    rest.trim_end()
-                )));
-            }
+        if t.kind != Kind::End {
+            return Err(t.error(format!("unexpected \"{}\" after the expression", t.first)));
         }
         let (mut depth, mut sp) = (0, 0isize);
         for op in &p.program {
@@ -248,6 +239,8 @@ impl Law {
 #[derive(Clone, Debug, PartialEq)]
 enum Kind {
     Number(f64),
+    /// A number that does not parse, as far as it runs on (`1.5.3`, `2x`, `1e`): refused where it is read.
+    BadNumber(String),
     Name(String),
     Plus,
     Minus,
@@ -256,6 +249,8 @@ enum Kind {
     Open,
     Close,
     Comma,
+    /// A character of no token: refused where it is read.
+    Bad,
     End,
 }
 
@@ -264,6 +259,8 @@ struct Token {
     kind: Kind,
     /// 1-based, in characters.
     column: usize,
+    /// Its first character (none at the end).
+    first: char,
 }
 
 impl Token {
@@ -273,33 +270,12 @@ impl Token {
             reason,
         }
     }
-
-    fn shown(&self) -> String {
-        match &self.kind {
-            Kind::Number(x) => format!("the number {x}"),
-            Kind::Name(n) => format!("{n:?}"),
-            Kind::Plus => "\"+\"".into(),
-            Kind::Minus => "\"-\"".into(),
-            Kind::Star => "\"*\"".into(),
-            Kind::Slash => "\"/\"".into(),
-            Kind::Open => "\"(\"".into(),
-            Kind::Close => "\")\"".into(),
-            Kind::Comma => "\",\"".into(),
-            Kind::End => "the end of the expression".into(),
-        }
-    }
 }
 
-fn is_name_start(c: char) -> bool {
-    c.is_ascii_alphabetic() || c == '_'
-}
-
-/// The characters of a variable's or a function's name after the first: `obs_ct[13]`, `delta_r_autopilot`.
-fn is_name(c: char) -> bool {
-    c.is_ascii_alphanumeric() || matches!(c, '_' | '.' | '[' | ']')
-}
-
-fn tokenize(text: &str) -> Result<Vec<Token>, LawError> {
+/// The text split into tokens. Nothing is refused here: a character or a number that is no token becomes one the
+/// parser refuses when it reaches it, so that the first error in reading order is the one reported, at the column
+/// Python's reader (export/law.py, which reads on demand) reports it.
+fn tokenize(text: &str) -> Vec<Token> {
     let chars: Vec<char> = text.chars().collect();
     let mut tokens = Vec::new();
     let mut i = 0;
@@ -316,102 +292,91 @@ fn tokenize(text: &str) -> Result<Vec<Token>, LawError> {
             ',' => Some(Kind::Comma),
             _ => None,
         };
-        if let Some(kind) = single {
-            tokens.push(Token { kind, column });
-            i += 1;
+        let (kind, next) = if let Some(kind) = single {
+            (kind, i + 1)
         } else if c.is_whitespace() {
             i += 1;
-        } else if c.is_ascii_digit() || c == '.' {
-            let (end, well_formed) = scan_number(&chars, i);
-            // A number runs on into letters, digits and points it cannot hold: `1.2.3`, `2x`, `1e`.
-            let mut stop = end;
-            while stop < chars.len() && is_name(chars[stop]) {
-                stop += 1;
-            }
-            let lexeme: String = chars[i..stop].iter().collect();
-            let value = lexeme
-                .parse::<f64>()
-                .ok()
-                .filter(|_| well_formed && stop == end);
-            match value {
-                Some(x) if x.is_finite() => tokens.push(Token {
-                    kind: Kind::Number(x),
-                    column,
-                }),
-                Some(_) => {
-                    return Err(LawError {
-                        column,
-                        reason: format!("the number {lexeme} is not finite as a double"),
-                    })
-                }
-                None => {
-                    return Err(LawError {
-                        column,
-                        reason: format!(
-                            "the number {lexeme:?} does not parse (digits [\".\" digits] [\"e\" [\"+\" | \"-\"] digits])"
-                        ),
-                    })
-                }
-            }
-            i = stop;
-        } else if is_name_start(c) {
-            let mut stop = i + 1;
-            while stop < chars.len() && is_name(chars[stop]) {
-                stop += 1;
-            }
-            tokens.push(Token {
-                kind: Kind::Name(chars[i..stop].iter().collect()),
-                column,
-            });
-            i = stop;
+            continue;
+        } else if c.is_ascii_digit() {
+            number(&chars, i)
+        } else if c.is_ascii_alphabetic() || c == '_' {
+            let stop = name_end(&chars, i);
+            (Kind::Name(chars[i..stop].iter().collect()), stop)
         } else {
-            return Err(LawError {
-                column,
-                reason: format!("unexpected character {c:?}"),
-            });
-        }
+            (Kind::Bad, i + 1)
+        };
+        tokens.push(Token {
+            kind,
+            column,
+            first: c,
+        });
+        i = next;
     }
     tokens.push(Token {
         kind: Kind::End,
         column: chars.len() + 1,
+        first: ' ',
     });
-    Ok(tokens)
+    tokens
 }
 
-/// The end of the number at `start` by the grammar, and whether it is one (digits, then optionally a point and
-/// digits, then optionally an exponent with digits).
-fn scan_number(chars: &[char], start: usize) -> (usize, bool) {
+/// The end of a name: `[A-Za-z_][A-Za-z0-9_.]*`, then one index `[digits]` if there is a whole one (`obs_ct[13]`,
+/// `delta_r_autopilot`).
+fn name_end(chars: &[char], start: usize) -> usize {
+    let mut i = start + 1;
+    while i < chars.len() && (chars[i].is_ascii_alphanumeric() || matches!(chars[i], '_' | '.')) {
+        i += 1;
+    }
+    if chars.get(i) == Some(&'[') {
+        let mut j = i + 1;
+        while j < chars.len() && chars[j].is_ascii_digit() {
+            j += 1;
+        }
+        if j > i + 1 && chars.get(j) == Some(&']') {
+            i = j + 1;
+        }
+    }
+    i
+}
+
+/// The number at `start`: the longest `digits ["." digits] [("e" | "E") ["+" | "-"] digits]`, refused when a
+/// letter, a digit, a point or an underscore follows it (`1.5.3`, `1.`, `2x`, `1e`), as the word it starts.
+fn number(chars: &[char], start: usize) -> (Kind, usize) {
     let digits = |mut i: usize| {
-        let from = i;
         while i < chars.len() && chars[i].is_ascii_digit() {
             i += 1;
         }
-        (i, i > from)
+        i
     };
-    let (mut i, some) = digits(start);
-    if !some {
-        return (i, false);
+    let mut end = digits(start);
+    if chars.get(end) == Some(&'.') && chars.get(end + 1).is_some_and(char::is_ascii_digit) {
+        end = digits(end + 1);
     }
-    if chars.get(i) == Some(&'.') {
-        let (j, some) = digits(i + 1);
-        if !some {
-            return (j, false);
+    if matches!(chars.get(end), Some('e' | 'E')) {
+        let sign = usize::from(matches!(chars.get(end + 1), Some('+' | '-')));
+        if chars.get(end + 1 + sign).is_some_and(char::is_ascii_digit) {
+            end = digits(end + 1 + sign);
         }
-        i = j;
     }
-    if matches!(chars.get(i), Some('e' | 'E')) {
-        let mut j = i + 1;
-        if matches!(chars.get(j), Some('+' | '-')) {
-            j += 1;
+    let runs_on = |c: &char| c.is_alphanumeric() || matches!(c, '.' | '_');
+    if chars.get(end).is_some_and(runs_on) {
+        // The word: letters, digits, points, underscores, and a sign after an exponent's e.
+        let mut stop = start;
+        while stop < chars.len()
+            && (runs_on(&chars[stop])
+                || (matches!(chars[stop], '+' | '-') && matches!(chars[stop - 1], 'e' | 'E')))
+        {
+            stop += 1;
         }
-        let (k, some) = digits(j);
-        if !some {
-            return (k, false);
-        }
-        i = k;
+        return (Kind::BadNumber(chars[start..stop].iter().collect()), stop);
     }
-    (i, true)
+    let lexeme: String = chars[start..end].iter().collect();
+    // Always a double (an overflow is infinite, as Python's float() gives, and the FMU refuses it).
+    let x = lexeme.parse::<f64>().unwrap_or(f64::NAN);
+    (Kind::Number(x), end)
 }
+
+const ATOM: &str = "a number, a variable or a function";
 
 struct Parser<'a> {
     tokens: &'a [Token],
@@ -493,28 +458,30 @@ impl Parser<'_> {
                 self.program.push(Op::Const(*x));
                 Ok(())
             }
+            Kind::BadNumber(word) => {
+                Err(t.error(format!("a number that does not parse: \"{word}\"")))
+            }
             Kind::Name(name) if self.peek().kind == Kind::Open => self.call(&t, name),
-            Kind::Name(name) => {
-                if let Some(i) = self.variables.iter().position(|v| v == name) {
+            Kind::Name(name) => match self.variables.iter().position(|v| v == name) {
+                Some(i) => {
                     self.program.push(Op::Var(i));
                     Ok(())
-                } else if FUNCTIONS.iter().any(|(f, _)| f == name) {
-                    Err(t.error(format!(
-                        "the function {name} needs its arguments in parentheses: {name}(...)"
-                    )))
-                } else {
-                    Err(t.error(format!(
-                        "unknown variable {name:?} (not in observation.variables)"
-                    )))
                 }
-            }
+                None => Err(t.error(format!(
+                    "unknown variable \"{name}\" (not among the file's observation.variables)"
+                ))),
+            },
             Kind::Open => {
                 self.expression()?;
-                self.close(&t, "\")\"")
+                if self.next().kind != Kind::Close {
+                    return Err(t.error("a parenthesis opened here is not closed".into()));
+                }
+                Ok(())
             }
+            Kind::End => Err(t.error(format!("the expression ends where {ATOM} was expected"))),
             _ => Err(t.error(format!(
-                "expected a number, a variable, a function or \"(\", found {}",
-                t.shown()
+                "unexpected \"{}\" where {ATOM} was expected",
+                t.first
             ))),
         }
     }
@@ -524,11 +491,11 @@ impl Parser<'_> {
         let Some(&(_, arity)) = FUNCTIONS.iter().find(|(f, _)| *f == name) else {
             let known: Vec<&str> = FUNCTIONS.iter().map(|(f, _)| *f).collect();
             return Err(t.error(format!(
-                "unknown function {name:?} (one of {})",
+                "unknown function \"{name}\" (one of {})",
                 known.join(", ")
             )));
         };
-        let open = self.next();
+        self.next();
         let mut count = 1;
         self.expression()?;
         while self.peek().kind == Kind::Comma {
@@ -536,25 +503,19 @@ impl Parser<'_> {
             self.expression()?;
             count += 1;
         }
-        self.close(&open, "\",\" or \")\"")?;
+        if self.peek().kind != Kind::Close {
+            return Err(self.peek().error(format!(
+                "the call of {name} opened at column {} is not closed",
+                t.column
+            )));
+        }
+        self.next();
         if count != arity {
             let s = if arity == 1 { "" } else { "s" };
             return Err(t.error(format!("{name} takes {arity} argument{s}, not {count}")));
         }
         self.program.push(Op::function(name));
         Ok(())
-    }
-
-    /// The `)` that closes `open`.
-    fn close(&mut self, open: &Token, expected: &str) -> Result<(), LawError> {
-        let t = self.next();
-        match t.kind {
-            Kind::Close => Ok(()),
-            Kind::End => {
-                Err(open.error("unbalanced parenthesis: this \"(\" is never closed".into()))
-            }
-            _ => Err(t.error(format!("expected {expected}, found {}", t.shown()))),
-        }
     }
 }
 
@@ -632,6 +593,8 @@ mod tests {
         assert_eq!(value("a / 0"), f64::INFINITY);
         assert!(value("clip(0 / 0, -1, 1)").is_nan());
         assert!(value("min(1, 0/0)").is_nan() && value("max(0/0, 1)").is_nan());
+        // A literal past the doubles is infinite, as Python's float() reads it (and the FMU refuses it).
+        assert_eq!(value("1e999"), f64::INFINITY);
         // The first of equals: min(0, -0) is +0, min(-0, 0) is -0.
         assert!(value("min(0, -0)").is_sign_positive());
         assert!(value("min(-0, 0)").is_sign_negative());
@@ -660,6 +623,7 @@ mod tests {
 
     #[test]
     fn refusals_say_where_and_why() {
+        // The messages and columns of Python's reader (python/tests/test_laws.py has its own cases).
         let cases = [
             (
                 "0.3 * tahn(a)",
@@ -669,37 +633,44 @@ mod tests {
             (
                 "a + obs_ct[17]",
                 5,
-                "unknown variable \"obs_ct[17]\" (not in observation.variables)",
+                "unknown variable \"obs_ct[17]\" (not among the file's observation.variables)",
             ),
+            ("tanh + 1", 1, "unknown variable \"tanh\""),
+            ("obs_ct [1]", 1, "unknown variable \"obs_ct\""),
             ("tanh(a, b)", 1, "tanh takes 1 argument, not 2"),
             ("a + clip(a, 1)", 5, "clip takes 3 arguments, not 2"),
-            ("1.", 1, "the number \"1.\" does not parse"),
-            ("a + 1.2.3", 5, "the number \"1.2.3\" does not parse"),
-            ("2e", 1, "the number \"2e\" does not parse"),
-            (".5", 1, "the number \".5\" does not parse"),
-            ("2a", 1, "the number \"2a\" does not parse"),
-            ("1e999", 1, "not finite"),
-            ("(a + b", 1, "unbalanced parenthesis: this \"(\" is never closed"),
-            ("min(a, (b)", 4, "unbalanced parenthesis: this \"(\" is never closed"),
-            ("a + b)", 6, "unbalanced parenthesis: this \")\" closes nothing"),
-            ("a b", 3, "text left after the expression: \"b\""),
-            ("a + b c * 2  ", 7, "text left after the expression: \"c * 2\""),
-            ("", 1, "empty expression"),
-            ("   ", 1, "empty expression"),
-            ("a +", 4, "found the end of the expression"),
-            ("a + * b", 5, "found \"*\""),
-            ("()", 2, "found \")\""),
-            ("(a b)", 4, "expected \")\", found \"b\""),
-            ("min(a b)", 7, "expected \",\" or \")\", found \"b\""),
-            ("tanh + 1", 1, "needs its arguments in parentheses"),
-            ("a # b", 3, "unexpected character '#'"),
-            ("é + a", 1, "unexpected character 'é'"),
+            ("min(a)", 1, "min takes 2 arguments, not 1"),
+            ("1.", 1, "a number that does not parse: \"1.\""),
+            ("a + 1.2.3", 5, "a number that does not parse: \"1.2.3\""),
+            ("2e", 1, "a number that does not parse: \"2e\""),
+            ("2e+x", 1, "a number that does not parse: \"2e+x\""),
+            ("2a * b", 1, "a number that does not parse: \"2a\""),
+            ("-1.5.3", 2, "a number that does not parse: \"1.5.3\""),
+            (".5", 1, "unexpected \".\" where a number, a variable or a function was expected"),
+            ("(a + b", 1, "a parenthesis opened here is not closed"),
+            ("  (1 + 2", 3, "a parenthesis opened here is not closed"),
+            ("(a b)", 1, "a parenthesis opened here is not closed"),
+            ("min(a, (b)", 11, "the call of min opened at column 1 is not closed"),
+            ("tanh(1", 7, "the call of tanh opened at column 1 is not closed"),
+            ("min(a b)", 7, "the call of min opened at column 1 is not closed"),
+            ("a + b)", 6, "unexpected \")\" after the expression"),
+            ("a b", 3, "unexpected \"b\" after the expression"),
+            ("a[x]", 2, "unexpected \"[\" after the expression"),
+            ("a # b", 3, "unexpected \"#\" after the expression"),
+            ("", 1, "an empty expression"),
+            ("   ", 1, "an empty expression"),
+            ("a +", 4, "the expression ends where a number, a variable or a function was expected"),
+            ("a + * b", 5, "unexpected \"*\" where a number"),
+            ("()", 2, "unexpected \")\" where a number"),
+            ("é + a", 1, "unexpected \"é\" where a number"),
+            // The first error in reading order: the unclosed parenthesis before the character after it.
+            ("(a + b #", 1, "a parenthesis opened here is not closed"),
             // Columns are characters, not bytes.
-            ("clip(a,-1,1)+é", 14, "unexpected character"),
+            ("clip(a,-1,1)+é", 14, "unexpected \"é\" where"),
         ];
         for (text, column, reason) in cases {
             let e = refusal(text);
-            assert!(e.reason.contains(reason), "{text:?}: {e}");
+            assert!(e.reason.starts_with(reason), "{text:?}: {e}");
             assert_eq!(e.column, column, "{text:?}: {e}");
         }
         let deep = format!("{}a{}", "(".repeat(200), ")".repeat(200));

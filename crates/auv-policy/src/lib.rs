@@ -338,16 +338,14 @@ impl Policy {
         }
         let value: serde_json::Value =
             serde_json::from_str(text).map_err(|e| format!("not an {LAW_FORMAT} file: {e}"))?;
+        // The messages of Python's reader (export/law.py).
         if value.get("layers").is_some() {
-            return Err(
-                "a control-law file has no layers: its laws take the network's place".into(),
-            );
+            return Err("a control law has no layers (a policy file's)".into());
         }
         for field in ["normalization", "history"] {
             if value["observation"].get(field).is_some() {
                 return Err(format!(
-                    "a control-law file has no observation.{field}: a law reads the present observation \
-                     as the FMU gives it"
+                    "a control law has no observation.{field} (a policy file's)"
                 ));
             }
         }
@@ -355,7 +353,7 @@ impl Policy {
             serde_json::from_value(value).map_err(|e| format!("not an {LAW_FORMAT} file: {e}"))?;
         let n_obs = doc.observation.variables.len();
         if n_obs == 0 {
-            return Err("the control law reads no observation".into());
+            return Err("the law reads no observation".into());
         }
         let n_act = doc.action.variables.len();
         if n_act == 0 {
@@ -363,7 +361,7 @@ impl Policy {
         }
         if doc.laws.len() != n_act {
             return Err(format!(
-                "{} laws for {n_act} action variables: one law per action variable",
+                "{} laws for {n_act} action variables",
                 doc.laws.len()
             ));
         }
@@ -802,15 +800,15 @@ mod tests {
             (LAW.replace("\"version\":1", "\"version\":2"), "auv-fmu-control-law version 2"),
             (
                 LAW.replace("\"laws\"", "\"layers\":[],\"laws\""),
-                "a control-law file has no layers",
+                "a control law has no layers (a policy file's)",
             ),
             (
                 LAW.replace("[\"a\",\"b\",\"c\"]", "[\"a\",\"b\",\"c\"],\"normalization\":null"),
-                "no observation.normalization",
+                "a control law has no observation.normalization",
             ),
             (
                 LAW.replace("[\"a\",\"b\",\"c\"]", "[\"a\",\"b\",\"c\"],\"history\":{\"length\":2}"),
-                "no observation.history",
+                "a control law has no observation.history",
             ),
             (
                 LAW.replace(", \"-0.5*c + square(a)\"", ""),
@@ -832,14 +830,14 @@ mod tests {
             (LAW.replace("\"laws\"", "\"lawz\""), "not an auv-fmu-control-law file"),
             (
                 LAW.replace("[\"a\",\"b\",\"c\"]", "[]"),
-                "the control law reads no observation",
+                "the law reads no observation",
             ),
             (
                 LAW.replace("[\"delta_r\",\"delta_s\"]", "[]")
                     .replace("[\"tanh(2.1*a - 4.0*b) - 0.3*c\", \"-0.5*c + square(a)\"]", "[]"),
                 "drives no action variable",
             ),
-            (LAW.replace("\"tanh(2.1", "\"(tanh(2.1"), "laws[1] (delta_r), column 1: unbalanced"),
+            (LAW.replace("\"tanh(2.1", "\"(tanh(2.1"), "laws[1] (delta_r), column 1: a parenthesis opened here is not closed"),
         ];
         for (text, want) in cases {
             let err = Policy::parse(&text).unwrap_err();
