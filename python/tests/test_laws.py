@@ -182,3 +182,38 @@ def test_the_loop_gathers_the_states_its_laws_visit(fmu_path):
     for front, agent in zip(out["fronts"], agents, strict=True):
         for c in front:
             law.parse(c["text"], agent.observation_variables)
+
+
+def test_a_law_pair_flies_the_same_on_both_backends(fmu_path, tmp_path):
+    """The runtime's reader (crates/auv-policy/src/law.rs) and this one, flown: the same rows on scenarios with and
+    without a current, for laws with every kind of node the distillation writes."""
+    from auv_fmu_gym.evaluation.metrics import METRICS
+    from auv_fmu_gym.evaluation.suite_eval import evaluate_suite
+
+    vt = json.loads((ROOT / "policies" / "vertical_track.json").read_text())
+    files = []
+    for name, policy, text in (
+        (
+            "ct",
+            json.loads(CT.read_text()),
+            "-0.01 + 1.02 * tanh(-4.4 * obs_ct[11] - 1.6 * obs_ct[2]) - 0.84 * obs_ct[9]",
+        ),
+        ("vt", vt, "0.3183 * obs_vt[3] + tanh(1.6 * obs_vt[1] * (-4.8 * obs_vt[12] - 0.47 * obs_vt[5]))"),
+    ):
+        files.append(tmp_path / f"{name}.json")
+        law.save(law.document(policy, [text], {}), files[-1])
+    spec = [f"laws={files[0]}+{files[1]}"]
+    kw = {"split": "validation", "conditions": ["random-calm", "random-gauss-markov"], "limit": 1, "fmu": fmu_path}
+    py = evaluate_suite(spec, backend="python", **kw)
+    rt = evaluate_suite(spec, backend="runtime", threads=2, **kw)
+    assert (
+        py["controllers"][0]["description"]
+        == rt["controllers"][0]["description"]
+        == ("CrossTrack law + VerticalTrack law + PI surge")
+    )
+    assert len(py["rows"]) == len(rt["rows"]) == 2
+    for a, b in zip(py["rows"], rt["rows"], strict=True):
+        assert (a["steps"], a["completed"], a["error"]) == (b["steps"], b["completed"], b["error"]), a["scenario"]
+        assert a["completed"] and a["steps"] > 1000
+        for m in METRICS:
+            assert a[m] == pytest.approx(b[m], rel=1e-6, abs=1e-9, nan_ok=True), f"{a['scenario']}: {m}"
