@@ -1,22 +1,26 @@
-"""Issue 45: the committed pair (policies/cross_track.json, policies/vertical_track.json) distilled into control laws
-by symbolic regression, chosen on validation, judged once on the test splits.
+"""Issue 45: committed agents distilled into control laws by symbolic regression, chosen on validation, judged once
+on the test splits. A FAMILY is what is distilled (FAMILIES): `pair`, the PID-assisted pair
+(policies/cross_track.json, policies/vertical_track.json), or `residual`, the residual agents on the robust-tuned
+PID.
 
-`python experiments/distillation/run.py STAGE`:
+`python experiments/distillation/run.py STAGE [--family pair|residual]` (the runtime at target/release):
 
-- `library`: Operon and gplearn on the same data (the pair's own flights, iteration 0 of the loop), formulas of at
-  most 20 nodes: the front each finds and its wall time (library.json). This is the measurement behind the choice of
-  library.
+- `library`: Operon and gplearn on the same data (the agents' own flights, iteration 0 of the loop), formulas of at
+  most 20 nodes: the front each finds and its wall time (library-FAMILY.json). This is the measurement behind the
+  choice of library.
 - `distill`: the DAgger loop (auv_fmu_gym.distill.dagger) at a budget of 20 nodes per fin, one run per SR seed in
-  SEEDS, on the TRAIN split of the standard suite (random-calm and random-gauss-markov); each run's fronts, choices
-  and wall time (distill-SEED.json).
+  SEEDS, on the TRAIN split of the family's suite and conditions; each run's fronts, choices and wall time
+  (distill-FAMILY-SEED.json).
 - `select`: every (seed, budget) pair of laws, the best per fin within the budget on that seed's final fronts, flown
   on the VALIDATION split beside the agents; the choice is the pair with the lowest worst ratio to the agents
-  (RMS e and RMS h, mean over the validation scenarios, random-calm and random-gauss-markov), fewer nodes on a
-  tie. Written as policies/law_cross_track.json and policies/law_vertical_track.json with the record
-  (selection.json, validation.json.gz: every candidate's validation figures, the closed-loop Pareto front).
+  (RMS e and RMS h, mean over the validation scenarios of the family's conditions), every run completed, fewer
+  nodes on a tie. Written as the family's `laws` files in policies/ with the record (selection-FAMILY.json,
+  validation-FAMILY.json.gz: every candidate's validation rows, the closed-loop front).
 - `test`: the chosen laws, the agents, the paper's PID, the tuned PID and the robust PID on the TEST splits of the
-  standard and the robust suite, once, through the runtime (test-standard.json.gz, test-robust.json.gz,
-  results.md); refuses to fly a second time unless `--again REASON` says why.
+  standard and the robust suite, once, through the runtime (test-standard-FAMILY.json.gz,
+  test-robust-FAMILY.json.gz); refuses to fly a second time unless `--again REASON` says why.
+
+`report.py` writes results.md and figures/ from these records.
 """
 
 from __future__ import annotations
@@ -41,17 +45,42 @@ from auv_fmu_gym.evaluation.suite_eval import evaluate_suite  # noqa: E402
 from auv_fmu_gym.export import law  # noqa: E402
 from auv_fmu_gym.export.policy import NumpyPolicy  # noqa: E402
 
-AGENTS = ["policies/cross_track.json", "policies/vertical_track.json"]
-LAWS = ["policies/law_cross_track.json", "policies/law_vertical_track.json"]
-CONDITIONS = ["random-calm", "random-gauss-markov"]
+# What is distilled: the agents, where the laws go, the gains beneath them, and the suite and conditions they are
+# distilled (train), chosen (validation) and judged on (test).
+FAMILIES = {
+    "pair": {
+        "agents": ["policies/cross_track.json", "policies/vertical_track.json"],
+        "laws": ["policies/law_cross_track.json", "policies/law_vertical_track.json"],
+        "gains": None,
+        "suite": "standard",
+        "conditions": ["random-calm", "random-gauss-markov"],
+    },
+    # the residual agents correct the robust-tuned PID, and were chosen on the robust suite (policies/README.md)
+    "residual": {
+        "agents": ["policies/residual_rudder.json", "policies/residual_elevator.json"],
+        "laws": ["policies/law_residual_rudder.json", "policies/law_residual_elevator.json"],
+        "gains": "policies/pid_robust.json",
+        "suite": "robust",
+        "conditions": ["mismatch-30", "all"],
+    },
+}
 SEEDS = [0, 1, 2, 3, 4]
 BUDGET = 20
 BUDGETS = list(range(4, BUDGET + 1, 2))
-DAGGER = {"iterations": 3, "per_iteration": 3, "rows": 20_000}
+DAGGER = {"iterations": 3, "per_iteration": 3, "rows": 8_000, "effort": 0.4}
 
 
-def agents() -> list[NumpyPolicy]:
-    return [NumpyPolicy.load(ROOT / f) for f in AGENTS]
+def agents(family: dict) -> list[NumpyPolicy]:
+    return [NumpyPolicy.load(ROOT / f) for f in family["agents"]]
+
+
+def gains(family: dict) -> dict[str, float]:
+    return json.loads((ROOT / family["gains"]).read_text())["gains"] if family["gains"] else {}
+
+
+def record(args, stage: str, seed: int | None = None) -> Path:
+    name = f"{stage}-{args.family}" + (f"-{seed}" if seed is not None else "")
+    return HERE / name
 
 
 def write_json(path: Path, document) -> None:
@@ -59,8 +88,10 @@ def write_json(path: Path, document) -> None:
 
 
 def library(args) -> None:
-    pair = agents()
-    flown = data.flights(Controller("agents", pair), data.train_scenarios(CONDITIONS, DAGGER["per_iteration"]))
+    family = FAMILIES[args.family]
+    pair = agents(family)
+    scenarios = data.train_scenarios(family["conditions"], DAGGER["per_iteration"], 0, family["suite"])
+    flown = data.flights(Controller("agents", pair, gains=gains(family)), scenarios)
     rng = np.random.default_rng(0)
     out = {"budget": BUDGET, "rows": DAGGER["rows"], "agents": {}}
     for a in pair:
@@ -68,27 +99,31 @@ def library(args) -> None:
         pick = rng.choice(len(X), min(DAGGER["rows"], len(X)), replace=False)
         out["agents"][a.agent] = {}
         for lib in regress.LIBRARIES:
-            f, seconds = regress.fit(X[pick], y[pick, 0], a.observation_variables, BUDGET, 0, lib)
+            f, seconds = regress.fit(X[pick], y[pick, 0], a.observation_variables, BUDGET, 0, lib)  # effort 1 each
             out["agents"][a.agent][lib] = {"seconds": round(seconds, 1), "front": [vars(c) for c in f]}
             best = min(f, key=lambda c: c.mse)
             print(f"{a.agent} {lib}: {seconds:.1f} s, best {best.nodes} nodes mse {best.mse:.5f}: {best.text}")
-    write_json(HERE / "library.json", out)
+    write_json(record(args, "library").with_suffix(".json"), out)
 
 
 def distill(args) -> None:
+    family = FAMILIES[args.family]
     for seed in args.seeds:
         t0 = time.time()
-        run = dagger.run(agents(), CONDITIONS, BUDGET, seed=seed, **DAGGER)
+        run = dagger.run(
+            agents(family), family["conditions"], BUDGET, seed=seed, gains=gains(family), suite=family["suite"],
+            **DAGGER,
+        )  # fmt: skip
         run["wall_seconds"] = round(time.time() - t0, 1)
-        write_json(HERE / f"distill-{seed}.json", run)
+        write_json(record(args, "distill", seed).with_suffix(".json"), run)
         print(f"seed {seed}: {run['wall_seconds']} s", flush=True)
 
 
-def candidates() -> dict[str, list[dict]]:
+def candidates(args) -> dict[str, dict]:
     """label -> the pair of chosen candidates, for every seed and budget (duplicates flown once)."""
     out, seen = {}, {}
     for seed in SEEDS:
-        run = json.loads((HERE / f"distill-{seed}.json").read_text())
+        run = json.loads(record(args, "distill", seed).with_suffix(".json").read_text())
         fronts = [[regress.Candidate(**c) for c in f] for f in run["fronts"]]
         for budget in BUDGETS:
             try:
@@ -105,9 +140,10 @@ def candidates() -> dict[str, list[dict]]:
     return out
 
 
-def law_controller(label: str, laws: list[dict]) -> Controller:
-    meta = {"distilled_from": AGENTS}
-    return Controller(label, [dagger.law_policy(a, [c["text"]], meta) for a, c in zip(agents(), laws, strict=True)])
+def law_controller(family: dict, label: str, laws: list[dict]) -> Controller:
+    meta = {"distilled_from": family["agents"]}
+    policies = [dagger.law_policy(a, [c["text"]], meta) for a, c in zip(agents(family), laws, strict=True)]
+    return Controller(label, policies, gains=gains(family))
 
 
 def mean(rows, label, metric):
@@ -115,10 +151,15 @@ def mean(rows, label, metric):
 
 
 def select(args) -> None:
-    cands = candidates()
-    controllers = [Controller("agents", agents())] + [law_controller(k, v["laws"]) for k, v in cands.items()]
+    family = FAMILIES[args.family]
+    cands = candidates(args)
+    controllers = [Controller("agents", agents(family), gains=gains(family))]
+    controllers += [law_controller(family, k, v["laws"]) for k, v in cands.items()]
     t0 = time.time()
-    doc = evaluate_suite(controllers, "standard", "validation", CONDITIONS, backend="python", baseline="agents")
+    doc = evaluate_suite(
+        controllers, family["suite"], "validation", family["conditions"], backend="runtime", threads=2,
+        baseline="agents",
+    )  # fmt: skip
     rows = doc["rows"]
     base = {m: mean(rows, "agents", m) for m in ("rms_e", "rms_h")}
     table = []
@@ -130,22 +171,26 @@ def select(args) -> None:
                       "worst": max(ratio.values()) if completed == 1.0 else float("inf")})  # fmt: skip
     table.sort(key=lambda t: (t["worst"], sum(t["nodes"])))
     chosen = table[0]
-    for path, agent, c in zip(LAWS, agents(), chosen["laws"], strict=True):
+    for path, source, agent, c in zip(family["laws"], family["agents"], agents(family), chosen["laws"], strict=True):
         meta = {
-            "distilled_from": AGENTS[LAWS.index(path)],
+            "distilled_from": source,
             "nodes": [c["nodes"]],
             "seed": chosen["seed"],
             "budget": chosen["budget"],
-            "chosen_by": "experiments/distillation/run.py select (standard suite, validation split)",
+            "chosen_by": f"experiments/distillation/run.py select --family {args.family} "
+            f"({family['suite']} suite, validation split)",
+            **({"gains": family["gains"]} if family["gains"] else {}),
         }
         law.save(law.document(agent.document, [c["text"]], meta), ROOT / path)
-    with gzip.open(HERE / "validation.json.gz", "wt") as f:
+    with gzip.open(record(args, "validation").with_suffix(".json.gz"), "wt") as f:
         f.write(json.dumps(doc) + "\n")
     write_json(
-        HERE / "selection.json",
+        record(args, "selection").with_suffix(".json"),
         {
             "chosen": chosen,
             "agents": base,
+            "suite": family["suite"],
+            "conditions": family["conditions"],
             "rule": "lowest worst ratio (RMS e, RMS h against the agents, mean over validation), all completed; "
             "fewer nodes on a tie",
             "written": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
@@ -158,21 +203,21 @@ def select(args) -> None:
 
 
 def test(args) -> None:
-    from auv_fmu_gym.evaluation.suite_eval import evaluate_suite as flies
-
-    done = [HERE / f"test-{s}.json.gz" for s in ("standard", "robust")]
+    family = FAMILIES[args.family]
+    done = [record(args, f"test-{s}").with_suffix(".json.gz") for s in ("standard", "robust")]
     if any(d.exists() for d in done) and not args.again:
         raise SystemExit("the test splits were flown (test-*.json.gz): pass --again REASON to fly them again")
+    under = [family["gains"]] if family["gains"] else []
     controllers = [
-        "laws=" + "+".join(LAWS),
-        "agents=" + "+".join(AGENTS),
+        "laws=" + "+".join(under + family["laws"]),
+        "agents=" + "+".join(under + family["agents"]),
         "pid",
         "pid-tuned=policies/pid_tuned.json",
         "pid-robust=policies/pid_robust.json",
     ]
     for suite, path in zip(("standard", "robust"), done, strict=True):
         t0 = time.time()
-        doc = flies(controllers, suite, "test", backend="runtime", threads=2, baseline="agents")
+        doc = evaluate_suite(controllers, suite, "test", backend="runtime", threads=2, baseline="agents")
         doc["flown"] = dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
         doc["again"] = args.again
         doc["wall_seconds"] = round(time.time() - t0, 1)
@@ -184,6 +229,7 @@ def test(args) -> None:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("stage", choices=["library", "distill", "select", "test"])
+    p.add_argument("--family", choices=list(FAMILIES), default="pair")
     p.add_argument("--seeds", type=int, nargs="*", default=SEEDS)
     p.add_argument("--again", default=None, help="why the test splits are flown a second time")
     args = p.parse_args()

@@ -44,25 +44,30 @@ def run(
     rows: int = 20_000,
     library: str = "operon",
     effort: float = 1.0,
+    gains: dict[str, float] | None = None,
+    suite: str = "standard",
     fmu: str | os.PathLike | None = None,
     log: Callable[[str], None] = print,
 ) -> dict[str, Any]:
     """Distil `agents` (each with one action and no history) into formulas of at most `budget` nodes.
 
-    Iteration 0 labels the agents' own flights on `per_iteration` train scenarios of each condition; each of the
-    `iterations` after it flies the formulas chosen so far on as many new train scenarios and adds what they
-    visited. Each fit sees at most `rows` states drawn uniformly from all gathered. Returns the final fronts per
-    agent, the chosen formulas, and the record of every iteration (data, fit time, what the flights did)."""
+    Iteration 0 labels the agents' own flights on `per_iteration` train scenarios of each condition (of `suite`'s
+    train split); each of the `iterations` after it flies the formulas chosen so far on as many new train scenarios
+    and adds what they visited. Each fit sees at most `rows` states drawn uniformly from all gathered. `gains` (an
+    auv-fmu-pid-gains file's values) fly the autopilots beneath the agents and the formulas, as residual agents
+    need. Returns the final fronts per agent, the chosen formulas, and the record of every iteration (data, fit
+    time, what the flights did)."""
     for a in agents:
         if a.history > 1 or len(a.action_variables) != 1 or a.laws is not None:
             raise ValueError(f"{a.agent}: distillation takes a network of one action without a history")
     rng = np.random.default_rng(seed)
     gathered: list[list[tuple[np.ndarray, np.ndarray]]] = [[] for _ in agents]
-    controller = Controller("agents", list(agents))
+    gains = dict(gains or {})
+    controller = Controller("agents", list(agents), gains=gains)
     record = []
     fronts: list[list[regress.Candidate]] = []
     for it in range(iterations + 1):
-        scenarios = data.train_scenarios(conditions, per_iteration, it * per_iteration, fmu=fmu)
+        scenarios = data.train_scenarios(conditions, per_iteration, it * per_iteration, suite, fmu)
         flown = data.flights(controller, scenarios, fmu)
         for g, a in zip(gathered, agents, strict=True):
             g.append(data.label(a, flown))
@@ -94,13 +99,15 @@ def run(
         )
         meta = {"distilled_from": [a.agent for a in agents], "iteration": it}
         controller = Controller(
-            f"laws-{it}", [law_policy(a, [c.text], meta) for a, c in zip(agents, chosen, strict=True)]
+            f"laws-{it}", [law_policy(a, [c.text], meta) for a, c in zip(agents, chosen, strict=True)], gains=gains
         )
     return {
         "budget": budget,
         "seed": seed,
         "library": library,
         "effort": effort,
+        "gains": gains,
+        "suite": suite,
         "conditions": conditions,
         "fronts": [[vars(c) for c in f] for f in fronts],
         "chosen": [vars(c) for c in choose(fronts, budget)],

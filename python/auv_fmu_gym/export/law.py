@@ -302,7 +302,8 @@ def document(policy: dict[str, Any], laws: list[str], metadata: dict[str, Any]) 
         "fmu": policy["fmu"],
         "observation": {"variables": list(policy["observation"]["variables"])},
         "laws": list(laws),
-        "action": policy["action"],
+        # the policy's action block, its formula said of the law (a policy file's names the network)
+        "action": {**policy["action"], "formula": "input = clip(law(obs), low, high) * scale + offset"},
         "autopilots": policy.get("autopilots", {}),
         "metadata": metadata,
     }
