@@ -129,12 +129,14 @@ $(FMU3): $(LIB) $(PACK) $(FMI3_DESCRIPTION) modelDescription/documentation/notes
 		--out $@ --notes modelDescription/documentation/notes.html --licenses modelDescription/documentation/licenses \
 		$(if $(GENERATION_DATE),--generation-date $(GENERATION_DATE))
 
-## The agent FMUs (crates/agent-fmu): every exported policy in policies/ packed as an FMI 2.0 co-simulation FMU,
+## The agent FMUs (crates/agent-fmu): every exported policy and control law in policies/ packed as an FMI 2.0
+## co-simulation FMU,
 ## target/agents/NAME.fmu, with one library (built by zig against the same glibc baseline as the vehicle's) that
 ## reads its policy from resources/policy.json, and a model description that agent-describe derives from the
 ## policy file.
 AGENT_POLICIES := policies/cross_track.json policies/vertical_track.json policies/path_following.json \
-	policies/residual_rudder.json policies/residual_elevator.json policies/colav.json
+	policies/residual_rudder.json policies/residual_elevator.json policies/colav.json \
+	policies/law_cross_track.json policies/law_vertical_track.json
 AGENT_FMUS := $(patsubst policies/%.json,target/agents/%.fmu,$(AGENT_POLICIES))
 AGENT_LIB := target/$(TARGET)/release/libauv_agent.so
 AGENT_DESCRIBE := target/release/agent-describe

@@ -19,7 +19,7 @@ from auv_fmu_gym.export.policy import NumpyPolicy
 from auv_fmu_gym.fmu import callbacks
 
 ROOT = Path(__file__).resolve().parents[2]
-AGENTS = ("cross_track", "vertical_track", "path_following", "colav")
+AGENTS = ("cross_track", "vertical_track", "path_following", "colav", "law_cross_track", "law_vertical_track")
 STATE = ("x", "y", "z", "psi", "theta", "e", "h")
 
 
@@ -182,7 +182,11 @@ def fly(vehicle_fmu: str, agents: list, steps: int) -> np.ndarray:
     return np.array(rows)
 
 
-@pytest.mark.parametrize("pair", [("cross_track", "vertical_track"), ("path_following",)], ids=["pair", "e2e"])
+@pytest.mark.parametrize(
+    "pair",
+    [("cross_track", "vertical_track"), ("path_following",), ("law_cross_track", "law_vertical_track")],
+    ids=["pair", "e2e", "laws"],
+)
 def test_the_agent_fmus_close_the_loop_as_the_policies_do(agents, fmu_path, pair):
     steps = 1100  # the test path, to its end
     loaded = [Loaded(agents[n], n) for n in pair]

@@ -23,7 +23,7 @@ from fmpy.fmi3 import FMU3Slave
 from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
-AGENTS = ("cross_track", "vertical_track", "path_following", "residual_rudder", "colav")
+AGENTS = ("cross_track", "vertical_track", "path_following", "residual_rudder", "colav", "law_cross_track")
 H = 0.1
 STATE = ("x", "y", "z", "psi", "theta", "e", "h")
 

@@ -98,7 +98,8 @@ def test_the_bundle_holds_the_checkouts_files_byte_for_byte():
         names = set(z.namelist())
         assert z.read(f"{BUNDLE}/fmu/auv_fmu.fmu") == fmu.read_bytes()
         assert z.read(f"{BUNDLE}/fmu3/auv_fmu.fmu") == fmu3.read_bytes()  # the FMI 3.0 form (make fmu3)
-        for policy in ("cross_track", "vertical_track", "path_following", "residual_rudder", "residual_elevator"):
+        agents = ("cross_track", "vertical_track", "path_following", "residual_rudder", "residual_elevator")
+        for policy in (*agents, "law_cross_track", "law_vertical_track"):
             assert z.read(f"{BUNDLE}/policies/{policy}.json") == (ROOT / "policies" / f"{policy}.json").read_bytes()
             assert f"{BUNDLE}/agents/{policy}.fmu" in names
             agent3 = ROOT / "target" / "agents3" / f"{policy}.fmu"  # the FMI 3.0 form (make agents3)
