@@ -505,7 +505,57 @@ def parser() -> argparse.ArgumentParser:
     a.add_argument("out", help="rule file to write (auv-fmu-avoidance; OUT.trials.csv beside it)")
     _search_options(a, 40, "the colav suite", "intermediate, proficient, advanced, expert")
     a.set_defaults(func=cmd_tune_avoidance)
+
+    d = sub.add_parser(
+        "distill",
+        help="write agents as short formulas (control laws) by symbolic regression on their flights (DAgger)",
+    )
+    d.add_argument("policy", nargs="+", help="the agents' policy files (flown together, one action each)")
+    d.add_argument("--out", required=True, help="folder for law_NAME.json per agent and distill.json (the record)")
+    d.add_argument("--budget", type=_positive, default=16, help="most nodes per formula (default 16)")
+    d.add_argument("--gains", help="an auv-fmu-pid-gains file the autopilots fly with beneath the agents")
+    d.add_argument("--suite", default="standard", help="suite whose train split is flown (default: standard)")
+    d.add_argument(
+        "--condition", action="append", metavar="C", help="a condition to fly (repeatable; default: random-calm, "
+        "random-gauss-markov)",
+    )  # fmt: skip
+    d.add_argument("--iterations", type=int, default=3, help="DAgger iterations after the agents' own (default 3)")
+    d.add_argument("--per-iteration", type=_positive, default=3, help="train scenarios per condition and iteration")
+    d.add_argument("--seed", type=int, default=0, help="the regression's seed")
+    d.add_argument("--library", choices=["operon", "gplearn"], default="operon")
+    d.add_argument("--effort", type=float, default=0.4, help="the search's size (generations; default 0.4)")
+    d.set_defaults(func=cmd_distill)
     return p
+
+
+def cmd_distill(args) -> None:
+    from auv_fmu_gym.basics.files import save_text
+    from auv_fmu_gym.distill import dagger
+    from auv_fmu_gym.export import law
+    from auv_fmu_gym.export.gains import read_gains
+    from auv_fmu_gym.export.policy import NumpyPolicy
+
+    agents = [NumpyPolicy.load(p) for p in args.policy]
+    gains = None
+    if args.gains is not None:
+        gains = read_gains(args.gains)
+        if gains is None:
+            raise ValueError(f"{args.gains} is not an auv-fmu-pid-gains file")
+    if args.iterations < 0 or args.effort <= 0:
+        raise ValueError("--iterations must be at least 0 and --effort positive")
+    conditions = args.condition or ["random-calm", "random-gauss-markov"]
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    run = dagger.run(
+        agents, conditions, args.budget, args.iterations, args.per_iteration, args.seed, library=args.library,
+        effort=args.effort, gains=gains, suite=args.suite, fmu=args.fmu,
+    )  # fmt: skip
+    for source, agent, chosen in zip(args.policy, agents, run["chosen"], strict=True):
+        meta = {"distilled_from": source, "nodes": [chosen["nodes"]], "budget": args.budget, "seed": args.seed}
+        path = out / f"law_{Path(source).stem}.json"
+        law.save(law.document(agent.document, [chosen["text"]], meta), path)
+        print(f"{path}: {agent.action_variables[0]} = clip({chosen['text']}, -1, 1) ({chosen['nodes']} nodes)")
+    save_text(out / "distill.json", json.dumps(run, indent=1) + "\n")
 
 
 def _search_options(parser, scenarios: int, suite: str, conditions: str) -> None:

@@ -217,3 +217,20 @@ def test_a_law_pair_flies_the_same_on_both_backends(fmu_path, tmp_path):
         assert a["completed"] and a["steps"] > 1000
         for m in METRICS:
             assert a[m] == pytest.approx(b[m], rel=1e-6, abs=1e-9, nan_ok=True), f"{a['scenario']}: {m}"
+
+
+def test_the_distill_command_writes_a_law_per_agent(fmu_path, tmp_path, capsys):
+    from auv_fmu_gym.cli import main
+
+    vt = str(ROOT / "policies" / "vertical_track.json")
+    base = ["--fmu", fmu_path, "distill", str(CT), vt, "--out", str(tmp_path / "laws"), "--budget", "6"]
+    fast = ["--iterations", "0", "--per-iteration", "1", "--condition", "random-calm", "--effort", "0.05"]
+    assert main(base + fast) == 0
+    printed = capsys.readouterr().out
+    for name in ("law_cross_track", "law_vertical_track"):
+        p = NumpyPolicy.load(tmp_path / "laws" / f"{name}.json")
+        assert p.laws is not None and law.nodes(p.laws[0]) <= 6 and f"{name}.json" in printed
+    record = json.loads((tmp_path / "laws" / "distill.json").read_text())
+    assert record["budget"] == 6 and len(record["iterations"]) == 1
+    assert main(base + fast + ["--gains", str(CT)]) == 2
+    assert "is not an auv-fmu-pid-gains file" in capsys.readouterr().err
