@@ -207,29 +207,28 @@ def test_section(family: str) -> list[str]:
             f"### The {suite} suite's test split ({family})",
             "",
             f"Flown once, {doc['flown']} ({doc['wall_seconds']} s, the runtime), after the choice above. Cells: the "
-            "mean over the condition's scenarios; for the laws also (laws - agents) with its 95% bootstrap interval "
-            "over the scenarios, paired, and that difference as a share of the agents' mean.",
+            "mean over the condition's scenarios; then (laws - agents) with its 95% bootstrap interval over the "
+            "scenarios, paired, that difference as a share of the agents' mean, and (laws - tuned PID). The laws and "
+            "the agents are one committed file each (the laws the choice among 5 SR seeds): the intervals are over "
+            "scenarios.",
             "",
         ]
-        for metric in ("rms_e", "rms_h"):
-            out += [
-                f"### {metric.replace('_', ' ').upper()} (m)",
-                "",
-                "| condition | " + " | ".join(CONTROLLERS) + " |",
-            ]
-            out.append("|---|" + "---|" * len(CONTROLLERS))
+        head = [*CONTROLLERS, "laws - agents [95%]", "as share of agents", "laws - pid-tuned [95%]"]
+        for metric in ("rms_e", "rms_h", "rms_e_steady", "rms_h_steady", "fin_rms"):
+            out += [f"#### {metric} ({'rad' if metric == 'fin_rms' else 'm'})", ""]
+            out += ["| condition | " + " | ".join(head) + " |", "|---|" + "---|" * len(head)]
             for c in conditions:
-                cells = []
-                for lab in CONTROLLERS:
-                    v = np.mean([r[metric] for r in rows if r["controller"] == lab and r["condition"] == c])
-                    if lab == "laws":
-                        m, lo, hi, base = paired(rows, c, metric, lab, rng=rng)
-                        cells.append(f"{v:.3f} ({m:+.3f} [{lo:+.3f}, {hi:+.3f}], {m / base:+.1%})")
-                    else:
-                        cells.append(f"{v:.3f}")
+                cells = [
+                    f"{np.mean([r[metric] for r in rows if r['controller'] == lab and r['condition'] == c]):.3f}"
+                    for lab in CONTROLLERS
+                ]
+                m, lo, hi, base = paired(rows, c, metric, "laws", rng=rng)
+                t, tlo, thi, _ = paired(rows, c, metric, "laws", "pid-tuned", rng=rng)
+                cells += [f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]", f"{m / base:+.1%} [{lo / base:+.1%}, {hi / base:+.1%}]",
+                          f"{t:+.3f} [{tlo:+.3f}, {thi:+.3f}]"]  # fmt: skip
                 out.append(f"| {c} | " + " | ".join(cells) + " |")
             out.append("")
-        out += ["### Completion", "", "| condition | " + " | ".join(CONTROLLERS) + " |"]
+        out += ["#### Completion", "", "| condition | " + " | ".join(CONTROLLERS) + " |"]
         out.append("|---|" + "---|" * len(CONTROLLERS))
         for c in conditions:
             cells = [
@@ -242,13 +241,10 @@ def test_section(family: str) -> list[str]:
 
 
 def main() -> None:
-    lines = [
-        "# Issue 45: the pair distilled into control laws",
-        "",
-        "Written by `report.py` from run.py's records.",
-        "",
-    ]
-    lines += library_section() + distill_section() + selection_section() + test_section()
+    lines = ["# Issue 45: agents distilled into control laws", "", "Written by `report.py` from run.py's records.", ""]
+    for family in FAMILIES:
+        lines += [f"## {family}", ""]
+        lines += library_section(family) + distill_section(family) + selection_section(family) + test_section(family)
     (HERE / "results.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
