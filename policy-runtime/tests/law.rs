@@ -5,12 +5,12 @@
 
 mod common;
 
-use common::{agent, packaged, proportional_rudder, root, with_fmu};
+use common::{agent, packaged, proportional_rudder, root, test_path, with_fmu};
 use policy_runtime::closed_loop::{Sample, Transfer, Worker};
 use policy_runtime::controller::{Controller, Spec};
 use policy_runtime::policy::Policy;
 use policy_runtime::runner::fly_all;
-use policy_runtime::suite::{expand_all, Scenario};
+use policy_runtime::suite::Scenario;
 use serde_json::{json, Value};
 use std::path::PathBuf;
 
@@ -55,23 +55,6 @@ const VT: &str = "policies/vertical_track.json";
 const CT_LAW: &str = "3*obs_ct[13] - 2*obs_ct[11]";
 const VT_LAW: &str = "clip(-3*obs_vt[14] - 2*obs_vt[12], -1, 1)";
 
-fn calm_path(fmu: &fmi_import::Fmu, lib: &fmi_import::Library, steps: usize) -> Scenario {
-    let suite = common::standard();
-    let mut w = Worker::new(fmu, lib, "expand").unwrap();
-    let mut s = expand_all(
-        &suite,
-        &["test-path-calm".to_string()],
-        "test",
-        Some(1),
-        fmu,
-        &mut w.inst,
-    )
-    .unwrap()
-    .remove(0);
-    s.max_steps = s.max_steps.min(steps);
-    s
-}
-
 fn trace(w: &mut Worker, c: &mut Controller, s: &Scenario) -> Vec<Sample> {
     let mut t = Vec::new();
     let row = w.fly(c, s, Some(&mut t)).unwrap();
@@ -99,7 +82,7 @@ fn a_pair_of_laws_flies_and_is_named_a_law() {
             "CrossTrack law + VerticalTrack law + PI surge"
         );
         pair.check_fmu(guid).unwrap();
-        let s = calm_path(fmu, lib, 3000);
+        let s = test_path(fmu, lib, 3000);
         let rows = fly_all(fmu, lib, &[pair], &[s], 1, Transfer::Ordered).unwrap();
         let r = &rows[0];
         assert!(r.error.is_none() && r.steps > 100, "{r:?}");
@@ -129,7 +112,7 @@ fn a_residual_law_is_named_so() {
 fn laws_are_evaluated_as_written_in_closed_loop() {
     with_fmu(|fmu, lib| {
         let guid = &fmu.model_description.guid;
-        let s = calm_path(fmu, lib, 800);
+        let s = test_path(fmu, lib, 800);
         let mut w = Worker::new(fmu, lib, "laws").unwrap();
         let mut fly = |p: Policy| trace(&mut w, &mut agent("x", p), &s);
         // The network 3 e - 2 chi~ (one identity layer: its dot product adds exact zeros to the two products)

@@ -4,30 +4,13 @@
 
 mod common;
 
-use common::{agent, proportional_rudder, standard, with_fmu};
-use fmi_import::{Fmu, Library};
+use common::{agent, proportional_rudder, test_path, with_fmu};
+use fmi_import::Fmu;
 use policy_runtime::closed_loop::{Sample, Transfer, Worker};
 use policy_runtime::controller::Controller;
 use policy_runtime::runner::fly_all;
 use policy_runtime::session::initialize;
-use policy_runtime::suite::{expand_all, Scenario};
-
-fn test_path(fmu: &Fmu, lib: &Library, max_steps: usize) -> Scenario {
-    let suite = standard();
-    let mut w = Worker::new(fmu, lib, "expand").unwrap();
-    let mut s = expand_all(
-        &suite,
-        &["test-path-calm".to_string()],
-        "test",
-        Some(1),
-        fmu,
-        &mut w.inst,
-    )
-    .unwrap()
-    .remove(0);
-    s.max_steps = max_steps;
-    s
-}
+use policy_runtime::suite::Scenario;
 
 /// A rudder "agent" proportional to the normalized cross-track and course errors: it steers, and it reacts to
 /// every step's observation, so that a delay shows.

@@ -4,9 +4,10 @@
 #![allow(dead_code)]
 
 use fmi_import::{Fmu, Library};
+use policy_runtime::closed_loop::Worker;
 use policy_runtime::controller::Controller;
 use policy_runtime::policy::Policy;
-use policy_runtime::suite::{Suite, Suites};
+use policy_runtime::suite::{expand_all, Scenario, Suite, Suites};
 use std::path::PathBuf;
 
 pub fn root() -> PathBuf {
@@ -86,4 +87,21 @@ pub fn agent(label: &str, p: Policy) -> Controller {
         adaptive: None,
         stamps: vec![],
     }
+}
+
+/// The standard suite's calm test path, its step cap lowered to `max_steps` where that is below its own.
+pub fn test_path(fmu: &Fmu, lib: &Library, max_steps: usize) -> Scenario {
+    let mut w = Worker::new(fmu, lib, "expand").unwrap();
+    let mut s = expand_all(
+        &standard(),
+        &["test-path-calm".to_string()],
+        "test",
+        Some(1),
+        fmu,
+        &mut w.inst,
+    )
+    .unwrap()
+    .remove(0);
+    s.max_steps = s.max_steps.min(max_steps);
+    s
 }
