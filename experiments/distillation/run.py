@@ -40,6 +40,7 @@ ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 
 from auv_fmu_gym.distill import dagger, data, regress  # noqa: E402
+from auv_fmu_gym.evaluation import sealed  # noqa: E402
 from auv_fmu_gym.evaluation.controllers import Controller  # noqa: E402
 from auv_fmu_gym.evaluation.suite_eval import evaluate_suite  # noqa: E402
 from auv_fmu_gym.export import law  # noqa: E402
@@ -215,6 +216,7 @@ def test(args) -> None:
         "pid-tuned=policies/pid_tuned.json",
         "pid-robust=policies/pid_robust.json",
     ]
+    sealed.meet(HERE, f"laws-{args.family}", controllers[:1], f"validation split, selection-{args.family}.json")
     for suite, path in zip(("standard", "robust"), done, strict=True):
         t0 = time.time()
         doc = evaluate_suite(controllers, suite, "test", backend="runtime", threads=2, baseline="agents")

@@ -204,6 +204,7 @@ def cmd_export(args) -> None:
 
 def cmd_restamp(args) -> None:
     from auv_fmu_gym.basics.files import save_text
+    from auv_fmu_gym.export import law
     from auv_fmu_gym.export.avoidance import FORMAT as AVOIDANCE_FORMAT
     from auv_fmu_gym.export.gains import FORMAT as GAINS_FORMAT
     from auv_fmu_gym.export.gains import restamp_gains
@@ -234,6 +235,8 @@ def cmd_restamp(args) -> None:
             continue
         if after.get("format") in parameter_files:
             save_text(path, json.dumps(after, indent=1) + "\n")
+        elif after.get("format") == law.FORMAT:  # a control law restamps as a policy does, written as a law is
+            law.save(after, path)
         else:
             save(after, path)
         print(f"{path}: {guid(before)} -> {description.guid}")

@@ -234,3 +234,20 @@ def test_the_distill_command_writes_a_law_per_agent(fmu_path, tmp_path, capsys):
     assert record["budget"] == 6 and len(record["iterations"]) == 1
     assert main(base + fast + ["--gains", str(CT)]) == 2
     assert "is not an auv-fmu-pid-gains file" in capsys.readouterr().err
+
+
+def test_a_restamped_law_is_the_same_controller_to_the_seal(tmp_path):
+    """The sealed test split's digest leaves out a law's FMU stamp, as a policy's: a restamp is no new method, and a
+    changed formula is."""
+    from auv_fmu_gym.evaluation import sealed
+
+    document = law_document("tanh(-5 * obs_ct[11])")
+    paths = [tmp_path / f"{name}.json" for name in ("a", "restamped", "other")]
+    law.save(document, paths[0])
+    restamped = json.loads(json.dumps(document))
+    restamped["fmu"]["guid"] = "{00000000-0000-0000-0000-000000000000}"
+    restamped["metadata"]["restamped"] = [{"from": document["fmu"]["guid"], "to": restamped["fmu"]["guid"]}]
+    law.save(restamped, paths[1])
+    law.save(law_document("tanh(-6 * obs_ct[11])"), paths[2])
+    a, b, c = (sealed.digest(p) for p in paths)
+    assert a == b != c

@@ -53,16 +53,20 @@ def files_of(specs: list[str]) -> list[Path]:
 
 
 def digest(path: str | Path) -> str:
-    """sha256 of what a policy or parameter file (gains, the avoidance rule) makes the vehicle do: the file without
-    its FMU stamp (the GUID and
-    the restamp history), so that a restamp, which moves a controller to a new GUID with the evidence that its
-    rows are unchanged, is not a new controller; any other change is. Other files: their bytes."""
+    """sha256 of what a policy, control-law or parameter file (gains, the avoidance rule) makes the vehicle do: the
+    file without its FMU stamp (the GUID and the restamp history), so that a restamp, which moves a controller to a
+    new GUID with the evidence that its rows are unchanged, is not a new controller; any other change is. Other
+    files: their bytes."""
     raw = Path(path).read_bytes()
     try:
         document = json.loads(raw)
     except ValueError:
         return hashlib.sha256(raw).hexdigest()
-    if isinstance(document, dict) and isinstance(document.get("fmu"), dict) and "layers" in document:
+    if (
+        isinstance(document, dict)
+        and isinstance(document.get("fmu"), dict)
+        and ("layers" in document or "laws" in document)
+    ):
         document = {k: v for k, v in document.items() if k != "fmu"}
         if isinstance(document.get("metadata"), dict):
             document["metadata"] = {k: v for k, v in document["metadata"].items() if k != "restamped"}
