@@ -8,8 +8,8 @@
 - **Gain margin.** One loop at a time (the rudder or the elevator), its command multiplied by k (a law: k times the
   formula inside the clip; the agent: its network's last layer times k; a PID: its kp, ki and kd times k) while the
   other loop flies unchanged; the largest k in [1, 64] at which the vehicle, started 3 m off a straight path in
-  both planes in calm water, still settles (|e| and |h| below SETTLED over the last 40 s of 150 s), found by
-  bisection on log k.
+  both planes in calm water, still settles (|e| and |h| below SETTLED over the last 40 s of 150 s, and neither fin
+  in a limit cycle: its angle's standard deviation over those 40 s below STILL), found by bisection on log k.
 - **Delay margin.** The largest transport delay of every actuator command (`actuator.delay`, 0.1 s ticks, at most
   20) at which the same flight still settles.
 
@@ -39,6 +39,9 @@ from auv_fmu_gym.export.policy import NumpyPolicy  # noqa: E402
 
 STEPS = 1500
 SETTLED = 0.3  # m
+# A fin whose angle still varies by this much (standard deviation over the tail, rad) is in a limit cycle: with the
+# fins clipped at 30 degrees a loop of too much gain does not diverge, it chatters at a small amplitude of e and h.
+STILL = 0.01
 TAIL = 400  # steps: the last 40 s
 PATH = "0,0,0; 400,0,0"
 START = {"start.y": 3.0, "start.z": 3.0, "start.u_r": 1.5}
@@ -61,7 +64,8 @@ def settles(controller: Controller, extra: dict | None = None) -> bool:
     tr = fly(controller, scenario(extra))
     if tr.error is not None or tr.steps < STEPS:
         return False
-    return bool(np.abs(tr["e"][-TAIL:]).max() < SETTLED and np.abs(tr["h"][-TAIL:]).max() < SETTLED)
+    calm = all(tr[fin][-TAIL:].std() < STILL for fin in ("rudder", "elevator"))  # no limit cycle of the fins
+    return bool(np.abs(tr["e"][-TAIL:]).max() < SETTLED and np.abs(tr["h"][-TAIL:]).max() < SETTLED and calm)
 
 
 def scaled_policy(p: NumpyPolicy, k: float) -> NumpyPolicy:
@@ -169,7 +173,8 @@ def main() -> None:
     lines += [
         "",
         "Margins on a straight path, the vehicle started 3 m off it in both planes, calm water (settled: |e| and",
-        f"|h| below {SETTLED} m over the last 40 s of 150 s):",
+        f"|h| below {SETTLED} m over the last 40 s of 150 s, and neither fin's angle varying by more than {STILL} rad",
+        "there: with the fins clipped at 30 degrees, too much gain shows as a fin limit cycle, not a divergence):",
         "",
         "| controller | gain margin, rudder loop | gain margin, elevator loop | delay margin (0.1 s ticks) |",
         "|---|---|---|---|",

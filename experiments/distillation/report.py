@@ -51,6 +51,7 @@ MEANING = [
 SYMBOLS = {f"obs_{a}[{i + 1}]": s for a in ("ct", "vt") for i, (s, _) in enumerate(MEANING)}
 SYMBOLS["obs_ct[16]"], SYMBOLS["obs_vt[16]"] = r"\bar\delta_s", r"\bar\delta_r"
 CONTROLLERS = ["laws", "agents", "pid", "pid-tuned", "pid-robust"]
+UNITS = {"fin_rms": "rad", "fin_variation": "rad, summed over the run"}
 
 
 def load(name: str):
@@ -155,7 +156,7 @@ def selection_section(family: str) -> list[str]:
             ax.plot([max(c["nodes"]) for c in cs], [c["ratio"][m] for c in cs], marker="o", ms=3, label=f"seed {seed}")
         ax.axhline(1.0, color="k", lw=0.8)
         ax.axhline(1.05, color="k", lw=0.8, ls="--")
-        ax.set_title(f"{m.replace('_', ' ').upper()} against the agents (validation)")
+        ax.set_title(f"{m.replace('rms_', 'RMS ')} against the agents (validation)")
         ax.set_xlabel("nodes per fin (the larger of the two)")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("law / agents")
@@ -208,14 +209,16 @@ def test_section(family: str) -> list[str]:
             "",
             f"Flown once, {doc['flown']} ({doc['wall_seconds']} s, the runtime), after the choice above. Cells: the "
             "mean over the condition's scenarios; then (laws - agents) with its 95% bootstrap interval over the "
-            "scenarios, paired, that difference as a share of the agents' mean, and (laws - tuned PID). The laws and "
+            "scenarios, paired, that difference as a share of the agents' mean, and (laws - tuned PID), (laws - robust "
+            "PID). The laws and "
             "the agents are one committed file each (the laws the choice among 5 SR seeds): the intervals are over "
             "scenarios.",
             "",
         ]
-        head = [*CONTROLLERS, "laws - agents [95%]", "as share of agents", "laws - pid-tuned [95%]"]
-        for metric in ("rms_e", "rms_h", "rms_e_steady", "rms_h_steady", "fin_rms"):
-            out += [f"#### {metric} ({'rad' if metric == 'fin_rms' else 'm'})", ""]
+        head = [*CONTROLLERS, "laws - agents [95%]", "as share of agents", "laws - pid-tuned [95%]",
+                "laws - pid-robust [95%]"]  # fmt: skip
+        for metric in ("rms_e", "rms_h", "rms_e_steady", "rms_h_steady", "fin_rms", "fin_variation"):
+            out += [f"#### {metric} ({UNITS.get(metric, 'm')})", ""]
             out += ["| condition | " + " | ".join(head) + " |", "|---|" + "---|" * len(head)]
             for c in conditions:
                 cells = [
@@ -224,8 +227,9 @@ def test_section(family: str) -> list[str]:
                 ]
                 m, lo, hi, base = paired(rows, c, metric, "laws", rng=rng)
                 t, tlo, thi, _ = paired(rows, c, metric, "laws", "pid-tuned", rng=rng)
+                b, blo, bhi, _ = paired(rows, c, metric, "laws", "pid-robust", rng=rng)
                 cells += [f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]", f"{m / base:+.1%} [{lo / base:+.1%}, {hi / base:+.1%}]",
-                          f"{t:+.3f} [{tlo:+.3f}, {thi:+.3f}]"]  # fmt: skip
+                          f"{t:+.3f} [{tlo:+.3f}, {thi:+.3f}]", f"{b:+.3f} [{blo:+.3f}, {bhi:+.3f}]"]  # fmt: skip
                 out.append(f"| {c} | " + " | ".join(cells) + " |")
             out.append("")
         out += ["#### Completion", "", "| condition | " + " | ".join(CONTROLLERS) + " |"]
@@ -240,11 +244,46 @@ def test_section(family: str) -> list[str]:
     return out
 
 
+def flight_figure() -> list[str]:
+    """The chosen laws and the agents on the first random-gauss-markov scenario of the VALIDATION split: the track
+    errors and the fins."""
+    from auv_fmu_gym.evaluation.controllers import Controller
+    from auv_fmu_gym.evaluation.flight import fly, scenario_of
+
+    pair = FAMILIES["pair"]
+    if not all((ROOT / f).exists() for f in pair["laws"]):
+        return []
+    scenario = scenario_of("random-gauss-markov", split="validation")
+    flown = {
+        "laws": fly(Controller.parse("laws=" + "+".join(str(ROOT / f) for f in pair["laws"])), scenario),
+        "agents": fly(Controller.parse("agents=" + "+".join(str(ROOT / f) for f in pair["agents"])), scenario),
+    }
+    fig, axes = plt.subplots(4, 1, figsize=(10, 8), sharex=True)
+    for (label, tr), style in zip(flown.items(), ("-", "--"), strict=True):
+        for ax, name, unit in zip(axes, ("e", "h", "rudder", "elevator"), ("m", "m", "rad", "rad"), strict=True):
+            ax.plot(tr.time, tr[name], style, lw=0.9, label=label)
+            ax.set_ylabel(f"{name} ({unit})")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    axes[0].set_title("validation, random-gauss-markov scenario 0: the 16-node laws and the agents they came from")
+    fig.tight_layout()
+    FIGURES.mkdir(exist_ok=True)
+    fig.savefig(FIGURES / "flight.png", dpi=110)
+    plt.close(fig)
+    return ["## A flight", "", "![the laws and the agents on one validation scenario](figures/flight.png)", ""]
+
+
 def main() -> None:
     lines = ["# Issue 45: agents distilled into control laws", "", "Written by `report.py` from run.py's records.", ""]
     for family in FAMILIES:
         lines += [f"## {family}", ""]
         lines += library_section(family) + distill_section(family) + selection_section(family) + test_section(family)
+    lines += flight_figure()
+    margins = HERE / "margins.md"
+    if margins.exists():
+        lines += ["## Near the path: the linear part and the margins", "", *margins.read_text().splitlines()[2:]]
     (HERE / "results.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
