@@ -15,7 +15,7 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo eval test wheel fmu agents agents3 ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust pid-operational pid-adaptive colav-classical colav-learned
+.PHONY: demo eval test wheel fmu agents agents3 ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust pid-operational pid-adaptive laws colav-classical colav-learned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -466,6 +466,14 @@ pid-adaptive: fmu venv runtime
 	$(PY) experiments/adaptive-pid/run.py calibrate
 	$(PY) experiments/adaptive-pid/run.py search
 	$(PY) experiments/adaptive-pid/run.py select
+
+## The control laws (docs/CONTROL-LAWS.md): the committed pair distilled again into formulas by symbolic regression,
+## five seeds of the DAgger loop on the standard suite's train split, and the pair of laws chosen on its validation
+## split, written to policies/law_cross_track.json and law_vertical_track.json (experiments/distillation; about
+## 8 minutes). Its one test-split flight is `run.py test`.
+laws: fmu venv runtime
+	$(PY) experiments/distillation/run.py distill --family pair
+	$(PY) experiments/distillation/run.py select --family pair
 
 ## The classical avoidance rule: Optuna over its three parameters on the colav suite's train split (40 scenarios per
 ## level with obstacles), the best 5 trials selected on validation, then the validation split flown by the PID and the

@@ -47,6 +47,9 @@ CONTROLLERS = {
         Controller("pair", "PID-assisted: one agent per fin", ("cross_track.json", "vertical_track.json")),
         Controller("e2e", "end-to-end agent", ("path_following.json",)),
         Controller(
+            "laws", "the pair distilled into two 16-node formulas", ("law_cross_track.json", "law_vertical_track.json")
+        ),
+        Controller(
             "residual",
             "agents correcting the robust PID",
             ("pid_robust.json", "residual_rudder.json", "residual_elevator.json"),
@@ -80,7 +83,7 @@ SAMPLES = (
         "standard",
         (),  # every condition of the standard suite
         6,
-        ("pid", "pid-tuned", "pid-robust", "pair", "e2e"),
+        ("pid", "pid-tuned", "pid-robust", "pair", "laws", "e2e"),
         ("rms_e", "rms_h"),
         "pid",
     ),
@@ -90,7 +93,7 @@ SAMPLES = (
         "robust",
         ("mismatch-30", "all"),
         12,
-        ("pid-tuned", "pid-robust", "pair", "residual"),
+        ("pid-tuned", "pid-robust", "pair", "laws", "residual"),
         ("rms_e", "rms_h"),
         "pid-robust",
     ),
