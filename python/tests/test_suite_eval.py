@@ -210,7 +210,7 @@ def test_bad_input_is_one_line_and_exit_2(fmu_path, tmp_path, capsys):
         (["--controller", "agents"], "expected `pid` or `LABEL=A.json[+B.json]`"),
         (["--controller", "pid=a.json"], "the label must be"),
         (["--controller", f"x={tmp_path / 'missing.json'}"], "no such policy file"),
-        (["--controller", f"x={policy}"], "not an auv-fmu-policy file"),
+        (["--controller", f"x={policy}"], "not an auv-fmu-policy or auv-fmu-control-law file"),
         (["--controller", f"x={E2E}+{CT}"], "driven by both"),
         (["--controller", "pid", "--controller", "pid"], "two controllers are labelled 'pid'"),
         (["--controller", "pid", "--condition", "storm"], 'no condition "storm"'),

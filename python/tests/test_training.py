@@ -237,7 +237,7 @@ def test_cli_errors_are_one_line_and_nonzero(capsys, fmu_path, tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text('{"format": "something else"}')
     assert main(["--fmu", fmu_path, "eval", "--controller", f"ct={bad}"]) == 2
-    assert "not an auv-fmu-policy file" in capsys.readouterr().err
+    assert "not an auv-fmu-policy or auv-fmu-control-law file" in capsys.readouterr().err
     folder = tmp_path / "run"
     folder.mkdir()
     assert main(["--fmu", fmu_path, "eval", "--controller", f"ct={folder}"]) == 2
