@@ -202,6 +202,12 @@ def main(out: Path) -> None:
     choice, selection = sealed.chosen(out)
     all_methods = methods()
     agent_file = ROOT / "policies" / "colav.json"
+    recorded = out / "rows.json.gz"
+    if recorded.is_file():  # flown once already (test-flights.json): the report again from its rows, nothing flown
+        with gzip.open(recorded, "rt") as f:
+            rows = json.loads(f.read())["rows"]
+        write_test(out, rows, json.loads((out / "summary.json").read_text())["seconds"], choice, selection)
+        return
     for method, candidates in all_methods.items():
         sealed.meet(
             out,
@@ -230,6 +236,12 @@ def main(out: Path) -> None:
         slim = [{k: v for k, v in r.items() if k != "parameters"} for r in rows]
         f.write(suite.strict_json({k: document[k] for k in ("suite", "split", "fmu", "controllers")} | {"rows": slim}))
     (out / "statistics.json").write_text(suite.strict_json({k: v for k, v in document.items() if k != "rows"}))
+    write_test(out, rows, seconds, choice, selection)
+
+
+def write_test(out: Path, rows: list[dict], seconds: float, choice: dict, selection: str) -> None:
+    """results.md and summary.json from the test split's rows."""
+    all_methods = methods()
     conditions = [*LEVELS, *FIXED]
 
     lines = [
@@ -298,10 +310,17 @@ def main(out: Path) -> None:
         collided = int(sum(r["collided"] for r in mine))
         clear = [r["clearance_min"] for r in mine if r["clearance_min"] is not None]
         goal = TARGET.get(condition)
-        if condition in ("horizontal", "vertical", "deadend-closed"):
-            target, met = "no collision", collided == 0
+        # A rate is met when its whole interval is at the target; a point estimate at the target whose interval
+        # reaches below it is not (issue 44). The closed dead end is met when it is left: the path completed
+        # within the cap and the goal radius, without a collision (a vehicle that circles in front of it to the
+        # cap has not left it).
+        if condition in ("horizontal", "vertical"):
+            target, met = "no collision", "yes" if collided == 0 else "no"
+        elif condition == "deadend-closed":
+            target, met = "left, no collision", "yes" if k == n and collided == 0 else "no"
         elif goal is not None:
-            target, met = f">= {goal:.0%}", k / n >= goal
+            target = f">= {goal:.0%}"
+            met = "yes" if low >= goal else "point estimate only" if k / n >= goal else "no"
         else:
             target, met = "", None
         target_rows.append(
@@ -316,7 +335,7 @@ def main(out: Path) -> None:
         clearance = f"{np.mean(clear):.2f} ({min(clear):.2f})" if clear else "-"
         lines.append(
             f"| {condition} | {k}/{n} [{low:.0%}, {high:.0%}] | {collided}/{n} | {clearance} | {target} | "
-            f"{'' if met is None else 'yes' if met else 'no'} |"
+            f"{'' if met is None else met} |"
         )
     summary["committed_agent"] = target_rows
     # The target's seed-level cells: (learned - classical) success above 0 at advanced and expert.
@@ -329,6 +348,29 @@ def main(out: Path) -> None:
     for method in all_methods:
         cells = [cell(summary["methods"][method][c]["d_success_vs_classical"], True) for c in ("advanced", "expert")]
         lines.append(f"| {method} | " + " | ".join(cells) + " |")
+    # Issue 29's target per method: each rate met when its whole seed-level interval is at the target.
+    lines += [
+        "",
+        "## Issue 29's target per method (a rate is met when its whole 95% interval is at the target)",
+        "",
+        "| method | " + " | ".join(f"{c} (>= {g:.0%})" for c, g in TARGET.items()) + " | closed dead end left |",
+        "|---" * (len(TARGET) + 2) + "|",
+    ]
+    for name, _ in groups:
+        if name == "pid":
+            continue
+        cells = []
+        for c, goal in TARGET.items():
+            f = summary["methods"][name][c]["success"]
+            if name in BASELINES:  # deterministic: Clopper-Pearson over the scenarios, as the committed agent's
+                mine = [r["success"] for r in rows if r["controller"] == name and r["condition"] == c]
+                low, high = clopper_pearson(int(sum(mine)), len(mine))
+                f = {**f, "ci_low": low, "ci_high": high}
+            verdict = "met" if f["ci_low"] >= goal else "point estimate only" if f["mean"] >= goal else "not met"
+            cells.append(f"{verdict} ({cell(f, True)})")
+        left = summary["methods"][name]["deadend-closed"]["success"]["mean"]
+        cells.append(f"{'every seed' if left == 1.0 else 'no' if left == 0.0 else f'{left:.0%} of seeds'}")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
     lines += ["", "## Per seed: success per level and fixed scenario", ""]
     lines += [
         "| method | condition | " + " | ".join(f"seed {k}" for k in SEEDS) + " |",
