@@ -31,10 +31,15 @@ def native_available() -> bool:
     return installed("auv_fmu_native")
 
 
+def chosen_vector(choice: str | None = None) -> str | None:
+    """The vector asked for: `choice` if given (a preset's `vector`, `train --vector`), else $AUV_VECTOR, else None
+    (nothing asked: the caller's default applies)."""
+    return choice if choice is not None else os.environ.get(VECTOR_ENV) or None
+
+
 def resolve_vector(choice: str | None = None, default: str = "fmpy") -> str:
-    """`choice` if given (a preset's `vector`, `train --vector`), else $AUV_VECTOR, else `default`; one of
-    VECTORS."""
-    vector = choice if choice is not None else os.environ.get(VECTOR_ENV) or default
+    """The vector asked for (`chosen_vector`), else `default`; one of VECTORS."""
+    vector = chosen_vector(choice) or default
     if vector not in VECTORS:
         raise ValueError(f"vector must be one of {', '.join(VECTORS)}, not {vector!r}")
     return vector

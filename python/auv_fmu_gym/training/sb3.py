@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import base64
 import json
-import os
 import shutil
 import time
 from pathlib import Path
@@ -264,14 +263,14 @@ def make_vec_env(
 
     from auv_fmu_gym.training.lean_ppo import LeanVecEnv, resolve_impl
     from auv_fmu_gym.training.native_vec import (
-        VECTOR_ENV,
         NativeVecEnv,
+        chosen_vector,
         native_available,
         resolve_vector,
         vector_threads,
     )
 
-    chosen = vector if vector is not None else os.environ.get(VECTOR_ENV) or None
+    chosen = chosen_vector(vector)
     stock = resolve_impl(impl) == "sb3"  # the reference: stock SB3 on FMPy unless told otherwise
     venv = None
     if resolve_vector(chosen, default="native" if native_available() and not stock else "fmpy") == "native":
