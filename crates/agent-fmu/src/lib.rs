@@ -53,8 +53,18 @@ pub struct Agent {
 pub struct Context {
     policy: RefCell<Policy>,
     action: RefCell<Vec<f64>>,
+    /// A history policy's last action and what it was computed from (the inputs and the past), so that the step
+    /// commits the action the master read without evaluating the network again; None before the first.
+    computed: RefCell<Option<Computed>>,
     /// The policy file's text, which the FMI 3.0 variables are derived from.
     text: String,
+}
+
+/// An action and the inputs and past it was computed from.
+struct Computed {
+    obs: Vec<f64>,
+    past: auv_policy::History,
+    action: Vec<f64>,
 }
 
 /// The GUID of the agent FMU made from the policy file `text`, so that the same policy always packs to the same
@@ -149,6 +159,7 @@ impl Model for Agent {
             Context {
                 policy: RefCell::new(policy),
                 action: RefCell::new(vec![0.0; n_act]),
+                computed: RefCell::new(None),
                 text,
             },
             table,
@@ -168,6 +179,19 @@ impl Model for Agent {
         let (obs, commands) = values.real.split_at_mut(n_obs);
         policy.action_with(obs, &self.past, &mut action);
         policy.inputs(&action, commands);
+        if policy.history > 1 {
+            // kept for the step, in buffers reused from the last time (clone_from keeps their allocations)
+            let mut computed = context.computed.borrow_mut();
+            let c = computed.get_or_insert_with(|| Computed {
+                obs: Vec::new(),
+                past: auv_policy::History::default(),
+                action: Vec::new(),
+            });
+            c.obs.clear();
+            c.obs.extend_from_slice(obs);
+            c.past.clone_from(&self.past);
+            c.action.clone_from(&action);
+        }
     }
 
     /// A history policy takes the step's observation and its action into its past: the commands the master read
@@ -183,7 +207,11 @@ impl Model for Agent {
         if policy.history > 1 {
             let mut action = context.action.borrow_mut();
             let obs = &values.real[..policy.observation_variables.len()];
-            policy.action_with(obs, &self.past, &mut action);
+            // The action the master read for these inputs and this past, if it read one; else computed now.
+            match context.computed.borrow().as_ref() {
+                Some(c) if c.obs == obs && c.past == self.past => action.copy_from_slice(&c.action),
+                _ => policy.action_with(obs, &self.past, &mut action),
+            }
             policy.commit_to(&mut self.past, obs, &action);
         }
         Ok(Stepped::Complete)
