@@ -13,6 +13,10 @@ calibration, its choice, and its one flight on the robust suite's sealed test sp
   policies/pid_adaptive.json with the record of the choice (selection.json).
 - `test`: the chosen file, the robust-tuned PID, the operational-tuned PID and the nominal-tuned PID on the TEST
   split, once (test.json.gz, results.md); refuses to run a second time unless `--again` says why.
+
+`--objective fin` is a second method (FIN_WEIGHT): the same stages, scored with the fin RMS added, over more
+multiplier bounds; its files end in -fin (policies/pid_adaptive_fin.json), and its test flies the first method
+beside it.
 """
 
 from __future__ import annotations
@@ -29,6 +33,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from auv_fmu_gym.evaluation import sealed
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -51,6 +57,20 @@ SEVERE = [c for c in OPERATIONAL if c.endswith("-severe")]
 BASES = {"tuned": "policies/pid_tuned.json", "operational": "policies/pid_operational.json"}
 # The candidates: the base gains, the forgetting factor, the multiplier's upper bound (the lower is 0.5).
 GRID = list(itertools.product(BASES, [0.999, 0.9995], [2.0, 4.0]))
+# The objectives, each a method of its own: `tracking` (the first, policies/pid_adaptive.json) scores RMS e + RMS h;
+# `fin` (written down before its search ran, after the first's elevator limit cycle in combined-severe) adds the fin
+# RMS at FIN_WEIGHT m per rad, so that a lead bought with a chattering fin does not win, and searches more multiplier
+# bounds (policies/pid_adaptive_fin.json; its files end in -fin).
+FIN_WEIGHT = {"tracking": 0.0, "fin": 1.0}
+GRIDS = {"tracking": GRID, "fin": list(itertools.product(BASES, [0.999, 0.9995], [1.5, 2.0, 3.0, 4.0]))}
+POLICY = {"tracking": "policies/pid_adaptive.json", "fin": "policies/pid_adaptive_fin.json"}
+
+
+def named(args, stem: str, ext: str) -> Path:
+    """A record of the objective's method: search.json, search-fin.json, ..."""
+    return HERE / (stem + ("" if args.objective == "tracking" else f"-{args.objective}") + ext)
+
+
 # The calibration's start, and its box wide enough to hold nothing back (spread 1000, bias 1).
 INITIAL = {"rudder": [-0.1, -0.05, 0.0], "elevator": [-0.1, -0.05, 0.0, -0.05]}
 FIXED = {"covariance": 1.0, "excitation": 0.002, "u_ref": 1.5, "u_min": 0.5, "spread": 4.0, "bias": 0.02}
@@ -106,12 +126,15 @@ def fly(controllers: dict[str, dict | str], conditions, split: str, limit: int |
         return json.loads(out.read_text())
 
 
-def score(rows: list[dict], label: str, conditions) -> float:
-    """Mean over the conditions of the mean RMS e + RMS h; a run not completed counts as 10 m."""
+def score(rows: list[dict], label: str, conditions, fin_weight: float = 0.0) -> float:
+    """Mean over the conditions of the mean RMS e + RMS h (+ fin_weight x fin RMS); a run not completed counts as
+    10 m."""
     per = []
     for c in conditions:
         rs = [r for r in rows if r["controller"] == label and r["condition"] == c]
-        per.append(np.mean([(r["rms_e"] + r["rms_h"]) if r["completed"] else 10.0 for r in rs]))
+        per.append(
+            np.mean([(r["rms_e"] + r["rms_h"] + fin_weight * r["fin_rms"]) if r["completed"] else 10.0 for r in rs])
+        )
     return float(np.mean(per))
 
 
@@ -160,13 +183,16 @@ def label(base: str, forgetting: float, high: float) -> str:
 
 def search(args) -> None:
     t0 = time.time()
-    candidates = {label(*g): document(g[0], reference(g[0]), g[1], [0.5, g[2]]) for g in GRID}
+    w = FIN_WEIGHT[args.objective]
+    candidates = {label(*g): document(g[0], reference(g[0]), g[1], [0.5, g[2]]) for g in GRIDS[args.objective]}
     controllers = {**candidates, **{f"pid-{b}": f"pid-{b}={p}" for b, p in BASES.items()}}
     rows = fly(controllers, OPERATIONAL, "train", args.limit)["rows"]
-    scores = {name: score(rows, name, OPERATIONAL) for name in controllers}
-    severe = {name: score(rows, name, SEVERE) for name in controllers}
-    by_condition = {name: {c: score(rows, name, [c]) for c in OPERATIONAL} for name in controllers}
+    scores = {name: score(rows, name, OPERATIONAL, w) for name in controllers}
+    severe = {name: score(rows, name, SEVERE, w) for name in controllers}
+    by_condition = {name: {c: score(rows, name, [c], w) for c in OPERATIONAL} for name in controllers}
     out = {
+        "objective": args.objective,
+        "fin_weight": w,
         "split": "train",
         "limit": args.limit,
         "scores": scores,
@@ -174,18 +200,20 @@ def search(args) -> None:
         "by_condition": by_condition,
         "wall_seconds": round(time.time() - t0, 1),
     }
-    (HERE / "search.json").write_text(json.dumps(out, indent=1) + "\n")
+    named(args, "search", ".json").write_text(json.dumps(out, indent=1) + "\n")
     for name in sorted(scores, key=scores.get):
         print(f"{name:28s} all {scores[name]:.4f}  severe {severe[name]:.4f}")
 
 
 def select(args) -> None:
     t0 = time.time()
-    found = json.loads((HERE / "search.json").read_text())
-    ranked = [g for g in sorted(GRID, key=lambda g: found["scores"][label(*g)])][: args.top]
+    found = json.loads(named(args, "search", ".json").read_text())
+    w = FIN_WEIGHT[args.objective]
+    grid = GRIDS[args.objective]
+    ranked = [g for g in sorted(grid, key=lambda g: found["scores"][label(*g)])][: args.top]
     candidates = {label(*g): document(g[0], reference(g[0]), g[1], [0.5, g[2]]) for g in ranked}
     rows = fly(candidates, OPERATIONAL, "validation", None)["rows"]
-    scores = {name: score(rows, name, OPERATIONAL) for name in candidates}
+    scores = {name: score(rows, name, OPERATIONAL, w) for name in candidates}
     best = min(ranked, key=lambda g: scores[label(*g)])
     record = {
         "tool": "experiments/adaptive-pid/run.py",
@@ -193,8 +221,10 @@ def select(args) -> None:
         "fmu_guid": guid(),
         "base_gains": BASES[best[0]],
         "calibration": "the median final estimate on the nominal condition of the robust train split, multiplier 1",
-        "objective": "mean over the operational conditions of the mean RMS e + RMS h (m), a run not completed 10 m",
-        "search": f"{len(GRID)} candidates (base x forgetting x multiplier bound) on {found['limit']} train "
+        "objective": "mean over the operational conditions of the mean RMS e + RMS h (m)"
+        + (f" + {w:g} x fin RMS (rad)" if w else "")
+        + ", a run not completed 10 m",
+        "search": f"{len(grid)} candidates (base x forgetting x multiplier bound) on {found['limit']} train "
         "scenarios per condition",
         "selection": f"the best of the {args.top} best train candidates on the validation split",
         "chosen": label(*best),
@@ -202,17 +232,17 @@ def select(args) -> None:
         "validation_scores": scores,
     }
     doc = document(best[0], reference(best[0]), best[1], [0.5, best[2]], description=record)
-    (ROOT / "policies/pid_adaptive.json").write_text(json.dumps(doc, indent=1) + "\n")
-    (HERE / "selection.json").write_text(
+    (ROOT / POLICY[args.objective]).write_text(json.dumps(doc, indent=1) + "\n")
+    named(args, "selection", ".json").write_text(
         json.dumps({**record, "wall_seconds": round(time.time() - t0, 1)}, indent=1) + "\n"
     )
     for name in sorted(scores, key=scores.get):
         print(f"{name:28s} validation {scores[name]:.4f}")
-    print(f"chosen {label(*best)} -> policies/pid_adaptive.json")
+    print(f"chosen {label(*best)} -> {POLICY[args.objective]}")
 
 
 def test(args) -> None:
-    done = HERE / "test.json.gz"
+    done = named(args, "test", ".json.gz")
     if done.exists() and not args.again:
         raise SystemExit(f"{done} exists: the test split was flown (pass --again REASON to fly it again)")
     t0 = time.time()
@@ -222,18 +252,22 @@ def test(args) -> None:
         "pid-tuned": "pid-tuned=policies/pid_tuned.json",
         "pid-adaptive": "pid-adaptive=policies/pid_adaptive.json",
     }
+    if args.objective != "tracking":  # a new method beside the first: its meeting recorded before it flies
+        name = f"pid-adaptive-{args.objective}"
+        controllers[name] = f"{name}={POLICY[args.objective]}"
+        sealed.meet(HERE, name, [controllers[name]], f"validation split, {named(args, 'selection', '.json').name}")
     doc = fly(controllers, OPERATIONAL, "test", None, baseline="pid-robust")
     doc["flown"] = dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
     doc["again"] = args.again
     doc["wall_seconds"] = round(time.time() - t0, 1)
     with gzip.open(done, "wt") as f:  # the rows, kept (13 MB as text)
         f.write(json.dumps(doc) + "\n")
-    write_results(doc)
+    write_results(doc, named(args, "results", ".md"))
 
 
-def write_results(doc: dict) -> None:
+def write_results(doc: dict, path: Path) -> None:
     rows = doc["rows"]
-    labels = ["pid-robust", "pid-operational", "pid-tuned", "pid-adaptive"]
+    labels = list(dict.fromkeys(r["controller"] for r in rows))
     rng = np.random.default_rng(0)
 
     def paired(c, metric, a, b="pid-robust"):
@@ -248,7 +282,8 @@ def write_results(doc: dict) -> None:
         "# The adaptive PID on the robust suite's test split",
         "",
         f"Flown once, {doc['flown']}, by `run.py test` ({doc['wall_seconds']} s), after the choice recorded in",
-        "selection.json (made on train and validation). Per condition the 100 test scenarios; the cells are the mean,",
+        f"{path.name.replace('results', 'selection').replace('.md', '.json')} (made on train and validation). Per "
+        "condition the 100 test scenarios; the cells are the mean,",
         "and for the others the paired difference against the robust-tuned PID on the same scenarios with its 95%",
         "bootstrap interval over the scenarios (the classical controllers are deterministic: there is no seed level).",
         "",
@@ -279,7 +314,7 @@ def write_results(doc: dict) -> None:
             for lab in labels
         ]
         lines.append(f"| {c} | " + " | ".join(cells) + " |")
-    (HERE / "results.md").write_text("\n".join(lines) + "\n")
+    path.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
@@ -289,6 +324,7 @@ def main() -> None:
     p.add_argument("--limit", type=int, default=20, help="train scenarios per condition (default 20)")
     p.add_argument("--top", type=int, default=3, help="train candidates flown on validation (default 3)")
     p.add_argument("--again", default=None, help="fly the test split again, for this reason")
+    p.add_argument("--objective", choices=list(FIN_WEIGHT), default="tracking", help="the method (default tracking)")
     args = p.parse_args()
     {"calibrate": calibrate, "search": search, "select": select, "test": test}[args.stage](args)
 
