@@ -206,7 +206,8 @@ def main(out: Path) -> None:
     if recorded.is_file():  # flown once already (test-flights.json): the report again from its rows, nothing flown
         with gzip.open(recorded, "rt") as f:
             rows = json.loads(f.read())["rows"]
-        write_test(out, rows, json.loads((out / "summary.json").read_text())["seconds"], choice, selection)
+        seconds = json.loads((out / "summary.json").read_text())["seconds"]
+        write_test(out, rows, seconds, all_methods, choice, selection)
         return
     for method, candidates in all_methods.items():
         sealed.meet(
@@ -236,12 +237,11 @@ def main(out: Path) -> None:
         slim = [{k: v for k, v in r.items() if k != "parameters"} for r in rows]
         f.write(suite.strict_json({k: document[k] for k in ("suite", "split", "fmu", "controllers")} | {"rows": slim}))
     (out / "statistics.json").write_text(suite.strict_json({k: v for k, v in document.items() if k != "rows"}))
-    write_test(out, rows, seconds, choice, selection)
+    write_test(out, rows, seconds, all_methods, choice, selection)
 
 
-def write_test(out: Path, rows: list[dict], seconds: float, choice: dict, selection: str) -> None:
+def write_test(out: Path, rows: list[dict], seconds: float, all_methods: dict, choice: dict, selection: str) -> None:
     """results.md and summary.json from the test split's rows."""
-    all_methods = methods()
     conditions = [*LEVELS, *FIXED]
 
     lines = [

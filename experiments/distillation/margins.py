@@ -84,12 +84,10 @@ def scaled(controller: Controller, loop: str, k: float) -> Controller:
     fin, _ = LOOPS[loop]
     policies = [scaled_policy(p, k) if fin in p.action_variables else p for p in controller.policies]
     gains = dict(controller.gains)
-    if not any(fin in p.action_variables for p in controller.policies):
-        base = gains or PAPER_GAINS
+    if not any(fin in p.action_variables for p in controller.policies):  # the loop's PID: its gains times k
+        gains = dict(gains or PAPER_GAINS)
         for term in ("kp", "ki", "kd"):
-            name = f"autopilot.{loop}_{term}"
-            gains[name] = k * base[name]
-        gains = {**base, **gains}
+            gains[f"autopilot.{loop}_{term}"] *= k
     return Controller(f"{controller.label}-{loop}-x{k:.3g}", policies, gains=gains)
 
 
