@@ -9,12 +9,15 @@ messages that refuse a malformed expression are the same.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+
+from auv_fmu_gym.basics.files import save_text
 
 FORMAT = "auv-fmu-control-law"
 VERSION = 1
@@ -313,10 +316,6 @@ def document(policy: dict[str, Any], laws: list[str], metadata: dict[str, Any]) 
 
 def save(document: dict[str, Any], path) -> None:
     """Write control-law `document` to `path`, complete or not at all, one law per line."""
-    import json
-
-    from auv_fmu_gym.basics.files import save_text
-
     read(document)
     laws = ",\n  ".join(json.dumps(s) for s in document["laws"])
     body = {k: v for k, v in document.items() if k != "laws"}
