@@ -10,7 +10,7 @@ import numpy as np
 
 from auv_fmu_gym import suite as suites
 from auv_fmu_gym.evaluation.controllers import Controller
-from auv_fmu_gym.evaluation.flight import Trajectory, fly, open_instance
+from auv_fmu_gym.evaluation.flight import Trajectory, fly_each
 from auv_fmu_gym.export.policy import NumpyPolicy
 
 
@@ -30,11 +30,7 @@ def flights(
     controller: Controller, scenarios: list[dict[str, Any]], fmu: str | os.PathLike | None = None
 ) -> list[Trajectory]:
     """`controller` flown on every scenario (one FMU instance for all)."""
-    inst = open_instance(controller, fmu)
-    try:
-        return [fly(controller, s, fmu, instance=inst) for s in scenarios]
-    finally:
-        inst.close()
+    return list(fly_each(controller, scenarios, fmu))
 
 
 def label(agent: NumpyPolicy, trajectories: list[Trajectory]) -> tuple[np.ndarray, np.ndarray]:

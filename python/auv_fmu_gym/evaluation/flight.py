@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -80,6 +81,19 @@ def open_instance(controller: Controller, fmu: str | os.PathLike | None = None) 
     return FmuInstance(
         model, _written(controller), _signal_names(model, controller), ["path_complete"], instance_name=controller.label
     )
+
+
+def fly_each(
+    controller: Controller, scenarios: list[dict[str, Any]], fmu: str | os.PathLike | None = None
+) -> Iterator[Trajectory]:
+    """`controller` flown on each scenario in turn, on one FMU instance (closed when the last is flown or the
+    caller stops)."""
+    inst = open_instance(controller, fmu)
+    try:
+        for sc in scenarios:
+            yield fly(controller, sc, fmu, instance=inst)
+    finally:
+        inst.close()
 
 
 def scenario_of(

@@ -15,7 +15,7 @@ from typing import Any
 from auv_fmu_gym import suite as suites
 from auv_fmu_gym.basics.files import recorded_path
 from auv_fmu_gym.evaluation.controllers import PID, Controller, SpecError, parse_controllers
-from auv_fmu_gym.evaluation.flight import fly, open_instance
+from auv_fmu_gym.evaluation.flight import fly_each
 from auv_fmu_gym.evaluation.metrics import row
 from auv_fmu_gym.fmu import find_fmu, load_model
 
@@ -30,14 +30,10 @@ def _fly_python(
 ) -> list[dict[str, Any]]:
     rows, total = [], len(chosen) * len(scenarios)
     for c in chosen:
-        inst = open_instance(c, fmu)
-        try:
-            for sc in scenarios:
-                rows.append(row(fly(c, sc, fmu, instance=inst)))
-                if progress is not None:
-                    progress(len(rows), total)
-        finally:
-            inst.close()
+        for trajectory in fly_each(c, scenarios, fmu):
+            rows.append(row(trajectory))
+            if progress is not None:
+                progress(len(rows), total)
     return rows
 
 
