@@ -86,7 +86,7 @@ other-suites:
 ## The contributor's inner loop, about two minutes warm: make lint's formatting and lints, the Rust unit tests, and
 ## pytest without the tests marked slow (python/pyproject.toml's markers: Ray, training runs, new environments).
 ## make test runs everything.
-check: lint fmu agents runtime venv-fmugym chromium
+check: lint fmu fmu3 agents agents3 runtime venv-fmugym chromium
 	$(CARGO) test --locked --workspace --profile test-release --lib --bins
 	$(PYTEST_ENV) $(PY) -m pytest -q -n 2 --dist loadfile -m "not slow" --durations=10 python/tests
 
