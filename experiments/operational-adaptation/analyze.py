@@ -24,7 +24,7 @@ from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
-from auv_fmu_gym.evaluation.seeds import fmt, paired_matrix, two_level, write_report
+from auv_fmu_gym.evaluation.seeds import levels_table, method_table, write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -76,6 +76,8 @@ def main(out: Path) -> None:
     with gzip.open(out / "rows.json.gz", "wt") as f:
         slim = [{k: v for k, v in r.items() if k != "parameters"} for r in rows]
         f.write(suite.strict_json({k: document[k] for k in ("suite", "split", "fmu", "controllers")} | {"rows": slim}))
+    methods_labels = {m: [label for label, _ in c] for m, c in all_methods.items()}
+    table, figures = method_table(rows, methods_labels, list(BASELINES), CONDITIONS, METRICS)
     lines = [
         "# Operational adaptation: residual agents with and without a history (analyze.py)",
         "",
@@ -87,21 +89,10 @@ def main(out: Path) -> None:
         "",
         "IQM over (seed, scenario) of controller - baseline, two-level bootstrap 95% (seeds, then scenarios).",
         "",
-        "| method | condition | baseline | " + " | ".join(f"d {m}" for m in METRICS) + " |",
-        "|---" * (3 + len(METRICS)) + "|",
+        *table,
     ]
-    summary: dict = {"seconds": seconds, "best": choice["best"], "methods": {}, "target": {}}
-    for method, candidates in all_methods.items():
-        labels = [label for label, _ in candidates]
-        summary["methods"][method] = {}
-        for condition in CONDITIONS:
-            for baseline in BASELINES:
-                figures = {m: two_level(paired_matrix(rows, labels, baseline, condition, m)) for m in METRICS}
-                summary["methods"][method][f"{condition}/{baseline}"] = figures
-                lines.append(
-                    f"| {method} | {condition} | {baseline} | " + " | ".join(fmt(figures[m]) for m in METRICS) + " |"
-                )
-        got = summary["methods"][method]
+    summary: dict = {"seconds": seconds, "best": choice["best"], "methods": figures, "target": {}}
+    for method, got in figures.items():
 
         def high(condition, baseline, metric, got=got):
             return got[f"{condition}/{baseline}"][metric]["ci_high"]
@@ -115,7 +106,6 @@ def main(out: Path) -> None:
             "severe_conditions_beating_the_adaptive_pid": beats_adaptive,
             "met": below_robust and nominal and beats_adaptive * 2 >= len(SEVERE),
         }
-    levels = {(g["controller"], g["condition"]): g["metrics"] for g in document["statistics"]}
     lines += ["", "## Target", "", "| method | below the robust PID (every severe) | nominal within +0.005 | "]
     lines[-1] += "severe conditions below the adaptive PID | met |"
     lines.append("|---|---|---|---|---|")
@@ -125,15 +115,8 @@ def main(out: Path) -> None:
             f"{t['severe_conditions_beating_the_adaptive_pid']} of {len(SEVERE)} | {t['met']} |"
         )
     lines += ["", "## Levels: mean RMS e, RMS h (m) and fin RMS per controller and condition", ""]
-    lines += ["| controller | " + " | ".join(CONDITIONS) + " |", "|---" * (1 + len(CONDITIONS)) + "|"]
     labels = [*BASELINES, *(label for c in all_methods.values() for label, _ in c)]
-    for label in labels:
-        cells = [
-            f"{levels[(label, c)]['rms_e']['mean']:.3f}, {levels[(label, c)]['rms_h']['mean']:.3f}, "
-            f"{levels[(label, c)]['fin_rms']['mean']:.3f}"
-            for c in CONDITIONS
-        ]
-        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    lines += levels_table(document["statistics"], labels, CONDITIONS, ("rms_e", "rms_h", "fin_rms"))
     print(write_report(out, lines, summary, "summary.json"))
 
 

@@ -93,3 +93,21 @@ def test_fewer_than_five_seeds_give_the_per_seed_values_and_no_interval():
     assert seeds.fmt({**out, "iqm": out["mean"]}) == "+0.417 (seeds: +0.250, +1.000, +0.000)"
     with pytest.raises(ValueError, match="iqm or mean"):
         seeds.two_level(matrix, statistic="median")
+
+
+def test_method_table_pairs_every_method_with_every_baseline_and_levels_table_reads_the_means():
+    # five seeds, each 0.1 m worse in rms_e than baseline "b" and 0.2 m better than "c", on 20 scenarios
+    rows = []
+    for i in range(20):
+        rows += [
+            {"controller": "b", "condition": "x", "index": i, "rms_e": 1.0 + 0.01 * i},
+            {"controller": "c", "condition": "x", "index": i, "rms_e": 1.3 + 0.01 * i},
+        ]
+        rows += [{"controller": f"m-s{k}", "condition": "x", "index": i, "rms_e": 1.1 + 0.01 * i} for k in range(5)]
+    lines, figures = seeds.method_table(rows, {"m": [f"m-s{k}" for k in range(5)]}, ["b", "c"], ["x"], ("rms_e",))
+    assert len(lines) == 2 + 2
+    assert figures["m"]["x/b"]["rms_e"]["iqm"] == pytest.approx(0.1)
+    assert figures["m"]["x/c"]["rms_e"]["ci_high"] == pytest.approx(-0.2)
+    assert "| m | x | c | -0.200 [-0.200, -0.200] |" in lines
+    statistics = [{"controller": "b", "condition": "x", "metrics": {"rms_e": {"mean": 1.095}, "rms_h": {"mean": 2.0}}}]
+    assert seeds.levels_table(statistics, ["b"], ["x"], ("rms_e", "rms_h"))[-1] == "| b | 1.095, 2.000 |"

@@ -142,6 +142,46 @@ def steps_to_reach(timesteps: np.ndarray, scores: np.ndarray, target: float) -> 
     return float(timesteps[hit[0]]) if hit.size else None
 
 
+def method_table(
+    rows: list[dict[str, Any]],
+    methods: dict[str, list[str]],
+    baselines: list[str],
+    conditions: list[str],
+    metrics: tuple[str, ...],
+) -> tuple[list[str], dict[str, dict[str, dict[str, Any]]]]:
+    """Methods over seeds against baselines, the table of an experiment's test stage: for each method (its seeds'
+    controller labels in `methods`), condition and baseline, every metric's IQM over (seed, scenario) of
+    (controller - baseline) with the two-level interval. Returns the markdown lines and
+    {method: {"CONDITION/BASELINE": {metric: two_level figures}}}."""
+    lines = [
+        "| method | condition | baseline | " + " | ".join(f"d {m}" for m in metrics) + " |",
+        "|---" * (3 + len(metrics)) + "|",
+    ]
+    figures: dict[str, dict[str, dict[str, Any]]] = {}
+    for method, labels in methods.items():
+        figures[method] = {}
+        for condition in conditions:
+            for baseline in baselines:
+                cell = {m: two_level(paired_matrix(rows, labels, baseline, condition, m)) for m in metrics}
+                figures[method][f"{condition}/{baseline}"] = cell
+                lines.append(
+                    f"| {method} | {condition} | {baseline} | " + " | ".join(fmt(cell[m]) for m in metrics) + " |"
+                )
+    return lines, figures
+
+
+def levels_table(
+    statistics: list[dict[str, Any]], labels: list[str], conditions: list[str], metrics: tuple[str, ...]
+) -> list[str]:
+    """A suite document's `statistics` as one markdown row per controller: per condition the means of `metrics`."""
+    levels = {(g["controller"], g["condition"]): g["metrics"] for g in statistics}
+    lines = ["| controller | " + " | ".join(conditions) + " |", "|---" * (1 + len(conditions)) + "|"]
+    for label in labels:
+        cells = [", ".join(f"{levels[(label, c)][m]['mean']:.3f}" for m in metrics) for c in conditions]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def fmt(x: dict[str, Any], digits: int = 3) -> str:
     """`iqm [low, high]`; without an interval (too few seeds), the per-seed values."""
     point = x["iqm"] if "iqm" in x else x["mean"]
