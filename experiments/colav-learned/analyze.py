@@ -5,7 +5,8 @@ Usage: python experiments/colav-learned/analyze.py --stage validation|test [--ou
 collect.sh).
 
 1. `--stage validation` (the validation split only): the PID, the classical rule and every seed of both methods fly
-   the colav validation split (the five levels, 10 scenarios each). A method's validation figure is the mean
+   the colav validation split (the five levels, 10 scenarios each in the suites file's version 3, when it ran;
+   version 4's 50 now, experiments/colav-validation). A method's validation figure is the mean
    success over intermediate, proficient, advanced and expert over its seeds; the method with the higher one is
    the chosen preset. Within it, the seed with the highest mean success over those levels (ties: the higher mean
    success score, success - 0.002 x RMS e + h) is the committed agent (copied to policies/colav.json by

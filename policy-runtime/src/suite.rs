@@ -22,9 +22,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// The suites file's format: version 2 adds the vehicle, sensor and actuator distributions
-/// ([`crate::uncertainty`]), version 3 a perturbation's given `factor` (operational changes of the vehicle);
-/// version 1 and 2 files still read.
-pub const SUITES_VERSION: i64 = 3;
+/// ([`crate::uncertainty`]), version 3 a perturbation's given `factor` (operational changes of the vehicle),
+/// version 4 no key (the colav validation split's 50 scenarios a level); versions 1 to 3 still read.
+pub const SUITES_VERSION: i64 = 4;
 /// `configs/scenarios.toml` in the current folder or the nearest parent that has one, else the bundled one
 /// ([`crate::locate::suites`]).
 pub fn default_file() -> Option<PathBuf> {

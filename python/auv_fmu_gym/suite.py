@@ -20,8 +20,9 @@ from typing import Any
 from auv_fmu_gym.basics.files import data_file, read_section
 
 RUNTIME_ENV = "AUV_POLICY_RUN"
-# configs/scenarios.toml's formats: 2 adds the vehicle, sensor and actuator distributions, 3 the vehicle's given factors
-SUITES_VERSIONS = (1, 2, 3)
+# configs/scenarios.toml's formats: 2 adds the vehicle, sensor and actuator distributions, 3 the vehicle's given
+# factors, 4 no key (the colav validation split's 50 scenarios a level)
+SUITES_VERSIONS = (1, 2, 3, 4)
 SEED_MAX = 2**31 - 1
 EVAL_SPLITS = ("test", "validation")
 SCENARIOS_FORMAT = "auv-fmu-scenarios"

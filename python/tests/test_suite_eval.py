@@ -163,8 +163,8 @@ def test_runtime_refusals_are_python_exceptions(fmu_path, monkeypatch, tmp_path)
 
 def test_train_range_checks_the_file(tmp_path):
     bad = tmp_path / "s.toml"
-    bad.write_text("version = 4\n[standard.splits]\ntrain = { first = 1, last = 2 }\n")
-    with pytest.raises(suite.SuiteError, match="version 4, this tool reads version 1, 2 or 3"):
+    bad.write_text("version = 5\n[standard.splits]\ntrain = { first = 1, last = 2 }\n")
+    with pytest.raises(suite.SuiteError, match="version 5, this tool reads version 1, 2, 3 or 4"):
         suite.train_range(suites_file=bad)
     bad.write_text("version = 1\n[standard.splits]\ntrain = { first = 5, last = 2 }\n")
     with pytest.raises(suite.SuiteError, match="first <= last"):
@@ -270,7 +270,7 @@ def test_a_robust_row_replays_from_its_parameters(fmu_path):
             assert _close(a[m], b[m]), f"{where}: {m} {a[m]} (python) vs {b[m]} (runtime)"
         drawn += any(k.startswith(("vehicle.", "sensor.", "actuator.")) for k in b["parameters"])
     assert drawn == 3 * 16  # every condition but the two nominal ones and current-only draws something
-    assert rt["version"] == suite.DOCUMENT_VERSION == 3 and rt["suite"]["version"] == 3
+    assert rt["version"] == suite.DOCUMENT_VERSION == 3 and rt["suite"]["version"] == 4
 
 
 def test_a_controller_failing_everywhere_is_a_document_not_a_refusal(fmu_path, tmp_path):

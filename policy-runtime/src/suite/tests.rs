@@ -64,6 +64,23 @@ fn the_committed_suites_file_parses() {
         0,
         "the test path is reported on, never selected on"
     );
+    // Version 4: the colav validation split holds 50 scenarios a level (10 in version 3), its test split 100, and
+    // the fixed scenes none of validation.
+    let colav = s.get("colav").unwrap();
+    let count =
+        |name: &str, split: &str| colav.count(colav.condition(name).unwrap(), split).unwrap();
+    assert_eq!(s.version, 4);
+    assert_eq!(
+        (count("expert", "validation"), count("expert", "test")),
+        (50, 100)
+    );
+    assert_eq!(
+        (
+            count("deadend-closed", "validation"),
+            count("deadend-closed", "test")
+        ),
+        (0, 1)
+    );
 }
 
 #[test]
@@ -88,7 +105,7 @@ fn the_robust_suite_resolves_its_includes() {
         .all(|c| c.uncertainty.is_empty()));
     // A version 1 file without the new keys still reads.
     let v1 = standard_text();
-    let v1 = &v1[..v1.find("\n[robust]").unwrap()].replace("version = 3", "version = 1");
+    let v1 = &v1[..v1.find("\n[robust]").unwrap()].replace("version = 4", "version = 1");
     assert_eq!(Suites::parse(v1, Path::new("v1.toml")).unwrap().version, 1);
 }
 
@@ -96,13 +113,13 @@ fn the_robust_suite_resolves_its_includes() {
 fn bad_files_are_refused_with_a_located_reason() {
     let file = Path::new("s.toml");
     let cases = [
-        ("version = 4\n[a]\n", "version 4"),
+        ("version = 5\n[a]\n", "version 5"),
         (
-            &standard_text().replace("version = 3", "version = 1"),
+            &standard_text().replace("version = 4", "version = 1"),
             "need version 2 of the suites file",
         ),
         (
-            &standard_text().replace("version = 3", "version = 2"),
+            &standard_text().replace("version = 4", "version = 2"),
             "condition \"payload-moderate\": a vehicle factor needs version 3 of the suites file",
         ),
         (
