@@ -22,11 +22,8 @@ Usage: python experiments/adaptive-pair/analyze.py --stage validation|test (afte
 
 from __future__ import annotations
 
-import gzip
-import time
 from pathlib import Path
 
-from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
 from auv_fmu_gym.evaluation.seeds import levels_table, method_table, write_report
 
@@ -92,19 +89,10 @@ def main(out: Path) -> None:
     """Stage 2: the test split, once per method."""
     choice, selection = sealed.chosen(out)
     all_methods = methods()
-    for method, candidates in all_methods.items():
-        pick = choice["chosen"][method]["pair"]
-        sealed.meet(out, method, [s for _, s in candidates], f"validation split, choice/{method}: {pick}")
-    specs = list(BASELINES.values()) + [s for c in all_methods.values() for _, s in c]
-    started = time.time()
-    document = suite.fly_suite(
-        specs, suite="robust", split="test", conditions=CONDITIONS, threads=2, baseline="pid-robust"
+    document, seconds = sealed.fly_methods(
+        out, all_methods, list(BASELINES.values()), "robust", CONDITIONS, baseline="pid-robust"
     )
-    seconds = time.time() - started
     rows = document["rows"]
-    with gzip.open(out / "rows.json.gz", "wt") as f:
-        slim = [{k: v for k, v in r.items() if k != "parameters"} for r in rows]
-        f.write(suite.strict_json({k: document[k] for k in ("suite", "split", "fmu", "controllers")} | {"rows": slim}))
     labels = {m: [label for label, _ in c] for m, c in all_methods.items()}
     table, figures = method_table(rows, labels, list(BASELINES), CONDITIONS, METRICS)
     summary: dict = {"seconds": seconds, "best": choice["best"], "methods": figures, "target": {}}

@@ -54,18 +54,7 @@ EXPERIMENTS = repository_root() / "experiments"
 
 
 @pytest.mark.parametrize(
-    "experiment",
-    [
-        "outtrack",
-        "metres-pairs",
-        "e2e-seeds",
-        "current",
-        "paper-budget",
-        "rllib-vs-sb3",
-        "fast-seeds",
-        "robust-control",
-        "colav-classical",
-    ],
+    "experiment", sorted(p.parent.name for p in EXPERIMENTS.glob(f"*/{sealed.LEDGER}")) or ["(none found)"]
 )
 def test_every_experiment_that_flew_the_test_split_records_it(experiment):
     """Each experiment with test figures has its meetings on record, and the files it flew are the files committed

@@ -14,8 +14,10 @@ experiments/delay-cost).
 from __future__ import annotations
 
 import datetime
+import gzip
 import hashlib
 import json
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -222,6 +224,36 @@ def chosen(out: str | Path) -> tuple[dict[str, Any], str]:
     if not (out / CHOICE).is_file() or not (out / "validation.md").is_file():
         raise SealError(f"{out / CHOICE}: no choice yet; make it on the validation split first (--stage validation)")
     return json.loads((out / CHOICE).read_text()), (out / "validation.md").read_text().strip()
+
+
+def fly_methods(
+    out: str | Path,
+    methods: dict[str, list[tuple[str, str]]],
+    baselines: list[str],
+    suite_name: str,
+    conditions: list[str],
+    baseline: str,
+    threads: int = 2,
+) -> tuple[dict[str, Any], float]:
+    """Stage two of an experiment with several methods: each method's meeting with the test split recorded
+    (`meet`, its choice read from `out`'s chosen.json: `choose_methods`), then the baselines' and every candidate's
+    flights of the test split's `conditions`, their rows kept in out/rows.json.gz (without the parameters, which
+    the expansion gives again). Returns the suite document and the seconds the flights took."""
+    choice, _ = chosen(out)
+    for method, candidates in methods.items():
+        pick = choice["chosen"][method]["pair"]
+        meet(out, method, [s for _, s in candidates], f"validation split, choice/{method}: {pick}")
+    specs = list(baselines) + [s for c in methods.values() for _, s in c]
+    started = time.time()
+    document = suite.fly_suite(
+        specs, suite=suite_name, split="test", conditions=conditions, threads=threads, baseline=baseline
+    )
+    seconds = time.time() - started
+    kept = {k: document[k] for k in ("suite", "split", "fmu", "controllers")}
+    kept["rows"] = [{k: v for k, v in r.items() if k != "parameters"} for r in document["rows"]]
+    with gzip.open(Path(out) / "rows.json.gz", "wt") as f:
+        f.write(suite.strict_json(kept))
+    return document, seconds
 
 
 def stages(
