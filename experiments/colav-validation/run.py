@@ -71,6 +71,11 @@ def pick(table: dict, labels: list[str], indices: range) -> str:
     return max(labels, key=key)
 
 
+def per_level(labels: list[str], cell) -> list[str]:
+    """One markdown row per controller: `cell(label, level)` for each level."""
+    return [f"| {label} | " + " | ".join(cell(label, c) for c in LEVELS) + " |" for label in labels]
+
+
 def flights(specs: list[str]) -> dict:
     """The rows, flown once and kept in rows.json.gz (with the seconds they took): a second run re-renders."""
     path = HERE / "rows.json.gz"
@@ -111,12 +116,12 @@ def main() -> None:
         "| controller | " + " | ".join(LEVELS) + " |",
         "|---" * (1 + len(LEVELS)) + "|",
     ]
-    for label in labels:
-        cells = []
-        for c in LEVELS:
-            s = [table[(label, c, i)][0] for i in range(n)]
-            cells.append(f"{rate(s[:OLD])} ; {rate(s[OLD:])} ; {rate(s)}")
-        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+
+    def success(label: str, c: str) -> str:
+        s = [table[(label, c, i)][0] for i in range(n)]
+        return f"{rate(s[:OLD])} ; {rate(s[OLD:])} ; {rate(s)}"
+
+    lines += per_level(labels, success)
     lines += [
         "",
         "## Per method over its 5 seeds, all 50: mean success with the two-level bootstrap 95% interval (seeds, then",
@@ -146,12 +151,12 @@ def main() -> None:
         "| controller | " + " | ".join(LEVELS) + " |",
         "|---" * (1 + len(LEVELS)) + "|",
     ]
-    for label in labels:
-        cells = []
-        for c in LEVELS:
-            mine = [r for r in rows if r["controller"] == label and r["condition"] == c and r.get("error") is None]
-            cells.append(f"{np.mean([r['rms_e'] for r in mine]):.2f}, {np.mean([r['rms_h'] for r in mine]):.2f}")
-        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+
+    def tracking(label: str, c: str) -> str:
+        mine = [r for r in rows if r["controller"] == label and r["condition"] == c and r.get("error") is None]
+        return f"{np.mean([r['rms_e'] for r in mine]):.2f}, {np.mean([r['rms_h'] for r in mine]):.2f}"
+
+    lines += per_level(labels, tracking)
     lines += ["", "## The seed colav-learned's rule picks, on the first 10 and on all 50", ""]
     lines += ["| method | first 10 | all 50 |", "|---|---|---|"]
     for method, seeds in methods.items():
