@@ -54,6 +54,9 @@ pub struct Controller {
     pub stamps: Vec<(&'static str, PathBuf, String)>,
 }
 
+/// The agent that corrects the FMU's avoidance rule (`auv_fmu_gym.basics.agents`): flown only with the rule on.
+pub const AVOIDANCE_RESIDUAL: &str = "ResidualColav";
+
 /// The residual inputs and the actuator each corrects.
 pub const RESIDUALS: [(&str, &str); 2] = [
     ("delta_r_residual", "delta_r"),
@@ -193,6 +196,17 @@ impl Spec {
                         p.agent
                     ));
                 }
+            }
+        }
+        // A residual on the avoidance rule corrects the rule's fins: flown without the rule, it corrects nothing it
+        // was trained on.
+        if let Some(p) = policies.iter().find(|p| p.agent == AVOIDANCE_RESIDUAL) {
+            if rule.is_none() {
+                return Err(format!(
+                    "controller {:?}: the {} agent corrects the avoidance rule: give the rule's file beside it \
+                     (LABEL=colav_classical.json+AGENT.json)",
+                    self.label, p.agent
+                ));
             }
         }
         if let Some(a) = &adapt {
@@ -376,6 +390,40 @@ mod tests {
               "action":{{"variables":["{action}"],"low":[-1.0],"high":[1.0],"scale":[0.5],"offset":[0.0]}}}}"#
         ))
         .unwrap()
+    }
+
+    #[test]
+    fn a_residual_on_the_avoidance_rule_needs_the_rules_file() {
+        let dir = std::env::temp_dir().join(format!("controller-rcolav-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let agent = dir.join("rcolav.json");
+        std::fs::write(
+            &agent,
+            r#"{"format":"auv-fmu-control-law","version":1,"agent":"ResidualColav","fmu":{"guid":"{g}"},
+              "observation":{"variables":["x"]},"laws":["x","-x"],
+              "action":{"variables":["delta_r_residual","delta_s_residual"],"low":[-1.0,-1.0],"high":[1.0,1.0],
+                        "scale":[0.1,0.1],"offset":[0.0,0.0]}}"#,
+        )
+        .unwrap();
+        let rule = dir.join("rule.json");
+        std::fs::write(
+            &rule,
+            r#"{"format": "auv-fmu-avoidance", "version": 1, "parameters": {"avoidance.distance": 20.0,
+               "avoidance.margin": 0.5, "avoidance.gain": 0.8}}"#,
+        )
+        .unwrap();
+        let alone = Spec::parse(&format!("r={}", agent.display())).unwrap().load();
+        assert!(
+            alone.unwrap_err().contains("corrects the avoidance rule"),
+            "without the rule"
+        );
+        let c = Spec::parse(&format!("r={}+{}", rule.display(), agent.display()))
+            .unwrap()
+            .load()
+            .unwrap();
+        assert_eq!(c.avoidance["avoidance.gain"], 0.8);
+        assert!(c.autopilots().values().all(|on| *on), "both fins corrected");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

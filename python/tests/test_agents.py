@@ -34,7 +34,12 @@ def test_the_environments_read_the_table():
         "autopilot.rudder": False,
         "autopilot.elevator": True,
     }
-    assert {agents.ALIASES[a] for a in ("e2e", "ct", "vt", "rr", "re", "colav")} == set(agents.AGENTS)
+    assert {agents.ALIASES[a] for a in ("e2e", "ct", "vt", "rr", "re", "colav", "rcolav")} == set(agents.AGENTS)
+    # the residual on the avoidance rule: both fins corrected, every autopilot on, both autopilot commands read
+    spec = agents.AGENTS[agents.AVOIDANCE_RESIDUAL]
+    assert all(spec["autopilots"].values()) and spec["corrects"] == ("delta_r", "delta_s")
+    assert spec["inputs"] == ("delta_r_residual", "delta_s_residual")
+    assert ENVS[agents.AVOIDANCE_RESIDUAL].obs_extra == ("delta_r_autopilot", "delta_s_autopilot")
     # a residual agent keeps every autopilot on and reads its autopilot's command after the one-fin observation
     for name, fin in (("ResidualRudder", "delta_r"), ("ResidualElevator", "delta_s")):
         spec = agents.AGENTS[name]

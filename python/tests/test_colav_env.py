@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -26,6 +27,8 @@ from auv_fmu_gym.envs.colav_levels import colav_levels, level_table
 from auv_fmu_gym.envs.path_colav import COLAV_START_BEHIND
 from auv_fmu_gym.training.presets import Curriculum
 from auv_fmu_gym.training.run import row_success, validation_score
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _reference_reward(chi, ups, phi, p, closeness, rudder, elevator) -> float:
@@ -320,3 +323,35 @@ def test_stock_sb3_and_lean_ppo_train_the_agent_alike(tmp_path, fmu_path):
         for (t, score, rate), (t2, score2, rate2) in zip(scores["sb3"], scores[impl], strict=True):
             tolerance = 1e-6 if impl == "lean" else 1e-5
             assert (t, rate) == (t2, rate2) and score == pytest.approx(score2, rel=tolerance), impl
+
+
+def test_a_zero_residual_on_the_rule_flies_as_the_rule_on_both_backends(fmu_path, tmp_path):
+    """A ResidualColav controller whose residuals are zero (a control law, 0 x obs) flies exactly as the classical
+    rule, on the runtime and on the Python backend; without the rule's file beside it, both refuse it."""
+    from auv_fmu_gym.evaluation.controllers import Controller, SpecError
+    from auv_fmu_gym.evaluation.suite_eval import evaluate_suite
+    from auv_fmu_gym.export import law
+
+    learned = json.loads((ROOT / "policies" / "colav.json").read_text())
+    residual = {
+        **learned,
+        "agent": "ResidualColav",
+        "observation": {"variables": [*learned["observation"]["variables"], "delta_r_autopilot", "delta_s_autopilot"]},
+        "action": {**learned["action"], "variables": ["delta_r_residual", "delta_s_residual"], "scale": [0.17, 0.17]},
+        "autopilots": {"autopilot.surge": True, "autopilot.rudder": True, "autopilot.elevator": True},
+    }
+    path = tmp_path / "rcolav.json"
+    law.save(law.document(residual, ["0 * delta_r_autopilot", "0 * obs_colav[1]"], {}), path)
+    rule = ROOT / "policies" / "colav_classical.json"
+    with pytest.raises(SpecError, match="corrects the avoidance rule"):
+        Controller.parse(f"r={path}", fmu_path)
+    specs = [f"classical={rule}", f"r={rule}+{path}"]
+    kw = {"suite": "colav", "split": "validation", "conditions": ["expert"], "limit": 2, "fmu": fmu_path}
+    for backend in ("python", "runtime"):
+        rows = evaluate_suite(specs, backend=backend, **kw)["rows"]
+        by = {(r["controller"], r["index"]): r for r in rows}
+        for i in range(2):
+            a, b = by[("classical", i)], by[("r", i)]
+            assert (a["steps"], a["rms_e"], a["rms_h"], a["colav"]) == (b["steps"], b["rms_e"], b["rms_h"], b["colav"])
+    with pytest.raises(ValueError, match="corrects the avoidance rule"):
+        evaluate_suite([f"r={path}"], backend="runtime", **kw)

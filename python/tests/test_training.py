@@ -295,6 +295,10 @@ def test_validation_spec_flies_a_co_training_partner_in_the_pair():
     assert validation_spec("VerticalTrack", policy) == "agent=runs/x/validation_policy.json"
     assert validation_spec("VerticalTrack", policy, "ct.json") == "pair=ct.json+runs/x/validation_policy.json"
     assert validation_spec("CrossTrack", policy, "vt.json") == "pair=runs/x/validation_policy.json+vt.json"
+    # a residual on the avoidance rule flies with the rule's file, and without one is refused at the start
+    assert validation_spec("ResidualColav", policy, avoidance="rule.json") == "agent=rule.json+" + str(policy)
+    with pytest.raises(ValueError, match="corrects the avoidance rule"):
+        validation_spec("ResidualColav", policy)
 
 
 @pytest.mark.slow  # four training processes (40 s): make test's, not make check's

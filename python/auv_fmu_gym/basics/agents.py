@@ -22,6 +22,9 @@ RESIDUAL_SCALE = math.radians(10.0)
 SWITCHES = {"n": "autopilot.surge", "delta_r": "autopilot.rudder", "delta_s": "autopilot.elevator"}
 
 
+# The agent that corrects the FMU's avoidance rule, flown only with the rule on (controller.rs's AVOIDANCE_RESIDUAL)
+AVOIDANCE_RESIDUAL = "ResidualColav"
+
 # The residual inputs and the fin each corrects (as policy-runtime/src/controller.rs's RESIDUALS)
 RESIDUALS = {"delta_r_residual": "delta_r", "delta_s_residual": "delta_s"}
 
@@ -65,6 +68,14 @@ AGENTS: dict[str, dict[str, Any]] = {
         "observation": "obs_colav",
         "actions": [("delta_r", FIN_MAX, 0.0, "rad"), ("delta_s", FIN_MAX, 0.0, "rad")],
     },
+    # A residual on the classical avoidance rule (issue 44): the FMU's rule bends the targets, every autopilot stays
+    # on, and the agent corrects both fins' commands from obs_colav and the two autopilot commands.
+    "ResidualColav": {
+        "observation": "obs_colav",
+        "extra": ("delta_r_autopilot", "delta_s_autopilot"),
+        "actions": [("delta_r_residual", RESIDUAL_SCALE, 0.0, "rad"), ("delta_s_residual", RESIDUAL_SCALE, 0.0, "rad")],
+        "corrects": ("delta_r", "delta_s"),
+    },
 }
 for _spec in AGENTS.values():
     _spec.setdefault("extra", ())
@@ -89,5 +100,6 @@ ALIASES = {
     "rr": "ResidualRudder",
     "re": "ResidualElevator",
     "colav": "PathColav",
+    "rcolav": "ResidualColav",
     **{name: name for name in AGENTS},
 }

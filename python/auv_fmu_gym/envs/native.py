@@ -108,11 +108,9 @@ def _reward(batch, env: AuvFmuEnv) -> None:
 
 
 def _action_map(env: AuvFmuEnv) -> tuple[list[float], list[float]]:
-    """The scale and offset of each of the agent's actions, from the agents' table: the environment's own first
-    scale (a residual agent's may be its preset's `residual_scale`), the table's for the rest."""
-    table = AGENTS[env.agent]["actions"]
-    scales = [float(env.action_scale), *(float(a[1]) for a in table[1:])]
-    return scales, [float(a[2]) for a in table]
+    """The scale and offset of each of the agent's actions: the environment's own scales (a residual agent's may be
+    its preset's `residual_scale`), the agents' table's offsets."""
+    return [float(s) for s in env.action_scales], [float(a[2]) for a in AGENTS[env.agent]["actions"]]
 
 
 class NativeEnvs:
@@ -371,3 +369,7 @@ class ResidualElevatorVectorEnv(NativeVectorEnv):
 
 class PathColavVectorEnv(NativeVectorEnv):
     agent = "PathColav"
+
+
+class ResidualColavVectorEnv(NativeVectorEnv):
+    agent = "ResidualColav"

@@ -9,11 +9,13 @@ from typing import Any, ClassVar
 import numpy as np
 from gymnasium import spaces
 
+from auv_fmu_gym.basics.files import in_tree
 from auv_fmu_gym.basics.registry import COLAV_MAX_STEPS
 from auv_fmu_gym.envs import rewards
 from auv_fmu_gym.envs.base import AuvFmuEnv
 from auv_fmu_gym.envs.colav_levels import colav_levels, level_table
 from auv_fmu_gym.envs.episode import parse_waypoints
+from auv_fmu_gym.export.avoidance import read_avoidance
 from auv_fmu_gym.suite import goal_radius
 
 COLAV_MIN_REWARD = -1000.0
@@ -168,3 +170,23 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
         x, y, z = (values[i] for i in self._ixyz_goal)
         g = self._goal
         return math.sqrt((x - g[0]) ** 2 + (y - g[1]) ** 2 + (z - g[2]) ** 2) <= self.goal_radius
+
+
+class ResidualColavEnv(PathColavEnv, agent="ResidualColav"):
+    """Corrections on the classical avoidance rule (issue 44): the FMU's rule is on (`avoidance`: an
+    `auv-fmu-avoidance` file, policies/colav_classical.json for the tuned rule; without one, the FMU's own
+    `avoidance.*` values, which are the same), it bends the targets the autopilots follow, every autopilot stays on,
+    and the agent adds a residual to each fin's command (in [-1, 1] x `residual_scale` rad, 10 degrees by default)
+    from `obs_colav` and the two autopilot commands (rad). With zero residuals it flies the rule. The episodes, the
+    reward and the ends are `PathColavEnv`'s, with the residuals as the reward's fin terms: the cost of departing
+    from the rule's fins, not of using them."""
+
+    def __init__(self, avoidance: str | None = None, parameters: dict[str, Any] | None = None, **kwargs):
+        rule: dict[str, Any] = {}
+        if avoidance is not None:
+            found = read_avoidance(in_tree(avoidance))
+            if found is None:
+                raise ValueError(f"avoidance {avoidance}: not an auv-fmu-avoidance file")
+            rule = dict(found)
+        self.avoidance = avoidance
+        super().__init__(parameters={**rule, **(parameters or {}), "avoidance.enabled": True}, **kwargs)

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from auv_fmu_gym.basics.agents import RESIDUALS, SWITCHES, autopilots
+from auv_fmu_gym.basics.agents import AVOIDANCE_RESIDUAL, RESIDUALS, SWITCHES, autopilots
 from auv_fmu_gym.basics.files import in_tree, recorded_path
 from auv_fmu_gym.export.policy import FORMAT as POLICY_FORMAT
 from auv_fmu_gym.export.policy import NumpyPolicy
@@ -141,6 +141,12 @@ class Controller:
                 raise kind(f"controller {label!r}: {err}") from None
         gains, gains_file = found.get("gains", ({}, None))
         rule, rule_file = found.get("avoidance", ({}, None))
+        residual = next((p.agent for p in policies if p.agent == AVOIDANCE_RESIDUAL), None)
+        if residual is not None and rule_file is None:
+            raise SpecError(
+                f"controller {label!r}: the {residual} agent corrects the avoidance rule: give the rule's file "
+                "beside it (LABEL=colav_classical.json+AGENT.json)"
+            )
         adaptive = None
         if "adaptive PID" in found:
             if gains_file is not None:

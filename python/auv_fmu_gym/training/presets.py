@@ -104,13 +104,10 @@ def _allowed(section: str) -> tuple[str, ...]:
         taken = ("self", "policy", "env", "seed", "device", "policy_kwargs", "verbose", "_init_setup_model")
         return tuple(p for p in inspect.signature(PPO.__init__).parameters if p not in taken)
     if section == "env":
-        from auv_fmu_gym.envs import AuvFmuEnv, PathColavEnv
+        from auv_fmu_gym.envs import ENVS
 
-        names = [
-            *inspect.signature(AuvFmuEnv.__init__).parameters,
-            *inspect.signature(PathColavEnv.__init__).parameters,
-        ]
-        return tuple(p for p in dict.fromkeys(names) if p not in ("self", "fmu", "kwargs"))
+        names = [p for cls in ENVS.values() for c in cls.__mro__ for p in inspect.signature(c.__init__).parameters]
+        return tuple(p for p in dict.fromkeys(names) if p not in ("self", "fmu", "args", "kwargs"))
     return SECTION_KEYS[section]
 
 

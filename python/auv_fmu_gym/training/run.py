@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from auv_fmu_gym.basics.agents import AVOIDANCE_RESIDUAL
 from auv_fmu_gym.basics.files import in_tree
 from auv_fmu_gym.envs import ENVS
 from auv_fmu_gym.training.presets import Curriculum
@@ -40,6 +41,7 @@ DRIVEN_ERRORS = {
     "ResidualRudder": ("rms_e",),
     "ResidualElevator": ("rms_h",),
     "PathColav": ("rms_e", "rms_h"),
+    "ResidualColav": ("rms_e", "rms_h"),
 }
 SCORES = ("return", "tracking", "success")
 # The `success` score's weight of the mean RMS e + h (m): the classical rule's tuning score (evaluation/tuning.py)
@@ -55,9 +57,9 @@ def row_success(row: dict[str, Any]) -> bool:
 
 
 def default_score(agent: str) -> str:
-    """The validation score an agent's presets use unless they say: success for the collision-avoidance agent (it
-    has no paper return in the runtime), else its own return."""
-    return "success" if agent == "PathColav" else "return"
+    """The validation score an agent's presets use unless they say: success for the collision-avoidance agents
+    (they have no paper return in the runtime), else its own return."""
+    return "success" if agent in ("PathColav", "ResidualColav") else "return"
 
 
 def check_score(score: str) -> None:
@@ -110,14 +112,20 @@ def default_seed_suite(agent: str) -> str:
     raise AssertionError("AuvFmuEnv.__init__ takes seed_suite")
 
 
-def validation_spec(agent: str, policy: Path, partner: str | None = None, gains: str | None = None) -> str:
+def validation_spec(
+    agent: str, policy: Path, partner: str | None = None, gains: str | None = None, avoidance: str | None = None
+) -> str:
     """The runtime's controller for a validation pass: the agent alone (the PID on the other fin), or with a
     co-training partner (the preset's `env.partner`) the pair as it trained, cross-track file first; with the
-    preset's `env.gains`, the autopilots fly those gains (the PID a residual agent corrects) as in training."""
-    if gains is not None:
+    preset's `env.gains`, the autopilots fly those gains (the PID a residual agent corrects) as in training; with
+    its `env.avoidance`, the avoidance rule flies with that file's parameters (the rule a ResidualColav agent
+    corrects)."""
+    if agent == AVOIDANCE_RESIDUAL and avoidance is None:
+        raise ValueError(f"{agent} corrects the avoidance rule: give the preset an env.avoidance file")
+    if gains is not None or avoidance is not None:
         if partner is not None:
             raise ValueError("env.gains and env.partner together: a partner flies the other fin, not a PID")
-        return f"agent={gains}+{policy}"
+        return "agent=" + "+".join(str(f) for f in (gains, avoidance, policy) if f is not None)
     if partner is None:
         return f"agent={policy}"
     ct, vt = (policy, partner) if agent == "CrossTrack" else (partner, policy)
@@ -146,8 +154,10 @@ class Validator:
         self.curriculum = curriculum
         self.agent, self.out, self.fmu = agent, out, fmu
         self.partner = preset["env"].get("partner")
-        gains = preset["env"].get("gains")
+        gains, avoidance = preset["env"].get("gains"), preset["env"].get("avoidance")
         self.gains = None if gains is None else str(in_tree(gains))
+        self.avoidance = None if avoidance is None else str(in_tree(avoidance))
+        validation_spec(agent, Path("policy.json"), self.partner, self.gains, self.avoidance)  # refused at the start
         self.suite = preset["env"].get("seed_suite", default_seed_suite(agent))
         # a residual agent's action scale, which its exported policy must carry
         self.residual_scale = preset["env"].get("residual_scale")
@@ -198,7 +208,7 @@ class Validator:
             conditions = list(dict.fromkeys([level, *conditions]))
         try:
             flown = suite.fly_suite(
-                [validation_spec(self.agent, policy, self.partner, self.gains)],
+                [validation_spec(self.agent, policy, self.partner, self.gains, self.avoidance)],
                 suite=self.suite,
                 suites_file=self.suites_file,
                 split="validation",
