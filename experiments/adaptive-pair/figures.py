@@ -1,14 +1,16 @@
-"""The figures of the operational-adaptation results, from what analyze.py committed (nothing is chosen here).
+"""The figures of issue 43's learned adaptation, from what the two experiments' analyze.py committed (nothing is
+chosen here): the residual agents (experiments/operational-adaptation) and the pairs (experiments/adaptive-pair),
+with and without a history, beside the classical controllers, all flown on the same test scenarios.
 
-Usage: python experiments/operational-adaptation/figures.py [OUT_DIR]
+Usage: python experiments/adaptive-pair/figures.py [OUT_DIR]
 
 - tracking.png: per condition (nominal and the five severe ones), each controller's RMS e and RMS h minus the
-  robust-tuned PID's on the same test scenarios: for the classical controllers the mean with a 95% bootstrap
-  interval over the scenarios (they are deterministic), for each learned method the IQM over (seed, scenario)
-  with the two-level interval of summary.json;
+  robust-tuned PID's on the same test scenarios: for the classical controllers (this experiment's rows) the mean
+  with a 95% bootstrap interval over the scenarios (they are deterministic), for each learned method the IQM over
+  (seed, scenario) with the two-level interval of its experiment's summary.json;
 - flight.png: the first test scenario of `combined-severe` flown again by the robust-tuned PID, the adaptive PID
-  and each method's controller chosen on validation: the rudder and elevator commands, and e and h, over time
-  (the same files that met the test split; a picture, not a new measurement).
+  with its fin use counted and each method's controller chosen on validation: the rudder and elevator commands,
+  and e and h, over time (the same files that met the test split; a picture, not a new measurement).
 """
 
 from __future__ import annotations
@@ -26,9 +28,10 @@ from auv_fmu_gym.evaluation.flight import fly
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
+EXPERIMENTS = {"residual": ROOT / "experiments" / "operational-adaptation", "": HERE}
 CONDITIONS = ["nominal", "payload-severe", "fouling-severe", "fin-damage-severe", "thruster-loss-severe"]
 CONDITIONS.append("combined-severe")
-CLASSICAL = ["pid-operational", "pid-adaptive"]
+CLASSICAL = ["pid-operational", "pid-adaptive", "pid-adaptive-fin"]
 
 
 def _paired(rows, label: str, condition: str, metric: str, reps: int = 5000):
@@ -39,6 +42,16 @@ def _paired(rows, label: str, condition: str, metric: str, reps: int = 5000):
     return d.mean(), *np.quantile(means, [0.025, 0.975])
 
 
+def learned() -> dict[str, dict]:
+    """'residual feed-forward', ..., 'pair-history' -> that method's figures against the robust PID."""
+    out = {}
+    for prefix, folder in EXPERIMENTS.items():
+        summary = json.loads((folder / "summary.json").read_text())
+        for method, figures in summary["methods"].items():
+            out[f"{prefix} {method}".strip()] = figures
+    return out
+
+
 def tracking(out: Path) -> None:
     import matplotlib
 
@@ -47,10 +60,9 @@ def tracking(out: Path) -> None:
 
     with gzip.open(HERE / "rows.json.gz", "rt") as f:
         rows = json.load(f)["rows"]
-    summary = json.loads((HERE / "summary.json").read_text())
-    methods = list(summary["methods"])
+    methods = learned()
     shown = [*CLASSICAL, *methods]
-    fig, axes = plt.subplots(1, 2, figsize=(13, 4.2))
+    fig, axes = plt.subplots(2, 1, figsize=(13, 8))
     width = 0.8 / len(shown)
     for ax, metric in zip(axes, ("rms_e", "rms_h"), strict=True):
         for j, label in enumerate(shown):
@@ -59,7 +71,7 @@ def tracking(out: Path) -> None:
                 if label in CLASSICAL:
                     m, lo, hi = _paired(rows, label, c, metric)
                 else:
-                    f = summary["methods"][label][f"{c}/pid-robust"][metric]
+                    f = methods[label][f"{c}/pid-robust"][metric]
                     m, lo, hi = f["iqm"], f["ci_low"], f["ci_high"]
                 points.append(m)
                 lows.append(m - lo)
@@ -70,7 +82,7 @@ def tracking(out: Path) -> None:
         ax.set_xticks(np.arange(len(CONDITIONS)), [c.replace("-severe", "\nsevere") for c in CONDITIONS], fontsize=8)
         ax.set_ylabel(f"{metric.replace('rms_', 'RMS ')} minus the robust PID's (m)")
         ax.set_title(f"{metric.replace('rms_', 'RMS ')}: test split, 100 scenarios per condition")
-    axes[0].legend(fontsize=8)
+    axes[0].legend(fontsize=7, ncol=4)
     fig.tight_layout()
     fig.savefig(out / "tracking.png", dpi=110)
 
@@ -81,13 +93,13 @@ def flight(out: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    choice = json.loads((HERE / "chosen.json").read_text())["chosen"]
     specs = {
         "pid-robust": f"pid-robust={ROOT / 'policies' / 'pid_robust.json'}",
-        "pid-adaptive": f"pid-adaptive={ROOT / 'policies' / 'pid_adaptive.json'}",
+        "pid-adaptive-fin": f"pid-adaptive-fin={ROOT / 'policies' / 'pid_adaptive_fin.json'}",
     }
-    for method, c in choice.items():
-        specs[f"{method} ({c['pair']})"] = f"x={'+'.join(str(ROOT / f) for f in c['files'])}"
+    for prefix, folder in EXPERIMENTS.items():
+        for method, c in json.loads((folder / "chosen.json").read_text())["chosen"].items():
+            specs[f"{prefix} {method} ({c['pair']})".strip()] = f"x={'+'.join(str(ROOT / f) for f in c['files'])}"
     scenario = suite.expand("robust", "test", ["combined-severe"], 1)[0]
     fig, axes = plt.subplots(4, 1, figsize=(11, 9), sharex=True)
     for label, spec in specs.items():
@@ -96,7 +108,7 @@ def flight(out: Path) -> None:
             ax.plot(tr.time, tr[name] * (180 / np.pi if name in ("rudder", "elevator") else 1), lw=0.8, label=label)
     for ax, unit in zip(axes, ("rudder (deg)", "elevator (deg)", "e (m)", "h (m)"), strict=True):
         ax.set_ylabel(unit)
-    axes[0].legend(fontsize=8)
+    axes[0].legend(fontsize=7, ncol=2)
     axes[0].set_title("combined-severe, test scenario 0: the fins after the mismatch")
     axes[-1].set_xlabel("time (s)")
     fig.tight_layout()
