@@ -30,8 +30,8 @@ import numpy as np
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
+from auv_fmu_gym.evaluation.colav_rows import METRICS, clopper_pearson, flatten, matrix, paired
 from auv_fmu_gym.evaluation.seeds import two_level, write_report
-from auv_fmu_gym.training.run import row_success
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -54,17 +54,6 @@ BASELINES = {
 }
 # Issue 29's target rates (success at least), per level.
 TARGET = {"intermediate": 0.95, "proficient": 0.95, "advanced": 0.90, "expert": 0.90}
-# What each row reports, flattened from its colav part (beginner rows have none: success is completion there).
-METRICS = (
-    "success",
-    "collided",
-    "collisions",
-    "clearance_min",
-    "rms_e",
-    "rms_h",
-    "time_to_finish",
-    "fin_rms",
-)
 
 
 def policy(method: str, seed: int) -> Path:
@@ -82,49 +71,12 @@ def methods() -> dict[str, list[tuple[str, str]]]:
     return out
 
 
-def flatten(rows: list[dict]) -> list[dict]:
-    """Each row with its colav figures at the top level (the names of METRICS), success as 0/1."""
-    out = []
-    for r in rows:
-        colav = r.get("colav") or {}
-        flat = dict(r)
-        flat["success"] = float(row_success(r)) if r.get("error") is None else None
-        flat["collided"] = float(colav["collided"]) if colav else 0.0
-        flat["collisions"] = float(colav["collisions"]) if colav else 0.0
-        flat["clearance_min"] = colav.get("clearance_min")
-        finish = colav.get("time_to_finish") if colav else None
-        flat["time_to_finish"] = finish if finish is not None and np.isfinite(finish) else None
-        out.append(flat)
-    return out
-
-
-def matrix(rows: list[dict], labels: list[str], condition: str, metric: str) -> np.ndarray:
-    """(seeds, scenarios) of `metric` for `labels` on `condition`; a scenario where any label lacks it is dropped."""
-    table = {(r["controller"], r["index"]): r.get(metric) for r in rows if r["condition"] == condition}
-    indices = sorted({i for (c, i) in table if c == labels[0]})
-    keep = [i for i in indices if all(table.get((c, i)) is not None for c in labels)]
-    return np.array([[table[(c, i)] for i in keep] for c in labels], float).reshape(len(labels), len(keep))
-
-
-def paired(rows: list[dict], labels: list[str], baseline: str, condition: str, metric: str) -> np.ndarray:
-    return matrix(rows, labels, condition, metric) - matrix(rows, [baseline] * len(labels), condition, metric)
-
-
 def mean_success(rows: list[dict], label: str, conditions) -> tuple[float, float]:
     """(mean success, mean success score) of `label` over `conditions`."""
     mine = [r for r in rows if r["controller"] == label and r["condition"] in conditions]
     success = float(np.mean([r["success"] for r in mine]))
     score = float(np.mean([r["success"] - 0.002 * (r["rms_e"] + r["rms_h"]) for r in mine]))
     return success, score
-
-
-def clopper_pearson(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
-    from scipy.stats import beta
-
-    a = (1 - confidence) / 2
-    low = 0.0 if k == 0 else float(beta.ppf(a, k, n - k + 1))
-    high = 1.0 if k == n else float(beta.ppf(1 - a, k + 1, n - k))
-    return low, high
 
 
 def choose(out: Path) -> None:
