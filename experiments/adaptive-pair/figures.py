@@ -79,8 +79,10 @@ def tracking(out: Path) -> None:
             x = np.arange(len(CONDITIONS)) + (j - (len(shown) - 1) / 2) * width
             ax.bar(x, points, width, yerr=[lows, highs], capsize=2, label=label)
         ax.axhline(0, color="k", lw=0.8)
+        # linear within +-2 cm, where the classical and residual controllers differ, logarithmic beyond (the pairs)
+        ax.set_yscale("symlog", linthresh=0.02)
         ax.set_xticks(np.arange(len(CONDITIONS)), [c.replace("-severe", "\nsevere") for c in CONDITIONS], fontsize=8)
-        ax.set_ylabel(f"{metric.replace('rms_', 'RMS ')} minus the robust PID's (m)")
+        ax.set_ylabel(f"{metric.replace('rms_', 'RMS ')} minus the robust PID's (m, symlog)")
         ax.set_title(f"{metric.replace('rms_', 'RMS ')}: test split, 100 scenarios per condition")
     axes[0].legend(fontsize=7, ncol=4)
     fig.tight_layout()
