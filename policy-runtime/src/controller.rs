@@ -412,7 +412,9 @@ mod tests {
                "avoidance.margin": 0.5, "avoidance.gain": 0.8}}"#,
         )
         .unwrap();
-        let alone = Spec::parse(&format!("r={}", agent.display())).unwrap().load();
+        let alone = Spec::parse(&format!("r={}", agent.display()))
+            .unwrap()
+            .load();
         assert!(
             alone.unwrap_err().contains("corrects the avoidance rule"),
             "without the rule"
