@@ -134,8 +134,9 @@ def test_an_instance_that_errs_before_its_first_reset_recovers(model):
 
 @pytest.mark.parametrize(
     ("cls", "path"),
-    # PathColavEnv flies the colav paths its level draws (None: no path argument)
-    [(cls, p) for cls in ENVS.values() for p in ("random", "test") if cls is not PathColavEnv] + [(PathColavEnv, None)],
+    # the colav environments fly the colav paths their level draws (None: no path argument)
+    [(cls, p) for cls in ENVS.values() for p in ("random", "test") if not issubclass(cls, PathColavEnv)]
+    + [(cls, None) for cls in ENVS.values() if issubclass(cls, PathColavEnv)],
 )
 def test_env_step_before_reset_raises_reset_needed(fmu_path, cls, path):
     """Also for the test path, whose construction already initializes the FMU once (to read the path)."""
