@@ -355,3 +355,14 @@ def test_a_zero_residual_on_the_rule_flies_as_the_rule_on_both_backends(fmu_path
             assert (a["steps"], a["rms_e"], a["rms_h"], a["colav"]) == (b["steps"], b["rms_e"], b["rms_h"], b["colav"])
     with pytest.raises(ValueError, match="corrects the avoidance rule"):
         evaluate_suite([f"r={path}"], backend="runtime", **kw)
+
+
+def test_the_track_reward_adds_the_distance_from_the_path_to_the_authors():
+    """`track`: the authors' reward plus -0.05 (1 - exp(-0.04 (e^2 + h^2))), nothing on the path, the weight far off."""
+    closeness = np.zeros(225)
+    args = (0.1, -0.05, 0.02, 0.01, closeness, 0.3, -0.2)
+    authors = rewards.path_colav(*args)
+    assert rewards.path_colav_track(*args, 0.0, 0.0) == authors
+    assert rewards.path_colav_track(*args, 3.0, -4.0) == pytest.approx(authors - 0.05 * (1 - math.exp(-1.0)), abs=1e-15)
+    assert rewards.path_colav_track(*args, 300.0, 400.0) == pytest.approx(authors - 0.05, abs=1e-15)
+    assert set(PathColavEnv.reward_functions) == {"paper", "track"}

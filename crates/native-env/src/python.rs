@@ -234,6 +234,7 @@ impl Batch {
     /// `rewards.path_colav`: the indices of chi~, upsilon~, phi, p and the first reading, the readings' weights
     /// and their sum, `[path, avoid, fin]` weights, the closeness scale and epsilon.
     #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (chi, upsilon, phi, p, sonar, ray_weights, weight_sum, weights, scale, epsilon, track = None))]
     fn reward_colav(
         &mut self,
         chi: usize,
@@ -246,6 +247,7 @@ impl Batch {
         weights: [f64; 3],
         scale: f64,
         epsilon: f64,
+        track: Option<(usize, usize, f64, f64)>,
     ) {
         self.reward = Some(Reward::Colav(Box::new(Colav {
             chi,
@@ -258,6 +260,7 @@ impl Batch {
             weights,
             scale,
             epsilon,
+            track,
         })));
     }
 

@@ -56,6 +56,9 @@ pub struct Colav {
     pub weights: [f64; 3],
     pub scale: f64,
     pub epsilon: f64,
+    /// `rewards.path_colav_track`'s term: `(e, h, weight, width)`, adding `weight * (1 - exp(-width * (e^2 + h^2)))`
+    /// with `e = obs[e]`, `h = obs[h]` (m).
+    pub track: Option<(usize, usize, f64, f64)>,
 }
 
 impl Reward {
@@ -75,6 +78,7 @@ impl Reward {
                 c.phi,
                 c.p,
                 c.sonar + c.ray_weights.len().max(1) - 1,
+                c.track.map_or(0, |(e, h, _, _)| e.max(h)),
             ]
             .into_iter()
             .max()
@@ -160,11 +164,18 @@ impl Reward {
                 let [path, avoid, fin] = c.weights;
                 let (phi, p) = (obs[c.phi], obs[c.p]);
                 let (rudder, elevator) = (commands[0], commands[1]);
-                path * r_path + avoid * r_colav
+                let r = path * r_path + avoid * r_colav
                     - phi * phi
                     - p * p
                     - fin * rudder * rudder
-                    - fin * elevator * elevator
+                    - fin * elevator * elevator;
+                match c.track {
+                    None => r,
+                    Some((e, h, w, k)) => {
+                        let d2 = obs[e] * obs[e] + obs[h] * obs[h];
+                        r + w * (1.0 - (-k * d2).exp())
+                    }
+                }
             }
         }
     }
@@ -206,7 +217,37 @@ mod tests {
             weights: [0.6, 0.4, 0.1],
             scale: 12.5,
             epsilon: 0.05,
+            track: None,
         }))
+    }
+
+    #[test]
+    fn the_track_term_prices_the_distance_from_the_path_and_saturates() {
+        let Reward::Colav(mut c) = colav() else {
+            unreachable!()
+        };
+        let plain = Reward::Colav(c.clone());
+        c.track = Some((13, 14, -0.05, 0.04));
+        let track = Reward::Colav(c);
+        assert_eq!(track.max_index(), 14);
+        let mut obs = [0.0; 15];
+        let at = |r: &Reward, o: &[f64]| r.eval(o, &[0.0, 0.0]);
+        assert_eq!(
+            at(&track, &obs),
+            at(&plain, &obs),
+            "on the path it costs nothing"
+        );
+        (obs[13], obs[14]) = (3.0, 4.0); // 5 m off the path
+        let off = at(&track, &obs) - at(&plain, &obs);
+        assert!(
+            (off - (-0.05 * (1.0 - (-1.0f64).exp()))).abs() < 1e-15,
+            "{off}"
+        );
+        (obs[13], obs[14]) = (300.0, -400.0);
+        assert!(
+            (at(&track, &obs) - at(&plain, &obs) + 0.05).abs() < 1e-15,
+            "saturates at the weight"
+        );
     }
 
     #[test]

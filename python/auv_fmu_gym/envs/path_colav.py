@@ -80,7 +80,8 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
         self._fixed["path_generator"] = "colav"
         names = self.output_names
         self._iphi, self._ip, first = names.index("phi"), names.index("p"), names.index(readings[0])
-        self._reward = self._colav_reward  # bound: the base step calls it as reward(values, applied)
+        # bound: the base step calls it as reward(values, applied)
+        self._reward = self._colav_track_reward if self.reward_variant == "track" else self._colav_reward
         self._isonar = first
         self._sonar = self.fmu.outputs[first : first + SONAR_READINGS]
         self._ixyz_goal = tuple(names.index(n) for n in "xyz")
@@ -148,7 +149,19 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
             *applied,
         )
 
-    reward_functions: ClassVar[dict[str, Any]] = {"paper": _colav_reward}
+    def _colav_track_reward(self, values, applied: tuple[float, float]) -> float:
+        return rewards.path_colav_track(
+            values[rewards.COLAV_CHI_ERR],
+            values[rewards.COLAV_UPSILON_ERR],
+            values[self._iphi],
+            values[self._ip],
+            self._sonar,
+            *applied,
+            values[self._ie],
+            values[self._ih],
+        )
+
+    reward_functions: ClassVar[dict[str, Any]] = {"paper": _colav_reward, "track": _colav_track_reward}
 
     def _ends(self, info: dict[str, Any], values, done, ints, total: float, steps: int) -> tuple[bool, bool]:
         """The path's end, a collision (with `collision_ends`) or the reward floor, then the step cap; at an end

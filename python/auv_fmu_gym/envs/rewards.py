@@ -30,6 +30,12 @@ Variants (`VARIANTS`, the environments' `reward` argument):
   same), so the `metres-gaussian` agents, better than the PID between waypoints, still let the transients after
   a waypoint reach 1-2 m; the wide term prices 1-3 m (at 1 m it costs 0.020, at 2 m 0.043) and stays bounded.
 
+- `track` (the collision-avoidance agents only, issue 44): the authors' reward (`path_colav`) plus a wide Gaussian on
+  the distance from the path, `COLAV_TRACK_WEIGHT (1 - exp(-COLAV_TRACK_WIDTH (e^2 + h^2)))` with e and h in metres:
+  the authors' reward prices the angles to the line of sight only, so their agents leave the path by 3-13 m RMS
+  between obstacles. The width (sigma 5 m) prices the detours of 1-10 m an avoidance makes; at 5 m off the path it
+  costs 0.032 a step, as much as flying 45 degrees off the line of sight does in the path term.
+
 Collision avoidance (`path_colav`, the PathColav agent, MODEL.md section 11): the authors' reward on the raw
 15 x 15 sonar readings, the course and elevation errors of `obs_colav`, the true roll and roll rate, and both fin
 commands. Its sum over the readings runs in one fixed order, row by row from the lowest ray up and, in each row,
@@ -63,6 +69,7 @@ VARIANTS = (
     "metres-gauss-smooth",
     "metres-gaussian",
     "metres-gaussian-wide",
+    "track",
 )
 # metres-smooth: the fin's change from one 0.1 s step to the next, (a_k - a_(k-1))^2 in normalized units, costs this
 # much: a chattering fin (+-0.4 every step) pays about 0.03 a step, a smooth one nothing to speak of.
@@ -175,6 +182,29 @@ def colav_closeness(closeness: np.ndarray) -> float:
     m = np.maximum(1.0 - closeness, COLAV_EPSILON)
     q = RAY_WEIGHTS / (COLAV_SCALE * (m * m))
     return -float(np.cumsum(q * q)[-1]) / RAY_WEIGHT_SUM
+
+
+# track: the weight and width (1/m^2: sigma 5 m) of the Gaussian on the distance from the path
+COLAV_TRACK_WEIGHT = -0.05
+COLAV_TRACK_WIDTH = 0.04
+
+
+def path_colav_track(
+    chi_err: float,
+    upsilon_err: float,
+    phi: float,
+    p: float,
+    closeness: np.ndarray,
+    rudder: float,
+    elevator: float,
+    e: float,
+    h: float,
+) -> float:
+    """`path_colav` plus COLAV_TRACK_WEIGHT (1 - exp(-COLAV_TRACK_WIDTH (e^2 + h^2))), e and h the track errors (m)."""
+    d2 = e * e + h * h
+    return path_colav(chi_err, upsilon_err, phi, p, closeness, rudder, elevator) + COLAV_TRACK_WEIGHT * (
+        1.0 - math.exp(-COLAV_TRACK_WIDTH * d2)
+    )
 
 
 def path_colav(
