@@ -28,22 +28,24 @@ import numpy as np
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
-from auv_fmu_gym.evaluation.colav_rows import METRICS, flatten, matrix, paired
-from auv_fmu_gym.evaluation.seeds import two_level, write_report
+from auv_fmu_gym.evaluation.colav_report import (
+    CHOOSE_ON,
+    LEVELS,
+    success_and_score,
+    target,
+    target_lines,
+    test_tables,
+)
+from auv_fmu_gym.evaluation.colav_rows import flatten
+from auv_fmu_gym.evaluation.seeds import write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 RULE = ROOT / "policies" / "colav_classical.json"
-LEVELS = ("beginner", "intermediate", "proficient", "advanced", "expert")
-CHOOSE_ON = ("intermediate", "proficient", "advanced", "expert")
-FIXED = ("test-sphere", "test-sphere-current", "horizontal", "vertical", "deadend", "deadend-closed")
 BASELINES = {"pid": "pid", "classical": f"classical={RULE}"}
 METHOD = "colav-residual"
 # issue 29's methods, flown on the same validation scenarios by experiments/colav-validation
 EARLIER = {"colav-paper": "paper", "colav-mix": "mix"}
-# Issue 44's target rates (success at least, the whole interval), per level.
-TARGET = {"intermediate": 0.97, "proficient": 0.97, "advanced": 0.97, "expert": 0.95}
-TRACKING_RATIO = 1.25
 
 
 def candidates() -> list[tuple[str, str]]:
@@ -53,13 +55,6 @@ def candidates() -> list[tuple[str, str]]:
         if policy.is_file():
             found.append((f"rc-s{k}", f"rc-s{k}={RULE}+{policy}"))
     return found
-
-
-def success_and_score(rows: list[dict], label: str, conditions) -> tuple[float, float]:
-    mine = [r for r in rows if r["controller"] == label and r["condition"] in conditions]
-    success = float(np.mean([r["success"] or 0.0 for r in mine]))
-    score = float(np.mean([(r["success"] or 0.0) - 0.002 * (r["rms_e"] + r["rms_h"]) for r in mine]))
-    return success, score
 
 
 def choose(out: Path) -> None:
@@ -132,15 +127,6 @@ def choose(out: Path) -> None:
     print("\n".join(lines))
 
 
-def cell(figures: dict, percent: bool = False, digits: int = 2) -> str:
-    value, low, high = figures.get("mean"), figures.get("ci_low"), figures.get("ci_high")
-    if value is None or (isinstance(value, float) and not np.isfinite(value)):
-        return "-"
-    if percent:
-        return f"{value:.0%}" + (f" [{low:.0%}, {high:.0%}]" if low is not None else "")
-    return f"{value:.{digits}f}" + (f" [{low:.{digits}f}, {high:.{digits}f}]" if low is not None else "")
-
-
 def main(out: Path) -> None:
     """Stage 2: the colav test split, once."""
     choice, selection = sealed.chosen(out)
@@ -162,7 +148,9 @@ def main(out: Path) -> None:
         with gzip.open(recorded, "wt") as f:
             kept = {k: document[k] for k in ("suite", "split", "fmu", "controllers")}
             f.write(suite.strict_json(kept | {"seconds": seconds, "rows": rows}))
-    conditions = [*LEVELS, *FIXED]
+    table, methods, per_seed = test_tables(
+        rows, [(label, [label]) for label in BASELINES] + [(METHOD, labels)], tuple(BASELINES)
+    )
     lines = [
         "# Residuals on the classical rule among obstacles (analyze.py)",
         "",
@@ -176,53 +164,13 @@ def main(out: Path) -> None:
         "the baselines are deterministic (scenarios resampled only). Clearance: the least distance from the safety "
         "sphere to a surface (m, negative inside); time to finish over the runs that completed.",
         "",
-        "| controller | condition | success | collided | least clearance m | RMS e m | RMS h m | time to finish s "
-        "| fin RMS | d success vs rule | d RMS h vs rule (m) |",
-        "|---" * 11 + "|",
+        *table,
     ]
-    summary: dict = {"seconds": seconds, "choice": choice, "methods": {}, "per_seed": {}, "target": {}}
-    groups = [(label, [label]) for label in BASELINES] + [(METHOD, labels)]
-    for condition in conditions:
-        for name, group in groups:
-            figures = {m: two_level(matrix(rows, group, condition, m), statistic="mean") for m in METRICS}
-            d_success = two_level(paired(rows, group, "classical", condition, "success"), statistic="mean")
-            d_rms_h = two_level(paired(rows, group, "classical", condition, "rms_h"), statistic="mean")
-            summary["methods"].setdefault(name, {})[condition] = {
-                **figures,
-                "d_success_vs_rule": d_success,
-                "d_rms_h_vs_rule": d_rms_h,
-            }
-            summary["per_seed"].setdefault(name, {})[condition] = {
-                m: figures[m]["per_seed"] for m in ("success", "collided", "rms_h")
-            }
-            learned = name not in BASELINES
-            lines.append(
-                f"| {name} | {condition} | {cell(figures['success'], True)} | {cell(figures['collided'], True)} | "
-                f"{cell(figures['clearance_min'])} | {cell(figures['rms_e'])} | {cell(figures['rms_h'])} | "
-                f"{cell(figures['time_to_finish'], digits=1)} | {cell(figures['fin_rms'], digits=3)} | "
-                f"{cell(d_success, True) if learned else '-'} | {cell(d_rms_h) if learned else '-'} |"
-            )
-    got, rule = summary["methods"][METHOD], summary["methods"]["classical"]
-    target = []
-    for level, rate in TARGET.items():
-        s = got[level]["success"]
-        target.append((f"success at {level} >= {rate:.0%} (whole interval)", s["ci_low"] >= rate, cell(s, True)))
-    d = got["expert"]["d_success_vs_rule"]
-    target.append(("(residual - rule) success at expert above 0", d["ci_low"] > 0, cell(d, True)))
-    for level in LEVELS[1:]:
-        for m in ("rms_e", "rms_h"):
-            ratio = got[level][m]["mean"] / rule[level][m]["mean"]
-            target.append((f"{m} at {level} <= {TRACKING_RATIO} x the rule's", ratio <= TRACKING_RATIO, f"{ratio:.2f}"))
-    left = [s for s in got["deadend-closed"]["success"]["per_seed"]]
-    target.append(("the closed dead end left in >= 4 of 5 seeds", sum(v == 1.0 for v in left) >= 4, f"{left}"))
-    for wall in ("horizontal", "vertical"):
-        hit = got[wall]["collided"]["per_seed"]
-        target.append((f"no collision at the {wall} wall", not any(hit), f"{hit}"))
-    summary["target"] = {what: {"met": bool(ok), "figure": figure} for what, ok, figure in target}
-    summary["target_met"] = all(ok for _, ok, _ in target)
-    lines += ["", "## Issue 44's target against the rule", "", "| criterion | figure | met |", "|---|---|---|"]
-    lines += [f"| {what} | {figure} | {'yes' if ok else 'no'} |" for what, ok, figure in target]
-    lines += ["", f"Target met: {'yes' if summary['target_met'] else 'no'}."]
+    criteria = target(methods[METHOD], methods["classical"], "residual")
+    summary: dict = {"seconds": seconds, "choice": choice, "methods": methods, "per_seed": per_seed}
+    summary["target"] = {what: {"met": bool(ok), "figure": figure} for what, ok, figure in criteria}
+    summary["target_met"] = all(ok for _, ok, _ in criteria)
+    lines += ["", "## Issue 44's target against the rule", "", *target_lines(criteria)]
     print(write_report(out, lines, summary, "summary.json"))
 
 

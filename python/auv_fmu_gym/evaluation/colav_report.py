@@ -1,0 +1,106 @@
+"""The colav experiments' report on the test split, and issue 44's target: per level and fixed scene, the means over
+(seed, scenario) of every colav metric with the two-level bootstrap, the (learned - rule) success and RMS h paired
+per scenario, and the target's criteria against the rule (the best classical method). Experiments call it on
+rows flattened by `colav_rows.flatten`."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from auv_fmu_gym.evaluation.colav_rows import METRICS, matrix, paired
+from auv_fmu_gym.evaluation.seeds import two_level
+
+LEVELS = ("beginner", "intermediate", "proficient", "advanced", "expert")
+CHOOSE_ON = ("intermediate", "proficient", "advanced", "expert")
+FIXED = ("test-sphere", "test-sphere-current", "horizontal", "vertical", "deadend", "deadend-closed")
+# Issue 44's target: success at least (the whole interval) per level, tracking within this ratio of the rule's.
+TARGET = {"intermediate": 0.97, "proficient": 0.97, "advanced": 0.97, "expert": 0.95}
+TRACKING_RATIO = 1.25
+RULE = "classical"
+
+
+def success_and_score(
+    rows: list[dict[str, Any]], label: str, conditions, indices: set[int] | None = None
+) -> tuple[float, float]:
+    """(mean success, mean success score = success - 0.002 (RMS e + RMS h)) of `label` over `conditions` (and the
+    scenario `indices`, if given)."""
+    mine = [
+        r
+        for r in rows
+        if r["controller"] == label and r["condition"] in conditions and (indices is None or r["index"] in indices)
+    ]
+    success = float(np.mean([r["success"] or 0.0 for r in mine]))
+    score = float(np.mean([(r["success"] or 0.0) - 0.002 * (r["rms_e"] + r["rms_h"]) for r in mine]))
+    return success, score
+
+
+def cell(figures: dict[str, Any], percent: bool = False, digits: int = 2) -> str:
+    value, low, high = figures.get("mean"), figures.get("ci_low"), figures.get("ci_high")
+    if value is None or (isinstance(value, float) and not np.isfinite(value)):
+        return "-"
+    if percent:
+        return f"{value:.0%}" + (f" [{low:.0%}, {high:.0%}]" if low is not None else "")
+    return f"{value:.{digits}f}" + (f" [{low:.{digits}f}, {high:.{digits}f}]" if low is not None else "")
+
+
+def test_tables(
+    rows: list[dict[str, Any]], groups: list[tuple[str, list[str]]], baselines: tuple[str, ...]
+) -> tuple[list[str], dict[str, Any], dict[str, Any]]:
+    """The per-condition table of `groups` ((name, seed labels); a baseline is one label) on the levels and the
+    fixed scenes; returns the markdown lines, {name: {condition: figures}} and {name: {condition: per-seed}}."""
+    lines = [
+        "| controller | condition | success | collided | least clearance m | RMS e m | RMS h m | time to finish s "
+        "| fin RMS | d success vs rule | d RMS h vs rule (m) |",
+        "|---" * 11 + "|",
+    ]
+    methods: dict[str, Any] = {}
+    per_seed: dict[str, Any] = {}
+    for condition in (*LEVELS, *FIXED):
+        for name, group in groups:
+            figures = {m: two_level(matrix(rows, group, condition, m), statistic="mean") for m in METRICS}
+            d_success = two_level(paired(rows, group, RULE, condition, "success"), statistic="mean")
+            d_rms_h = two_level(paired(rows, group, RULE, condition, "rms_h"), statistic="mean")
+            methods.setdefault(name, {})[condition] = {
+                **figures,
+                "d_success_vs_rule": d_success,
+                "d_rms_h_vs_rule": d_rms_h,
+            }
+            per_seed.setdefault(name, {})[condition] = {
+                m: figures[m]["per_seed"] for m in ("success", "collided", "rms_h")
+            }
+            learned = name not in baselines
+            lines.append(
+                f"| {name} | {condition} | {cell(figures['success'], True)} | {cell(figures['collided'], True)} | "
+                f"{cell(figures['clearance_min'])} | {cell(figures['rms_e'])} | {cell(figures['rms_h'])} | "
+                f"{cell(figures['time_to_finish'], digits=1)} | {cell(figures['fin_rms'], digits=3)} | "
+                f"{cell(d_success, True) if learned else '-'} | {cell(d_rms_h) if learned else '-'} |"
+            )
+    return lines, methods, per_seed
+
+
+def target(got: dict[str, Any], rule: dict[str, Any], name: str = "learned") -> list[tuple[str, bool, str]]:
+    """Issue 44's criteria for one method's figures (`test_tables`) against the rule's: (what, met, figure)."""
+    out = []
+    for level, rate in TARGET.items():
+        s = got[level]["success"]
+        out.append((f"success at {level} >= {rate:.0%} (whole interval)", s["ci_low"] >= rate, cell(s, True)))
+    d = got["expert"]["d_success_vs_rule"]
+    out.append((f"({name} - rule) success at expert above 0", d["ci_low"] > 0, cell(d, True)))
+    for level in LEVELS[1:]:
+        for m in ("rms_e", "rms_h"):
+            ratio = got[level][m]["mean"] / rule[level][m]["mean"]
+            out.append((f"{m} at {level} <= {TRACKING_RATIO} x the rule's", ratio <= TRACKING_RATIO, f"{ratio:.2f}"))
+    left = list(got["deadend-closed"]["success"]["per_seed"])
+    out.append(("the closed dead end left in >= 4 of 5 seeds", sum(v == 1.0 for v in left) >= 4, f"{left}"))
+    for wall in ("horizontal", "vertical"):
+        hit = got[wall]["collided"]["per_seed"]
+        out.append((f"no collision at the {wall} wall", not any(hit), f"{hit}"))
+    return out
+
+
+def target_lines(criteria: list[tuple[str, bool, str]]) -> list[str]:
+    lines = ["| criterion | figure | met |", "|---|---|---|"]
+    lines += [f"| {what} | {figure} | {'yes' if ok else 'no'} |" for what, ok, figure in criteria]
+    return [*lines, "", f"Target met: {'yes' if all(ok for _, ok, _ in criteria) else 'no'}."]
