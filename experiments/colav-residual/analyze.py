@@ -24,18 +24,9 @@ import json
 import time
 from pathlib import Path
 
-import numpy as np
-
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
-from auv_fmu_gym.evaluation.colav_report import (
-    CHOOSE_ON,
-    LEVELS,
-    success_and_score,
-    target,
-    target_lines,
-    test_tables,
-)
+from auv_fmu_gym.evaluation.colav_report import LEVELS, choice_table, target, target_lines, test_tables
 from auv_fmu_gym.evaluation.colav_rows import flatten
 from auv_fmu_gym.evaluation.seeds import write_report
 
@@ -75,43 +66,14 @@ def choose(out: Path) -> None:
     methods = {METHOD: ([label for label, _ in seeds], rows)}
     for method, short in EARLIER.items():
         methods[method] = ([f"{short}-s{k}" for k in range(5)], earlier)
+    table, per_method, best, pick = choice_table(methods, tuple(BASELINES), rows)
     lines = [
         f"Validation split, suites version {document['suite']['version']} (50 scenarios a level); colav-residual "
         f"flown here ({len(rows)} flights, {seconds:.0f} s on 2 threads), issue 29's methods read from "
         "experiments/colav-validation.",
         "",
-        "| controller | method | " + " | ".join(LEVELS) + " | mean success (intermediate-expert) | success score | "
-        "RMS h per level (m) |",
-        "|---" * (5 + len(LEVELS)) + "|",
+        *table,
     ]
-
-    def line(label: str, method: str, source: list[dict]) -> tuple[float, float]:
-        cells = [f"{success_and_score(source, label, [c])[0]:.0%}" for c in LEVELS]
-        success, score = success_and_score(source, label, CHOOSE_ON)
-        rms_h = ", ".join(
-            f"{np.mean([r['rms_h'] for r in source if r['controller'] == label and r['condition'] == c]):.2f}"
-            for c in LEVELS
-        )
-        lines.append(f"| {label} | {method} | " + " | ".join(cells) + f" | {success:.1%} | {score:.4f} | {rms_h} |")
-        return success, score
-
-    for label in BASELINES:
-        line(label, "baseline", rows)
-    per_method = {}
-    for method, (labels, source) in methods.items():
-        figures = {label: line(label, method, source) for label in labels}
-        per_method[method] = {
-            "mean_success": float(np.mean([s for s, _ in figures.values()])),
-            "seeds": {label: {"success": s, "score": sc} for label, (s, sc) in figures.items()},
-            "best_seed": max(figures, key=lambda lb: figures[lb]),
-        }
-    best = max(per_method, key=lambda m: per_method[m]["mean_success"])
-    pick = per_method[best]["best_seed"]
-    lines += ["", "| method | seeds | mean success over its seeds (intermediate-expert) | best seed |"]
-    lines.append("|---|---|---|---|")
-    for method, m in per_method.items():
-        lines.append(f"| {method} | {len(m['seeds'])} | {m['mean_success']:.1%} | {m['best_seed']} |")
-    lines += ["", f"Best method on validation: {best}; its seed {pick}."]
     choice = {
         "best": best,
         "agent": pick,

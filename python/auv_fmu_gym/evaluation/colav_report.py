@@ -104,3 +104,51 @@ def target_lines(criteria: list[tuple[str, bool, str]]) -> list[str]:
     lines = ["| criterion | figure | met |", "|---|---|---|"]
     lines += [f"| {what} | {figure} | {'yes' if ok else 'no'} |" for what, ok, figure in criteria]
     return [*lines, "", f"Target met: {'yes' if all(ok for _, ok, _ in criteria) else 'no'}."]
+
+
+def choice_table(
+    methods: dict[str, tuple[list[str], list[dict[str, Any]]]],
+    baselines: tuple[str, ...],
+    baseline_rows: list[dict[str, Any]],
+    indices: set[int] | None = None,
+) -> tuple[list[str], dict[str, Any], str, str]:
+    """The validation table and colav-learned's rule for every method ({name: (seed labels, their rows)}): the
+    highest mean success over intermediate to expert over a method's seeds, then its seed of the highest mean
+    success (ties: the success score), over the scenario `indices` if given. Returns the lines, the per-method
+    figures, the best method and its seed."""
+    lines = [
+        "| controller | method | " + " | ".join(LEVELS) + " | mean success (intermediate-expert) | success score | "
+        "RMS h per level (m) |",
+        "|---" * (5 + len(LEVELS)) + "|",
+    ]
+
+    def line(label: str, method: str, source: list[dict[str, Any]]) -> tuple[float, float]:
+        cells = [f"{success_and_score(source, label, [c], indices)[0]:.0%}" for c in LEVELS]
+        success, score = success_and_score(source, label, CHOOSE_ON, indices)
+
+        def rms_h(c: str) -> float:
+            mine = [r for r in source if r["controller"] == label and r["condition"] == c]
+            return float(np.mean([r["rms_h"] for r in mine if indices is None or r["index"] in indices]))
+
+        per_level = ", ".join(f"{rms_h(c):.2f}" for c in LEVELS)
+        lines.append(f"| {label} | {method} | " + " | ".join(cells) + f" | {success:.1%} | {score:.4f} | {per_level} |")
+        return success, score
+
+    for label in baselines:
+        line(label, "baseline", baseline_rows)
+    per_method = {}
+    for method, (labels, source) in methods.items():
+        figures = {label: line(label, method, source) for label in labels}
+        per_method[method] = {
+            "mean_success": float(np.mean([s for s, _ in figures.values()])),
+            "seeds": {label: {"success": s, "score": sc} for label, (s, sc) in figures.items()},
+            "best_seed": max(figures, key=lambda lb: figures[lb]),
+        }
+    best = max(per_method, key=lambda m: per_method[m]["mean_success"])
+    pick = per_method[best]["best_seed"]
+    lines += ["", "| method | seeds | mean success over its seeds (intermediate-expert) | best seed |"]
+    lines.append("|---|---|---|---|")
+    for method, m in per_method.items():
+        lines.append(f"| {method} | {len(m['seeds'])} | {m['mean_success']:.1%} | {m['best_seed']} |")
+    lines += ["", f"Best method on validation: {best}; its seed {pick}."]
+    return lines, per_method, best, pick
