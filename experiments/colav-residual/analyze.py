@@ -26,7 +26,7 @@ from pathlib import Path
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
-from auv_fmu_gym.evaluation.colav_report import LEVELS, choice_table, target, target_lines, test_tables
+from auv_fmu_gym.evaluation.colav_report import LEVELS, choice_table, target, target_lines, test_rows, test_tables
 from auv_fmu_gym.evaluation.colav_rows import flatten
 from auv_fmu_gym.evaluation.seeds import write_report
 
@@ -94,22 +94,13 @@ def main(out: Path) -> None:
     choice, selection = sealed.chosen(out)
     seeds = candidates()
     labels = [label for label, _ in seeds]
-    recorded = out / "rows.json.gz"
-    if recorded.is_file():  # flown once already (test-flights.json): the report again from its rows
-        with gzip.open(recorded, "rt") as f:
-            kept = json.load(f)
-        rows, seconds = kept["rows"], kept["seconds"]
-    else:
-        sealed.meet(out, METHOD, [s for _, s in seeds], f"validation split, chosen.json: best {choice['best']}")
-        started = time.time()
-        document = suite.fly_suite(
-            [*BASELINES.values(), *(s for _, s in seeds)], suite="colav", split="test", baseline="classical"
-        )
-        seconds = time.time() - started
-        rows = [{k: v for k, v in r.items() if k != "parameters"} for r in flatten(document["rows"])]
-        with gzip.open(recorded, "wt") as f:
-            kept = {k: document[k] for k in ("suite", "split", "fmu", "controllers")}
-            f.write(suite.strict_json(kept | {"seconds": seconds, "rows": rows}))
+    rows, seconds = test_rows(
+        out,
+        METHOD,
+        list(BASELINES.values()),
+        [s for _, s in seeds],
+        f"validation split, chosen.json: best {choice['best']}",
+    )
     table, methods, per_seed = test_tables(
         rows, [(label, [label]) for label in BASELINES] + [(METHOD, labels)], tuple(BASELINES)
     )

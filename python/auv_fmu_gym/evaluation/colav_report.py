@@ -5,11 +5,17 @@ rows flattened by `colav_rows.flatten`."""
 
 from __future__ import annotations
 
+import gzip
+import json
+import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from auv_fmu_gym.evaluation.colav_rows import METRICS, matrix, paired
+from auv_fmu_gym import suite
+from auv_fmu_gym.evaluation import sealed
+from auv_fmu_gym.evaluation.colav_rows import METRICS, flatten, matrix, paired
 from auv_fmu_gym.evaluation.seeds import two_level
 
 LEVELS = ("beginner", "intermediate", "proficient", "advanced", "expert")
@@ -152,3 +158,25 @@ def choice_table(
         lines.append(f"| {method} | {len(m['seeds'])} | {m['mean_success']:.1%} | {m['best_seed']} |")
     lines += ["", f"Best method on validation: {best}; its seed {pick}."]
     return lines, per_method, best, pick
+
+
+def test_rows(
+    out: Path, method: str, baselines: list[str], seeds: list[str], chosen_on: str
+) -> tuple[list[dict[str, Any]], float]:
+    """The colav test split's rows of the baselines and `seeds` (controller specs), flattened, and the seconds they
+    took: read from out/rows.json.gz when the method has met the test split already (the report again, nothing
+    flown), else `method`'s meeting recorded (`sealed.meet`) and then flown, and kept there."""
+    recorded = out / "rows.json.gz"
+    if recorded.is_file():
+        with gzip.open(recorded, "rt") as f:
+            kept = json.load(f)
+        return kept["rows"], kept["seconds"]
+    sealed.meet(out, method, seeds, chosen_on)
+    started = time.time()
+    document = suite.fly_suite([*baselines, *seeds], suite="colav", split="test", baseline=RULE)
+    seconds = time.time() - started
+    rows = [{k: v for k, v in r.items() if k != "parameters"} for r in flatten(document["rows"])]
+    with gzip.open(recorded, "wt") as f:
+        kept = {k: document[k] for k in ("suite", "split", "fmu", "controllers")}
+        f.write(suite.strict_json(kept | {"seconds": seconds, "rows": rows}))
+    return rows, seconds
