@@ -99,9 +99,11 @@ def test_env_refuses_an_unknown_reward_variant(fmu_path):
     with pytest.raises(
         ValueError,
         match="reward must be one of paper, metres, metres-smooth, metres-gauss, metres-gauss-smooth, "
-        "metres-gaussian, metres-gaussian-wide, not 'meters'",
+        "metres-gaussian, metres-gaussian-wide, track, not 'meters'",
     ):
         CrossTrackEnv(fmu=fmu_path, reward="meters")
+    with pytest.raises(ValueError, match="'track' is not defined for CrossTrackEnv"):
+        CrossTrackEnv(fmu=fmu_path, reward="track")
     with pytest.raises(ValueError, match="not end to end"):
         PathFollowingEnv(fmu=fmu_path, reward="metres-smooth")
     with pytest.raises(ValueError, match="'metres-gauss-smooth' is not defined for CrossTrackEnv"):
