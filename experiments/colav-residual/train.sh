@@ -8,13 +8,5 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 HERE=experiments/colav-residual
 GYM=.venv/bin/auv-fmu-gym
-mkdir -p "$HERE/policies" "$HERE/training"
 $GYM train rcolav --preset colav-residual --seeds 0-4 --jobs 2 --no-progress | tee "$HERE/train.log"
-for run in runs/ResidualColav-colav-residual-seed*; do
-    [ -f "$run/run.json" ] || continue
-    name=$(basename "$run")
-    $GYM export "$run" "$HERE/policies/$name.json" >/dev/null
-    mkdir -p "$HERE/training/$name"
-    cp "$run"/{run.json,validation.csv} "$HERE/training/$name/"
-    gzip -c "$run/progress.csv" > "$HERE/training/$name/progress.csv.gz"
-done
+$GYM collect runs/ResidualColav-colav-residual-seed* --into "$HERE"

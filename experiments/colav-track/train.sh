@@ -9,13 +9,5 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 HERE=experiments/colav-track
 GYM=.venv/bin/auv-fmu-gym
-mkdir -p "$HERE/policies" "$HERE/training"
 $GYM train colav --preset colav-track --seeds 0-4 --jobs 2 --no-progress | tee "$HERE/train.log"
-for run in runs/PathColav-colav-track-seed*; do
-    [ -f "$run/run.json" ] || continue
-    name=$(basename "$run")
-    $GYM export "$run" "$HERE/policies/$name.json" >/dev/null
-    mkdir -p "$HERE/training/$name"
-    cp "$run"/{run.json,validation.csv} "$HERE/training/$name/"
-    gzip -c "$run/progress.csv" > "$HERE/training/$name/progress.csv.gz"
-done
+$GYM collect runs/PathColav-colav-track-seed* --into "$HERE"

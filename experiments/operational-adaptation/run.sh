@@ -9,15 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 HERE=experiments/operational-adaptation
 GYM=.venv/bin/auv-fmu-gym
-mkdir -p "$HERE/policies" "$HERE/training"
 for preset in residual-operational-history residual-operational; do
     $GYM train rr re --preset "$preset" --seeds 0-4 --jobs 2 --no-progress | tee "$HERE/train-$preset.log"
 done
-for run in runs/ResidualRudder-residual-operational*-seed* runs/ResidualElevator-residual-operational*-seed*; do
-    [ -f "$run/run.json" ] || continue
-    name=$(basename "$run")
-    $GYM export "$run" "$HERE/policies/$name.json" >/dev/null
-    mkdir -p "$HERE/training/$name"
-    cp "$run"/{run.json,validation.csv} "$HERE/training/$name/"
-    gzip -c "$run/progress.csv" > "$HERE/training/$name/progress.csv.gz"
-done
+$GYM collect runs/ResidualRudder-residual-operational*-seed* runs/ResidualElevator-residual-operational*-seed* \
+    --into "$HERE"

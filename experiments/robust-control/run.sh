@@ -15,18 +15,10 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 HERE=experiments/robust-control
 GYM=.venv/bin/auv-fmu-gym
-mkdir -p "$HERE/policies" "$HERE/training"
 
 $GYM train rr re --preset residual-robust --seeds 1-4 --jobs 2 --no-progress | tee "$HERE/train-residual.log"
 $GYM train ct --preset metres-robust --seeds 0-4 --jobs 2 --no-progress | tee "$HERE/train-ct.log"
 $GYM train vt --preset metres-gaussian-robust --seeds 0-4 --jobs 2 --no-progress | tee "$HERE/train-vt.log"
 
-for run in runs/ResidualRudder-residual-robust-seed* runs/ResidualElevator-residual-robust-seed* \
-           runs/CrossTrack-metres-robust-seed* runs/VerticalTrack-metres-gaussian-robust-seed*; do
-    [ -f "$run/run.json" ] || continue
-    name=$(basename "$run")
-    $GYM export "$run" "$HERE/policies/$name.json" >/dev/null
-    mkdir -p "$HERE/training/$name"
-    cp "$run"/{run.json,validation.csv} "$HERE/training/$name/"
-    gzip -c "$run/progress.csv" > "$HERE/training/$name/progress.csv.gz"
-done
+$GYM collect runs/ResidualRudder-residual-robust-seed* runs/ResidualElevator-residual-robust-seed* \
+    runs/CrossTrack-metres-robust-seed* runs/VerticalTrack-metres-gaussian-robust-seed* --into "$HERE"

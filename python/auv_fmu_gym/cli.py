@@ -202,6 +202,33 @@ def cmd_export(args) -> None:
     print(f"exported the {args.which} {agent} policy of {args.run} to {' and '.join(map(str, written))}")
 
 
+def cmd_collect(args) -> None:
+    """Each finished run into an experiment's folder: its best policy exported to INTO/policies/NAME.json, and its
+    record (run.json, validation.csv, progress.csv gzipped) to INTO/training/NAME/, NAME the run's folder name; each
+    file complete or absent. A folder without run.json (not finished) is refused before anything is written."""
+    import argparse
+    import gzip
+
+    from auv_fmu_gym.basics.files import save_text
+
+    runs = [Path(r) for r in args.runs]
+    unfinished = [str(r) for r in runs if not (r / "run.json").is_file()]
+    if unfinished:
+        raise ValueError(f"not finished (no run.json): {', '.join(unfinished)}")
+    into = Path(args.into)
+    for run in runs:
+        name = run.resolve().name
+        export = {"run": str(run), "out": str(into / "policies" / f"{name}.json"), "format": "json"}
+        cmd_export(argparse.Namespace(**export, which="best", agent=None, fmu=args.fmu))
+        record = into / "training" / name
+        for part in ("run.json", "validation.csv"):
+            save_text(record / part, (run / part).read_text())
+        partial = record / ".progress.csv.gz.partial"
+        with gzip.GzipFile(partial, "wb", mtime=0) as f:
+            f.write((run / "progress.csv").read_bytes())
+        partial.replace(record / "progress.csv.gz")
+
+
 def cmd_restamp(args) -> None:
     from auv_fmu_gym.basics.files import save_text
     from auv_fmu_gym.export import law
@@ -430,6 +457,13 @@ def parser() -> argparse.ArgumentParser:
     x.add_argument("--which", choices=("best", "final"), default="best")
     x.add_argument("--agent", type=_agent, help="agent, if the folder has no run.json")
     x.set_defaults(func=cmd_export)
+
+    c = sub.add_parser(
+        "collect", help="finished runs into an experiment's folder: each best policy exported, each run's record copied"
+    )
+    c.add_argument("runs", nargs="+", help="finished training folders (each with its run.json)")
+    c.add_argument("--into", required=True, help="the experiment's folder (policies/ and training/ are made there)")
+    c.set_defaults(func=cmd_collect)
 
     r = sub.add_parser(
         "restamp",

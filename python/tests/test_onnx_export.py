@@ -255,3 +255,26 @@ def test_a_residual_policy_exports_with_its_residual_input_and_scale(model):
     assert json.loads(meta["action.variables"]) == ["delta_r_residual"]
     assert json.loads(meta["observation.variables"]) == [*model.names("obs_ct"), "delta_r_autopilot"]
     assert all(json.loads(meta["autopilots"]).values())
+
+
+def test_collect_exports_each_run_and_keeps_its_record(ct_run, tmp_path, fmu_path, capsys):
+    """`auv-fmu-gym collect RUN --into DIR`: the run's best policy as DIR/policies/NAME.json (the same document
+    `export` writes) and its run.json, validation.csv and progress.csv (gzipped) in DIR/training/NAME; an unfinished
+    folder is refused before anything is written."""
+    import gzip
+
+    into = tmp_path / "experiment"
+    assert main(["--fmu", fmu_path, "collect", str(ct_run), "--into", str(into)]) == 0
+    alone = tmp_path / "alone.json"
+    assert main(["--fmu", fmu_path, "export", str(ct_run), str(alone)]) == 0
+    collected = json.loads((into / "policies" / "ct.json").read_text())
+    direct = json.loads(alone.read_text())
+    assert collected["layers"] == direct["layers"] and collected["observation"] == direct["observation"]
+    record = into / "training" / "ct"
+    assert (record / "run.json").read_text() == (ct_run / "run.json").read_text()
+    assert (record / "validation.csv").read_text() == (ct_run / "validation.csv").read_text()
+    assert gzip.decompress((record / "progress.csv.gz").read_bytes()) == (ct_run / "progress.csv").read_bytes()
+    unfinished = tmp_path / "unfinished"
+    unfinished.mkdir()
+    assert main(["--fmu", fmu_path, "collect", str(ct_run), str(unfinished), "--into", str(tmp_path / "other")]) == 2
+    assert "not finished (no run.json)" in capsys.readouterr().err and not (tmp_path / "other").exists()
