@@ -20,14 +20,11 @@ from __future__ import annotations
 
 import gzip
 import json
-import time
 from pathlib import Path
 
-from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
-from auv_fmu_gym.evaluation.colav_report import LEVELS, choice_table, target, target_lines, test_rows, test_tables
+from auv_fmu_gym.evaluation.colav_report import test_stage, validation_stage
 from auv_fmu_gym.evaluation.colav_rows import flatten
-from auv_fmu_gym.evaluation.seeds import write_report
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -59,79 +56,19 @@ def read_rows(name: str) -> list[dict]:
 
 def choose(out: Path) -> None:
     """Stage 1: the best method and its seed, on the validation scenarios no checkpoint choice saw."""
-    seeds = candidates()
-    started = time.time()
-    document = suite.fly_suite(
-        [*BASELINES.values(), *(s for _, s in seeds)], suite="colav", split="validation", conditions=list(LEVELS)
+    earlier = {method: (labels, read_rows(source)) for method, (labels, source) in EARLIER.items()}
+    header = (
+        "Validation split, suites version 4, scenarios 10-49 of each level (none of the in-run checkpoint choices "
+        "of colav-paper, colav-mix and colav-track saw them; colav-residual's saw all 50); colav-track flown here "
+        "({flights} flights, {seconds} s on 2 threads)."
     )
-    seconds = time.time() - started
-    rows = flatten(document["rows"])
-    with gzip.open(HERE / "validation-rows.json.gz", "wt") as f:
-        f.write(suite.strict_json({"rows": [{k: v for k, v in r.items() if k != "parameters"} for r in rows]}))
-    methods = {METHOD: ([label for label, _ in seeds], rows)}
-    for method, (labels, source) in EARLIER.items():
-        methods[method] = (labels, read_rows(source))
-    table, per_method, best, pick = choice_table(methods, tuple(BASELINES), rows, UNSEEN)
-    lines = [
-        f"Validation split, suites version {document['suite']['version']}, scenarios 10-49 of each level (none of "
-        "the in-run checkpoint choices of colav-paper, colav-mix and colav-track saw them; colav-residual's saw all "
-        f"50); colav-track flown here ({len(rows)} flights, {seconds:.0f} s on 2 threads).",
-        "",
-        *table,
-    ]
-    choice = {
-        "best": best,
-        "agent": pick,
-        "methods": per_method,
-        "seconds": seconds,
-        "chosen_on": "validation split of colav, suites version 4, scenarios 10-49 of intermediate, proficient, "
-        "advanced and expert: the highest mean success over the method's seeds, then its seed of the highest mean "
-        "success (ties: the success score)",
-        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-    }
-    (out / sealed.CHOICE).write_text(json.dumps(choice, indent=1) + "\n")
-    (out / "validation.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    validation_stage(out, METHOD, candidates(), BASELINES, earlier, UNSEEN, header)
 
 
 def main(out: Path) -> None:
     """Stage 2: the colav test split, once."""
-    choice, selection = sealed.chosen(out)
-    seeds = candidates()
-    labels = [label for label, _ in seeds]
-    rows, seconds = test_rows(
-        out,
-        METHOD,
-        list(BASELINES.values()),
-        [s for _, s in seeds],
-        f"validation split, chosen.json: best {choice['best']}",
-    )
-    table, methods, per_seed = test_tables(
-        rows, [(label, [label]) for label in BASELINES] + [(METHOD, labels)], tuple(BASELINES)
-    )
-    criteria = target(methods[METHOD], methods["classical"], "track")
-    lines = [
-        "# colav-mix with the distance from the path in the reward, among obstacles (analyze.py)",
-        "",
-        "## Choice (validation split only, the 40 scenarios a level no checkpoint choice saw)",
-        "",
-        selection,
-        "",
-        f"## Test split of the colav suite ({len(rows)} rows, {seconds:.0f} s on 2 threads), met once",
-        "",
-        "Means over (seed, scenario); 95% two-level bootstrap intervals (seeds, then scenarios within each seed); "
-        "the baselines are deterministic (scenarios resampled only).",
-        "",
-        *table,
-        "",
-        "## Issue 44's target against the rule",
-        "",
-        *target_lines(criteria),
-    ]
-    summary: dict = {"seconds": seconds, "choice": choice, "methods": methods, "per_seed": per_seed}
-    summary["target"] = {what: {"met": bool(ok), "figure": figure} for what, ok, figure in criteria}
-    summary["target_met"] = all(ok for _, ok, _ in criteria)
-    print(write_report(out, lines, summary, "summary.json"))
+    title = "colav-mix with the distance from the path in the reward, among obstacles"
+    print(test_stage(out, METHOD, candidates(), BASELINES, title, "track"))
 
 
 if __name__ == "__main__":

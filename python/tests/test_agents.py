@@ -34,7 +34,9 @@ def test_the_environments_read_the_table():
         "autopilot.rudder": False,
         "autopilot.elevator": True,
     }
-    assert {agents.ALIASES[a] for a in ("e2e", "ct", "vt", "rr", "re", "colav", "rcolav")} == set(agents.AGENTS)
+    assert {agents.ALIASES[a] for a in ("e2e", "ct", "vt", "rr", "re", "colav", "rcolav", "tcolav")} == set(
+        agents.AGENTS
+    )
     # the residual on the avoidance rule: both fins corrected, every autopilot on, both autopilot commands read
     spec = agents.AGENTS[agents.AVOIDANCE_RESIDUAL]
     assert all(spec["autopilots"].values()) and spec["corrects"] == ("delta_r", "delta_s")

@@ -13,6 +13,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv
 
 import auv_fmu_gym
 from auv_fmu_gym import suite
+from auv_fmu_gym.basics.agents import AGENTS
 from auv_fmu_gym.envs import ENVS, CrossTrackEnv, PathFollowingEnv, VerticalTrackEnv, parse_waypoints
 
 
@@ -34,9 +35,14 @@ def test_registered_ids_make_the_right_env(fmu_path, agent):
     assert isinstance(env.unwrapped, ENVS[agent])
     # the residual agents read the one-fin observation and their autopilot's command
     assert env.observation_space.shape == (
-        {"PathFollowing": 11, "ResidualRudder": 17, "ResidualElevator": 17, "PathColav": 78, "ResidualColav": 80}.get(
-            agent, 16
-        ),
+        {
+            "PathFollowing": 11,
+            "ResidualRudder": 17,
+            "ResidualElevator": 17,
+            "PathColav": 78,
+            "ResidualColav": 80,
+            "PathColavTrack": 80,
+        }.get(agent, 16),
     )
     env.close()
 
@@ -271,7 +277,7 @@ def test_render_modes_are_checked(fmu_path):
 def test_registry_time_limit_agrees_with_the_env_cap(fmu_path, agent):
     env = gym.make(auv_fmu_gym.ENV_IDS[agent], fmu=fmu_path)
     cap = auv_fmu_gym.basics.registry.EPISODE_CAPS.get(agent, auv_fmu_gym.MAX_EPISODE_STEPS)
-    assert env.spec.max_episode_steps == env.unwrapped.max_steps == cap == (4000 if agent.endswith("Colav") else 10_000)
+    assert env.spec.max_episode_steps == env.unwrapped.max_steps == cap == (4000 if AGENTS[agent]["colav"] else 10_000)
     assert any(isinstance(w, gym.wrappers.TimeLimit) for w in _wrappers(env))
     action = np.zeros(env.action_space.shape, np.float32)
     action[0] = 0.5 if agent == "PathFollowing" else 0.0

@@ -57,6 +57,11 @@ CASES = {
         {"level": "advanced", "n_waypoints": 5, "max_steps": 400, "min_reward": -1e9},
         {"level": ["beginner", "intermediate", "expert"], "n_waypoints": 7, "collision_ends": True, "threads": 2},
     ],
+    # the colav agent that sees its track errors, on the reward with the distance from the path
+    "PathColavTrack": [
+        {"level": "advanced", "n_waypoints": 5, "max_steps": 400, "min_reward": -1e9, "reward": "track"},
+        {"level": ["beginner", "expert"], "n_waypoints": 7, "collision_ends": True, "reward": "track", "threads": 2},
+    ],
     # corrections on the classical rule, the tuned rule's file and the FMU's own values, one with its own scale
     "ResidualColav": [
         {"level": "advanced", "n_waypoints": 5, "max_steps": 400, "min_reward": -1e9, "residual_scale": 0.1},

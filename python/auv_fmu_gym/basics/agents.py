@@ -67,6 +67,15 @@ AGENTS: dict[str, dict[str, Any]] = {
     "PathColav": {
         "observation": "obs_colav",
         "actions": [("delta_r", FIN_MAX, 0.0, "rad"), ("delta_s", FIN_MAX, 0.0, "rad")],
+        "colav": True,
+    },
+    # PathColav seeing its distance from the path too (issue 44): obs_colav and the track errors e/25 m and h/25 m
+    # of obs_ct (clipped to [-1, 1]), which obs_colav lacks.
+    "PathColavTrack": {
+        "observation": "obs_colav",
+        "extra": ("obs_ct[13]", "obs_ct[14]"),
+        "actions": [("delta_r", FIN_MAX, 0.0, "rad"), ("delta_s", FIN_MAX, 0.0, "rad")],
+        "colav": True,
     },
     # A residual on the classical avoidance rule (issue 44): the FMU's rule bends the targets, every autopilot stays
     # on, and the agent corrects both fins' commands from obs_colav and the two autopilot commands.
@@ -75,10 +84,12 @@ AGENTS: dict[str, dict[str, Any]] = {
         "extra": ("delta_r_autopilot", "delta_s_autopilot"),
         "actions": [("delta_r_residual", RESIDUAL_SCALE, 0.0, "rad"), ("delta_s_residual", RESIDUAL_SCALE, 0.0, "rad")],
         "corrects": ("delta_r", "delta_s"),
+        "colav": True,
     },
 }
 for _spec in AGENTS.values():
     _spec.setdefault("extra", ())
+    _spec.setdefault("colav", False)  # among obstacles: the colav suite's episodes, cap and success
     _spec["inputs"] = tuple(a[0] for a in _spec["actions"])
     _spec["autopilots"] = autopilots(_spec["inputs"])
 
@@ -101,5 +112,6 @@ ALIASES = {
     "re": "ResidualElevator",
     "colav": "PathColav",
     "rcolav": "ResidualColav",
+    "tcolav": "PathColavTrack",
     **{name: name for name in AGENTS},
 }

@@ -3,6 +3,8 @@ environments share."""
 
 from __future__ import annotations
 
+from auv_fmu_gym.basics.agents import AGENTS
+
 NAMESPACE = "auv_fmu"
 ENV_IDS = {
     "PathFollowing": f"{NAMESPACE}/PathFollowing-v0",
@@ -12,13 +14,14 @@ ENV_IDS = {
     "ResidualElevator": f"{NAMESPACE}/ResidualElevator-v0",
     "PathColav": f"{NAMESPACE}/PathColav-v0",
     "ResidualColav": f"{NAMESPACE}/ResidualColav-v0",
+    "PathColavTrack": f"{NAMESPACE}/PathColavTrack-v0",
 }
 # s: the communication step of every environment, flight and system (the suites' `step`)
 STEP = 0.1
 MAX_EPISODE_STEPS = 10_000  # the registry's max_episode_steps and the environments' max_steps default
 # the collision-avoidance agent's: the authors' 4000 steps (2 x 300 m / 1.5 m/s / 0.1 s, the colav suite's cap)
 COLAV_MAX_STEPS = 4000
-EPISODE_CAPS = {"PathColav": COLAV_MAX_STEPS, "ResidualColav": COLAV_MAX_STEPS}
+EPISODE_CAPS = {name: COLAV_MAX_STEPS for name, spec in AGENTS.items() if spec["colav"]}
 
 
 def register() -> None:

@@ -8,7 +8,7 @@ from auv_fmu_gym.envs.base import AuvFmuEnv
 from auv_fmu_gym.envs.cross_track import CrossTrackEnv
 from auv_fmu_gym.envs.environments import ENVS
 from auv_fmu_gym.envs.episode import parse_waypoints
-from auv_fmu_gym.envs.path_colav import PathColavEnv, ResidualColavEnv
+from auv_fmu_gym.envs.path_colav import PathColavEnv, PathColavTrackEnv, ResidualColavEnv
 from auv_fmu_gym.envs.path_following import PathFollowingEnv
 from auv_fmu_gym.envs.residual import ResidualElevatorEnv, ResidualRudderEnv
 from auv_fmu_gym.envs.vertical_track import VerticalTrackEnv
@@ -18,6 +18,7 @@ __all__ = [
     "AuvFmuEnv",
     "CrossTrackEnv",
     "PathColavEnv",
+    "PathColavTrackEnv",
     "PathFollowingEnv",
     "ResidualColavEnv",
     "ResidualElevatorEnv",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from auv_fmu_gym.envs.base import AuvFmuEnv
 from auv_fmu_gym.envs.cross_track import CrossTrackEnv
-from auv_fmu_gym.envs.path_colav import PathColavEnv, ResidualColavEnv
+from auv_fmu_gym.envs.path_colav import PathColavEnv, PathColavTrackEnv, ResidualColavEnv
 from auv_fmu_gym.envs.path_following import PathFollowingEnv
 from auv_fmu_gym.envs.residual import ResidualElevatorEnv, ResidualRudderEnv
 from auv_fmu_gym.envs.vertical_track import VerticalTrackEnv
@@ -19,5 +19,6 @@ ENVS: dict[str, type[AuvFmuEnv]] = {
         ResidualElevatorEnv,
         PathColavEnv,
         ResidualColavEnv,
+        PathColavTrackEnv,
     )
 }

@@ -376,3 +376,7 @@ class PathColavVectorEnv(NativeVectorEnv):
 
 class ResidualColavVectorEnv(NativeVectorEnv):
     agent = "ResidualColav"
+
+
+class PathColavTrackVectorEnv(NativeVectorEnv):
+    agent = "PathColavTrack"

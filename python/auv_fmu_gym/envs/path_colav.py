@@ -203,3 +203,10 @@ class ResidualColavEnv(PathColavEnv, agent="ResidualColav"):
             rule = dict(found)
         self.avoidance = avoidance
         super().__init__(parameters={**rule, **(parameters or {}), "avoidance.enabled": True}, **kwargs)
+
+
+class PathColavTrackEnv(PathColavEnv, agent="PathColavTrack"):
+    """`PathColavEnv` whose agent also sees its distance from the path (issue 44): `obs_colav` and then e/25 m and
+    h/25 m (obs_ct[13], obs_ct[14], clipped to [-1, 1]), 80 entries. The authors' observation holds the angles to
+    the line of sight but not the track errors, so that a reward on the distance from the path (`track`) prices a
+    state the policy cannot see."""

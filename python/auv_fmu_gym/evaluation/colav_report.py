@@ -180,3 +180,83 @@ def test_rows(
         kept = {k: document[k] for k in ("suite", "split", "fmu", "controllers")}
         f.write(suite.strict_json(kept | {"seconds": seconds, "rows": rows}))
     return rows, seconds
+
+
+def validation_stage(
+    out: Path,
+    method: str,
+    seeds: list[tuple[str, str]],
+    baselines: dict[str, str],
+    earlier: dict[str, tuple[list[str], list[dict[str, Any]]]],
+    indices: set[int] | None,
+    header: str,
+) -> dict[str, Any]:
+    """An issue 44 method's choice on the colav validation split: the baselines and its `seeds` ((label, spec))
+    flown on the five levels (their rows kept in out/validation-rows.json.gz), the `earlier` methods' rows beside
+    them, `choice_table` over the scenario `indices`; chosen.json and validation.md written, the choice returned.
+    `header` introduces the table ({flights} and {seconds} are filled in)."""
+    started = time.time()
+    document = suite.fly_suite(
+        [*baselines.values(), *(s for _, s in seeds)], suite="colav", split="validation", conditions=list(LEVELS)
+    )
+    seconds = time.time() - started
+    rows = flatten(document["rows"])
+    with gzip.open(out / "validation-rows.json.gz", "wt") as f:
+        f.write(suite.strict_json({"rows": [{k: v for k, v in r.items() if k != "parameters"} for r in rows]}))
+    methods = {method: ([label for label, _ in seeds], rows), **earlier}
+    table, per_method, best, pick = choice_table(methods, tuple(baselines), rows, indices)
+    where = "all 50 scenarios" if indices is None else f"scenarios {min(indices)}-{max(indices)}"
+    choice = {
+        "best": best,
+        "agent": pick,
+        "methods": per_method,
+        "seconds": seconds,
+        "chosen_on": f"validation split of colav, suites version 4, {where} of intermediate, proficient, advanced "
+        "and expert: the highest mean success over the method's seeds, then its seed of the highest mean success "
+        "(ties: the success score)",
+        "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+    }
+    lines = [header.format(flights=len(rows), seconds=f"{seconds:.0f}"), "", *table]
+    (out / sealed.CHOICE).write_text(json.dumps(choice, indent=1) + "\n")
+    (out / "validation.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return choice
+
+
+def test_stage(
+    out: Path, method: str, seeds: list[tuple[str, str]], baselines: dict[str, str], title: str, name: str
+) -> str:
+    """An issue 44 method's meeting with the colav test split (`test_rows`: once, or its kept rows), its tables and
+    the target against the rule; results.md and summary.json written, the markdown returned."""
+    from auv_fmu_gym.evaluation.seeds import write_report
+
+    choice, selection = sealed.chosen(out)
+    labels = [label for label, _ in seeds]
+    chosen_on = f"validation split, chosen.json: best {choice['best']}"
+    rows, seconds = test_rows(out, method, list(baselines.values()), [s for _, s in seeds], chosen_on)
+    table, methods, per_seed = test_tables(
+        rows, [(label, [label]) for label in baselines] + [(method, labels)], tuple(baselines)
+    )
+    criteria = target(methods[method], methods[RULE], name)
+    lines = [
+        f"# {title} (analyze.py)",
+        "",
+        "## Choice (validation split only, the 40 scenarios a level no checkpoint choice saw)",
+        "",
+        selection,
+        "",
+        f"## Test split of the colav suite ({len(rows)} rows, {seconds:.0f} s on 2 threads), met once",
+        "",
+        "Means over (seed, scenario); 95% two-level bootstrap intervals (seeds, then scenarios within each seed); "
+        "the baselines are deterministic (scenarios resampled only).",
+        "",
+        *table,
+        "",
+        "## Issue 44's target against the rule",
+        "",
+        *target_lines(criteria),
+    ]
+    summary: dict[str, Any] = {"seconds": seconds, "choice": choice, "methods": methods, "per_seed": per_seed}
+    summary["target"] = {what: {"met": bool(ok), "figure": figure} for what, ok, figure in criteria}
+    summary["target_met"] = all(ok for _, ok, _ in criteria)
+    return write_report(out, lines, summary, "summary.json")

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from auv_fmu_gym.basics.agents import AVOIDANCE_RESIDUAL
+from auv_fmu_gym.basics.agents import AGENTS, AVOIDANCE_RESIDUAL
 from auv_fmu_gym.basics.files import in_tree
 from auv_fmu_gym.envs import ENVS
 from auv_fmu_gym.training.presets import Curriculum
@@ -42,6 +42,7 @@ DRIVEN_ERRORS = {
     "ResidualElevator": ("rms_h",),
     "PathColav": ("rms_e", "rms_h"),
     "ResidualColav": ("rms_e", "rms_h"),
+    "PathColavTrack": ("rms_e", "rms_h"),
 }
 SCORES = ("return", "tracking", "success")
 # The `success` score's weight of the mean RMS e + h (m): the classical rule's tuning score (evaluation/tuning.py)
@@ -59,7 +60,7 @@ def row_success(row: dict[str, Any]) -> bool:
 def default_score(agent: str) -> str:
     """The validation score an agent's presets use unless they say: success for the collision-avoidance agents
     (they have no paper return in the runtime), else its own return."""
-    return "success" if agent in ("PathColav", "ResidualColav") else "return"
+    return "success" if AGENTS[agent]["colav"] else "return"
 
 
 def check_score(score: str) -> None:
