@@ -5,7 +5,7 @@ Usage: python experiments/colav-track/figures.py [OUT_DIR]
 tradeoff.png: per level of the colav test split (intermediate to expert), each method's success against its RMS h,
 means over (seed, scenario) with the two-level 95% intervals of its experiment's summary.json (the rule, one
 deterministic controller: its point), for the rule, colav-paper and colav-mix (experiments/colav-learned),
-colav-residual and colav-track.
+colav-residual, colav-track and colav-track-obs.
 Up and to the left is better: issue 44 asks for the upper left corner beside the rule.
 """
 
@@ -25,6 +25,7 @@ SOURCES = {
     "colav-mix": ("colav-learned", "colav-mix"),
     "colav-residual": ("colav-residual", "colav-residual"),
     "colav-track": ("colav-track", "colav-track"),
+    "colav-track-obs": ("colav-track-obs", "colav-track-obs"),
 }
 
 
