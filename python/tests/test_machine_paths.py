@@ -103,8 +103,8 @@ def _tracked(root: Path) -> list[str]:
 
 
 def _texts(path: Path, raw: bytes):
-    """(where, text) of a tracked file: itself, its gzip member, or its zip members; binary content left out. A
-    JSON document's decoded strings come too (an escaped `\\/` hides nothing)."""
+    """(where, text) of a tracked file: itself, its gzip member, or its zip members; of binary content its printable
+    runs. A JSON document's decoded strings come too (an escaped `\\/` hides nothing)."""
     if path.name.endswith(ZIP_LIKE) and zipfile.is_zipfile(path):
         with zipfile.ZipFile(path) as z:
             members = [(f"{path}!{n}", z.read(n)) for n in z.namelist() if not n.endswith("/")]
@@ -113,7 +113,8 @@ def _texts(path: Path, raw: bytes):
     else:
         members = [(str(path), raw)]
     for where, data in members:
-        if b"\0" in data:
+        if b"\0" in data:  # binary: its printable runs (an ONNX model's metadata, a string in a picture)
+            yield f"{where} (strings)", "\n".join(r.decode() for r in re.findall(rb"[\x20-\x7e]{8,}", data))
             continue
         text = data.decode(errors="replace")
         yield where, text
