@@ -23,6 +23,8 @@ from pathlib import Path
 
 import pytest
 
+from auv_fmu_gym.basics.registry import ENV_IDS
+
 # new virtual environments and pip installs of the wheel (80 s, measured): make test's, not make check's
 pytestmark = pytest.mark.slow
 
@@ -151,14 +153,7 @@ print(json.dumps(out))
 """
     done = run([venv / "bin/python", "-c", script], folder, env)
     out = json.loads(done.stdout.strip().splitlines()[-1])
-    assert out["checked"] == [
-        "auv_fmu/PathFollowing-v0",
-        "auv_fmu/CrossTrack-v0",
-        "auv_fmu/VerticalTrack-v0",
-        "auv_fmu/ResidualRudder-v0",
-        "auv_fmu/ResidualElevator-v0",
-        "auv_fmu/PathColav-v0",
-    ]
+    assert out["checked"] == list(ENV_IDS.values())  # every registered environment, in the registry's order
     assert out["package"].startswith(str(venv)), out["package"]
     assert out["fmu"].startswith(str(venv)) and out["fmu"].endswith(f"{BUNDLE}/fmu/auv_fmu.fmu"), out["fmu"]
     assert out["fmu3"].startswith(str(venv)) and out["fmu3"].endswith(f"{BUNDLE}/fmu3/auv_fmu.fmu"), out["fmu3"]
