@@ -483,7 +483,9 @@ colav-classical: fmu venv runtime
 
 ## Learned collision avoidance (issue 29): colav-paper (the authors' curriculum) and colav-mix (ours), 5 seeds each,
 ## two trainings at a time; the choice on the colav validation split, the chosen agent as policies/colav.json, the
-## test split once per method and the figures (experiments/colav-learned; about 55 minutes: 50 of training).
+## test split once per method and the figures (experiments/colav-learned; about 55 minutes: 50 of training). On the
+## suites file's version 4 (50 validation scenarios a level) the choice is colav-paper seed 0, the committed agent
+## since issue 44 (docs/RESULTS.md section 9); issue 29 chose colav-mix seed 0 on 10.
 colav-learned: fmu venv runtime
 	AUV_FMU=$(FMU) bash experiments/colav-learned/run.sh
 
