@@ -8,6 +8,7 @@
 
 use crate::adaptive::{self, Adapter, LoopSummary};
 use crate::controller::Controller;
+use crate::field::{self, Field};
 use crate::metrics::{Accumulator, Metrics, Signals};
 use crate::session::{check, initialize};
 use crate::suite::{Goal, Scenario};
@@ -98,6 +99,21 @@ pub struct Colav {
     /// When the path completed, s; null when it did not.
     #[serde(deserialize_with = "crate::metrics::number_or_nan")]
     pub time_to_finish: f64,
+    /// RMS e and RMS h over the steps with no obstacle surface within the sonar's range of the safety sphere (the
+    /// stretches where the path can be held), m; null when there were none (and in documents written before it).
+    #[serde(
+        default = "not_a_number",
+        deserialize_with = "crate::metrics::number_or_nan"
+    )]
+    pub rms_e_clear: f64,
+    #[serde(
+        default = "not_a_number",
+        deserialize_with = "crate::metrics::number_or_nan"
+    )]
+    pub rms_h_clear: f64,
+    /// How many steps those were, of the run's.
+    #[serde(default)]
+    pub clear_steps: usize,
     /// The vehicle's distance from the path's last waypoint at the end of the run, m; a successful run ends within
     /// the suite's `goal_radius` of it (absent when the suite sets none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -126,8 +142,14 @@ impl<'a> Worker<'a> {
         })
     }
 
-    /// The collision outputs at the end of `row`, flown to time `t`.
-    fn colav(&mut self, row: &Row, t: f64, goal: Option<Goal>) -> Result<Colav, String> {
+    /// The collision outputs at the end of `row`, flown to time `t`, with the tracking on its `clear` stretches.
+    fn colav(
+        &mut self,
+        row: &Row,
+        t: f64,
+        goal: Option<Goal>,
+        clear: &Clear,
+    ) -> Result<Colav, String> {
         let fmu = self.fmu;
         let inst = &mut self.inst;
         let (mut occurred, mut count, mut least) = ([false], [0], [0.0]);
@@ -174,6 +196,9 @@ impl<'a> Worker<'a> {
             collisions: count[0],
             clearance_min: least[0],
             time_to_finish: if row.completed { t } else { f64::NAN },
+            rms_e_clear: clear.rms(clear.e2),
+            rms_h_clear: clear.rms(clear.h2),
+            clear_steps: clear.n,
         })
     }
 
@@ -205,6 +230,11 @@ impl<'a> Worker<'a> {
         if !controller.avoidance.is_empty() {
             parameters.insert(crate::avoidance::SWITCH.into(), true.into());
         }
+        if controller.field.is_some() {
+            for switch in field::SWITCHES {
+                parameters.insert(switch.into(), true.into());
+            }
+        }
         let mut row = Row {
             controller: controller.label.clone(),
             scenario: Scenario {
@@ -234,12 +264,40 @@ impl<'a> Worker<'a> {
             None => None,
         };
         let mut adapt_signals = [0.0; adaptive::SIGNALS.len()];
+        // The potential field: the readings and the pose it reads, the setpoints it writes.
+        let field_vrs = match &controller.field {
+            Some(_) => Some((
+                field::readings()
+                    .iter()
+                    .map(|n| fmu.vr(n))
+                    .chain(field::POSE.iter().map(|n| fmu.vr(n)))
+                    .collect::<Result<Vec<_>, _>>()?,
+                field::INPUTS
+                    .iter()
+                    .map(|n| fmu.vr(n))
+                    .collect::<Result<Vec<_>, _>>()?,
+            )),
+            None => None,
+        };
+        let mut field_signals = vec![0.0; field::READINGS + field::POSE.len()];
         let inst = &mut self.inst;
         if let Err(e) = initialize(fmu, inst, &row.scenario.parameters) {
             row.error = Some(e);
             row.metrics = Accumulator::new(scenario.step).finish();
             return Ok(row);
         }
+        // Among obstacles: the steps with nothing within the sonar's range.
+        let mut clear = Clear {
+            range: match scenario.obstacles_in_use {
+                Some(_) => read_real(fmu, inst, "sonar.range")?,
+                None => f64::INFINITY,
+            },
+            ..Clear::default()
+        };
+        let mut potential = match &controller.field {
+            Some(parameters) => Some(Field::new(parameters, sonar(fmu, inst)?)),
+            None => None,
+        };
         // A history policy starts each flight with no past.
         for p in controller.policies.iter_mut() {
             p.reset();
@@ -290,11 +348,27 @@ impl<'a> Worker<'a> {
                         inst,
                     )?;
                 }
+                if let (Some(f), Some((signal_vrs, input_vrs))) = (potential.as_mut(), &field_vrs) {
+                    check(
+                        inst.get_real(signal_vrs, &mut field_signals),
+                        "reading the sonar and the pose",
+                        inst,
+                    )?;
+                    let (readings, pose) = field_signals.split_at(field::READINGS);
+                    let pose: &[f64; 4] = pose.try_into().expect("the four pose signals");
+                    let (chi, upsilon) = f.targets(row.steps, readings, pose);
+                    check(
+                        inst.set_real(input_vrs, &[chi, upsilon]),
+                        "setting the potential field's setpoints",
+                        inst,
+                    )?;
+                }
                 check(inst.do_step(t, scenario.step), "fmi2DoStep", inst)?;
                 // t as the product keeps the master's clock free of accumulated rounding.
                 row.steps += 1;
                 t = row.steps as f64 * scenario.step;
                 let s = self.signals.read(inst)?;
+                clear.add(s.clearance, s.e, s.h);
                 acc.add(s);
                 if let Some(tr) = trace.as_deref_mut() {
                     tr.push(Sample {
@@ -324,8 +398,74 @@ impl<'a> Worker<'a> {
         row.metrics = acc.finish();
         row.adaptation = adapter.map(|a| a.summary());
         if scenario.obstacles_in_use.is_some() && row.error.is_none() {
-            row.colav = Some(self.colav(&row, t, scenario.goal)?);
+            row.colav = Some(self.colav(&row, t, scenario.goal, &clear)?);
         }
         Ok(row)
     }
+}
+
+/// The sonar of an initialized instance, as the potential field needs it.
+fn sonar(fmu: &Fmu, inst: &mut Instance) -> Result<field::Sonar, String> {
+    let vrs = field::SONAR
+        .iter()
+        .map(|n| fmu.vr(n))
+        .collect::<Result<Vec<_>, _>>()?;
+    let (mut real, mut period) = ([0.0; 3], [0]);
+    check(
+        inst.get_real(&vrs, &mut real),
+        "reading the sonar's fan",
+        inst,
+    )?;
+    check(
+        inst.get_integer(&[fmu.vr(field::PERIOD)?], &mut period),
+        "reading sonar.period",
+        inst,
+    )?;
+    Ok(field::Sonar {
+        range: real[0],
+        span_horizontal: real[1],
+        span_vertical: real[2],
+        period: usize::try_from(period[0].max(1)).expect("a positive period"),
+    })
+}
+
+fn not_a_number() -> f64 {
+    f64::NAN
+}
+
+/// The sums of e^2 and h^2 over the steps whose clearance exceeds `range`.
+#[derive(Default)]
+struct Clear {
+    range: f64,
+    e2: f64,
+    h2: f64,
+    n: usize,
+}
+
+impl Clear {
+    fn add(&mut self, clearance: f64, e: f64, h: f64) {
+        if clearance > self.range {
+            self.e2 += e * e;
+            self.h2 += h * h;
+            self.n += 1;
+        }
+    }
+
+    fn rms(&self, sum: f64) -> f64 {
+        if self.n == 0 {
+            f64::NAN
+        } else {
+            (sum / self.n as f64).sqrt()
+        }
+    }
+}
+
+fn read_real(fmu: &Fmu, inst: &mut Instance, name: &str) -> Result<f64, String> {
+    let mut v = [0.0];
+    check(
+        inst.get_real(&[fmu.vr(name)?], &mut v),
+        &format!("reading {name}"),
+        inst,
+    )?;
+    Ok(v[0])
 }

@@ -21,9 +21,15 @@
 //! An **adaptive PID** file (`adaptive`, `auv-fmu-adaptive-pid`) stands where a gains file would: its base gains
 //! fly, rescaled before every step by the estimate of each fin's effectiveness (`adaptive=pid_adaptive.json`, or
 //! beneath residual agents).
+//!
+//! A **potential-field** file (`field`, `auv-fmu-potential-field`) is the second classical avoidance: the master
+//! computes the course and elevation targets from the sonar before every step and the autopilots follow them
+//! (`field=colav_field.json`, with a gains file beside it if wanted); it needs both fins on their autopilots and
+//! may not stand beside the rule.
 
 use crate::adaptive;
 use crate::avoidance;
+use crate::field;
 use crate::gains;
 use crate::policy::Policy;
 use std::collections::BTreeMap;
@@ -49,6 +55,8 @@ pub struct Controller {
     pub avoidance: BTreeMap<String, f64>,
     /// The adaptation of an adaptive PID file (its base gains are in `gains`).
     pub adaptive: Option<adaptive::Settings>,
+    /// The potential field's parameters, flown through the autopilots' setpoints (None: no field).
+    pub field: Option<BTreeMap<String, f64>>,
     /// The FMU each parameter file (gains, the avoidance rule) was made for: (what, file, its `description.fmu_guid`),
     /// for the files that name one; [`Controller::check_fmu`] refuses another FMU's, as it does an agent's.
     pub stamps: Vec<(&'static str, PathBuf, String)>,
@@ -116,6 +124,7 @@ impl Spec {
         let mut gains = None;
         let mut rule = None;
         let mut adapt: Option<adaptive::Settings> = None;
+        let mut potential = None;
         let mut stamps = Vec::new();
         for f in &self.files {
             let text = std::fs::read_to_string(f).map_err(|e| {
@@ -135,6 +144,16 @@ impl Spec {
                     ));
                 }
                 stamps.extend(gains::stamp(&text).map(|g| ("avoidance", f.clone(), g)));
+            } else if field::is_field(&text) {
+                let p = field::parse(&text)
+                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
+                if potential.replace(p).is_some() {
+                    return Err(format!(
+                        "controller {:?}: more than one potential-field file",
+                        self.label
+                    ));
+                }
+                stamps.extend(gains::stamp(&text).map(|g| ("potential-field", f.clone(), g)));
             } else if adaptive::is_adaptive(&text) {
                 let a = adaptive::parse(&text)
                     .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
@@ -209,6 +228,25 @@ impl Spec {
                 ));
             }
         }
+        if potential.is_some() {
+            if rule.is_some() {
+                return Err(format!(
+                    "controller {:?}: a potential-field file beside the avoidance rule's (two avoidances bend one \
+                     pair of targets)",
+                    self.label
+                ));
+            }
+            let on = autopilots(&policies);
+            if let Some(l) = ["rudder", "elevator"]
+                .iter()
+                .find(|l| !on[&format!("autopilot.{l}")])
+            {
+                return Err(format!(
+                    "controller {:?}: the potential field steers through the {l} autopilot, which an agent drives",
+                    self.label
+                ));
+            }
+        }
         if let Some(a) = &adapt {
             if gains.is_some() {
                 return Err(format!(
@@ -232,6 +270,7 @@ impl Spec {
             gains: gains.unwrap_or_default(),
             avoidance: rule.unwrap_or_default(),
             adaptive: adapt,
+            field: potential,
             stamps,
         })
     }
@@ -246,6 +285,7 @@ impl Controller {
             gains: BTreeMap::new(),
             avoidance: BTreeMap::new(),
             adaptive: None,
+            field: None,
             stamps: vec![],
         }
     }
@@ -313,6 +353,9 @@ impl Controller {
         }
         if !self.avoidance.is_empty() {
             text.push_str(" + avoidance rule");
+        }
+        if self.field.is_some() {
+            text.push_str(" + potential field");
         }
         text
     }

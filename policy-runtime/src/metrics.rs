@@ -80,7 +80,7 @@ pub fn number_or_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::E
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
-const WATCHED: [&str; 10] = [
+const WATCHED: [&str; 11] = [
     "e",
     "h",
     "u_r",
@@ -91,6 +91,7 @@ const WATCHED: [&str; 10] = [
     "delta_r_cmd",
     "delta_s_cmd",
     "n_cmd",
+    "collision.clearance",
 ];
 const N_E2E: usize = 11;
 const N_PA: usize = 16;
@@ -113,6 +114,8 @@ pub struct Step<'a> {
     pub delta_r: f64,
     pub delta_s: f64,
     pub n: f64,
+    /// From the safety sphere to the nearest obstacle surface, m (1e6 without obstacles).
+    pub clearance: f64,
     pub obs_e2e: &'a [f64],
     pub obs_ct: &'a [f64],
     pub obs_vt: &'a [f64],
@@ -153,6 +156,7 @@ impl Signals {
             delta_r: v[7],
             delta_s: v[8],
             n: v[9],
+            clearance: v[10],
             obs_e2e: &v[w..w + N_E2E],
             obs_ct: &v[w + N_E2E..w + N_E2E + N_PA],
             obs_vt: &v[w + N_E2E + N_PA..],
@@ -338,6 +342,7 @@ mod tests {
             delta_r: 0.0,
             delta_s: 0.0,
             n: 0.6,
+            clearance: 1e6,
             obs_e2e: &OBS[..11],
             obs_ct: &OBS,
             obs_vt: &OBS,

@@ -32,6 +32,9 @@ pub struct ControllerInfo {
     /// The avoidance rule's parameters when the controller flies it (absent otherwise).
     #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
     pub avoidance: std::collections::BTreeMap<String, f64>,
+    /// The potential field's parameters when the controller flies one (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub field: Option<std::collections::BTreeMap<String, f64>>,
 }
 
 impl From<&Controller> for ControllerInfo {
@@ -43,6 +46,7 @@ impl From<&Controller> for ControllerInfo {
             description: c.description(),
             autopilots: c.autopilots(),
             avoidance: c.avoidance.clone(),
+            field: c.field.clone(),
         }
     }
 }

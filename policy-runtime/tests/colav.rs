@@ -234,3 +234,33 @@ fn bad_avoidance_files_and_two_of_them_are_refused_by_name() {
         std::fs::remove_file(f).ok();
     }
 }
+
+#[test]
+fn the_tracking_on_clear_stretches_counts_the_steps_with_nothing_within_the_sonars_range() {
+    with_fmu(|fmu, lib| {
+        let near = colav(fmu, lib, &["test-sphere"], "test").remove(0);
+        // the same flight with the sphere moved 1 km off the path: every step is clear
+        let mut far = near.clone();
+        let moved = "73.95602945829488,1007.014656847235,-2.9853431527649583,10.0";
+        far.parameters.insert("obstacles".into(), moved.into());
+        far.obstacles_in_use = Some(moved.into());
+        let rows = fly_all(
+            fmu,
+            lib,
+            &[Controller::pid()],
+            &[near, far],
+            1,
+            Transfer::Ordered,
+        )
+        .unwrap();
+        let (hit, clear) = (rows[0].colav.unwrap(), rows[1].colav.unwrap());
+        assert_eq!(clear.clear_steps, rows[1].steps);
+        assert_eq!(clear.rms_e_clear.to_bits(), rows[1].metrics.rms_e.to_bits());
+        assert_eq!(clear.rms_h_clear.to_bits(), rows[1].metrics.rms_h.to_bits());
+        // the sphere on the path: some steps see it (the approach), the rest are clear
+        assert!(
+            hit.clear_steps > 0 && hit.clear_steps < rows[0].steps,
+            "{hit:?}"
+        );
+    });
+}

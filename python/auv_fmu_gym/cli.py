@@ -537,9 +537,16 @@ def parser() -> argparse.ArgumentParser:
 
     a = sub.add_parser(
         "tune-avoidance",
-        help="tune the FMU's classical avoidance rule with Optuna on the colav suite's train split",
+        help="tune a classical avoidance (the FMU's rule, or the potential field) with Optuna on the colav suite's "
+        "train split",
     )
-    a.add_argument("out", help="rule file to write (auv-fmu-avoidance; OUT.trials.csv beside it)")
+    a.add_argument(
+        "out", help="file to write (auv-fmu-avoidance, or auv-fmu-potential-field; OUT.trials.csv beside it)"
+    )
+    a.add_argument(
+        "--method", choices=["rule", "field"], default="rule", help="the FMU's gap-seeking rule (default) or the "
+        "potential field the master flies through the autopilots' setpoints",
+    )  # fmt: skip
     _search_options(a, 40, "the colav suite", "intermediate, proficient, advanced, expert")
     a.set_defaults(func=cmd_tune_avoidance)
 
@@ -626,6 +633,7 @@ def cmd_tune_avoidance(args) -> None:
         fmu=args.fmu,
         threads=args.threads,
         progress=not args.no_progress,
+        method=args.method,
     )["description"]
     print(
         f"trial {d['chosen_trial']} of {d['trials']} ({d['completed_trials']} completed): success "

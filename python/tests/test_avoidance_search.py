@@ -8,7 +8,8 @@ import pytest
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.cli import main
-from auv_fmu_gym.evaluation.avoidance_search import SEARCH, default_parameters, score
+from auv_fmu_gym.evaluation.avoidance_search import FIELD_FIRST, FIELD_SEARCH, SEARCH, default_parameters, score
+from auv_fmu_gym.export import field as field_file
 from auv_fmu_gym.export.avoidance import PARAMETERS, read_avoidance
 
 
@@ -97,6 +98,9 @@ def test_both_backends_fly_the_rule_among_obstacles_alike(fmu_path):
             }, where
             assert got["clearance_min"] == pytest.approx(want["clearance_min"], abs=1e-9), where
             assert got["end_distance"] == pytest.approx(want["end_distance"], abs=1e-9), where
+            assert got["clear_steps"] == want["clear_steps"], where
+            for k in ("rms_e_clear", "rms_h_clear"):
+                assert got[k] == pytest.approx(want[k], rel=1e-9, abs=1e-12), (where, k)
             assert a["goal"] == b["goal"] and b["goal"]["radius"] == 5.0, where
         for m in METRICS:
             if b[m] is not None:
@@ -110,3 +114,77 @@ def test_both_backends_fly_the_rule_among_obstacles_alike(fmu_path):
         "pid": True,
         "classical": False,
     }
+
+
+def test_the_field_search_writes_a_field_file_that_the_runtime_flies(tmp_path, fmu_path):
+    out = tmp_path / "colav_field.json"
+    args = ["--fmu", fmu_path, "tune-avoidance", str(out), "--method", "field", "--trials", "2", "--scenarios", "2"]
+    assert main([*args, "--top", "1", "--condition", "advanced", "--no-progress", "--threads", "1"]) == 0
+    document = json.loads(out.read_text())
+    d = document["description"]
+    assert document["format"] == field_file.FORMAT and d["tool"].endswith("--method field")
+    assert field_file.read_field(out) == document["parameters"]
+    assert set(document["parameters"]) == set(field_file.PARAMETERS) == {name for name, _, _ in FIELD_SEARCH}
+    assert d["provisional"] == FIELD_FIRST
+    rows = suite.fly_suite([f"field={out}"], suite="colav", split="validation", conditions=["advanced"], fmu=fmu_path)
+    assert score(rows["rows"])[:2] == (pytest.approx(d["validation_score"], abs=1e-12), d["validation_success"])
+    assert all(r["parameters"]["setpoint.course_external"] is True for r in rows["rows"])
+
+
+def test_a_field_file_with_bad_values_or_beside_the_rule_is_refused(tmp_path, fmu_path):
+    from auv_fmu_gym.basics.files import repository_root
+    from auv_fmu_gym.evaluation.controllers import Controller, SpecError
+
+    bad = tmp_path / "bad.json"
+    for name, value, rule in [
+        ("field.distance", 0.0, r"the influence distance is a finite number > 0 \(m\)"),
+        ("field.memory", 1.0, r"the memory is a finite number from 0 up to, not including, 1"),
+        ("field.circulation", float("nan"), r"the circulation is a finite number >= 0"),
+    ]:
+        bad.write_text(json.dumps(field_file.field_document({**FIELD_FIRST, name: value}, {})))
+        with pytest.raises(ValueError, match=rf"{name} = {value!r}: {rule}$"):
+            field_file.read_field(bad)
+    good = tmp_path / "field.json"
+    good.write_text(json.dumps(field_file.field_document(FIELD_FIRST, {})))
+    rule = repository_root() / "policies" / "colav_classical.json"
+    with pytest.raises(SpecError, match="beside the avoidance rule"):
+        Controller.parse(f"x={good}+{rule}", fmu_path)
+    with pytest.raises(SpecError, match="steers through the rudder autopilot, which an agent drives"):
+        Controller.parse(f"x={good}+{repository_root() / 'policies' / 'cross_track.json'}", fmu_path)
+
+
+def test_both_backends_fly_the_field_alike(tmp_path, fmu_path):
+    """The potential field (policy-runtime/src/field.rs, its twin evaluation/field.py) among obstacles and on the
+    test sphere: the same rows on both backends, the PID's own where nothing is near (beginner)."""
+    from auv_fmu_gym.evaluation.metrics import METRICS
+    from auv_fmu_gym.evaluation.suite_eval import evaluate_suite
+
+    path = tmp_path / "field.json"
+    path.write_text(json.dumps(field_file.field_document(FIELD_FIRST, {})))
+    specs = ["pid", f"field={path}"]
+    for kw in (
+        {"split": "validation", "conditions": ["beginner", "expert"], "limit": 2},
+        {"split": "test", "conditions": ["test-sphere", "vertical"]},
+    ):
+        kw |= {"suite": "colav", "fmu": fmu_path}
+        rt = evaluate_suite(specs, backend="runtime", threads=2, **kw)
+        py = evaluate_suite(specs, backend="python", **kw)
+        assert py["controllers"] == rt["controllers"]
+        assert rt["controllers"][1]["description"].endswith("+ potential field")
+        for a, b in zip(py["rows"], rt["rows"], strict=True):
+            where = (b["controller"], b["scenario"])
+            # the same flight to the bit: the colav figures (clearance, the tracking on the clear stretches) equal;
+            # the whole-run metrics differ only by the order numpy sums in
+            assert (a["steps"], a["completed"], a.get("colav")) == (b["steps"], b["completed"], b.get("colav")), where
+            for m in METRICS:
+                if b[m] is not None:
+                    assert a[m] == pytest.approx(b[m], rel=1e-9, abs=1e-12), (where, m)
+        by = {(r["controller"], r["condition"], r["index"]): r for r in rt["rows"]}
+        for (controller, condition, index), r in by.items():
+            if controller == "field" and condition == "beginner":
+                assert r["rms_e"] == by["pid", condition, index]["rms_e"], "nothing near: the PID to the bit"
+            if controller == "field" and condition != "beginner":
+                assert r["colav"]["clear_steps"] < r["steps"], "it saw the obstacles"
+        if kw["split"] == "test":
+            assert by["pid", "test-sphere", 0]["colav"]["collided"]
+            assert by["field", "test-sphere", 0]["colav"]["success"]

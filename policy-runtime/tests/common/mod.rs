@@ -85,6 +85,7 @@ pub fn agent(label: &str, p: Policy) -> Controller {
         gains: Default::default(),
         avoidance: Default::default(),
         adaptive: None,
+        field: None,
         stamps: vec![],
     }
 }

@@ -1,5 +1,5 @@
-"""The classical avoidance rule tuned: Optuna over the FMU's `avoidance.*` parameters on the `colav` suite's
-train split.
+"""The classical avoidances tuned: Optuna over the FMU's `avoidance.*` parameters (the rule), or over the
+potential field's `field.*` (`method="field"`, policy-runtime/src/field.rs), on the `colav` suite's train split.
 
 The rule (docs/COLAV.md) blocks the sonar's rays that see an obstacle nearer than `avoidance.distance`, widens every
 blocked ray by `avoidance.margin`, and, when the path's line-of-sight direction is blocked, turns the autopilots'
@@ -13,8 +13,11 @@ targets by the fraction `avoidance.gain` of the way toward the nearest free ray.
 - the `top` best trials are then flown on the validation split and the lowest validation score is written as an
   `auv-fmu-avoidance` file (policy-runtime/src/avoidance.rs). The test split is never flown here.
 
+The field is tuned the same way, on the same score and splits; its first trial is `FIELD_FIRST`, the values it was
+written and tried with before any search (on 20 train scenarios a level).
+
 The file is a controller like any other: `auv-policy-run suite --suite colav --controller
-classical=policies/colav_classical.json`.
+classical=policies/colav_classical.json` (or `field=policies/colav_field.json`).
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ from typing import Any
 from auv_fmu_gym import suite
 from auv_fmu_gym.basics.files import save_text
 from auv_fmu_gym.evaluation.tuning import tune, write_trials
+from auv_fmu_gym.export import field as field_file
 from auv_fmu_gym.export.avoidance import PARAMETERS, avoidance_document
 
 # (name, low, high): linear ranges; the distance up to the sonar's range.
@@ -36,6 +40,19 @@ SEARCH = (
     ("avoidance.margin", 0.05, 1.4),
     ("avoidance.gain", 0.2, 1.0),
 )
+# The field's: the influence distance up to the sonar's range, the gains from none to strong.
+FIELD_SEARCH = (
+    ("field.distance", 3.0, 25.0),
+    ("field.repulsion", 0.0, 30.0),
+    ("field.circulation", 0.0, 30.0),
+    ("field.memory", 0.0, 0.95),
+)
+FIELD_FIRST = {"field.distance": 12.0, "field.repulsion": 4.0, "field.circulation": 1.0, "field.memory": 0.5}
+# method -> (its search, its parameters, its document, its controller's label)
+METHODS = {
+    "rule": (SEARCH, PARAMETERS, avoidance_document, "classical"),
+    "field": (FIELD_SEARCH, field_file.PARAMETERS, field_file.field_document, "field"),
+}
 CONDITIONS = ("intermediate", "proficient", "advanced", "expert")
 RMS_WEIGHT = 0.002
 
@@ -67,12 +84,14 @@ def fly_rule(
     threads: int,
     tmp: Path,
     gains: str | None = None,
+    method: str = "rule",
 ) -> tuple[float, float, bool]:
-    path = tmp / "rule.json"
-    path.write_text(json.dumps(avoidance_document(parameters, {"trial": True})))
+    _, _, write, label = METHODS[method]
+    path = tmp / f"{method}.json"
+    path.write_text(json.dumps(write(parameters, {"trial": True})))
     files = f"{path}+{gains}" if gains else str(path)
     document = suite.fly_suite(
-        [f"classical={files}"],
+        [f"{label}={files}"],
         suite="colav",
         split=split,
         conditions=list(conditions),
@@ -93,23 +112,25 @@ def search_avoidance(
     fmu: str | None = None,
     threads: int = 2,
     progress: bool = True,
+    method: str = "rule",
 ) -> dict[str, Any]:
-    """Searches, selects on validation and writes the rule file `out` (and `out` with .trials.csv: every trial);
-    returns the file's document."""
+    """Searches, selects on validation and writes the rule's (or the field's) file `out` (and `out` with
+    .trials.csv: every trial); returns the file's document."""
     import optuna
 
     from auv_fmu_gym.fmu import find_fmu, load_model
 
+    search, parameters_of, write, _ = METHODS[method]
     fmu = str(find_fmu(fmu))
-    first = default_parameters(fmu)
+    first = default_parameters(fmu) if method == "rule" else dict(FIELD_FIRST)
     with tempfile.TemporaryDirectory(prefix="auv-fmu-tune-") as tmp:
 
         def fly(parameters: dict[str, float], split: str, limit: int | None):
-            value, success, ok = fly_rule(parameters, split, conditions, limit, fmu, threads, Path(tmp))
+            value, success, ok = fly_rule(parameters, split, conditions, limit, fmu, threads, Path(tmp), method=method)
             return value, ok, {"success": success}
 
         tuned = tune(
-            lambda trial: {name: trial.suggest_float(name, low, high) for name, low, high in SEARCH},
+            lambda trial: {name: trial.suggest_float(name, low, high) for name, low, high in search},
             fly,
             first,
             trials,
@@ -121,18 +142,18 @@ def search_avoidance(
         )
     first_value, first_ok, first_figures = tuned.first_validation
     description = {
-        "tool": "auv-fmu-gym tune-avoidance",
+        "tool": "auv-fmu-gym tune-avoidance" + (" --method field" if method == "field" else ""),
         "created": tuned.started.isoformat(timespec="seconds"),
         "fmu_guid": load_model(fmu).description.guid,
         "objective": f"failure rate (not completed within the cap, or a collision) + {RMS_WEIGHT} x mean RMS e + RMS h "
-        "(m), the PID path follower with the rule",
+        f"(m), the PID path follower with the {'potential field' if method == 'field' else 'rule'}",
         "suite": "colav",
         "conditions": list(conditions),
         "train_scenarios_per_condition": scenarios,
         "trials": trials,
         "completed_trials": tuned.completed,
         "sampler": f"optuna {optuna.__version__} TPESampler(seed={seed}), the FMU's defaults as trial 0",
-        "search": {name: [low, high, "uniform"] for name, low, high in SEARCH},
+        "search": {name: [low, high, "uniform"] for name, low, high in search},
         "selection": f"the best of the {min(top, tuned.completed)} best train trials on the validation split",
         "wall_seconds": tuned.wall_seconds,
         "chosen_trial": tuned.chosen.number,
@@ -145,8 +166,8 @@ def search_avoidance(
         "provisional_validation_score": first_value if first_ok else None,
         "provisional_validation_success": first_figures["success"],
     }
-    document = avoidance_document({k: float(tuned.chosen.params[k]) for k in PARAMETERS}, description)
+    document = write({k: float(tuned.chosen.params[k]) for k in parameters_of}, description)
     out = Path(out)
-    write_trials(out.with_suffix(".trials.csv"), tuned, [name for name, _, _ in SEARCH], ("success",))
+    write_trials(out.with_suffix(".trials.csv"), tuned, [name for name, _, _ in search], ("success",))
     save_text(out, json.dumps(document, indent=1) + "\n")
     return document

@@ -51,21 +51,29 @@ def cell(figures: dict[str, Any], percent: bool = False, digits: int = 2) -> str
     return f"{value:.{digits}f}" + (f" [{low:.{digits}f}, {high:.{digits}f}]" if low is not None else "")
 
 
+def _mean(values: np.ndarray) -> dict[str, Any]:
+    """`two_level`'s mean, or no figure where no scenario has the metric (rows flown before it was recorded, or no
+    clear stretch)."""
+    if values.size == 0:
+        return {"mean": None, "per_seed": [None] * values.shape[0]}
+    return two_level(values, statistic="mean")
+
+
 def test_tables(
     rows: list[dict[str, Any]], groups: list[tuple[str, list[str]]], baselines: tuple[str, ...]
 ) -> tuple[list[str], dict[str, Any], dict[str, Any]]:
     """The per-condition table of `groups` ((name, seed labels); a baseline is one label) on the levels and the
     fixed scenes; returns the markdown lines, {name: {condition: figures}} and {name: {condition: per-seed}}."""
     lines = [
-        "| controller | condition | success | collided | least clearance m | RMS e m | RMS h m | time to finish s "
-        "| fin RMS | d success vs rule | d RMS h vs rule (m) |",
-        "|---" * 11 + "|",
+        "| controller | condition | success | collided | least clearance m | RMS e m | RMS h m | RMS e clear m "
+        "| RMS h clear m | time to finish s | fin RMS | d success vs rule | d RMS h vs rule (m) |",
+        "|---" * 13 + "|",
     ]
     methods: dict[str, Any] = {}
     per_seed: dict[str, Any] = {}
     for condition in (*LEVELS, *FIXED):
         for name, group in groups:
-            figures = {m: two_level(matrix(rows, group, condition, m), statistic="mean") for m in METRICS}
+            figures = {m: _mean(matrix(rows, group, condition, m)) for m in METRICS}
             d_success = two_level(paired(rows, group, RULE, condition, "success"), statistic="mean")
             d_rms_h = two_level(paired(rows, group, RULE, condition, "rms_h"), statistic="mean")
             methods.setdefault(name, {})[condition] = {
@@ -80,6 +88,7 @@ def test_tables(
             lines.append(
                 f"| {name} | {condition} | {cell(figures['success'], True)} | {cell(figures['collided'], True)} | "
                 f"{cell(figures['clearance_min'])} | {cell(figures['rms_e'])} | {cell(figures['rms_h'])} | "
+                f"{cell(figures['rms_e_clear'])} | {cell(figures['rms_h_clear'])} | "
                 f"{cell(figures['time_to_finish'], digits=1)} | {cell(figures['fin_rms'], digits=3)} | "
                 f"{cell(d_success, True) if learned else '-'} | {cell(d_rms_h) if learned else '-'} |"
             )

@@ -11,12 +11,24 @@ import numpy as np
 from auv_fmu_gym.training.run import row_success
 
 # What each flattened row reports (beginner rows have no colav part: success is completion there).
-METRICS = ("success", "collided", "collisions", "clearance_min", "rms_e", "rms_h", "time_to_finish", "fin_rms")
+METRICS = (
+    "success",
+    "collided",
+    "collisions",
+    "clearance_min",
+    "rms_e",
+    "rms_h",
+    "rms_e_clear",
+    "rms_h_clear",
+    "time_to_finish",
+    "fin_rms",
+)
 
 
 def flatten(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """Each row with its colav figures at the top level (the names of METRICS), success as 0/1 (None for a run
-    that failed), time to finish None where the path was not finished."""
+    that failed), time to finish None where the path was not finished, the tracking on the clear stretches None
+    where there were none."""
     out = []
     for r in rows:
         colav = r.get("colav") or {}
@@ -25,8 +37,9 @@ def flatten(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
         flat["collided"] = float(colav["collided"]) if colav else 0.0
         flat["collisions"] = float(colav["collisions"]) if colav else 0.0
         flat["clearance_min"] = colav.get("clearance_min")
-        finish = colav.get("time_to_finish") if colav else None
-        flat["time_to_finish"] = finish if finish is not None and np.isfinite(finish) else None
+        for name in ("time_to_finish", "rms_e_clear", "rms_h_clear"):  # absent from rows flown before they were
+            value = colav.get(name)
+            flat[name] = value if value is not None and np.isfinite(value) else None
         out.append(flat)
     return out
 

@@ -1,6 +1,7 @@
 """Controllers in the policy runtime's grammar: `pid` (the FMU's PI surge and PID fin autopilots) or
 `LABEL=A.json[+B.json]` (exported agents, each on its own actuators; the autopilots hold the rest, and a gains or
-avoidance file in the list sets the autopilots' gains or switches the FMU's avoidance rule on). Here A and B may
+avoidance file in the list sets the autopilots' gains or switches the FMU's avoidance rule on; a potential-field
+file flies the second classical avoidance through the autopilots' setpoints). Here A and B may
 also be training folders, whose best model is exported in memory.
 """
 
@@ -14,6 +15,7 @@ from typing import Any
 
 from auv_fmu_gym.basics.agents import AVOIDANCE_RESIDUAL, RESIDUALS, SWITCHES, autopilots
 from auv_fmu_gym.basics.files import in_tree, recorded_path
+from auv_fmu_gym.export.field import SWITCHES as FIELD_SWITCHES
 from auv_fmu_gym.export.policy import FORMAT as POLICY_FORMAT
 from auv_fmu_gym.export.policy import NumpyPolicy
 from auv_fmu_gym.fmu import load_model
@@ -87,6 +89,10 @@ class Controller:
     # The adaptation of an auv-fmu-adaptive-pid file in the list (its base gains are `gains`), flown by
     # evaluation/adaptive.py as the runtime flies it.
     adaptive: dict[str, Any] | None = None
+    # The potential field of an auv-fmu-potential-field file in the list, flown by evaluation/field.py through the
+    # autopilots' setpoints as the runtime flies it.
+    potential: dict[str, float] | None = None
+    potential_file: str | None = None
 
     def __post_init__(self):
         # actuator -> (agent, whether it corrects the autopilot rather than drives the actuator), as the runtime's
@@ -118,11 +124,17 @@ class Controller:
     def parse(cls, text: str, fmu: str | os.PathLike | None = None) -> Controller:
         from auv_fmu_gym.export.adaptive import read_adaptive
         from auv_fmu_gym.export.avoidance import read_avoidance
+        from auv_fmu_gym.export.field import read_field
         from auv_fmu_gym.export.gains import read_gains
 
         label, files = parse_spec(text)
         # the parameter files a controller may fly with, at most one of each: name -> (values, file)
-        readers = {"avoidance": read_avoidance, "adaptive PID": read_adaptive, "gains": read_gains}
+        readers = {
+            "avoidance": read_avoidance,
+            "potential-field": read_field,
+            "adaptive PID": read_adaptive,
+            "gains": read_gains,
+        }
         found: dict[str, tuple[dict[str, float], str]] = {}
         policies = []
         for f in files:
@@ -155,7 +167,20 @@ class Controller:
                 )
             adaptive, gains_file = found["adaptive PID"]
             gains = adaptive["gains"]
-        made = cls(label, policies, files, gains, gains_file, rule, rule_file, adaptive)
+        potential, potential_file = found.get("potential-field", (None, None))
+        made = cls(label, policies, files, gains, gains_file, rule, rule_file, adaptive, potential, potential_file)
+        if potential is not None:
+            if rule_file is not None:
+                raise SpecError(
+                    f"controller {label!r}: a potential-field file beside the avoidance rule's (two avoidances bend "
+                    "one pair of targets)"
+                )
+            driven = [loop for loop in ("rudder", "elevator") if not made.autopilots[f"autopilot.{loop}"]]
+            if driven:
+                raise SpecError(
+                    f"controller {label!r}: the potential field steers through the {driven[0]} autopilot, which an "
+                    "agent drives"
+                )
         if adaptive is not None:
             driven = [loop for loop in adaptive["adaptation"] if not made.autopilots[f"autopilot.{loop}"]]
             if driven:
@@ -192,6 +217,7 @@ class Controller:
             " + ".join(parts)
             + (" (adaptive gains)" if self.adaptive else " (tuned gains)" if self.gains else "")
             + (" + avoidance rule" if self.avoidance else "")
+            + (" + potential field" if self.potential is not None else "")
         )
 
     def info(self) -> dict[str, Any]:
@@ -203,6 +229,7 @@ class Controller:
             "description": self.description,
             "autopilots": dict(sorted(self.autopilots.items())),
             **({"avoidance": dict(sorted(self.avoidance.items()))} if self.avoidance else {}),
+            **({"field": dict(sorted(self.potential.items()))} if self.potential is not None else {}),
         }
 
     @property
@@ -210,7 +237,8 @@ class Controller:
         """What the controller sets on the FMU besides the scenario: the autopilot switches, the gains, and the
         avoidance rule switched on with its parameters."""
         rule = {**self.avoidance, "avoidance.enabled": True} if self.avoidance else {}
-        return {**self.autopilots, **self.gains, **rule}
+        setpoints = dict.fromkeys(FIELD_SWITCHES, True) if self.potential is not None else {}
+        return {**self.autopilots, **self.gains, **rule, **setpoints}
 
     def check_fmu(self, guid: str) -> None:
         for p in self.policies:
@@ -225,9 +253,9 @@ def parse_controllers(specs: list[str | Controller], fmu: str | os.PathLike | No
     """Controllers from SPECs (or Controllers), with distinct labels."""
     out = [s if isinstance(s, Controller) else Controller.parse(s, fmu) for s in specs]
     for c in out:
-        if not (c.policies or c.gains or c.avoidance) and c.label != PID:
+        if not (c.policies or c.gains or c.avoidance or c.potential) and c.label != PID:
             raise SpecError(f"controller {c.label!r}: a controller without agents is `pid`")
-        if c.policies or c.gains or c.avoidance:
+        if c.policies or c.gains or c.avoidance or c.potential:
             _check_label(c.label, c.label)
     if not out:
         raise SpecError("give at least one controller (pid or LABEL=A.json[+B.json])")

@@ -17,12 +17,13 @@ from auv_fmu_gym import suite as suites
 from auv_fmu_gym.basics.registry import STEP
 from auv_fmu_gym.envs import parse_waypoints
 from auv_fmu_gym.evaluation import adaptive
+from auv_fmu_gym.evaluation import field as potential_field
 from auv_fmu_gym.evaluation.controllers import Controller
 from auv_fmu_gym.fmu import FmuError, FmuInstance, load_model
 
 STATE = ["x", "y", "z", "phi", "theta", "psi", "u_r", "v_r", "w_r", "p", "q", "r"]
 GUIDANCE = ["e", "h", "s", "chi", "upsilon", "chi_d", "upsilon_d"]
-SIGNALS = [*STATE, "rudder", "elevator", "n_cmd", "delta_r_cmd", "delta_s_cmd", *GUIDANCE]
+SIGNALS = [*STATE, "rudder", "elevator", "n_cmd", "delta_r_cmd", "delta_s_cmd", *GUIDANCE, "collision.clearance"]
 TEST_PATH_CONDITIONS = ("test-path-calm", "test-path-current")
 LEGACY_CONDITIONS = {"calm": "test-path-calm", "current": "test-path-current"}
 
@@ -62,15 +63,35 @@ def _signal_names(model, controller: Controller) -> list[str]:
         names += [n for n in p.observation_variables if n not in names]
     if controller.adaptive is not None:
         names += [n for n in adaptive.SIGNALS if n not in names]
+    if controller.potential is not None:
+        names += [n for n in potential_field.readings() + potential_field.POSE if n not in names]
     return names
 
 
 def _written(controller: Controller) -> list[str]:
-    """What a flight writes before every step: the agents' commands, and an adaptive PID's gains."""
+    """What a flight writes before every step: the agents' commands, an adaptive PID's gains and a potential
+    field's setpoints."""
     written = [a for p in controller.policies for a in p.action_variables]
     if controller.adaptive is not None:
         written += adaptive.Adapter(controller.adaptive).names
+    if controller.potential is not None:
+        written += potential_field.INPUTS
     return written
+
+
+def _clear_tracking(rows: list[np.ndarray], index: dict[str, int], sonar_range: float) -> dict[str, Any]:
+    """RMS e and RMS h over the steps with no obstacle surface within the sonar's range of the safety sphere (the
+    runtime's `rms_e_clear`, `rms_h_clear`, `clear_steps`): summed in step order, as the runtime sums."""
+    e2 = h2 = 0.0
+    n = 0
+    clearance, e, h = index["collision.clearance"], index["e"], index["h"]
+    for row in rows[1:]:
+        if row[clearance] > sonar_range:
+            e2 += float(row[e]) * float(row[e])
+            h2 += float(row[h]) * float(row[h])
+            n += 1
+    rms = (lambda total: math.sqrt(total / n)) if n else (lambda total: math.nan)
+    return {"rms_e_clear": rms(e2), "rms_h_clear": rms(h2), "clear_steps": n}
 
 
 def open_instance(controller: Controller, fmu: str | os.PathLike | None = None) -> FmuInstance:
@@ -135,6 +156,9 @@ def fly(
     if adapter is not None:
         signals = np.array([index[n] for n in adaptive.SIGNALS])
         gains = np.array([inputs[n] for n in adapter.names])
+    if controller.potential is not None:
+        sensed = np.array([index[n] for n in potential_field.readings() + potential_field.POSE])
+        setpoints = np.array([inputs[n] for n in potential_field.INPUTS])
     for policy in controller.policies:  # a history policy starts each flight with no past
         policy.reset()
     step, max_steps = float(scenario["step"]), int(scenario["max_steps"])
@@ -149,6 +173,11 @@ def fly(
         else:
             out, u, done = inst.outputs, inst.inputs, inst.bool_outputs
             rows.append(out.copy())
+            steering = None
+            if controller.potential is not None:
+                names_sonar = [*potential_field.SONAR, potential_field.PERIOD]
+                sonar = dict(zip(names_sonar, inst.get(names_sonar), strict=True))
+                steering = potential_field.Field(controller.potential, sonar)
             k = 0
             while k < max_steps:
                 for policy, obs, act in acting:
@@ -158,6 +187,9 @@ def fly(
                 if adapter is not None:
                     adapter.tick(out[signals])
                     u[gains] = adapter.values
+                if steering is not None:
+                    signals_now = out[sensed]
+                    u[setpoints] = steering.targets(k, signals_now[: potential_field.READINGS], signals_now[-4:])
                 inst.time = k * step  # the master's clock as a product, free of accumulated rounding
                 try:
                     inst.step(step)
@@ -177,6 +209,7 @@ def fly(
                     "collisions": count,
                     "clearance_min": least,
                     "time_to_finish": k * step if completed else math.nan,
+                    **_clear_tracking(rows, index, inst.get(["sonar.range"])[0]),
                 }
                 if goal is not None:  # the runtime's: a success ends within the suite's goal_radius of the end
                     x, y, z = inst.get(["x", "y", "z"])

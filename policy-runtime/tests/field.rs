@@ -1,0 +1,122 @@
+//! The potential field as a controller file: flown by the master through the autopilots' setpoints, it is the PID
+//! path follower to the bit where nothing is near, it avoids what the PID hits, and the files and combinations it
+//! cannot fly with are refused by name.
+
+mod common;
+
+use common::{root, suite, with_fmu};
+use policy_runtime::closed_loop::{Transfer, Worker};
+use policy_runtime::controller::{Controller, Spec};
+use policy_runtime::runner::fly_all;
+use policy_runtime::suite::{expand_all, Scenario};
+use serde_json::Value;
+use std::path::PathBuf;
+
+fn file(name: &str, format: &str, parameters: &str) -> PathBuf {
+    let path = std::env::temp_dir().join(format!("field-{}-{name}.json", std::process::id()));
+    let text = format!(r#"{{"format": "{format}", "version": 1, "parameters": {parameters}}}"#);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+const FIELD: &str = r#"{"field.distance": 12.0, "field.repulsion": 4.0, "field.circulation": 1.0, "field.memory": 0.5}"#;
+
+fn colav(
+    fmu: &fmi_import::Fmu,
+    lib: &fmi_import::Library,
+    conditions: &[&str],
+    split: &str,
+) -> Vec<Scenario> {
+    let mut w = Worker::new(fmu, lib, "expand").unwrap();
+    let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
+    expand_all(&suite("colav"), &names, split, Some(2), fmu, &mut w.inst).unwrap()
+}
+
+#[test]
+fn the_field_is_the_pid_where_nothing_is_near_and_avoids_what_the_pid_hits() {
+    with_fmu(|fmu, lib| {
+        let path = file("fly", "auv-fmu-potential-field", FIELD);
+        let field = Spec::parse(&format!("field={}", path.display()))
+            .unwrap()
+            .load()
+            .unwrap();
+        assert!(field.description().ends_with("+ potential field"));
+        let mut scenarios = colav(fmu, lib, &["beginner", "advanced"], "validation");
+        scenarios.extend(colav(fmu, lib, &["test-sphere"], "test"));
+        let controllers = [Controller::pid(), field];
+        let rows = fly_all(fmu, lib, &controllers, &scenarios, 2, Transfer::Ordered).unwrap();
+        let of = |controller: &str, condition: &str| {
+            rows.iter()
+                .filter(|r| r.controller == controller && r.scenario.condition == condition)
+                .collect::<Vec<_>>()
+        };
+        for r in rows.iter().filter(|r| r.controller == "field") {
+            assert!(r.error.is_none(), "{:?}", r.error);
+            for switch in ["setpoint.course_external", "setpoint.elevation_external"] {
+                assert_eq!(r.scenario.parameters.get(switch), Some(&Value::Bool(true)));
+            }
+        }
+        // nothing to avoid: the setpoints are the line-of-sight targets the FMU would have used, to the bit
+        for (p, f) in of("pid", "beginner").iter().zip(of("field", "beginner")) {
+            assert_eq!(p.steps, f.steps);
+            assert_eq!(p.metrics.rms_e.to_bits(), f.metrics.rms_e.to_bits());
+            assert_eq!(p.metrics.rms_h.to_bits(), f.metrics.rms_h.to_bits());
+        }
+        // among obstacles: the PID collides where the field passes and completes
+        for condition in ["advanced", "test-sphere"] {
+            for (p, f) in of("pid", condition).iter().zip(of("field", condition)) {
+                assert!(p.colav.unwrap().collided, "{condition}");
+                let c = f.colav.unwrap();
+                assert!(c.success, "{condition}: {c:?}");
+                assert!(
+                    f.metrics.rms_e > p.metrics.rms_e,
+                    "it left the path to pass"
+                );
+            }
+        }
+        std::fs::remove_file(path).ok();
+    });
+}
+
+#[test]
+fn bad_field_files_and_what_a_field_cannot_fly_with_are_refused_by_name() {
+    let good = file("good", "auv-fmu-potential-field", FIELD);
+    let rule = file(
+        "rule",
+        "auv-fmu-avoidance",
+        r#"{"avoidance.distance": 24.0, "avoidance.margin": 0.7, "avoidance.gain": 1.0}"#,
+    );
+    let bad = file(
+        "bad",
+        "auv-fmu-potential-field",
+        &FIELD.replace("\"field.memory\": 0.5", "\"field.memory\": 1.5"),
+    );
+    let load = |files: &[&PathBuf]| {
+        let list: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+        Spec::parse(&format!("x={}", list.join("+")))
+            .unwrap()
+            .load()
+    };
+    let cross_track = root().join("policies/cross_track.json");
+    for (files, why) in [
+        (
+            vec![&bad],
+            "field.memory = 1.5: the memory is a finite number from 0 up to, not including, 1",
+        ),
+        (vec![&good, &good], "more than one potential-field file"),
+        (
+            vec![&good, &rule],
+            "a potential-field file beside the avoidance rule's",
+        ),
+        (
+            vec![&good, &cross_track],
+            "the potential field steers through the rudder autopilot, which an agent drives",
+        ),
+    ] {
+        let err = load(&files).unwrap_err();
+        assert!(err.contains(why), "{err}");
+    }
+    for f in [good, rule, bad] {
+        std::fs::remove_file(f).ok();
+    }
+}
