@@ -152,7 +152,9 @@ def search_avoidance(
         "train_scenarios_per_condition": scenarios,
         "trials": trials,
         "completed_trials": tuned.completed,
-        "sampler": f"optuna {optuna.__version__} TPESampler(seed={seed}), the FMU's defaults as trial 0",
+        "sampler": f"optuna {optuna.__version__} TPESampler(seed={seed}), "
+        + ("the FMU's defaults" if method == "rule" else "the field's first values (FIELD_FIRST)")
+        + " as trial 0",
         "search": {name: [low, high, "uniform"] for name, low, high in search},
         "selection": f"the best of the {min(top, tuned.completed)} best train trials on the validation split",
         "wall_seconds": tuned.wall_seconds,

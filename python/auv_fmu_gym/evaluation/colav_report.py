@@ -16,7 +16,7 @@ import numpy as np
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
 from auv_fmu_gym.evaluation.colav_rows import METRICS, flatten, matrix, paired
-from auv_fmu_gym.evaluation.seeds import two_level
+from auv_fmu_gym.evaluation.seeds import MIN_SEEDS, two_level
 
 LEVELS = ("beginner", "intermediate", "proficient", "advanced", "expert")
 CHOOSE_ON = ("intermediate", "proficient", "advanced", "expert")
@@ -51,31 +51,38 @@ def cell(figures: dict[str, Any], percent: bool = False, digits: int = 2) -> str
     return f"{value:.{digits}f}" + (f" [{low:.{digits}f}, {high:.{digits}f}]" if low is not None else "")
 
 
-def _mean(values: np.ndarray) -> dict[str, Any]:
+def _mean(values: np.ndarray, min_seeds: int = MIN_SEEDS) -> dict[str, Any]:
     """`two_level`'s mean, or no figure where no scenario has the metric (rows flown before it was recorded, or no
     clear stretch)."""
     if values.size == 0:
         return {"mean": None, "per_seed": [None] * values.shape[0]}
-    return two_level(values, statistic="mean")
+    return two_level(values, statistic="mean", min_seeds=min_seeds)
 
 
 def test_tables(
-    rows: list[dict[str, Any]], groups: list[tuple[str, list[str]]], baselines: tuple[str, ...]
+    rows: list[dict[str, Any]],
+    groups: list[tuple[str, list[str]]],
+    baselines: tuple[str, ...],
+    reference: str = RULE,
+    min_seeds: int = MIN_SEEDS,
 ) -> tuple[list[str], dict[str, Any], dict[str, Any]]:
     """The per-condition table of `groups` ((name, seed labels); a baseline is one label) on the levels and the
-    fixed scenes; returns the markdown lines, {name: {condition: figures}} and {name: {condition: per-seed}}."""
+    fixed scenes, the non-baselines paired against `reference` (the figures' `d_*_vs_rule`); intervals need
+    `min_seeds` seeds (1: a deterministic controller's over the scenarios). Returns the markdown lines, {name:
+    {condition: figures}} and {name: {condition: per-seed}}."""
+    against = "rule" if reference == RULE else reference
     lines = [
         "| controller | condition | success | collided | least clearance m | RMS e m | RMS h m | RMS e clear m "
-        "| RMS h clear m | time to finish s | fin RMS | d success vs rule | d RMS h vs rule (m) |",
+        f"| RMS h clear m | time to finish s | fin RMS | d success vs {against} | d RMS h vs {against} (m) |",
         "|---" * 13 + "|",
     ]
     methods: dict[str, Any] = {}
     per_seed: dict[str, Any] = {}
     for condition in (*LEVELS, *FIXED):
         for name, group in groups:
-            figures = {m: _mean(matrix(rows, group, condition, m)) for m in METRICS}
-            d_success = two_level(paired(rows, group, RULE, condition, "success"), statistic="mean")
-            d_rms_h = two_level(paired(rows, group, RULE, condition, "rms_h"), statistic="mean")
+            figures = {m: _mean(matrix(rows, group, condition, m), min_seeds) for m in METRICS}
+            d_success = _mean(paired(rows, group, reference, condition, "success"), min_seeds)
+            d_rms_h = _mean(paired(rows, group, reference, condition, "rms_h"), min_seeds)
             methods.setdefault(name, {})[condition] = {
                 **figures,
                 "d_success_vs_rule": d_success,
