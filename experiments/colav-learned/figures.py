@@ -17,15 +17,12 @@ from __future__ import annotations
 
 import argparse
 import csv
-import io
 import json
-import subprocess
-import tempfile
-import tomllib
 from pathlib import Path
 
 import numpy as np
 
+from auv_fmu_gym.evaluation.plot import colav_scene_figures
 from auv_fmu_gym.evaluation.seeds import band
 
 HERE = Path(__file__).resolve().parent
@@ -183,58 +180,11 @@ def success_per_level() -> Path:
 
 
 def scene_figures() -> list[Path]:
-    suites = tomllib.loads((ROOT / "configs" / "scenarios.toml").read_text())
-    scenes = {c["name"]: c for c in suites["colav"]["conditions"] if c["name"] in SCENES}
-    runtime = str(ROOT / "target" / "release" / "auv-policy-run")
-    command = [runtime, "fly", "--fmu", str(FMU), "--suite", "colav"]
-    command += ["--controller", f"classical={CLASSICAL}", "--controller", f"agent={AGENT}"]
-    for name in SCENES:
-        command += ["--condition", name]
-    with tempfile.TemporaryDirectory() as tmp:
-        trajectories = Path(tmp) / "scenes.csv"
-        subprocess.run([*command, "--csv", str(trajectories)], check=True, capture_output=True, text=True)
-        text = trajectories.read_text()
-    flown: dict[tuple[str, str], list[tuple[float, float, float]]] = {}
-    for r in csv.DictReader(io.StringIO(text)):
-        flown.setdefault((r["controller"], r["condition"]), []).append((float(r["x"]), float(r["y"]), float(r["z"])))
-    p = plt()
-    paths = []
-    for name in SCENES:
-        spheres = np.array([[float(v) for v in s.split(",")] for s in scenes[name]["obstacles"].split(";")])
-        fig = p.figure(figsize=(7, 5.5))
-        ax = fig.add_subplot(projection="3d")
-        u, v = np.mgrid[0 : 2 * np.pi : 12j, 0 : np.pi : 7j]
-        for x, y, z, r in spheres:
-            ax.plot_wireframe(
-                x + r * np.cos(u) * np.sin(v),
-                y + r * np.sin(u) * np.sin(v),
-                z + r * np.cos(v),
-                color="0.7",
-                lw=0.3,
-            )
-        waypoints = np.array([[float(c) for c in w.split(",")] for w in scenes[name]["waypoints"].split(";")])
-        ax.plot(*waypoints.T, "k--", lw=0.8, label="path")
-        for controller, style in (("classical", "tab:orange"), ("agent", "tab:blue")):
-            xyz = np.array(flown[(controller, name)])
-            ax.plot(
-                *xyz.T,
-                color=style,
-                lw=1.5,
-                label={"agent": "learned (policies/colav.json)"}.get(controller, "classical rule"),
-            )
-        ax.set(
-            xlabel="north m",
-            ylabel="east m",
-            zlabel="down m",
-            title=f"{name} (colav test split)",
-        )
-        ax.invert_zaxis()
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        path = OUT / f"scene-{name}.png"
-        fig.savefig(path, dpi=100)
-        paths.append(path)
-    return paths
+    controllers = {
+        "classical": (f"classical={CLASSICAL}", "tab:orange", "classical rule"),
+        "agent": (f"agent={AGENT}", "tab:blue", "learned (policies/colav.json)"),
+    }
+    return colav_scene_figures(controllers, SCENES, OUT, FMU)
 
 
 def main() -> None:

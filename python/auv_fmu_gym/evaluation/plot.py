@@ -235,3 +235,53 @@ def seed_band_panel(ax, curves, reference: float, reference_label: str, title: s
     pad = 0.1 * (high - low or 1.0)
     ax.set_ylim(low - pad, high + pad)
     ax.legend(fontsize=7)
+
+
+def colav_scene_figures(
+    controllers: dict[str, tuple[str, str, str]], scenes: tuple[str, ...], out: str | Path, fmu: str | Path
+) -> list[Path]:
+    """`scene-NAME.png` per fixed colav scene: its spheres, its path and each controller's trajectory in 3D, flown
+    by the runtime (`auv-policy-run fly --csv`, the test split's scene). `controllers`: label -> (spec, colour,
+    legend)."""
+    import io
+    import subprocess
+    import tempfile
+
+    from auv_fmu_gym import suite
+    from auv_fmu_gym.basics.files import read_section
+
+    suites_file = suite.default_suites_file()
+    section = read_section(suites_file, suite.SUITES_VERSIONS, "colav", "suite", suite.SuiteError)
+    conditions = {c["name"]: c for c in section["conditions"] if c["name"] in scenes}
+    command = [str(suite.find_runtime()), "fly", "--fmu", str(fmu), "--suite", "colav", "--suites", str(suites_file)]
+    for spec, _, _ in controllers.values():
+        command += ["--controller", spec]
+    for name in scenes:
+        command += ["--condition", name]
+    with tempfile.TemporaryDirectory() as tmp:
+        trajectories = Path(tmp) / "scenes.csv"
+        subprocess.run([*command, "--csv", str(trajectories)], check=True, capture_output=True, text=True)
+        text = trajectories.read_text()
+    flown: dict[tuple[str, str], list[tuple[float, float, float]]] = {}
+    for r in csv.DictReader(io.StringIO(text)):
+        flown.setdefault((r["controller"], r["condition"]), []).append((float(r["x"]), float(r["y"]), float(r["z"])))
+    plt = _pyplot()
+    paths = []
+    for name in scenes:
+        spheres = np.array([[float(v) for v in s.split(",")] for s in conditions[name]["obstacles"].split(";")])
+        fig = plt.figure(figsize=(7, 5.5))
+        ax = fig.add_subplot(projection="3d")
+        u, v = np.mgrid[0 : 2 * np.pi : 12j, 0 : np.pi : 7j]
+        for x, y, z, r in spheres:
+            ax.plot_wireframe(
+                x + r * np.cos(u) * np.sin(v), y + r * np.sin(u) * np.sin(v), z + r * np.cos(v), color="0.7", lw=0.3
+            )
+        waypoints = np.array([[float(c) for c in w.split(",")] for w in conditions[name]["waypoints"].split(";")])
+        ax.plot(*waypoints.T, "k--", lw=0.8, label="path")
+        for label, (_, colour, legend) in controllers.items():
+            ax.plot(*np.array(flown[(label, name)]).T, color=colour, lw=1.5, label=legend)
+        ax.set(xlabel="north m", ylabel="east m", zlabel="down m", title=f"{name} (colav test split)")
+        ax.invert_zaxis()
+        ax.legend(fontsize=8)
+        paths.append(_save(fig, Path(out) / f"scene-{name}.png"))
+    return paths
