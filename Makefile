@@ -15,7 +15,7 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo eval test wheel fmu agents agents3 ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust pid-operational pid-adaptive laws colav-classical colav-learned
+.PHONY: demo eval test wheel fmu agents agents3 ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust pid-operational pid-adaptive laws colav-classical colav-field colav-learned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -480,6 +480,16 @@ laws: fmu venv runtime
 ## rule (experiments/colav-classical; about 14 minutes). Its values are also the FMU's avoidance.* defaults.
 colav-classical: fmu venv runtime
 	AUV_FMU=$(FMU) bash experiments/colav-classical/run.sh
+
+## The second classical avoidance, the potential field the master flies through the autopilots' setpoints (issue 44):
+## tuned as the rule was (150 trials, the 5 best on validation; policies/colav_field.json), then every method on the
+## validation split and the field on the test split once (experiments/colav-field; about 13 minutes: 8 of tuning). A
+## second run re-renders the test report from its kept rows.
+colav-field: fmu venv runtime
+	AUV_FMU=$(FMU) bash experiments/colav-field/run.sh
+	$(PY) experiments/colav-field/analyze.py --stage validation
+	$(PY) experiments/colav-field/analyze.py --stage test
+	$(PY) experiments/colav-field/figures.py
 
 ## Learned collision avoidance (issue 29): colav-paper (the authors' curriculum) and colav-mix (ours), 5 seeds each,
 ## two trainings at a time; the choice on the colav validation split, the chosen agent as policies/colav.json, the
