@@ -365,4 +365,6 @@ def test_the_track_reward_adds_the_distance_from_the_path_to_the_authors():
     assert rewards.path_colav_track(*args, 0.0, 0.0) == authors
     assert rewards.path_colav_track(*args, 3.0, -4.0) == pytest.approx(authors - 0.05 * (1 - math.exp(-1.0)), abs=1e-15)
     assert rewards.path_colav_track(*args, 300.0, 400.0) == pytest.approx(authors - 0.05, abs=1e-15)
-    assert set(PathColavEnv.reward_functions) == {"paper", "track"}
+    heavy = rewards.path_colav_track(*args, 3.0, -4.0, *rewards.COLAV_TRACK["track-heavy"])
+    assert heavy == pytest.approx(authors - 0.5 * (1 - math.exp(-1.0)), abs=1e-15), "track-heavy: 10 times the weight"
+    assert set(PathColavEnv.reward_functions) == {"paper", *rewards.COLAV_TRACK}

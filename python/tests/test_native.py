@@ -61,6 +61,7 @@ CASES = {
     "PathColavTrack": [
         {"level": "advanced", "n_waypoints": 5, "max_steps": 400, "min_reward": -1e9, "reward": "track"},
         {"level": ["beginner", "expert"], "n_waypoints": 7, "collision_ends": True, "reward": "track", "threads": 2},
+        {"level": "expert", "n_waypoints": 5, "max_steps": 400, "min_reward": -1e9, "reward": "track-heavy"},
     ],
     # corrections on the classical rule, the tuned rule's file and the FMU's own values, one with its own scale
     "ResidualColav": [

@@ -81,8 +81,8 @@ def _reward(batch, env: AuvFmuEnv) -> None:
             [rewards.COLAV_PATH_WEIGHT, rewards.COLAV_AVOID_WEIGHT, rewards.COLAV_FIN_WEIGHT],
             rewards.COLAV_SCALE,
             rewards.COLAV_EPSILON,
-            (env._ie, env._ih, rewards.COLAV_TRACK_WEIGHT, rewards.COLAV_TRACK_WIDTH)
-            if env.reward_variant == "track"
+            (env._ie, env._ih, *rewards.COLAV_TRACK[env.reward_variant])
+            if env.reward_variant in rewards.COLAV_TRACK
             else None,
         )
     elif fn is paper_e2e:

@@ -81,7 +81,7 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
         names = self.output_names
         self._iphi, self._ip, first = names.index("phi"), names.index("p"), names.index(readings[0])
         # bound: the base step calls it as reward(values, applied)
-        self._reward = self._colav_track_reward if self.reward_variant == "track" else self._colav_reward
+        self._reward = self._colav_track_reward if self.reward_variant in rewards.COLAV_TRACK else self._colav_reward
         self._isonar = first
         self._sonar = self.fmu.outputs[first : first + SONAR_READINGS]
         self._ixyz_goal = tuple(names.index(n) for n in "xyz")
@@ -159,9 +159,14 @@ class PathColavEnv(AuvFmuEnv, agent="PathColav"):
             *applied,
             values[self._ie],
             values[self._ih],
+            *rewards.COLAV_TRACK[self.reward_variant],
         )
 
-    reward_functions: ClassVar[dict[str, Any]] = {"paper": _colav_reward, "track": _colav_track_reward}
+    reward_functions: ClassVar[dict[str, Any]] = {
+        "paper": _colav_reward,
+        "track": _colav_track_reward,
+        "track-heavy": _colav_track_reward,
+    }
 
     def _ends(self, info: dict[str, Any], values, done, ints, total: float, steps: int) -> tuple[bool, bool]:
         """The path's end, a collision (with `collision_ends`) or the reward floor, then the step cap; at an end

@@ -35,6 +35,10 @@ Variants (`VARIANTS`, the environments' `reward` argument):
   the authors' reward prices the angles to the line of sight only, so their agents leave the path by 3-13 m RMS
   between obstacles. The width (sigma 5 m) prices the detours of 1-10 m an avoidance makes; at 5 m off the path it
   costs 0.032 a step, as much as flying 45 degrees off the line of sight does in the path term.
+- `track-heavy` (the collision-avoidance agents only, issue 44): `track` with 10 times the weight (-0.5): the
+  `track` agents kept 2-3 m of depth error even with nothing in sight, their track term outweighed by the authors'
+  terms; here 2 m off the path costs 0.074 a step and 5 m 0.32, as much as flying 63 and 131 degrees off the line
+  of sight in the path term, and the farthest detour 0.5, about the path term's whole range (0.6).
 
 Collision avoidance (`path_colav`, the PathColav agent, MODEL.md section 11): the authors' reward on the raw
 15 x 15 sonar readings, the course and elevation errors of `obs_colav`, the true roll and roll rate, and both fin
@@ -70,6 +74,7 @@ VARIANTS = (
     "metres-gaussian",
     "metres-gaussian-wide",
     "track",
+    "track-heavy",
 )
 # metres-smooth: the fin's change from one 0.1 s step to the next, (a_k - a_(k-1))^2 in normalized units, costs this
 # much: a chattering fin (+-0.4 every step) pays about 0.03 a step, a smooth one nothing to speak of.
@@ -187,6 +192,8 @@ def colav_closeness(closeness: np.ndarray) -> float:
 # track: the weight and width (1/m^2: sigma 5 m) of the Gaussian on the distance from the path
 COLAV_TRACK_WEIGHT = -0.05
 COLAV_TRACK_WIDTH = 0.04
+# The colav variants with a track term: variant -> (weight, width); track-heavy weighs it 10 times (issue 44).
+COLAV_TRACK = {"track": (COLAV_TRACK_WEIGHT, COLAV_TRACK_WIDTH), "track-heavy": (-0.5, COLAV_TRACK_WIDTH)}
 
 
 def path_colav_track(
@@ -199,11 +206,14 @@ def path_colav_track(
     elevator: float,
     e: float,
     h: float,
+    weight: float = COLAV_TRACK_WEIGHT,
+    width: float = COLAV_TRACK_WIDTH,
 ) -> float:
-    """`path_colav` plus COLAV_TRACK_WEIGHT (1 - exp(-COLAV_TRACK_WIDTH (e^2 + h^2))), e and h the track errors (m)."""
+    """`path_colav` plus weight (1 - exp(-width (e^2 + h^2))), e and h the track errors (m): `track`'s by default,
+    `COLAV_TRACK[variant]` for the others."""
     d2 = e * e + h * h
-    return path_colav(chi_err, upsilon_err, phi, p, closeness, rudder, elevator) + COLAV_TRACK_WEIGHT * (
-        1.0 - math.exp(-COLAV_TRACK_WIDTH * d2)
+    return path_colav(chi_err, upsilon_err, phi, p, closeness, rudder, elevator) + weight * (
+        1.0 - math.exp(-width * d2)
     )
 
 
