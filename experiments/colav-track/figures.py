@@ -4,8 +4,9 @@ Usage: python experiments/colav-track/figures.py [OUT_DIR]
 
 tradeoff.png: per level of the colav test split (intermediate to expert), each method's success against its RMS h,
 means over (seed, scenario) with the two-level 95% intervals of its experiment's summary.json (the rule, one
-deterministic controller: its point), for the rule, colav-paper and colav-mix (experiments/colav-learned),
-colav-residual, colav-track and colav-track-obs.
+deterministic controller: its point; the potential field, also deterministic: its interval over the scenarios), for
+the rule, colav-paper and colav-mix (experiments/colav-learned), colav-residual, colav-track, colav-track-obs and
+colav-track-heavy, and the second classical method, the potential field (experiments/colav-field).
 Up and to the left is better: issue 44 asks for the upper left corner beside the rule.
 """
 
@@ -26,6 +27,7 @@ SOURCES = {
     "colav-residual": ("colav-residual", "colav-residual"),
     "colav-track": ("colav-track", "colav-track"),
     "colav-track-obs": ("colav-track-obs", "colav-track-obs"),
+    "potential field": ("colav-field", "field"),
 }
 
 

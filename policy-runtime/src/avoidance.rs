@@ -7,26 +7,25 @@ use std::collections::BTreeMap;
 
 pub const FORMAT: &str = "auv-fmu-avoidance";
 pub const VERSION: u32 = 1;
-/// The rule's parameters a file may set, and the switch that a file turns on.
-pub const PARAMETERS: [&str; 3] = ["avoidance.distance", "avoidance.margin", "avoidance.gain"];
-/// Each parameter's rule (the FMU's `min` and `max`), as the refusal states it, and its largest value.
-const RULES: [(&str, &str, f64); 3] = [
+/// Each parameter's rule (the FMU's `min` and `max`), as the refusal states it.
+const RULES: [crate::gains::Rule; 3] = [
     (
         "avoidance.distance",
         "the blocking distance is a finite number >= 0 (m)",
-        f64::INFINITY,
+        |v| v >= 0.0,
     ),
     (
         "avoidance.margin",
         "the blocking margin is a finite number >= 0 (rad)",
-        f64::INFINITY,
+        |v| v >= 0.0,
     ),
     (
         "avoidance.gain",
         "the gain is a finite number from 0 to 1",
-        1.0,
+        |v| (0.0..=1.0).contains(&v),
     ),
 ];
+/// The switch that a file turns on.
 pub const SWITCH: &str = "avoidance.enabled";
 
 /// Whether `text` is a rule document (its `format` field).
@@ -34,28 +33,10 @@ pub fn is_avoidance(text: &str) -> bool {
     crate::gains::has_format(text, FORMAT)
 }
 
-/// The parameters of a document, checked: every one of [`PARAMETERS`], each by its rule (finite, not negative, the
+/// The parameters of a document, checked: every one of `RULES`' names and no other, each by its rule (finite, not negative, the
 /// gain at most 1); a refusal states the rule of the parameter at fault.
 pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
-    let parameters = crate::gains::numbers(text, FORMAT, VERSION, "parameters")?;
-    if let Some(unknown) = parameters
-        .keys()
-        .find(|k| !PARAMETERS.contains(&k.as_str()))
-    {
-        return Err(format!(
-            "{unknown:?} is no parameter of the rule ({})",
-            PARAMETERS.join(", ")
-        ));
-    }
-    for (name, rule, max) in RULES {
-        let value = *parameters
-            .get(name)
-            .ok_or_else(|| format!("{name} is missing"))?;
-        if !value.is_finite() || !(0.0..=max).contains(&value) {
-            return Err(format!("{name} = {value}: {rule}"));
-        }
-    }
-    Ok(parameters)
+    crate::gains::checked_parameters(text, FORMAT, VERSION, "the rule", &RULES)
 }
 
 #[cfg(test)]

@@ -26,38 +26,27 @@ use std::collections::BTreeMap;
 
 pub const FORMAT: &str = "auv-fmu-potential-field";
 pub const VERSION: u32 = 1;
-/// The field's parameters, in the order [`Field::new`] takes them.
-pub const PARAMETERS: [&str; 4] = [
-    "field.distance",
-    "field.repulsion",
-    "field.circulation",
-    "field.memory",
-];
-/// Each parameter's rule as a refusal states it, and its bounds.
-const RULES: [(&str, &str, f64, f64); 4] = [
+/// Each parameter's rule as a refusal states it.
+const RULES: [crate::gains::Rule; 4] = [
     (
         "field.distance",
         "the influence distance is a finite number > 0 (m)",
-        0.0,
-        f64::INFINITY,
+        |v| v > 0.0,
     ),
     (
         "field.repulsion",
         "the repulsion is a finite number >= 0",
-        0.0,
-        f64::INFINITY,
+        |v| v >= 0.0,
     ),
     (
         "field.circulation",
         "the circulation is a finite number >= 0",
-        0.0,
-        f64::INFINITY,
+        |v| v >= 0.0,
     ),
     (
         "field.memory",
         "the memory is a finite number from 0 up to, not including, 1",
-        0.0,
-        1.0,
+        |v| (0.0..1.0).contains(&v),
     ),
 ];
 /// The sonar's grid (fmu-src/model/sonar.rs).
@@ -88,32 +77,9 @@ pub fn is_field(text: &str) -> bool {
     crate::gains::has_format(text, FORMAT)
 }
 
-/// The parameters of a document, checked: every one of [`PARAMETERS`] and no other, each by its rule.
+/// The parameters of a document, checked: every one of `RULES`' names and no other, each by its rule.
 pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
-    let parameters = crate::gains::numbers(text, FORMAT, VERSION, "parameters")?;
-    if let Some(unknown) = parameters
-        .keys()
-        .find(|k| !PARAMETERS.contains(&k.as_str()))
-    {
-        return Err(format!(
-            "{unknown:?} is no parameter of the field ({})",
-            PARAMETERS.join(", ")
-        ));
-    }
-    for (name, rule, low, high) in RULES {
-        let value = *parameters
-            .get(name)
-            .ok_or_else(|| format!("{name} is missing"))?;
-        let inside = match name {
-            "field.distance" => value > low && value < high,
-            "field.memory" => (low..high).contains(&value),
-            _ => value >= low && value < high,
-        };
-        if !value.is_finite() || !inside {
-            return Err(format!("{name} = {value}: {rule}"));
-        }
-    }
-    Ok(parameters)
+    crate::gains::checked_parameters(text, FORMAT, VERSION, "the field", &RULES)
 }
 
 /// The course to within half a turn of `a`'s origin: `a` wrapped to [-pi, pi).

@@ -44,6 +44,37 @@ pub(crate) fn numbers(
     serde_json::from_value(values).map_err(|e| format!("`{field}`: {e}"))
 }
 
+/// A parameter's rule: its name, the rule as a refusal states it, and whether a finite value keeps it.
+pub(crate) type Rule = (&'static str, &'static str, fn(f64) -> bool);
+
+/// The `parameters` of a parameter file of `format` (the avoidance rule, the potential field): every one of `rules`
+/// and no other name (a refusal names `what` and the names it has), each finite and kept by its rule.
+pub(crate) fn checked_parameters(
+    text: &str,
+    format: &str,
+    version: u32,
+    what: &str,
+    rules: &[Rule],
+) -> Result<BTreeMap<String, f64>, String> {
+    let parameters = numbers(text, format, version, "parameters")?;
+    let names: Vec<&str> = rules.iter().map(|(name, _, _)| *name).collect();
+    if let Some(unknown) = parameters.keys().find(|k| !names.contains(&k.as_str())) {
+        return Err(format!(
+            "{unknown:?} is no parameter of {what} ({})",
+            names.join(", ")
+        ));
+    }
+    for (name, rule, keeps) in rules {
+        let value = *parameters
+            .get(*name)
+            .ok_or_else(|| format!("{name} is missing"))?;
+        if !value.is_finite() || !keeps(value) {
+            return Err(format!("{name} = {value}: {rule}"));
+        }
+    }
+    Ok(parameters)
+}
+
 /// A parameter file's `format` and `version` against the ones this runtime reads.
 pub(crate) fn check_header(
     found: &str,

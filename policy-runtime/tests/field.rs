@@ -4,11 +4,11 @@
 
 mod common;
 
-use common::{root, suite, with_fmu};
-use policy_runtime::closed_loop::{Transfer, Worker};
+use common::{colav_scenarios, root, with_fmu};
+use policy_runtime::closed_loop::Transfer;
 use policy_runtime::controller::{Controller, Spec};
 use policy_runtime::runner::fly_all;
-use policy_runtime::suite::{expand_all, Scenario};
+use policy_runtime::suite::Scenario;
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -27,9 +27,7 @@ fn colav(
     conditions: &[&str],
     split: &str,
 ) -> Vec<Scenario> {
-    let mut w = Worker::new(fmu, lib, "expand").unwrap();
-    let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
-    expand_all(&suite("colav"), &names, split, Some(2), fmu, &mut w.inst).unwrap()
+    colav_scenarios(fmu, lib, conditions, split, 2)
 }
 
 #[test]

@@ -231,7 +231,8 @@ def cmd_collect(args) -> None:
 
 def cmd_restamp(args) -> None:
     from auv_fmu_gym.basics.files import save_text
-    from auv_fmu_gym.export import law
+    from auv_fmu_gym.evaluation.field import INPUTS as FIELD_INPUTS
+    from auv_fmu_gym.export import field, law
     from auv_fmu_gym.export.avoidance import FORMAT as AVOIDANCE_FORMAT
     from auv_fmu_gym.export.gains import FORMAT as GAINS_FORMAT
     from auv_fmu_gym.export.gains import restamp_gains
@@ -240,12 +241,17 @@ def cmd_restamp(args) -> None:
 
     description = load_model(args.fmu).description
     documents = [json.loads(Path(p).read_text()) for p in args.policy]
-    # the parameter files (gains, the avoidance rule) by format: the key of their values
-    parameter_files = {GAINS_FORMAT: "gains", AVOIDANCE_FORMAT: "parameters"}
+    # the parameter files (gains, the avoidance rule, the potential field) by format: the key of their values, and
+    # what the FMU must have for them (None: the values' names, FMU parameters; the field sets the setpoints)
+    parameter_files = {
+        GAINS_FORMAT: ("gains", None),
+        AVOIDANCE_FORMAT: ("parameters", None),
+        field.FORMAT: ("parameters", [*FIELD_INPUTS, *field.SWITCHES]),
+    }
 
     def stamp(document):
         if document.get("format") in parameter_files:
-            return restamp_gains(document, description, args.evidence, parameter_files[document["format"]])
+            return restamp_gains(document, description, args.evidence, *parameter_files[document["format"]])
         return restamp(document, description, args.evidence)
 
     def guid(document):

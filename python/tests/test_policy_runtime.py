@@ -160,3 +160,21 @@ def test_restamp_moves_a_policy_to_a_new_guid_only_with_its_variables_and_eviden
     assert json.loads(good.read_text())["fmu"]["guid"] == "{old}"
     assert main(["--fmu", str(fmu_path), "restamp", str(good), "--evidence", "x"]) == 0
     assert json.loads(good.read_text())["fmu"]["guid"] == md.guid
+
+
+def test_restamp_moves_the_potential_field_whose_values_are_not_fmu_parameters(fmu_path, tmp_path):
+    """The field's values are the master's (field.*), not the FMU's: a restamp checks that the FMU still has the
+    setpoint inputs and switches it flies through, as the gains' and the rule's check their parameters."""
+    from auv_fmu_gym.cli import main
+    from auv_fmu_gym.export.gains import restamp_gains
+
+    md = read_model_description(fmu_path)
+    document = json.loads((ROOT / "policies" / "colav_field.json").read_text())
+    document["description"]["fmu_guid"] = "{old}"
+    path = tmp_path / "field.json"
+    path.write_text(json.dumps(document))
+    assert main(["--fmu", str(fmu_path), "restamp", str(path), "--evidence", "rows compared"]) == 0
+    moved = json.loads(path.read_text())
+    assert moved["description"]["fmu_guid"] == md.guid and moved["parameters"] == document["parameters"]
+    with pytest.raises(ValueError, match="lacks the parameters chi_d_gone"):
+        restamp_gains(document, md, "rows compared", "parameters", ["chi_d_gone"])

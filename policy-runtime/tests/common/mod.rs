@@ -106,3 +106,24 @@ pub fn test_path(fmu: &Fmu, lib: &Library, max_steps: usize) -> Scenario {
     s.max_steps = s.max_steps.min(max_steps);
     s
 }
+
+/// The first `limit` scenarios of each of `conditions` in `split` of the committed `colav` suite.
+pub fn colav_scenarios(
+    fmu: &Fmu,
+    lib: &Library,
+    conditions: &[&str],
+    split: &str,
+    limit: usize,
+) -> Vec<Scenario> {
+    let mut w = Worker::new(fmu, lib, "expand").unwrap();
+    let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
+    expand_all(
+        &suite("colav"),
+        &names,
+        split,
+        Some(limit),
+        fmu,
+        &mut w.inst,
+    )
+    .unwrap()
+}

@@ -5,14 +5,12 @@ elevation setpoints. Written by `auv-fmu-gym tune-avoidance --method field` (eva
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any
 
-from auv_fmu_gym.export.gains import read_document
+from auv_fmu_gym.export.gains import read_parameters
 
 FORMAT, VERSION = "auv-fmu-potential-field", 1
-PARAMETERS = ("field.distance", "field.repulsion", "field.circulation", "field.memory")
 # Each parameter's rule as a refusal states it, and whether a value is inside: field.rs's RULES.
 RULES = {
     "field.distance": ("the influence distance is a finite number > 0 (m)", lambda v: v > 0),
@@ -20,6 +18,7 @@ RULES = {
     "field.circulation": ("the circulation is a finite number >= 0", lambda v: v >= 0),
     "field.memory": ("the memory is a finite number from 0 up to, not including, 1", lambda v: 0 <= v < 1),
 }
+PARAMETERS = tuple(RULES)
 # What the master sets on the FMU while a field flies: the autopilots follow its setpoints.
 SWITCHES = ("setpoint.course_external", "setpoint.elevation_external")
 
@@ -27,18 +26,7 @@ SWITCHES = ("setpoint.course_external", "setpoint.elevation_external")
 def read_field(path: str | Path) -> dict[str, float] | None:
     """The parameters of an `auv-fmu-potential-field` file, checked as the runtime checks them; None if the file
     is another format."""
-    document = read_document(path, FORMAT, VERSION)
-    if document is None:
-        return None
-    parameters = document.get("parameters")
-    if not isinstance(parameters, dict) or set(parameters) != set(PARAMETERS):
-        raise ValueError(f"{path}: the parameters must be exactly {', '.join(PARAMETERS)}")
-    for name, (rule, inside) in RULES.items():
-        value = parameters[name]
-        finite = isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
-        if not finite or not inside(value):
-            raise ValueError(f"{path}: {name} = {value!r}: {rule}")
-    return {k: float(v) for k, v in parameters.items()}
+    return read_parameters(path, FORMAT, VERSION, RULES)
 
 
 def field_document(parameters: dict[str, float], description: dict[str, Any]) -> dict[str, Any]:

@@ -29,6 +29,26 @@ def read_document(path: str | Path, format_: str, version: int) -> dict[str, Any
     return document
 
 
+def read_parameters(
+    path: str | Path, format_: str, version: int, rules: dict[str, tuple[str, Any]]
+) -> dict[str, float] | None:
+    """The `parameters` of a parameter file of `format_` (the avoidance rule, the potential field), checked as the
+    runtime checks them: exactly the names of `rules` (name -> (the rule as a refusal states it, whether a finite
+    value keeps it)), each finite and kept; None if the file is another format."""
+    document = read_document(path, format_, version)
+    if document is None:
+        return None
+    parameters = document.get("parameters")
+    if not isinstance(parameters, dict) or set(parameters) != set(rules):
+        raise ValueError(f"{path}: the parameters must be exactly {', '.join(rules)}")
+    for name, (rule, keeps) in rules.items():
+        value = parameters[name]
+        finite = isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+        if not finite or not keeps(value):
+            raise ValueError(f"{path}: {name} = {value!r}: {rule}")
+    return {k: float(v) for k, v in parameters.items()}
+
+
 def read_gains(path: str | Path) -> dict[str, float] | None:
     """The gains of an `auv-fmu-pid-gains` file, checked as the runtime checks them (policy-runtime/src/gains.rs:
     `autopilot.LOOP_TERM` names only, finite values >= 0, at least one); None if the file is another format."""
@@ -55,15 +75,22 @@ def gains_document(gains: dict[str, float], description: dict[str, Any]) -> dict
     return {"format": FORMAT, "version": VERSION, "description": description, "gains": gains}
 
 
-def restamp_gains(document: dict[str, Any], model_description, evidence: str, values: str = "gains") -> dict[str, Any]:
-    """The parameter file `document` (gains; with `values="parameters"`, the avoidance rule) for the FMU of
-    `model_description`, whose GUID has changed with the file's behaviour shown unchanged (`evidence`, recorded in
-    `description.restamped` with the old GUID); every value must still be a parameter of that FMU. The runtime refuses
-    a parameter file stamped for another FMU (`description.fmu_guid`), so a new GUID needs this restamp."""
+def restamp_gains(
+    document: dict[str, Any],
+    model_description,
+    evidence: str,
+    values: str = "gains",
+    needs: list[str] | None = None,
+) -> dict[str, Any]:
+    """The parameter file `document` (gains; with `values="parameters"`, the avoidance rule or the potential field)
+    for the FMU of `model_description`, whose GUID has changed with the file's behaviour shown unchanged (`evidence`,
+    recorded in `description.restamped` with the old GUID); the FMU must still have what the file sets or writes
+    (`needs`; by default the names of its values, the FMU parameters they are). The runtime refuses a parameter file
+    stamped for another FMU (`description.fmu_guid`), so a new GUID needs this restamp."""
     if not evidence.strip():
         raise ValueError("restamp needs the evidence that the FMU's behaviour is unchanged")
     names = {v.name for v in model_description.modelVariables}
-    missing = [n for n in document.get(values, {}) if n not in names]
+    missing = [n for n in (needs if needs is not None else document.get(values, {})) if n not in names]
     if missing:
         raise ValueError(f"the FMU {model_description.guid} lacks the parameters {', '.join(missing)}")
     old = document.get("description", {}).get("fmu_guid")
