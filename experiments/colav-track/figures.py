@@ -27,6 +27,7 @@ SOURCES = {
     "colav-residual": ("colav-residual", "colav-residual"),
     "colav-track": ("colav-track", "colav-track"),
     "colav-track-obs": ("colav-track-obs", "colav-track-obs"),
+    "colav-track-heavy": ("colav-track-heavy", "colav-track-heavy"),
     "potential field": ("colav-field", "field"),
 }
 
