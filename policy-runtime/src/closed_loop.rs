@@ -8,6 +8,7 @@
 
 use crate::adaptive::{self, Adapter, LoopSummary};
 use crate::controller::Controller;
+use crate::detour::Detour;
 use crate::field::{self, Field};
 use crate::metrics::{Accumulator, Metrics, Signals};
 use crate::session::{check, initialize};
@@ -230,7 +231,7 @@ impl<'a> Worker<'a> {
         if !controller.avoidance.is_empty() {
             parameters.insert(crate::avoidance::SWITCH.into(), true.into());
         }
-        if controller.field.is_some() {
+        if controller.field.is_some() || controller.detour.is_some() {
             for switch in field::SWITCHES {
                 parameters.insert(switch.into(), true.into());
             }
@@ -265,8 +266,8 @@ impl<'a> Worker<'a> {
         };
         let mut adapt_signals = [0.0; adaptive::SIGNALS.len()];
         // The potential field: the readings and the pose it reads, the setpoints it writes.
-        let field_vrs = match &controller.field {
-            Some(_) => Some((
+        let field_vrs = match controller.field.is_some() || controller.detour.is_some() {
+            true => Some((
                 field::readings()
                     .iter()
                     .map(|n| fmu.vr(n))
@@ -277,7 +278,7 @@ impl<'a> Worker<'a> {
                     .map(|n| fmu.vr(n))
                     .collect::<Result<Vec<_>, _>>()?,
             )),
-            None => None,
+            false => None,
         };
         let mut field_signals = vec![0.0; field::READINGS + field::POSE.len()];
         let inst = &mut self.inst;
@@ -294,9 +295,10 @@ impl<'a> Worker<'a> {
             },
             ..Clear::default()
         };
-        let mut potential = match &controller.field {
-            Some(parameters) => Some(Field::new(parameters, sonar(fmu, inst)?)),
-            None => None,
+        let mut potential: Option<Box<dyn Steer>> = match (&controller.field, &controller.detour) {
+            (Some(p), _) => Some(Box::new(Field::new(p, sonar(fmu, inst)?))),
+            (_, Some(p)) => Some(Box::new(Detour::new(p, sonar(fmu, inst)?))),
+            _ => None,
         };
         // A history policy starts each flight with no past.
         for p in controller.policies.iter_mut() {
@@ -359,7 +361,7 @@ impl<'a> Worker<'a> {
                     let (chi, upsilon) = f.targets(row.steps, readings, pose);
                     check(
                         inst.set_real(input_vrs, &[chi, upsilon]),
-                        "setting the potential field's setpoints",
+                        "setting the avoidance's setpoints",
                         inst,
                     )?;
                 }
@@ -404,7 +406,25 @@ impl<'a> Worker<'a> {
     }
 }
 
-/// The sonar of an initialized instance, as the potential field needs it.
+/// An avoidance the master flies through the autopilots' setpoints: the targets at communication point `k` from
+/// the readings and the pose signals ([`field::POSE`]).
+trait Steer {
+    fn targets(&mut self, k: usize, readings: &[f64], pose: &[f64; 4]) -> (f64, f64);
+}
+
+impl Steer for Field {
+    fn targets(&mut self, k: usize, readings: &[f64], pose: &[f64; 4]) -> (f64, f64) {
+        Field::targets(self, k, readings, pose)
+    }
+}
+
+impl Steer for Detour {
+    fn targets(&mut self, k: usize, readings: &[f64], pose: &[f64; 4]) -> (f64, f64) {
+        Detour::targets(self, k, readings, pose)
+    }
+}
+
+/// The sonar of an initialized instance, as the setpoint avoidances need it.
 fn sonar(fmu: &Fmu, inst: &mut Instance) -> Result<field::Sonar, String> {
     let vrs = field::SONAR
         .iter()

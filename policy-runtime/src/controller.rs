@@ -25,10 +25,12 @@
 //! A **potential-field** file (`field`, `auv-fmu-potential-field`) is the second classical avoidance: the master
 //! computes the course and elevation targets from the sonar before every step and the autopilots follow them
 //! (`field=colav_field.json`, with a gains file beside it if wanted); it needs both fins on their autopilots and
-//! may not stand beside the rule.
+//! may not stand beside the rule. A **detour** file (`auv-fmu-detour`) is the rule with a memory of its detour, flown
+//! the same way (`detour=colav_detour.json`); at most one of the three avoidances flies.
 
 use crate::adaptive;
 use crate::avoidance;
+use crate::detour;
 use crate::field;
 use crate::gains;
 use crate::policy::Policy;
@@ -57,6 +59,8 @@ pub struct Controller {
     pub adaptive: Option<adaptive::Settings>,
     /// The potential field's parameters, flown through the autopilots' setpoints (None: no field).
     pub field: Option<BTreeMap<String, f64>>,
+    /// The rule with a memory, flown through the autopilots' setpoints (None: none).
+    pub detour: Option<BTreeMap<String, f64>>,
     /// The FMU each parameter file (gains, the avoidance rule) was made for: (what, file, its `description.fmu_guid`),
     /// for the files that name one; [`Controller::check_fmu`] refuses another FMU's, as it does an agent's.
     pub stamps: Vec<(&'static str, PathBuf, String)>,
@@ -125,6 +129,7 @@ impl Spec {
         let mut rule = None;
         let mut adapt: Option<adaptive::Settings> = None;
         let mut potential = None;
+        let mut memory = None;
         let mut stamps = Vec::new();
         for f in &self.files {
             let text = std::fs::read_to_string(f).map_err(|e| {
@@ -154,6 +159,16 @@ impl Spec {
                     ));
                 }
                 stamps.extend(gains::stamp(&text).map(|g| ("potential-field", f.clone(), g)));
+            } else if detour::is_detour(&text) {
+                let p = detour::parse(&text)
+                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
+                if memory.replace(p).is_some() {
+                    return Err(format!(
+                        "controller {:?}: more than one detour file",
+                        self.label
+                    ));
+                }
+                stamps.extend(gains::stamp(&text).map(|g| ("detour", f.clone(), g)));
             } else if adaptive::is_adaptive(&text) {
                 let a = adaptive::parse(&text)
                     .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
@@ -228,21 +243,35 @@ impl Spec {
                 ));
             }
         }
-        if potential.is_some() {
-            if rule.is_some() {
-                return Err(format!(
-                    "controller {:?}: a potential-field file beside the avoidance rule's (two avoidances bend one \
-                     pair of targets)",
-                    self.label
-                ));
-            }
+        let steering = [
+            ("the avoidance rule's", rule.is_some()),
+            ("a potential-field file", potential.is_some()),
+            ("a detour file", memory.is_some()),
+        ];
+        let flown: Vec<&str> = steering
+            .iter()
+            .filter(|(_, on)| *on)
+            .map(|(w, _)| *w)
+            .collect();
+        if flown.len() > 1 {
+            return Err(format!(
+                "controller {:?}: {} beside {} (two avoidances bend one pair of targets)",
+                self.label, flown[1], flown[0]
+            ));
+        }
+        if potential.is_some() || memory.is_some() {
+            let what = if potential.is_some() {
+                "potential field"
+            } else {
+                "detour rule"
+            };
             let on = autopilots(&policies);
             if let Some(l) = ["rudder", "elevator"]
                 .iter()
                 .find(|l| !on[&format!("autopilot.{l}")])
             {
                 return Err(format!(
-                    "controller {:?}: the potential field steers through the {l} autopilot, which an agent drives",
+                    "controller {:?}: the {what} steers through the {l} autopilot, which an agent drives",
                     self.label
                 ));
             }
@@ -271,6 +300,7 @@ impl Spec {
             avoidance: rule.unwrap_or_default(),
             adaptive: adapt,
             field: potential,
+            detour: memory,
             stamps,
         })
     }
@@ -286,6 +316,7 @@ impl Controller {
             avoidance: BTreeMap::new(),
             adaptive: None,
             field: None,
+            detour: None,
             stamps: vec![],
         }
     }
@@ -356,6 +387,9 @@ impl Controller {
         }
         if self.field.is_some() {
             text.push_str(" + potential field");
+        }
+        if self.detour.is_some() {
+            text.push_str(" + detour rule");
         }
         text
     }

@@ -83,12 +83,12 @@ pub fn parse(text: &str) -> Result<BTreeMap<String, f64>, String> {
 }
 
 /// The course to within half a turn of `a`'s origin: `a` wrapped to [-pi, pi).
-fn ssa(a: f64) -> f64 {
+pub(crate) fn ssa(a: f64) -> f64 {
     use std::f64::consts::PI;
     (a + PI).rem_euclid(2.0 * PI) - PI
 }
 
-fn ray_angle(k: usize, span: f64) -> f64 {
+pub(crate) fn ray_angle(k: usize, span: f64) -> f64 {
     -0.5 * span + span * k as f64 / (RAYS - 1) as f64
 }
 

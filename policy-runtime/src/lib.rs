@@ -6,8 +6,8 @@
 //! - [`suite`]: the suites file and the one expansion of a scenario into FMU parameter values;
 //! - [`uncertainty`]: a condition's vehicle, sensor and actuator distributions, drawn by that expansion;
 //! - [`controller`]: the controller grammar (`pid`, `LABEL=A.json[+B.json]`), with [`gains`] and [`avoidance`],
-//!   the parameter files a controller may fly with, [`adaptive`], the adaptive PID, and [`field`], the potential-field
-//!   avoidance flown through the autopilots' setpoints;
+//!   the parameter files a controller may fly with, [`adaptive`], the adaptive PID, [`field`], the potential-field
+//!   avoidance, and [`detour`], the rule with a memory, both flown through the autopilots' setpoints;
 //! - [`closed_loop`]: one scenario flown by one controller on one FMU instance;
 //! - [`metrics`]: the figures of a run, with the paper's rewards;
 //! - [`runner`]: many scenarios on worker threads, one instance each;
@@ -18,6 +18,7 @@ pub mod adaptive;
 pub mod avoidance;
 pub mod closed_loop;
 pub mod controller;
+pub mod detour;
 pub mod field;
 pub mod gains;
 pub mod locate;

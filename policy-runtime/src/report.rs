@@ -35,6 +35,9 @@ pub struct ControllerInfo {
     /// The potential field's parameters when the controller flies one (absent otherwise).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub field: Option<std::collections::BTreeMap<String, f64>>,
+    /// The detour rule's parameters when the controller flies it (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub detour: Option<std::collections::BTreeMap<String, f64>>,
 }
 
 impl From<&Controller> for ControllerInfo {
@@ -47,6 +50,7 @@ impl From<&Controller> for ControllerInfo {
             autopilots: c.autopilots(),
             avoidance: c.avoidance.clone(),
             field: c.field.clone(),
+            detour: c.detour.clone(),
         }
     }
 }

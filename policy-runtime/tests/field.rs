@@ -1,6 +1,6 @@
-//! The potential field as a controller file: flown by the master through the autopilots' setpoints, it is the PID
-//! path follower to the bit where nothing is near, it avoids what the PID hits, and the files and combinations it
-//! cannot fly with are refused by name.
+//! The avoidances the master flies through the autopilots' setpoints (the potential field, the rule with a memory) as
+//! controller files: each is the PID path follower to the bit where nothing is near, avoids what the PID hits, and
+//! the files and combinations it cannot fly with are refused by name.
 
 mod common;
 
@@ -20,6 +20,8 @@ fn file(name: &str, format: &str, parameters: &str) -> PathBuf {
 }
 
 const FIELD: &str = r#"{"field.distance": 12.0, "field.repulsion": 4.0, "field.circulation": 1.0, "field.memory": 0.5}"#;
+const DETOUR: &str =
+    r#"{"detour.distance": 10.4, "detour.margin": 1.24, "detour.gain": 0.7, "detour.hold": 3}"#;
 
 fn colav(
     fmu: &fmi_import::Fmu,
@@ -31,48 +33,56 @@ fn colav(
 }
 
 #[test]
-fn the_field_is_the_pid_where_nothing_is_near_and_avoids_what_the_pid_hits() {
+fn each_is_the_pid_where_nothing_is_near_and_avoids_what_the_pid_hits() {
     with_fmu(|fmu, lib| {
-        let path = file("fly", "auv-fmu-potential-field", FIELD);
-        let field = Spec::parse(&format!("field={}", path.display()))
-            .unwrap()
-            .load()
-            .unwrap();
+        let field_file = file("fly", "auv-fmu-potential-field", FIELD);
+        let detour_file = file("fly-detour", "auv-fmu-detour", DETOUR);
+        let load = |label: &str, path: &PathBuf| {
+            Spec::parse(&format!("{label}={}", path.display()))
+                .unwrap()
+                .load()
+                .unwrap()
+        };
+        let (field, detour) = (load("field", &field_file), load("detour", &detour_file));
         assert!(field.description().ends_with("+ potential field"));
+        assert!(detour.description().ends_with("+ detour rule"));
         let mut scenarios = colav(fmu, lib, &["beginner", "advanced"], "validation");
         scenarios.extend(colav(fmu, lib, &["test-sphere"], "test"));
-        let controllers = [Controller::pid(), field];
+        let controllers = [Controller::pid(), field, detour];
         let rows = fly_all(fmu, lib, &controllers, &scenarios, 2, Transfer::Ordered).unwrap();
         let of = |controller: &str, condition: &str| {
             rows.iter()
                 .filter(|r| r.controller == controller && r.scenario.condition == condition)
                 .collect::<Vec<_>>()
         };
-        for r in rows.iter().filter(|r| r.controller == "field") {
+        for r in rows.iter().filter(|r| r.controller != "pid") {
             assert!(r.error.is_none(), "{:?}", r.error);
             for switch in ["setpoint.course_external", "setpoint.elevation_external"] {
                 assert_eq!(r.scenario.parameters.get(switch), Some(&Value::Bool(true)));
             }
         }
-        // nothing to avoid: the setpoints are the line-of-sight targets the FMU would have used, to the bit
-        for (p, f) in of("pid", "beginner").iter().zip(of("field", "beginner")) {
-            assert_eq!(p.steps, f.steps);
-            assert_eq!(p.metrics.rms_e.to_bits(), f.metrics.rms_e.to_bits());
-            assert_eq!(p.metrics.rms_h.to_bits(), f.metrics.rms_h.to_bits());
-        }
-        // among obstacles: the PID collides where the field passes and completes
-        for condition in ["advanced", "test-sphere"] {
-            for (p, f) in of("pid", condition).iter().zip(of("field", condition)) {
-                assert!(p.colav.unwrap().collided, "{condition}");
-                let c = f.colav.unwrap();
-                assert!(c.success, "{condition}: {c:?}");
-                assert!(
-                    f.metrics.rms_e > p.metrics.rms_e,
-                    "it left the path to pass"
-                );
+        for steered in ["field", "detour"] {
+            // nothing to avoid: the setpoints are the line-of-sight targets the FMU would have used, to the bit
+            for (p, f) in of("pid", "beginner").iter().zip(of(steered, "beginner")) {
+                assert_eq!(p.steps, f.steps);
+                assert_eq!(p.metrics.rms_e.to_bits(), f.metrics.rms_e.to_bits());
+                assert_eq!(p.metrics.rms_h.to_bits(), f.metrics.rms_h.to_bits());
+            }
+            // among obstacles: the PID collides where each passes and completes
+            for condition in ["advanced", "test-sphere"] {
+                for (p, f) in of("pid", condition).iter().zip(of(steered, condition)) {
+                    assert!(p.colav.unwrap().collided, "{condition}");
+                    let c = f.colav.unwrap();
+                    assert!(c.success, "{steered} on {condition}: {c:?}");
+                    assert!(
+                        f.metrics.rms_e > p.metrics.rms_e,
+                        "it left the path to pass"
+                    );
+                }
             }
         }
-        std::fs::remove_file(path).ok();
+        std::fs::remove_file(field_file).ok();
+        std::fs::remove_file(detour_file).ok();
     });
 }
 
@@ -84,6 +94,7 @@ fn bad_field_files_and_what_a_field_cannot_fly_with_are_refused_by_name() {
         "auv-fmu-avoidance",
         r#"{"avoidance.distance": 24.0, "avoidance.margin": 0.7, "avoidance.gain": 1.0}"#,
     );
+    let detour = file("detour", "auv-fmu-detour", DETOUR);
     let bad = file(
         "bad",
         "auv-fmu-potential-field",
@@ -114,7 +125,7 @@ fn bad_field_files_and_what_a_field_cannot_fly_with_are_refused_by_name() {
         let err = load(&files).unwrap_err();
         assert!(err.contains(why), "{err}");
     }
-    for f in [good, rule, bad] {
+    for f in [good, rule, bad, detour] {
         std::fs::remove_file(f).ok();
     }
 }

@@ -232,7 +232,7 @@ def cmd_collect(args) -> None:
 def cmd_restamp(args) -> None:
     from auv_fmu_gym.basics.files import save_text
     from auv_fmu_gym.evaluation.field import INPUTS as FIELD_INPUTS
-    from auv_fmu_gym.export import field, law
+    from auv_fmu_gym.export import detour, field, law
     from auv_fmu_gym.export.avoidance import FORMAT as AVOIDANCE_FORMAT
     from auv_fmu_gym.export.gains import FORMAT as GAINS_FORMAT
     from auv_fmu_gym.export.gains import restamp_gains
@@ -247,6 +247,7 @@ def cmd_restamp(args) -> None:
         GAINS_FORMAT: ("gains", None),
         AVOIDANCE_FORMAT: ("parameters", None),
         field.FORMAT: ("parameters", [*FIELD_INPUTS, *field.SWITCHES]),
+        detour.FORMAT: ("parameters", [*FIELD_INPUTS, *field.SWITCHES]),
     }
 
     def stamp(document):
@@ -550,8 +551,9 @@ def parser() -> argparse.ArgumentParser:
         "out", help="file to write (auv-fmu-avoidance, or auv-fmu-potential-field; OUT.trials.csv beside it)"
     )
     a.add_argument(
-        "--method", choices=["rule", "field"], default="rule", help="the FMU's gap-seeking rule (default) or the "
-        "potential field the master flies through the autopilots' setpoints",
+        "--method", choices=["rule", "field", "detour"], default="rule", help="the FMU's gap-seeking rule "
+        "(default), the potential field or the rule with a memory (detour), the last two flown by the master through "
+        "the autopilots' setpoints",
     )  # fmt: skip
     _search_options(a, 40, "the colav suite", "intermediate, proficient, advanced, expert")
     a.set_defaults(func=cmd_tune_avoidance)

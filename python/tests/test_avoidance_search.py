@@ -153,24 +153,35 @@ def test_a_field_file_with_bad_values_or_beside_the_rule_is_refused(tmp_path, fm
         Controller.parse(f"x={good}+{repository_root() / 'policies' / 'cross_track.json'}", fmu_path)
 
 
-def test_both_backends_fly_the_field_alike(tmp_path, fmu_path):
-    """The potential field (policy-runtime/src/field.rs, its twin evaluation/field.py) among obstacles and on the
-    test sphere: the same rows on both backends, the PID's own where nothing is near (beginner)."""
+@pytest.mark.parametrize("method", ["field", "detour"])
+def test_both_backends_fly_the_setpoint_avoidances_alike(tmp_path, fmu_path, method):
+    """The potential field and the rule with a memory (policy-runtime/src/field.rs, detour.rs; their twins
+    evaluation/field.py, detour.py) among obstacles, on the test sphere and at the walls: the same rows on both
+    backends, the PID's own where nothing is near (beginner)."""
     from auv_fmu_gym.evaluation.metrics import METRICS
     from auv_fmu_gym.evaluation.suite_eval import evaluate_suite
+    from auv_fmu_gym.export import detour as detour_file
 
-    path = tmp_path / "field.json"
-    path.write_text(json.dumps(field_file.field_document(FIELD_FIRST, {})))
-    specs = ["pid", f"field={path}"]
+    path = tmp_path / f"{method}.json"
+    document = {
+        "field": lambda: field_file.field_document(FIELD_FIRST, {}),
+        "detour": lambda: detour_file.detour_document(
+            {"detour.distance": 10.4, "detour.margin": 1.24, "detour.gain": 0.7, "detour.hold": 3.0}, {}
+        ),
+    }[method]()
+    path.write_text(json.dumps(document))
+    specs = ["pid", f"{method}={path}"]
     for kw in (
         {"split": "validation", "conditions": ["beginner", "expert"], "limit": 2},
-        {"split": "test", "conditions": ["test-sphere", "vertical"]},
+        {"split": "test", "conditions": ["test-sphere", "vertical", "horizontal"]},
     ):
         kw |= {"suite": "colav", "fmu": fmu_path}
         rt = evaluate_suite(specs, backend="runtime", threads=2, **kw)
         py = evaluate_suite(specs, backend="python", **kw)
         assert py["controllers"] == rt["controllers"]
-        assert rt["controllers"][1]["description"].endswith("+ potential field")
+        assert rt["controllers"][1]["description"].endswith(
+            {"field": "+ potential field", "detour": "+ detour rule"}[method]
+        )
         for a, b in zip(py["rows"], rt["rows"], strict=True):
             where = (b["controller"], b["scenario"])
             # the same flight to the bit: the colav figures (clearance, the tracking on the clear stretches) equal;
@@ -181,10 +192,29 @@ def test_both_backends_fly_the_field_alike(tmp_path, fmu_path):
                     assert a[m] == pytest.approx(b[m], rel=1e-9, abs=1e-12), (where, m)
         by = {(r["controller"], r["condition"], r["index"]): r for r in rt["rows"]}
         for (controller, condition, index), r in by.items():
-            if controller == "field" and condition == "beginner":
+            if controller == method and condition == "beginner":
                 assert r["rms_e"] == by["pid", condition, index]["rms_e"], "nothing near: the PID to the bit"
-            if controller == "field" and condition != "beginner":
+            if controller == method and condition != "beginner":
                 assert r["colav"]["clear_steps"] < r["steps"], "it saw the obstacles"
         if kw["split"] == "test":
             assert by["pid", "test-sphere", 0]["colav"]["collided"]
-            assert by["field", "test-sphere", 0]["colav"]["success"]
+            assert by[method, "test-sphere", 0]["colav"]["success"]
+
+
+def test_the_detour_search_starts_from_the_tuned_rule_and_draws_whole_holds(tmp_path, fmu_path):
+    from auv_fmu_gym.evaluation.avoidance_search import DETOUR_SEARCH
+    from auv_fmu_gym.export import detour as detour_file
+
+    out = tmp_path / "colav_detour.json"
+    args = ["--fmu", fmu_path, "tune-avoidance", str(out), "--method", "detour", "--trials", "3", "--scenarios", "1"]
+    assert main([*args, "--top", "2", "--condition", "proficient", "--no-progress", "--threads", "1"]) == 0
+    document = json.loads(out.read_text())
+    assert detour_file.read_detour(out) == document["parameters"]
+    assert {name for name, _, _ in DETOUR_SEARCH} == set(detour_file.PARAMETERS)
+    rule = default_parameters(fmu_path)
+    assert document["description"]["provisional"] == {
+        **{f"detour.{k.removeprefix('avoidance.')}": v for k, v in rule.items()},
+        "detour.hold": 3.0,
+    }
+    holds = [float(t["detour.hold"]) for t in csv.DictReader(open(out.with_suffix(".trials.csv")))]
+    assert len(holds) == 3 and all(h.is_integer() and 0 <= h <= 30 for h in holds), holds

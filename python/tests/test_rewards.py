@@ -99,7 +99,7 @@ def test_env_refuses_an_unknown_reward_variant(fmu_path):
     with pytest.raises(
         ValueError,
         match="reward must be one of paper, metres, metres-smooth, metres-gauss, metres-gauss-smooth, "
-        "metres-gaussian, metres-gaussian-wide, track, not 'meters'",
+        "metres-gaussian, metres-gaussian-wide, track, track-heavy, not 'meters'",
     ):
         CrossTrackEnv(fmu=fmu_path, reward="meters")
     with pytest.raises(ValueError, match="'track' is not defined for CrossTrackEnv"):

@@ -86,6 +86,7 @@ pub fn agent(label: &str, p: Policy) -> Controller {
         avoidance: Default::default(),
         adaptive: None,
         field: None,
+        detour: None,
         stamps: vec![],
     }
 }

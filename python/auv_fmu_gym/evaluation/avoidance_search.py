@@ -31,6 +31,7 @@ from typing import Any
 from auv_fmu_gym import suite
 from auv_fmu_gym.basics.files import save_text
 from auv_fmu_gym.evaluation.tuning import tune, write_trials
+from auv_fmu_gym.export import detour as detour_file
 from auv_fmu_gym.export import field as field_file
 from auv_fmu_gym.export.avoidance import PARAMETERS, avoidance_document
 
@@ -48,11 +49,21 @@ FIELD_SEARCH = (
     ("field.memory", 0.0, 0.95),
 )
 FIELD_FIRST = {"field.distance": 12.0, "field.repulsion": 4.0, "field.circulation": 1.0, "field.memory": 0.5}
+# The detour rule's: the rule's ranges and a hold of up to 30 sonar updates (30 s); its first trial is the tuned
+# rule's values with a hold of 3 (policies/colav_classical.json, the FMU's defaults).
+DETOUR_SEARCH = (
+    ("detour.distance", 5.0, 25.0),
+    ("detour.margin", 0.05, 1.4),
+    ("detour.gain", 0.2, 1.0),
+    ("detour.hold", 0, 30),
+)
 # method -> (its search, its parameters, its document, its controller's label)
 METHODS = {
     "rule": (SEARCH, PARAMETERS, avoidance_document, "classical"),
     "field": (FIELD_SEARCH, field_file.PARAMETERS, field_file.field_document, "field"),
+    "detour": (DETOUR_SEARCH, detour_file.PARAMETERS, detour_file.detour_document, "detour"),
 }
+METHOD_NAMES = {"rule": "rule", "field": "potential field", "detour": "detour rule"}
 CONDITIONS = ("intermediate", "proficient", "advanced", "expert")
 RMS_WEIGHT = 0.002
 
@@ -122,7 +133,14 @@ def search_avoidance(
 
     search, parameters_of, write, _ = METHODS[method]
     fmu = str(find_fmu(fmu))
-    first = default_parameters(fmu) if method == "rule" else dict(FIELD_FIRST)
+    first = {
+        "rule": lambda: default_parameters(fmu),
+        "field": lambda: dict(FIELD_FIRST),
+        "detour": lambda: {
+            **{f"detour.{k.removeprefix('avoidance.')}": v for k, v in default_parameters(fmu).items()},
+            "detour.hold": 3.0,
+        },
+    }[method]()
     with tempfile.TemporaryDirectory(prefix="auv-fmu-tune-") as tmp:
 
         def fly(parameters: dict[str, float], split: str, limit: int | None):
@@ -130,7 +148,12 @@ def search_avoidance(
             return value, ok, {"success": success}
 
         tuned = tune(
-            lambda trial: {name: trial.suggest_float(name, low, high) for name, low, high in search},
+            lambda trial: {
+                name: float(trial.suggest_int(name, low, high))
+                if isinstance(low, int)
+                else trial.suggest_float(name, low, high)
+                for name, low, high in search
+            },
             fly,
             first,
             trials,
@@ -142,20 +165,22 @@ def search_avoidance(
         )
     first_value, first_ok, first_figures = tuned.first_validation
     description = {
-        "tool": "auv-fmu-gym tune-avoidance" + (" --method field" if method == "field" else ""),
+        "tool": "auv-fmu-gym tune-avoidance" + (f" --method {method}" if method != "rule" else ""),
         "created": tuned.started.isoformat(timespec="seconds"),
         "fmu_guid": load_model(fmu).description.guid,
         "objective": f"failure rate (not completed within the cap, or a collision) + {RMS_WEIGHT} x mean RMS e + RMS h "
-        f"(m), the PID path follower with the {'potential field' if method == 'field' else 'rule'}",
+        f"(m), the PID path follower with the {METHOD_NAMES[method]}",
         "suite": "colav",
         "conditions": list(conditions),
         "train_scenarios_per_condition": scenarios,
         "trials": trials,
         "completed_trials": tuned.completed,
         "sampler": f"optuna {optuna.__version__} TPESampler(seed={seed}), "
-        + ("the FMU's defaults" if method == "rule" else "the field's first values (FIELD_FIRST)")
+        + {"rule": "the FMU's defaults", "field": "the field's first values (FIELD_FIRST)"}.get(
+            method, "the tuned rule's values with a hold of 3"
+        )
         + " as trial 0",
-        "search": {name: [low, high, "uniform"] for name, low, high in search},
+        "search": {name: [low, high, "integer" if isinstance(low, int) else "uniform"] for name, low, high in search},
         "selection": f"the best of the {min(top, tuned.completed)} best train trials on the validation split",
         "wall_seconds": tuned.wall_seconds,
         "chosen_trial": tuned.chosen.number,

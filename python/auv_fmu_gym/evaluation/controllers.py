@@ -93,6 +93,9 @@ class Controller:
     # autopilots' setpoints as the runtime flies it.
     potential: dict[str, float] | None = None
     potential_file: str | None = None
+    # The rule with a memory of an auv-fmu-detour file, flown by evaluation/detour.py through the setpoints.
+    detour: dict[str, float] | None = None
+    detour_file: str | None = None
 
     def __post_init__(self):
         # actuator -> (agent, whether it corrects the autopilot rather than drives the actuator), as the runtime's
@@ -124,6 +127,7 @@ class Controller:
     def parse(cls, text: str, fmu: str | os.PathLike | None = None) -> Controller:
         from auv_fmu_gym.export.adaptive import read_adaptive
         from auv_fmu_gym.export.avoidance import read_avoidance
+        from auv_fmu_gym.export.detour import read_detour
         from auv_fmu_gym.export.field import read_field
         from auv_fmu_gym.export.gains import read_gains
 
@@ -132,6 +136,7 @@ class Controller:
         readers = {
             "avoidance": read_avoidance,
             "potential-field": read_field,
+            "detour": read_detour,
             "adaptive PID": read_adaptive,
             "gains": read_gains,
         }
@@ -168,18 +173,21 @@ class Controller:
             adaptive, gains_file = found["adaptive PID"]
             gains = adaptive["gains"]
         potential, potential_file = found.get("potential-field", (None, None))
+        memory, memory_file = found.get("detour", (None, None))
         made = cls(label, policies, files, gains, gains_file, rule, rule_file, adaptive, potential, potential_file)
-        if potential is not None:
-            if rule_file is not None:
-                raise SpecError(
-                    f"controller {label!r}: a potential-field file beside the avoidance rule's (two avoidances bend "
-                    "one pair of targets)"
-                )
+        made.detour, made.detour_file = memory, memory_file
+        flown = [w for w, f in (("the avoidance rule's", rule_file), ("a potential-field file", potential_file),
+                                ("a detour file", memory_file)) if f is not None]  # fmt: skip
+        if len(flown) > 1:
+            raise SpecError(
+                f"controller {label!r}: {flown[1]} beside {flown[0]} (two avoidances bend one pair of targets)"
+            )
+        if potential is not None or memory is not None:
+            what = "potential field" if potential is not None else "detour rule"
             driven = [loop for loop in ("rudder", "elevator") if not made.autopilots[f"autopilot.{loop}"]]
             if driven:
                 raise SpecError(
-                    f"controller {label!r}: the potential field steers through the {driven[0]} autopilot, which an "
-                    "agent drives"
+                    f"controller {label!r}: the {what} steers through the {driven[0]} autopilot, which an agent drives"
                 )
         if adaptive is not None:
             driven = [loop for loop in adaptive["adaptation"] if not made.autopilots[f"autopilot.{loop}"]]
@@ -218,6 +226,7 @@ class Controller:
             + (" (adaptive gains)" if self.adaptive else " (tuned gains)" if self.gains else "")
             + (" + avoidance rule" if self.avoidance else "")
             + (" + potential field" if self.potential is not None else "")
+            + (" + detour rule" if self.detour is not None else "")
         )
 
     def info(self) -> dict[str, Any]:
@@ -230,6 +239,7 @@ class Controller:
             "autopilots": dict(sorted(self.autopilots.items())),
             **({"avoidance": dict(sorted(self.avoidance.items()))} if self.avoidance else {}),
             **({"field": dict(sorted(self.potential.items()))} if self.potential is not None else {}),
+            **({"detour": dict(sorted(self.detour.items()))} if self.detour is not None else {}),
         }
 
     @property
@@ -237,7 +247,8 @@ class Controller:
         """What the controller sets on the FMU besides the scenario: the autopilot switches, the gains, and the
         avoidance rule switched on with its parameters."""
         rule = {**self.avoidance, "avoidance.enabled": True} if self.avoidance else {}
-        setpoints = dict.fromkeys(FIELD_SWITCHES, True) if self.potential is not None else {}
+        steered = self.potential is not None or self.detour is not None
+        setpoints = dict.fromkeys(FIELD_SWITCHES, True) if steered else {}
         return {**self.autopilots, **self.gains, **rule, **setpoints}
 
     def check_fmu(self, guid: str) -> None:
@@ -253,9 +264,9 @@ def parse_controllers(specs: list[str | Controller], fmu: str | os.PathLike | No
     """Controllers from SPECs (or Controllers), with distinct labels."""
     out = [s if isinstance(s, Controller) else Controller.parse(s, fmu) for s in specs]
     for c in out:
-        if not (c.policies or c.gains or c.avoidance or c.potential) and c.label != PID:
+        if not (c.policies or c.gains or c.avoidance or c.potential or c.detour) and c.label != PID:
             raise SpecError(f"controller {c.label!r}: a controller without agents is `pid`")
-        if c.policies or c.gains or c.avoidance or c.potential:
+        if c.policies or c.gains or c.avoidance or c.potential or c.detour:
             _check_label(c.label, c.label)
     if not out:
         raise SpecError("give at least one controller (pid or LABEL=A.json[+B.json])")

@@ -22,11 +22,11 @@ def readings() -> list[str]:
     return [f"sonar.closeness[{k}]" for k in range(1, READINGS + 1)]
 
 
-def _ssa(a: float) -> float:
+def ssa(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi  # Python's float % is Rust's rem_euclid for a positive divisor
 
 
-def _ray_angle(k: int, span: float) -> float:
+def ray_angle(k: int, span: float) -> float:
     return -0.5 * span + span * k / (RAYS - 1)
 
 
@@ -65,7 +65,7 @@ class Field:
         for index in near.tolist():
             d = self.range * (1.0 - float(closeness[index]))
             i, j = index % RAYS, index // RAYS
-            b = _direction(self.pose[0] + _ray_angle(i, self.span_h), self.pose[1] + _ray_angle(j, self.span_v))
+            b = _direction(self.pose[0] + ray_angle(i, self.span_h), self.pose[1] + ray_angle(j, self.span_v))
             w = (self.distance - d) / self.distance
             w = w * w
             for x in range(3):
@@ -90,4 +90,4 @@ class Field:
         f = [a[x] - self.repulsion * r[x] + self.circulation * n * t_hat[x] for x in range(3)]
         chi = math.atan2(f[1], f[0])
         upsilon = math.atan2(-f[2], math.sqrt(f[0] * f[0] + f[1] * f[1]))
-        return chi_los + _ssa(chi - chi_los), upsilon
+        return chi_los + ssa(chi - chi_los), upsilon

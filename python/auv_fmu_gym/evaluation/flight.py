@@ -17,6 +17,7 @@ from auv_fmu_gym import suite as suites
 from auv_fmu_gym.basics.registry import STEP
 from auv_fmu_gym.envs import parse_waypoints
 from auv_fmu_gym.evaluation import adaptive
+from auv_fmu_gym.evaluation import detour as detour_rule
 from auv_fmu_gym.evaluation import field as potential_field
 from auv_fmu_gym.evaluation.controllers import Controller
 from auv_fmu_gym.fmu import FmuError, FmuInstance, load_model
@@ -63,18 +64,23 @@ def _signal_names(model, controller: Controller) -> list[str]:
         names += [n for n in p.observation_variables if n not in names]
     if controller.adaptive is not None:
         names += [n for n in adaptive.SIGNALS if n not in names]
-    if controller.potential is not None:
+    if _steered(controller):
         names += [n for n in potential_field.readings() + potential_field.POSE if n not in names]
     return names
 
 
+def _steered(controller: Controller) -> bool:
+    """Whether the controller flies an avoidance through the autopilots' setpoints (the field or the detour rule)."""
+    return controller.potential is not None or controller.detour is not None
+
+
 def _written(controller: Controller) -> list[str]:
-    """What a flight writes before every step: the agents' commands, an adaptive PID's gains and a potential
-    field's setpoints."""
+    """What a flight writes before every step: the agents' commands, an adaptive PID's gains and the setpoints of an
+    avoidance the master flies (the potential field, the detour rule)."""
     written = [a for p in controller.policies for a in p.action_variables]
     if controller.adaptive is not None:
         written += adaptive.Adapter(controller.adaptive).names
-    if controller.potential is not None:
+    if _steered(controller):
         written += potential_field.INPUTS
     return written
 
@@ -156,7 +162,7 @@ def fly(
     if adapter is not None:
         signals = np.array([index[n] for n in adaptive.SIGNALS])
         gains = np.array([inputs[n] for n in adapter.names])
-    if controller.potential is not None:
+    if _steered(controller):
         sensed = np.array([index[n] for n in potential_field.readings() + potential_field.POSE])
         setpoints = np.array([inputs[n] for n in potential_field.INPUTS])
     for policy in controller.policies:  # a history policy starts each flight with no past
@@ -174,10 +180,13 @@ def fly(
             out, u, done = inst.outputs, inst.inputs, inst.bool_outputs
             rows.append(out.copy())
             steering = None
-            if controller.potential is not None:
+            if _steered(controller):
                 names_sonar = [*potential_field.SONAR, potential_field.PERIOD]
                 sonar = dict(zip(names_sonar, inst.get(names_sonar), strict=True))
-                steering = potential_field.Field(controller.potential, sonar)
+                if controller.potential is not None:
+                    steering = potential_field.Field(controller.potential, sonar)
+                else:
+                    steering = detour_rule.Detour(controller.detour, sonar)
             k = 0
             while k < max_steps:
                 for policy, obs, act in acting:

@@ -90,10 +90,10 @@ def _runtime_suite(chosen, suite_name, split, conditions, limit, fmu, threads, b
     with tempfile.TemporaryDirectory(prefix="auv-fmu-policies-") as tmp:
         specs = []
         for i, c in enumerate(chosen):
-            if not (c.policies or c.gains or c.avoidance or c.potential):
+            if not (c.policies or c.gains or c.avoidance or c.potential or c.detour):
                 specs.append(PID)
                 continue
-            parameter_files = [f for f in (c.gains_file, c.avoidance_file, c.potential_file) if f]
+            parameter_files = [f for f in (c.gains_file, c.avoidance_file, c.potential_file, c.detour_file) if f]
             files = list(parameter_files)
             policy_files = [f for f in c.files if f not in parameter_files]
             for j, p in enumerate(c.policies):
