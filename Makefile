@@ -15,7 +15,7 @@ LIB := target/$(TARGET)/release/lib$(MODEL_ID).so
 PACK := target/release/fmu-pack
 CARGO_ABOUT_VERSION := 0.9.3
 
-.PHONY: demo eval test wheel fmu agents agents3 ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust pid-operational pid-adaptive laws colav-classical colav-field colav-learned
+.PHONY: demo eval test wheel fmu agents agents3 ssp guid bench train lint venv venv-demo venv-fmugym rust-test py-test clean runtime pid-tuned pid-robust pid-operational pid-adaptive laws colav-classical colav-field colav-detour colav-learned
 
 RUNTIME := target/release/auv-policy-run
 # The committed agents in the controller grammar of the runtime and of `auv-fmu-gym eval`.
@@ -490,6 +490,14 @@ colav-field: fmu venv runtime
 	$(PY) experiments/colav-field/analyze.py --stage validation
 	$(PY) experiments/colav-field/analyze.py --stage test
 	$(PY) experiments/colav-field/figures.py
+
+## The stronger classical rule, the rule with a memory of its detour (issue 44): tuned as the rule and the field were
+## (policies/colav_detour.json), then the classical methods on the validation split and the detour rule on the test
+## split once (experiments/colav-detour). A second run re-renders the test report from its kept rows.
+colav-detour: fmu venv runtime
+	AUV_FMU=$(FMU) bash experiments/colav-detour/run.sh
+	$(PY) experiments/colav-detour/analyze.py --stage validation
+	$(PY) experiments/colav-detour/analyze.py --stage test
 
 ## Learned collision avoidance (issue 29): colav-paper (the authors' curriculum) and colav-mix (ours), 5 seeds each,
 ## two trainings at a time; the choice on the colav validation split, the chosen agent as policies/colav.json, the
