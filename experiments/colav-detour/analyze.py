@@ -39,6 +39,7 @@ CLASSICAL = {
     "detour": f"detour={POLICIES / 'colav_detour.json'}",
 }
 METHODS = {"rule": "classical", "field": "field", "detour": "detour"}
+NAMES = {"classical": "rule", "field": "field", "detour": "detour rule"}  # a label as the criteria name it
 # learned method -> (its rows' label of seed k, the experiment whose kept test rows hold it)
 LEARNED = {
     "colav-paper": ("paper-s{k}", "colav-learned"),
@@ -119,7 +120,7 @@ def main(out: Path) -> None:
         labels = [label.format(k=k) for k in range(5)]
         theirs = [r for r in kept(source) if r["controller"] in labels]
         _, got, _ = test_tables(theirs + reference, [(best, [best]), (method, labels)], (best,), best)
-        criteria = target(got[method], got[best], method)
+        criteria = target(got[method], got[best], method, NAMES[best])
         summary["targets"][method] = {what: {"met": bool(ok), "figure": figure} for what, ok, figure in criteria}
         met = sum(ok for _, ok, _ in criteria)
         lines += [f"### {method}: {met} of {len(criteria)} criteria met", "", *target_lines(criteria), ""]

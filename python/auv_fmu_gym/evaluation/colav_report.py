@@ -102,18 +102,22 @@ def test_tables(
     return lines, methods, per_seed
 
 
-def target(got: dict[str, Any], rule: dict[str, Any], name: str = "learned") -> list[tuple[str, bool, str]]:
-    """Issue 44's criteria for one method's figures (`test_tables`) against the rule's: (what, met, figure)."""
+def target(
+    got: dict[str, Any], rule: dict[str, Any], name: str = "learned", against: str = "rule"
+) -> list[tuple[str, bool, str]]:
+    """Issue 44's criteria for one method's figures (`test_tables`) against the best classical method's (`rule`,
+    named `against` in the criteria): (what, met, figure)."""
     out = []
     for level, rate in TARGET.items():
         s = got[level]["success"]
         out.append((f"success at {level} >= {rate:.0%} (whole interval)", s["ci_low"] >= rate, cell(s, True)))
     d = got["expert"]["d_success_vs_rule"]
-    out.append((f"({name} - rule) success at expert above 0", d["ci_low"] > 0, cell(d, True)))
+    out.append((f"({name} - {against}) success at expert above 0", d["ci_low"] > 0, cell(d, True)))
     for level in LEVELS[1:]:
         for m in ("rms_e", "rms_h"):
             ratio = got[level][m]["mean"] / rule[level][m]["mean"]
-            out.append((f"{m} at {level} <= {TRACKING_RATIO} x the rule's", ratio <= TRACKING_RATIO, f"{ratio:.2f}"))
+            within = ratio <= TRACKING_RATIO
+            out.append((f"{m} at {level} <= {TRACKING_RATIO} x the {against}'s", within, f"{ratio:.2f}"))
     left = list(got["deadend-closed"]["success"]["per_seed"])
     out.append(("the closed dead end left in >= 4 of 5 seeds", sum(v == 1.0 for v in left) >= 4, f"{left}"))
     for wall in ("horizontal", "vertical"):
