@@ -4,9 +4,10 @@ Usage: python experiments/colav-track/figures.py [OUT_DIR]
 
 tradeoff.png: per level of the colav test split (intermediate to expert), each method's success against its RMS h,
 means over (seed, scenario) with the two-level 95% intervals of its experiment's summary.json (the rule, one
-deterministic controller: its point; the potential field, also deterministic: its interval over the scenarios), for
+deterministic controller: its point), for
 the rule, colav-paper and colav-mix (experiments/colav-learned), colav-residual, colav-track, colav-track-obs and
-colav-track-heavy, and the second classical method, the potential field (experiments/colav-field).
+colav-track-heavy, and the other classical methods, the potential field (experiments/colav-field) and the rule with a
+memory (experiments/colav-detour), both deterministic: their intervals are over the scenarios.
 Up and to the left is better: issue 44 asks for the upper left corner beside the rule.
 """
 
@@ -29,6 +30,7 @@ SOURCES = {
     "colav-track-obs": ("colav-track-obs", "colav-track-obs"),
     "colav-track-heavy": ("colav-track-heavy", "colav-track-heavy"),
     "potential field": ("colav-field", "field"),
+    "rule with a memory": ("colav-detour", "detour"),
 }
 
 
