@@ -193,7 +193,8 @@ ssp: fmu agents fmu3 agents3 venv
 ## tree; python/setup.py gives the platform tag.
 WHEEL_RUNTIME := target/$(TARGET)/release/auv-policy-run
 WHEEL_SRC := target/wheel/src
-WHEEL_POLICIES := $(AGENT_POLICIES) policies/pid_tuned.json policies/pid_robust.json policies/colav_classical.json
+WHEEL_POLICIES := $(AGENT_POLICIES) policies/pid_tuned.json policies/pid_robust.json policies/colav_classical.json \
+	policies/colav_field.json policies/colav_detour.json
 WHEEL_VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' python/pyproject.toml)
 WHEEL_FILE := $(CURDIR)/dist/auv_fmu_gym-$(WHEEL_VERSION)-cp311-abi3-manylinux_2_17_x86_64.whl
 .PHONY: wheel

@@ -106,7 +106,7 @@ def test_the_bundle_holds_the_checkouts_files_byte_for_byte():
             assert f"{BUNDLE}/agents/{policy}.fmu" in names
             agent3 = ROOT / "target" / "agents3" / f"{policy}.fmu"  # the FMI 3.0 form (make agents3)
             assert z.read(f"{BUNDLE}/agents3/{policy}.fmu") == agent3.read_bytes()
-        for gains in ("pid_tuned", "pid_robust", "colav_classical"):
+        for gains in ("pid_tuned", "pid_robust", "colav_classical", "colav_field", "colav_detour"):
             assert z.read(f"{BUNDLE}/policies/{gains}.json") == (ROOT / "policies" / f"{gains}.json").read_bytes()
         for config in ("ppo.toml", "scenarios.toml"):
             assert z.read(f"{BUNDLE}/configs/{config}") == (ROOT / "configs" / config).read_bytes()
