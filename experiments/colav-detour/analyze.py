@@ -24,7 +24,7 @@ from typing import Any
 
 from auv_fmu_gym import suite
 from auv_fmu_gym.evaluation import sealed
-from auv_fmu_gym.evaluation.colav_report import LEVELS, choice_table, target, target_lines, test_rows, test_tables
+from auv_fmu_gym.evaluation.colav_report import LEVELS, choice_table, targets_against, test_rows, test_tables
 from auv_fmu_gym.evaluation.colav_rows import flatten
 from auv_fmu_gym.evaluation.seeds import write_report
 
@@ -114,16 +114,13 @@ def main(out: Path) -> None:
         f"## Issue 44's target for every learned method against the best classical method ({best})",
         "",
     ]
-    summary: dict[str, Any] = {"seconds": seconds, "choice": choice, "methods": methods, "targets": {}}
     reference = [r for r in rows if r["controller"] == best]
-    for method, (label, source) in LEARNED.items():
-        labels = [label.format(k=k) for k in range(5)]
-        theirs = [r for r in kept(source) if r["controller"] in labels]
-        _, got, _ = test_tables(theirs + reference, [(best, [best]), (method, labels)], (best,), best)
-        criteria = target(got[method], got[best], method, NAMES[best])
-        summary["targets"][method] = {what: {"met": bool(ok), "figure": figure} for what, ok, figure in criteria}
-        met = sum(ok for _, ok, _ in criteria)
-        lines += [f"### {method}: {met} of {len(criteria)} criteria met", "", *target_lines(criteria), ""]
+    learned = {
+        method: ([label.format(k=k) for k in range(5)], kept(source)) for method, (label, source) in LEARNED.items()
+    }
+    sections, targets = targets_against(reference, best, learned, NAMES[best])
+    lines += sections
+    summary: dict[str, Any] = {"seconds": seconds, "choice": choice, "methods": methods, "targets": targets}
     print(write_report(out, lines, summary, "summary.json"))
 
 

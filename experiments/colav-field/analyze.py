@@ -34,8 +34,7 @@ from auv_fmu_gym.evaluation.colav_report import (
     LEVELS,
     cell,
     choice_table,
-    target,
-    target_lines,
+    targets_against,
     test_rows,
     test_tables,
 )
@@ -181,16 +180,12 @@ def main(out: Path) -> None:
         f"## Issue 44's target for every learned method against the best classical method ({best})",
         "",
     ]
-    summary: dict[str, Any] = {"seconds": seconds, "choice": choice, "methods": methods, "targets": {}}
-    for method, (_, _, _, kept) in LEARNED.items():
-        theirs = [r for r in kept_test_rows(kept) if r["controller"] in labels(method)]
-        reference = [r for r in rows if r["controller"] == best]
-        # the learned rows' own rule rows are the rule's here too: the same scenarios, flown deterministically
-        _, got, _ = test_tables(theirs + reference, [(best, [best]), (method, labels(method))], (best,), best)
-        criteria = target(got[method], got[best], method)
-        summary["targets"][method] = {what: {"met": bool(ok), "figure": figure} for what, ok, figure in criteria}
-        met = sum(ok for _, ok, _ in criteria)
-        lines += [f"### {method}: {met} of {len(criteria)} criteria met", "", *target_lines(criteria), ""]
+    reference = [r for r in rows if r["controller"] == best]
+    # the learned rows' own rule rows are the rule's here too: the same scenarios, flown deterministically
+    learned = {method: (labels(method), kept_test_rows(kept)) for method, (_, _, _, kept) in LEARNED.items()}
+    sections, targets = targets_against(reference, best, learned)
+    lines += sections
+    summary: dict[str, Any] = {"seconds": seconds, "choice": choice, "methods": methods, "targets": targets}
     summary["same_rule_rows"] = same_rule_rows(rows)
     print(write_report(out, lines, summary, "summary.json"))
 

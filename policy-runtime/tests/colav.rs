@@ -13,15 +13,6 @@ use policy_runtime::suite::Scenario;
 use serde_json::Value;
 use std::path::PathBuf;
 
-fn colav(
-    fmu: &fmi_import::Fmu,
-    lib: &fmi_import::Library,
-    conditions: &[&str],
-    split: &str,
-) -> Vec<Scenario> {
-    colav_scenarios(fmu, lib, conditions, split, 3)
-}
-
 fn rule_file(name: &str, parameters: &str) -> PathBuf {
     let path = std::env::temp_dir().join(format!("rule-{}-{name}.json", std::process::id()));
     let text =
@@ -36,7 +27,7 @@ const RULE: &str =
 #[test]
 fn rows_carry_the_level_and_seed_or_the_spheres_never_both_and_the_spheres_in_use() {
     with_fmu(|fmu, lib| {
-        let drawn = colav(
+        let drawn = colav_scenarios(
             fmu,
             lib,
             &[
@@ -47,6 +38,7 @@ fn rows_carry_the_level_and_seed_or_the_spheres_never_both_and_the_spheres_in_us
                 "expert",
             ],
             "validation",
+            3,
         );
         assert_eq!(drawn.len(), 15);
         for s in &drawn {
@@ -92,12 +84,13 @@ fn rows_carry_the_level_and_seed_or_the_spheres_never_both_and_the_spheres_in_us
             of("beginner").parameters["start.y"]
         );
         // the fixed scenarios: explicit spheres, given or test paths, the test split only
-        assert!(colav(fmu, lib, &["horizontal"], "validation").is_empty());
-        let fixed = colav(
+        assert!(colav_scenarios(fmu, lib, &["horizontal"], "validation", 3).is_empty());
+        let fixed = colav_scenarios(
             fmu,
             lib,
             &["test-sphere", "horizontal", "deadend-closed"],
             "test",
+            3,
         );
         assert_eq!(fixed.len(), 3);
         for s in &fixed {
@@ -125,8 +118,14 @@ fn rows_carry_the_level_and_seed_or_the_spheres_never_both_and_the_spheres_in_us
 #[test]
 fn a_row_replays_from_its_spheres_in_use_and_scores_success_and_collisions() {
     with_fmu(|fmu, lib| {
-        let mut scenarios = colav(fmu, lib, &["proficient"], "validation");
-        scenarios.extend(colav(fmu, lib, &["test-sphere", "deadend-closed"], "test"));
+        let mut scenarios = colav_scenarios(fmu, lib, &["proficient"], "validation", 3);
+        scenarios.extend(colav_scenarios(
+            fmu,
+            lib,
+            &["test-sphere", "deadend-closed"],
+            "test",
+            3,
+        ));
         let rule = rule_file("replay", RULE);
         let classical = Spec::parse(&format!("classical={}", rule.display()))
             .unwrap()
@@ -236,7 +235,7 @@ fn bad_avoidance_files_and_two_of_them_are_refused_by_name() {
 #[test]
 fn the_tracking_on_clear_stretches_counts_the_steps_with_nothing_within_the_sonars_range() {
     with_fmu(|fmu, lib| {
-        let near = colav(fmu, lib, &["test-sphere"], "test").remove(0);
+        let near = colav_scenarios(fmu, lib, &["test-sphere"], "test", 3).remove(0);
         // the same flight with the sphere moved 1 km off the path: every step is clear
         let mut far = near.clone();
         let moved = "73.95602945829488,1007.014656847235,-2.9853431527649583,10.0";

@@ -8,7 +8,6 @@ use common::{colav_scenarios, root, with_fmu};
 use policy_runtime::closed_loop::Transfer;
 use policy_runtime::controller::{Controller, Spec};
 use policy_runtime::runner::fly_all;
-use policy_runtime::suite::Scenario;
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -22,15 +21,6 @@ fn file(name: &str, format: &str, parameters: &str) -> PathBuf {
 const FIELD: &str = r#"{"field.distance": 12.0, "field.repulsion": 4.0, "field.circulation": 1.0, "field.memory": 0.5}"#;
 const DETOUR: &str =
     r#"{"detour.distance": 10.4, "detour.margin": 1.24, "detour.gain": 0.7, "detour.hold": 3}"#;
-
-fn colav(
-    fmu: &fmi_import::Fmu,
-    lib: &fmi_import::Library,
-    conditions: &[&str],
-    split: &str,
-) -> Vec<Scenario> {
-    colav_scenarios(fmu, lib, conditions, split, 2)
-}
 
 #[test]
 fn each_is_the_pid_where_nothing_is_near_and_avoids_what_the_pid_hits() {
@@ -46,8 +36,8 @@ fn each_is_the_pid_where_nothing_is_near_and_avoids_what_the_pid_hits() {
         let (field, detour) = (load("field", &field_file), load("detour", &detour_file));
         assert!(field.description().ends_with("+ potential field"));
         assert!(detour.description().ends_with("+ detour rule"));
-        let mut scenarios = colav(fmu, lib, &["beginner", "advanced"], "validation");
-        scenarios.extend(colav(fmu, lib, &["test-sphere"], "test"));
+        let mut scenarios = colav_scenarios(fmu, lib, &["beginner", "advanced"], "validation", 2);
+        scenarios.extend(colav_scenarios(fmu, lib, &["test-sphere"], "test", 2));
         let controllers = [Controller::pid(), field, detour];
         let rows = fly_all(fmu, lib, &controllers, &scenarios, 2, Transfer::Ordered).unwrap();
         let of = |controller: &str, condition: &str| {

@@ -126,6 +126,27 @@ def target(
     return out
 
 
+def targets_against(
+    reference: list[dict[str, Any]],
+    best: str,
+    learned: dict[str, tuple[list[str], list[dict[str, Any]]]],
+    against: str = "rule",
+) -> tuple[list[str], dict[str, Any]]:
+    """Issue 44's target for each learned method ({method: (its seed labels, its kept test rows)}) against the
+    classical method `best` (its test rows `reference`, flown on the same scenarios; named `against`): the markdown
+    sections and {method: {criterion: {met, figure}}}. Nothing is flown."""
+    lines: list[str] = []
+    out: dict[str, Any] = {}
+    for method, (labels, rows) in learned.items():
+        theirs = [r for r in rows if r["controller"] in labels]
+        _, got, _ = test_tables(theirs + reference, [(best, [best]), (method, labels)], (best,), best)
+        criteria = target(got[method], got[best], method, against)
+        out[method] = {what: {"met": bool(ok), "figure": figure} for what, ok, figure in criteria}
+        met = sum(ok for _, ok, _ in criteria)
+        lines += [f"### {method}: {met} of {len(criteria)} criteria met", "", *target_lines(criteria), ""]
+    return lines, out
+
+
 def target_lines(criteria: list[tuple[str, bool, str]]) -> list[str]:
     lines = ["| criterion | figure | met |", "|---|---|---|"]
     lines += [f"| {what} | {figure} | {'yes' if ok else 'no'} |" for what, ok, figure in criteria]
