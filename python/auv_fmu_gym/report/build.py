@@ -90,7 +90,8 @@ def build(out: str | Path, fmu: str | Path | None = None, threads: int = 2, quie
         _flights_section(
             "Avoidance at the walls and in the dead ends",
             "The colav suite's fixed scenes, with their spheres: the PID path follower (no avoidance), the FMU's "
-            "tuned classical avoidance rule, and the learned avoidance agent.",
+            "tuned classical avoidance rule, the rule with a memory (the best classical method on validation) and the "
+            "learned avoidance agent.",
             Figure("fig-scenes", "The walls and dead ends: the spheres, the path and each flight", pictures["scenes"]),
             "scene-flights",
             scene_flights,

@@ -17,6 +17,7 @@ COLOURS = {
     "e2e": "tab:purple",
     "residual": "tab:cyan",
     "classical": "tab:orange",
+    "detour": "tab:pink",
     "learned": "tab:red",
 }
 DPI = 96

@@ -55,6 +55,7 @@ CONTROLLERS = {
             ("pid_robust.json", "residual_rudder.json", "residual_elevator.json"),
         ),
         Controller("classical", "PID + the FMU's avoidance rule", ("colav_classical.json",)),
+        Controller("detour", "PID + the rule with a memory, the best classical avoidance", ("colav_detour.json",)),
         Controller("learned", "learned avoidance agent", ("colav.json",)),
     )
 }
@@ -103,7 +104,7 @@ SAMPLES = (
         "colav",
         ("intermediate", "proficient", "advanced", "expert"),
         8,
-        ("pid", "classical", "learned"),
+        ("pid", "classical", "detour", "learned"),
         ("success", "rms_h", "clearance_min"),
         "classical",
     ),
@@ -112,7 +113,7 @@ SAMPLES = (
 TEST_PATH = ("test-path-calm", "test-path-current")
 TEST_PATH_CONTROLLERS = ("pid", "pid-tuned", "pair", "e2e")
 SCENES = ("horizontal", "vertical", "deadend", "deadend-closed")
-SCENE_CONTROLLERS = ("pid", "classical", "learned")
+SCENE_CONTROLLERS = ("pid", "classical", "detour", "learned")
 # The avoidance whose sonar the report shows: the classical rule at the vertical wall of the colav test split.
 SONAR_SCENE = "vertical"
 
