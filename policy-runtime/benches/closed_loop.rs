@@ -2,12 +2,14 @@
 //! on the same observation, one bare `fmi2DoStep`, and one whole closed-loop step (read the observations, evaluate
 //! both agents, write the fins, step) on the packaged FMU
 //! (`target/fmu/auv_fmu.fmu` or `$AUV_FMU`, relative to the workspace root); and whole flights among obstacles
-//! (the `colav` suite's advanced validation scenarios, the closed dead end) beside the same paths without them.
+//! (the `colav` suite's advanced validation scenarios, the closed dead end) beside the same paths without them,
+//! and the cost of a step of each classical avoidance there: the FMU's rule, and the two the master computes from
+//! the 225 readings before every step (the potential field, the rule with a memory).
 //! `AUV_BENCH_SMOKE=1` runs one short round (`make bench-smoke`).
 
 use fmi_import::{status, Fmu, Instance, Library};
 use policy_runtime::closed_loop::Worker;
-use policy_runtime::controller::Controller;
+use policy_runtime::controller::{Controller, Spec};
 use policy_runtime::policy::Policy;
 use policy_runtime::suite::{expand_all, Scenario, Suites};
 use std::hint::black_box;
@@ -190,6 +192,7 @@ fn colav(root: &Path, fmu: &Fmu, lib: &Library) {
     };
     let advanced = expand(&mut worker, "advanced", "validation");
     let closed = expand(&mut worker, "deadend-closed", "test");
+    avoidances(root, &mut worker, &advanced);
     println!("  whole flights, the PID path follower (mean wall time per flight, median of alternating rounds; the same paths without obstacles):");
     for (name, with) in [
         (
@@ -206,6 +209,57 @@ fn colav(root: &Path, fmu: &Fmu, lib: &Library) {
         println!(
             "    {name:<52} {obstacles:>8.2} ms against {none:>8.2} ms ({steps:.0} steps): {:.3} x",
             obstacles / none
+        );
+    }
+}
+
+/// The mean wall time of one step of each avoidance on `scenarios` (each flies its own trajectory: per step, not per
+/// flight), ns, medians over alternating rounds, and each over the PID path follower's on the same scenarios.
+fn avoidances(root: &Path, worker: &mut Worker, scenarios: &[Scenario]) {
+    let spec = |text: String| {
+        Spec::parse(&text)
+            .and_then(|s| s.load())
+            .expect("a committed file")
+    };
+    let policies = root.join("policies");
+    let mut controllers = [
+        Controller::pid(),
+        spec(format!(
+            "rule={}",
+            policies.join("colav_classical.json").display()
+        )),
+        spec(format!(
+            "field={}",
+            policies.join("colav_field.json").display()
+        )),
+        spec(format!(
+            "detour={}",
+            policies.join("colav_detour.json").display()
+        )),
+    ];
+    let rounds = if timing::smoke() { 1 } else { 5 };
+    let mut per_step: Vec<Vec<f64>> = vec![Vec::new(); controllers.len()];
+    for _ in 0..rounds {
+        for (k, c) in controllers.iter_mut().enumerate() {
+            let t = std::time::Instant::now();
+            let steps: usize = scenarios
+                .iter()
+                .map(|s| worker.fly(c, s, None).expect("flight").steps)
+                .sum();
+            per_step[k].push(t.elapsed().as_secs_f64() * 1e9 / steps as f64);
+        }
+    }
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let ns: Vec<f64> = per_step.into_iter().map(median).collect();
+    println!("  a closed-loop step among obstacles (colav advanced, {} validation scenarios; mean per step, median of alternating rounds):", scenarios.len());
+    for (c, t) in controllers.iter().zip(&ns) {
+        println!(
+            "    {:<56} {t:>9.1} ns = {:.3} x the PID path follower's",
+            c.description(),
+            t / ns[0]
         );
     }
 }
