@@ -232,6 +232,7 @@ impl<'a> Worker<'a> {
             parameters.insert(crate::avoidance::SWITCH.into(), true.into());
         }
         if controller.field.is_some() || controller.detour.is_some() {
+            // the autopilots follow the setpoints the master writes
             for switch in field::SWITCHES {
                 parameters.insert(switch.into(), true.into());
             }
@@ -265,9 +266,11 @@ impl<'a> Worker<'a> {
             None => None,
         };
         let mut adapt_signals = [0.0; adaptive::SIGNALS.len()];
-        // The potential field: the readings and the pose it reads, the setpoints it writes.
-        let field_vrs = match controller.field.is_some() || controller.detour.is_some() {
-            true => Some((
+        // An avoidance the master flies (the field, the detour rule): the readings and the pose it reads, the
+        // setpoints it writes.
+        let steered = controller.field.is_some() || controller.detour.is_some();
+        let field_vrs = if steered {
+            Some((
                 field::readings()
                     .iter()
                     .map(|n| fmu.vr(n))
@@ -277,8 +280,9 @@ impl<'a> Worker<'a> {
                     .iter()
                     .map(|n| fmu.vr(n))
                     .collect::<Result<Vec<_>, _>>()?,
-            )),
-            false => None,
+            ))
+        } else {
+            None
         };
         let mut field_signals = vec![0.0; field::READINGS + field::POSE.len()];
         let inst = &mut self.inst;
@@ -287,19 +291,23 @@ impl<'a> Worker<'a> {
             row.metrics = Accumulator::new(scenario.step).finish();
             return Ok(row);
         }
-        // Among obstacles: the steps with nothing within the sonar's range.
+        // The sonar, read once: its range bounds the clear stretches among obstacles; the avoidances need all of it.
+        let obstacles = scenario.obstacles_in_use.is_some();
+        let fan = if steered || obstacles {
+            Some(sonar(fmu, inst)?)
+        } else {
+            None
+        };
         let mut clear = Clear {
-            range: match scenario.obstacles_in_use {
-                Some(_) => read_real(fmu, inst, "sonar.range")?,
-                None => f64::INFINITY,
-            },
+            range: fan.filter(|_| obstacles).map_or(f64::INFINITY, |f| f.range),
             ..Clear::default()
         };
-        let mut potential: Option<Box<dyn Steer>> = match (&controller.field, &controller.detour) {
-            (Some(p), _) => Some(Box::new(Field::new(p, sonar(fmu, inst)?))),
-            (_, Some(p)) => Some(Box::new(Detour::new(p, sonar(fmu, inst)?))),
-            _ => None,
-        };
+        let mut potential: Option<Box<dyn Steer>> =
+            match (&controller.field, &controller.detour, fan) {
+                (Some(p), _, Some(f)) => Some(Box::new(Field::new(p, f))),
+                (_, Some(p), Some(f)) => Some(Box::new(Detour::new(p, f))),
+                _ => None,
+            };
         // A history policy starts each flight with no past.
         for p in controller.policies.iter_mut() {
             p.reset();
@@ -478,14 +486,4 @@ impl Clear {
             (sum / self.n as f64).sqrt()
         }
     }
-}
-
-fn read_real(fmu: &Fmu, inst: &mut Instance, name: &str) -> Result<f64, String> {
-    let mut v = [0.0];
-    check(
-        inst.get_real(&[fmu.vr(name)?], &mut v),
-        &format!("reading {name}"),
-        inst,
-    )?;
-    Ok(v[0])
 }

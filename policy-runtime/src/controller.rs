@@ -139,56 +139,30 @@ impl Spec {
                     f.display()
                 )
             })?;
+            let at = (self.label.as_str(), f, text.as_str());
             if avoidance::is_avoidance(&text) {
-                let r = avoidance::parse(&text)
-                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
-                if rule.replace(r).is_some() {
-                    return Err(format!(
-                        "controller {:?}: more than one avoidance file",
-                        self.label
-                    ));
-                }
-                stamps.extend(gains::stamp(&text).map(|g| ("avoidance", f.clone(), g)));
+                parameter_file(
+                    &mut rule,
+                    avoidance::parse(&text),
+                    "avoidance",
+                    at,
+                    &mut stamps,
+                )?;
             } else if field::is_field(&text) {
-                let p = field::parse(&text)
-                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
-                if potential.replace(p).is_some() {
-                    return Err(format!(
-                        "controller {:?}: more than one potential-field file",
-                        self.label
-                    ));
-                }
-                stamps.extend(gains::stamp(&text).map(|g| ("potential-field", f.clone(), g)));
+                let parsed = field::parse(&text);
+                parameter_file(&mut potential, parsed, "potential-field", at, &mut stamps)?;
             } else if detour::is_detour(&text) {
-                let p = detour::parse(&text)
-                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
-                if memory.replace(p).is_some() {
-                    return Err(format!(
-                        "controller {:?}: more than one detour file",
-                        self.label
-                    ));
-                }
-                stamps.extend(gains::stamp(&text).map(|g| ("detour", f.clone(), g)));
+                parameter_file(&mut memory, detour::parse(&text), "detour", at, &mut stamps)?;
             } else if adaptive::is_adaptive(&text) {
-                let a = adaptive::parse(&text)
-                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
-                if adapt.replace(a).is_some() {
-                    return Err(format!(
-                        "controller {:?}: more than one adaptive PID file",
-                        self.label
-                    ));
-                }
-                stamps.extend(gains::stamp(&text).map(|g| ("adaptive PID", f.clone(), g)));
+                parameter_file(
+                    &mut adapt,
+                    adaptive::parse(&text),
+                    "adaptive PID",
+                    at,
+                    &mut stamps,
+                )?;
             } else if gains::is_gains(&text) {
-                let g = gains::parse(&text)
-                    .map_err(|e| format!("controller {:?}: {}: {e}", self.label, f.display()))?;
-                if gains.replace(g).is_some() {
-                    return Err(format!(
-                        "controller {:?}: more than one gains file",
-                        self.label
-                    ));
-                }
-                stamps.extend(gains::stamp(&text).map(|g| ("gains", f.clone(), g)));
+                parameter_file(&mut gains, gains::parse(&text), "gains", at, &mut stamps)?;
             } else {
                 policies.push(
                     Policy::parse(&text).map_err(|e| {
@@ -304,6 +278,23 @@ impl Spec {
             stamps,
         })
     }
+}
+
+/// A parameter file of `what` (the avoidance rule, the field, the detour rule, the adaptive PID, gains) read into
+/// `slot`, a second one refused, its FMU stamp kept; `at` is the controller's label, the file and its text.
+fn parameter_file<T>(
+    slot: &mut Option<T>,
+    parsed: Result<T, String>,
+    what: &'static str,
+    (label, file, text): (&str, &PathBuf, &str),
+    stamps: &mut Vec<(&'static str, PathBuf, String)>,
+) -> Result<(), String> {
+    let value = parsed.map_err(|e| format!("controller {label:?}: {}: {e}", file.display()))?;
+    if slot.replace(value).is_some() {
+        return Err(format!("controller {label:?}: more than one {what} file"));
+    }
+    stamps.extend(gains::stamp(text).map(|g| (what, file.clone(), g)));
+    Ok(())
 }
 
 impl Controller {

@@ -126,24 +126,23 @@ impl Detour {
                 ray_angle(k / RAYS, s.span_vertical),
             )
         };
-        let free: Vec<(usize, f64)> = (0..READINGS)
-            .filter(|k| !self.blocked[*k])
-            .map(|k| {
-                let (a, e) = angles(k);
-                (k, separation(a, e, h, v))
-            })
-            .collect();
-        let least = free.iter().map(|(_, d)| *d).fold(f64::INFINITY, f64::min);
-        let near: Vec<usize> = free
-            .iter()
-            .filter(|(_, d)| *d <= least + TIE)
-            .map(|(k, _)| *k)
-            .collect();
-        let flattest = near
-            .iter()
-            .map(|k| (angles(*k).1 - v).abs())
+        // each free ray's separation, once (a blocked ray's is never the least)
+        let mut separation_of = [f64::INFINITY; READINGS];
+        for k in (0..READINGS).filter(|k| !self.blocked[*k]) {
+            let (a, e) = angles(k);
+            separation_of[k] = separation(a, e, h, v);
+        }
+        let least = separation_of.iter().copied().fold(f64::INFINITY, f64::min);
+        if !least.is_finite() {
+            return None;
+        }
+        let near = |k: &usize| separation_of[*k] <= least + TIE;
+        let flattest = (0..READINGS)
+            .filter(near)
+            .map(|k| (angles(k).1 - v).abs())
             .fold(f64::INFINITY, f64::min);
-        near.into_iter()
+        (0..READINGS)
+            .filter(near)
             .filter(|k| (angles(*k).1 - v).abs() <= flattest + TIE)
             .max_by(|a, b| angles(*a).0.total_cmp(&angles(*b).0))
     }

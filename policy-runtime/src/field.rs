@@ -129,9 +129,8 @@ pub struct Field {
     sonar: Sonar,
     pose: (f64, f64),
     along: Option<[f64; 3]>,
-    /// Steps the field bent the targets on, of all.
+    /// Steps the field bent the targets on.
     pub active: usize,
-    pub steps: usize,
 }
 
 impl Field {
@@ -145,7 +144,6 @@ impl Field {
             pose: (0.0, 0.0),
             along: None,
             active: 0,
-            steps: 0,
         }
     }
 
@@ -155,7 +153,6 @@ impl Field {
         if k.is_multiple_of(self.sonar.period) {
             self.pose = (psi, theta);
         }
-        self.steps += 1;
         let s = self.sonar;
         let mut r = [0.0; 3];
         let mut any = false;

@@ -50,14 +50,11 @@ class Field:
         self.period = max(int(sonar[PERIOD]), 1)
         self.pose = (0.0, 0.0)
         self.along: list[float] | None = None
-        self.active = 0
-        self.steps = 0
 
     def targets(self, k: int, closeness, pose) -> tuple[float, float]:
         psi, theta, chi_los, upsilon_los = (float(v) for v in pose)
         if k % self.period == 0:
             self.pose = (psi, theta)
-        self.steps += 1
         r = [0.0, 0.0, 0.0]
         closeness = np.asarray(closeness, dtype=float)
         # the rays that repel, in the Rust's order; numpy's elementwise products round as the scalar ones do
@@ -73,7 +70,6 @@ class Field:
         if near.size == 0:
             self.along = None
             return chi_los, upsilon_los
-        self.active += 1
         r = [v / RAYS for v in r]
         a = _direction(chi_los, upsilon_los)
         n = math.sqrt(_dot(r, r))

@@ -198,7 +198,9 @@ def fly(
                     u[gains] = adapter.values
                 if steering is not None:
                     signals_now = out[sensed]
-                    u[setpoints] = steering.targets(k, signals_now[: potential_field.READINGS], signals_now[-4:])
+                    u[setpoints] = steering.targets(
+                        k, signals_now[: potential_field.READINGS], signals_now[potential_field.READINGS :]
+                    )
                 inst.time = k * step  # the master's clock as a product, free of accumulated rounding
                 try:
                     inst.step(step)
