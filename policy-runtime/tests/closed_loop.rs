@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{agent, packaged, proportional_rudder, root, standard, with_fmu};
+use common::{agent, packaged, proportional_rudder, root, scenarios_of, standard, with_fmu};
 use fmi_import::{Fmu, Library};
 use policy_runtime::closed_loop::{Transfer, Worker};
 use policy_runtime::controller::{Controller, PID};
@@ -20,19 +20,6 @@ fn scenarios(
     limit: usize,
 ) -> Vec<Scenario> {
     scenarios_of(&standard(), fmu, lib, conditions, split, limit)
-}
-
-fn scenarios_of(
-    suite: &policy_runtime::suite::Suite,
-    fmu: &Fmu,
-    lib: &Library,
-    conditions: &[&str],
-    split: &str,
-    limit: usize,
-) -> Vec<Scenario> {
-    let mut w = Worker::new(fmu, lib, "expand").unwrap();
-    let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
-    expand_all(suite, &names, split, Some(limit), fmu, &mut w.inst).unwrap()
 }
 
 fn golden_path(suite: &str) -> PathBuf {

@@ -108,8 +108,9 @@ pub fn test_path(fmu: &Fmu, lib: &Library, max_steps: usize) -> Scenario {
     s
 }
 
-/// The first `limit` scenarios of each of `conditions` in `split` of the committed `colav` suite.
-pub fn colav_scenarios(
+/// The first `limit` scenarios of each of `conditions` in `split` of `suite`.
+pub fn scenarios_of(
+    suite: &Suite,
     fmu: &Fmu,
     lib: &Library,
     conditions: &[&str],
@@ -118,13 +119,16 @@ pub fn colav_scenarios(
 ) -> Vec<Scenario> {
     let mut w = Worker::new(fmu, lib, "expand").unwrap();
     let names: Vec<String> = conditions.iter().map(|s| s.to_string()).collect();
-    expand_all(
-        &suite("colav"),
-        &names,
-        split,
-        Some(limit),
-        fmu,
-        &mut w.inst,
-    )
-    .unwrap()
+    expand_all(suite, &names, split, Some(limit), fmu, &mut w.inst).unwrap()
+}
+
+/// The first `limit` scenarios of each of `conditions` in `split` of the committed `colav` suite.
+pub fn colav_scenarios(
+    fmu: &Fmu,
+    lib: &Library,
+    conditions: &[&str],
+    split: &str,
+    limit: usize,
+) -> Vec<Scenario> {
+    scenarios_of(&suite("colav"), fmu, lib, conditions, split, limit)
 }
